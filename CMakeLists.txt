@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.22)
+project(oacbench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(OACBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OACBENCH_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+
+add_compile_options(-Wall -Wextra)
+if(OACBENCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Put the executable at build/oacbench, as the README and scripts expect.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+find_package(mujoco REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+
+# The shipped models and scenarios are found through this path unless OACBENCH_DATA_DIR is set.
+add_compile_definitions(OACBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                        OACBENCH_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(src/core)
+add_subdirectory(src/sim)
+add_subdirectory(src/render)
+add_subdirectory(src/robot)
+add_subdirectory(src/harness)
+add_subdirectory(src/experiments)
+add_subdirectory(src/app)
+
+enable_testing()
+find_package(GTest REQUIRED)
+add_subdirectory(tests)
+
+if(OACBENCH_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

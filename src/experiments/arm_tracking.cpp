@@ -1,0 +1,93 @@
+// `arm_tracking`: the RX60 follows a commanded joint trajectory through random
+// waypoints at nominal speed with a payload; the TCP error against the
+// commanded trajectory is measured (the real arm: +-0.02 mm repeatability;
+// issue 2 asks for 1 mm at nominal speed with 1 kg).
+#include <cmath>
+
+#include "experiments/experiments.hpp"
+#include "experiments/session.hpp"
+
+namespace oac::experiments {
+
+namespace {
+
+using harness::ParamKind;
+using robot::deg;
+
+// Waypoints stay in front of the robot and above the floor.
+constexpr robot::Joints kWaypointMin = {deg(-80), deg(-45), deg(60), deg(-90), deg(30), deg(-120)};
+constexpr robot::Joints kWaypointMax = {deg(80), deg(15), deg(125), deg(90), deg(110), deg(120)};
+
+harness::TrialResult run_arm_tracking(harness::TrialContext& ctx) {
+  const auto& p = ctx.params;
+  const int n_waypoints = p.integer("waypoints");
+  Rng rng(ctx.seed, "waypoints");
+  std::vector<robot::Joints> waypoints;
+  for (int k = 0; k < n_waypoints; ++k) {
+    robot::Joints q;
+    for (int i = 0; i < 6; ++i) q[i] = rng.uniform(kWaypointMin[i], kWaypointMax[i]);
+    waypoints.push_back(q);
+  }
+  waypoints.push_back(robot::kHome);
+
+  RobotSession robot(ctx, robot::kHome);
+  robot.hold(0.2);
+  robot::TrajectoryLimits limits{p.num("speed_fraction"), p.num("max_acceleration")};
+  robot.start_move(waypoints, limits);
+
+  // The commanded TCP comes from the same kinematic model in a scratch state.
+  const mjModel* m = ctx.model();
+  sim::DataPtr reference_state = sim::make_data(m);
+  const auto& ids = robot.ids();
+  double max_err = 0, sum_sq = 0, peak_speed_fraction = 0;
+  long samples = 0;
+  while (robot.moving()) {
+    robot.step();
+    const auto ref = robot.reference();
+    for (int i = 0; i < 6; ++i) {
+      reference_state->qpos[ids.qpos[i]] = ref.q[i];
+      peak_speed_fraction = std::max(peak_speed_fraction, std::abs(ref.qd[i]) / robot::kNominalSpeed[i]);
+    }
+    mj_kinematics(m, reference_state.get());
+    const double* want = reference_state->site_xpos + 3 * ids.tcp_site;
+    const double* have = ctx.data->site_xpos + 3 * ids.tcp_site;
+    const double err = std::sqrt((want[0] - have[0]) * (want[0] - have[0]) + (want[1] - have[1]) * (want[1] - have[1]) +
+                                 (want[2] - have[2]) * (want[2] - have[2]));
+    max_err = std::max(max_err, err);
+    sum_sq += err * err;
+    ++samples;
+  }
+  robot.hold(0.2);
+
+  harness::TrialResult r;
+  r.metrics["max_tcp_error_mm"] = max_err * 1000.0;
+  r.metrics["rms_tcp_error_mm"] = std::sqrt(sum_sq / std::max<long>(samples, 1)) * 1000.0;
+  r.metrics["peak_speed_fraction"] = peak_speed_fraction;
+  r.metrics["trajectory_s"] = robot.trajectory().end() - robot.trajectory().start();
+  r.metrics["ft_overloads"] = static_cast<double>(robot.events().size());
+  r.events = robot.events();
+  return r;
+}
+
+}  // namespace
+
+harness::Experiment arm_tracking_experiment() {
+  harness::Experiment e;
+  e.name = "arm_tracking";
+  e.description = "TCP tracking error of the RX60 on random joint trajectories at nominal speed with a payload.";
+  e.source = "issue 2; Staubli RX60 data (repeatability +-0.02 mm, nominal joint speeds)";
+  e.params = {
+      {"payload_kg", ParamKind::Number, 1.0, "kg held rigidly at the TCP", 0.0, 10.0, {}},
+      {"waypoints", ParamKind::Integer, 6.0, "random waypoints per trajectory", 1.0, 100.0, {}},
+      {"speed_fraction", ParamKind::Number, 1.0, "fraction of the nominal joint speeds", 0.01, 1.0, {}},
+      {"max_acceleration", ParamKind::Number, 20.0, "rad/s^2 on every joint (estimate)", 0.1, 200.0, {}},
+  };
+  e.metrics = {"max_tcp_error_mm", "rms_tcp_error_mm", "peak_speed_fraction", "trajectory_s", "ft_overloads"};
+  e.prepare_workcell = [](sim::WorkcellSpec& spec, const harness::Params& params) {
+    spec.tool_payload_kg = params.num("payload_kg");
+  };
+  e.run_trial = run_arm_tracking;
+  return e;
+}
+
+}  // namespace oac::experiments

@@ -1,0 +1,14 @@
+#pragma once
+// Every built-in experiment, one file each; registry.cpp lists them.
+#include "harness/experiment.hpp"
+
+namespace oac::experiments {
+
+harness::Experiment settle_experiment();
+harness::Experiment ft_calibration_experiment();
+harness::Experiment arm_tracking_experiment();
+
+// The registry of built-in experiments.
+const harness::Registry& builtin_registry();
+
+}  // namespace oac::experiments

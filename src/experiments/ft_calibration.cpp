@@ -1,0 +1,103 @@
+// `ft_calibration` (thesis section 6.2): the empty gripper is held in three
+// orientations, the F/T sensor is read many times in each, and the dead load's
+// weight (eq. 6.9) and centre of mass (eq. 6.10, least squares) are estimated.
+// Scored against the model's true subtree mass and centre of mass.
+#include <cmath>
+
+#include "experiments/experiments.hpp"
+#include "experiments/session.hpp"
+
+namespace oac::experiments {
+
+namespace {
+
+using harness::ParamKind;
+using robot::deg;
+
+// Three stable orientations that expose the centre of mass in all three axes
+// (thesis Fig. 6.2): tool down, tool horizontal, and tool horizontal turned a
+// quarter turn about its own axis. A fourth orientation checks the model.
+constexpr robot::Joints kCalibration[3] = {
+    {0.0, 0.0, deg(100), 0.0, deg(80), 0.0},
+    {0.0, 0.0, deg(100), 0.0, deg(-10), 0.0},
+    {0.0, 0.0, deg(100), 0.0, deg(-10), deg(90)},
+};
+constexpr robot::Joints kCheck = {deg(20), deg(-10), deg(100), deg(30), deg(50), deg(-60)};
+
+robot::FtReading average_reading(RobotSession& robot, int samples, Rng& noise, const robot::FtNoise& model) {
+  robot::FtReading mean;
+  for (int k = 0; k < samples; ++k) {
+    robot.step();
+    const auto r = robot::read_ft(robot.context().data, robot.ids(), &noise, model);
+    mean.force += r.force;
+    mean.torque += r.torque;
+  }
+  mean.force /= samples;
+  mean.torque /= samples;
+  return mean;
+}
+
+harness::TrialResult run_ft_calibration(harness::TrialContext& ctx) {
+  const auto& p = ctx.params;
+  const int samples = p.integer("samples_per_orientation");
+  const double settle = p.num("settle_s");
+  const double jitter = deg(p.num("orientation_jitter_deg"));
+  robot::FtNoise noise_model;
+  noise_model.force_std = p.num("force_noise_std_n");
+  noise_model.torque_std = p.num("torque_noise_std_nm");
+  Rng noise(ctx.seed, "ft_noise");
+  Rng jitter_rng(ctx.seed, "orientation_jitter");
+
+  RobotSession robot(ctx, robot::kHome);
+  std::vector<robot::FtReading> readings;
+  for (const auto& nominal : kCalibration) {
+    robot::Joints q = nominal;
+    for (int i = 3; i < 6; ++i) q[i] += jitter_rng.uniform(-jitter, jitter);
+    robot.move({q}, {p.num("speed_fraction"), 20.0});
+    robot.hold(settle);
+    readings.push_back(average_reading(robot, samples, noise, noise_model));
+  }
+  const robot::DeadLoad estimate = robot::calibrate_dead_load(readings);
+  const robot::DeadLoad truth = robot::true_dead_load(ctx.model(), ctx.data, robot.ids());
+
+  // The calibrated gravity model at an orientation it was not fitted on: what
+  // is left is what the collision detector of thesis eq. 6.3 would see at rest.
+  robot.move({kCheck}, {p.num("speed_fraction"), 20.0});
+  robot.hold(settle);
+  const auto measured = average_reading(robot, samples, noise, noise_model);
+  const auto predicted = robot::predict_gravity(estimate, robot::sensor_rotation(ctx.data, robot.ids()));
+
+  harness::TrialResult r;
+  r.metrics["weight_n"] = estimate.weight;
+  r.metrics["weight_true_n"] = truth.weight;
+  r.metrics["weight_error_n"] = std::abs(estimate.weight - truth.weight);
+  r.metrics["com_error_mm"] = (estimate.com - truth.com).norm() * 1000.0;
+  r.metrics["residual_force_n"] = (measured.force - predicted.force).norm();
+  r.metrics["residual_torque_nm"] = (measured.torque - predicted.torque).norm();
+  r.details["com_estimate_m"] = {estimate.com.x(), estimate.com.y(), estimate.com.z()};
+  r.details["com_true_m"] = {truth.com.x(), truth.com.y(), truth.com.z()};
+  r.events = robot.events();
+  return r;
+}
+
+}  // namespace
+
+harness::Experiment ft_calibration_experiment() {
+  harness::Experiment e;
+  e.name = "ft_calibration";
+  e.description = "Dead-load weight and centre of mass of the gripper from the wrist F/T sensor in three orientations.";
+  e.source = "thesis [F] section 6.2, eqs. 6.7-6.10, Fig. 6.2";
+  e.params = {
+      {"samples_per_orientation", ParamKind::Integer, 200.0, "F/T samples (1 kHz) averaged per orientation", 1.0, 100000.0, {}},
+      {"settle_s", ParamKind::Number, 0.5, "s: wait after each move before sampling", 0.0, 10.0, {}},
+      {"orientation_jitter_deg", ParamKind::Number, 5.0, "deg: random offset of the wrist joints per trial", 0.0, 30.0, {}},
+      {"force_noise_std_n", ParamKind::Number, 0.08, "N: sensor force noise per sample (estimate)", 0.0, 10.0, {}},
+      {"torque_noise_std_nm", ParamKind::Number, 0.004, "N m: sensor torque noise per sample (estimate)", 0.0, 1.0, {}},
+      {"speed_fraction", ParamKind::Number, 0.5, "fraction of the nominal joint speeds for the moves", 0.01, 1.0, {}},
+  };
+  e.metrics = {"weight_n", "weight_true_n", "weight_error_n", "com_error_mm", "residual_force_n", "residual_torque_nm"};
+  e.run_trial = run_ft_calibration;
+  return e;
+}
+
+}  // namespace oac::experiments

@@ -1,0 +1,16 @@
+#include "experiments/experiments.hpp"
+
+namespace oac::experiments {
+
+const harness::Registry& builtin_registry() {
+  static const harness::Registry registry = [] {
+    harness::Registry r;
+    r.add(settle_experiment());
+    r.add(ft_calibration_experiment());
+    r.add(arm_tracking_experiment());
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace oac::experiments

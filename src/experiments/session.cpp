@@ -1,0 +1,71 @@
+#include "experiments/session.hpp"
+
+#include <cstdio>
+
+#include "render/calibration.hpp"
+#include "render/image_io.hpp"
+#include "render/stereo_renderer.hpp"
+
+namespace oac::experiments {
+
+RobotSession::RobotSession(harness::TrialContext& ctx, const robot::Joints& start, double jaw)
+    : ctx_(ctx), ids_(robot::find_rx60(ctx.model())) {
+  robot::set_configuration(ctx.model(), ctx.data, ids_, start, jaw);
+  trajectory_ = robot::make_trajectory({start}, ctx.data->time);
+  gripper_.setpoint = jaw;
+  gripper_.target_jaw = jaw;
+}
+
+robot::JointSample RobotSession::reference() const { return trajectory_.sample(ctx_.data->time); }
+
+bool RobotSession::moving() const { return ctx_.data->time < trajectory_.end(); }
+
+void RobotSession::step() {
+  const mjModel* m = ctx_.model();
+  mjData* d = ctx_.data;
+  robot::apply_arm_control(m, d, ids_, trajectory_.sample(d->time));
+  gripper_.apply(m, d, ids_, m->opt.timestep);
+  ctx_.step();
+  const auto reading = robot::read_ft(d, ids_);
+  const auto axis = robot::ft_overload(reading, ft_limits_);
+  if (axis && !overloaded_.count(*axis)) {
+    overloaded_.insert(*axis);
+    events_.push_back({{"type", "ft_overload"}, {"axis", *axis}, {"time", d->time},
+                       {"force", {reading.force.x(), reading.force.y(), reading.force.z()}},
+                       {"torque", {reading.torque.x(), reading.torque.y(), reading.torque.z()}}});
+  }
+  if (!axis) overloaded_.clear();
+}
+
+void RobotSession::hold(double seconds) {
+  const int n = static_cast<int>(std::lround(seconds / ctx_.model()->opt.timestep));
+  for (int k = 0; k < n; ++k) step();
+}
+
+void RobotSession::start_move(const std::vector<robot::Joints>& waypoints, const robot::TrajectoryLimits& limits) {
+  std::vector<robot::Joints> points{trajectory_.sample(ctx_.data->time).q};
+  points.insert(points.end(), waypoints.begin(), waypoints.end());
+  trajectory_ = robot::make_trajectory(points, ctx_.data->time, limits);
+}
+
+void RobotSession::move(const std::vector<robot::Joints>& waypoints, const robot::TrajectoryLimits& limits) {
+  start_move(waypoints, limits);
+  while (moving()) step();
+}
+
+std::vector<std::string> save_trial_images(harness::TrialContext& ctx, const std::string& label) {
+  if (ctx.image_dir.empty()) return {};
+  char prefix[64];
+  std::snprintf(prefix, sizeof prefix, "trial%04d_%s", ctx.index, label.c_str());
+  auto& renderer = ctx.renderer();
+  const auto frame = renderer.render(ctx.data);
+  render::save_stereo_frame(frame, ctx.image_dir, prefix);
+  render::save_calibration(renderer.calibration(ctx.data), ctx.image_dir / "calibration.yaml");
+  std::vector<std::string> out;
+  for (const char* suffix : {"_left.png", "_right.png", "_left_depth.png", "_right_depth.png"})
+    out.push_back(std::filesystem::relative(ctx.image_dir / (std::string(prefix) + suffix), ctx.run_dir).string());
+  out.push_back(std::filesystem::relative(ctx.image_dir / "calibration.yaml", ctx.run_dir).string());
+  return out;
+}
+
+}  // namespace oac::experiments

@@ -1,0 +1,145 @@
+// `settle`: objects dropped into the workspace come to rest under physics.
+// Checks that the cell's contact model gives physically valid scenes before
+// any grasping is scored on them.
+#include <cmath>
+
+#include "experiments/experiments.hpp"
+#include "experiments/session.hpp"
+#include "sim/world.hpp"
+
+namespace oac::experiments {
+
+namespace {
+
+using harness::ParamKind;
+
+// Gravitational potential (relative to the floor) plus kinetic energy of the free objects.
+double object_energy(const sim::Workcell& wc, const mjData* d) {
+  const mjModel* m = wc.model.get();
+  const double g = -m->opt.gravity[2];
+  double potential = 0;
+  for (std::size_t i = 0; i < wc.objects.size(); ++i) {
+    if (wc.object_dof[i] < 0) continue;
+    const int b = wc.object_body[i];
+    potential += m->body_mass[b] * g * (d->xipos[3 * b + 2] - sim::CellLayout::floor_z);
+  }
+  return potential + sim::object_motion(wc, d).kinetic_energy;
+}
+
+bool is_object_geom(const sim::Workcell& wc, int geom) {
+  const int body = wc.model->geom_bodyid[geom];
+  for (int b : wc.object_body)
+    if (b == body) return true;
+  return false;
+}
+
+// Deepest contact involving an object (m, positive = penetration).
+double max_object_penetration(const sim::Workcell& wc, const mjData* d) {
+  double deepest = 0;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.exclude) continue;
+    if (!is_object_geom(wc, con.geom1) && !is_object_geom(wc, con.geom2)) continue;
+    deepest = std::max(deepest, -con.dist);
+  }
+  return deepest;
+}
+
+int objects_at_rest(const sim::Workcell& wc, const mjData* d, double v_rest, double w_rest) {
+  int n = 0;
+  for (std::size_t i = 0; i < wc.objects.size(); ++i) {
+    const int dof = wc.object_dof[i];
+    if (dof < 0) continue;
+    const double* v = d->qvel + dof;
+    const double lin = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    const double ang = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5]);
+    if (lin < v_rest && ang < w_rest) ++n;
+  }
+  return n;
+}
+
+harness::TrialResult run_settle(harness::TrialContext& ctx) {
+  const auto& p = ctx.params;
+  const double v_rest = p.num("rest_linear_speed");
+  const double w_rest = p.num("rest_angular_speed");
+  const double rest_hold = p.num("rest_hold_s");
+  const double max_settle = p.num("max_settle_s");
+  const double window = p.num("energy_window_s");
+  const sim::Workcell& wc = ctx.workcell;
+  const mjModel* m = ctx.model();
+
+  RobotSession robot(ctx, robot::kHome);
+  Rng layout(ctx.seed, "layout");
+  if (wc.spec.scene.randomiser && wc.spec.scene.randomiser->seed)
+    layout = Rng(*wc.spec.scene.randomiser->seed, "layout");
+  sim::place_random_objects(wc, ctx.data, layout, p.num("upright_probability"));
+  mj_forward(m, ctx.data);
+  const double e_start = object_energy(wc, ctx.data);
+
+  int n_free = 0;
+  for (int dof : wc.object_dof) n_free += dof >= 0;
+
+  // Settled when every object has stayed below the rest speeds for rest_hold_s.
+  double rest_since = -1;
+  double time_to_rest = max_settle;
+  bool settled = false;
+  const int check_every = std::max(1, static_cast<int>(std::lround(0.01 / m->opt.timestep)));
+  while (ctx.data->time < max_settle) {
+    for (int k = 0; k < check_every; ++k) robot.step();
+    const bool still = objects_at_rest(wc, ctx.data, v_rest, w_rest) == n_free;
+    if (!still) {
+      rest_since = -1;
+      continue;
+    }
+    if (rest_since < 0) rest_since = ctx.data->time;
+    if (ctx.data->time - rest_since >= rest_hold) {
+      time_to_rest = rest_since;
+      settled = true;
+      break;
+    }
+  }
+
+  // A resting scene must stay put: energy drift and penetration over a window.
+  const double e_rest = object_energy(wc, ctx.data);
+  double penetration = max_object_penetration(wc, ctx.data);
+  const double t_window_end = ctx.data->time + window;
+  while (ctx.data->time < t_window_end) {
+    for (int k = 0; k < check_every; ++k) robot.step();
+    penetration = std::max(penetration, max_object_penetration(wc, ctx.data));
+  }
+  const double e_end = object_energy(wc, ctx.data);
+  const double released = std::max(e_start - e_rest, 1e-9);
+
+  harness::TrialResult r;
+  r.metrics["objects"] = n_free;
+  r.metrics["settled"] = settled ? 1.0 : 0.0;
+  r.metrics["at_rest_fraction"] = n_free ? static_cast<double>(objects_at_rest(wc, ctx.data, v_rest, w_rest)) / n_free : 1.0;
+  r.metrics["time_to_rest_s"] = time_to_rest;
+  r.metrics["max_penetration_mm"] = penetration * 1000.0;
+  r.metrics["energy_drift"] = (e_end - e_rest) / released;
+  r.events = robot.events();
+  r.images = save_trial_images(ctx, "settled");
+  return r;
+}
+
+}  // namespace
+
+harness::Experiment settle_experiment() {
+  harness::Experiment e;
+  e.name = "settle";
+  e.description = "Drop objects into the workspace and let physics settle them; checks rest, penetration and energy.";
+  e.source = "issue 2 (foundation); scenes as thesis [F] section 7.2";
+  e.params = {
+      {"rest_linear_speed", ParamKind::Number, 0.005, "m/s: an object below this speed (and the angular one) is at rest", 0.0, 1.0, {}},
+      {"rest_angular_speed", ParamKind::Number, 0.05, "rad/s: angular rest threshold", 0.0, 10.0, {}},
+      {"rest_hold_s", ParamKind::Number, 0.25, "s: every object must stay at rest this long", 0.0, 5.0, {}},
+      {"max_settle_s", ParamKind::Number, 6.0, "s: give up settling after this much simulated time", 0.1, 60.0, {}},
+      {"energy_window_s", ParamKind::Number, 1.0, "s: window after rest over which energy drift and penetration are measured", 0.0, 10.0, {}},
+      {"upright_probability", ParamKind::Number, 0.7, "probability that a randomised object is dropped upright", 0.0, 1.0, {}},
+  };
+  e.metrics = {"objects", "settled", "at_rest_fraction", "time_to_rest_s", "max_penetration_mm", "energy_drift"};
+  e.run_trial = run_settle;
+  return e;
+}
+
+}  // namespace oac::experiments

@@ -1,0 +1,120 @@
+#pragma once
+// Experiments register under a name (like Google Benchmark or OMPL planners);
+// the CLI, the suite runner and the tests find them in the registry.
+#include <mujoco/mujoco.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/rng.hpp"
+#include "harness/scenario.hpp"
+#include "sim/world.hpp"
+
+namespace oac::render { class StereoRenderer; }
+
+namespace oac::harness {
+
+enum class ParamKind { Number, Integer, Bool, String };
+
+struct ParamDecl {
+  std::string name;
+  ParamKind kind = ParamKind::Number;
+  ParamValue default_value;
+  std::string doc;                          // meaning, unit and source ("thesis eq. 6.3")
+  std::optional<double> min, max;           // numbers only
+  std::vector<std::string> choices;         // strings only, empty: any
+};
+
+// The effective parameters of a run: every declared parameter, defaults
+// overridden by the scenario file.
+class Params {
+ public:
+  double num(const std::string& name) const;
+  int integer(const std::string& name) const;
+  bool flag(const std::string& name) const;
+  const std::string& str(const std::string& name) const;
+  nlohmann::json to_json() const;
+  std::map<std::string, ParamValue> values;
+};
+
+// Records a stereo image sequence while a trial runs (`--frames`, `render`).
+struct FrameRecorder {
+  std::filesystem::path dir;                // empty: no recording
+  double every = 0.1;                       // s of simulated time between frames
+  int max_frames = 1000000;
+  int frames = 0;
+  double next_time = 0;
+};
+
+// Everything a trial may touch. The model is shared and read-only; the data,
+// the renderer and the engine are this trial's own.
+struct TrialContext {
+  const Scenario& scenario;
+  const Params& params;
+  const sim::Workcell& workcell;
+  mjData* data;
+  int index;                                // trial index, 0-based
+  std::uint64_t seed;                       // derived from (scenario seed, index)
+  Rng& rng;
+  // The worker's renderer (created on first use; one OSMesa context per thread).
+  std::function<render::StereoRenderer&()> renderer;
+  // Where to put this trial's images (empty: do not save), relative names are
+  // reported in TrialResult::images relative to `run_dir`.
+  std::filesystem::path image_dir;
+  std::filesystem::path run_dir;
+  FrameRecorder frames;
+
+  const mjModel* model() const { return workcell.model.get(); }
+  // Steps physics n times (divergence-checked) and records frames when due.
+  void step(int n = 1);
+  // Steps until `seconds` of simulated time have passed.
+  void advance(double seconds);
+};
+
+struct TrialResult {
+  std::string status = "ok";                // ok | sim_error | failed | skipped
+  std::string message;                      // the warning text of a sim_error
+  std::map<std::string, double> metrics;    // aggregated over trials into summary.json
+  nlohmann::json details = nlohmann::json::object();  // per-trial extra record (attempt lists, ...)
+  std::vector<nlohmann::json> events;       // e.g. F/T overload events
+  std::vector<std::string> images;          // files written, relative to the run folder
+  double sim_time = 0;                      // simulated seconds
+};
+
+struct Experiment {
+  std::string name;
+  std::string description;
+  std::string source;                       // where in the seed it comes from
+  std::vector<ParamDecl> params;
+  std::vector<std::string> metrics;         // names it reports (expectations must use these)
+  // Changes to the workcell the experiment needs (e.g. which objects), before compile.
+  std::function<void(sim::WorkcellSpec&, const Params&)> prepare_workcell;
+  std::function<TrialResult(TrialContext&)> run_trial;
+};
+
+class Registry {
+ public:
+  void add(Experiment e);
+  const Experiment* find(const std::string& name) const;
+  const std::vector<Experiment>& all() const { return experiments_; }
+ private:
+  std::vector<Experiment> experiments_;
+};
+
+// Checks a loaded scenario against its experiment: the experiment exists, every
+// param is declared with the right type and range, every expectation names a
+// metric the experiment reports. Returns the effective parameters.
+Params validate_against(const Scenario& s, const Experiment& e);
+
+// Throws InputError at the `experiment:` line when the registry has no
+// experiment of the scenario's name (listing the known ones).
+void check_experiment_known(const Scenario& s, const Registry& registry);
+
+}  // namespace oac::harness

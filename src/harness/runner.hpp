@@ -1,0 +1,53 @@
+#pragma once
+// Runs the trials of one scenario on worker threads and writes the results:
+// DIR/trials.jsonl (one line per finished trial, flushed as it finishes) and
+// DIR/summary.json. The same scenario and seed give the same trials.jsonl for
+// any number of jobs (apart from the wall_* fields).
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "harness/experiment.hpp"
+#include "harness/scenario.hpp"
+
+namespace oac::harness {
+
+struct RunOptions {
+  std::filesystem::path out;
+  std::optional<int> trials;                // overrides the scenario's
+  std::optional<std::uint64_t> seed;        // overrides the scenario's
+  int jobs = 0;                             // 0: one per core
+  std::filesystem::path frames;             // --frames DIR: image sequences per trial
+  double frame_every = 0.1;                 // s of simulated time between frames
+  int max_frames = 1000000;                 // per trial
+  bool resume = false;
+  bool quick = false;                       // suite --quick: the scenario's quick trial count
+  bool progress = true;                     // a progress line when stderr is a terminal
+  std::string command_line;
+};
+
+struct RunOutcome {
+  int exit_code = 0;                        // 0 all expectations hold, 1 one failed, 130 interrupted
+  int trials_run = 0;                       // in this invocation
+  nlohmann::json summary;
+};
+
+// The trial count a run uses.
+int effective_trials(const Scenario& s, const RunOptions& o);
+
+// Runs a validated scenario. Throws InputError for problems found before
+// anything is written (e.g. --resume of a different run).
+RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& params, const RunOptions& o);
+
+// Aggregates trial records into a summary (exposed for merge and tests).
+nlohmann::json summarise(const Scenario& s, const Experiment& e, const Params& params, std::uint64_t seed,
+                         const std::vector<nlohmann::json>& trials, double wall_seconds);
+
+// Asks running scenarios to stop after the trials in progress (SIGINT/SIGTERM).
+void install_interrupt_handlers();
+bool interrupted();
+
+}  // namespace oac::harness

@@ -1,0 +1,62 @@
+#pragma once
+// A scenario file (YAML): which experiment, robot, cameras and scene, the
+// experiment's parameters, the trial count, the seed and the expectations.
+// docs/scenarios.md documents every key. Unknown keys are errors.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "sim/workcell.hpp"
+
+namespace oac::harness {
+
+// Bad input: names the file, the line and the field. The CLI prints
+// "FILE:LINE: field: reason" and exits 2.
+struct InputError : std::runtime_error {
+  InputError(std::string file, int line, std::string field, std::string reason);
+  std::string file;
+  int line;  // 1-based; 0 when the whole file is at fault
+  std::string field;
+  std::string reason;
+};
+
+// A parameter value: number, integer-valued number, bool or string. Integers are
+// stored as doubles; the parameter's declaration says whether it must be whole.
+using ParamValue = std::variant<double, bool, std::string>;
+
+struct Expectation {
+  std::string metric;                // a metric name of the experiment
+  std::string stat = "mean";         // mean | min | max | std | n (over trials)
+  std::optional<double> min;
+  std::optional<double> max;
+  int line = 0;
+};
+
+struct Scenario {
+  std::filesystem::path file;
+  std::string name;                  // file stem unless `name:` is given
+  std::string description;
+  std::string experiment;
+  int experiment_line = 0;           // line of `experiment:`, for the unknown-experiment error
+  sim::WorkcellSpec workcell;        // robot, cameras, scene
+  std::map<std::string, ParamValue> params;     // as written (declared-key check by the experiment)
+  std::map<std::string, int> param_lines;       // for error messages
+  int trials = 1;
+  std::optional<int> quick_trials;   // trials under `suite --quick` (default min(trials, 2))
+  std::uint64_t seed = 1;
+  std::vector<Expectation> expect;
+  bool save_images = false;          // save the stereo pair of each trial (first trials only, see docs)
+};
+
+// Parses and checks a scenario file against the schema: types, ranges, finite
+// numbers, known object types and robot bundles, objects inside the workspace.
+// Throws InputError on the first problem. Experiment-specific checks (known
+// experiment, declared params, known metrics) are done by validate_against().
+Scenario load_scenario(const std::filesystem::path& file);
+
+}  // namespace oac::harness

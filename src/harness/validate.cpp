@@ -1,0 +1,183 @@
+// The experiment-side checks of a scenario (declared parameters, known
+// metrics), the effective Params and the experiment Registry.
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+#include "harness/experiment.hpp"
+
+namespace oac::harness {
+
+namespace {
+
+std::string num_text(double v) {
+  std::array<char, 64> buf{};
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  return std::string(buf.data(), r.ptr);
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+const char* kind_name(ParamKind k) {
+  switch (k) {
+    case ParamKind::Number: return "a number";
+    case ParamKind::Integer: return "an integer";
+    case ParamKind::Bool: return "true or false";
+    case ParamKind::String: return "a string";
+  }
+  return "?";
+}
+
+std::string value_text(const ParamValue& v) {
+  if (const auto* d = std::get_if<double>(&v)) return num_text(*d);
+  if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  return "\"" + std::get<std::string>(v) + "\"";
+}
+
+// Why `v` is not acceptable for `decl`, or empty when it is.
+std::string param_problem(const ParamDecl& decl, const ParamValue& v) {
+  switch (decl.kind) {
+    case ParamKind::Number:
+    case ParamKind::Integer: {
+      const auto* d = std::get_if<double>(&v);
+      if (!d) return std::string("expected ") + kind_name(decl.kind) + ", got " + value_text(v);
+      if (decl.kind == ParamKind::Integer && *d != std::floor(*d)) return "expected an integer, got " + num_text(*d);
+      if ((decl.min && *d < *decl.min) || (decl.max && *d > *decl.max))
+        return "must be within [" + (decl.min ? num_text(*decl.min) : std::string("-inf")) + ", " +
+               (decl.max ? num_text(*decl.max) : std::string("inf")) + "], got " + num_text(*d);
+      return "";
+    }
+    case ParamKind::Bool:
+      if (!std::holds_alternative<bool>(v)) return "expected true or false, got " + value_text(v);
+      return "";
+    case ParamKind::String: {
+      const auto* s = std::get_if<std::string>(&v);
+      if (!s) return "expected a string, got " + value_text(v) + " (quote it to pass it as text)";
+      if (!decl.choices.empty() && std::find(decl.choices.begin(), decl.choices.end(), *s) == decl.choices.end())
+        return "must be one of " + join(decl.choices) + ", got \"" + *s + "\"";
+      return "";
+    }
+  }
+  return "";
+}
+
+const ParamValue& lookup(const std::map<std::string, ParamValue>& values, const std::string& name) {
+  const auto it = values.find(name);
+  if (it == values.end()) throw std::logic_error("parameter '" + name + "' is not declared by the experiment");
+  return it->second;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// Params. A wrong-kind access is a bug in the experiment (validate_against has
+// already checked the file), hence logic_error.
+
+double Params::num(const std::string& name) const {
+  const auto* d = std::get_if<double>(&lookup(values, name));
+  if (!d) throw std::logic_error("parameter '" + name + "' is not a number");
+  return *d;
+}
+
+int Params::integer(const std::string& name) const {
+  const double d = num(name);
+  if (d != std::floor(d) || std::abs(d) > 2147483647.0)
+    throw std::logic_error("parameter '" + name + "' is not an int: " + num_text(d));
+  return static_cast<int>(d);
+}
+
+bool Params::flag(const std::string& name) const {
+  const auto* b = std::get_if<bool>(&lookup(values, name));
+  if (!b) throw std::logic_error("parameter '" + name + "' is not a bool");
+  return *b;
+}
+
+const std::string& Params::str(const std::string& name) const {
+  const auto* s = std::get_if<std::string>(&lookup(values, name));
+  if (!s) throw std::logic_error("parameter '" + name + "' is not a string");
+  return *s;
+}
+
+nlohmann::json Params::to_json() const {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [name, v] : values) {
+    if (const auto* d = std::get_if<double>(&v)) {
+      // Whole numbers read back as integers (trial counts, sample sizes).
+      if (*d == std::floor(*d) && std::abs(*d) < 9007199254740992.0)
+        out[name] = static_cast<std::int64_t>(*d);
+      else
+        out[name] = *d;
+    } else if (const auto* b = std::get_if<bool>(&v)) {
+      out[name] = *b;
+    } else {
+      out[name] = std::get<std::string>(v);
+    }
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------
+// Registry
+
+void Registry::add(Experiment e) {
+  if (e.name.empty()) throw std::logic_error("an experiment needs a name");
+  if (find(e.name)) throw std::logic_error("experiment '" + e.name + "' is registered twice");
+  experiments_.push_back(std::move(e));
+}
+
+const Experiment* Registry::find(const std::string& name) const {
+  for (const auto& e : experiments_)
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+// ---------------------------------------------------------------------------
+// Checks
+
+void check_experiment_known(const Scenario& s, const Registry& registry) {
+  if (registry.find(s.experiment)) return;
+  std::vector<std::string> known;
+  for (const auto& e : registry.all()) known.push_back(e.name);
+  throw InputError(s.file.string(), s.experiment_line, "experiment",
+                   "unknown experiment '" + s.experiment + "'; known: " + (known.empty() ? "(none)" : join(known)));
+}
+
+Params validate_against(const Scenario& s, const Experiment& e) {
+  const std::string file = s.file.string();
+  auto line_of = [&](const std::string& key) {
+    const auto it = s.param_lines.find(key);
+    return it == s.param_lines.end() ? 0 : it->second;
+  };
+
+  Params p;
+  for (const auto& decl : e.params) p.values[decl.name] = decl.default_value;
+
+  for (const auto& [key, value] : s.params) {
+    const auto decl = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDecl& d) { return d.name == key; });
+    if (decl == e.params.end()) {
+      std::vector<std::string> declared;
+      for (const auto& d : e.params) declared.push_back(d.name);
+      throw InputError(file, line_of(key), "params." + key,
+                       "experiment '" + e.name + "' has no parameter '" + key + "'; declared: " +
+                           (declared.empty() ? "(none)" : join(declared)));
+    }
+    if (const std::string problem = param_problem(*decl, value); !problem.empty())
+      throw InputError(file, line_of(key), "params." + key, problem);
+    p.values[key] = value;
+  }
+
+  for (const auto& x : s.expect)
+    if (std::find(e.metrics.begin(), e.metrics.end(), x.metric) == e.metrics.end())
+      throw InputError(file, x.line, "expect." + x.metric,
+                       "experiment '" + e.name + "' reports no metric '" + x.metric + "'; its metrics: " +
+                           (e.metrics.empty() ? "(none)" : join(e.metrics)));
+  return p;
+}
+
+}  // namespace oac::harness

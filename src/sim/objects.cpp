@@ -1,0 +1,704 @@
+// The parametric object set. Every type is a list of MuJoCo primitive geoms
+// ("parts") computed from the instance's sizes; the MJCF text and the bounding
+// radius are both derived from that one list, so they cannot disagree.
+//
+// Round walls (cups, bowls, cans, plate rims) are rings of thin boxes rather
+// than cylinders: MuJoCo 2.2.2 collides a box finger with a cylinder through a
+// single-point convex test, whereas box-box contacts give the multi-point
+// patches a parallel-jaw grasp needs, and a ring leaves the brim open so it is a
+// real edge for the fingers and the cameras. See docs/objects.md.
+#include "sim/objects.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+
+namespace oac::sim {
+namespace {
+
+using Vec3 = std::array<double, 3>;
+using Quat = std::array<double, 4>;  // w x y z
+
+constexpr double kPi = std::numbers::pi;
+constexpr Quat kIdentity{1, 0, 0, 0};
+
+enum class Shape { box, cylinder, capsule, sphere, ellipsoid };
+
+// One geom of an object, in the body frame.
+struct Part {
+  std::string name;             // suffix after "obj_<instance>_"
+  Shape shape = Shape::box;
+  Vec3 size{0, 0, 0};           // MuJoCo's size semantics (half sizes)
+  Vec3 pos{0, 0, 0};
+  Quat quat = kIdentity;
+  double mass_weight = 0;       // share of the body mass: the part's volume
+  std::optional<std::array<double, 4>> rgba;  // only where the thesis names another colour
+};
+
+Quat quat_mul(const Quat& a, const Quat& b) {
+  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
+}
+
+Quat axis_angle(const Vec3& axis, double angle) {
+  const double s = std::sin(angle / 2);
+  return {std::cos(angle / 2), axis[0] * s, axis[1] * s, axis[2] * s};
+}
+
+// The rotation taking +Z onto the unit vector `dir`.
+Quat z_onto(const Vec3& dir) {
+  const double c = std::clamp(dir[2], -1.0, 1.0);
+  const double sxy = std::hypot(dir[0], dir[1]);
+  if (sxy < 1e-12) return c > 0 ? kIdentity : Quat{0, 1, 0, 0};
+  return axis_angle({-dir[1] / sxy, dir[0] / sxy, 0}, std::atan2(sxy, c));
+}
+
+double norm(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+double volume(Shape shape, const Vec3& s) {
+  switch (shape) {
+    case Shape::box: return 8 * s[0] * s[1] * s[2];
+    case Shape::cylinder: return kPi * s[0] * s[0] * 2 * s[1];
+    case Shape::capsule: return kPi * s[0] * s[0] * 2 * s[1] + 4.0 / 3.0 * kPi * std::pow(s[0], 3);
+    case Shape::sphere: return 4.0 / 3.0 * kPi * std::pow(s[0], 3);
+    case Shape::ellipsoid: return 4.0 / 3.0 * kPi * s[0] * s[1] * s[2];
+  }
+  return 0;
+}
+
+// Radius of the sphere about the geom centre that MuJoCo itself uses (geom_rbound).
+double part_rbound(const Part& p) {
+  const Vec3& s = p.size;
+  switch (p.shape) {
+    case Shape::box: return norm(s);
+    case Shape::cylinder: return std::hypot(s[0], s[1]);
+    case Shape::capsule: return s[0] + s[1];
+    case Shape::sphere: return s[0];
+    case Shape::ellipsoid: return std::max({s[0], s[1], s[2]});
+  }
+  return 0;
+}
+
+Part make_part(std::string name, Shape shape, Vec3 size, Vec3 pos, Quat quat = kIdentity) {
+  Part p;
+  p.name = std::move(name);
+  p.shape = shape;
+  p.size = size;
+  p.pos = pos;
+  p.quat = quat;
+  p.mass_weight = volume(shape, size);
+  return p;
+}
+
+std::string two_digits(int i) {
+  std::string s = std::to_string(i);
+  return s.size() < 2 ? "0" + s : s;
+}
+
+// ---------------------------------------------------------------------------
+// Building blocks
+
+// Walls of vessels stop this far above the floor so an upright vessel stands
+// on its bottom disc alone: a ring of boxes touching the floor would add four
+// contacts per segment (~80 per cup) for no change in behaviour.
+constexpr double kWallClearance = 0.001;
+
+// A conical (or cylindrical) wall from z0 to z1 whose outer face runs from
+// radius r_bottom to r_top, as `segments` tilted boxes of thickness `wall`.
+// The segments are sized for the wider end, so at the narrow end neighbours
+// overlap a little instead of leaving slits.
+void add_wall(std::vector<Part>& parts, const std::string& prefix, double r_bottom, double r_top,
+              double z0, double z1, double wall, int segments) {
+  const double height = z1 - z0;
+  const double dr = r_top - r_bottom;
+  // A box tilted by `tilt` reaches wall/2*|sin tilt| above and below the ends
+  // of its centre line; choose the tilt so its corners span exactly z0..z1 and
+  // its outer edges lie on the radii asked for (a fixed point, found in a few
+  // iterations because the correction is small).
+  double tilt = std::atan2(dr, height);
+  for (int it = 0; it < 8; ++it) tilt = std::atan2(dr, height - wall * std::abs(std::sin(tilt)));
+  const double slant = std::hypot(dr, height - wall * std::abs(std::sin(tilt)));
+  const double inset = wall / 2 * std::cos(tilt);
+  const double rm = (r_bottom + r_top) / 2 - inset;
+  const double half_width = std::max(r_bottom, r_top) * std::tan(kPi / segments);
+  for (int i = 0; i < segments; ++i) {
+    const double theta = 2 * kPi * i / segments;
+    const Quat q = quat_mul(axis_angle({0, 0, 1}, theta), axis_angle({0, 1, 0}, tilt));
+    parts.push_back(make_part(prefix + two_digits(i), Shape::box, {wall / 2, half_width, slant / 2},
+                              {rm * std::cos(theta), rm * std::sin(theta), z0 + height / 2}, q));
+  }
+}
+
+// A flat disc (bottom or lid) of outer radius `radius` from z0 to z0 + thickness.
+void add_disc(std::vector<Part>& parts, const std::string& name, double radius, double z0,
+              double thickness) {
+  parts.push_back(make_part(name, Shape::cylinder, {radius, thickness / 2, 0}, {0, 0, z0 + thickness / 2}));
+}
+
+// A capsule from a to b.
+Part capsule_between(std::string name, const Vec3& a, const Vec3& b, double radius) {
+  const Vec3 d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double len = norm(d);
+  return make_part(std::move(name), Shape::capsule, {radius, len / 2, 0},
+                   {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2},
+                   z_onto({d[0] / len, d[1] / len, d[2] / len}));
+}
+
+// A D-shaped handle on the +X side of a wall, as an arc of capsules from height
+// z_high down to z_low. The wall's outer radius there is r_high and r_low (a
+// flared cup differs); the handle's outer surface stands `reach` out of it. The
+// arc's ends sit in the wall without poking through its inner face.
+void add_arc_handle(std::vector<Part>& parts, double r_low, double r_high, double wall, double z_low,
+                    double z_high, double reach, double tube_radius, int pieces = 8) {
+  const double zc = (z_low + z_high) / 2;
+  const double half = (z_high - z_low) / 2;
+  const double amplitude = std::max(reach + wall - 2 * tube_radius, tube_radius);
+  auto point = [&](int k) {
+    const double phi = kPi * k / pieces;
+    const double along = (1 - std::cos(phi)) / 2;  // 0 at the top end, 1 at the bottom end
+    const double x_wall = r_high + (r_low - r_high) * along - wall + tube_radius;
+    return Vec3{x_wall + amplitude * std::sin(phi), 0, zc + half * std::cos(phi)};
+  };
+  for (int k = 0; k < pieces; ++k)
+    parts.push_back(capsule_between("handle" + std::to_string(k), point(k), point(k + 1), tube_radius));
+}
+
+// ---------------------------------------------------------------------------
+// Parameters
+
+// Sizes of one instance with the type's defaults behind them.
+class Sizes {
+ public:
+  Sizes(const ObjectType& type, const ObjectInstance& inst) : type_(type), inst_(inst) {}
+  double operator()(const std::string& name) const {
+    if (auto it = inst_.size.find(name); it != inst_.size.end()) return it->second;
+    for (const auto& p : type_.params)
+      if (p.name == name) return p.default_value;
+    throw std::logic_error("object type '" + type_.name + "' has no parameter '" + name + "'");
+  }
+
+ private:
+  const ObjectType& type_;
+  const ObjectInstance& inst_;
+};
+
+using PartBuilder = std::vector<Part> (*)(const Sizes&);
+
+// ---------------------------------------------------------------------------
+// The types
+
+std::vector<Part> build_mug(const Sizes& s) {
+  std::vector<Part> parts;
+  const double r = s("radius"), h = s("height"), wall = s("wall"), bottom = s("bottom");
+  add_disc(parts, "bottom", r - wall / 2, 0, bottom);
+  add_wall(parts, "wall", r, r, kWallClearance, h, wall, 20);
+  add_arc_handle(parts, r, r, wall, 0.22 * h, 0.82 * h, s("handle_reach"), s("handle_radius"));
+  return parts;
+}
+
+std::vector<Part> build_cup(const Sizes& s) {
+  std::vector<Part> parts;
+  const double r = s("radius"), rb = s("base_radius"), h = s("height"), wall = s("wall");
+  add_disc(parts, "bottom", rb - wall / 2, 0, s("bottom"));
+  add_wall(parts, "wall", rb, r, kWallClearance, h, wall, 20);
+  const double z_low = 0.30 * h, z_high = 0.85 * h;
+  auto radius_at = [&](double z) { return rb + (r - rb) * z / h; };
+  add_arc_handle(parts, radius_at(z_low), radius_at(z_high), wall, z_low, z_high, s("handle_reach"),
+                 s("handle_radius"));
+  return parts;
+}
+
+std::vector<Part> build_glass(const Sizes& s) {
+  std::vector<Part> parts;
+  const double wall = s("wall");
+  add_disc(parts, "bottom", s("base_radius") - wall / 2, 0, s("bottom"));
+  add_wall(parts, "wall", s("base_radius"), s("radius"), kWallClearance, s("height"), wall, 20);
+  return parts;
+}
+
+std::vector<Part> build_bowl_with(const Sizes& s, int segments) {
+  std::vector<Part> parts;
+  const double wall = s("wall");
+  add_disc(parts, "bottom", s("base_radius") - wall / 2, 0, s("bottom"));
+  add_wall(parts, "wall", s("base_radius"), s("radius"), kWallClearance, s("height"), wall, segments);
+  return parts;
+}
+std::vector<Part> build_bowl(const Sizes& s) { return build_bowl_with(s, 24); }
+std::vector<Part> build_large_bowl(const Sizes& s) { return build_bowl_with(s, 28); }
+
+std::vector<Part> build_plate(const Sizes& s) {
+  std::vector<Part> parts;
+  const double t = s("thickness"), rb = s("base_radius");
+  add_disc(parts, "bottom", rb - t / 2, 0, t);
+  add_wall(parts, "rim", rb, s("radius"), kWallClearance, s("height"), t, 32);
+  return parts;
+}
+
+std::vector<Part> build_pan(const Sizes& s) {
+  std::vector<Part> parts;
+  const double r = s("radius"), h = s("height"), wall = s("wall");
+  const double rb = r - 0.15 * h;  // a slight flare, as on a frying pan
+  add_disc(parts, "bottom", rb - wall / 2, 0, s("bottom"));
+  add_wall(parts, "wall", rb, r, kWallClearance, h, wall, 24);
+  const double len = s("handle_length"), ht = s("handle_thickness"), hw = s("handle_width");
+  const double embed = wall;  // into the wall, so the handle is joined to it
+  parts.push_back(make_part("handle", Shape::box, {(len + embed) / 2, hw / 2, ht / 2},
+                            {r - embed + (len + embed) / 2, 0, h - ht / 2 - 0.002}));
+  return parts;
+}
+
+std::vector<Part> build_tin(const Sizes& s) {
+  std::vector<Part> parts;
+  const double r = s("radius"), wall = s("wall");
+  add_disc(parts, "bottom", r - wall / 2, 0, s("bottom"));
+  add_wall(parts, "wall", r, r, kWallClearance, s("height"), wall, 20);
+  return parts;
+}
+
+std::vector<Part> build_can(const Sizes& s) {
+  std::vector<Part> parts;
+  const double r = s("radius"), h = s("height"), wall = s("wall");
+  add_disc(parts, "bottom", r - wall / 2, 0, 2 * wall);
+  add_wall(parts, "wall", r, r, kWallClearance, h, wall, 20);
+  // The lid sits below the rim, so the rim stays an edge a finger can catch.
+  add_disc(parts, "lid", r - wall / 2, h - s("rim_depth") - 2 * wall, 2 * wall);
+  return parts;
+}
+
+std::vector<Part> build_vase(const Sizes& s) {
+  std::vector<Part> parts;
+  const double wall = s("wall");
+  add_disc(parts, "bottom", s("base_radius") - wall / 2, 0, s("bottom"));
+  add_wall(parts, "wall", s("base_radius"), s("radius"), kWallClearance, s("height"), wall, 20);
+  return parts;
+}
+
+// Body, shoulder, neck and the cap the thesis calls "the black top" (object 4).
+std::vector<Part> build_bottle(const Sizes& s) {
+  std::vector<Part> parts;
+  const double r = s("radius"), h = s("height"), rn = s("neck_radius"), wall = s("wall");
+  const double cap_h = 0.022, neck_h = 0.025, shoulder_h = 1.2 * (r - rn);
+  const double z_shoulder = h - cap_h - neck_h - shoulder_h;
+  const double z_neck = z_shoulder + shoulder_h;
+  add_disc(parts, "bottom", r - wall / 2, 0, 2 * wall);
+  add_wall(parts, "wall", r, r, kWallClearance, z_shoulder, wall, 20);
+  add_wall(parts, "shoulder", r, rn, z_shoulder, z_neck, wall, 20);
+  add_wall(parts, "neck", rn, rn, z_neck, z_neck + neck_h + 0.004, wall, 12);
+  // The cap is a short ring with a top disc, like a real screw cap: a ring
+  // gives a finger one or two box-box patches where crossed solid boxes
+  // would each add their own.
+  const double cap_r = rn + 0.003, cap_wall = 0.003;
+  const size_t first_cap = parts.size();
+  add_wall(parts, "cap", cap_r, cap_r, h - cap_h, h, cap_wall, 12);
+  add_disc(parts, "cap_top", cap_r - cap_wall / 2, h - 0.004, 0.004);
+  for (size_t i = first_cap; i < parts.size(); ++i) parts[i].rgba = std::array<double, 4>{0.06, 0.06, 0.07, 1};
+  return parts;
+}
+
+std::vector<Part> build_box(const Sizes& s) {
+  const double l = s("length"), w = s("width"), h = s("height");
+  return {make_part("body", Shape::box, {l / 2, w / 2, h / 2}, {0, 0, h / 2})};
+}
+
+// A milk carton: a square-section body and a 45-degree gable roof with a fin.
+std::vector<Part> build_carton(const Sizes& s) {
+  const double w = s("width"), d = s("depth"), h = s("height");
+  const double gable = d / 2;
+  const double body_h = h - gable - 0.008;
+  std::vector<Part> parts;
+  parts.push_back(make_part("body", Shape::box, {w / 2, d / 2, body_h / 2}, {0, 0, body_h / 2}));
+  // A square prism turned 45 degrees about X: its upper half is the gable.
+  const double half_diag = d / (2 * std::sqrt(2.0));
+  Part roof = make_part("gable", Shape::box, {w / 2, half_diag, half_diag}, {0, 0, body_h},
+                        axis_angle({1, 0, 0}, kPi / 4));
+  roof.mass_weight /= 2;  // the lower half lies inside the body
+  parts.push_back(roof);
+  parts.push_back(make_part("fin", Shape::box, {w / 2, 0.0015, 0.0055}, {0, 0, body_h + gable + 0.0025}));
+  return parts;
+}
+
+std::vector<Part> build_heavy_block(const Sizes& s) { return build_box(s); }
+
+std::vector<Part> build_thin_plate(const Sizes& s) {
+  const double l = s("length"), w = s("width"), t = s("thickness");
+  return {make_part("body", Shape::box, {l / 2, w / 2, t / 2}, {0, 0, t / 2})};
+}
+
+// Object 9: wide, many edges, few concavities, a carrying handle on top.
+std::vector<Part> build_toolbox(const Sizes& s) {
+  const double l = s("length"), w = s("width"), h = s("height"), hh = s("handle_height");
+  const double lid_t = 0.012, body_h = h - lid_t;
+  const double bar_r = 0.008, post = 0.012;
+  std::vector<Part> parts;
+  parts.push_back(make_part("body", Shape::box, {l / 2, w / 2, body_h / 2}, {0, 0, body_h / 2}));
+  parts.push_back(make_part("lid", Shape::box, {0.45 * l, 0.43 * w, lid_t / 2}, {0, 0, body_h + lid_t / 2}));
+  const double x_post = 0.28 * l;
+  for (int side = 0; side < 2; ++side) {
+    const double x = side == 0 ? -x_post : x_post;
+    parts.push_back(make_part("post" + std::to_string(side), Shape::box, {post / 2, post / 2, hh / 2},
+                              {x, 0, h + hh / 2}));
+    // Latches on the front face add edges, as on a real case.
+    parts.push_back(make_part("latch" + std::to_string(side), Shape::box, {0.010, 0.003, 0.008},
+                              {x, w / 2 + 0.002, body_h - 0.010}));
+  }
+  parts.push_back(capsule_between("bar", {-x_post, 0, h + hh - bar_r}, {x_post, 0, h + hh - bar_r}, bar_r));
+  return parts;
+}
+
+std::vector<Part> build_ball(const Sizes& s) {
+  const double r = s("radius");
+  return {make_part("body", Shape::sphere, {r, 0, 0}, {0, 0, r})};
+}
+
+// Blade and handle lying flat along X, the blade on +X.
+std::vector<Part> build_knife(const Sizes& s) {
+  const double total = s("length"), handle_l = 0.45 * total, blade_l = total - handle_l;
+  const double bw = s("blade_width"), ht = s("handle_thickness");
+  const double blade_t = 0.002;
+  return {make_part("handle", Shape::box, {handle_l / 2, 0.009, ht / 2}, {-total / 2 + handle_l / 2, 0, ht / 2}),
+          make_part("blade", Shape::box, {blade_l / 2 + 0.005, bw / 2, blade_t / 2},
+                    {total / 2 - blade_l / 2 - 0.005, 0, blade_t / 2})};
+}
+
+// A bowl (a flattened ellipsoid) and a flat handle, lying on the floor along X.
+std::vector<Part> build_spoon(const Sizes& s) {
+  const double total = s("length"), bl = s("bowl_length"), bw = s("bowl_width");
+  const double bowl_h = 0.006, handle_t = 0.003;
+  const double handle_l = total - bl + 0.006;  // overlaps the bowl a little
+  return {make_part("bowl", Shape::ellipsoid, {bl / 2, bw / 2, bowl_h}, {total / 2 - bl / 2, 0, bowl_h}),
+          make_part("handle", Shape::box, {handle_l / 2, 0.006, handle_t / 2},
+                    {-total / 2 + handle_l / 2, 0, handle_t / 2})};
+}
+
+// ---------------------------------------------------------------------------
+// MJCF text
+
+void append_number(std::string& out, double v, int precision) {
+  if (std::abs(v) < 1e-13) v = 0;  // no "-0" or "1e-17" from rotated zeros
+  char buf[40];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, precision);
+  (void)ec;
+  out.append(buf, end);
+}
+
+template <size_t N>
+void append_numbers(std::string& out, const std::array<double, N>& v, size_t count, int precision = 10) {
+  for (size_t i = 0; i < count; ++i) {
+    if (i) out += ' ';
+    append_number(out, v[i], precision);
+  }
+}
+
+const char* shape_name(Shape s) {
+  switch (s) {
+    case Shape::box: return "box";
+    case Shape::cylinder: return "cylinder";
+    case Shape::capsule: return "capsule";
+    case Shape::sphere: return "sphere";
+    case Shape::ellipsoid: return "ellipsoid";
+  }
+  return "box";
+}
+
+size_t size_count(Shape s) {
+  switch (s) {
+    case Shape::box: return 3;
+    case Shape::cylinder: return 2;
+    case Shape::capsule: return 2;
+    case Shape::sphere: return 1;
+    case Shape::ellipsoid: return 3;
+  }
+  return 3;
+}
+
+std::string body_mjcf(const ObjectInstance& inst, const std::vector<Part>& parts) {
+  if (!(inst.mass > 0)) throw std::invalid_argument("object '" + inst.name + "': mass must be > 0");
+  double total_weight = 0;
+  for (const auto& p : parts) total_weight += p.mass_weight;
+
+  const std::string prefix = "obj_" + inst.name;
+  std::string out;
+  out.reserve(256 * parts.size());
+  out += "<body name=\"" + prefix + "\" pos=\"";
+  append_numbers(out, inst.pose.pos, 3);
+  out += "\" quat=\"";
+  append_numbers(out, inst.pose.quat, 4);
+  out += "\">\n";
+  if (!inst.fixed) out += "  <freejoint name=\"" + prefix + "_joint\"/>\n";
+
+  double assigned = 0;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const Part& p = parts[i];
+    // The last part takes the remainder so the parsed masses sum to inst.mass.
+    const double mass = i + 1 < parts.size() ? inst.mass * p.mass_weight / total_weight : inst.mass - assigned;
+    assigned += mass;
+    out += "  <geom name=\"" + prefix + "_" + p.name + "\" class=\"object\" type=\"";
+    out += shape_name(p.shape);
+    out += "\" size=\"";
+    append_numbers(out, p.size, size_count(p.shape));
+    out += "\" pos=\"";
+    append_numbers(out, p.pos, 3);
+    if (p.quat != kIdentity) {
+      out += "\" quat=\"";
+      append_numbers(out, p.quat, 4);
+    }
+    out += "\" mass=\"";
+    append_number(out, mass, 17);
+    out += "\" friction=\"";
+    append_number(out, inst.friction, 10);
+    out += " 0.01 0.0005\" rgba=\"";
+    append_numbers(out, p.rgba.value_or(inst.rgba), 4, 6);
+    out += "\"/>\n";
+  }
+  out += "</body>\n";
+  return out;
+}
+
+double parts_bounding_radius(const std::vector<Part>& parts) {
+  double r = 0;
+  for (const auto& p : parts) r = std::max(r, norm(p.pos) + part_rbound(p));
+  return r;
+}
+
+// ---------------------------------------------------------------------------
+// The registry
+
+struct TypeSpec {
+  ObjectType type;
+  PartBuilder build;
+};
+
+ObjectParam param(std::string name, double def, double lo, double hi, std::string doc) {
+  return {std::move(name), def, lo, hi, std::move(doc)};
+}
+
+std::vector<TypeSpec> type_specs() {
+  using P = std::vector<ObjectParam>;
+  auto type = [](std::string name, std::string description, std::string source, P params, double mass,
+                 double friction, std::array<double, 4> rgba, PartBuilder build) {
+    ObjectType t;
+    t.name = std::move(name);
+    t.description = std::move(description);
+    t.source = std::move(source);
+    t.params = std::move(params);
+    t.default_mass = mass;
+    t.default_friction = friction;
+    t.default_rgba = rgba;
+    return TypeSpec{std::move(t), build};
+  };
+  const auto handle_params = [](double reach, double radius) {
+    return P{param("handle_reach", reach, 0.020, 0.050, "how far the handle stands out of the wall"),
+             param("handle_radius", radius, 0.003, 0.008, "radius of the handle's tube")};
+  };
+  auto with = [](P a, const P& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  };
+
+  std::vector<TypeSpec> specs;
+  specs.push_back(type(
+      "mug", "cylindrical mug with a D-shaped handle, open at the top",
+      "thesis [F] Fig. 7.1, object 1 (a mug: contours from its handle and its body)",
+      with(P{param("radius", 0.040, 0.025, 0.060, "outer radius of the wall"),
+             param("height", 0.095, 0.050, 0.150, "height of the brim above the floor"),
+             param("wall", 0.004, 0.002, 0.008, "wall thickness"),
+             param("bottom", 0.006, 0.003, 0.015, "bottom thickness")},
+           handle_params(0.028, 0.006)),
+      0.30, 0.8, {0.80, 0.14, 0.12, 1}, build_mug));
+  specs.push_back(type(
+      "box", "closed rectangular box lying flat (a tea or cereal box)",
+      "thesis [F] Fig. 7.1, object 2 (closed top surface, two long top edges an EGA 1 grasp could take)",
+      P{param("length", 0.100, 0.040, 0.200, "extent along X"),
+        param("width", 0.050, 0.020, 0.065, "extent along Y (within the 68 mm opening)"),
+        param("height", 0.060, 0.020, 0.150, "extent along Z")},
+      0.15, 0.8, {0.95, 0.75, 0.10, 1}, build_box));
+  specs.push_back(type(
+      "pan", "shallow toy frying pan with a long flat handle",
+      "thesis [F] Fig. 7.1, object 3 (low object with a handle; grasps close to the floor)",
+      P{param("radius", 0.065, 0.040, 0.090, "outer radius at the brim"),
+        param("height", 0.030, 0.015, 0.050, "height of the brim"),
+        param("wall", 0.004, 0.002, 0.008, "wall thickness"),
+        param("bottom", 0.005, 0.003, 0.010, "bottom thickness"),
+        param("handle_length", 0.090, 0.040, 0.140, "handle length out of the wall"),
+        param("handle_width", 0.020, 0.010, 0.030, "handle width"),
+        param("handle_thickness", 0.008, 0.004, 0.012, "handle thickness")},
+      0.20, 0.8, {0.55, 0.10, 0.12, 1}, build_pan));
+  specs.push_back(type(
+      "bottle", "bottle with shoulder, neck and a black cap",
+      "thesis [F] Fig. 7.1, object 4 (grasped by its black top)",
+      P{param("radius", 0.030, 0.020, 0.040, "outer radius of the body"),
+        param("height", 0.220, 0.120, 0.300, "total height to the top of the cap"),
+        param("neck_radius", 0.012, 0.008, 0.018, "outer radius of the neck"),
+        param("wall", 0.003, 0.002, 0.005, "wall thickness")},
+      0.35, 0.8, {0.15, 0.55, 0.25, 1}, build_bottle));
+  specs.push_back(type(
+      "cup", "flared cup with a small handle, open at the top",
+      "thesis [F] Fig. 7.1, object 5 (shape not described in the text; modelled as a flared cup)",
+      with(P{param("radius", 0.042, 0.030, 0.055, "outer radius at the brim"),
+             param("base_radius", 0.030, 0.020, 0.045, "outer radius at the foot"),
+             param("height", 0.070, 0.040, 0.110, "height of the brim"),
+             param("wall", 0.003, 0.002, 0.006, "wall thickness"),
+             param("bottom", 0.005, 0.003, 0.012, "bottom thickness")},
+           handle_params(0.022, 0.005)),
+      0.12, 0.8, {0.95, 0.85, 0.20, 1}, build_cup));
+  specs.push_back(type(
+      "ball", "solid ball (toy fruit)",
+      "thesis [F] Fig. 7.1, object 6 (usually only one contour, so no grasp hypothesis; modelled as a ball)",
+      P{param("radius", 0.035, 0.020, 0.050, "radius")},
+      0.08, 1.0, {0.95, 0.50, 0.10, 1}, build_ball));
+  specs.push_back(type(
+      "can", "closed drink can with a recessed lid under its rim",
+      "thesis [F] Fig. 7.1, object 7 (shape not described in the text; modelled as a closed can)",
+      P{param("radius", 0.033, 0.020, 0.045, "outer radius"),
+        param("height", 0.120, 0.060, 0.180, "height of the rim"),
+        param("wall", 0.002, 0.0015, 0.004, "wall thickness"),
+        param("rim_depth", 0.004, 0.002, 0.010, "how far the lid sits below the rim")},
+      0.35, 0.8, {0.85, 0.10, 0.15, 1}, build_can));
+  specs.push_back(type(
+      "bowl", "small flared bowl whose opening takes two closed fingers",
+      "thesis [F] Fig. 7.1, object 8 (an EGA 2 grasp, fingers opening inside it, succeeded)",
+      P{param("radius", 0.055, 0.040, 0.080, "outer radius at the brim"),
+        param("base_radius", 0.035, 0.020, 0.050, "outer radius at the foot"),
+        param("height", 0.055, 0.030, 0.090, "height of the brim"),
+        param("wall", 0.004, 0.002, 0.008, "wall thickness"),
+        param("bottom", 0.005, 0.003, 0.012, "bottom thickness")},
+      0.12, 0.8, {0.20, 0.60, 0.25, 1}, build_bowl));
+  specs.push_back(type(
+      "toolbox", "wide carrying case with a stepped lid, latches and a bar handle on top",
+      "thesis [F] Fig. 7.1, object 9 (wide, many edges, few concavities, a handle; mostly too wide for EGA 1)",
+      P{param("length", 0.200, 0.120, 0.300, "extent along X"),
+        param("width", 0.110, 0.075, 0.160, "extent along Y (wider than the 68 mm opening)"),
+        param("height", 0.080, 0.040, 0.140, "height of the lid top"),
+        param("handle_height", 0.035, 0.025, 0.060, "height of the bar handle above the lid")},
+      0.50, 0.8, {0.15, 0.35, 0.75, 1}, build_toolbox));
+  specs.push_back(type(
+      "plate", "plate with a flat bottom and a sloping rim",
+      "thesis [F] Fig. 7.1, object 10 (a low object: the fingers closed above it)",
+      P{param("radius", 0.110, 0.060, 0.150, "outer radius of the rim"),
+        param("base_radius", 0.070, 0.035, 0.110, "radius of the flat bottom"),
+        param("height", 0.020, 0.010, 0.040, "height of the rim"),
+        param("thickness", 0.004, 0.002, 0.008, "thickness of bottom and rim")},
+      0.25, 0.8, {0.92, 0.92, 0.88, 1}, build_plate));
+  specs.push_back(type(
+      "heavy_block", "solid block far too heavy for the gripper's 200 N grip",
+      "thesis [F] Fig. 7.1, object 11 (good hypotheses, but the grip force cannot lift it; blue)",
+      P{param("length", 0.100, 0.040, 0.200, "extent along X"),
+        param("width", 0.055, 0.020, 0.065, "extent along Y (within the 68 mm opening)"),
+        param("height", 0.050, 0.020, 0.120, "extent along Z")},
+      60.0, 0.5, {0.10, 0.25, 0.80, 1}, build_heavy_block));
+  specs.push_back(type(
+      "thin_plate", "thin flat rectangular plate lying on the floor",
+      "thesis [F] Fig. 7.1, object 12 (simple shape, thin edges the gripper cannot detect)",
+      P{param("length", 0.150, 0.060, 0.250, "extent along X"),
+        param("width", 0.060, 0.030, 0.150, "extent along Y"),
+        param("thickness", 0.004, 0.001, 0.010, "thickness")},
+      0.08, 0.8, {0.90, 0.90, 0.90, 1}, build_thin_plate));
+  specs.push_back(type(
+      "carton", "milk carton: square body, gable roof and fin",
+      "thesis [F] Fig. 7.1, object 13 (parallel faces within the 58 mm EGA 1 limit; an EGA 1 grasp succeeded)",
+      P{param("width", 0.055, 0.030, 0.065, "extent along X"),
+        param("depth", 0.055, 0.030, 0.065, "extent along Y"),
+        param("height", 0.150, 0.080, 0.250, "height to the top of the fin")},
+      0.20, 0.8, {0.95, 0.95, 0.95, 1}, build_carton));
+  specs.push_back(type(
+      "vase", "open vessel narrowing towards the top, glazed (slippery)",
+      "thesis [F] Fig. 7.1, object 14 (narrows towards the top and slips; shape, weight and material)",
+      P{param("radius", 0.028, 0.015, 0.045, "outer radius at the top"),
+        param("base_radius", 0.045, 0.030, 0.060, "outer radius at the foot"),
+        param("height", 0.140, 0.080, 0.200, "height of the brim"),
+        param("wall", 0.005, 0.003, 0.008, "wall thickness"),
+        param("bottom", 0.010, 0.004, 0.020, "bottom thickness")},
+      0.45, 0.35, {0.85, 0.80, 0.65, 1}, build_vase));
+  specs.push_back(type(
+      "glass", "drinking glass, slightly flared, thick bottom (opaque)", "generic",
+      P{param("radius", 0.035, 0.025, 0.045, "outer radius at the brim"),
+        param("base_radius", 0.028, 0.020, 0.045, "outer radius at the foot"),
+        param("height", 0.110, 0.060, 0.160, "height of the brim"),
+        param("wall", 0.003, 0.002, 0.005, "wall thickness"),
+        param("bottom", 0.012, 0.004, 0.020, "bottom thickness")},
+      0.20, 0.5, {0.55, 0.75, 0.90, 1}, build_glass));
+  specs.push_back(type(
+      "tin", "food tin open at the top", "generic",
+      P{param("radius", 0.037, 0.025, 0.050, "outer radius"),
+        param("height", 0.080, 0.040, 0.140, "height of the rim"),
+        param("wall", 0.002, 0.0015, 0.004, "wall thickness"),
+        param("bottom", 0.003, 0.002, 0.008, "bottom thickness")},
+      0.08, 0.6, {0.70, 0.72, 0.75, 1}, build_tin));
+  specs.push_back(type(
+      "large_bowl", "wide salad bowl, wider than the gripper opening", "generic",
+      P{param("radius", 0.080, 0.060, 0.120, "outer radius at the brim"),
+        param("base_radius", 0.045, 0.030, 0.070, "outer radius at the foot"),
+        param("height", 0.070, 0.040, 0.110, "height of the brim"),
+        param("wall", 0.004, 0.002, 0.008, "wall thickness"),
+        param("bottom", 0.006, 0.003, 0.012, "bottom thickness")},
+      0.25, 0.8, {0.90, 0.45, 0.15, 1}, build_large_bowl));
+  specs.push_back(type(
+      "knife", "table knife lying flat: thick handle, thin blade",
+      "generic (the cup/knife scene of paper [A], Table 1)",
+      P{param("length", 0.220, 0.120, 0.300, "overall length along X"),
+        param("blade_width", 0.020, 0.010, 0.035, "blade width"),
+        param("handle_thickness", 0.014, 0.006, 0.025, "handle thickness")},
+      0.06, 0.6, {0.75, 0.75, 0.78, 1}, build_knife));
+  specs.push_back(type(
+      "spoon", "spoon lying flat: ellipsoid bowl, flat handle", "generic",
+      P{param("length", 0.170, 0.100, 0.250, "overall length along X"),
+        param("bowl_length", 0.050, 0.030, 0.070, "length of the bowl"),
+        param("bowl_width", 0.036, 0.020, 0.050, "width of the bowl")},
+      0.03, 0.6, {0.70, 0.70, 0.74, 1}, build_spoon));
+  return specs;
+}
+
+const std::vector<TypeSpec>& registry() {
+  static const std::vector<TypeSpec> specs = [] {
+    std::vector<TypeSpec> s = type_specs();
+    // The function objects look their builder up by index in the finished
+    // vector, so they stay valid whatever the vector does while it is built.
+    for (size_t i = 0; i < s.size(); ++i) {
+      s[i].type.mjcf = [i](const ObjectInstance& inst) {
+        const TypeSpec& spec = registry()[i];
+        return body_mjcf(inst, spec.build(Sizes(spec.type, inst)));
+      };
+      s[i].type.bounding_radius = [i](const ObjectInstance& inst) {
+        const TypeSpec& spec = registry()[i];
+        return parts_bounding_radius(spec.build(Sizes(spec.type, inst)));
+      };
+    }
+    return s;
+  }();
+  return specs;
+}
+
+}  // namespace
+
+const std::vector<ObjectType>& object_types() {
+  static const std::vector<ObjectType> types = [] {
+    std::vector<ObjectType> t;
+    for (const auto& spec : registry()) t.push_back(spec.type);
+    return t;
+  }();
+  return types;
+}
+
+const ObjectType* find_object_type(std::string_view name) {
+  for (const auto& t : object_types())
+    if (t.name == name) return &t;
+  return nullptr;
+}
+
+ObjectInstance make_instance(const ObjectType& type, std::string name) {
+  ObjectInstance inst;
+  inst.name = std::move(name);
+  inst.type = type.name;
+  for (const auto& p : type.params) inst.size[p.name] = p.default_value;
+  inst.mass = type.default_mass;
+  inst.friction = type.default_friction;
+  inst.rgba = type.default_rgba;
+  return inst;
+}
+
+}  // namespace oac::sim

@@ -1,0 +1,61 @@
+#pragma once
+// The parametric object set (office and toy-kitchen objects modelled on the
+// thesis's evaluation set, Fig. 7.1). Each type writes the MJCF of one instance;
+// a mug of another radius is a parameter, not a new file.
+#include <array>
+#include <functional>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace oac::sim {
+
+struct Pose {
+  std::array<double, 3> pos{0, 0, 0};
+  std::array<double, 4> quat{1, 0, 0, 0};  // w x y z, MuJoCo's order
+};
+
+struct ObjectParam {
+  std::string name;       // e.g. "radius"
+  double default_value;   // SI units (m)
+  double min_value;       // inclusive bounds checked by the scenario validator
+  double max_value;
+  std::string doc;
+};
+
+// One object in a scene, with every parameter resolved.
+struct ObjectInstance {
+  std::string name;                         // unique in the scene; MJCF body "obj_<name>"
+  std::string type;                         // an ObjectType name
+  std::map<std::string, double> size;       // every ObjectParam of the type
+  std::array<double, 4> rgba{0.8, 0.2, 0.2, 1};
+  double mass = 0;                          // kg, > 0
+  double friction = 0.8;                    // sliding friction coefficient
+  Pose pose;                                // of the body frame, in the robot base frame
+  bool fixed = false;                       // welded to the world (no free joint)
+};
+
+struct ObjectType {
+  std::string name;
+  std::string description;
+  std::string source;                       // e.g. "thesis Fig. 7.1, object 1"
+  std::vector<ObjectParam> params;
+  double default_mass;                      // kg
+  double default_friction;
+  std::array<double, 4> default_rgba;
+  // Body MJCF of one instance (geoms in class "object", a free joint unless
+  // fixed). The body's total mass equals inst.mass. The body frame origin is at
+  // the bottom centre of the object's resting footprint, Z up when upright.
+  std::function<std::string(const ObjectInstance&)> mjcf;
+  // Radius of a bounding sphere about the body origin (m), for spacing drops.
+  std::function<double(const ObjectInstance&)> bounding_radius;
+};
+
+const std::vector<ObjectType>& object_types();
+const ObjectType* find_object_type(std::string_view name);
+
+// Fills defaults for missing size parameters, mass, friction and colour.
+ObjectInstance make_instance(const ObjectType& type, std::string name);
+
+}  // namespace oac::sim

@@ -1,0 +1,84 @@
+#pragma once
+// A workcell description (what a scenario's robot, cameras and scene say) and
+// its assembly into one MJCF model. No geometry is invented here that the
+// mjcf/ fragments or the object generators do not define.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/objects.hpp"
+
+namespace oac::sim {
+
+struct StereoCameraSpec {
+  std::string name = "bumblebee2";
+  std::string lens = "65deg";               // "65deg" (default) or "43deg"
+  int width = 1024;
+  int height = 768;
+  double baseline = 0.120;                  // m
+  // Rig pose in the robot base frame: position and a point it looks at (the
+  // rig's image X axis stays horizontal).
+  std::array<double, 3> position{1.40, 0.0, 0.80};
+  std::array<double, 3> look_at{0.30, 0.0, -0.10};
+  double znear = 0.05;                      // m
+  double zfar = 5.0;                        // m
+};
+
+// The horizontal field of view of a Bumblebee2 lens and MuJoCo's fovy for it.
+double bumblebee2_hfov_deg(const std::string& lens);
+double fovy_deg(double hfov_deg, int width, int height);
+
+struct RandomiserSpec {
+  int count = 0;
+  std::vector<std::string> pool;            // object type names
+  std::array<double, 2> region_min{0.30, -0.30};  // x, y in the robot base frame
+  std::array<double, 2> region_max{0.65, 0.30};
+  double drop_height = 0.12;                // m above the floor of the lowest point
+  std::optional<std::uint64_t> seed;        // fixed layout for every trial when set
+};
+
+struct SceneSpec {
+  std::string floor = "foam";               // "foam" or "hard"
+  bool storage_box = true;
+  std::vector<ObjectInstance> objects;
+  std::optional<RandomiserSpec> randomiser;
+};
+
+struct WorkcellSpec {
+  std::string robot = "rx60_pg70";          // a robot bundle name
+  StereoCameraSpec camera;
+  SceneSpec scene;
+  double timestep = 0.001;                  // s: the real controller ran at 1 kHz
+  // A rigid payload held at the TCP (kg, 0: none), for tracking tests; it does
+  // not collide.
+  double tool_payload_kg = 0;
+};
+
+// Geometry of the cell that several modules need (estimates, docs/models.md).
+struct CellLayout {
+  static constexpr double floor_z = -0.25;          // floor surface in the robot base frame
+  static constexpr double workspace_min[3] = {0.15, -0.75, -0.25};
+  static constexpr double workspace_max[3] = {0.85, 0.75, 0.60};
+  static constexpr double storage_box_center[2] = {0.05, -0.55};
+};
+
+struct RobotBundle {
+  std::string name;
+  std::string description;
+  std::vector<std::string> chain;           // mjcf/ fragments, arm first, nested at <!--@tool-->
+};
+const std::vector<RobotBundle>& robot_bundles();
+const RobotBundle* find_robot_bundle(const std::string& name);
+
+// The full MJCF text of a workcell. Objects of a randomised scene are placed at
+// their pre-drop poses by place_random_objects, not here.
+std::string build_mjcf(const WorkcellSpec& spec);
+
+// Object instances a randomiser adds to the model: types, sizes and colours
+// drawn from `model_seed` (so every trial shares one mjModel); poses are drawn
+// per trial by the settle code.
+std::vector<ObjectInstance> randomiser_objects(const RandomiserSpec& r, std::uint64_t model_seed);
+
+}  // namespace oac::sim

@@ -1,0 +1,79 @@
+#pragma once
+// The MuJoCo model/data split: one read-only mjModel shared by every trial of a
+// run, one mjData per trial. Stepping goes through step() so that divergence is
+// caught the same way everywhere.
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/rng.hpp"
+#include "sim/workcell.hpp"
+
+namespace oac::sim {
+
+// The simulation diverged (bad qacc, NaN state). A trial that throws this ends
+// as status `sim_error` with the message.
+struct SimDivergence : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A model that MuJoCo refused to compile.
+struct ModelError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+using ModelPtr = std::shared_ptr<const mjModel>;
+
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+// Installs thread-safe MuJoCo warning/error handlers (warnings are kept per
+// thread instead of being written to MUJOCO_LOG.TXT). Idempotent.
+void install_mujoco_handlers();
+
+// Compiles MJCF text (includes resolved from absolute paths) into a model.
+ModelPtr compile_mjcf(const std::string& xml);
+
+// The model of a workcell with its MJCF text, and where its objects live.
+struct Workcell {
+  WorkcellSpec spec;
+  std::string xml;
+  ModelPtr model;
+  std::vector<ObjectInstance> objects;      // every object in the model, scene then randomised
+  std::vector<int> object_body;             // body id per object
+  std::vector<int> object_qpos;             // qpos address of its free joint, -1 if fixed
+  std::vector<int> object_dof;              // dof address of its free joint, -1 if fixed
+  int n_random_objects = 0;                 // the last n objects come from the randomiser
+};
+
+// Builds and compiles the workcell. `model_seed` draws the randomiser's object
+// types and sizes.
+Workcell make_workcell(const WorkcellSpec& spec, std::uint64_t model_seed);
+
+DataPtr make_data(const mjModel* m);
+
+// mj_step with divergence checks: throws SimDivergence on a MuJoCo instability
+// warning or a non-finite state.
+void step(const mjModel* m, mjData* d, int n = 1);
+
+// Puts the randomised objects at random drop poses above the floor, spaced so
+// that their bounding spheres do not overlap (then physics settles them).
+void place_random_objects(const Workcell& wc, mjData* d, Rng& rng, double upright_probability = 0.7);
+
+// Kinetic energy of the free objects (J), their highest speed (m/s) and angular speed.
+struct ObjectMotion {
+  double kinetic_energy = 0;
+  double max_linear_speed = 0;
+  double max_angular_speed = 0;
+};
+ObjectMotion object_motion(const Workcell& wc, const mjData* d);
+
+// Names in a model, with a clear error when one is missing.
+int require_id(const mjModel* m, mjtObj type, const std::string& name);
+
+}  // namespace oac::sim

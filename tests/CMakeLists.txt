@@ -1,0 +1,11 @@
+# One executable per tests/test_*.cpp, each linked against the whole stack.
+include(GoogleTest)
+file(GLOB OAC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${OAC_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE oac_app GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE OACBENCH_BINARY="$<TARGET_FILE:oacbench>"
+                                             OACBENCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endforeach()

@@ -1,0 +1,5 @@
+experiment: settle
+cameras:
+  stereo:
+    model: bumblebee2
+    lens: 97deg

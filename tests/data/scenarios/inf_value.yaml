@@ -1,0 +1,5 @@
+experiment: settle
+cameras:
+  stereo:
+    lens: 65deg
+    baseline: .inf

@@ -1,0 +1,3 @@
+experiment: settle
+params:
+  gain: .nan

@@ -1,0 +1,3 @@
+experiment: settle
+trials: 4
+quick_trials: 5

@@ -1,0 +1,2 @@
+- experiment: settle
+- trials: 3

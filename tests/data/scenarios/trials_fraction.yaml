@@ -1,0 +1,3 @@
+experiment: settle
+seed: 3
+trials: 2.5

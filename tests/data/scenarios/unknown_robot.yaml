@@ -1,0 +1,2 @@
+experiment: settle
+robot: rx90_pg70

@@ -1,0 +1,3 @@
+experiment: settle
+trials: 3
+trails: 4

@@ -1,0 +1,3 @@
+experiment: hand_made
+params:
+  strategy: greedy

@@ -1,0 +1,371 @@
+// The parametric object set: every type, with default and non-default sizes,
+// compiles in MuJoCo, has exactly the instance's mass, stays inside its
+// bounding sphere, rests upright on the floor, and keeps the thesis's
+// properties that experiments rely on (open brims, a block too heavy to lift).
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <set>
+#include <string>
+
+#include "sim/objects.hpp"
+
+namespace {
+
+using oac::sim::find_object_type;
+using oac::sim::make_instance;
+using oac::sim::ObjectInstance;
+using oac::sim::object_types;
+using oac::sim::ObjectType;
+
+const std::string kDefaults = std::string(OACBENCH_SOURCE_DIR) + "/mjcf/scenes/defaults.xml";
+const std::string kAssets = std::string(OACBENCH_SOURCE_DIR) + "/mjcf/scenes/assets.xml";
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+// Compiles MJCF text from memory; the includes are absolute paths on disk.
+ModelPtr compile(const std::string& xml, std::string* error) {
+  auto vfs = std::make_unique<mjVFS>();  // ~2 MB: not on the stack
+  mj_defaultVFS(vfs.get());
+  const char* file = "object_test.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), file, static_cast<int>(xml.size())) != 0) {
+    *error = "VFS full";
+    return nullptr;
+  }
+  const int idx = mj_findFileVFS(vfs.get(), file);
+  std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
+  char err[1000] = "";
+  ModelPtr m(mj_loadXML(file, vfs.get(), err, sizeof err));
+  mj_deleteVFS(vfs.get());
+  *error = err;
+  return m;
+}
+
+// One object on a foam-like floor plane at z = 0.
+std::string floor_scene(const std::string& body) {
+  return "<mujoco model=\"object_test\">\n"
+         "  <include file=\"" + kDefaults + "\"/>\n"
+         "  <option timestep=\"0.001\"/>\n"
+         "  <size njmax=\"1000\" nconmax=\"250\"/>\n"
+         "  <worldbody>\n"
+         "    <geom name=\"floor\" type=\"plane\" size=\"2 2 0.1\" condim=\"3\" friction=\"1.0 0.005 0.0001\"/>\n" +
+         body + "  </worldbody>\n</mujoco>\n";
+}
+
+// Size variants: the defaults, every parameter at its minimum, at its maximum,
+// and at the middle of its range.
+std::vector<std::pair<std::string, ObjectInstance>> variants(const ObjectType& type) {
+  std::vector<std::pair<std::string, ObjectInstance>> out;
+  ObjectInstance def = make_instance(type, type.name);
+  out.emplace_back("default", def);
+  ObjectInstance lo = def, hi = def, mid = def;
+  for (const auto& p : type.params) {
+    lo.size[p.name] = p.min_value;
+    hi.size[p.name] = p.max_value;
+    mid.size[p.name] = (p.min_value + p.max_value) / 2;
+  }
+  out.emplace_back("min", lo);
+  out.emplace_back("max", hi);
+  out.emplace_back("mid", mid);
+  return out;
+}
+
+int object_body(const mjModel* m, const ObjectInstance& inst) {
+  return mj_name2id(m, mjOBJ_BODY, ("obj_" + inst.name).c_str());
+}
+
+TEST(Objects, RegistryCoversTheThesisObjects) {
+  const auto& types = object_types();
+  ASSERT_GE(types.size(), 14u);
+  std::set<std::string> names;
+  for (const auto& t : types) {
+    SCOPED_TRACE(t.name);
+    EXPECT_TRUE(names.insert(t.name).second) << "duplicate type name";
+    EXPECT_TRUE(std::all_of(t.name.begin(), t.name.end(),
+                            [](char c) { return std::islower(static_cast<unsigned char>(c)) || c == '_'; }));
+    EXPECT_FALSE(t.source.empty());
+    EXPECT_FALSE(t.description.empty());
+    EXPECT_GT(t.default_mass, 0);
+    EXPECT_GT(t.default_friction, 0);
+    EXPECT_FALSE(t.params.empty());
+    for (const auto& p : t.params) {
+      EXPECT_LE(p.min_value, p.default_value) << p.name;
+      EXPECT_LE(p.default_value, p.max_value) << p.name;
+      EXPECT_GT(p.min_value, 0) << p.name;
+      EXPECT_FALSE(p.doc.empty()) << p.name;
+    }
+    EXPECT_TRUE(t.mjcf);
+    EXPECT_TRUE(t.bounding_radius);
+  }
+  // Each of the fourteen objects of thesis Fig. 7.1 is modelled by exactly one type.
+  for (int k = 1; k <= 14; ++k) {
+    const std::string tag = "object " + std::to_string(k) + " ";
+    const auto n = std::count_if(types.begin(), types.end(),
+                                 [&](const ObjectType& t) { return t.source.find(tag) != std::string::npos; });
+    EXPECT_EQ(n, 1) << tag;
+  }
+  for (const char* required : {"mug", "cup", "plate", "bowl", "glass", "knife", "spoon", "box", "bottle", "can",
+                               "heavy_block", "thin_plate"})
+    EXPECT_NE(find_object_type(required), nullptr) << required;
+}
+
+TEST(Objects, FindAndMakeInstance) {
+  EXPECT_EQ(find_object_type("no_such_object"), nullptr);
+  EXPECT_EQ(find_object_type(""), nullptr);
+  for (const auto& t : object_types()) {
+    SCOPED_TRACE(t.name);
+    const ObjectType* found = find_object_type(t.name);
+    ASSERT_NE(found, nullptr);
+    EXPECT_EQ(found->name, t.name);
+    const ObjectInstance inst = make_instance(t, "thing");
+    EXPECT_EQ(inst.name, "thing");
+    EXPECT_EQ(inst.type, t.name);
+    EXPECT_EQ(inst.size.size(), t.params.size());
+    for (const auto& p : t.params) {
+      ASSERT_TRUE(inst.size.count(p.name)) << p.name;
+      EXPECT_EQ(inst.size.at(p.name), p.default_value) << p.name;
+    }
+    EXPECT_EQ(inst.mass, t.default_mass);
+    EXPECT_EQ(inst.friction, t.default_friction);
+    EXPECT_EQ(inst.rgba, t.default_rgba);
+  }
+}
+
+TEST(Objects, OutputIsDeterministicAndDistinct) {
+  std::set<std::string> bodies;
+  for (const auto& t : object_types()) {
+    SCOPED_TRACE(t.name);
+    ObjectInstance inst = make_instance(t, "same");
+    const std::string text = t.mjcf(inst);
+    EXPECT_EQ(text, t.mjcf(inst));
+    EXPECT_EQ(text, t.mjcf(make_instance(t, "same")));
+    EXPECT_TRUE(bodies.insert(text).second) << "two types give the same body";
+    EXPECT_NE(text.find("<body name=\"obj_same\""), std::string::npos);
+    EXPECT_NE(text.find("<freejoint name=\"obj_same_joint\"/>"), std::string::npos);
+    EXPECT_EQ(text.find("mesh"), std::string::npos);
+    // A changed size changes the text.
+    ObjectInstance bigger = inst;
+    const auto& p = t.params.front();
+    bigger.size[p.name] = p.max_value;
+    if (p.max_value != p.default_value) {
+      EXPECT_NE(t.mjcf(bigger), text);
+    }
+    // Fixed objects have no joint.
+    inst.fixed = true;
+    EXPECT_EQ(t.mjcf(inst).find("freejoint"), std::string::npos);
+  }
+}
+
+TEST(Objects, MissingSizesFallBackToDefaults) {
+  for (const auto& t : object_types()) {
+    ObjectInstance inst = make_instance(t, "x");
+    const std::string full = t.mjcf(inst);
+    inst.size.clear();
+    EXPECT_EQ(t.mjcf(inst), full) << t.name;
+  }
+}
+
+TEST(Objects, PoseFrictionAndColourReachTheGeoms) {
+  const ObjectType* mug = find_object_type("mug");
+  ASSERT_NE(mug, nullptr);
+  ObjectInstance inst = make_instance(*mug, "m");
+  inst.pose.pos = {0.4, -0.1, 0.02};
+  inst.pose.quat = {0.7071067811865476, 0, 0, 0.7071067811865476};
+  inst.friction = 0.37;
+  inst.rgba = {0.1, 0.2, 0.3, 1};
+  std::string error;
+  ModelPtr m = compile(floor_scene(mug->mjcf(inst)), &error);
+  ASSERT_TRUE(m) << error;
+  const int b = object_body(m.get(), inst);
+  ASSERT_GE(b, 0);
+  EXPECT_NEAR(m->body_pos[3 * b + 0], 0.4, 1e-9);
+  EXPECT_NEAR(m->body_pos[3 * b + 1], -0.1, 1e-9);
+  EXPECT_NEAR(m->body_quat[4 * b + 3], 0.7071067811865476, 1e-9);
+  int geoms = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] != b) continue;
+    ++geoms;
+    EXPECT_NEAR(m->geom_friction[3 * g + 0], 0.37, 1e-9);
+    EXPECT_NEAR(m->geom_friction[3 * g + 1], 0.01, 1e-9);
+    EXPECT_NEAR(m->geom_friction[3 * g + 2], 0.0005, 1e-9);
+    EXPECT_NEAR(m->geom_rgba[4 * g + 2], 0.3f, 1e-6);
+    EXPECT_EQ(m->geom_condim[g], 4);  // from class "object"
+    EXPECT_EQ(m->geom_group[g], 2);
+    const std::string name = mj_id2name(m.get(), mjOBJ_GEOM, g);
+    EXPECT_EQ(name.rfind("obj_m_", 0), 0u) << name;
+  }
+  EXPECT_GT(geoms, 20);  // a ring wall, not one cylinder
+}
+
+// The core property test: compile, mass, bounding sphere, drop and rest.
+TEST(Objects, EveryTypeCompilesWeighsRightAndRestsUpright) {
+  for (const auto& t : object_types()) {
+    for (auto [label, inst] : variants(t)) {
+      SCOPED_TRACE(t.name + " / " + label);
+      inst.pose.pos = {0, 0, 0.01};  // dropped from 1 cm
+      std::string error;
+      ModelPtr m = compile(floor_scene(t.mjcf(inst)), &error);
+      ASSERT_TRUE(m) << error;
+      const int b = object_body(m.get(), inst);
+      ASSERT_GE(b, 0);
+      EXPECT_NEAR(m->body_mass[b], inst.mass, 1e-9);
+
+      const double radius = t.bounding_radius(inst);
+      for (int g = 0; g < m->ngeom; ++g) {
+        if (m->geom_bodyid[g] != b) continue;
+        const mjtNum* p = m->geom_pos + 3 * g;
+        const double reach = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) + m->geom_rbound[g];
+        EXPECT_LE(reach, radius + 1e-9) << mj_id2name(m.get(), mjOBJ_GEOM, g);
+      }
+
+      DataPtr d(mj_makeData(m.get()));
+      const int dof = m->jnt_dofadr[m->body_jntadr[b]];
+      double deepest = 0;
+      while (d->time < 2.0) {
+        mj_step(m.get(), d.get());
+        for (int c = 0; c < d->ncon; ++c) deepest = std::min(deepest, static_cast<double>(d->contact[c].dist));
+      }
+      const mjtNum* v = d->qvel + dof;
+      const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      EXPECT_LT(speed, 1e-3) << "still moving";
+      EXPECT_GT(deepest, -0.005) << "sank into the floor";
+      // Upright: the body Z axis still points up (xmat's third column).
+      const mjtNum* R = d->xmat + 9 * b;
+      EXPECT_GT(R[8], std::cos(5 * M_PI / 180)) << "fell over";
+      // The body origin is the bottom of the resting footprint.
+      EXPECT_NEAR(d->xpos[3 * b + 2], 0.0, 0.002);
+      EXPECT_NEAR(d->xpos[3 * b + 0], 0.0, 0.005) << "slid or rolled away";
+      EXPECT_NEAR(d->xpos[3 * b + 1], 0.0, 0.005) << "slid or rolled away";
+    }
+  }
+}
+
+// Vessels are open: a ray straight down the axis meets the bottom (or the
+// recessed lid of the can), not a cover at the brim; a ray down the wall meets
+// the brim at the stated height.
+TEST(Objects, VesselsAreOpenWithABrimAtTheirHeight) {
+  struct Vessel {
+    const char* type;
+    const char* floor_param;  // thickness of what the axis ray meets
+  };
+  for (const Vessel& v : {Vessel{"mug", "bottom"}, Vessel{"cup", "bottom"}, Vessel{"bowl", "bottom"},
+                          Vessel{"large_bowl", "bottom"}, Vessel{"glass", "bottom"}, Vessel{"tin", "bottom"},
+                          Vessel{"vase", "bottom"}, Vessel{"pan", "bottom"}, Vessel{"plate", "thickness"}}) {
+    SCOPED_TRACE(v.type);
+    const ObjectType* t = find_object_type(v.type);
+    ASSERT_NE(t, nullptr);
+    const ObjectInstance inst = make_instance(*t, "v");
+    std::string error;
+    ModelPtr m = compile(floor_scene(t->mjcf(inst)), &error);
+    ASSERT_TRUE(m) << error;
+    DataPtr d(mj_makeData(m.get()));
+    mj_forward(m.get(), d.get());
+    const mjtByte object_group[mjNGROUP] = {0, 0, 1, 0, 0, 0};  // class "object" is group 2
+    int geom = -1;
+    const mjtNum top[3] = {0, 0, 1}, down[3] = {0, 0, -1};
+    const double hit = mj_ray(m.get(), d.get(), top, down, object_group, 1, -1, &geom);
+    ASSERT_GE(geom, 0);
+    EXPECT_NEAR(1 - hit, inst.size.at(v.floor_param), 1e-6);
+
+    // Down through the middle of the wall, just off a segment's centre line.
+    const double wall = inst.size.count("wall") ? inst.size.at("wall") : inst.size.at("thickness");
+    const double brim_r = inst.size.at("radius") - wall / 2;
+    const mjtNum at_wall[3] = {brim_r, 0.001, 1};
+    const double wall_hit = mj_ray(m.get(), d.get(), at_wall, down, object_group, 1, -1, &geom);
+    ASSERT_GE(geom, 0);
+    EXPECT_NEAR(1 - wall_hit, inst.size.at("height"), 0.002);
+  }
+  // The can is closed, its lid below the rim.
+  const ObjectType* can = find_object_type("can");
+  const ObjectInstance inst = make_instance(*can, "c");
+  std::string error;
+  ModelPtr m = compile(floor_scene(can->mjcf(inst)), &error);
+  ASSERT_TRUE(m) << error;
+  DataPtr d(mj_makeData(m.get()));
+  mj_forward(m.get(), d.get());
+  const mjtByte object_group[mjNGROUP] = {0, 0, 1, 0, 0, 0};
+  int geom = -1;
+  const mjtNum top[3] = {0, 0, 1}, down[3] = {0, 0, -1};
+  const double hit = mj_ray(m.get(), d.get(), top, down, object_group, 1, -1, &geom);
+  EXPECT_NEAR(1 - hit, inst.size.at("height") - inst.size.at("rim_depth"), 1e-6);
+}
+
+// A PG70-like pinch: two fingers of class pg70_finger (friction 1.0), each
+// pressed with 200 N, then lifted 5 cm. Returns how far the object rose.
+double pinch_and_lift(const ObjectType& type, const ObjectInstance& inst) {
+  const double half_width = inst.size.at("width") / 2;
+  const double finger_z = 0.032;  // finger centre: 2 mm clear of the floor
+  auto finger = [&](const char* name, double y, double axis) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "      <body name=\"%s\" pos=\"0 %.6f %.6f\">\n"
+                  "        <joint name=\"%s\" type=\"slide\" axis=\"0 %.0f 0\" damping=\"20\"/>\n"
+                  "        <geom class=\"pg70_finger\" size=\"0.015 0.010 0.030\" mass=\"0.05\"/>\n"
+                  "      </body>\n",
+                  name, y, finger_z, name, axis);
+    return std::string(buf);
+  };
+  const double gap = 0.003;
+  const std::string lifter =
+      "    <body name=\"lifter\" pos=\"0 0 0\">\n"
+      "      <joint name=\"lift\" type=\"slide\" axis=\"0 0 1\" damping=\"700\"/>\n"
+      "      <geom type=\"box\" size=\"0.02 0.05 0.01\" pos=\"0 0 0.2\" mass=\"1\" contype=\"0\" conaffinity=\"0\"/>\n" +
+      finger("finger_neg", -(half_width + 0.010 + gap), 1) + finger("finger_pos", half_width + 0.010 + gap, -1) +
+      "    </body>\n";
+  const std::string xml =
+      "<mujoco model=\"pinch\">\n"
+      "  <include file=\"" + kAssets + "\"/>\n"
+      "  <include file=\"" + kDefaults + "\"/>\n"
+      "  <option timestep=\"0.001\"/>\n"
+      "  <size njmax=\"1000\" nconmax=\"250\"/>\n"
+      "  <worldbody>\n"
+      "    <geom name=\"floor\" type=\"plane\" size=\"2 2 0.1\" condim=\"3\" friction=\"1.0 0.005 0.0001\"/>\n" +
+      type.mjcf(inst) + lifter +
+      "  </worldbody>\n"
+      "  <actuator>\n"
+      "    <position name=\"lift\" joint=\"lift\" kp=\"100000\"/>\n"
+      "    <motor name=\"grip_neg\" joint=\"finger_neg\"/>\n"
+      "    <motor name=\"grip_pos\" joint=\"finger_pos\"/>\n"
+      "  </actuator>\n"
+      "</mujoco>\n";
+  std::string error;
+  ModelPtr m = compile(xml, &error);
+  EXPECT_TRUE(m) << error;
+  if (!m) return NAN;
+  DataPtr d(mj_makeData(m.get()));
+  const int b = object_body(m.get(), inst);
+  mj_forward(m.get(), d.get());
+  const double z0 = d->xpos[3 * b + 2];
+  d->ctrl[1] = d->ctrl[2] = 200;  // the PG70's grip force, per jaw
+  while (d->time < 2.0) {
+    d->ctrl[0] = 0.05 * std::clamp((d->time - 0.5) / 1.0, 0.0, 1.0);
+    mj_step(m.get(), d.get());
+  }
+  return d->xpos[3 * b + 2] - z0;
+}
+
+TEST(Objects, HeavyBlockSlipsOutOfA200NGripWhileABoxIsLifted) {
+  const ObjectType* heavy = find_object_type("heavy_block");
+  const ObjectType* box = find_object_type("box");
+  ASSERT_NE(heavy, nullptr);
+  ASSERT_NE(box, nullptr);
+  // The design margin: two 200 N contacts at the fingers' friction 1.0 (MuJoCo
+  // takes the larger of the two geoms' coefficients) hold 400 N.
+  EXPECT_GT(heavy->default_mass * 9.81, 1.4 * 2 * 1.0 * 200);
+  EXPECT_LT(pinch_and_lift(*heavy, make_instance(*heavy, "heavy")), 0.01);
+  EXPECT_GT(pinch_and_lift(*box, make_instance(*box, "box")), 0.04);
+}
+
+}  // namespace

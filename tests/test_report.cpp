@@ -1,0 +1,234 @@
+// tools/report.py on a small hand-written results tree (tests/data/report_fixture):
+// brim_cup has a failing expectation and stereo images, reflex_plate a sim_error
+// trial and a truncated last line in trials.jsonl (a killed run).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kFixture = fs::path(OACBENCH_TEST_DATA) / "report_fixture";
+const fs::path kScript = fs::path(OACBENCH_TEST_DATA "/../../tools/report.py");
+
+// The Debian interpreter carries python3-matplotlib; a pyenv python3 on PATH may not.
+std::string python_interpreter() {
+  return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+}
+
+std::string shell_quoted(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) quoted += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+int exit_code_of(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
+}
+
+std::string read_file(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+bool interpreter_has_matplotlib() {
+  return exit_code_of(python_interpreter() + " -c 'import matplotlib' >/dev/null 2>&1") == 0;
+}
+
+struct ReportRun {
+  int exit_code = -1;
+  std::string log;  // stdout + stderr of the script, for failure messages
+};
+
+// env_prefix: "NAME=value ..." put before the interpreter.
+ReportRun run_report(const fs::path& results, const std::string& options = "",
+                     const std::string& env_prefix = "") {
+  const fs::path log_file = fs::temp_directory_path() /
+                            ("oacbench_report_log_" + std::to_string(::getpid()) + ".txt");
+  const std::string command = env_prefix + " " + python_interpreter() + " " +
+                              shell_quoted(kScript.string()) + " " + options + " " +
+                              shell_quoted(results.string()) + " >" +
+                              shell_quoted(log_file.string()) + " 2>&1";
+  ReportRun run;
+  run.exit_code = exit_code_of(command);
+  run.log = read_file(log_file);
+  fs::remove(log_file);
+  return run;
+}
+
+fs::path fresh_temp_folder(const std::string& tag) {
+  const fs::path folder = fs::temp_directory_path() /
+                          ("oacbench_test_report_" + tag + "_" + std::to_string(::getpid()));
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+fs::path copy_of_fixture(const std::string& tag) {
+  const fs::path folder = fresh_temp_folder(tag);
+  fs::copy(kFixture, folder, fs::copy_options::recursive);
+  return folder;
+}
+
+// The <tr ...> element whose opening tag contains `marker`, up to its </tr>.
+std::string table_row_with(const std::string& page, const std::string& marker) {
+  const auto at = page.find(marker);
+  if (at == std::string::npos) return {};
+  const auto start = page.rfind("<tr", at);
+  const auto end = page.find("</tr>", at);
+  if (start == std::string::npos || end == std::string::npos) return {};
+  return page.substr(start, end - start);
+}
+
+std::vector<std::string> plot_sources(const std::string& page) {
+  static const std::regex plot_img(R"re(<img class="plot" src="([^"]+)")re");
+  std::vector<std::string> sources;
+  for (auto it = std::sregex_iterator(page.begin(), page.end(), plot_img);
+       it != std::sregex_iterator(); ++it)
+    sources.push_back((*it)[1]);
+  return sources;
+}
+
+// The whole suite folder is reported once; the tests read the same page.
+class SuiteReport : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    results_ = new fs::path(copy_of_fixture("suite"));
+    run_ = new ReportRun(run_report(*results_));
+    page_ = new std::string(read_file(*results_ / "report.html"));
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*results_);
+    delete results_;
+    delete run_;
+    delete page_;
+  }
+  static inline fs::path* results_ = nullptr;
+  static inline ReportRun* run_ = nullptr;
+  static inline std::string* page_ = nullptr;
+};
+
+TEST_F(SuiteReport, WritesThePageWithEveryScenario) {
+  ASSERT_EQ(run_->exit_code, 0) << run_->log;
+  ASSERT_TRUE(fs::is_regular_file(*results_ / "report.html")) << run_->log;
+  EXPECT_NE(page_->find("brim_cup"), std::string::npos);
+  EXPECT_NE(page_->find("reflex_plate"), std::string::npos);
+  EXPECT_NE(page_->find("<section id=\"s-brim_cup\">"), std::string::npos);
+  EXPECT_NE(page_->find("<section id=\"s-reflex_plate\">"), std::string::npos);
+  // Versions come from summary.json; the header names them.
+  EXPECT_NE(page_->find("2.2.2"), std::string::npos);
+}
+
+TEST_F(SuiteReport, MarksTheFailingExpectationAsFailing) {
+  const std::string failing = table_row_with(*page_, "id=\"expect-s-brim_cup-brim_grasp_success-mean\"");
+  ASSERT_FALSE(failing.empty()) << "no row for brim_grasp_success";
+  EXPECT_NE(failing.find("data-pass=\"false\""), std::string::npos) << failing;
+  EXPECT_NE(failing.find("class=\"fail\">FAIL<"), std::string::npos) << failing;
+
+  const std::string passing = table_row_with(*page_, "id=\"expect-s-brim_cup-circle_center_error_mm-max\"");
+  ASSERT_FALSE(passing.empty());
+  EXPECT_NE(passing.find("class=\"pass\">PASS<"), std::string::npos) << passing;
+
+  // The overview colours the whole scenario by its verdict.
+  EXPECT_NE(table_row_with(*page_, "href=\"#s-brim_cup\"").find("class=\"fail\">FAIL<"), std::string::npos);
+  EXPECT_NE(table_row_with(*page_, "href=\"#s-reflex_plate\"").find("class=\"pass\">PASS<"), std::string::npos);
+}
+
+TEST_F(SuiteReport, SkipsTheTruncatedLastTrialLine) {
+  ASSERT_EQ(run_->exit_code, 0) << run_->log;
+  const auto section = page_->find("<section id=\"s-reflex_plate\">");
+  ASSERT_NE(section, std::string::npos);
+  const std::string reflex = page_->substr(section);
+  EXPECT_NE(reflex.find("last line of trials.jsonl is incomplete"), std::string::npos);
+  EXPECT_NE(reflex.find("All 5 trials"), std::string::npos);  // 5 whole lines, the 6th cut
+  // The sim_error trial is listed with its message.
+  EXPECT_NE(reflex.find("Nan, Inf or huge value in QACC"), std::string::npos);
+}
+
+TEST_F(SuiteReport, DrawsOnePlotPerMetricWhenMatplotlibImports) {
+  if (!interpreter_has_matplotlib()) GTEST_SKIP() << python_interpreter() << " has no matplotlib";
+  const auto sources = plot_sources(*page_);
+  EXPECT_EQ(sources.size(), 7u) << "brim_cup has 3 metrics, reflex_plate 4";
+  for (const auto& source : sources) {
+    EXPECT_EQ(source.rfind("report_files/", 0), 0u) << source;
+    const std::string png = read_file(*results_ / source);
+    ASSERT_GE(png.size(), 8u) << source;
+    EXPECT_EQ(png.substr(1, 3), "PNG") << source;
+  }
+}
+
+TEST_F(SuiteReport, LinksNothingOnTheNetwork) {
+  static const std::regex remote(R"re((src|href)\s*=\s*["']?\s*(https?:)?//)re", std::regex::icase);
+  static const std::regex remote_css(R"re(url\(\s*["']?\s*(https?:)?//)re", std::regex::icase);
+  EXPECT_FALSE(std::regex_search(*page_, remote));
+  EXPECT_FALSE(std::regex_search(*page_, remote_css));
+  EXPECT_EQ(page_->find("http://"), std::string::npos);
+  EXPECT_EQ(page_->find("https://"), std::string::npos);
+}
+
+TEST_F(SuiteReport, EscapesTextFromTheResults) {
+  EXPECT_NE(page_->find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
+  EXPECT_EQ(page_->find("<script"), std::string::npos);
+  EXPECT_NE(page_->find("&lt;b&gt;from 3D circles&lt;/b&gt; &amp; ellipses"), std::string::npos);
+}
+
+TEST_F(SuiteReport, ShowsStereoThumbnailsLinkingToFullSize) {
+  for (const std::string side : {"left", "right"}) {
+    const std::string relative = "brim_cup/images/trial0000_" + side + ".png";
+    EXPECT_NE(page_->find("<a href=\"" + relative + "\"><img src=\"" + relative + "\""), std::string::npos)
+        << relative;
+  }
+}
+
+TEST(Report, MissingOrEmptyResultsFolderExitsTwo) {
+  const fs::path empty = fresh_temp_folder("empty");
+  EXPECT_EQ(run_report(empty / "does_not_exist").exit_code, 2);
+  const ReportRun on_empty = run_report(empty);
+  EXPECT_EQ(on_empty.exit_code, 2);
+  EXPECT_NE(on_empty.log.find("no results"), std::string::npos) << on_empty.log;
+  EXPECT_FALSE(fs::exists(empty / "report.html"));
+  fs::remove_all(empty);
+}
+
+TEST(Report, ReadsASingleRunFolder) {
+  const fs::path results = copy_of_fixture("single");
+  const ReportRun run = run_report(results / "brim_cup", "--no-plots");
+  ASSERT_EQ(run.exit_code, 0) << run.log;
+  const std::string page = read_file(results / "brim_cup" / "report.html");
+  EXPECT_NE(page.find("<section id=\"s-brim_cup\">"), std::string::npos);
+  EXPECT_EQ(page.find("reflex_plate"), std::string::npos);
+  // Image links are relative to the page, now inside the run folder.
+  EXPECT_NE(page.find("href=\"images/trial0000_left.png\""), std::string::npos);
+  fs::remove_all(results);
+}
+
+TEST(Report, WithoutMatplotlibWritesThePageAndSaysSo) {
+  // A matplotlib that fails to import shadows the real one; no re-run under
+  // /usr/bin/python3 either, so the script must degrade on its own.
+  const fs::path results = copy_of_fixture("nompl");
+  const fs::path fake_site = results / "fake_site";
+  fs::create_directories(fake_site / "matplotlib");
+  std::ofstream(fake_site / "matplotlib" / "__init__.py") << "raise ImportError('hidden by test_report')\n";
+  const ReportRun run = run_report(results, "",
+                                   "PYTHONPATH=" + shell_quoted(fake_site.string()) +
+                                       " OACBENCH_REPORT_NO_REEXEC=1");
+  ASSERT_EQ(run.exit_code, 0) << run.log;
+  const std::string page = read_file(results / "report.html");
+  EXPECT_NE(page.find("No plots: matplotlib could not be imported"), std::string::npos);
+  EXPECT_TRUE(plot_sources(page).empty());
+  EXPECT_NE(page.find("id=\"expect-s-brim_cup-brim_grasp_success-mean\""), std::string::npos);
+  fs::remove_all(results);
+}
+
+}  // namespace

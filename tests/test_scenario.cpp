@@ -1,0 +1,327 @@
+// The scenario schema: a full valid file reads back every key, and each class of
+// malformed file fails with the exact line and field of its problem.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include "harness/experiment.hpp"
+#include "harness/scenario.hpp"
+#include "sim/objects.hpp"
+
+namespace oac::harness {
+namespace {
+
+std::filesystem::path data(const std::string& name) {
+  return std::filesystem::path(OACBENCH_TEST_DATA) / "scenarios" / name;
+}
+
+// The InputError a file raises (fails the test when it loads).
+InputError load_error(const std::string& name) {
+  try {
+    load_scenario(data(name));
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << name << " loaded without an error";
+  return InputError(name, -1, "", "");
+}
+
+TEST(ScenarioLoad, FullFileReadsEveryKey) {
+  const Scenario s = load_scenario(data("valid_full.yaml"));
+  EXPECT_EQ(s.experiment, "settle");
+  EXPECT_EQ(s.experiment_line, 2);
+  EXPECT_EQ(s.name, "settle_full");
+  EXPECT_EQ(s.description, "A mug, a can and a box on the hard floor, plus five random drops.");
+  EXPECT_EQ(s.workcell.robot, "rx60_pg70");
+
+  const auto& cam = s.workcell.camera;
+  EXPECT_EQ(cam.name, "bumblebee2");
+  EXPECT_EQ(cam.lens, "43deg");
+  EXPECT_EQ(cam.width, 640);
+  EXPECT_EQ(cam.height, 480);
+  EXPECT_DOUBLE_EQ(cam.baseline, 0.12);
+  EXPECT_DOUBLE_EQ(cam.position[0], 1.2);
+  EXPECT_DOUBLE_EQ(cam.position[2], 0.45);
+  EXPECT_DOUBLE_EQ(cam.look_at[2], -0.25);
+  EXPECT_DOUBLE_EQ(cam.znear, 0.1);
+  EXPECT_DOUBLE_EQ(cam.zfar, 4.0);
+
+  const auto& scene = s.workcell.scene;
+  EXPECT_EQ(scene.floor, "hard");
+  EXPECT_FALSE(scene.storage_box);
+  ASSERT_EQ(scene.objects.size(), 3u);
+  const auto& mug = scene.objects[0];
+  EXPECT_EQ(mug.name, "red_mug");
+  EXPECT_EQ(mug.type, "mug");
+  EXPECT_DOUBLE_EQ(mug.size.at("radius"), 0.04);
+  EXPECT_DOUBLE_EQ(mug.size.at("height"), 0.1);
+  EXPECT_DOUBLE_EQ(mug.mass, 0.3);
+  EXPECT_DOUBLE_EQ(mug.friction, 0.9);
+  EXPECT_FALSE(mug.fixed);
+  EXPECT_GT(mug.rgba[0], 0.5);  // "red"
+  EXPECT_LT(mug.rgba[1], 0.5);
+  EXPECT_DOUBLE_EQ(mug.pose.pos[0], 0.45);
+  EXPECT_DOUBLE_EQ(mug.pose.pos[2], -0.25);
+  // Yaw 90 deg about Z: q = (cos 45, 0, 0, sin 45).
+  EXPECT_NEAR(mug.pose.quat[0], std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(mug.pose.quat[1], 0.0, 1e-12);
+  EXPECT_NEAR(mug.pose.quat[2], 0.0, 1e-12);
+  EXPECT_NEAR(mug.pose.quat[3], std::sqrt(0.5), 1e-12);
+
+  // Size parameters the file leaves out keep the type's defaults.
+  const sim::ObjectType* mug_type = sim::find_object_type("mug");
+  ASSERT_NE(mug_type, nullptr);
+  for (const auto& p : mug_type->params) {
+    if (p.name == "radius" || p.name == "height") continue;
+    EXPECT_DOUBLE_EQ(mug.size.at(p.name), p.default_value) << p.name;
+  }
+
+  const auto& can = scene.objects[1];
+  EXPECT_EQ(can.name, "can1");  // default: type + list index
+  EXPECT_TRUE(can.fixed);
+  EXPECT_DOUBLE_EQ(can.rgba[2], 0.3);
+  EXPECT_DOUBLE_EQ(can.rgba[3], 0.5);
+  EXPECT_EQ(can.pose.quat, (std::array<double, 4>{1, 0, 0, 0}));  // [2,0,0,0] normalised
+  const sim::ObjectType* can_type = sim::find_object_type("can");
+  ASSERT_NE(can_type, nullptr);
+  EXPECT_DOUBLE_EQ(can.mass, can_type->default_mass);
+  EXPECT_DOUBLE_EQ(can.friction, can_type->default_friction);
+  EXPECT_EQ(can.size.size(), can_type->params.size());
+
+  const auto& box = scene.objects[2];
+  EXPECT_EQ(box.name, "box2");
+  EXPECT_DOUBLE_EQ(box.size.at("length"), 0.12);
+  // Roll 90 deg about X: q = (cos 45, sin 45, 0, 0).
+  EXPECT_NEAR(box.pose.quat[0], std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(box.pose.quat[1], std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(box.pose.quat[2], 0.0, 1e-12);
+
+  ASSERT_TRUE(scene.randomiser.has_value());
+  EXPECT_EQ(scene.randomiser->count, 5);
+  EXPECT_EQ(scene.randomiser->pool, (std::vector<std::string>{"mug", "can", "box"}));
+  EXPECT_DOUBLE_EQ(scene.randomiser->region_min[0], 0.3);
+  EXPECT_DOUBLE_EQ(scene.randomiser->region_max[1], 0.3);
+  EXPECT_DOUBLE_EQ(scene.randomiser->drop_height, 0.15);
+  EXPECT_EQ(scene.randomiser->seed, std::optional<std::uint64_t>(18446744073709551615ULL));  // exact, not via double
+
+  ASSERT_EQ(s.params.size(), 5u);
+  EXPECT_EQ(s.params.at("settle_time"), ParamValue(2.5));
+  EXPECT_EQ(s.params.at("count"), ParamValue(3.0));
+  EXPECT_EQ(s.params.at("verbose"), ParamValue(true));
+  EXPECT_EQ(s.params.at("label"), ParamValue(std::string("7")));  // quoted: a string, not a number
+  EXPECT_EQ(s.params.at("mode"), ParamValue(std::string("fast")));
+  EXPECT_EQ(s.param_lines.at("settle_time"), 45);
+  EXPECT_EQ(s.param_lines.at("mode"), 49);
+
+  EXPECT_EQ(s.trials, 10);
+  EXPECT_EQ(s.quick_trials, std::optional<int>(2));
+  EXPECT_EQ(s.seed, 42u);
+  EXPECT_TRUE(s.save_images);
+
+  ASSERT_EQ(s.expect.size(), 2u);
+  EXPECT_EQ(s.expect[0].metric, "at_rest_fraction");
+  EXPECT_EQ(s.expect[0].stat, "mean");
+  EXPECT_EQ(s.expect[0].min, std::optional<double>(0.9));
+  EXPECT_FALSE(s.expect[0].max.has_value());
+  EXPECT_EQ(s.expect[0].line, 55);
+  EXPECT_EQ(s.expect[1].metric, "max_penetration_mm");
+  EXPECT_EQ(s.expect[1].stat, "max");
+  EXPECT_EQ(s.expect[1].max, std::optional<double>(5.0));
+  EXPECT_EQ(s.expect[1].line, 56);  // the metric's line, not its first bound's
+}
+
+TEST(ScenarioLoad, MinimalFileGetsDefaults) {
+  const Scenario s = load_scenario(data("minimal.yaml"));
+  const sim::WorkcellSpec defaults;
+  EXPECT_EQ(s.experiment, "settle");
+  EXPECT_EQ(s.experiment_line, 1);
+  EXPECT_EQ(s.name, "minimal");  // the file stem
+  EXPECT_EQ(s.workcell.robot, defaults.robot);
+  EXPECT_EQ(s.workcell.camera.lens, defaults.camera.lens);
+  EXPECT_EQ(s.workcell.camera.position, defaults.camera.position);
+  EXPECT_EQ(s.workcell.scene.floor, "foam");
+  EXPECT_TRUE(s.workcell.scene.storage_box);
+  EXPECT_TRUE(s.workcell.scene.objects.empty());
+  EXPECT_FALSE(s.workcell.scene.randomiser.has_value());
+  EXPECT_TRUE(s.params.empty());
+  EXPECT_EQ(s.trials, 1);
+  EXPECT_FALSE(s.quick_trials.has_value());
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_FALSE(s.save_images);
+  EXPECT_TRUE(s.expect.empty());
+}
+
+struct BadFile {
+  const char* file;
+  int line;
+  const char* field;
+  const char* reason_part;  // a phrase the reason must contain
+};
+
+void PrintTo(const BadFile& b, std::ostream* os) { *os << b.file; }
+
+class ScenarioRejects : public ::testing::TestWithParam<BadFile> {};
+
+TEST_P(ScenarioRejects, AtTheExactLineAndField) {
+  const BadFile& b = GetParam();
+  const InputError e = load_error(b.file);
+  EXPECT_EQ(e.line, b.line) << e.what();
+  EXPECT_EQ(e.field, b.field) << e.what();
+  EXPECT_NE(e.reason.find(b.reason_part), std::string::npos) << e.what();
+  EXPECT_EQ(std::filesystem::path(e.file), data(b.file));
+  // The message the CLI prints: FILE:LINE: field: reason.
+  const std::string where = data(b.file).string() + (b.line > 0 ? ":" + std::to_string(b.line) : "") + ": ";
+  EXPECT_EQ(std::string(e.what()).rfind(where, 0), 0u) << e.what();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    MalformedFiles, ScenarioRejects,
+    ::testing::Values(
+        // A '}' closing a '[': yaml-cpp reports the line of the '}'.
+        BadFile{"syntax_error.yaml", 5, "", "YAML syntax error"},
+        BadFile{"unknown_top_key.yaml", 3, "trails", "did you mean 'trials'"},
+        BadFile{"unknown_nested_key.yaml", 8, "scene.objects[1].colour", "unknown key 'colour'"},
+        BadFile{"nan_pose.yaml", 6, "scene.objects[0].pose.position[1]", "finite"},
+        BadFile{"inf_value.yaml", 5, "cameras.stereo.baseline", "finite"},
+        BadFile{"negative_mass.yaml", 5, "scene.objects[0].mass", "> 0"},
+        BadFile{"zero_size.yaml", 7, "scene.objects[0].size.radius", "> 0"},
+        BadFile{"unknown_object_type.yaml", 6, "scene.objects[1].type", "unknown object type 'teapot'"},
+        BadFile{"unknown_colour.yaml", 5, "scene.objects[0].color", "unknown colour 'mauve'"},
+        BadFile{"outside_workspace.yaml", 9, "scene.objects[0].pose.position[2]", "below the floor"},
+        BadFile{"duplicate_name.yaml", 7, "scene.objects[1].name", "duplicate object name 'mug0'"},
+        BadFile{"trials_fraction.yaml", 3, "trials", "must be an integer"},
+        BadFile{"wrong_type.yaml", 5, "scene.objects[0].friction", "expected a number"},
+        BadFile{"wrong_length.yaml", 4, "cameras.stereo.position", "list of 3 values, got 2"},
+        BadFile{"empty.yaml", 0, "", "empty file"},
+        BadFile{"comment_only.yaml", 0, "", "empty file"},
+        BadFile{"top_level_list.yaml", 1, "", "top level must be a map"},
+        BadFile{"expect_no_bound.yaml", 4, "expect.max_penetration_mm", "needs min, max or both"},
+        BadFile{"expect_min_above_max.yaml", 3, "expect.at_rest_fraction.max", "below min"},
+        BadFile{"unknown_robot.yaml", 2, "robot", "unknown robot bundle 'rx90_pg70'"},
+        BadFile{"bad_lens.yaml", 5, "cameras.stereo.lens", "must be one of 65deg, 43deg"},
+        BadFile{"missing_experiment.yaml", 1, "experiment", "required key 'experiment' is missing"},
+        BadFile{"vertical_camera.yaml", 5, "cameras.stereo.look_at", "vertical"},
+        BadFile{"rpy_and_quat.yaml", 8, "scene.objects[0].pose.quat", "not both"},
+        BadFile{"randomiser_bad_region.yaml", 6, "scene.randomiser.region.max[1]", "greater than min"},
+        BadFile{"quick_above_trials.yaml", 3, "quick_trials", "within [1, 4]"},
+        BadFile{"two_documents.yaml", 3, "", "one YAML document"},
+        BadFile{"param_nan.yaml", 3, "params.gain", "finite"},
+        BadFile{"no_such_file.yaml", 0, "", "no such file"}),
+    [](const ::testing::TestParamInfo<BadFile>& info) {
+      std::string name = info.param.file;
+      name = name.substr(0, name.find('.'));
+      return name;
+    });
+
+// ---------------------------------------------------------------------------
+// validate_against, with an experiment made for the test.
+
+Experiment hand_made_experiment() {
+  Experiment e;
+  e.name = "hand_made";
+  e.params = {
+      {"alpha", ParamKind::Number, 0.5, "a fraction", 0.0, 1.0, {}},
+      {"n_hypotheses", ParamKind::Integer, 10.0, "a count", 1.0, 100.0, {}},
+      {"use_foam", ParamKind::Bool, true, "a switch", std::nullopt, std::nullopt, {}},
+      {"strategy", ParamKind::String, std::string("ega"), "a choice", std::nullopt, std::nullopt, {"ega", "random"}},
+  };
+  e.metrics = {"success_rate", "attempts"};
+  return e;
+}
+
+InputError validate_error(const std::string& name) {
+  const Scenario s = load_scenario(data(name));
+  try {
+    validate_against(s, hand_made_experiment());
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << name << " validated without an error";
+  return InputError(name, -1, "", "");
+}
+
+TEST(ValidateAgainst, FillsDefaultsAndKeepsGivenValues) {
+  const Scenario s = load_scenario(data("validate_params.yaml"));
+  const Params p = validate_against(s, hand_made_experiment());
+  EXPECT_EQ(p.values.size(), 4u);
+  EXPECT_DOUBLE_EQ(p.num("alpha"), 0.25);          // from the file
+  EXPECT_EQ(p.str("strategy"), "random");          // from the file
+  EXPECT_EQ(p.integer("n_hypotheses"), 10);        // default
+  EXPECT_TRUE(p.flag("use_foam"));                 // default
+  EXPECT_THROW(p.num("strategy"), std::logic_error);
+  EXPECT_THROW(p.num("undeclared"), std::logic_error);
+  const nlohmann::json j = p.to_json();
+  EXPECT_EQ(j.at("alpha"), 0.25);
+  EXPECT_TRUE(j.at("n_hypotheses").is_number_integer());
+  EXPECT_EQ(j.at("n_hypotheses"), 10);
+  EXPECT_EQ(j.at("use_foam"), true);
+  EXPECT_EQ(j.at("strategy"), "random");
+}
+
+TEST(ValidateAgainst, UnknownParameterNamesTheKeyAndItsLine) {
+  const InputError e = validate_error("validate_unknown_param.yaml");
+  EXPECT_EQ(e.line, 4);
+  EXPECT_EQ(e.field, "params.beta");
+  EXPECT_NE(e.reason.find("alpha, n_hypotheses, use_foam, strategy"), std::string::npos) << e.reason;
+}
+
+TEST(ValidateAgainst, WrongKind) {
+  const InputError e = validate_error("validate_wrong_kind.yaml");
+  EXPECT_EQ(e.line, 3);
+  EXPECT_EQ(e.field, "params.use_foam");
+  EXPECT_NE(e.reason.find("expected true or false"), std::string::npos) << e.reason;
+}
+
+TEST(ValidateAgainst, IntegerMustBeWhole) {
+  const InputError e = validate_error("validate_not_whole.yaml");
+  EXPECT_EQ(e.line, 4);
+  EXPECT_EQ(e.field, "params.n_hypotheses");
+  EXPECT_NE(e.reason.find("expected an integer"), std::string::npos) << e.reason;
+}
+
+TEST(ValidateAgainst, OutOfRange) {
+  const InputError e = validate_error("validate_out_of_range.yaml");
+  EXPECT_EQ(e.line, 3);
+  EXPECT_EQ(e.field, "params.alpha");
+  EXPECT_NE(e.reason.find("within [0, 1]"), std::string::npos) << e.reason;
+}
+
+TEST(ValidateAgainst, StringAmongChoices) {
+  const InputError e = validate_error("validate_bad_choice.yaml");
+  EXPECT_EQ(e.line, 3);
+  EXPECT_EQ(e.field, "params.strategy");
+  EXPECT_NE(e.reason.find("ega, random"), std::string::npos) << e.reason;
+}
+
+TEST(ValidateAgainst, UnknownMetric) {
+  const InputError e = validate_error("validate_unknown_metric.yaml");
+  EXPECT_EQ(e.line, 4);
+  EXPECT_EQ(e.field, "expect.grasp_quality");
+  EXPECT_NE(e.reason.find("success_rate, attempts"), std::string::npos) << e.reason;
+}
+
+TEST(CheckExperimentKnown, ThrowsAtTheExperimentLine) {
+  Registry registry;
+  registry.add(hand_made_experiment());
+  EXPECT_THROW(registry.add(hand_made_experiment()), std::logic_error);  // one name, one experiment
+
+  const Scenario known = load_scenario(data("validate_params.yaml"));
+  EXPECT_NO_THROW(check_experiment_known(known, registry));
+
+  const Scenario unknown = load_scenario(data("valid_full.yaml"));  // experiment: settle, line 2
+  try {
+    check_experiment_known(unknown, registry);
+    ADD_FAILURE() << "settle is not registered here";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line, 2);
+    EXPECT_EQ(e.field, "experiment");
+    EXPECT_NE(e.reason.find("hand_made"), std::string::npos) << e.reason;
+  }
+}
+
+}  // namespace
+}  // namespace oac::harness

@@ -1,0 +1,811 @@
+#!/usr/bin/env python3
+"""Static HTML report of oacbench results.
+
+    /usr/bin/python3 tools/report.py DIR [--embed] [--no-plots] [--max-images N]
+
+DIR is either one run folder (`oacbench run --out DIR`: DIR/summary.json and
+DIR/trials.jsonl) or a suite folder (`oacbench suite --out DIR`: one such run
+folder per scenario, read one level deep, sorted by name). The page is written
+to DIR/report.html, the plots to DIR/report_files/*.png. The page loads
+nothing from the network: plots and stereo images are relative links, or
+embedded as base64 with --embed (one self-contained file to mail around).
+
+Plots need matplotlib (Debian: python3-matplotlib, installed for
+/usr/bin/python3). When the interpreter running this script lacks it (a pyenv
+`python3` on PATH, say) the script re-runs itself under /usr/bin/python3 if
+that one has it; otherwise it writes the page without plots and says so there.
+
+Exit codes: 0 the page was written; 2 DIR does not exist or holds no results.
+Standard library only, apart from the optional matplotlib.
+"""
+from __future__ import annotations
+
+import argparse
+import base64
+import datetime
+import html
+import importlib.util
+import json
+import math
+import os
+import platform
+import random
+import re
+import subprocess
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+from urllib.parse import quote
+
+EXIT_OK = 0
+EXIT_NO_RESULTS = 2
+
+REPORT_FILE = "report.html"
+PLOT_FOLDER = "report_files"
+SYSTEM_PYTHON = "/usr/bin/python3"
+# Set when we re-run ourselves, so a broken system interpreter cannot loop.
+NO_REEXEC_ENV = "OACBENCH_REPORT_NO_REEXEC"
+
+# Expectation stats whose bounds are in the unit of the per-trial values and so
+# can be drawn on the strip plot; a bound on `std` or `n` is not a level there.
+STATS_DRAWN_ON_PLOT = ("mean", "min", "max")
+MAX_TRIAL_ROWS = 1000
+MAX_PROBLEM_ROWS = 50
+DEFAULT_MAX_IMAGES = 24
+
+
+# ----------------------------------------------------------------------------
+# Reading results
+
+
+@dataclass
+class TrialsFile:
+    records: list[dict] = field(default_factory=list)
+    unreadable_lines: list[int] = field(default_factory=list)  # 1-based, not the tail
+    truncated_tail: bool = False  # the last line did not parse: a killed run
+    present: bool = False
+
+
+@dataclass
+class Run:
+    folder: Path
+    name: str
+    summary: dict
+    summary_problem: str | None  # why summary.json could not be used, if so
+    trials: TrialsFile
+    anchor: str = ""
+
+    @property
+    def has_summary(self) -> bool:
+        return self.summary_problem is None
+
+
+def is_run_folder(folder: Path) -> bool:
+    return (folder / "summary.json").is_file() or (folder / "trials.jsonl").is_file()
+
+
+def find_run_folders(root: Path) -> list[Path]:
+    """The root itself when it is a run folder, else its run sub-folders."""
+    if is_run_folder(root):
+        return [root]
+    children = [c for c in root.iterdir() if c.is_dir() and c.name != PLOT_FOLDER]
+    return sorted((c for c in children if is_run_folder(c)), key=lambda c: c.name)
+
+
+def read_summary(path: Path) -> tuple[dict, str | None]:
+    if not path.is_file():
+        return {}, "no summary.json (run not finished?)"
+    try:
+        data = json.loads(path.read_text(encoding="utf-8", errors="replace"))
+    except (OSError, ValueError) as error:
+        return {}, f"summary.json unreadable: {error}"
+    if not isinstance(data, dict):
+        return {}, "summary.json is not a JSON object"
+    return data, None
+
+
+def read_trials(path: Path) -> TrialsFile:
+    result = TrialsFile()
+    if not path.is_file():
+        return result
+    result.present = True
+    try:
+        text = path.read_text(encoding="utf-8", errors="replace")
+    except OSError:
+        return result
+    numbered = [(i + 1, line) for i, line in enumerate(text.splitlines()) if line.strip()]
+    for position, (line_number, line) in enumerate(numbered):
+        try:
+            record = json.loads(line)
+        except ValueError:
+            record = None
+        if isinstance(record, dict):
+            result.records.append(record)
+        elif position == len(numbered) - 1:
+            result.truncated_tail = True
+        else:
+            result.unreadable_lines.append(line_number)
+    return result
+
+
+def load_run(folder: Path) -> Run:
+    summary, problem = read_summary(folder / "summary.json")
+    trials = read_trials(folder / "trials.jsonl")
+    name = summary.get("scenario") if isinstance(summary.get("scenario"), str) else None
+    return Run(folder=folder, name=name or folder.name, summary=summary,
+               summary_problem=problem, trials=trials)
+
+
+# ----------------------------------------------------------------------------
+# Deriving what the page shows (from summary.json first, trials.jsonl second)
+
+
+def as_number(value) -> float | None:
+    if isinstance(value, bool):
+        return float(value)
+    if isinstance(value, (int, float)) and math.isfinite(value):
+        return float(value)
+    return None
+
+
+def trial_status(record: dict) -> str:
+    status = record.get("status")
+    return status if isinstance(status, str) and status else "unknown"
+
+
+def status_counts(run: Run) -> dict[str, int]:
+    counts: dict[str, int] = {}
+    for record in run.trials.records:
+        counts[trial_status(record)] = counts.get(trial_status(record), 0) + 1
+    return counts
+
+
+def trial_counts(run: Run) -> tuple[int | None, int, int, int]:
+    """(planned, ok, sim_error, other) - the summary wins over the trial lines."""
+    counts = status_counts(run)
+    planned = run.summary.get("trials")
+    planned = int(planned) if as_number(planned) is not None else None
+    ok = run.summary.get("trials_ok")
+    ok = int(ok) if as_number(ok) is not None else counts.get("ok", 0)
+    sim_error = run.summary.get("trials_sim_error")
+    sim_error = int(sim_error) if as_number(sim_error) is not None else counts.get("sim_error", 0)
+    other = sum(n for status, n in counts.items() if status not in ("ok", "sim_error"))
+    return planned, ok, sim_error, other
+
+
+def per_trial_values(run: Run, metric: str) -> list[tuple[float, str]]:
+    values = []
+    for record in run.trials.records:
+        metrics = record.get("metrics")
+        if isinstance(metrics, dict):
+            value = as_number(metrics.get(metric))
+            if value is not None:
+                values.append((value, trial_status(record)))
+    return values
+
+
+def metric_names(run: Run) -> list[str]:
+    """Summary order first, then any metric only the trial lines carry."""
+    names: list[str] = []
+    summary_metrics = run.summary.get("metrics")
+    if isinstance(summary_metrics, dict):
+        names.extend(str(name) for name in summary_metrics)
+    for record in run.trials.records:
+        metrics = record.get("metrics")
+        if isinstance(metrics, dict):
+            names.extend(str(name) for name in metrics if str(name) not in names)
+    seen: set[str] = set()
+    return [n for n in names if not (n in seen or seen.add(n))]
+
+
+def stats_of(values: list[float]) -> dict:
+    if not values:
+        return {"n": 0}
+    mean = sum(values) / len(values)
+    variance = sum((v - mean) ** 2 for v in values) / len(values)
+    return {"mean": mean, "std": math.sqrt(variance), "min": min(values),
+            "max": max(values), "n": len(values)}
+
+
+def metric_stats(run: Run, metric: str) -> tuple[dict, bool]:
+    """(stats, derived): derived is True when summary.json had none for it."""
+    summary_metrics = run.summary.get("metrics")
+    if isinstance(summary_metrics, dict) and isinstance(summary_metrics.get(metric), dict):
+        return summary_metrics[metric], False
+    if isinstance(summary_metrics, dict) and as_number(summary_metrics.get(metric)) is not None:
+        return {"mean": summary_metrics[metric]}, False
+    return stats_of([v for v, _ in per_trial_values(run, metric)]), True
+
+
+def expectations(run: Run) -> list[dict]:
+    raw = run.summary.get("expect")
+    return [e for e in raw if isinstance(e, dict)] if isinstance(raw, list) else []
+
+
+def expectation_passes(expectation: dict) -> bool:
+    if isinstance(expectation.get("pass"), bool):
+        return expectation["pass"]
+    value = as_number(expectation.get("value"))
+    if value is None:
+        return False
+    low, high = as_number(expectation.get("min")), as_number(expectation.get("max"))
+    return (low is None or value >= low) and (high is None or value <= high)
+
+
+def run_verdict(run: Run) -> str:
+    """pass | fail | none (no expectations) | incomplete (no summary)."""
+    if not run.has_summary:
+        return "incomplete"
+    if isinstance(run.summary.get("all_expectations_pass"), bool):
+        if not expectations(run) and run.summary["all_expectations_pass"]:
+            return "none"
+        return "pass" if run.summary["all_expectations_pass"] else "fail"
+    checks = expectations(run)
+    if not checks:
+        return "none"
+    return "pass" if all(expectation_passes(e) for e in checks) else "fail"
+
+
+def listed_images(run: Run) -> list[str]:
+    """Images named by summary.json, else whatever sits in images/."""
+    raw = run.summary.get("images")
+    if isinstance(raw, list):
+        return [str(p) for p in raw if isinstance(p, str)]
+    image_folder = run.folder / "images"
+    if image_folder.is_dir():
+        return sorted(str(p.relative_to(run.folder)).replace(os.sep, "/")
+                      for p in image_folder.iterdir()
+                      if p.suffix.lower() in (".png", ".jpg", ".jpeg"))
+    return []
+
+
+# ----------------------------------------------------------------------------
+# Formatting
+
+
+def esc(value) -> str:
+    return html.escape(str(value), quote=True)
+
+
+def fmt_number(value, digits: int = 4) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if value is None:
+        return "—"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        if math.isnan(value):
+            return "NaN"
+        if math.isinf(value):
+            return "∞" if value > 0 else "−∞"
+        if value.is_integer() and abs(value) < 1e15:
+            return str(int(value))
+        return f"{value:.{digits}g}"
+    return str(value)
+
+
+def fmt_value(value) -> str:
+    """A parameter value: scalars plainly, structures as compact JSON."""
+    if isinstance(value, (bool, int, float)) or value is None:
+        return fmt_number(value, digits=6)
+    if isinstance(value, str):
+        return value
+    return json.dumps(value, separators=(", ", ": "), ensure_ascii=False)
+
+
+def fmt_bound(expectation: dict) -> str:
+    low, high = expectation.get("min"), expectation.get("max")
+    if low is not None and high is not None:
+        return f"[{fmt_number(low)}, {fmt_number(high)}]"
+    if low is not None:
+        return f"≥ {fmt_number(low)}"
+    if high is not None:
+        return f"≤ {fmt_number(high)}"
+    return "—"
+
+
+def slug(text: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_-]+", "-", text).strip("-") or "x"
+
+
+def relative_url(target: Path, page_folder: Path) -> str:
+    relative = os.path.relpath(target, page_folder).replace(os.sep, "/")
+    return quote(relative, safe="/")
+
+
+def data_url(path: Path) -> str:
+    mime = "image/jpeg" if path.suffix.lower() in (".jpg", ".jpeg") else "image/png"
+    return f"data:{mime};base64," + base64.b64encode(path.read_bytes()).decode("ascii")
+
+
+def table(headers: list[str], rows: list[str], css: str = "") -> str:
+    head = "".join(f"<th>{esc(h)}</th>" for h in headers)
+    cls = f' class="{css}"' if css else ""
+    return f"<table{cls}><thead><tr>{head}</tr></thead><tbody>\n" + "\n".join(rows) + "\n</tbody></table>"
+
+
+VERDICT_LABEL = {"pass": "PASS", "fail": "FAIL", "none": "no expectations", "incomplete": "incomplete"}
+
+
+def verdict_cell(verdict: str) -> str:
+    return f'<td class="{verdict}">{esc(VERDICT_LABEL[verdict])}</td>'
+
+
+# ----------------------------------------------------------------------------
+# Plots
+
+
+def import_pyplot():
+    """(pyplot, None) or (None, why not)."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as pyplot
+    except Exception as error:  # ImportError, or a broken install
+        return None, f"{type(error).__name__}: {error}"
+    return pyplot, None
+
+
+def plot_metric(pyplot, run: Run, metric: str, out_file: Path) -> bool:
+    """A strip plot (box behind it from 5 trials) with the drawable bounds."""
+    values = per_trial_values(run, metric)
+    if not values:
+        return False
+    jitter = random.Random(f"{run.name}/{metric}")  # same page for the same results
+    figure, axes = pyplot.subplots(figsize=(4.2, 3.4), dpi=100)
+    try:
+        numbers = [v for v, _ in values]
+        if len(numbers) >= 5:
+            axes.boxplot(numbers, positions=[1], widths=0.5, showfliers=False,
+                         patch_artist=True,
+                         boxprops={"facecolor": "#e8eef7", "edgecolor": "#8a9bb5"},
+                         medianprops={"color": "#4a6a9a"},
+                         whiskerprops={"color": "#8a9bb5"}, capprops={"color": "#8a9bb5"})
+        ok = [(1 + jitter.uniform(-0.15, 0.15), v) for v, s in values if s == "ok"]
+        bad = [(1 + jitter.uniform(-0.15, 0.15), v) for v, s in values if s != "ok"]
+        if ok:
+            axes.scatter(*zip(*ok), s=16, color="#1f77b4", alpha=0.75, zorder=3, label="trial (ok)")
+        if bad:
+            axes.scatter(*zip(*bad), s=22, color="#d62728", marker="x", zorder=3,
+                         label="trial (not ok)")
+        mean = sum(numbers) / len(numbers)
+        axes.scatter([1.32], [mean], s=40, color="black", marker="D", zorder=4, label="mean")
+        levels = list(numbers)
+        for expectation in expectations(run):
+            if expectation.get("metric") != metric:
+                continue
+            stat = str(expectation.get("stat", "mean"))
+            if stat not in STATS_DRAWN_ON_PLOT:
+                continue
+            for key, colour, sign in (("min", "#2ca02c", "≥"), ("max", "#ff7f0e", "≤")):
+                bound = as_number(expectation.get(key))
+                if bound is None:
+                    continue
+                levels.append(bound)
+                axes.axhline(bound, color=colour, linestyle="--", linewidth=1.2,
+                             label=f"{stat} {sign} {fmt_number(bound)}")
+        low, high = min(levels), max(levels)
+        margin = (high - low) * 0.08 or max(abs(high) * 0.08, 0.05)
+        axes.set_ylim(low - margin, high + margin)
+        axes.set_xlim(0.5, 1.5)
+        axes.set_xticks([])
+        axes.set_xlabel(f"{len(numbers)} trials")
+        axes.set_title(metric, fontsize=10)
+        axes.grid(axis="y", alpha=0.3)
+        # Below the axes, so it never hides a trial.
+        axes.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=3,
+                    frameon=False)
+        figure.savefig(out_file, format="png", bbox_inches="tight")
+    finally:
+        pyplot.close(figure)
+    return True
+
+
+def make_plots(pyplot, runs: list[Run], plot_folder: Path) -> tuple[dict, list[str]]:
+    """{(run index, metric): png path}, and the plots that failed."""
+    plot_folder.mkdir(parents=True, exist_ok=True)
+    for stale in plot_folder.glob("*.png"):
+        stale.unlink()
+    plots, failures = {}, []
+    for index, run in enumerate(runs):
+        for metric in metric_names(run):
+            out_file = plot_folder / f"{index:03d}_{slug(run.name)}__{slug(metric)}.png"
+            try:
+                if plot_metric(pyplot, run, metric, out_file):
+                    plots[(index, metric)] = out_file
+            except Exception as error:  # one bad plot must not cost the page
+                failures.append(f"{run.name} / {metric}: {type(error).__name__}: {error}")
+    return plots, failures
+
+
+# ----------------------------------------------------------------------------
+# The page
+
+STYLE = """
+body { font-family: -apple-system, "Segoe UI", Roboto, "DejaVu Sans", Arial, sans-serif;
+       margin: 1.5em auto; max-width: 1200px; padding: 0 1em; color: #222; }
+h1 { margin-bottom: 0.2em; }
+h2 { border-bottom: 2px solid #ccc; padding-bottom: 0.2em; margin-top: 2em; }
+h3 { margin-bottom: 0.4em; }
+table { border-collapse: collapse; margin: 0.5em 0 1em 0; font-size: 0.92em; }
+th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: left; vertical-align: top; }
+th { background: #f3f3f3; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; }
+.pass { background: #d4edda; color: #155724; font-weight: bold; }
+.fail { background: #f8d7da; color: #721c24; font-weight: bold; }
+.none, .na { background: #eee; color: #555; }
+.incomplete, .warn { background: #fff3cd; color: #856404; }
+.notice { border-left: 4px solid #e0a800; background: #fff8e1; padding: 0.4em 0.8em; margin: 0.6em 0; }
+.meta td:first-child { font-weight: bold; background: #fafafa; }
+.badge { font-size: 0.6em; padding: 0.15em 0.5em; border-radius: 0.3em; vertical-align: middle; }
+.plots, .images { display: flex; flex-wrap: wrap; gap: 0.6em; }
+.plots img { border: 1px solid #ddd; }
+.images figure { margin: 0; text-align: center; font-size: 0.8em; }
+.images img { width: 240px; height: auto; border: 1px solid #ccc; }
+.desc { color: #444; font-style: italic; }
+details { margin: 0.8em 0; }
+footer { margin-top: 3em; color: #777; font-size: 0.85em; }
+"""
+
+
+def header_html(root: Path, runs: list[Run], generated: datetime.datetime) -> str:
+    def distinct(key: str) -> str:
+        found = []
+        for run in runs:
+            versions = run.summary.get("versions")
+            value = versions.get(key) if isinstance(versions, dict) else None
+            if value is not None and str(value) not in found:
+                found.append(str(value))
+        return ", ".join(found) if found else "unknown"
+
+    uname = platform.uname()
+    machine = f"{uname.system} {uname.release} {uname.machine}, host {uname.node}, {os.cpu_count() or '?'} cores"
+    rows = [
+        ("Generated", generated.strftime("%Y-%m-%d %H:%M:%S %Z").strip()),
+        ("Machine (where the report was made)", machine),
+        ("oacbench", distinct("oacbench")),
+        ("MuJoCo", distinct("mujoco")),
+        ("Results folder", str(root)),
+        ("Python", f"{platform.python_version()} ({sys.executable})"),
+    ]
+    body = "\n".join(f"<tr><td>{esc(k)}</td><td>{esc(v)}</td></tr>" for k, v in rows)
+    return f'<table class="meta">{body}</table>'
+
+
+def overview_html(runs: list[Run]) -> str:
+    rows = []
+    for run in runs:
+        planned, ok, sim_error, other = trial_counts(run)
+        checks = expectations(run)
+        passed = sum(1 for e in checks if expectation_passes(e))
+        trials_class = "warn" if sim_error or other else ""
+        trials_text = f"{ok} ok / {sim_error} sim_error"
+        if other:
+            trials_text += f" / {other} other"
+        if planned is not None:
+            trials_text += f" (of {planned})"
+        timing = run.summary.get("timing") if isinstance(run.summary.get("timing"), dict) else {}
+        rows.append(
+            "<tr>"
+            f'<td><a href="#{esc(run.anchor)}">{esc(run.name)}</a></td>'
+            f"<td>{esc(run.summary.get('experiment', '—'))}</td>"
+            f'<td class="{trials_class}">{esc(trials_text)}</td>'
+            f'<td class="num">{passed} / {len(checks)}</td>'
+            f"{verdict_cell(run_verdict(run))}"
+            f'<td class="num">{esc(fmt_number(as_number(timing.get("wall_seconds")), 3))}</td>'
+            "</tr>")
+    verdicts = [run_verdict(run) for run in runs]
+    summary = (f"<p>{len(runs)} scenario(s): {verdicts.count('pass')} pass, "
+               f"{verdicts.count('fail')} fail, {verdicts.count('none')} without expectations, "
+               f"{verdicts.count('incomplete')} incomplete.</p>")
+    return summary + table(["Scenario", "Experiment", "Trials", "Expectations met", "Result",
+                            "Wall s"], rows, "overview")
+
+
+def run_meta_html(run: Run) -> str:
+    planned, ok, sim_error, other = trial_counts(run)
+    timing = run.summary.get("timing") if isinstance(run.summary.get("timing"), dict) else {}
+    rows = [
+        ("Experiment", run.summary.get("experiment", "—")),
+        ("Scenario file", run.summary.get("scenario_file", "—")),
+        ("Seed", fmt_value(run.summary.get("seed"))),
+        ("Trials planned", fmt_value(planned)),
+        ("Trials ok / sim_error / other", f"{ok} / {sim_error} / {other}"),
+        ("Trial lines read", str(len(run.trials.records))),
+        ("Wall seconds", fmt_number(as_number(timing.get("wall_seconds")), 4)),
+        ("Simulated seconds", fmt_number(as_number(timing.get("sim_seconds")), 4)),
+        ("Real-time factor", fmt_number(as_number(timing.get("realtime_factor")), 4)),
+        ("Folder", str(run.folder)),
+    ]
+    body = "\n".join(f"<tr><td>{esc(k)}</td><td>{esc(v)}</td></tr>" for k, v in rows)
+    return f'<table class="meta">{body}</table>'
+
+
+def run_notices_html(run: Run) -> str:
+    notices = []
+    if run.summary_problem and run.trials.records:
+        notices.append(f"{run.summary_problem}; metrics below are computed from trials.jsonl.")
+    elif run.summary_problem:
+        notices.append(f"{run.summary_problem}; no trial lines either, nothing to show.")
+    if not run.trials.present:
+        notices.append("No trials.jsonl: no per-trial values, so no plots.")
+    if run.trials.truncated_tail:
+        notices.append("The last line of trials.jsonl is incomplete (killed run?) and was skipped.")
+    if run.trials.unreadable_lines:
+        lines = ", ".join(str(n) for n in run.trials.unreadable_lines[:20])
+        notices.append(f"Unreadable lines in trials.jsonl skipped: {lines}"
+                       + (" …" if len(run.trials.unreadable_lines) > 20 else "") + ".")
+    return "".join(f'<p class="notice">{esc(n)}</p>' for n in notices)
+
+
+def params_html(run: Run) -> str:
+    params = run.summary.get("params")
+    if not isinstance(params, dict) or not params:
+        return "<p>No parameters recorded.</p>"
+    rows = [f"<tr><td>{esc(name)}</td><td>{esc(fmt_value(value))}</td></tr>"
+            for name, value in sorted(params.items())]
+    return table(["Parameter", "Value"], rows, "params")
+
+
+def metrics_html(run: Run) -> str:
+    names = metric_names(run)
+    if not names:
+        return "<p>No metrics recorded.</p>"
+    rows, any_derived = [], False
+    for name in names:
+        stats, derived = metric_stats(run, name)
+        any_derived |= derived
+        mean, std = as_number(stats.get("mean")), as_number(stats.get("std"))
+        mean_text = fmt_number(mean) + (f" ± {fmt_number(std)}" if std is not None else "")
+        mark = " *" if derived else ""
+        rows.append(
+            f"<tr><td>{esc(name)}{mark}</td><td class=\"num\">{esc(mean_text)}</td>"
+            f"<td class=\"num\">{esc(fmt_number(as_number(stats.get('min'))))}</td>"
+            f"<td class=\"num\">{esc(fmt_number(as_number(stats.get('max'))))}</td>"
+            f"<td class=\"num\">{esc(fmt_number(stats.get('n')))}</td></tr>")
+    note = "<p>* computed here from trials.jsonl (not in summary.json).</p>" if any_derived else ""
+    return table(["Metric", "mean ± std", "min", "max", "n"], rows, "metrics") + note
+
+
+def expectations_html(run: Run) -> str:
+    checks = expectations(run)
+    if not checks:
+        return "<p>No expectations.</p>"
+    rows = []
+    for expectation in checks:
+        metric, stat = str(expectation.get("metric", "?")), str(expectation.get("stat", "mean"))
+        passes = expectation_passes(expectation)
+        verdict = "pass" if passes else "fail"
+        row_id = f"expect-{run.anchor}-{slug(metric)}-{slug(stat)}"
+        rows.append(
+            f'<tr id="{esc(row_id)}" class="expectation" data-pass="{str(passes).lower()}">'
+            f"<td>{esc(metric)}</td><td>{esc(stat)}</td><td>{esc(fmt_bound(expectation))}</td>"
+            f'<td class="num">{esc(fmt_number(expectation.get("value")))}</td>'
+            f"{verdict_cell(verdict)}</tr>")
+    return table(["Metric", "Stat", "Bound", "Value", "Result"], rows, "expectations")
+
+
+def plots_html(run: Run, index: int, plots: dict, page_folder: Path, embed: bool,
+               plot_note: str | None) -> str:
+    if plot_note:
+        return f'<p class="notice">{esc(plot_note)}</p>'
+    figures = []
+    for metric in metric_names(run):
+        path = plots.get((index, metric))
+        if path is None:
+            continue
+        src = data_url(path) if embed else relative_url(path, page_folder)
+        figures.append(f'<img class="plot" src="{esc(src)}" alt="{esc(metric)} per trial">')
+    if not figures:
+        return "<p>No per-trial values to plot.</p>"
+    skipped = [e for e in expectations(run) if str(e.get("stat", "mean")) not in STATS_DRAWN_ON_PLOT]
+    note = ""
+    if skipped:
+        names = ", ".join(f"{e.get('metric')} ({e.get('stat')})" for e in skipped)
+        note = f"<p>Bounds on std or n are not drawn (not in the unit of one trial): {esc(names)}.</p>"
+    return '<div class="plots">' + "\n".join(figures) + "</div>" + note
+
+
+def images_html(run: Run, page_folder: Path, embed: bool, max_images: int) -> str:
+    images = listed_images(run)
+    if not images:
+        return ""
+    figures, missing = [], []
+    for relative in images[:max_images]:
+        path = run.folder / relative
+        if not path.is_file():
+            missing.append(relative)
+            continue
+        if embed:
+            src = href = data_url(path)
+        else:
+            src = href = relative_url(path, page_folder)
+        figures.append(f'<figure><a href="{esc(href)}"><img src="{esc(src)}" alt="{esc(relative)}" '
+                       f'loading="lazy"></a><figcaption>{esc(relative)}</figcaption></figure>')
+    parts = ["<h3>Stereo images</h3>"]
+    if figures:
+        parts.append('<div class="images">' + "\n".join(figures) + "</div>")
+    if len(images) > max_images:
+        parts.append(f"<p>Showing {max_images} of {len(images)} images (see --max-images).</p>")
+    if missing:
+        parts.append(f'<p class="notice">Listed but missing: {esc(", ".join(missing))}</p>')
+    return "\n".join(parts)
+
+
+def problem_trials_html(run: Run) -> str:
+    problems = [r for r in run.trials.records if trial_status(r) != "ok"]
+    if not problems:
+        return ""
+    rows = [f"<tr><td class=\"num\">{esc(fmt_value(r.get('trial')))}</td>"
+            f"<td class=\"num\">{esc(fmt_value(r.get('seed')))}</td>"
+            f'<td class="fail">{esc(trial_status(r))}</td><td>{esc(r.get("message", ""))}</td></tr>'
+            for r in problems[:MAX_PROBLEM_ROWS]]
+    more = (f"<p>… and {len(problems) - MAX_PROBLEM_ROWS} more.</p>"
+            if len(problems) > MAX_PROBLEM_ROWS else "")
+    return ("<h3>Trials not ok</h3>" + table(["Trial", "Seed", "Status", "Message"], rows) + more)
+
+
+def all_trials_html(run: Run) -> str:
+    records = run.trials.records
+    if not records:
+        return ""
+    names = metric_names(run)
+    rows = []
+    for record in records[:MAX_TRIAL_ROWS]:
+        metrics = record.get("metrics") if isinstance(record.get("metrics"), dict) else {}
+        status = trial_status(record)
+        cells = "".join(f'<td class="num">{esc(fmt_number(metrics.get(n)))}</td>' for n in names)
+        rows.append(f"<tr><td class=\"num\">{esc(fmt_value(record.get('trial')))}</td>"
+                    f"<td class=\"num\">{esc(fmt_value(record.get('seed')))}</td>"
+                    f'<td class="{"" if status == "ok" else "fail"}">{esc(status)}</td>{cells}'
+                    f'<td class="num">{esc(fmt_number(as_number(record.get("wall_seconds")), 3))}</td></tr>')
+    more = (f"<p>Showing the first {MAX_TRIAL_ROWS} of {len(records)} trials.</p>"
+            if len(records) > MAX_TRIAL_ROWS else "")
+    return (f"<details><summary>All {len(records)} trials</summary>"
+            + table(["Trial", "Seed", "Status", *names, "Wall s"], rows, "trials") + more
+            + "</details>")
+
+
+def run_section_html(run: Run, index: int, plots: dict, page_folder: Path, embed: bool,
+                     plot_note: str | None, max_images: int) -> str:
+    verdict = run_verdict(run)
+    description = run.summary.get("description")
+    parts = [
+        f'<section id="{esc(run.anchor)}">',
+        f'<h2>{esc(run.name)} <span class="badge {verdict}">{esc(VERDICT_LABEL[verdict])}</span></h2>',
+        f'<p class="desc">{esc(description)}</p>' if description else "",
+        run_notices_html(run),
+        run_meta_html(run),
+        "<h3>Parameters</h3>", params_html(run),
+        "<h3>Metrics</h3>", metrics_html(run),
+        "<h3>Expectations</h3>", expectations_html(run),
+        "<h3>Per-trial values</h3>", plots_html(run, index, plots, page_folder, embed, plot_note),
+        problem_trials_html(run),
+        images_html(run, page_folder, embed, max_images),
+        all_trials_html(run),
+        "</section>",
+    ]
+    return "\n".join(p for p in parts if p)
+
+
+def page_html(root: Path, runs: list[Run], plots: dict, embed: bool, plot_note: str | None,
+              plot_failures: list[str], max_images: int) -> str:
+    generated = datetime.datetime.now().astimezone()
+    failures = ""
+    if plot_failures:
+        items = "".join(f"<li>{esc(f)}</li>" for f in plot_failures)
+        failures = f'<div class="notice">Some plots could not be drawn:<ul>{items}</ul></div>'
+    global_note = f'<p class="notice">{esc(plot_note)}</p>' if plot_note else ""
+    sections = "\n".join(run_section_html(run, i, plots, root, embed, plot_note, max_images)
+                         for i, run in enumerate(runs))
+    return f"""<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>oacbench report: {esc(root.name)}</title>
+<style>{STYLE}</style>
+</head>
+<body>
+<h1>oacbench report</h1>
+{header_html(root, runs, generated)}
+{global_note}{failures}
+<h2>Overview</h2>
+{overview_html(runs)}
+{sections}
+<footer>Made by tools/report.py from summary.json and trials.jsonl. Plots show one point per
+trial; dashed lines are the expectation bounds on the mean, min or max over trials.</footer>
+</body>
+</html>
+"""
+
+
+# ----------------------------------------------------------------------------
+# Entry
+
+
+def system_python_has_matplotlib() -> bool:
+    try:
+        return subprocess.run([SYSTEM_PYTHON, "-c", "import matplotlib"], capture_output=True,
+                              timeout=60).returncode == 0
+    except (OSError, subprocess.SubprocessError):
+        return False
+
+
+def rerun_under_system_python_if_it_can_plot(argv: list[str]) -> None:
+    """A pyenv/venv python3 often lacks Debian's python3-matplotlib; the system one has it."""
+    if "--no-plots" in argv or os.environ.get(NO_REEXEC_ENV):
+        return
+    if importlib.util.find_spec("matplotlib") is not None:
+        return  # a broken one is caught at plot time and the page says so
+    if not os.path.isfile(SYSTEM_PYTHON) or os.path.realpath(sys.executable) == os.path.realpath(SYSTEM_PYTHON):
+        return
+    if not system_python_has_matplotlib():
+        return
+    os.environ[NO_REEXEC_ENV] = "1"
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os.execv(SYSTEM_PYTHON, [SYSTEM_PYTHON, os.path.abspath(__file__), *argv])
+
+
+def parse_args(argv: list[str]) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(
+        prog="report.py", description="Write DIR/report.html from oacbench results in DIR.")
+    parser.add_argument("dir", type=Path, help="a run folder, or a suite folder of run folders")
+    parser.add_argument("--embed", action="store_true",
+                        help="embed plots and images as base64 (one self-contained file)")
+    parser.add_argument("--no-plots", action="store_true", help="do not draw plots")
+    parser.add_argument("--max-images", type=int, default=DEFAULT_MAX_IMAGES,
+                        help=f"stereo images shown per scenario (default {DEFAULT_MAX_IMAGES})")
+    return parser.parse_args(argv)
+
+
+def main(argv: list[str]) -> int:
+    rerun_under_system_python_if_it_can_plot(argv)
+    args = parse_args(argv)
+    root = args.dir.resolve()
+    if not root.is_dir():
+        print(f"report: no such folder: {args.dir}", file=sys.stderr)
+        return EXIT_NO_RESULTS
+    runs = [load_run(folder) for folder in find_run_folders(root)]
+    # Broken runs stay on the page (with the reason) as long as one run is usable.
+    if not any(run.has_summary or run.trials.records for run in runs):
+        print(f"report: no results in {args.dir}: expected a readable summary.json or "
+              "trials.jsonl there or in its sub-folders", file=sys.stderr)
+        for run in runs:
+            print(f"report:   {run.folder}: {run.summary_problem}", file=sys.stderr)
+        return EXIT_NO_RESULTS
+    used_anchors: set[str] = set()
+    for run in runs:
+        anchor, n = "s-" + slug(run.name), 2
+        while anchor in used_anchors:
+            anchor, n = f"s-{slug(run.name)}-{n}", n + 1
+        used_anchors.add(anchor)
+        run.anchor = anchor
+
+    plots, plot_failures, plot_note = {}, [], None
+    if args.no_plots:
+        plot_note = "Plots were turned off (--no-plots)."
+    else:
+        pyplot, why = import_pyplot()
+        if pyplot is None:
+            plot_note = (f"No plots: matplotlib could not be imported by {sys.executable} ({why}). "
+                         f"Install python3-matplotlib and run the report with {SYSTEM_PYTHON}.")
+            print(f"report: warning: {plot_note}", file=sys.stderr)
+        else:
+            plots, plot_failures = make_plots(pyplot, runs, root / PLOT_FOLDER)
+            for failure in plot_failures:
+                print(f"report: warning: plot failed: {failure}", file=sys.stderr)
+
+    page = page_html(root, runs, plots, args.embed, plot_note, plot_failures, max(args.max_images, 0))
+    out_file = root / REPORT_FILE
+    partial = out_file.with_suffix(".html.part")
+    partial.write_text(page, encoding="utf-8")
+    partial.replace(out_file)  # a reader never sees half a page
+    print(f"report: wrote {out_file} ({len(runs)} scenario(s), {len(plots)} plot(s))")
+    return EXIT_OK
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
