@@ -9,3 +9,10 @@ foreach(src ${OAC_TEST_SOURCES})
                                              OACBENCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
+
+# Every shipped scenario passes the schema, and the quick suite meets every
+# shipped expectation (the suite exits 1 when one fails).
+file(GLOB_RECURSE OAC_SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
+add_test(NAME shipped_scenarios_validate COMMAND oacbench validate ${OAC_SHIPPED_SCENARIOS})
+add_test(NAME suite_quick COMMAND oacbench suite --quick --out ${CMAKE_BINARY_DIR}/suite-quick)
+set_tests_properties(suite_quick PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)

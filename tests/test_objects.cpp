@@ -304,6 +304,8 @@ TEST(Objects, VesselsAreOpenWithABrimAtTheirHeight) {
 
 // A PG70-like pinch: two fingers of class pg70_finger (friction 1.0), each
 // pressed with 200 N, then lifted 5 cm. Returns how far the object rose.
+// Under these options the Coulomb limit is reproduced: 38 kg is lifted, 45 kg
+// is not (2 x 1.0 x 200 N = 400 N = 40.8 kg).
 double pinch_and_lift(const ObjectType& type, const ObjectInstance& inst) {
   const double half_width = inst.size.at("width") / 2;
   const double finger_z = 0.032;  // finger centre: 2 mm clear of the floor
@@ -328,7 +330,10 @@ double pinch_and_lift(const ObjectType& type, const ObjectInstance& inst) {
       "<mujoco model=\"pinch\">\n"
       "  <include file=\"" + kAssets + "\"/>\n"
       "  <include file=\"" + kDefaults + "\"/>\n"
-      "  <option timestep=\"0.001\"/>\n"
+      // Elliptic cones with impratio 10 make friction nearly Coulomb (MuJoCo's
+      // default soft friction lets even 20 kg creep out of this grip), so this is
+      // the grip-friendliest setting the workcell could use.
+      "  <option timestep=\"0.001\" cone=\"elliptic\" impratio=\"10\"/>\n"
       "  <size njmax=\"1000\" nconmax=\"250\"/>\n"
       "  <worldbody>\n"
       "    <geom name=\"floor\" type=\"plane\" size=\"2 2 0.1\" condim=\"3\" friction=\"1.0 0.005 0.0001\"/>\n" +

@@ -52,6 +52,7 @@ STATS_DRAWN_ON_PLOT = ("mean", "min", "max")
 MAX_TRIAL_ROWS = 1000
 MAX_PROBLEM_ROWS = 50
 DEFAULT_MAX_IMAGES = 24
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg")
 
 
 # ----------------------------------------------------------------------------
@@ -250,12 +251,13 @@ def listed_images(run: Run) -> list[str]:
     """Images named by summary.json, else whatever sits in images/."""
     raw = run.summary.get("images")
     if isinstance(raw, list):
-        return [str(p) for p in raw if isinstance(p, str)]
+        # Trials list shared files (the calibration) again and again: once is enough.
+        return list(dict.fromkeys(p for p in raw if isinstance(p, str)))
     image_folder = run.folder / "images"
     if image_folder.is_dir():
         return sorted(str(p.relative_to(run.folder)).replace(os.sep, "/")
                       for p in image_folder.iterdir()
-                      if p.suffix.lower() in (".png", ".jpg", ".jpeg"))
+                      if p.name.lower().endswith(IMAGE_SUFFIXES))
     return []
 
 
@@ -607,9 +609,15 @@ def plots_html(run: Run, index: int, plots: dict, page_folder: Path, embed: bool
     return '<div class="plots">' + "\n".join(figures) + "</div>" + note
 
 
+def is_picture(relative: str) -> bool:
+    return relative.lower().endswith(IMAGE_SUFFIXES)
+
+
 def images_html(run: Run, page_folder: Path, embed: bool, max_images: int) -> str:
-    images = listed_images(run)
-    if not images:
+    listed = listed_images(run)
+    images = [p for p in listed if is_picture(p)]
+    other_files = [p for p in listed if not is_picture(p)]
+    if not listed:
         return ""
     figures, missing = [], []
     for relative in images[:max_images]:
@@ -630,6 +638,16 @@ def images_html(run: Run, page_folder: Path, embed: bool, max_images: int) -> st
         parts.append(f"<p>Showing {max_images} of {len(images)} images (see --max-images).</p>")
     if missing:
         parts.append(f'<p class="notice">Listed but missing: {esc(", ".join(missing))}</p>')
+    links = []
+    for relative in other_files:
+        path = run.folder / relative
+        if path.is_file():
+            href = relative_url(path, page_folder)  # not embedded: not an image
+            links.append(f'<a href="{esc(href)}">{esc(relative)}</a>')
+        else:
+            links.append(f"{esc(relative)} (missing)")
+    if links:
+        parts.append("<p>Other files: " + ", ".join(links) + "</p>")
     return "\n".join(parts)
 
 

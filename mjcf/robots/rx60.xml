@@ -17,14 +17,14 @@
         <geom name="rx60_link2_hub" class="rx60_wrist" size="0.075 0.045" pos="0 0 0.01" mass="2"/>
         <geom name="rx60_link2_arm" class="rx60_link" fromto="0.03 0 0.02 0.26 0 0.02" size="0.06" mass="8"/>
         <body name="rx60_link3" pos="0.29 0 0" quat="0.7071067811865476 0 0 -0.7071067811865476">
-          <joint name="rx60_j3" class="rx60_link" range="-2.3474678435403 2.3474678435403"/>
+          <joint name="rx60_j3" class="rx60_link" range="-2.3474678439323733 2.3474678439323733"/>
           <geom name="rx60_link3_hub" class="rx60_wrist" size="0.065 0.04" pos="0 0 0.02" mass="2.5"/>
           <geom name="rx60_link3_forearm" class="rx60_link" fromto="0 0.06 0.0 0 0.2 0.0" size="0.05" mass="3.5"/>
           <body name="rx60_link4" pos="0 0.31 0" quat="0.7071067811865476 -0.7071067811865476 0 0">
             <joint name="rx60_j4" class="rx60_wrist" range="-4.71238898038469 4.71238898038469"/>
             <geom name="rx60_link4_sleeve" class="rx60_link" fromto="0 0 -0.1 0 0 -0.05" size="0.045" mass="2"/>
             <body name="rx60_link5" pos="0 0 0" quat="0.7071067811865476 0.7071067811865476 0 0">
-              <joint name="rx60_j5" class="rx60_wrist" range="-1.9111355309337907 2.1031217879714037"/>
+              <joint name="rx60_j5" class="rx60_wrist" range="-1.911135530933791 2.1031217486531673"/>
               <geom name="rx60_link5_hub" class="rx60_wrist" size="0.042 0.045" mass="1.5"/>
               <body name="rx60_link6" pos="0 0 0" quat="0 0 0.7071067811865476 0.7071067811865476">
                 <joint name="rx60_j6" class="rx60_wrist" range="-4.71238898038469 4.71238898038469"/>

@@ -18,7 +18,7 @@
       <geom type="box" material="pg70_grey" contype="1" conaffinity="1" condim="3" group="1"/>
     </default>
     <default class="pg70_finger">
-      <geom type="box" material="finger_dark" contype="1" conaffinity="1" condim="4" friction="1.0 0.02 0.001" solref="0.004 1" solimp="0.95 0.99 0.001" group="1"/>
+      <geom type="box" material="finger_dark" contype="1" conaffinity="1" condim="4" friction="0.4 0.02 0.001" solref="0.004 1" solimp="0.95 0.99 0.001" group="1"/>
       <joint type="slide" axis="1 0 0" limited="true" range="0 0.034" damping="20" armature="0.1"/>
     </default>
     <default class="object">

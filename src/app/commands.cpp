@@ -77,7 +77,6 @@ int run_report(const fs::path& dir) {
     std::fprintf(stderr, "report failed (%s)\n", cmd.c_str());
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : 2;
   }
-  std::printf("report: %s\n", (dir / "report.html").c_str());
   return 0;
 }
 

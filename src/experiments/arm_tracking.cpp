@@ -3,6 +3,7 @@
 // commanded trajectory is measured (the real arm: +-0.02 mm repeatability;
 // issue 2 asks for 1 mm at nominal speed with 1 kg).
 #include <cmath>
+#include <stdexcept>
 
 #include "experiments/experiments.hpp"
 #include "experiments/session.hpp"
@@ -18,15 +19,49 @@ using robot::deg;
 constexpr robot::Joints kWaypointMin = {deg(-80), deg(-45), deg(60), deg(-90), deg(30), deg(-120)};
 constexpr robot::Joints kWaypointMax = {deg(80), deg(15), deg(125), deg(90), deg(110), deg(120)};
 
+// True when the robot touches anything (itself, the floor, the cell) at q.
+bool robot_in_contact(const mjModel* m, mjData* scratch, const robot::Rx60Ids& ids, const robot::Joints& q) {
+  for (int i = 0; i < 6; ++i) scratch->qpos[ids.qpos[i]] = q[i];
+  mj_forward(m, scratch);
+  const int base = m->body_rootid[ids.ft_body];
+  for (int c = 0; c < scratch->ncon; ++c) {
+    const mjContact& con = scratch->contact[c];
+    if (m->body_rootid[m->geom_bodyid[con.geom1]] == base || m->body_rootid[m->geom_bodyid[con.geom2]] == base)
+      return true;
+  }
+  return false;
+}
+
+// A segment is taken when 50 configurations along it are free of contact.
+bool segment_free(const mjModel* m, mjData* scratch, const robot::Rx60Ids& ids, const robot::Joints& a,
+                  const robot::Joints& b) {
+  for (int k = 0; k <= 50; ++k) {
+    robot::Joints q;
+    for (int i = 0; i < 6; ++i) q[i] = a[i] + (b[i] - a[i]) * k / 50.0;
+    if (robot_in_contact(m, scratch, ids, q)) return false;
+  }
+  return true;
+}
+
 harness::TrialResult run_arm_tracking(harness::TrialContext& ctx) {
   const auto& p = ctx.params;
   const int n_waypoints = p.integer("waypoints");
   Rng rng(ctx.seed, "waypoints");
+  const mjModel* m = ctx.model();
+  const auto ids = robot::find_rx60(m);
+  sim::DataPtr scratch = sim::make_data(m);
   std::vector<robot::Joints> waypoints;
-  for (int k = 0; k < n_waypoints; ++k) {
+  robot::Joints previous = robot::kHome;
+  for (int attempts = 0; static_cast<int>(waypoints.size()) < n_waypoints; ++attempts) {
+    if (attempts > 10000) throw std::runtime_error("no collision-free random waypoint found");
     robot::Joints q;
     for (int i = 0; i < 6; ++i) q[i] = rng.uniform(kWaypointMin[i], kWaypointMax[i]);
+    const robot::Joints next_home = robot::kHome;
+    const bool last = static_cast<int>(waypoints.size()) == n_waypoints - 1;
+    if (!segment_free(m, scratch.get(), ids, previous, q)) continue;
+    if (last && !segment_free(m, scratch.get(), ids, q, next_home)) continue;
     waypoints.push_back(q);
+    previous = q;
   }
   waypoints.push_back(robot::kHome);
 
@@ -36,14 +71,14 @@ harness::TrialResult run_arm_tracking(harness::TrialContext& ctx) {
   robot.start_move(waypoints, limits);
 
   // The commanded TCP comes from the same kinematic model in a scratch state.
-  const mjModel* m = ctx.model();
   sim::DataPtr reference_state = sim::make_data(m);
-  const auto& ids = robot.ids();
   double max_err = 0, sum_sq = 0, peak_speed_fraction = 0;
   long samples = 0;
   while (robot.moving()) {
-    robot.step();
+    // After mj_step, positions such as site_xpos belong to the state at the
+    // start of the step; compare them with the reference of that instant.
     const auto ref = robot.reference();
+    robot.step();
     for (int i = 0; i < 6; ++i) {
       reference_state->qpos[ids.qpos[i]] = ref.q[i];
       peak_speed_fraction = std::max(peak_speed_fraction, std::abs(ref.qd[i]) / robot::kNominalSpeed[i]);

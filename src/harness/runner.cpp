@@ -243,6 +243,9 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
   std::mutex fatal_mutex;
 
   auto worker = [&] {
+    // One mjData per worker, reset before each trial: identical initial state,
+    // without reallocating MuJoCo's constraint arena every trial.
+    sim::DataPtr data = sim::make_data(workcell.model.get());
     std::unique_ptr<render::StereoRenderer> renderer;
     const auto& cam = workcell.spec.camera;
     auto get_renderer = [&]() -> render::StereoRenderer& {
@@ -258,7 +261,7 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
         const auto trial_start = std::chrono::steady_clock::now();
         const std::uint64_t tseed = trial_seed(seed, static_cast<std::uint64_t>(index));
         Rng rng(tseed);
-        sim::DataPtr data = sim::make_data(workcell.model.get());
+        mj_resetData(workcell.model.get(), data.get());
         TrialContext ctx{s, params, workcell, data.get(), index, tseed, rng, get_renderer, {}, o.out, {}};
         constexpr int kTrialsWithImages = 3;
         if (s.save_images && index < kTrialsWithImages) ctx.image_dir = o.out / "images";
@@ -283,6 +286,12 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
           result = TrialResult{};
           result.status = "error";
           result.message = err.what();
+        }
+        // Full contact or constraint buffers drop contacts silently: say so.
+        for (const auto& [warning, text] : {std::pair{mjWARN_CONTACTFULL, "contact list full"},
+                                            std::pair{mjWARN_CNSTRFULL, "constraint buffer full"}}) {
+          if (data->warning[warning].number > 0)
+            result.events.push_back({{"type", "mujoco_warning"}, {"warning", text}, {"count", data->warning[warning].number}});
         }
         json record{{"trial", index}, {"seed", tseed}, {"status", result.status}, {"metrics", result.metrics},
                     {"details", result.details}, {"events", result.events}, {"images", result.images},

@@ -575,7 +575,7 @@ std::vector<TypeSpec> type_specs() {
         param("width", 0.110, 0.075, 0.160, "extent along Y (wider than the 68 mm opening)"),
         param("height", 0.080, 0.040, 0.140, "height of the lid top"),
         param("handle_height", 0.035, 0.025, 0.060, "height of the bar handle above the lid")},
-      0.50, 0.8, {0.15, 0.35, 0.75, 1}, build_toolbox));
+      0.50, 0.8, {0.10, 0.55, 0.55, 1}, build_toolbox));
   specs.push_back(type(
       "plate", "plate with a flat bottom and a sloping rim",
       "thesis [F] Fig. 7.1, object 10 (a low object: the fingers closed above it)",
@@ -596,8 +596,8 @@ std::vector<TypeSpec> type_specs() {
       "thesis [F] Fig. 7.1, object 12 (simple shape, thin edges the gripper cannot detect)",
       P{param("length", 0.150, 0.060, 0.250, "extent along X"),
         param("width", 0.060, 0.030, 0.150, "extent along Y"),
-        param("thickness", 0.004, 0.001, 0.010, "thickness")},
-      0.08, 0.8, {0.90, 0.90, 0.90, 1}, build_thin_plate));
+        param("thickness", 0.003, 0.001, 0.010, "thickness")},
+      0.08, 0.8, {0.60, 0.40, 0.70, 1}, build_thin_plate));
   specs.push_back(type(
       "carton", "milk carton: square body, gable roof and fin",
       "thesis [F] Fig. 7.1, object 13 (parallel faces within the 58 mm EGA 1 limit; an EGA 1 grasp succeeded)",

@@ -155,7 +155,7 @@ std::string build_mjcf(const WorkcellSpec& spec) {
     << "  <option timestep=\"" << num(spec.timestep) << "\" cone=\"elliptic\" impratio=\"2\">\n"
     << "    <flag energy=\"enable\"/>\n"
     << "  </option>\n"
-    << "  <size nconmax=\"600\" njmax=\"3000\"/>\n"
+    << "  <size nconmax=\"300\" njmax=\"1200\"/>\n"
     // A fixed extent keeps the depth buffer's near/far planes independent of the scene content.
     << "  <statistic extent=\"2\" center=\"0.4 0 0\"/>\n"
     << "  <visual>\n"

@@ -1,0 +1,241 @@
+// The harness contracts: determinism across --jobs, kill + --resume, sim_error
+// trials that do not stop the run, exit codes, and no output for bad input.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "core/paths.hpp"
+#include "harness/runner.hpp"
+#include "harness/scenario.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+extern char** environ;
+
+namespace {
+
+const fs::path kData = fs::path(OACBENCH_TEST_DATA) / "harness";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("oacbench_test_harness_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+int run_cli(const std::vector<std::string>& args, const fs::path& stderr_file = {}) {
+  std::string cmd = OACBENCH_BINARY;
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += stderr_file.empty() ? " >/dev/null 2>&1" : " >/dev/null 2>" + stderr_file.string();
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// trials.jsonl with the wall-clock fields removed, one record per line.
+std::vector<json> records_without_wall_time(const fs::path& file) {
+  std::vector<json> out;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    json j = json::parse(line);
+    for (auto it = j.begin(); it != j.end();)
+      it = it.key().rfind("wall_", 0) == 0 ? j.erase(it) : std::next(it);
+    out.push_back(j);
+  }
+  return out;
+}
+
+int count_lines(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST(Harness, SameSeedSameTrialsForAnyJobs) {
+  const auto a = fresh_dir("jobs1"), b = fresh_dir("jobs2");
+  ASSERT_EQ(run_cli({"run", (kData / "settle_small.yaml").string(), "--out", a.string(), "--jobs", "1", "--trials", "4"}), 0);
+  ASSERT_EQ(run_cli({"run", (kData / "settle_small.yaml").string(), "--out", b.string(), "--jobs", "2", "--trials", "4"}), 0);
+  const auto ra = records_without_wall_time(a / "trials.jsonl");
+  const auto rb = records_without_wall_time(b / "trials.jsonl");
+  ASSERT_EQ(ra.size(), 4u);
+  EXPECT_EQ(ra, rb);
+  // Byte-identical once the wall_* fields are gone, with trials in order.
+  for (std::size_t i = 0; i < ra.size(); ++i) {
+    EXPECT_EQ(ra[i]["trial"].get<int>(), static_cast<int>(i));
+    EXPECT_EQ(ra[i].dump(), rb[i].dump());
+  }
+  // Different trials really are different scenes.
+  EXPECT_NE(ra[0]["metrics"].dump(), ra[1]["metrics"].dump());
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(Harness, DifferentSeedGivesDifferentTrials) {
+  const auto a = fresh_dir("seed1"), b = fresh_dir("seed2");
+  ASSERT_EQ(run_cli({"run", (kData / "settle_small.yaml").string(), "--out", a.string(), "--trials", "1", "--seed", "1"}), 0);
+  ASSERT_EQ(run_cli({"run", (kData / "settle_small.yaml").string(), "--out", b.string(), "--trials", "1", "--seed", "2"}), 0);
+  EXPECT_NE(records_without_wall_time(a / "trials.jsonl"), records_without_wall_time(b / "trials.jsonl"));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(Harness, SigkillThenResumeEqualsUninterruptedRun) {
+  const auto full = fresh_dir("full"), killed = fresh_dir("killed");
+  const std::string scenario = (kData / "settle_small.yaml").string();
+  ASSERT_EQ(run_cli({"run", scenario, "--out", full.string(), "--jobs", "2"}), 0);
+
+  // Start the same run, SIGKILL it once some (not all) trials are on disk.
+  std::vector<std::string> args = {OACBENCH_BINARY, "run", scenario, "--out", killed.string(), "--jobs", "2"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (count_lines(killed / "trials.jsonl") < 2 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+  const int kept = count_lines(killed / "trials.jsonl");
+  ASSERT_GE(kept, 2);
+  ASSERT_LT(kept, 6);
+  EXPECT_FALSE(fs::exists(killed / "summary.json"));
+  // Every kept line is a whole record.
+  for (const auto& r : records_without_wall_time(killed / "trials.jsonl")) EXPECT_EQ(r["status"], "ok");
+
+  ASSERT_EQ(run_cli({"run", scenario, "--out", killed.string(), "--jobs", "2", "--resume"}), 0);
+  EXPECT_EQ(records_without_wall_time(full / "trials.jsonl"), records_without_wall_time(killed / "trials.jsonl"));
+  EXPECT_TRUE(fs::exists(killed / "summary.json"));
+  fs::remove_all(full);
+  fs::remove_all(killed);
+}
+
+TEST(Harness, ResumeTruncatesAHalfWrittenLine) {
+  const auto full = fresh_dir("half_full"), cut = fresh_dir("half_cut");
+  const std::string scenario = (kData / "settle_small.yaml").string();
+  ASSERT_EQ(run_cli({"run", scenario, "--out", full.string(), "--trials", "3"}), 0);
+  fs::create_directories(cut);
+  // Two whole lines and half of the third, as a crash in the middle of a write would leave.
+  std::ifstream in(full / "trials.jsonl");
+  std::string l1, l2, l3;
+  std::getline(in, l1);
+  std::getline(in, l2);
+  std::getline(in, l3);
+  std::ofstream(cut / "trials.jsonl") << l1 << "\n" << l2 << "\n" << l3.substr(0, l3.size() / 2);
+  ASSERT_EQ(run_cli({"run", scenario, "--out", cut.string(), "--trials", "3", "--resume"}), 0);
+  EXPECT_EQ(records_without_wall_time(full / "trials.jsonl"), records_without_wall_time(cut / "trials.jsonl"));
+  fs::remove_all(full);
+  fs::remove_all(cut);
+}
+
+TEST(Harness, ResumeOfAnotherRunIsRefused) {
+  const auto dir = fresh_dir("other");
+  const std::string scenario = (kData / "settle_small.yaml").string();
+  ASSERT_EQ(run_cli({"run", scenario, "--out", dir.string(), "--trials", "1", "--seed", "5"}), 0);
+  EXPECT_EQ(run_cli({"run", scenario, "--out", dir.string(), "--trials", "2", "--seed", "6", "--resume"}), 2);
+  fs::remove_all(dir);
+}
+
+TEST(Harness, BadInputExitsTwoAndWritesNothing) {
+  const auto dir = fresh_dir("bad");
+  const auto err = fresh_dir("bad_stderr");
+  fs::create_directories(err);
+  EXPECT_EQ(run_cli({"run", (kData / "bad_mass.yaml").string(), "--out", dir.string()}, err / "stderr.txt"), 2);
+  EXPECT_FALSE(fs::exists(dir));
+  const std::string message = oac::read_text_file(err / "stderr.txt");
+  EXPECT_NE(message.find("bad_mass.yaml:5:"), std::string::npos) << message;
+  EXPECT_NE(message.find("mass"), std::string::npos) << message;
+  EXPECT_EQ(run_cli({"validate", (kData / "bad_mass.yaml").string()}), 2);
+  fs::remove_all(err);
+}
+
+TEST(Harness, FailedExpectationExitsOne) {
+  const auto dir = fresh_dir("impossible");
+  EXPECT_EQ(run_cli({"run", (kData / "settle_impossible.yaml").string(), "--out", dir.string()}), 1);
+  const json summary = json::parse(oac::read_text_file(dir / "summary.json"));
+  EXPECT_FALSE(summary["all_expectations_pass"].get<bool>());
+  ASSERT_EQ(summary["expect"].size(), 1u);
+  EXPECT_FALSE(summary["expect"][0]["pass"].get<bool>());
+  EXPECT_TRUE(summary["expect"][0]["value"].is_number());
+  fs::remove_all(dir);
+}
+
+// A trial whose state blows up is recorded as sim_error and the others still run.
+TEST(Harness, DivergingTrialIsSimErrorAndTheRunGoesOn) {
+  oac::harness::Scenario s = oac::harness::load_scenario(kData / "settle_small.yaml");
+  s.trials = 4;
+  s.expect.clear();
+  oac::harness::Experiment e;
+  e.name = "diverge_on_odd_trials";
+  e.metrics = {"steps"};
+  e.run_trial = [](oac::harness::TrialContext& ctx) {
+    mj_forward(ctx.model(), ctx.data);
+    if (ctx.index % 2 == 1) {
+      const int dof = ctx.workcell.object_dof.front();
+      ctx.data->qvel[dof] = std::nan("");  // MuJoCo flags a bad qvel and resets
+    }
+    ctx.step(20);
+    oac::harness::TrialResult r;
+    r.metrics["steps"] = 20;
+    return r;
+  };
+  oac::harness::Params params;
+  oac::harness::RunOptions o;
+  o.out = fresh_dir("diverge");
+  o.jobs = 2;
+  o.progress = false;
+  const auto outcome = oac::harness::run_scenario(s, e, params, o);
+  EXPECT_EQ(outcome.exit_code, 0);
+  const auto records = records_without_wall_time(o.out / "trials.jsonl");
+  ASSERT_EQ(records.size(), 4u);
+  for (const auto& r : records) {
+    if (r["trial"].get<int>() % 2 == 1) {
+      EXPECT_EQ(r["status"], "sim_error");
+      EXPECT_FALSE(r["message"].get<std::string>().empty());
+    } else {
+      EXPECT_EQ(r["status"], "ok");
+    }
+  }
+  EXPECT_EQ(outcome.summary["trials_sim_error"].get<int>(), 2);
+  EXPECT_EQ(outcome.summary["metrics"]["steps"]["n"].get<int>(), 2);
+  fs::remove_all(o.out);
+}
+
+TEST(Harness, SummaryHasTheContractFields) {
+  const auto dir = fresh_dir("summary");
+  ASSERT_EQ(run_cli({"run", (kData / "settle_small.yaml").string(), "--out", dir.string(), "--trials", "2"}), 0);
+  const json s = json::parse(oac::read_text_file(dir / "summary.json"));
+  for (const char* key : {"scenario", "experiment", "seed", "trials", "params", "metrics", "expect", "timing", "versions"})
+    EXPECT_TRUE(s.contains(key)) << key;
+  EXPECT_EQ(s["trials"].get<int>(), 2);
+  EXPECT_EQ(s["seed"].get<int>(), 11);
+  // Every effective parameter, defaults included.
+  EXPECT_EQ(s["params"]["max_settle_s"].get<double>(), 2.0);
+  EXPECT_EQ(s["params"]["rest_linear_speed"].get<double>(), 0.005);
+  for (const char* stat : {"mean", "std", "min", "max", "n"}) EXPECT_TRUE(s["metrics"]["at_rest_fraction"].contains(stat));
+  EXPECT_GT(s["timing"]["sim_seconds"].get<double>(), 0.0);
+  EXPECT_EQ(s["versions"]["mujoco"], "2.2.2");
+  fs::remove_all(dir);
+}

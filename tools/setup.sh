@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Installs what oacbench needs from Debian bookworm (only the missing packages),
+# then configures and builds it. Sourced by tools/run.sh and tools/test.sh;
+# also usable alone: tools/setup.sh [BUILD_DIR] [extra cmake args...]
+set -euo pipefail
+
+OACBENCH_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD_DIR="${1:-$OACBENCH_ROOT/build}"
+shift || true
+
+PACKAGES=(
+  build-essential cmake pkg-config git
+  libmujoco-dev libosmesa6-dev
+  libopencv-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libfcl-dev libompl-dev libnlopt-cxx-dev libqhull-dev libassimp-dev libsqlite3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3 python3-matplotlib
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "oacbench setup: installing ${missing[*]}"
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null 2>&1 || { echo "need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+    SUDO="sudo"
+  fi
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+JOBS="$(nproc 2>/dev/null || echo 2)"
+if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
+  cmake -S "$OACBENCH_ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+elif [ $# -gt 0 ]; then
+  cmake "$BUILD_DIR" "$@" >/dev/null
+fi
+cmake --build "$BUILD_DIR" -j"$JOBS"
