@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -232,13 +231,6 @@ Rendered& straight_down() {
   return r;
 }
 
-TEST(RenderDebug, Dump) {
-  if (!std::getenv("OAC_RENDER_DUMP")) GTEST_SKIP();
-  save_stereo_frame(oblique().frame, std::getenv("OAC_RENDER_DUMP"), "oblique");
-  save_stereo_frame(straight_down().frame, std::getenv("OAC_RENDER_DUMP"), "down");
-  std::ofstream(std::filesystem::path(std::getenv("OAC_RENDER_DUMP")) / "oblique.xml") << scene_xml(kObliqueRig);
-}
-
 TEST(RenderCalibration, IntrinsicsAndRigGeometry) {
   const StereoCalibration& c = oblique().calib;
   const double focal = (kHeight / 2.0) / std::tan(kFovy / 2 * M_PI / 180);
@@ -326,7 +318,7 @@ TEST(RenderCalibration, TileCornersFoundWhereProjected) {
       std::vector<cv::Point2f> refined{cv::Point2f(static_cast<float>(expected.x + 2.5), static_cast<float>(expected.y - 2.0))};
       cv::cornerSubPix(gray, refined, cv::Size(5, 5), cv::Size(-1, -1),
                        cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 100, 0.001));
-      EXPECT_LT(cv::norm(cv::Point2d(refined[0]) - expected), 1.0) << "tile corner " << str(corner);
+      EXPECT_LT(cv::norm(cv::Point2d(refined[0]) - expected), 0.6) << "tile corner " << str(corner);
     }
   }
 }

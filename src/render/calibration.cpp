@@ -135,6 +135,7 @@ double read_number(const cv::FileStorage& fs, const char* key, const std::string
 
 StereoCalibration load_calibration(const std::filesystem::path& file) {
   const std::string name = file.string();
+  if (!std::filesystem::is_regular_file(file)) throw std::runtime_error("no calibration file " + name);
   cv::FileStorage fs(name, cv::FileStorage::READ);
   if (!fs.isOpened()) throw std::runtime_error("cannot read calibration file " + name);
   StereoCalibration calib;

@@ -79,7 +79,7 @@ std::string floor_and_cell(const SceneSpec& scene) {
   // The foam layer is soft: a slow, compliant contact that lets objects sink a
   // few millimetres and pushes them back (thesis 7.1). The hard floor is stiff.
   const bool foam = scene.floor == "foam";
-  o << "    <geom name=\"floor\" type=\"plane\" pos=\"0 0 " << num(z) << "\" size=\"3 3 0.1\" material=\""
+  o << "    <geom name=\"floor\" type=\"plane\" pos=\"0 0 " << num(z) << "\" size=\"6 6 0.1\" material=\""
     << (foam ? "foam" : "hard_floor") << "\" condim=\"3\" friction=\"" << (foam ? "1.0" : "0.6") << " 0.005 0.0001\""
     << (foam ? " solref=\"0.02 0.9\" solimp=\"0.7 0.95 0.01\"" : " solref=\"0.003 1\" solimp=\"0.95 0.99 0.001\"")
     << " group=\"0\"/>\n";
@@ -161,7 +161,7 @@ std::string build_mjcf(const WorkcellSpec& spec) {
     << "  <visual>\n"
     << "    <global offwidth=\"" << spec.camera.width << "\" offheight=\"" << spec.camera.height << "\"/>\n"
     << "    <map znear=\"" << num(spec.camera.znear / 2) << "\" zfar=\"" << num(spec.camera.zfar / 2) << "\"/>\n"
-    << "    <quality shadowsize=\"4096\" offsamples=\"4\"/>\n"
+    << "    <quality shadowsize=\"2048\" offsamples=\"4\"/>\n"
     << "    <headlight ambient=\"0.25 0.25 0.25\" diffuse=\"0.35 0.35 0.35\" specular=\"0.1 0.1 0.1\"/>\n"
     << "  </visual>\n"
     << "  <include file=\"" << (root / "scenes/defaults.xml").string() << "\"/>\n"

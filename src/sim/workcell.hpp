@@ -20,8 +20,8 @@ struct StereoCameraSpec {
   double baseline = 0.120;                  // m
   // Rig pose in the robot base frame: position and a point it looks at (the
   // rig's image X axis stays horizontal).
-  std::array<double, 3> position{1.40, 0.0, 0.80};
-  std::array<double, 3> look_at{0.30, 0.0, -0.10};
+  std::array<double, 3> position{1.30, -0.45, 0.85};
+  std::array<double, 3> look_at{0.32, 0.0, -0.08};
   double znear = 0.05;                      // m
   double zfar = 5.0;                        // m
 };

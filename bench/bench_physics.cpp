@@ -1,0 +1,131 @@
+// Steps per second of the settled 10-object workcell on one core (issue 2,
+// section 7, figure 1): a raw mj_step loop against the same scene stepped
+// inside the harness (RobotSession: arm computed torque + gripper drive +
+// TrialContext::step + F/T overload check). The variants in between split the
+// harness overhead into its parts.
+//
+// Every iteration runs kBlockSteps steps from the same settled snapshot, so
+// the contact set being timed does not drift with the benchmark's iteration
+// count; restoring the snapshot is not timed. items_per_second = steps/s.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <utility>
+#include <memory>
+
+#include "bench_scene.hpp"
+#include "robot/controller.hpp"
+#include "robot/ft_sensor.hpp"
+
+namespace {
+
+using oac::bench::HarnessFixture;
+
+constexpr int kBlockSteps = 1000;  // 1 s of simulated time at the 1 kHz step
+
+struct SettledScene {
+  std::unique_ptr<HarnessFixture> fixture;
+  std::unique_ptr<oac::experiments::RobotSession> session;
+  oac::sim::DataPtr snapshot;
+};
+
+// Built once: settling takes 3 s of simulated time, which is longer than any
+// single benchmark should spend on setup.
+SettledScene& settled_scene() {
+  static SettledScene scene = [] {
+    SettledScene s;
+    s.fixture = std::make_unique<HarnessFixture>(oac::bench::ten_object_spec());
+    s.session = std::make_unique<oac::experiments::RobotSession>(oac::bench::settle_scene(*s.fixture));
+    const mjModel* m = s.fixture->workcell.model.get();
+    s.snapshot = oac::sim::make_data(m);
+    mj_copyData(s.snapshot.get(), m, s.fixture->data.get());
+    return s;
+  }();
+  return scene;
+}
+
+template <typename StepFn>
+void run_blocks(benchmark::State& state, StepFn step_once) {
+  SettledScene& s = settled_scene();
+  const mjModel* m = s.fixture->workcell.model.get();
+  mjData* d = s.fixture->data.get();
+  for (auto _ : state) {
+    state.PauseTiming();
+    mj_copyData(d, m, s.snapshot.get());
+    state.ResumeTiming();
+    for (int k = 0; k < kBlockSteps; ++k) step_once(m, d, *s.session);
+    benchmark::DoNotOptimize(d->qpos[0]);
+  }
+  state.SetItemsProcessed(state.iterations() * kBlockSteps);
+  state.counters["ncon"] = d->ncon;
+  state.counters["nv"] = m->nv;
+  // Simulated seconds per wall (CPU) second.
+  state.counters["realtime_factor"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * kBlockSteps) * m->opt.timestep, benchmark::Counter::kIsRate);
+}
+
+// (a) MuJoCo alone; ctrl keeps the last torques of the settling controller,
+// which hold the arm still over one block.
+void BM_Step_RawMujoco(benchmark::State& state) {
+  run_blocks(state, [](const mjModel* m, mjData* d, oac::experiments::RobotSession&) { mj_step(m, d); });
+}
+
+// sim::step: mj_step plus the divergence checks (warning counters, finite state).
+void BM_Step_DivergenceChecked(benchmark::State& state) {
+  run_blocks(state, [](const mjModel* m, mjData* d, oac::experiments::RobotSession&) { oac::sim::step(m, d); });
+}
+
+// TrialContext::step: sim::step plus the frame-recording check (no frames here).
+void BM_Step_TrialContext(benchmark::State& state) {
+  run_blocks(state, [](const mjModel*, mjData*, oac::experiments::RobotSession& session) { session.context().step(); });
+}
+
+// Control laws without the F/T check.
+void BM_Step_ControlAndContext(benchmark::State& state) {
+  run_blocks(state, [](const mjModel* m, mjData* d, oac::experiments::RobotSession& session) {
+    oac::robot::apply_arm_control(m, d, session.ids(), session.reference());
+    session.gripper().apply(m, d, session.ids(), m->opt.timestep);
+    session.context().step();
+  });
+}
+
+// (b) The harness as an experiment runs it: RobotSession::step.
+void BM_Step_RobotSession(benchmark::State& state) {
+  run_blocks(state, [](const mjModel*, mjData*, oac::experiments::RobotSession& session) { session.step(); });
+}
+
+// mj_step with MuJoCo's internal stage timers on (they cost a little, so this is
+// not figure (a)): reports each stage's share of the step time, in %.
+mjtNum wall_clock_us() {
+  using clock = std::chrono::steady_clock;
+  return std::chrono::duration<double, std::micro>(clock::now().time_since_epoch()).count();
+}
+
+void BM_Step_RawMujocoStageShares(benchmark::State& state) {
+  mjData* d = settled_scene().fixture->data.get();
+  mjcb_time = wall_clock_us;
+  run_blocks(state, [](const mjModel* mm, mjData* dd, oac::experiments::RobotSession&) { mj_step(mm, dd); });
+  mjcb_time = nullptr;
+  // mj_copyData of the snapshot overwrites the timers every block, so the
+  // shares are those of the last block.
+  const double total = d->timer[mjTIMER_STEP].duration;
+  const std::pair<const char*, int> stages[] = {
+      {"pct_kinematics", mjTIMER_POS_KINEMATICS}, {"pct_inertia", mjTIMER_POS_INERTIA},
+      {"pct_collision", mjTIMER_POS_COLLISION},   {"pct_make_constraints", mjTIMER_POS_MAKE},
+      {"pct_project", mjTIMER_POS_PROJECT},       {"pct_velocity", mjTIMER_VELOCITY},
+      {"pct_actuation", mjTIMER_ACTUATION},       {"pct_acceleration", mjTIMER_ACCELERATION},
+      {"pct_solver", mjTIMER_CONSTRAINT}};
+  for (const auto& [name, timer] : stages) state.counters[name] = total > 0 ? 100.0 * d->timer[timer].duration / total : 0.0;
+}
+
+BENCHMARK(BM_Step_RawMujoco)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_Step_DivergenceChecked)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_Step_TrialContext)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_Step_ControlAndContext)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_Step_RobotSession)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_Step_RawMujocoStageShares)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+
+}  // namespace
+
+BENCHMARK_MAIN();

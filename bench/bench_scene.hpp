@@ -1,0 +1,68 @@
+#pragma once
+// The scene every foundation benchmark measures (issue 2, section 7): the
+// workcell on the foam floor with 10 randomised objects from the evaluation
+// set, the arm held at home by the session's controller, settled for 3 s of
+// simulated time before anything is timed.
+#include <mujoco/mujoco.h>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "core/rng.hpp"
+#include "experiments/session.hpp"
+#include "harness/experiment.hpp"
+#include "harness/scenario.hpp"
+#include "render/stereo_renderer.hpp"
+#include "robot/rx60.hpp"
+#include "sim/world.hpp"
+
+namespace oac::bench {
+
+inline constexpr std::uint64_t kSceneSeed = 1;
+inline constexpr double kSettleSeconds = 3.0;
+
+inline sim::WorkcellSpec ten_object_spec() {
+  sim::WorkcellSpec spec;
+  spec.scene.floor = "foam";
+  sim::RandomiserSpec r;
+  r.count = 10;
+  r.pool = {"mug", "cup", "plate", "bowl", "glass", "knife", "spoon", "box", "bottle", "can"};
+  r.drop_height = 0.10;
+  spec.scene.randomiser = r;
+  return spec;
+}
+
+// A TrialContext built the way harness::run_scenario builds one (runner.cpp),
+// over a caller-owned mjData, with no images or frame recording.
+struct HarnessFixture {
+  harness::Scenario scenario;
+  harness::Params params;
+  sim::Workcell workcell;
+  sim::DataPtr data;
+  Rng rng{kSceneSeed};
+  harness::TrialContext context;
+
+  explicit HarnessFixture(const sim::WorkcellSpec& spec)
+      : workcell(sim::make_workcell(spec, stream_seed(kSceneSeed, label_hash("model")))),
+        data(sim::make_data(workcell.model.get())),
+        context{scenario, params, workcell, data.get(), 0, trial_seed(kSceneSeed, 0), rng,
+                [this]() -> render::StereoRenderer& { throw std::logic_error("no renderer in this benchmark"); },
+                {}, {}, {}} {}
+  HarnessFixture(const HarnessFixture&) = delete;
+  HarnessFixture& operator=(const HarnessFixture&) = delete;
+};
+
+// Drops the objects and lets the scene settle with the arm under control, as
+// the `settle` experiment does. Returns the session holding the arm.
+inline experiments::RobotSession settle_scene(HarnessFixture& f) {
+  mj_resetData(f.workcell.model.get(), f.data.get());
+  experiments::RobotSession session(f.context, robot::kHome);
+  Rng layout(f.context.seed, "layout");
+  sim::place_random_objects(f.workcell, f.data.get(), layout);
+  mj_forward(f.workcell.model.get(), f.data.get());
+  session.hold(kSettleSeconds);
+  return session;
+}
+
+}  // namespace oac::bench
