@@ -1,5 +1,10 @@
 # One executable per tests/test_*.cpp, each linked against the whole stack.
 include(GoogleTest)
+# Under the sanitizer build, Mesa's own never-freed state is not our leak.
+set(OAC_TEST_ENVIRONMENT "")
+if(OACBENCH_SANITIZE)
+  set(OAC_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tools/lsan.supp:print_suppressions=0")
+endif()
 file(GLOB OAC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${OAC_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -7,7 +12,7 @@ foreach(src ${OAC_TEST_SOURCES})
   target_link_libraries(${name} PRIVATE oac_app GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE OACBENCH_BINARY="$<TARGET_FILE:oacbench>"
                                              OACBENCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
 endforeach()
 
 # Every shipped scenario passes the schema, and the quick suite meets every
@@ -15,4 +20,5 @@ endforeach()
 file(GLOB_RECURSE OAC_SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
 add_test(NAME shipped_scenarios_validate COMMAND oacbench validate ${OAC_SHIPPED_SCENARIOS})
 add_test(NAME suite_quick COMMAND oacbench suite --quick --out ${CMAKE_BINARY_DIR}/suite-quick)
-set_tests_properties(suite_quick PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
+set_tests_properties(suite_quick PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
+set_tests_properties(shipped_scenarios_validate PROPERTIES ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")

@@ -132,6 +132,66 @@ TEST(Harness, SigkillThenResumeEqualsUninterruptedRun) {
   fs::remove_all(killed);
 }
 
+// SIGINT and SIGTERM stop the run after the trials in progress: exit 130, only
+// whole lines, no summary; --resume then completes it.
+class HarnessSignal : public ::testing::TestWithParam<int> {};
+
+TEST_P(HarnessSignal, InterruptKeepsFinishedTrialsAndResumes) {
+  const int sig = GetParam();
+  const auto full = fresh_dir("sig_full_" + std::to_string(sig)), cut = fresh_dir("sig_cut_" + std::to_string(sig));
+  const std::string scenario = (kData / "settle_small.yaml").string();
+  ASSERT_EQ(run_cli({"run", scenario, "--out", full.string(), "--jobs", "1"}), 0);
+  std::vector<std::string> args = {OACBENCH_BINARY, "run", scenario, "--out", cut.string(), "--jobs", "1"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (count_lines(cut / "trials.jsonl") < 1 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ::kill(pid, sig);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const int kept = count_lines(cut / "trials.jsonl");
+  EXPECT_GE(kept, 1);
+  EXPECT_LT(kept, 6);
+  EXPECT_FALSE(fs::exists(cut / "summary.json"));
+  for (const auto& r : records_without_wall_time(cut / "trials.jsonl")) EXPECT_EQ(r["status"], "ok");
+  ASSERT_EQ(run_cli({"run", scenario, "--out", cut.string(), "--jobs", "1", "--resume"}), 0);
+  EXPECT_EQ(records_without_wall_time(full / "trials.jsonl"), records_without_wall_time(cut / "trials.jsonl"));
+  fs::remove_all(full);
+  fs::remove_all(cut);
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, HarnessSignal, ::testing::Values(SIGINT, SIGTERM));
+
+TEST(Harness, RenderWritesAStereoSequenceWithItsCalibration) {
+  const auto dir = fresh_dir("render");
+  ASSERT_EQ(run_cli({"render", (kData / "settle_small.yaml").string(), "--out", dir.string(), "--frames", "3",
+                     "--every", "0.05"}),
+            0);
+  const fs::path frames = dir / "trial0000";
+  for (int k = 0; k < 3; ++k)
+    for (const char* side : {"left", "right"}) {
+      char name[64];
+      std::snprintf(name, sizeof name, "frame%05d_%s.png", k, side);
+      EXPECT_TRUE(fs::exists(frames / name)) << name;
+    }
+  EXPECT_FALSE(fs::exists(frames / "frame00003_left.png"));  // --frames is a budget
+  const std::string calib = oac::read_text_file(frames / "calibration.yaml");
+  EXPECT_NE(calib.find("K1"), std::string::npos);
+  EXPECT_NE(calib.find("baseline"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(Harness, ResumeTruncatesAHalfWrittenLine) {
   const auto full = fresh_dir("half_full"), cut = fresh_dir("half_cut");
   const std::string scenario = (kData / "settle_small.yaml").string();
@@ -238,4 +298,34 @@ TEST(Harness, SummaryHasTheContractFields) {
   EXPECT_GT(s["timing"]["sim_seconds"].get<double>(), 0.0);
   EXPECT_EQ(s["versions"]["mujoco"], "2.2.2");
   fs::remove_all(dir);
+}
+
+// Through the command line: every malformed file exits 2 with FILE:LINE: and
+// writes no output folder (the sanitizer build runs this too).
+TEST(Harness, EveryMalformedFileExitsTwoThroughTheCli) {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(fs::path(OACBENCH_TEST_DATA) / "scenarios")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("valid_full", 0) == 0 || name.rfind("minimal", 0) == 0 || name == "validate_params.yaml") continue;
+    files.push_back(entry.path());
+  }
+  files.push_back(kData / "unknown_experiment.yaml");
+  files.push_back(kData / "bad_mass.yaml");
+  ASSERT_GT(files.size(), 30u);
+  const auto err = fresh_dir("malformed_err");
+  fs::create_directories(err);
+  for (const auto& file : files) {
+    const auto out = fresh_dir("malformed_out");
+    EXPECT_EQ(run_cli({"run", file.string(), "--out", out.string()}, err / "stderr.txt"), 2) << file;
+    EXPECT_FALSE(fs::exists(out)) << file;
+    const std::string message = oac::read_text_file(err / "stderr.txt");
+    EXPECT_EQ(message.rfind(file.string() + ":", 0), 0u) << file << ": " << message;
+    EXPECT_EQ(run_cli({"validate", file.string()}), 2) << file;
+  }
+  const std::string unknown = [&] {
+    run_cli({"validate", (kData / "unknown_experiment.yaml").string()}, err / "stderr.txt");
+    return oac::read_text_file(err / "stderr.txt");
+  }();
+  EXPECT_NE(unknown.find("unknown_experiment.yaml:2: experiment:"), std::string::npos) << unknown;
+  fs::remove_all(err);
 }
