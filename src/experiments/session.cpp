@@ -35,6 +35,35 @@ void RobotSession::step() {
                        {"torque", {reading.torque.x(), reading.torque.y(), reading.torque.z()}}});
   }
   if (!axis) overloaded_.clear();
+  if (detector_armed_ && !trace_.fired) {
+    const auto measured = robot::read_ft(d, ids_, detector_noise_, detector_.noise);
+    const auto gravity = robot::predict_gravity(detector_.dead_load, robot::sensor_rotation(d, ids_));
+    const double f = (measured.force - gravity.force).norm();
+    const double t = (measured.torque - gravity.torque).norm();
+    trace_.max_force = std::max(trace_.max_force, f);
+    trace_.max_torque = std::max(trace_.max_torque, t);
+    if (f > detector_.limit_force || t > detector_.limit_torque) {
+      trace_.fired = true;
+      trace_.fired_at = d->time;
+      // Stop: hold the configuration the arm has reached.
+      trajectory_ = robot::make_trajectory({robot::arm_qpos(d, ids_)}, d->time);
+    }
+  }
+}
+
+void RobotSession::arm_detector(const CollisionDetector& detector, Rng* noise) {
+  detector_ = detector;
+  detector_noise_ = noise;
+  detector_armed_ = true;
+}
+
+bool RobotSession::guarded_move(const std::vector<robot::Joints>& waypoints, const robot::TrajectoryLimits& limits) {
+  start_move(waypoints, limits);
+  while (moving()) {
+    step();
+    if (trace_.fired) return false;
+  }
+  return true;
 }
 
 void RobotSession::hold(double seconds) {

@@ -15,6 +15,24 @@
 
 namespace oac::experiments {
 
+// Active collision detection with the wrist F/T sensor (thesis ch. 6): the
+// measured load minus the calibrated dead load's gravity (eqs. 6.1, 6.2),
+// against the total force and torque limits (eq. 6.3).
+struct CollisionDetector {
+  robot::DeadLoad dead_load;          // from the ft_calibration procedure
+  double limit_force = 15.0;          // N, L_force (thesis §6.3)
+  double limit_torque = 0.5;          // N m, L_torque (thesis §6.3)
+  robot::FtNoise noise;               // the sensor's noise while monitoring
+};
+
+// What the detector saw while it was armed.
+struct DetectorTrace {
+  double max_force = 0;               // max |F_d| (N)
+  double max_torque = 0;              // max |T_d| (N m)
+  bool fired = false;
+  double fired_at = -1;               // s
+};
+
 class RobotSession {
  public:
   RobotSession(harness::TrialContext& ctx, const robot::Joints& start, double jaw = robot::PG70::max_jaw);
@@ -37,6 +55,17 @@ class RobotSession {
   // F/T overload events seen so far (thesis Table 6.1 limits).
   const std::vector<nlohmann::json>& events() const { return events_; }
 
+  // Arms the collision detector: from now on step() compares every F/T sample
+  // with the gravity model and stops the arm (holds its reference) when it
+  // fires. `noise` draws the sensor noise.
+  void arm_detector(const CollisionDetector& detector, Rng* noise);
+  void disarm_detector() { detector_armed_ = false; }
+  const DetectorTrace& detector_trace() const { return trace_; }
+  void reset_detector_trace() { trace_ = {}; }
+  // Moves through waypoints with the detector armed; returns false (with the
+  // arm stopped where the detector fired) on a collision.
+  bool guarded_move(const std::vector<robot::Joints>& waypoints, const robot::TrajectoryLimits& limits = {});
+
  private:
   harness::TrialContext& ctx_;
   robot::Rx60Ids ids_;
@@ -45,6 +74,10 @@ class RobotSession {
   robot::FtLimits ft_limits_;
   std::set<std::string> overloaded_;   // axes in overload now (an event fires on entry)
   std::vector<nlohmann::json> events_;
+  CollisionDetector detector_;
+  Rng* detector_noise_ = nullptr;
+  bool detector_armed_ = false;
+  DetectorTrace trace_;
 };
 
 // Saves the current stereo pair (left/right PNG, depth, calibration) into the

@@ -1,0 +1,9 @@
+#include "grasp/hypothesis.hpp"
+
+namespace oac::grasp {
+
+const char* to_string(GraspType t) { return t == GraspType::closing ? "closing" : "opening"; }
+
+double verticality(const GraspHypothesis& g) { return g.tcp.linear().col(2).dot(Eigen::Vector3d(0, 0, -1)); }
+
+}  // namespace oac::grasp

@@ -1,0 +1,33 @@
+#pragma once
+// A grasp hypothesis: where the TCP should be and what the fingers do there.
+// Strategies (random, the reflex's EGAs, brim, box grasps) all produce these,
+// and the exploration cycle ranks, filters and executes them.
+#include <Eigen/Geometry>
+
+#include <string>
+#include <vector>
+
+namespace oac::grasp {
+
+// Closing: the fingers start open and close on the object (EGA 1, 3, 4 of the
+// thesis). Opening: they start closed inside a concavity and open against it
+// (EGA 2).
+enum class GraspType { closing, opening };
+const char* to_string(GraspType t);
+
+struct GraspHypothesis {
+  Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();  // TCP pose in the robot base frame
+  GraspType type = GraspType::closing;
+  double initial_opening = 0.068;   // m, finger distance before the grasp
+  std::string label;                // "random", "EGA1", ...
+  bool pinch = false;               // a narrow pinch is expected ([A]: EGA1, EGA3), for R_ft
+  double score = 0;                 // ranking score, higher first
+};
+
+// Thesis §7 ranking: verticality R_S = Z_TCP . -Z_W with Z_W = (0, 0, -1)^T.
+// Taken literally that ranks fingers pointing up highest; the text says the
+// grasps with the fingers pointing vertically down rank highest, so we read it
+// as R_S = Z_TCP . Z_W (docs/results.md).
+double verticality(const GraspHypothesis& g);
+
+}  // namespace oac::grasp
