@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <utility>
 #include <memory>
 
@@ -50,16 +51,25 @@ void run_blocks(benchmark::State& state, StepFn step_once) {
   SettledScene& s = settled_scene();
   const mjModel* m = s.fixture->workcell.model.get();
   mjData* d = s.fixture->data.get();
+  double solver_iterations = 0, contacts = 0;
   for (auto _ : state) {
     state.PauseTiming();
     mj_copyData(d, m, s.snapshot.get());
     state.ResumeTiming();
-    for (int k = 0; k < kBlockSteps; ++k) step_once(m, d, *s.session);
+    for (int k = 0; k < kBlockSteps; ++k) {
+      step_once(m, d, *s.session);
+      // The work per step depends on these, so variants must agree on them.
+      solver_iterations += d->solver_iter;
+      contacts += d->ncon;
+    }
     benchmark::DoNotOptimize(d->qpos[0]);
   }
+  const double steps = static_cast<double>(state.iterations()) * kBlockSteps;
+  state.counters["mean_solver_iter"] = solver_iterations / steps;
+  state.counters["mean_ncon"] = contacts / steps;
   state.SetItemsProcessed(state.iterations() * kBlockSteps);
-  state.counters["ncon"] = d->ncon;
   state.counters["nv"] = m->nv;
+  state.counters["ngeom"] = m->ngeom;
   // Simulated seconds per wall (CPU) second.
   state.counters["realtime_factor"] =
       benchmark::Counter(static_cast<double>(state.iterations() * kBlockSteps) * m->opt.timestep, benchmark::Counter::kIsRate);
@@ -119,13 +129,75 @@ void BM_Step_RawMujocoStageShares(benchmark::State& state) {
   for (const auto& [name, timer] : stages) state.counters[name] = total > 0 ? 100.0 * d->timer[timer].duration / total : 0.0;
 }
 
+// RobotSession::step with the F/T collision detector armed (guarded moves):
+// adds the noisy sensor model and the gravity prediction to every step.
+void BM_Step_RobotSessionDetectorArmed(benchmark::State& state) {
+  SettledScene& s = settled_scene();
+  const mjModel* m = s.fixture->workcell.model.get();
+  mjData* d = s.fixture->data.get();
+  oac::experiments::RobotSession guarded(s.fixture->context, oac::robot::kHome);
+  mj_copyData(d, m, s.snapshot.get());
+  oac::experiments::CollisionDetector detector;
+  detector.dead_load = oac::robot::true_dead_load(m, d, guarded.ids());
+  oac::Rng noise(oac::bench::kSceneSeed, "noise");
+  guarded.arm_detector(detector, &noise);
+  run_blocks(state, [&](const mjModel*, mjData*, oac::experiments::RobotSession&) { guarded.step(); });
+  state.counters["detector_fired"] = guarded.detector_trace().fired;
+}
+
+// Figures (a) and (b) measured in alternation (ABBA blocks within every
+// iteration), so that load from other processes on a shared machine falls on
+// both alike: the overhead counter is the paired estimate. Thread CPU time.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+void BM_HarnessOverhead_Paired(benchmark::State& state) {
+  SettledScene& s = settled_scene();
+  const mjModel* m = s.fixture->workcell.model.get();
+  mjData* d = s.fixture->data.get();
+  double raw_seconds = 0, harness_seconds = 0;
+  auto timed_block = [&](bool harness) {
+    mj_copyData(d, m, s.snapshot.get());
+    const double t0 = thread_cpu_seconds();
+    if (harness) {
+      for (int k = 0; k < kBlockSteps; ++k) s.session->step();
+    } else {
+      for (int k = 0; k < kBlockSteps; ++k) mj_step(m, d);
+    }
+    benchmark::DoNotOptimize(d->qpos[0]);
+    (harness ? harness_seconds : raw_seconds) += thread_cpu_seconds() - t0;
+  };
+  for (auto _ : state) {
+    timed_block(false);
+    timed_block(true);
+    timed_block(true);
+    timed_block(false);
+  }
+  const double steps = static_cast<double>(state.iterations()) * 2 * kBlockSteps;
+  state.counters["raw_steps_per_s"] = steps / raw_seconds;
+  state.counters["harness_steps_per_s"] = steps / harness_seconds;
+  state.counters["overhead_pct"] = 100.0 * (harness_seconds / raw_seconds - 1.0);
+}
+
 BENCHMARK(BM_Step_RawMujoco)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_Step_DivergenceChecked)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_Step_TrialContext)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_Step_ControlAndContext)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_Step_RobotSession)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_Step_RobotSessionDetectorArmed)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_HarnessOverhead_Paired)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Step_RawMujocoStageShares)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("scene", oac::bench::describe_scene(*settled_scene().fixture));
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -27,10 +27,26 @@ SettledScene& settled_scene() {
   return scene;
 }
 
-void render_pairs(benchmark::State& state, oac::render::RenderOptions options) {
+// The model's <visual><quality>: shadow map side and off-screen multisamples.
+struct VisualQuality {
+  int shadowsize = -1;  // -1: the model's own
+  int offsamples = -1;
+};
+
+void render_pairs(benchmark::State& state, oac::render::RenderOptions options, VisualQuality quality = {}) {
   SettledScene& s = settled_scene();
   const auto& cam = s.fixture->workcell.spec.camera;
-  oac::render::StereoRenderer renderer(s.fixture->workcell.model.get(), cam.name, cam.width, cam.height, options);
+  // A what-if on the visual settings needs its own copy of the model; the
+  // mjData fits it because only mjVisual differs.
+  struct ModelDeleter {
+    void operator()(mjModel* m) const { mj_deleteModel(m); }
+  };
+  std::unique_ptr<mjModel, ModelDeleter> model(mj_copyModel(nullptr, s.fixture->workcell.model.get()));
+  if (quality.shadowsize >= 0) model->vis.quality.shadowsize = quality.shadowsize;
+  if (quality.offsamples >= 0) model->vis.quality.offsamples = quality.offsamples;
+  state.counters["shadowsize"] = model->vis.quality.shadowsize;
+  state.counters["offsamples"] = model->vis.quality.offsamples;
+  oac::render::StereoRenderer renderer(model.get(), cam.name, cam.width, cam.height, options);
   oac::render::StereoFrame frame;
   renderer.render(s.fixture->data.get(), frame);  // first frame allocates the images
   for (auto _ : state) {
@@ -50,9 +66,26 @@ void BM_StereoPair_NoShadowsNoReflections(benchmark::State& state) {
   render_pairs(state, {.shadows = false, .reflections = false, .skybox = true});
 }
 
+// What-ifs on the model's <visual><quality> (scenes as shipped use the defaults above).
+void BM_StereoPair_ShadowMap1024(benchmark::State& state) { render_pairs(state, {}, {.shadowsize = 1024}); }
+void BM_StereoPair_NoMultisampling(benchmark::State& state) { render_pairs(state, {}, {.offsamples = 0}); }
+void BM_StereoPair_ShadowMap1024NoMultisampling(benchmark::State& state) {
+  render_pairs(state, {}, {.shadowsize = 1024, .offsamples = 0});
+}
+
 BENCHMARK(BM_StereoPair_Default)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_StereoPair_NoShadowsNoReflections)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_StereoPair_ShadowMap1024)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_StereoPair_NoMultisampling)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_StereoPair_ShadowMap1024NoMultisampling)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("scene", oac::bench::describe_scene(*settled_scene().fixture));
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -65,4 +65,16 @@ inline experiments::RobotSession settle_scene(HarnessFixture& f) {
   return session;
 }
 
+// "mug, glass, ...; 123 geoms, 42 contacts": what was measured, for the
+// benchmark's context block (the objects drawn depend on the object pool and
+// on the generators in src/sim, which change as the project grows).
+inline std::string describe_scene(const HarnessFixture& f) {
+  std::string text;
+  const auto& objects = f.workcell.objects;
+  for (std::size_t i = objects.size() - static_cast<std::size_t>(f.workcell.n_random_objects); i < objects.size(); ++i)
+    text += (text.empty() ? "" : ", ") + objects[i].type;
+  return text + "; " + std::to_string(f.workcell.model->ngeom) + " geoms, " + std::to_string(f.data->ncon) +
+         " contacts after settling " + std::to_string(kSettleSeconds).substr(0, 3) + " s";
+}
+
 }  // namespace oac::bench

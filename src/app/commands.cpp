@@ -29,11 +29,16 @@ struct Loaded {
   harness::Params params;
 };
 
-Loaded load_checked(const fs::path& file) {
+// Loads and checks a scenario; `quick` gives the variant `suite --quick` runs.
+// Both variants are always checked, so a bad quick_params fails validation too.
+Loaded load_checked(const fs::path& file, bool quick = false) {
   harness::Scenario s = harness::load_scenario(file);
   harness::check_experiment_known(s, experiments::builtin_registry());
   const harness::Experiment* e = experiments::builtin_registry().find(s.experiment);
   harness::Params params = harness::validate_against(s, *e);
+  harness::Scenario q = harness::quick_variant(s);
+  harness::Params quick_params = harness::validate_against(q, *e);
+  if (quick) return {std::move(q), e, std::move(quick_params)};
   return {std::move(s), e, std::move(params)};
 }
 
@@ -209,7 +214,7 @@ int main_entry(int argc, char** argv) {
       for (const auto& f : shipped_scenarios()) {
         if (!suite_filter.empty() && suite_name(f).find(suite_filter) == std::string::npos) continue;
         try {
-          scenarios.push_back(load_checked(f));
+          scenarios.push_back(load_checked(f, suite_quick));
         } catch (const harness::InputError& err) {
           print_input_error(err);
           bad = true;
@@ -221,7 +226,6 @@ int main_entry(int argc, char** argv) {
       for (auto& l : scenarios) {
         harness::RunOptions o;
         o.out = fs::path(suite_out) / suite_name(l.scenario.file);
-        o.quick = suite_quick;
         o.jobs = suite_jobs;
         o.command_line = joined_command(argc, argv);
         const auto outcome = harness::run_scenario(l.scenario, *l.experiment, l.params, o);

@@ -7,6 +7,8 @@ namespace oac::experiments {
 harness::Experiment settle_experiment();
 harness::Experiment ft_calibration_experiment();
 harness::Experiment arm_tracking_experiment();
+harness::Experiment scripted_grasp_experiment();
+harness::Experiment random_grasp_experiment();
 
 // The registry of built-in experiments.
 const harness::Registry& builtin_registry();

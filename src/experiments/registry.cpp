@@ -8,6 +8,8 @@ const harness::Registry& builtin_registry() {
     r.add(settle_experiment());
     r.add(ft_calibration_experiment());
     r.add(arm_tracking_experiment());
+    r.add(scripted_grasp_experiment());
+    r.add(random_grasp_experiment());
     return r;
   }();
   return registry;

@@ -653,7 +653,8 @@ Scenario load_scenario(const std::filesystem::path& file) {
   const Item root{documents[0], "", line_of(documents[0], 1)};
   if (!root.node.IsMap()) r.fail(root, "the top level must be a map of keys, got " + describe(root.node));
   const Fields top = r.map(root, {"experiment", "name", "description", "robot", "cameras", "scene", "params",
-                                  "trials", "quick_trials", "seed", "save_images", "expect"});
+                                  "trials", "quick_trials", "quick_params", "seed", "save_images", "expect",
+                                  "quick_expect"});
 
   Scenario s;
   s.file = file;
@@ -683,6 +684,14 @@ Scenario load_scenario(const std::filesystem::path& file) {
     }
   }
 
+  if (const auto p = top.get("quick_params")) {
+    const Fields params = r.map(*p, {});
+    for (const auto& [key, value] : params.entries()) {
+      s.quick_params[key] = read_param_value(r, value);
+      s.quick_param_lines[key] = value.key_line;
+    }
+  }
+
   if (const auto t = top.get("trials")) s.trials = static_cast<int>(r.integer(*t, 1, 100000));
   if (const auto q = top.get("quick_trials")) s.quick_trials = static_cast<int>(r.integer(*q, 1, s.trials));
   if (const auto sd = top.get("seed")) s.seed = r.seed(*sd);
@@ -692,7 +701,25 @@ Scenario load_scenario(const std::filesystem::path& file) {
     const Fields expect = r.map(*e, {});
     for (const auto& [metric, value] : expect.entries()) s.expect.push_back(read_expectation(r, metric, value));
   }
+  if (const auto e = top.get("quick_expect")) {
+    const Fields expect = r.map(*e, {});
+    s.quick_expect.emplace();
+    for (const auto& [metric, value] : expect.entries()) s.quick_expect->push_back(read_expectation(r, metric, value));
+  }
   return s;
+}
+
+Scenario quick_variant(const Scenario& s) {
+  Scenario q = s;
+  for (const auto& [key, value] : s.quick_params) {
+    q.params[key] = value;
+    q.param_lines[key] = s.quick_param_lines.at(key);
+  }
+  if (s.quick_expect) q.expect = *s.quick_expect;
+  q.trials = s.quick_trials ? *s.quick_trials : std::min(s.trials, 2);
+  q.quick_trials.reset();
+  q.is_quick_variant = true;
+  return q;
 }
 
 }  // namespace oac::harness

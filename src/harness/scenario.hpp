@@ -50,6 +50,12 @@ struct Scenario {
   std::optional<int> quick_trials;   // trials under `suite --quick` (default min(trials, 2))
   std::uint64_t seed = 1;
   std::vector<Expectation> expect;
+  // Under `suite --quick`: parameters that override `params` (e.g. fewer
+  // attempts) and expectations that replace `expect` when given.
+  std::map<std::string, ParamValue> quick_params;
+  std::map<std::string, int> quick_param_lines;
+  std::optional<std::vector<Expectation>> quick_expect;
+  bool is_quick_variant = false;     // made by quick_variant()
   bool save_images = false;          // save the stereo pair of each trial (first trials only, see docs)
 };
 
@@ -58,5 +64,9 @@ struct Scenario {
 // Throws InputError on the first problem. Experiment-specific checks (known
 // experiment, declared params, known metrics) are done by validate_against().
 Scenario load_scenario(const std::filesystem::path& file);
+
+// The scenario as `suite --quick` runs it: quick_params merged over params,
+// quick_expect (when given) instead of expect, quick_trials as the trial count.
+Scenario quick_variant(const Scenario& s);
 
 }  // namespace oac::harness

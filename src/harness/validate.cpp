@@ -157,24 +157,28 @@ Params validate_against(const Scenario& s, const Experiment& e) {
 
   Params p;
   for (const auto& decl : e.params) p.values[decl.name] = decl.default_value;
+  // A quick variant names its overrides where they were written.
+  auto field_of = [&](const std::string& key) {
+    return (s.is_quick_variant && s.quick_params.count(key) ? "quick_params." : "params.") + key;
+  };
 
   for (const auto& [key, value] : s.params) {
     const auto decl = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDecl& d) { return d.name == key; });
     if (decl == e.params.end()) {
       std::vector<std::string> declared;
       for (const auto& d : e.params) declared.push_back(d.name);
-      throw InputError(file, line_of(key), "params." + key,
+      throw InputError(file, line_of(key), field_of(key),
                        "experiment '" + e.name + "' has no parameter '" + key + "'; declared: " +
                            (declared.empty() ? "(none)" : join(declared)));
     }
     if (const std::string problem = param_problem(*decl, value); !problem.empty())
-      throw InputError(file, line_of(key), "params." + key, problem);
+      throw InputError(file, line_of(key), field_of(key), problem);
     p.values[key] = value;
   }
 
   for (const auto& x : s.expect)
     if (std::find(e.metrics.begin(), e.metrics.end(), x.metric) == e.metrics.end())
-      throw InputError(file, x.line, "expect." + x.metric,
+      throw InputError(file, x.line, (s.is_quick_variant && s.quick_expect ? "quick_expect." : "expect.") + x.metric,
                        "experiment '" + e.name + "' reports no metric '" + x.metric + "'; its metrics: " +
                            (e.metrics.empty() ? "(none)" : join(e.metrics)));
   return p;

@@ -1,0 +1,143 @@
+#include "experiments/exploration.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace oac::experiments {
+
+SceneKnowledge scene_knowledge_from(const std::string& name) {
+  if (name == "oracle") return SceneKnowledge::oracle;
+  if (name == "none") return SceneKnowledge::none;
+  throw std::invalid_argument("unknown scene knowledge '" + name + "'");
+}
+
+nlohmann::json CycleCounts::to_json() const {
+  return {{"generated", generated}, {"processed", processed}, {"accepted", accepted},
+          {"unreachable", unreachable}, {"in_collision", in_collision}, {"no_path", no_path}};
+}
+
+std::map<std::string, double> ExplorationResult::metrics() const {
+  std::map<std::string, double> m;
+  m["attempts"] = static_cast<double>(attempts.size());
+  for (const char* k : {"successful", "unstable", "collisions", "unsuccessful"}) m[k] = 0;
+  double min_force_margin = 1e9, min_torque_margin = 1e9;
+  for (const auto& a : attempts) {
+    if (a.outcome == "success") m["successful"] += 1;
+    if (a.outcome == "unstable") m["unstable"] += 1;
+    if (a.outcome == "collision") m["collisions"] += 1;
+    if (a.outcome == "unsuccessful") m["unsuccessful"] += 1;
+    if (a.outcome != "collision") {
+      min_force_margin = std::min(min_force_margin, 15.0 - a.detector_max_force);
+      min_torque_margin = std::min(min_torque_margin, 0.5 - a.detector_max_torque);
+    }
+  }
+  CycleCounts total;
+  for (const auto& c : cycles) {
+    total.generated += c.generated;
+    total.processed += c.processed;
+    total.accepted += c.accepted;
+    total.unreachable += c.unreachable;
+    total.in_collision += c.in_collision;
+    total.no_path += c.no_path;
+  }
+  m["cycles"] = static_cast<double>(cycles.size());
+  m["hypotheses_generated"] = total.generated;
+  m["hypotheses_processed"] = total.processed;
+  m["accepted"] = total.accepted;
+  m["unreachable"] = total.unreachable;
+  m["in_collision"] = total.in_collision;
+  m["no_path"] = total.no_path;
+  // Margin of the F/T detector on motions that met nothing: how far the
+  // arm's own acceleration peaks stayed below L_force and L_torque.
+  if (min_force_margin < 1e9) {
+    m["detector_force_margin_n"] = min_force_margin;
+    m["detector_torque_margin_nm"] = min_torque_margin;
+  }
+  return m;
+}
+
+nlohmann::json ExplorationResult::to_json() const {
+  nlohmann::json j;
+  j["attempts"] = nlohmann::json::array();
+  for (const auto& a : attempts) j["attempts"].push_back(a.to_json());
+  j["cycles"] = nlohmann::json::array();
+  for (const auto& c : cycles) j["cycles"].push_back(c.to_json());
+  return j;
+}
+
+void settle_scene(RobotSession& robot, double max_seconds) {
+  auto& ctx = robot.context();
+  const auto& wc = ctx.workcell;
+  Rng layout(ctx.seed, "layout");
+  if (wc.spec.scene.randomiser && wc.spec.scene.randomiser->seed) layout = Rng(*wc.spec.scene.randomiser->seed, "layout");
+  sim::place_random_objects(wc, ctx.data, layout);
+  mj_forward(ctx.model(), ctx.data);
+  const double t_end = ctx.data->time + max_seconds;
+  double still_since = -1;
+  while (ctx.data->time < t_end) {
+    for (int k = 0; k < 10; ++k) robot.step();
+    const auto motion = sim::object_motion(wc, ctx.data);
+    if (motion.max_linear_speed < 0.005 && motion.max_angular_speed < 0.05) {
+      if (still_since < 0) still_since = ctx.data->time;
+      if (ctx.data->time - still_since > 0.2) return;
+    } else {
+      still_since = -1;
+    }
+  }
+}
+
+int objects_in_storage(const sim::Workcell& wc, const mjData* d) {
+  int n = 0;
+  const double cx = sim::CellLayout::storage_box_center[0], cy = sim::CellLayout::storage_box_center[1];
+  for (int body : wc.object_body) {
+    const double* p = d->xipos + 3 * body;
+    if (std::abs(p[0] - cx) < 0.16 && std::abs(p[1] - cy) < 0.12 && p[2] < sim::CellLayout::floor_z + 0.15) ++n;
+  }
+  return n;
+}
+
+ExplorationResult explore(RobotSession& robot, const Strategy& strategy, const ExplorationSettings& s,
+                          const robot::CollisionWorld& cell, Rng& sensor_noise) {
+  ExplorationResult out;
+  auto& ctx = robot.context();
+  std::uint64_t plan_counter = 0;
+  for (int cycle = 0; cycle < s.max_cycles && static_cast<int>(out.attempts.size()) < s.max_attempts; ++cycle) {
+    // Perceive: what the robot knows of the scene for planning.
+    mj_forward(ctx.model(), ctx.data);
+    const robot::CollisionWorld world =
+        s.knowledge == SceneKnowledge::oracle ? cell.with_oracle_objects(ctx.data) : cell.without_objects();
+    CycleCounts counts;
+    std::vector<std::pair<grasp::GraspHypothesis, GraspPlan>> accepted;
+    for (int batch = 0; static_cast<int>(accepted.size()) < s.per_cycle && counts.processed < s.max_processed_per_cycle;
+         ++batch) {
+      auto hypotheses = strategy.propose(ctx, cycle, batch);
+      if (hypotheses.empty()) break;
+      counts.generated += static_cast<int>(hypotheses.size());
+      std::stable_sort(hypotheses.begin(), hypotheses.end(),
+                       [](const auto& a, const auto& b) { return a.score > b.score; });
+      for (const auto& g : hypotheses) {
+        if (static_cast<int>(accepted.size()) >= s.per_cycle || counts.processed >= s.max_processed_per_cycle) break;
+        ++counts.processed;
+        GraspPlan plan;
+        const auto status = plan_grasp(g, world, robot::kHome, s.attempt, stream_seed(ctx.seed, ++plan_counter), plan);
+        if (status == GraspPlanStatus::unreachable) ++counts.unreachable;
+        else if (status == GraspPlanStatus::in_collision) ++counts.in_collision;
+        else if (status == GraspPlanStatus::no_path) ++counts.no_path;
+        else accepted.emplace_back(g, plan);
+      }
+    }
+    counts.accepted = static_cast<int>(accepted.size());
+    out.cycles.push_back(counts);
+    if (accepted.empty()) break;  // nothing executable: the strategy has run dry
+    for (const auto& [g, plan] : accepted) {
+      if (static_cast<int>(out.attempts.size()) >= s.max_attempts) break;
+      auto result = execute_grasp(robot, plan, g, s.attempt, sensor_noise);
+      out.attempts.push_back(result);
+      // A success or an unstable grasp changed the scene: perceive again.
+      if (result.outcome == "success" || result.outcome == "unstable") break;
+    }
+  }
+  return out;
+}
+
+}  // namespace oac::experiments

@@ -1,0 +1,59 @@
+#pragma once
+// The exploration cycle of thesis §3.3 and §5.2: perceive, generate
+// hypotheses, rank them, take from the top until `per_cycle` executable ones
+// are found (reachable, collision-free, with a path), execute them in turn; a
+// success or an unstable grasp changes the scene, so it ends the cycle and the
+// scene is perceived again.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "experiments/grasp_attempt.hpp"
+
+namespace oac::experiments {
+
+// A source of grasp hypotheses for one cycle. `more` is called again when the
+// list runs out before enough executable ones were found (a strategy that has
+// no more returns an empty list).
+struct Strategy {
+  std::string name;
+  std::function<std::vector<grasp::GraspHypothesis>(harness::TrialContext& ctx, int cycle, int batch)> propose;
+};
+
+// The robot's knowledge of the objects for collision checking and planning.
+enum class SceneKnowledge { oracle, none };
+SceneKnowledge scene_knowledge_from(const std::string& name);
+
+// Thesis Table 7.1, per cycle.
+struct CycleCounts {
+  int generated = 0, processed = 0, accepted = 0, unreachable = 0, in_collision = 0, no_path = 0;
+  nlohmann::json to_json() const;
+};
+
+struct ExplorationSettings {
+  int max_attempts = 30;          // thesis §7.2
+  int per_cycle = 5;              // thesis §7: "The maximal number of grasping attempts ... in one exploration cycle is 5"
+  int max_processed_per_cycle = 3000;
+  int max_cycles = 100;
+  SceneKnowledge knowledge = SceneKnowledge::oracle;
+  AttemptSettings attempt;
+};
+
+struct ExplorationResult {
+  std::vector<AttemptResult> attempts;
+  std::vector<CycleCounts> cycles;
+  // Per-scene metrics named as issue 3 asks (attempts, successful, ...).
+  std::map<std::string, double> metrics() const;
+  nlohmann::json to_json() const;
+};
+
+ExplorationResult explore(RobotSession& robot, const Strategy& strategy, const ExplorationSettings& s,
+                          const robot::CollisionWorld& cell, Rng& sensor_noise);
+
+// Drops the randomised objects and lets physics settle them (arm at home).
+void settle_scene(RobotSession& robot, double max_seconds = 4.0);
+
+// Objects lying inside the storage box at the end (scoring only).
+int objects_in_storage(const sim::Workcell& wc, const mjData* d);
+
+}  // namespace oac::experiments

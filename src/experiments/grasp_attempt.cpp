@@ -1,0 +1,249 @@
+#include "experiments/grasp_attempt.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "robot/planner.hpp"
+
+namespace oac::experiments {
+
+namespace {
+
+using robot::Joints;
+
+// Above the storage box, fingers down (thesis §5.2: "moves the tool to a
+// position above a storing box and releases the object").
+Eigen::Isometry3d storage_drop_pose() {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();  // Z_TCP down
+  T.translation() = Eigen::Vector3d(sim::CellLayout::storage_box_center[0], sim::CellLayout::storage_box_center[1],
+                                    sim::CellLayout::floor_z + 0.30);
+  return T;
+}
+
+std::vector<Joints> reversed(std::vector<Joints> v) {
+  std::reverse(v.begin(), v.end());
+  return v;
+}
+
+// Waits until the fingers stop moving (or the time is up).
+void settle_fingers(RobotSession& robot, double max_seconds) {
+  const auto& ids = robot.ids();
+  mjData* d = robot.context().data;
+  const double t_end = d->time + max_seconds;
+  double still_since = -1;
+  while (d->time < t_end) {
+    robot.step();
+    const bool target_reached = std::abs(robot.gripper().setpoint - robot.gripper().target_jaw) < 1e-9;
+    const bool still = std::abs(d->qvel[ids.finger_pos_dof]) < 1e-3;
+    if (target_reached && still) {
+      if (still_since < 0) still_since = d->time;
+      if (d->time - still_since > 0.1) return;
+    } else {
+      still_since = -1;
+    }
+  }
+}
+
+}  // namespace
+
+const char* to_string(GraspPlanStatus s) {
+  switch (s) {
+    case GraspPlanStatus::ok: return "ok";
+    case GraspPlanStatus::unreachable: return "unreachable";
+    case GraspPlanStatus::in_collision: return "in_collision";
+    case GraspPlanStatus::no_path: return "no_path";
+  }
+  return "?";
+}
+
+nlohmann::json AttemptResult::to_json() const {
+  return {{"outcome", outcome},
+          {"early_failure", early_failure},
+          {"strategy", label},
+          {"grasp_type", grasp_type},
+          {"finger_after_grasp_m", finger_after_grasp},
+          {"finger_home_m", finger_home},
+          {"detector_max_force_n", detector_max_force},
+          {"detector_max_torque_nm", detector_max_torque},
+          {"lifted_truth", lifted_truth},
+          {"sim_seconds", sim_seconds}};
+}
+
+GraspPlanStatus plan_grasp(const grasp::GraspHypothesis& g, const robot::CollisionWorld& world, const Joints& home,
+                      const AttemptSettings& s, std::uint64_t planner_seed, GraspPlan& plan) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto done = [&](GraspPlanStatus status) {
+    plan.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return status;
+  };
+  const Eigen::Isometry3d grasp_pose = g.tcp;
+  const Eigen::Isometry3d approach_pose = g.tcp * Eigen::Translation3d(0, 0, -s.approach_distance);
+  const auto grasp_solutions = robot::ik_tcp_symmetric_labelled(grasp_pose);
+  const auto approach_solutions = robot::ik_tcp_symmetric_labelled(approach_pose);
+
+  // Approach and grasp on the same branch and the same side of the gripper's
+  // symmetry, so the straight tool line between them exists (thesis §5.2).
+  struct Pair { Joints approach, grasp; double cost; };
+  std::vector<Pair> pairs;
+  for (const auto& a : approach_solutions)
+    for (const auto& gr : grasp_solutions)
+      if (a.branch == gr.branch && a.turned == gr.turned)
+        pairs.push_back({a.q, gr.q, robot::joint_distance(home, a.q)});
+  if (pairs.empty()) return done(GraspPlanStatus::unreachable);
+  // Closest to home first: faster and less prone to collision; home is elbow up.
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.cost < y.cost; });
+
+  const double jaw = std::clamp(g.initial_opening, 0.0, robot::PG70::max_opening);
+  bool any_collision_free = false, any_line = false;
+  for (const auto& p : pairs) {
+    if (world.in_collision(p.approach, jaw) || world.in_collision(p.grasp, jaw)) continue;
+    any_collision_free = true;
+    // The thesis assumed the tool line free when both ends are; we check it.
+    robot::StraightLineOptions line_options;
+    line_options.max_step = s.tool_line_step;
+    line_options.jaw_opening = jaw;
+    const auto line = robot::straight_tool_line(world, p.approach, grasp_pose, line_options);
+    if (!line.ok()) continue;
+    any_line = true;
+    robot::PlannerOptions options;
+    options.time_limit = s.planner_time_limit;
+    options.motion_resolution = s.path_resolution;
+    options.seed = planner_seed;
+    options.jaw_opening = jaw;
+    const auto path = robot::plan_rrt_connect(world, home, p.approach, options);
+    if (!path.found()) continue;
+    plan.approach = p.approach;
+    plan.grasp = line.waypoints.back();
+    plan.home_to_approach = path.waypoints;
+    plan.approach_to_grasp = line.waypoints;
+    return done(GraspPlanStatus::ok);
+  }
+  if (!any_collision_free) return done(GraspPlanStatus::in_collision);
+  if (!any_line) return done(GraspPlanStatus::in_collision);
+  return done(GraspPlanStatus::no_path);
+}
+
+robot::DeadLoad calibrate_ft(RobotSession& robot, int samples, Rng& noise, const robot::FtNoise& noise_model) {
+  using robot::deg;
+  const Joints orientations[3] = {
+      {0.0, 0.0, deg(100), 0.0, deg(80), 0.0},
+      {0.0, 0.0, deg(100), 0.0, deg(-10), 0.0},
+      {0.0, 0.0, deg(100), 0.0, deg(-10), deg(90)},
+  };
+  std::vector<robot::FtReading> readings;
+  for (const auto& q : orientations) {
+    robot.move({q}, {0.5, 4.0});
+    robot.hold(0.3);
+    robot::FtReading mean;
+    for (int k = 0; k < samples; ++k) {
+      robot.step();
+      const auto r = robot::read_ft(robot.context().data, robot.ids(), &noise, noise_model);
+      mean.force += r.force;
+      mean.torque += r.torque;
+    }
+    mean.force /= samples;
+    mean.torque /= samples;
+    readings.push_back(mean);
+  }
+  robot.move({robot::kHome}, {0.5, 4.0});
+  return robot::calibrate_dead_load(readings);
+}
+
+std::vector<double> object_heights(const sim::Workcell& wc, const mjData* d) {
+  std::vector<double> z;
+  for (int body : wc.object_body) z.push_back(d->xipos[3 * body + 2]);
+  return z;
+}
+
+std::vector<std::string> lifted_objects(const sim::Workcell& wc, const std::vector<double>& before_z, const mjData* d,
+                                        double rise) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < wc.objects.size(); ++i)
+    if (d->xipos[3 * wc.object_body[i] + 2] - before_z[i] > rise) out.push_back(wc.objects[i].name);
+  return out;
+}
+
+AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const grasp::GraspHypothesis& g,
+                            const AttemptSettings& s, Rng& sensor_noise) {
+  AttemptResult r;
+  r.label = g.label;
+  r.grasp_type = grasp::to_string(g.type);
+  r.planning_seconds = plan.planning_seconds;
+  mjData* d = robot.context().data;
+  const auto& wc = robot.context().workcell;
+  const double t_start = d->time;
+  const auto before = object_heights(wc, d);
+  const bool closing = g.type == grasp::GraspType::closing;
+
+  // Fingers to the initial distance before leaving home.
+  robot.gripper().force_limit = s.grip_force;
+  robot.gripper().command(std::clamp(g.initial_opening, 0.0, robot::PG70::max_opening) / 2);
+  settle_fingers(robot, s.finger_settle_s);
+
+  // Home -> approach -> grasp with the detector armed; on a collision stop and
+  // go back along the same path to home.
+  robot.reset_detector_trace();
+  robot.arm_detector(s.detector, &sensor_noise);
+  const std::vector<Joints> to_approach(plan.home_to_approach.begin() + 1, plan.home_to_approach.end());
+  const std::vector<Joints> to_grasp(plan.approach_to_grasp.begin() + 1, plan.approach_to_grasp.end());
+  bool free = robot.guarded_move(to_approach, s.free_motion);
+  bool reached_approach = free;
+  if (free) free = robot.guarded_move(to_grasp, s.tool_motion);
+  robot.disarm_detector();
+  r.detector_max_force = robot.detector_trace().max_force;
+  r.detector_max_torque = robot.detector_trace().max_torque;
+  if (!free) {
+    robot.hold(0.2);
+    if (reached_approach) robot.move({plan.approach}, s.tool_motion);
+    robot.move(reversed(plan.home_to_approach), s.free_motion);
+    r.outcome = "collision";
+    r.early_failure = "R_fe";
+    r.finger_home = robot::finger_distance(d, robot.ids());
+    r.lifted_truth = lifted_objects(wc, before, d);
+    r.sim_seconds = d->time - t_start;
+    return r;
+  }
+
+  // Grasp: close (or open) against the object under the force limit.
+  robot.gripper().command(closing ? 0.0 : robot::PG70::max_jaw);
+  settle_fingers(robot, s.finger_settle_s);
+  r.finger_after_grasp = robot::finger_distance(d, robot.ids());
+  const bool empty_now = closing ? r.finger_after_grasp <= s.empty_margin
+                                 : r.finger_after_grasp >= robot::PG70::max_opening - s.empty_margin;
+  r.early_failure = "none";
+  if (closing && empty_now) r.early_failure = "R_fl";
+  else if (!closing && empty_now) r.early_failure = "R_fh";
+  else if (closing && g.pinch && r.finger_after_grasp > s.pinch_delta_min) r.early_failure = "R_ft";
+
+  // Unapproach and go home: the lift test.
+  robot.move(reversed(plan.approach_to_grasp), s.tool_motion);
+  robot.move(reversed(plan.home_to_approach), s.free_motion);
+  robot.hold(0.3);
+  r.finger_home = robot::finger_distance(d, robot.ids());
+  const bool held_home = closing ? r.finger_home > s.empty_margin
+                                 : r.finger_home < robot::PG70::max_opening - s.empty_margin;
+  r.lifted_truth = lifted_objects(wc, before, d);
+  if (empty_now) r.outcome = "unsuccessful";
+  else if (!held_home) r.outcome = "unstable";
+  else r.outcome = "success";
+
+  // A held object goes into the storage box; the gripper returns to home open.
+  if (r.outcome == "success" && s.place_in_storage) {
+    const auto drop = robot::choose_closest(robot::ik_tcp_symmetric(storage_drop_pose()), robot::kHome);
+    if (drop) {
+      robot.move({*drop}, s.free_motion);
+      robot.gripper().command(closing ? robot::PG70::max_jaw : 0.0);
+      settle_fingers(robot, s.finger_settle_s);
+      robot.hold(0.5);
+      robot.move({robot::kHome}, s.free_motion);
+    }
+  }
+  robot.gripper().command(robot::PG70::max_jaw);
+  settle_fingers(robot, s.finger_settle_s);
+  r.sim_seconds = d->time - t_start;
+  return r;
+}
+
+}  // namespace oac::experiments

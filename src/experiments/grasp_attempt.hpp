@@ -1,0 +1,79 @@
+#pragma once
+// One grasp attempt as the SDU system performed it (thesis §5.2, Fig. 5.8):
+// plan (IK of approach and grasp, collision checks, RRT-Connect home ->
+// approach, a straight tool line approach -> grasp), then execute in physics
+// with the F/T collision detector armed, close or open the fingers, unapproach
+// and go home (the lift test), and on success put the object into the storage
+// box. The outcome comes from the finger distance and the F/T sensor only.
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiments/session.hpp"
+#include "grasp/hypothesis.hpp"
+#include "robot/collision.hpp"
+#include "robot/kinematics.hpp"
+
+namespace oac::experiments {
+
+struct AttemptSettings {
+  double approach_distance = 0.10;                 // m back from the grasp along -Z_TCP (estimate)
+  robot::TrajectoryLimits free_motion{0.35, 4.0};  // home <-> approach (estimate: the thesis's attempts took ~30 s)
+  robot::TrajectoryLimits tool_motion{0.10, 2.0};  // approach <-> grasp
+  double finger_settle_s = 1.5;                    // s allowed for the fingers to close or open
+  double empty_margin = 0.001;                     // m: "distance bigger than zero" read with this tolerance
+  double pinch_delta_min = 0.030;                  // m: Delta_min of [A] for R_ft (pinch grasps)
+  double grip_force = 200.0;                       // N, the PG70's limit (sum over both jaws)
+  double planner_time_limit = 0.5;                 // s of planner wall time
+  double path_resolution = 0.02;                   // rad between collision-checked states on a path
+  double tool_line_step = 0.005;                   // m between IK solutions on the tool line
+  bool place_in_storage = true;
+  CollisionDetector detector;                      // armed on home -> approach -> grasp (thesis §5.2)
+};
+
+// Why a hypothesis cannot be executed (thesis Table 7.1 rows).
+enum class GraspPlanStatus { ok, unreachable, in_collision, no_path };
+const char* to_string(GraspPlanStatus s);
+
+struct GraspPlan {
+  robot::Joints approach{}, grasp{};
+  std::vector<robot::Joints> home_to_approach;     // from home (first) to approach (last)
+  std::vector<robot::Joints> approach_to_grasp;    // from approach (first) to grasp (last)
+  double planning_seconds = 0;                     // wall time of IK + checks + planning
+};
+
+// Plans a hypothesis from `home` with the robot's knowledge in `world`.
+GraspPlanStatus plan_grasp(const grasp::GraspHypothesis& g, const robot::CollisionWorld& world, const robot::Joints& home,
+                      const AttemptSettings& s, std::uint64_t planner_seed, GraspPlan& plan);
+
+struct AttemptResult {
+  std::string outcome;             // success | unsuccessful | unstable | collision | unreachable | no_path
+  std::string early_failure;       // R_fe | R_fl | R_ft | R_fh | R_fc | none ([A] §5)
+  std::string label;               // strategy / EGA label of the hypothesis
+  std::string grasp_type;          // closing | opening
+  double finger_after_grasp = -1;  // m
+  double finger_home = -1;         // m
+  double detector_max_force = 0;   // N: max |F_d| while the detector was armed
+  double detector_max_torque = 0;  // N m
+  std::vector<std::string> lifted_truth;  // objects that truly left the floor (scoring only)
+  double sim_seconds = 0;
+  double planning_seconds = 0;
+  nlohmann::json to_json() const;
+};
+
+// Executes a planned grasp; the robot must be at home.
+AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const grasp::GraspHypothesis& g,
+                            const AttemptSettings& s, Rng& sensor_noise);
+
+// The dead-load calibration of thesis §6.2 with the session's robot (three
+// orientations, averaged samples), ending at home.
+robot::DeadLoad calibrate_ft(RobotSession& robot, int samples, Rng& noise, const robot::FtNoise& noise_model = {});
+
+// Objects whose centre of mass is more than `rise` above where it was in `before` (scoring only).
+std::vector<std::string> lifted_objects(const sim::Workcell& wc, const std::vector<double>& before_z, const mjData* d,
+                                        double rise = 0.03);
+std::vector<double> object_heights(const sim::Workcell& wc, const mjData* d);
+
+}  // namespace oac::experiments

@@ -1,0 +1,73 @@
+#include "experiments/grasp_params.hpp"
+
+namespace oac::experiments {
+
+using harness::ParamKind;
+
+std::vector<harness::ParamDecl> attempt_param_decls() {
+  return {
+      {"L_force", ParamKind::Number, 15.0, "N: total force collision limit of eq. 6.3 (thesis §6.3)", 0.1, 300.0, {}},
+      {"L_torque", ParamKind::Number, 0.5, "N m: total torque collision limit of eq. 6.3 (thesis §6.3)", 0.001, 15.0, {}},
+      {"approach_distance", ParamKind::Number, 0.10, "m: approach pose back from the grasp along -Z_TCP (estimate)", 0.01, 0.5, {}},
+      {"grip_force", ParamKind::Number, 200.0, "N: PG70 grip force limit (sum over both jaws)", 1.0, 400.0, {}},
+      {"free_speed_fraction", ParamKind::Number, 0.35, "fraction of nominal joint speed, home <-> approach", 0.01, 1.0, {}},
+      {"free_acceleration", ParamKind::Number, 4.0, "rad/s^2, home <-> approach", 0.1, 50.0, {}},
+      {"tool_speed_fraction", ParamKind::Number, 0.10, "fraction of nominal joint speed, approach <-> grasp", 0.01, 1.0, {}},
+      {"tool_acceleration", ParamKind::Number, 2.0, "rad/s^2, approach <-> grasp", 0.1, 50.0, {}},
+      {"pinch_delta_min", ParamKind::Number, 0.030, "m: Delta_min of [A] for the R_ft early failure", 0.0, 0.068, {}},
+      {"planner_time_limit", ParamKind::Number, 0.5, "s: RRT-Connect time limit per query", 0.01, 30.0, {}},
+      {"floor_lowering", ParamKind::Number, 0.01, "m: the floor of the collision model is lowered by this (thesis §7)", 0.0, 0.1, {}},
+      {"scene_knowledge", ParamKind::String, std::string("oracle"),
+       "what the planner knows of the objects: oracle (true geometry) or none; the vision issue adds perceived primitives",
+       std::nullopt, std::nullopt, {"oracle", "none"}},
+      {"ft_calibration_samples", ParamKind::Integer, 200.0, "F/T samples averaged per calibration orientation", 1.0, 100000.0, {}},
+      {"place_in_storage", ParamKind::Bool, true, "put successfully grasped objects into the storage box", std::nullopt, std::nullopt, {}},
+  };
+}
+
+std::vector<harness::ParamDecl> exploration_param_decls() {
+  auto p = attempt_param_decls();
+  p.push_back({"attempts", ParamKind::Integer, 30.0, "grasp attempts per scene (thesis §7.2: 30)", 1.0, 1000.0, {}});
+  p.push_back({"per_cycle", ParamKind::Integer, 5.0, "executable grasps per exploration cycle (thesis §7: 5)", 1.0, 100.0, {}});
+  return p;
+}
+
+AttemptSettings attempt_settings(const harness::Params& p) {
+  AttemptSettings s;
+  s.detector.limit_force = p.num("L_force");
+  s.detector.limit_torque = p.num("L_torque");
+  s.approach_distance = p.num("approach_distance");
+  s.grip_force = p.num("grip_force");
+  s.free_motion = {p.num("free_speed_fraction"), p.num("free_acceleration")};
+  s.tool_motion = {p.num("tool_speed_fraction"), p.num("tool_acceleration")};
+  s.pinch_delta_min = p.num("pinch_delta_min");
+  s.planner_time_limit = p.num("planner_time_limit");
+  s.place_in_storage = p.flag("place_in_storage");
+  return s;
+}
+
+ExplorationSettings exploration_settings(const harness::Params& p) {
+  ExplorationSettings s;
+  s.attempt = attempt_settings(p);
+  s.max_attempts = p.integer("attempts");
+  s.per_cycle = p.integer("per_cycle");
+  s.knowledge = scene_knowledge_from(p.str("scene_knowledge"));
+  return s;
+}
+
+std::vector<std::string> exploration_metric_names() {
+  return {"attempts", "successful", "unstable", "collisions", "unsuccessful", "unreachable", "in_collision", "no_path",
+          "cycles", "hypotheses_generated", "hypotheses_processed", "accepted", "detector_force_margin_n",
+          "detector_torque_margin_nm", "objects_in_storage_truth", "objects_lifted_truth"};
+}
+
+CollisionDetector prepare_grasping(RobotSession& robot, const harness::Params& p, Rng& sensor_noise) {
+  settle_scene(robot);
+  CollisionDetector detector;
+  detector.dead_load = calibrate_ft(robot, p.integer("ft_calibration_samples"), sensor_noise);
+  detector.limit_force = p.num("L_force");
+  detector.limit_torque = p.num("L_torque");
+  return detector;
+}
+
+}  // namespace oac::experiments

@@ -1,0 +1,112 @@
+// `scripted_grasp`: one grasp given in the scenario file (the TCP pose in a
+// named object's frame, the grasp type and the initial opening), planned and
+// executed like any other. For testing a hand-made grasp.
+#include <cmath>
+
+#include "experiments/experiments.hpp"
+#include "experiments/grasp_params.hpp"
+
+namespace oac::experiments {
+
+namespace {
+
+using harness::ParamKind;
+
+Eigen::Isometry3d body_pose(const mjData* d, int body) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) T.linear()(i, j) = d->xmat[9 * body + 3 * i + j];
+  T.translation() = Eigen::Vector3d(d->xpos + 3 * body);
+  return T;
+}
+
+harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx) {
+  const auto& p = ctx.params;
+  RobotSession robot(ctx, robot::kHome);
+  Rng sensor_noise(ctx.seed, "ft_noise");
+  AttemptSettings settings = attempt_settings(p);
+  settings.detector = prepare_grasping(robot, p, sensor_noise);
+
+  // The grasp in the object's frame, placed where the object rests now.
+  const auto& wc = ctx.workcell;
+  int body = -1;
+  for (std::size_t i = 0; i < wc.objects.size(); ++i)
+    if (wc.objects[i].name == p.str("object")) body = wc.object_body[i];
+  if (body < 0) throw std::runtime_error("scripted_grasp: no object named '" + p.str("object") + "' in the scene");
+  mj_forward(ctx.model(), ctx.data);
+  const Eigen::Isometry3d object = body_pose(ctx.data, body);
+  // The grasp's position is in the object frame; its orientation is given
+  // in the robot base frame (fingers down is roll 180), turned with the
+  // object's yaw so a grasp follows the object it names.
+  const double yaw = std::atan2(object.linear()(1, 0), object.linear()(0, 0));
+  using robot::deg;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw + deg(p.num("yaw_deg")), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                            Eigen::AngleAxisd(deg(p.num("pitch_deg")), Eigen::Vector3d::UnitY()).toRotationMatrix() *
+                            Eigen::AngleAxisd(deg(p.num("roll_deg")), Eigen::Vector3d::UnitX()).toRotationMatrix();
+  grasp::GraspHypothesis g;
+  g.tcp = Eigen::Isometry3d::Identity();
+  g.tcp.linear() = R;
+  g.tcp.translation() = object * Eigen::Vector3d(p.num("x"), p.num("y"), p.num("z"));
+  g.type = p.str("grasp_type") == "opening" ? grasp::GraspType::opening : grasp::GraspType::closing;
+  g.initial_opening = p.num("opening");
+  g.label = "scripted";
+
+  robot::CollisionOptions copt;
+  copt.floor_lowering = p.num("floor_lowering");
+  const robot::CollisionWorld cell(ctx.model(), copt);
+  const auto knowledge = scene_knowledge_from(p.str("scene_knowledge"));
+  const auto world = knowledge == SceneKnowledge::oracle ? cell.with_oracle_objects(ctx.data, {body}) : cell.without_objects();
+  // The grasped object itself is left out of the checks: the fingers are
+  // meant to touch it.
+  GraspPlan plan;
+  const auto status = plan_grasp(g, world, robot::kHome, settings, stream_seed(ctx.seed, 1), plan);
+
+  harness::TrialResult r;
+  for (const char* k : {"successful", "unstable", "collisions", "unsuccessful", "unreachable", "in_collision", "no_path"})
+    r.metrics[k] = 0;
+  r.details["plan_status"] = to_string(status);
+  if (status != GraspPlanStatus::ok) {
+    r.metrics[to_string(status)] = 1;
+    r.details["attempt"] = {{"outcome", status == GraspPlanStatus::no_path ? "no_path" : "unreachable"}};
+  } else {
+    const auto a = execute_grasp(robot, plan, g, settings, sensor_noise);
+    r.details["attempt"] = a.to_json();
+    const std::map<std::string, const char*> metric_of = {{"success", "successful"}, {"unstable", "unstable"},
+                                                          {"collision", "collisions"}, {"unsuccessful", "unsuccessful"}};
+    r.metrics[metric_of.at(a.outcome)] = 1;
+    r.metrics["detector_max_force_n"] = a.detector_max_force;
+    r.metrics["finger_home_mm"] = a.finger_home * 1000.0;
+    r.metrics["object_lifted_truth"] =
+        std::find(a.lifted_truth.begin(), a.lifted_truth.end(), p.str("object")) != a.lifted_truth.end() ? 1.0 : 0.0;
+  }
+  // The arm must have backed off: the TCP ends at home, above the floor.
+  r.metrics["final_tcp_height_m"] = ctx.data->site_xpos[3 * robot.ids().tcp_site + 2] - sim::CellLayout::floor_z;
+  r.events = robot.events();
+  r.images = save_trial_images(ctx, "after");
+  return r;
+}
+
+}  // namespace
+
+harness::Experiment scripted_grasp_experiment() {
+  harness::Experiment e;
+  e.name = "scripted_grasp";
+  e.description = "One grasp given in the scenario (TCP pose in an object's frame), planned and executed in physics.";
+  e.source = "issue 3; grasp procedure of thesis [F] §5.2";
+  e.params = attempt_param_decls();
+  e.params.push_back({"object", ParamKind::String, std::string(""), "name of the object the grasp is relative to", std::nullopt, std::nullopt, {}});
+  e.params.push_back({"x", ParamKind::Number, 0.0, "m: TCP position in the object frame", -1.0, 1.0, {}});
+  e.params.push_back({"y", ParamKind::Number, 0.0, "m: TCP position in the object frame", -1.0, 1.0, {}});
+  e.params.push_back({"z", ParamKind::Number, 0.0, "m: TCP position in the object frame", -1.0, 1.0, {}});
+  e.params.push_back({"roll_deg", ParamKind::Number, 180.0, "TCP orientation (base frame, turned with the object's yaw): roll", -360.0, 360.0, {}});
+  e.params.push_back({"pitch_deg", ParamKind::Number, 0.0, "pitch", -360.0, 360.0, {}});
+  e.params.push_back({"yaw_deg", ParamKind::Number, 0.0, "yaw relative to the object's yaw", -360.0, 360.0, {}});
+  e.params.push_back({"grasp_type", ParamKind::String, std::string("closing"), "closing or opening", std::nullopt, std::nullopt, {"closing", "opening"}});
+  e.params.push_back({"opening", ParamKind::Number, 0.068, "m: finger distance before the grasp", 0.0, 0.068, {}});
+  e.metrics = {"successful", "unstable", "collisions", "unsuccessful", "unreachable", "in_collision", "no_path",
+               "detector_max_force_n", "finger_home_mm", "object_lifted_truth", "final_tcp_height_m"};
+  e.run_trial = run_scripted_grasp;
+  return e;
+}
+
+}  // namespace oac::experiments
