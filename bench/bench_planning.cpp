@@ -176,7 +176,7 @@ void planning_query(benchmark::State& state, bool use_perceived, bool hard) {
   const std::vector<Joints>& goals = hard ? s.blocked : s.goals;
   std::vector<double> ms(kGoals, 0.0);
   std::vector<int> seen(kGoals, 0);
-  int found = 0, plans = 0;
+  int found = 0, plans = 0, most_iterations = 0;
   double checks = 0;
   std::size_t k = 0;
   for (auto _ : state) {
@@ -190,6 +190,7 @@ void planning_query(benchmark::State& state, bool use_perceived, bool hard) {
     ms[k] = elapsed;
     seen[k] = 1;
     found += plan.found();
+    most_iterations = std::max(most_iterations, plan.iterations);
     checks += static_cast<double>(plan.collision_checks);
     ++plans;
     k = (k + 1) % kGoals;
@@ -202,6 +203,7 @@ void planning_query(benchmark::State& state, bool use_perceived, bool hard) {
   state.counters["max_ms"] = *std::max_element(timed.begin(), timed.end());
   state.counters["found"] = static_cast<double>(found) / plans;
   state.counters["checks_per_plan"] = checks / plans;
+  state.counters["most_iterations"] = most_iterations;
   if (!hard) state.counters["blocked_goals"] = s.blocked_goals;
   if (use_perceived) state.counters["cubes"] = static_cast<double>(s.cubes);
 }
@@ -212,6 +214,44 @@ void BM_PlanningQuery_Oracle_Blocked(benchmark::State& state) { planning_query(s
 BENCHMARK(BM_PlanningQuery_Oracle)->Unit(benchmark::kMillisecond)->Iterations(kGoals * 3);
 BENCHMARK(BM_PlanningQuery_Perceived)->Unit(benchmark::kMillisecond)->Iterations(kGoals * 3);
 BENCHMARK(BM_PlanningQuery_Oracle_Blocked)->Unit(benchmark::kMillisecond)->Iterations(kGoals * 3);
+
+// The cost of a failure: a goal sealed in a two-layer shell of perceived
+// cubes (18 and 20 cm around the TCP, 12,000 cubes), planned until the
+// default iteration budget runs out.
+void BM_PlanningQuery_NoPath(benchmark::State& state) {
+  BenchScene& s = scene();
+  const CollisionWorld base(s.wc.model.get());
+  Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
+  tcp.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  tcp.translation() = Eigen::Vector3d(0.45, 0.0, kFloorZ + 0.15);
+  const Joints goal = *robot::choose_closest(robot::ik_tcp(tcp), robot::kHome);
+  std::vector<Eigen::Vector3d> shell;
+  for (double r : {0.18, 0.20})
+    for (int i = 0; i < 60; ++i)
+      for (int j = 0; j < 120; ++j) {
+        const double theta = M_PI * (i + 0.5) / 60, phi = 2 * M_PI * j / 120;
+        shell.push_back(tcp.translation() + r * Eigen::Vector3d(std::sin(theta) * std::cos(phi),
+                                                                std::sin(theta) * std::sin(phi), std::cos(theta)));
+      }
+  std::vector<char> occupied(shell.size(), 0);
+  for (const auto& p : base.with_perceived_points(shell).all_collisions(goal, kOpen))
+    if (p.kind == robot::CollisionKind::perceived_point)
+      occupied[std::stoul(p.other.substr(std::string("perceived_point_").size()))] = 1;
+  std::vector<Eigen::Vector3d> cage;
+  for (std::size_t k = 0; k < shell.size(); ++k)
+    if (!occupied[k]) cage.push_back(shell[k]);
+  const CollisionWorld world = base.with_perceived_points(cage);
+  int found = 0, iterations = 0;
+  for (auto _ : state) {
+    const auto plan = robot::plan_rrt_connect(world, robot::kHome, goal);
+    found += plan.found();
+    iterations = plan.iterations;
+  }
+  state.counters["found"] = found;
+  state.counters["iterations"] = iterations;
+  state.counters["cubes"] = static_cast<double>(cage.size());
+}
+BENCHMARK(BM_PlanningQuery_NoPath)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // One in_collision call: on uniformly random configurations (many end early
 // on the floor or the arm itself) and on collision-free ones (every pair

@@ -378,7 +378,7 @@ TEST(Collision, BoundaryAgreesWithMujoco) {
     gaps.push_back(std::abs(t_fcl - t_mj) * std::sqrt(length));  // rad along the segment
   }
   std::sort(gaps.begin(), gaps.end());
-  std::printf("first-contact boundary, FCL vs MuJoCo, 200 segments: median %.2e rad, 99th %.2e rad, max %.2e rad\n",
+  std::printf("verdict boundary, FCL vs MuJoCo, 200 segments: median %.2e rad, 99th %.2e rad, max %.2e rad\n",
               gaps[100], gaps[197], gaps.back());
   EXPECT_LT(gaps[197], 1e-3);
 }

@@ -287,3 +287,39 @@ TEST(Planning, StraightToolLineFromApproachToGrasp) {
   EXPECT_EQ(robot::straight_tool_line(empty, *q_approach, grasp, strict).status,
             robot::StraightLineStatus::branch_jump);
 }
+
+// A goal sealed in a shell of perceived cubes (two layers, 18 and 20 cm
+// around the TCP, with only the cubes the robot itself occupies at the goal
+// removed): the budget runs out and the result says so.
+TEST(Planning, ACagedGoalRunsOutOfIterations) {
+  Scene scene;
+  const CollisionWorld base(scene.wc.model.get());
+  const auto goal = robot::choose_closest(robot::ik_tcp(tcp_down(0.45, 0.0, kFloorZ + 0.15)), robot::kHome);
+  ASSERT_TRUE(goal);
+  const Eigen::Vector3d centre = robot::fk_tcp(*goal).translation();
+  std::vector<Eigen::Vector3d> shell;
+  for (double r : {0.18, 0.20})
+    for (int i = 0; i < 60; ++i)
+      for (int j = 0; j < 120; ++j) {
+        const double theta = M_PI * (i + 0.5) / 60, phi = 2 * M_PI * j / 120;
+        shell.push_back(centre + r * Eigen::Vector3d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                                                     std::cos(theta)));
+      }
+  std::vector<char> occupied(shell.size(), 0);
+  for (const auto& p : base.with_perceived_points(shell).all_collisions(*goal, kOpen))
+    if (p.kind == robot::CollisionKind::perceived_point)
+      occupied[std::stoul(p.other.substr(std::string("perceived_point_").size()))] = 1;
+  std::vector<Eigen::Vector3d> cage;
+  for (std::size_t k = 0; k < shell.size(); ++k)
+    if (!occupied[k]) cage.push_back(shell[k]);
+  const CollisionWorld world = base.with_perceived_points(cage);
+  ASSERT_FALSE(world.in_collision(*goal, kOpen));
+  ASSERT_FALSE(world.in_collision(robot::kHome, kOpen));
+  robot::PlannerOptions options;
+  options.max_iterations = 100;
+  const auto plan = robot::plan_rrt_connect(world, robot::kHome, *goal, options);
+  EXPECT_EQ(plan.status, robot::PlanStatus::no_path);
+  EXPECT_EQ(plan.reason, NoPathReason::timeout);
+  EXPECT_EQ(plan.iterations, 100);
+  EXPECT_NE(plan.detail.find("100 iterations"), std::string::npos) << plan.detail;
+}

@@ -108,7 +108,8 @@ GraspPlanStatus plan_grasp(const grasp::GraspHypothesis& g, const robot::Collisi
     if (!line.ok()) continue;
     any_line = true;
     robot::PlannerOptions options;
-    options.time_limit = s.planner_time_limit;
+    options.time_limit = 0;  // a wall-clock limit would make outcomes depend on machine load
+    options.max_iterations = s.planner_iterations;
     options.motion_resolution = s.path_resolution;
     options.seed = planner_seed;
     options.jaw_opening = jaw;

@@ -26,7 +26,7 @@ struct AttemptSettings {
   double empty_margin = 0.001;                     // m: "distance bigger than zero" read with this tolerance
   double pinch_delta_min = 0.030;                  // m: Delta_min of [A] for R_ft (pinch grasps)
   double grip_force = 200.0;                       // N, the PG70's limit (sum over both jaws)
-  double planner_time_limit = 0.5;                 // s of planner wall time
+  int planner_iterations = 1000;                   // RRT-Connect budget: a count, not a time, so runs repeat
   double path_resolution = 0.02;                   // rad between collision-checked states on a path
   double tool_line_step = 0.005;                   // m between IK solutions on the tool line
   bool place_in_storage = true;

@@ -15,7 +15,7 @@ std::vector<harness::ParamDecl> attempt_param_decls() {
       {"tool_speed_fraction", ParamKind::Number, 0.10, "fraction of nominal joint speed, approach <-> grasp", 0.01, 1.0, {}},
       {"tool_acceleration", ParamKind::Number, 2.0, "rad/s^2, approach <-> grasp", 0.1, 50.0, {}},
       {"pinch_delta_min", ParamKind::Number, 0.030, "m: Delta_min of [A] for the R_ft early failure", 0.0, 0.068, {}},
-      {"planner_time_limit", ParamKind::Number, 0.5, "s: RRT-Connect time limit per query", 0.01, 30.0, {}},
+      {"planner_iterations", ParamKind::Integer, 1000.0, "RRT-Connect iterations per query (a count, so runs repeat)", 10.0, 1000000.0, {}},
       {"floor_lowering", ParamKind::Number, 0.01, "m: the floor of the collision model is lowered by this (thesis §7)", 0.0, 0.1, {}},
       {"scene_knowledge", ParamKind::String, std::string("oracle"),
        "what the planner knows of the objects: oracle (true geometry) or none; the vision issue adds perceived primitives",
@@ -41,7 +41,7 @@ AttemptSettings attempt_settings(const harness::Params& p) {
   s.free_motion = {p.num("free_speed_fraction"), p.num("free_acceleration")};
   s.tool_motion = {p.num("tool_speed_fraction"), p.num("tool_acceleration")};
   s.pinch_delta_min = p.num("pinch_delta_min");
-  s.planner_time_limit = p.num("planner_time_limit");
+  s.planner_iterations = p.integer("planner_iterations");
   s.place_in_storage = p.flag("place_in_storage");
   return s;
 }

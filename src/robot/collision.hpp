@@ -107,6 +107,7 @@ class CollisionWorld {
   // The robot geom pairs checked for self-collision, by name.
   std::vector<std::pair<std::string, std::string>> self_collision_pairs() const;
 
+  // Opaque (defined in collision.cpp, which holds the FCL objects).
   struct RobotModel;
   struct Environment;
 

@@ -35,7 +35,7 @@ struct PlannerOptions {
   double range = 0.0;
   // Planner iterations before the plan gives up as `timeout`. Counted, not
   // timed, so that the outcome does not depend on the machine's load.
-  int max_iterations = 4000;
+  int max_iterations = 1000;
   // Wall-clock limit (s), 0 for none. A limit that fires makes the outcome
   // depend on timing; it is a safety net, off by default.
   double time_limit = 0.0;
