@@ -1,0 +1,120 @@
+// Grasp execution end to end through the command line: outcomes from physics,
+// the F/T stop and back-off, and the same numbers for any --jobs.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("oacbench_test_grasping_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+int run_cli(const std::vector<std::string>& args) {
+  std::string cmd = OACBENCH_BINARY;
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += " >/dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::vector<json> records(const fs::path& file) {
+  std::vector<json> out;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    json j = json::parse(line);
+    j.erase("wall_seconds");
+    out.push_back(j);
+  }
+  return out;
+}
+
+const fs::path kScenarios = fs::path(OACBENCH_TEST_DATA) / ".." / ".." / "scenarios";
+
+}  // namespace
+
+TEST(Grasping, RandomGraspsRepeatForAnyJobs) {
+  const auto a = fresh_dir("jobs1"), b = fresh_dir("jobs2");
+  const std::string file = (fs::path(OACBENCH_TEST_DATA) / "grasping" / "random_small.yaml").string();
+  ASSERT_EQ(run_cli({"run", file, "--out", a.string(), "--jobs", "1"}), 0);
+  ASSERT_EQ(run_cli({"run", file, "--out", b.string(), "--jobs", "2"}), 0);
+  const auto ra = records(a / "trials.jsonl"), rb = records(b / "trials.jsonl");
+  ASSERT_EQ(ra.size(), 2u);
+  EXPECT_EQ(ra, rb);
+  for (const auto& r : ra) {
+    EXPECT_EQ(r["status"], "ok");
+    EXPECT_EQ(r["metrics"]["attempts"].get<double>(), 3.0);
+    // Every attempt has an outcome word and the Table 7.1 counts add up.
+    for (const auto& att : r["details"]["attempts"]) {
+      const std::string o = att["outcome"];
+      EXPECT_TRUE(o == "success" || o == "unsuccessful" || o == "unstable" || o == "collision") << o;
+    }
+    double processed = 0, sorted = 0;
+    for (const auto& c : r["details"]["cycles"]) {
+      processed += c["processed"].get<double>();
+      sorted += c["accepted"].get<double>() + c["unreachable"].get<double>() + c["in_collision"].get<double>() +
+                c["no_path"].get<double>();
+    }
+    EXPECT_EQ(processed, sorted);
+  }
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(Grasping, BoxGraspSucceedsWithoutFiringTheDetector) {
+  const auto dir = fresh_dir("box");
+  ASSERT_EQ(run_cli({"run", (kScenarios / "scripted_grasp" / "box_top_grasp.yaml").string(), "--out", dir.string(),
+                     "--trials", "1"}),
+            0);
+  const auto r = records(dir / "trials.jsonl").at(0);
+  const auto& att = r["details"]["attempt"];
+  EXPECT_EQ(att["outcome"], "success");
+  EXPECT_EQ(att["early_failure"], "none");
+  // The fingers hold the 50 mm box at home.
+  EXPECT_NEAR(att["finger_home_m"].get<double>(), 0.050, 0.003);
+  // The arm's own acceleration peaks stay below L_force and L_torque (thesis Fig. 6.3).
+  EXPECT_LT(att["detector_max_force_n"].get<double>(), 15.0);
+  EXPECT_LT(att["detector_max_torque_nm"].get<double>(), 0.5);
+  EXPECT_EQ(r["metrics"]["object_lifted_truth"].get<double>(), 1.0);
+  fs::remove_all(dir);
+}
+
+TEST(Grasping, TooLowGraspIsStoppedByTheFtSensorAndBacksOff) {
+  const auto dir = fresh_dir("low");
+  ASSERT_EQ(run_cli({"run", (kScenarios / "scripted_grasp" / "box_grasp_3cm_too_low.yaml").string(), "--out",
+                     dir.string(), "--trials", "1"}),
+            0);
+  const auto r = records(dir / "trials.jsonl").at(0);
+  const auto& att = r["details"]["attempt"];
+  EXPECT_EQ(att["outcome"], "collision");
+  EXPECT_EQ(att["early_failure"], "R_fe");
+  EXPECT_GT(att["detector_max_force_n"].get<double>(), 15.0);
+  // Back at home (TCP 0.56 m above the floor), fingers still open.
+  EXPECT_GT(r["metrics"]["final_tcp_height_m"].get<double>(), 0.5);
+  EXPECT_NEAR(att["finger_home_m"].get<double>(), 0.068, 0.002);
+  // It stopped before the sensor's overload limits (thesis Table 6.1).
+  for (const auto& e : r["events"]) EXPECT_NE(e["type"], "ft_overload");
+  fs::remove_all(dir);
+}
+
+TEST(Grasping, HeavyBlockIsNeverASuccess) {
+  const auto dir = fresh_dir("heavy");
+  ASSERT_EQ(run_cli({"run", (kScenarios / "scripted_grasp" / "heavy_block.yaml").string(), "--out", dir.string(),
+                     "--trials", "2"}),
+            0);
+  for (const auto& r : records(dir / "trials.jsonl")) {
+    const std::string o = r["details"]["attempt"]["outcome"];
+    EXPECT_TRUE(o == "unstable" || o == "unsuccessful") << o;
+  }
+  fs::remove_all(dir);
+}
