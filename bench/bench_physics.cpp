@@ -6,14 +6,14 @@
 //
 // Every iteration runs kBlockSteps steps from the same settled snapshot, so
 // the contact set being timed does not drift with the benchmark's iteration
-// count; restoring the snapshot is not timed. items_per_second = steps/s.
+// count; restoring the snapshot is not timed. items_per_second = steps/s, per
+// CPU second of the benchmark thread (MuJoCo 2.2.2 steps on one thread).
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
 #include <chrono>
 #include <ctime>
-#include <utility>
 #include <memory>
+#include <utility>
 
 #include "bench_scene.hpp"
 #include "robot/controller.hpp"
@@ -70,7 +70,7 @@ void run_blocks(benchmark::State& state, StepFn step_once) {
   state.SetItemsProcessed(state.iterations() * kBlockSteps);
   state.counters["nv"] = m->nv;
   state.counters["ngeom"] = m->ngeom;
-  // Simulated seconds per wall (CPU) second.
+  // Simulated seconds per CPU second.
   state.counters["realtime_factor"] =
       benchmark::Counter(static_cast<double>(state.iterations() * kBlockSteps) * m->opt.timestep, benchmark::Counter::kIsRate);
 }

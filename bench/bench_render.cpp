@@ -3,10 +3,14 @@
 // through StereoRenderer::render into a reused StereoFrame. OSMesa renders in
 // software and may use worker threads, so wall time is what is reported.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
+#include <filesystem>
 #include <memory>
+#include <thread>
 
 #include "bench_scene.hpp"
+#include "render/image_io.hpp"
 
 namespace {
 
@@ -73,11 +77,54 @@ void BM_StereoPair_ShadowMap1024NoMultisampling(benchmark::State& state) {
   render_pairs(state, {}, {.shadowsize = 1024, .offsamples = 0});
 }
 
+// What the first image of a worker costs: a new thread makes its OSMesa
+// context, the renderer (mjr_makeContext: shadow map, textures, fonts) and
+// renders one pair, during which llvmpipe compiles its shaders.
+void BM_FirstPairOnNewWorkerThread(benchmark::State& state) {
+  SettledScene& s = settled_scene();
+  const auto& cam = s.fixture->workcell.spec.camera;
+  for (auto _ : state) {
+    std::thread worker([&] {
+      oac::render::StereoRenderer renderer(s.fixture->workcell.model.get(), cam.name, cam.width, cam.height);
+      oac::render::StereoFrame frame;
+      renderer.render(s.fixture->data.get(), frame);
+      benchmark::DoNotOptimize(frame.left.data);
+    });
+    worker.join();
+  }
+}
+
+// A further renderer in a thread that already has its context.
+void BM_RendererSetup(benchmark::State& state) {
+  SettledScene& s = settled_scene();
+  const auto& cam = s.fixture->workcell.spec.camera;
+  for (auto _ : state) {
+    oac::render::StereoRenderer renderer(s.fixture->workcell.model.get(), cam.name, cam.width, cam.height);
+    benchmark::DoNotOptimize(renderer.width());
+  }
+}
+
+// What save_trial_images writes per stereo pair besides rendering it: two
+// colour PNGs and two 16-bit depth PNGs (calibration.yaml is small).
+void BM_SaveStereoFramePng(benchmark::State& state) {
+  SettledScene& s = settled_scene();
+  const auto& cam = s.fixture->workcell.spec.camera;
+  oac::render::StereoRenderer renderer(s.fixture->workcell.model.get(), cam.name, cam.width, cam.height);
+  const oac::render::StereoFrame frame = renderer.render(s.fixture->data.get());
+  const auto dir = std::filesystem::temp_directory_path() / ("oac_bench_render_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (auto _ : state) oac::render::save_stereo_frame(frame, dir, "pair");
+  std::filesystem::remove_all(dir);
+}
+
 BENCHMARK(BM_StereoPair_Default)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_StereoPair_NoShadowsNoReflections)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_StereoPair_ShadowMap1024)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_StereoPair_NoMultisampling)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_StereoPair_ShadowMap1024NoMultisampling)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_FirstPairOnNewWorkerThread)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_RendererSetup)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_SaveStereoFramePng)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 
 }  // namespace
 

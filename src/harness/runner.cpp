@@ -315,6 +315,10 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
     }
   };
 
+  // Mesa's llvmpipe renders on every core by default; with several workers
+  // those render threads fight the other workers' physics, so each worker
+  // renders on its own thread (docs/performance.md). Set before any context.
+  if (jobs > 1) ::setenv("LP_NUM_THREADS", "0", 0);
   std::vector<std::thread> threads;
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();

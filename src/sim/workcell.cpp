@@ -161,7 +161,7 @@ std::string build_mjcf(const WorkcellSpec& spec) {
     << "  <visual>\n"
     << "    <global offwidth=\"" << spec.camera.width << "\" offheight=\"" << spec.camera.height << "\"/>\n"
     << "    <map znear=\"" << num(spec.camera.znear / 2) << "\" zfar=\"" << num(spec.camera.zfar / 2) << "\"/>\n"
-    << "    <quality shadowsize=\"2048\" offsamples=\"4\"/>\n"
+    << "    <quality shadowsize=\"2048\" offsamples=\"0\"/>\n"
     << "    <headlight ambient=\"0.25 0.25 0.25\" diffuse=\"0.35 0.35 0.35\" specular=\"0.1 0.1 0.1\"/>\n"
     << "  </visual>\n"
     << "  <include file=\"" << (root / "scenes/defaults.xml").string() << "\"/>\n"
