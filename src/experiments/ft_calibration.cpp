@@ -14,28 +14,8 @@ namespace {
 using harness::ParamKind;
 using robot::deg;
 
-// Three stable orientations that expose the centre of mass in all three axes
-// (thesis Fig. 6.2): tool down, tool horizontal, and tool horizontal turned a
-// quarter turn about its own axis. A fourth orientation checks the model.
-constexpr robot::Joints kCalibration[3] = {
-    {0.0, 0.0, deg(100), 0.0, deg(80), 0.0},
-    {0.0, 0.0, deg(100), 0.0, deg(-10), 0.0},
-    {0.0, 0.0, deg(100), 0.0, deg(-10), deg(90)},
-};
+// A fourth orientation, not used for fitting, checks the calibrated model.
 constexpr robot::Joints kCheck = {deg(20), deg(-10), deg(100), deg(30), deg(50), deg(-60)};
-
-robot::FtReading average_reading(RobotSession& robot, int samples, Rng& noise, const robot::FtNoise& model) {
-  robot::FtReading mean;
-  for (int k = 0; k < samples; ++k) {
-    robot.step();
-    const auto r = robot::read_ft(robot.context().data, robot.ids(), &noise, model);
-    mean.force += r.force;
-    mean.torque += r.torque;
-  }
-  mean.force /= samples;
-  mean.torque /= samples;
-  return mean;
-}
 
 harness::TrialResult run_ft_calibration(harness::TrialContext& ctx) {
   const auto& p = ctx.params;
@@ -50,12 +30,12 @@ harness::TrialResult run_ft_calibration(harness::TrialContext& ctx) {
 
   RobotSession robot(ctx, robot::kHome);
   std::vector<robot::FtReading> readings;
-  for (const auto& nominal : kCalibration) {
+  for (const auto& nominal : kFtCalibrationOrientations) {
     robot::Joints q = nominal;
     for (int i = 3; i < 6; ++i) q[i] += jitter_rng.uniform(-jitter, jitter);
     robot.move({q}, {p.num("speed_fraction"), 20.0});
     robot.hold(settle);
-    readings.push_back(average_reading(robot, samples, noise, noise_model));
+    readings.push_back(average_ft_reading(robot, samples, noise, noise_model));
   }
   const robot::DeadLoad estimate = robot::calibrate_dead_load(readings);
   const robot::DeadLoad truth = robot::true_dead_load(ctx.model(), ctx.data, robot.ids());
@@ -64,7 +44,7 @@ harness::TrialResult run_ft_calibration(harness::TrialContext& ctx) {
   // is left is what the collision detector of thesis eq. 6.3 would see at rest.
   robot.move({kCheck}, {p.num("speed_fraction"), 20.0});
   robot.hold(settle);
-  const auto measured = average_reading(robot, samples, noise, noise_model);
+  const auto measured = average_ft_reading(robot, samples, noise, noise_model);
   const auto predicted = robot::predict_gravity(estimate, robot::sensor_rotation(ctx.data, robot.ids()));
 
   harness::TrialResult r;

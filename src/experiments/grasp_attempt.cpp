@@ -127,26 +127,11 @@ GraspPlanStatus plan_grasp(const grasp::GraspHypothesis& g, const robot::Collisi
 }
 
 robot::DeadLoad calibrate_ft(RobotSession& robot, int samples, Rng& noise, const robot::FtNoise& noise_model) {
-  using robot::deg;
-  const Joints orientations[3] = {
-      {0.0, 0.0, deg(100), 0.0, deg(80), 0.0},
-      {0.0, 0.0, deg(100), 0.0, deg(-10), 0.0},
-      {0.0, 0.0, deg(100), 0.0, deg(-10), deg(90)},
-  };
   std::vector<robot::FtReading> readings;
-  for (const auto& q : orientations) {
+  for (const auto& q : kFtCalibrationOrientations) {
     robot.move({q}, {0.5, 4.0});
     robot.hold(0.3);
-    robot::FtReading mean;
-    for (int k = 0; k < samples; ++k) {
-      robot.step();
-      const auto r = robot::read_ft(robot.context().data, robot.ids(), &noise, noise_model);
-      mean.force += r.force;
-      mean.torque += r.torque;
-    }
-    mean.force /= samples;
-    mean.torque /= samples;
-    readings.push_back(mean);
+    readings.push_back(average_ft_reading(robot, samples, noise, noise_model));
   }
   robot.move({robot::kHome}, {0.5, 4.0});
   return robot::calibrate_dead_load(readings);

@@ -82,6 +82,25 @@ void RobotSession::move(const std::vector<robot::Joints>& waypoints, const robot
   while (moving()) step();
 }
 
+const robot::Joints kFtCalibrationOrientations[3] = {
+    {0.0, 0.0, robot::deg(100), 0.0, robot::deg(80), 0.0},
+    {0.0, 0.0, robot::deg(100), 0.0, robot::deg(-10), 0.0},
+    {0.0, 0.0, robot::deg(100), 0.0, robot::deg(-10), robot::deg(90)},
+};
+
+robot::FtReading average_ft_reading(RobotSession& robot, int samples, Rng& noise, const robot::FtNoise& model) {
+  robot::FtReading mean;
+  for (int k = 0; k < samples; ++k) {
+    robot.step();
+    const auto r = robot::read_ft(robot.context().data, robot.ids(), &noise, model);
+    mean.force += r.force;
+    mean.torque += r.torque;
+  }
+  mean.force /= samples;
+  mean.torque /= samples;
+  return mean;
+}
+
 std::vector<std::string> save_trial_images(harness::TrialContext& ctx, const std::string& label) {
   if (ctx.image_dir.empty()) return {};
   char prefix[64];

@@ -80,6 +80,15 @@ class RobotSession {
   DetectorTrace trace_;
 };
 
+// The three stable orientations of the empty gripper for the dead-load
+// calibration (thesis §6.2, Fig. 6.2): tool down, tool horizontal, and tool
+// horizontal turned a quarter turn about its own axis, which expose the
+// centre of mass in all three axes.
+extern const robot::Joints kFtCalibrationOrientations[3];
+
+// The mean of `samples` consecutive F/T readings (1 kHz) with sensor noise.
+robot::FtReading average_ft_reading(RobotSession& robot, int samples, Rng& noise, const robot::FtNoise& model = {});
+
 // Saves the current stereo pair (left/right PNG, depth, calibration) into the
 // trial's image folder, if it has one; returns the files relative to the run folder.
 std::vector<std::string> save_trial_images(harness::TrialContext& ctx, const std::string& label);
