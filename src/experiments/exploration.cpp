@@ -27,8 +27,8 @@ std::map<std::string, double> ExplorationResult::metrics() const {
     if (a.outcome == "collision") m["collisions"] += 1;
     if (a.outcome == "unsuccessful") m["unsuccessful"] += 1;
     if (a.outcome != "collision") {
-      min_force_margin = std::min(min_force_margin, 15.0 - a.detector_max_force);
-      min_torque_margin = std::min(min_torque_margin, 0.5 - a.detector_max_torque);
+      min_force_margin = std::min(min_force_margin, limit_force - a.detector_max_force);
+      min_torque_margin = std::min(min_torque_margin, limit_torque - a.detector_max_torque);
     }
   }
   CycleCounts total;
@@ -68,8 +68,7 @@ nlohmann::json ExplorationResult::to_json() const {
 void settle_scene(RobotSession& robot, double max_seconds) {
   auto& ctx = robot.context();
   const auto& wc = ctx.workcell;
-  Rng layout(ctx.seed, "layout");
-  if (wc.spec.scene.randomiser && wc.spec.scene.randomiser->seed) layout = Rng(*wc.spec.scene.randomiser->seed, "layout");
+  Rng layout = scene_layout_rng(ctx);
   sim::place_random_objects(wc, ctx.data, layout);
   mj_forward(ctx.model(), ctx.data);
   const double t_end = ctx.data->time + max_seconds;
@@ -99,6 +98,8 @@ int objects_in_storage(const sim::Workcell& wc, const mjData* d) {
 ExplorationResult explore(RobotSession& robot, const Strategy& strategy, const ExplorationSettings& s,
                           const robot::CollisionWorld& cell, Rng& sensor_noise) {
   ExplorationResult out;
+  out.limit_force = s.attempt.detector.limit_force;
+  out.limit_torque = s.attempt.detector.limit_torque;
   auto& ctx = robot.context();
   std::uint64_t plan_counter = 0;
   for (int cycle = 0; cycle < s.max_cycles && static_cast<int>(out.attempts.size()) < s.max_attempts; ++cycle) {

@@ -41,6 +41,8 @@ struct ExplorationSettings {
 
 struct ExplorationResult {
   std::vector<AttemptResult> attempts;
+  double limit_force = 15.0;      // the detector's L_force and L_torque in this run,
+  double limit_torque = 0.5;      // against which the margins are reported
   std::vector<CycleCounts> cycles;
   // Per-scene metrics named as issue 3 asks (attempts, successful, ...).
   std::map<std::string, double> metrics() const;

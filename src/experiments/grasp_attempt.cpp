@@ -96,17 +96,16 @@ GraspPlanStatus plan_grasp(const grasp::GraspHypothesis& g, const robot::Collisi
   std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.cost < y.cost; });
 
   const double jaw = std::clamp(g.initial_opening, 0.0, robot::PG70::max_opening);
-  bool any_collision_free = false, any_line = false;
+  bool any_free_line = false;
   for (const auto& p : pairs) {
     if (world.in_collision(p.approach, jaw) || world.in_collision(p.grasp, jaw)) continue;
-    any_collision_free = true;
     // The thesis assumed the tool line free when both ends are; we check it.
     robot::StraightLineOptions line_options;
     line_options.max_step = s.tool_line_step;
     line_options.jaw_opening = jaw;
     const auto line = robot::straight_tool_line(world, p.approach, grasp_pose, line_options);
     if (!line.ok()) continue;
-    any_line = true;
+    any_free_line = true;
     robot::PlannerOptions options;
     options.time_limit = 0;  // a wall-clock limit would make outcomes depend on machine load
     options.max_iterations = s.planner_iterations;
@@ -121,8 +120,8 @@ GraspPlanStatus plan_grasp(const grasp::GraspHypothesis& g, const robot::Collisi
     plan.approach_to_grasp = line.waypoints;
     return done(GraspPlanStatus::ok);
   }
-  if (!any_collision_free) return done(GraspPlanStatus::in_collision);
-  if (!any_line) return done(GraspPlanStatus::in_collision);
+  // No pair whose ends and tool line are all free: Table 7.1's "in collision".
+  if (!any_free_line) return done(GraspPlanStatus::in_collision);
   return done(GraspPlanStatus::no_path);
 }
 

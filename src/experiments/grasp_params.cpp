@@ -61,6 +61,12 @@ std::vector<std::string> exploration_metric_names() {
           "detector_torque_margin_nm", "objects_in_storage_truth", "objects_lifted_truth"};
 }
 
+robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, const harness::Params& p) {
+  robot::CollisionOptions options;
+  options.floor_lowering = p.num("floor_lowering");
+  return robot::CollisionWorld(ctx.model(), options);
+}
+
 CollisionDetector prepare_grasping(RobotSession& robot, const harness::Params& p, Rng& sensor_noise) {
   settle_scene(robot);
   CollisionDetector detector;

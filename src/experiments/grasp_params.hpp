@@ -16,6 +16,10 @@ ExplorationSettings exploration_settings(const harness::Params& p);
 // Metric names of a scene (exploration) run.
 std::vector<std::string> exploration_metric_names();
 
+// The robot and the static cell as the planner models them (floor lowered by
+// the `floor_lowering` parameter), without object knowledge.
+robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, const harness::Params& p);
+
 // The trial's set-up common to grasping: settle the scene, calibrate the F/T
 // dead load (thesis §6.2); returns the detector to arm.
 CollisionDetector prepare_grasping(RobotSession& robot, const harness::Params& p, Rng& sensor_noise);

@@ -28,9 +28,7 @@ harness::TrialResult run_random_grasp(harness::TrialContext& ctx) {
                       for (int k = 0; k < batch_size; ++k) out.push_back(grasp::random_grasp(hypotheses, rp));
                       return out;  // not ranked: every score is 0
                     }};
-  robot::CollisionOptions copt;
-  copt.floor_lowering = p.num("floor_lowering");
-  const robot::CollisionWorld cell(ctx.model(), copt);
+  const robot::CollisionWorld cell = cell_collision_world(ctx, p);
   const auto before = object_heights(ctx.workcell, ctx.data);
   const auto result = explore(robot, strategy, settings, cell, sensor_noise);
 

@@ -51,9 +51,7 @@ harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx) {
   g.initial_opening = p.num("opening");
   g.label = "scripted";
 
-  robot::CollisionOptions copt;
-  copt.floor_lowering = p.num("floor_lowering");
-  const robot::CollisionWorld cell(ctx.model(), copt);
+  const robot::CollisionWorld cell = cell_collision_world(ctx, p);
   const auto knowledge = scene_knowledge_from(p.str("scene_knowledge"));
   const auto world = knowledge == SceneKnowledge::oracle ? cell.with_oracle_objects(ctx.data, {body}) : cell.without_objects();
   // The grasped object itself is left out of the checks: the fingers are

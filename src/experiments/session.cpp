@@ -82,6 +82,11 @@ void RobotSession::move(const std::vector<robot::Joints>& waypoints, const robot
   while (moving()) step();
 }
 
+Rng scene_layout_rng(const harness::TrialContext& ctx) {
+  const auto& r = ctx.workcell.spec.scene.randomiser;
+  return r && r->seed ? Rng(*r->seed, "layout") : Rng(ctx.seed, "layout");
+}
+
 const robot::Joints kFtCalibrationOrientations[3] = {
     {0.0, 0.0, robot::deg(100), 0.0, robot::deg(80), 0.0},
     {0.0, 0.0, robot::deg(100), 0.0, robot::deg(-10), 0.0},

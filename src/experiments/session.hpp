@@ -80,6 +80,11 @@ class RobotSession {
   DetectorTrace trace_;
 };
 
+// The engine that places a trial's randomised objects: the randomiser's own
+// seed when the scenario fixes one (the same layout in every trial), else the
+// trial's.
+Rng scene_layout_rng(const harness::TrialContext& ctx);
+
 // The three stable orientations of the empty gripper for the dead-load
 // calibration (thesis §6.2, Fig. 6.2): tool down, tool horizontal, and tool
 // horizontal turned a quarter turn about its own axis, which expose the

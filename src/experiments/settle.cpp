@@ -69,9 +69,7 @@ harness::TrialResult run_settle(harness::TrialContext& ctx) {
   const mjModel* m = ctx.model();
 
   RobotSession robot(ctx, robot::kHome);
-  Rng layout(ctx.seed, "layout");
-  if (wc.spec.scene.randomiser && wc.spec.scene.randomiser->seed)
-    layout = Rng(*wc.spec.scene.randomiser->seed, "layout");
+  Rng layout = scene_layout_rng(ctx);
   sim::place_random_objects(wc, ctx.data, layout, p.num("upright_probability"));
   mj_forward(m, ctx.data);
   const double e_start = object_energy(wc, ctx.data);
