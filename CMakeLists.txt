@@ -38,6 +38,7 @@ add_compile_definitions(OACBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
 add_subdirectory(src/core)
 add_subdirectory(src/sim)
 add_subdirectory(src/render)
+add_subdirectory(src/vision)
 add_subdirectory(src/robot)
 add_subdirectory(src/grasp)
 add_subdirectory(src/harness)
