@@ -155,6 +155,30 @@ TEST(ScenarioLoad, MinimalFileGetsDefaults) {
   EXPECT_TRUE(s.expect.empty());
 }
 
+TEST(ScenarioLoad, SceneFromTakesTheOtherFilesSceneOnly) {
+  const Scenario full = load_scenario(data("valid_full.yaml"));
+  const Scenario s = load_scenario(data("scene_from_ok.yaml"));
+  EXPECT_EQ(s.scene_from, data("valid_full.yaml").lexically_normal());
+  ASSERT_EQ(s.workcell.scene.objects.size(), full.workcell.scene.objects.size());
+  ASSERT_FALSE(full.workcell.scene.objects.empty());
+  for (std::size_t i = 0; i < full.workcell.scene.objects.size(); ++i)
+    EXPECT_EQ(s.workcell.scene.objects[i].name, full.workcell.scene.objects[i].name);
+  EXPECT_EQ(s.workcell.scene.floor, full.workcell.scene.floor);
+  EXPECT_EQ(s.workcell.scene.randomiser.has_value(), full.workcell.scene.randomiser.has_value());
+  // Everything else is this file's own.
+  EXPECT_EQ(s.trials, 2);
+  EXPECT_EQ(s.name, "scene_from_ok");
+  EXPECT_NE(s.workcell.camera.lens, full.workcell.camera.lens);
+}
+
+// An error inside the referenced file names that file and its line.
+TEST(ScenarioLoad, SceneFromReportsErrorsOfTheReferencedFile) {
+  const InputError e = load_error("scene_from_bad_target.yaml");
+  EXPECT_EQ(std::filesystem::path(e.file).lexically_normal(), data("negative_mass.yaml").lexically_normal());
+  EXPECT_EQ(e.line, 5);
+  EXPECT_EQ(e.field, "scene.objects[0].mass");
+}
+
 struct BadFile {
   const char* file;
   int line;
@@ -210,7 +234,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"quick_above_trials.yaml", 3, "quick_trials", "within [1, 4]"},
         BadFile{"two_documents.yaml", 3, "", "one YAML document"},
         BadFile{"param_nan.yaml", 3, "params.gain", "finite"},
-        BadFile{"no_such_file.yaml", 0, "", "no such file"}),
+        BadFile{"no_such_file.yaml", 0, "", "no such file"},
+        BadFile{"scene_from_missing.yaml", 3, "scene_from", "no scenario file"},
+        BadFile{"scene_from_and_scene.yaml", 4, "scene_from", "not both"}),
     [](const ::testing::TestParamInfo<BadFile>& info) {
       std::string name = info.param.file;
       name = name.substr(0, name.find('.'));

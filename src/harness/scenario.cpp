@@ -631,9 +631,15 @@ std::string read_file_text(const std::filesystem::path& file) {
   return text.str();
 }
 
+Scenario load_scenario_at_depth(const std::filesystem::path& file, int depth);
+
 }  // namespace
 
-Scenario load_scenario(const std::filesystem::path& file) {
+Scenario load_scenario(const std::filesystem::path& file) { return load_scenario_at_depth(file, 0); }
+
+namespace {
+
+Scenario load_scenario_at_depth(const std::filesystem::path& file, int depth) {
   const std::string file_name = file.string();
   const std::string text = read_file_text(file);
 
@@ -652,7 +658,7 @@ Scenario load_scenario(const std::filesystem::path& file) {
   const Reader r(file_name);
   const Item root{documents[0], "", line_of(documents[0], 1)};
   if (!root.node.IsMap()) r.fail(root, "the top level must be a map of keys, got " + describe(root.node));
-  const Fields top = r.map(root, {"experiment", "name", "description", "robot", "cameras", "scene", "params",
+  const Fields top = r.map(root, {"experiment", "name", "description", "robot", "cameras", "scene", "scene_from", "params",
                                   "trials", "quick_trials", "quick_params", "seed", "save_images", "expect",
                                   "quick_expect"});
 
@@ -675,6 +681,20 @@ Scenario load_scenario(const std::filesystem::path& file) {
     if (const auto st = cams.get("stereo")) s.workcell.camera = read_stereo(r, *st);
   }
   if (const auto sc = top.get("scene")) s.workcell.scene = read_scene(r, *sc);
+  if (const auto from = top.get("scene_from")) {
+    // Another scenario's scene, so that several experiments (random grasping,
+    // the reflex) run on one scene definition.
+    if (top.has("scene")) r.fail(*from, "give either `scene` or `scene_from`, not both");
+    const std::string ref = r.text(*from);
+    if (ref.empty()) r.fail(*from, "must name a scenario file");
+    const std::filesystem::path other = file.parent_path() / ref;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(other, ec))
+      r.fail(*from, "no scenario file " + in_quotes(other.lexically_normal().string()));
+    if (depth >= 4) r.fail(*from, "scene_from chains deeper than 4 files (a cycle?)");
+    s.workcell.scene = load_scenario_at_depth(other, depth + 1).workcell.scene;
+    s.scene_from = other.lexically_normal();
+  }
 
   if (const auto p = top.get("params")) {
     const Fields params = r.map(*p, {});
@@ -708,6 +728,8 @@ Scenario load_scenario(const std::filesystem::path& file) {
   }
   return s;
 }
+
+}  // namespace
 
 Scenario quick_variant(const Scenario& s) {
   Scenario q = s;

@@ -1,0 +1,4 @@
+experiment: settle
+scene:
+  floor: hard
+scene_from: valid_full.yaml

@@ -1,0 +1,2 @@
+experiment: settle
+scene_from: negative_mass.yaml
