@@ -8,6 +8,7 @@ namespace oac::experiments {
 SceneKnowledge scene_knowledge_from(const std::string& name) {
   if (name == "oracle") return SceneKnowledge::oracle;
   if (name == "none") return SceneKnowledge::none;
+  if (name == "perceived") return SceneKnowledge::perceived;
   throw std::invalid_argument("unknown scene knowledge '" + name + "'");
 }
 
@@ -105,8 +106,14 @@ ExplorationResult explore(RobotSession& robot, const Strategy& strategy, const E
   for (int cycle = 0; cycle < s.max_cycles && static_cast<int>(out.attempts.size()) < s.max_attempts; ++cycle) {
     // Perceive: what the robot knows of the scene for planning.
     mj_forward(ctx.model(), ctx.data);
-    const robot::CollisionWorld world =
-        s.knowledge == SceneKnowledge::oracle ? cell.with_oracle_objects(ctx.data) : cell.without_objects();
+    std::vector<Eigen::Vector3d> perceived;
+    if (strategy.perceive) perceived = strategy.perceive(ctx, cycle);
+    if (s.knowledge == SceneKnowledge::perceived && !strategy.perceive)
+      throw std::invalid_argument("scene_knowledge 'perceived' needs a strategy that perceives; '" + strategy.name +
+                                  "' does not");
+    const robot::CollisionWorld world = s.knowledge == SceneKnowledge::oracle      ? cell.with_oracle_objects(ctx.data)
+                                        : s.knowledge == SceneKnowledge::perceived ? cell.with_perceived_points(perceived)
+                                                                                   : cell.without_objects();
     CycleCounts counts;
     std::vector<std::pair<grasp::GraspHypothesis, GraspPlan>> accepted;
     for (int batch = 0; static_cast<int>(accepted.size()) < s.per_cycle && counts.processed < s.max_processed_per_cycle;
@@ -129,6 +136,11 @@ ExplorationResult explore(RobotSession& robot, const Strategy& strategy, const E
     }
     counts.accepted = static_cast<int>(accepted.size());
     out.cycles.push_back(counts);
+    if (strategy.accepted) {
+      std::vector<grasp::GraspHypothesis> chosen;
+      for (const auto& a : accepted) chosen.push_back(a.first);
+      strategy.accepted(ctx, cycle, chosen);
+    }
     if (accepted.empty()) break;  // nothing executable: the strategy has run dry
     for (const auto& [g, plan] : accepted) {
       if (static_cast<int>(out.attempts.size()) >= s.max_attempts) break;

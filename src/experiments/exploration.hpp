@@ -12,16 +12,26 @@
 
 namespace oac::experiments {
 
-// A source of grasp hypotheses for one cycle. `more` is called again when the
-// list runs out before enough executable ones were found (a strategy that has
-// no more returns an empty list).
+// A source of grasp hypotheses for one cycle. `propose` is called again with
+// the next batch number when the list runs out before enough executable ones
+// were found (a strategy that has no more returns an empty list).
 struct Strategy {
   std::string name;
+  // Optional: looks at the scene at the start of every cycle, before `propose`,
+  // and returns the 3D points it perceived (robot base frame), which are the
+  // robot's object knowledge under SceneKnowledge::perceived.
+  std::function<std::vector<Eigen::Vector3d>(harness::TrialContext& ctx, int cycle)> perceive;
   std::function<std::vector<grasp::GraspHypothesis>(harness::TrialContext& ctx, int cycle, int batch)> propose;
+  // Optional: told which hypotheses of the cycle were accepted for execution
+  // (e.g. to draw them into the cycle's picture).
+  std::function<void(harness::TrialContext& ctx, int cycle, const std::vector<grasp::GraspHypothesis>& accepted)>
+      accepted;
 };
 
-// The robot's knowledge of the objects for collision checking and planning.
-enum class SceneKnowledge { oracle, none };
+// The robot's knowledge of the objects for collision checking and planning:
+// the true geometry (oracle), nothing, or what the strategy perceived (the
+// thesis: 3D primitives as small cubes, Fig. 5.7).
+enum class SceneKnowledge { oracle, none, perceived };
 SceneKnowledge scene_knowledge_from(const std::string& name);
 
 // Thesis Table 7.1, per cycle.

@@ -18,8 +18,9 @@ std::vector<harness::ParamDecl> attempt_param_decls() {
       {"planner_iterations", ParamKind::Integer, 1000.0, "RRT-Connect iterations per query (a count, so runs repeat)", 10.0, 1000000.0, {}},
       {"floor_lowering", ParamKind::Number, 0.01, "m: the floor of the collision model is lowered by this (thesis §7)", 0.0, 0.1, {}},
       {"scene_knowledge", ParamKind::String, std::string("oracle"),
-       "what the planner knows of the objects: oracle (true geometry) or none; the vision issue adds perceived primitives",
-       std::nullopt, std::nullopt, {"oracle", "none"}},
+       "what the planner knows of the objects: oracle (true geometry), none, or perceived (the 3D primitives a "
+       "perceiving strategy saw, as small cubes: thesis Fig. 5.7)",
+       std::nullopt, std::nullopt, {"oracle", "none", "perceived"}},
       {"ft_calibration_samples", ParamKind::Integer, 200.0, "F/T samples averaged per calibration orientation", 1.0, 100000.0, {}},
       {"place_in_storage", ParamKind::Bool, true, "put successfully grasped objects into the storage box", std::nullopt, std::nullopt, {}},
   };

@@ -23,11 +23,13 @@ harness::TrialResult run_random_grasp(harness::TrialContext& ctx) {
   rp.closing_share = p.num("closing_share");
   const int batch_size = p.integer("batch_size");
   Rng hypotheses(ctx.seed, "random_grasps");
-  Strategy strategy{"random", [&](harness::TrialContext&, int, int) {
-                      std::vector<grasp::GraspHypothesis> out;
-                      for (int k = 0; k < batch_size; ++k) out.push_back(grasp::random_grasp(hypotheses, rp));
-                      return out;  // not ranked: every score is 0
-                    }};
+  Strategy strategy;
+  strategy.name = "random";
+  strategy.propose = [&](harness::TrialContext&, int, int) {
+    std::vector<grasp::GraspHypothesis> out;
+    for (int k = 0; k < batch_size; ++k) out.push_back(grasp::random_grasp(hypotheses, rp));
+    return out;  // not ranked: every score is 0
+  };
   const robot::CollisionWorld cell = cell_collision_world(ctx, p);
   const auto before = object_heights(ctx.workcell, ctx.data);
   const auto result = explore(robot, strategy, settings, cell, sensor_noise);
