@@ -142,3 +142,21 @@ TEST(Cocolority, AntiparallelOrientationSwapsTheSides) {
   EXPECT_NEAR(cocolority(a_reversed, b), cocolority(a, b), 1e-6);
   EXPECT_NEAR(cocolority(a, b), 1.0, 1e-6);
 }
+
+namespace oac::vision {
+namespace {
+
+// Two primitives of one straight edge, one of them a little off the edge's
+// line: within 3° it spans no plane of its own (co-planar whatever the other
+// does); beyond, the planes are compared.
+TEST(Coplanarity, NearlyAlongTheJoiningLineSpansNoPlane) {
+  const double deg = 3.14159265358979323846 / 180;
+  const Primitive3D b = p3({0, 0, 0}, {0, 0, 1});  // its plane with v = X is the XZ plane
+  const Primitive3D a2 = p3({0.02, 0, 0}, {std::cos(2 * deg), std::sin(2 * deg), 0});  // 2° off X, in XY
+  EXPECT_DOUBLE_EQ(coplanarity(a2, b), 1.0);
+  const Primitive3D a10 = p3({0.02, 0, 0}, {std::cos(10 * deg), std::sin(10 * deg), 0});  // 10° off: plane XY
+  EXPECT_NEAR(coplanarity(a10, b), 0.0, 1e-12);  // XY against XZ: perpendicular planes
+}
+
+}  // namespace
+}  // namespace oac::vision

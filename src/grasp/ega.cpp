@@ -285,7 +285,7 @@ class RelationTests {
     if (v2 == 0) return true;
     const Eigen::Vector3d ni = direction_[i].cross(v), nj = direction_[j].cross(v);
     const double ni2 = ni.squaredNorm(), nj2 = nj.squaredNorm();
-    constexpr double kAlong2 = 1e-18;  // relations.cpp's |Θ x v̂| < 1e-9
+    constexpr double kAlong2 = vision::kAlongLineSine * vision::kAlongLineSine;  // as vision::coplanarity
     if (ni2 < kAlong2 * v2 || nj2 < kAlong2 * v2) return true;
     const double c = ni.dot(nj);
     return c * c >= cop_cos2_ * ni2 * nj2;

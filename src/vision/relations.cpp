@@ -1,13 +1,14 @@
 #include "vision/relations.hpp"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 namespace oac::vision {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-// Below this |Θ x v̂| a primitive is taken to lie along the joining line.
-constexpr double kAlongLine = 1e-9;
+
 }  // namespace
 
 cv::Point2d left_normal(double orientation) { return {std::sin(orientation), -std::cos(orientation)}; }
@@ -44,7 +45,7 @@ double coplanarity(const Primitive3D& a, const Primitive3D& b) {
   const Eigen::Vector3d unit_v = v.normalized();
   const Eigen::Vector3d na = a.orientation.normalized().cross(unit_v);
   const Eigen::Vector3d nb = b.orientation.normalized().cross(unit_v);
-  if (na.norm() < kAlongLine || nb.norm() < kAlongLine) return 1.0;
+  if (na.norm() < kAlongLineSine || nb.norm() < kAlongLineSine) return 1.0;
   const Eigen::Vector3d ua = na.normalized(), ub = nb.normalized();
   const Eigen::Vector3d perpendicular = ua - ua.dot(ub) * ub;
   return 1.0 - perpendicular.norm();

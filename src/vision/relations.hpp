@@ -39,8 +39,14 @@ double cocolority(const Primitive2D& a, const Primitive2D& b);
 // v_ij. We take unit normals n_i = Θi x v / |Θi x v|, n_j likewise, and the
 // component of n_i perpendicular to n_j: cop = 1 - |n_i - proj_{n_j}(n_i)|
 // = 1 - sin φ, φ the angle between the planes (docs/vision.md). 1 when
-// co-planar, 0 when the planes are perpendicular. A primitive along v spans no
-// plane; any plane through it contains the other, so cop is 1.
+// co-planar, 0 when the planes are perpendicular. A primitive along v (within
+// 3°) spans no plane; any plane through it contains the other, so cop is 1.
 double coplanarity(const Primitive3D& a, const Primitive3D& b);
+
+// sin 3°: below this |Θ x v̂| a primitive is taken to lie along the joining
+// line (coplanarity). Two primitives of one straight edge then count as
+// co-planar instead of spanning an arbitrary plane out of their few degrees of
+// reconstruction noise.
+inline constexpr double kAlongLineSine = 0.052335956242943835;
 
 }  // namespace oac::vision
