@@ -1,0 +1,62 @@
+#include "vision/perceive.hpp"
+
+#include <chrono>
+
+namespace oac::vision {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+SceneRepresentation perceive(const render::StereoFrame& frame, const render::StereoCalibration& calib,
+                             const PerceptionParams& params, PerceptionTimings* timings) {
+  PerceptionTimings t;
+  const auto start = Clock::now();
+  const bool stereo = params.mode == PerceptionMode::stereo;
+  SceneRepresentation scene;
+
+  auto stage = Clock::now();
+  scene.left = extract_primitives(frame.left, params.primitives);
+  t.extract_left_ms = ms_since(stage);
+  if (stereo) {
+    stage = Clock::now();
+    scene.right = extract_primitives(frame.right, params.primitives);
+    t.extract_right_ms = ms_since(stage);
+  }
+
+  stage = Clock::now();
+  scene.left_links = link_primitives(scene.left, params.links_2d);
+  if (stereo) scene.right_links = link_primitives(scene.right, params.links_2d);
+  t.link_2d_ms = ms_since(stage);
+
+  stage = Clock::now();
+  scene.primitives = stereo ? reconstruct_stereo(scene.left, scene.right, calib, params.stereo)
+                            : reconstruct_with_depth(scene.left, frame.left_depth, calib, params.depth);
+  t.reconstruct_ms = ms_since(stage);
+
+  stage = Clock::now();
+  scene.links_3d = link_primitives_3d(scene.primitives, scene.left_links, scene.right_links, params.links_3d);
+  t.link_3d_ms = ms_since(stage);
+
+  if (stereo && params.smooth) {
+    stage = Clock::now();
+    smooth_along_links(scene.primitives, scene.links_3d, scene.left, calib, params.smoothing);
+    t.smooth_ms = ms_since(stage);
+  }
+
+  stage = Clock::now();
+  scene.contours = contours_3d(scene.primitives, scene.links_3d, scene.left, params.min_contour_size);
+  t.contours_ms = ms_since(stage);
+
+  t.total_ms = ms_since(start);
+  if (timings) *timings = t;
+  return scene;
+}
+
+}  // namespace oac::vision

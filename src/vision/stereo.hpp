@@ -1,0 +1,184 @@
+#pragma once
+// From 2D primitives to 3D ([A] §4, thesis §4.1 and §4.4): stereo
+// correspondences along the epipolar lines of the calibrated pair, the
+// reconstruction of position and orientation with its uncertainty, the
+// oracle_depth reconstruction from a true depth buffer, 3D links and ordered
+// 3D contours.
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "render/calibration.hpp"
+#include "vision/primitives.hpp"
+
+namespace oac::vision {
+
+struct StereoParams {
+  // Candidates: the right primitive must lie within `epipolar_band_px` of the
+  // left primitive's epipolar line, or its line must cross the epipolar line
+  // within `along_edge_px` of its position (primitives sit about 5 px apart
+  // along an edge, so the true correspondence point is usually between two
+  // right primitives; 3 px is a bit over half that spacing).
+  double epipolar_band_px = 1.5;
+  double along_edge_px = 3.0;
+  // Depth range of the left camera (z, m) in which matches are searched.
+  double min_depth = 0.3;
+  double max_depth = 3.0;
+  // Orientation difference beyond which a candidate is rejected outright. A
+  // short baseline (0.12 m at 1 m) turns an edge little between the views
+  // unless it recedes steeply in depth.
+  double max_orientation_difference = 20.0 * CV_PI / 180.0;
+  // The multi-modal similarity ([A] §4, Krüger & Felsberg 2004): a weighted
+  // mean of orientation, phase and colour (three sides) similarities, each in
+  // [0, 1]. The source does not publish its weights; equal weights.
+  double weight_orientation = 1.0;
+  double weight_phase = 1.0;
+  double weight_colour = 1.0;
+  double min_similarity = 0.8;
+  // Uniqueness (left-right consistency for sparse line primitives): two left
+  // primitives whose best matches fall on one right primitive's line less
+  // than `conflict_distance_px` apart claim the same right image point; only
+  // the more similar keeps its match. Neighbours along one edge, whose
+  // correspondence points lie a sample spacing apart on the shared right
+  // line, do not conflict.
+  bool left_right_consistency = true;
+  double conflict_distance_px = 2.0;
+  // Below this angle between the right line and the epipolar line the line
+  // intersection is not used for sub-pixel correspondence (it is
+  // ill-conditioned); the foot of the right position on the epipolar line is.
+  double min_intersection_angle = 5.0 * CV_PI / 180.0;
+  // Uncertainty model: the standard deviation of a 2D primitive's position
+  // across its edge (px) and of its orientation (rad), propagated through
+  // triangulation and plane intersection.
+  // The source gives neither; on the rendered boxes of tests/test_stereo.cpp
+  // the extractor's errors against the projected true edges were about
+  // 0.06 px (median) and 0.15 px (90th percentile) across the edge, 1 deg and
+  // 2 deg in orientation.
+  double position_sigma_px = 0.15;
+  double orientation_sigma = 1.5 * CV_PI / 180.0;
+};
+
+// One accepted stereo match.
+struct StereoMatch {
+  int left = -1, right = -1;
+  cv::Point2d left_point, right_point;  // the corresponding sub-pixel points
+  double similarity = 0;
+};
+
+// F with x_right^T F x_left = 0 for homogeneous pixels.
+cv::Matx33d fundamental_matrix(const render::StereoCalibration& calib);
+
+// The multi-modal similarity of two primitives in [0, 1] (0 when the
+// orientation difference exceeds the limit). Undirected orientations are
+// aligned first: when the two direction vectors point opposite ways, b's left
+// and right sides and the sign of its phase are swapped before comparing.
+double stereo_similarity(const Primitive2D& a, const Primitive2D& b, const StereoParams& params = {});
+
+// Correspondences left -> right ([A] §4, thesis §4.1): epipolar band, depth
+// range, multi-modal similarity over the threshold, best candidate (ties, and
+// near ties within 0.02, go to the right sample nearest the correspondence
+// point), unique. Matches come in the order of the left primitives.
+// The right primitives are indexed by the angle of their epipolar plane about
+// the baseline, so the search costs O(n log n + candidates).
+std::vector<StereoMatch> match_stereo(const std::vector<Primitive2D>& left, const std::vector<Primitive2D>& right,
+                                      const render::StereoCalibration& calib, const StereoParams& params = {});
+
+// The 3D primitive of one correspondence: Λ by triangulation, Θ by
+// intersecting the planes through each camera centre and its 2D line, phase
+// and colours from the left primitive, and the uncertainty (position
+// covariance and angular uncertainty of Θ) from the StereoParams sigmas.
+Primitive3D reconstruct_match(const StereoMatch& match, const std::vector<Primitive2D>& left,
+                              const std::vector<Primitive2D>& right, const render::StereoCalibration& calib,
+                              const StereoParams& params = {});
+
+// match_stereo followed by reconstruct_match for every match, in the order of
+// the left primitives.
+std::vector<Primitive3D> reconstruct_stereo(const std::vector<Primitive2D>& left,
+                                            const std::vector<Primitive2D>& right,
+                                            const render::StereoCalibration& calib, const StereoParams& params = {});
+
+// oracle_depth: the 3D primitive from the true left depth buffer (metres
+// along the optical axis, 0 where no surface; StereoFrame::left_depth).
+struct DepthParams {
+  // Pixels sampled around the primitive: up to `half_length_px` along its
+  // line and `half_width_px` across it.
+  double half_length_px = 4.0;
+  double half_width_px = 1.0;
+  // In each step along the line the nearest surface is taken (an edge on an
+  // occluding contour belongs to the occluder, as stereo would see it); a 3D
+  // line is fitted to the largest set of these points within
+  // `outlier_distance` of a line through two of them, and the primitive
+  // rejected when that set has fewer than `min_points`.
+  double outlier_distance = 0.004;
+  int min_points = 4;
+  double min_depth = 0.05;
+  double max_depth = 5.0;
+};
+
+// Position: the fitted 3D line's point nearest the ray through the left
+// primitive; orientation: the line's direction. right_index stays -1; the
+// uncertainty is the fit's (residual RMS as an isotropic position sigma, and
+// residual / extent as the angular one).
+std::vector<Primitive3D> reconstruct_with_depth(const std::vector<Primitive2D>& left, const cv::Mat& left_depth,
+                                                const render::StereoCalibration& calib,
+                                                const DepthParams& params = {});
+
+// 3D links (thesis §4.4).
+struct Link3DParams {
+  // Only for primitives without a right match (oracle_depth): a left 2D link
+  // is kept in 3D when the two primitives are at most `max_distance` apart and
+  // their orientations at most `max_angle` apart, because a 2D link across a
+  // depth discontinuity (an edge passing in front of another) must not join
+  // two surfaces. Stereo matches use the thesis's rule alone.
+  double max_distance = 0.03;                 // m
+  double max_angle = 30.0 * CV_PI / 180.0;    // rad
+};
+
+// Two 3D primitives are linked when their left 2D primitives are linked and
+// their right 2D primitives are linked or the same one (thesis §4.4; see
+// match_stereo for shared right primitives). When either has no right
+// match the left link and the Link3DParams check decide.
+Links link_primitives_3d(const std::vector<Primitive3D>& primitives, const Links& left_links,
+                         const Links& right_links, const Link3DParams& params = {});
+
+// Smoothing of the 3D primitives along their contours (thesis §5.2: "position
+// and orientation of the 3D primitives is smoothed [PWK06]"). With a 0.12 m
+// baseline at 1 m a 1 deg error of either 2D orientation turns Θ by 10-30 deg
+// (the two back-projected planes meet at about 7 deg), while the positions are
+// good to a millimetre; so Θ is re-estimated from the positions of the
+// primitive's neighbours along its 3D links.
+struct SmoothingParams {
+  int hops = 5;                              // link steps walked from the primitive
+  // The walk stops at a primitive whose left 2D orientation differs by more
+  // than this from the start's: a corner, where the contour turns.
+  double max_turn = 20.0 * CV_PI / 180.0;
+  int min_points = 4;                        // the primitive included; else it is left as it is
+  // Points farther than this from the first line fit (mismatches) are dropped
+  // before the second.
+  double outlier_distance = 0.005;           // m
+};
+
+// For each primitive with enough neighbours: Θ := the direction of the line
+// fitted (principal axis) to the neighbourhood's positions; Λ := that line's
+// point nearest the left camera ray through its left 2D primitive (the image
+// position is the precise part); orientation_uncertainty := the fit's slope
+// error. The fits use the unsmoothed positions. Primitives without a left 2D
+// primitive are left as they are.
+void smooth_along_links(std::vector<Primitive3D>& primitives, const Links& links_3d,
+                        const std::vector<Primitive2D>& left, const render::StereoCalibration& calib,
+                        const SmoothingParams& params = {});
+
+// The thesis's two-pass ordering (§4.4) of `members` by the 2D distance of
+// `centres[member]`: sort by distance to e0, then again by distance to the
+// last element. "e0 picked randomly" is made deterministic: e0 is
+// members.front(). Ties keep the input order.
+std::vector<int> order_contour(const std::vector<int>& members, const std::vector<cv::Point2d>& centres);
+
+// 3D contours: connected components of `links` with at least `min_size`
+// primitives, each ordered by order_contour on the left image positions
+// (left[primitives[i].left_index].position), its e0 the component's lowest
+// index. Contours come in the order of their lowest index.
+std::vector<Contour3D> contours_3d(const std::vector<Primitive3D>& primitives, const Links& links,
+                                   const std::vector<Primitive2D>& left, int min_size = 3);
+
+}  // namespace oac::vision
