@@ -668,3 +668,28 @@ INSTANTIATE_TEST_SUITE_P(Boxes, StereoAcceptance, ::testing::Range<std::size_t>(
                          });
 
 }  // namespace
+
+namespace {
+
+// A link whose left-image orientations turn by more than the limit is cut,
+// both ways; gentle turns and primitives without a 2D primitive stay linked.
+TEST(CutSharpTurns, CutsOnlyTheCornerLink) {
+  using namespace oac::vision;
+  std::vector<Primitive2D> left(4);
+  left[0].orientation = 0.0;
+  left[1].orientation = 0.2;   // 11.5° from the first
+  left[2].orientation = 1.3;   // 63° from the second: a corner
+  left[3].orientation = 3.1;   // 2.4° from 0 across the wrap at pi
+  std::vector<Primitive3D> prims(5);
+  for (int i = 0; i < 4; ++i) prims[i].left_index = i;
+  prims[4].left_index = -1;
+  Links links = {{1, 3, 4}, {0, 2}, {1}, {0}, {0}};
+  cut_sharp_turns(links, prims, left, 35.0 * CV_PI / 180.0);
+  EXPECT_EQ(links[0], (std::vector<int>{1, 3, 4}));
+  EXPECT_EQ(links[1], (std::vector<int>{0}));
+  EXPECT_TRUE(links[2].empty());
+  EXPECT_EQ(links[3], (std::vector<int>{0}));
+  EXPECT_EQ(links[4], (std::vector<int>{0}));
+}
+
+}  // namespace

@@ -59,7 +59,7 @@ const char* to_string(GraspPlanStatus s) {
 }
 
 nlohmann::json AttemptResult::to_json() const {
-  return {{"outcome", outcome},
+  nlohmann::json j = {{"outcome", outcome},
           {"early_failure", early_failure},
           {"strategy", label},
           {"grasp_type", grasp_type},
@@ -69,6 +69,9 @@ nlohmann::json AttemptResult::to_json() const {
           {"detector_max_torque_nm", detector_max_torque},
           {"lifted_truth", lifted_truth},
           {"sim_seconds", sim_seconds}};
+  // The reflex's hypotheses are EGAs: name the type where other tools look for it.
+  if (label.rfind("EGA", 0) == 0) j["ega"] = label;
+  return j;
 }
 
 GraspPlanStatus plan_grasp(const grasp::GraspHypothesis& g, const robot::CollisionWorld& world, const Joints& home,

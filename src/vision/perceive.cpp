@@ -42,6 +42,7 @@ SceneRepresentation perceive(const render::StereoFrame& frame, const render::Ste
 
   stage = Clock::now();
   scene.links_3d = link_primitives_3d(scene.primitives, scene.left_links, scene.right_links, params.links_3d);
+  cut_sharp_turns(scene.links_3d, scene.primitives, scene.left, params.max_contour_turn);
   t.link_3d_ms = ms_since(stage);
 
   if (stereo && params.smooth) {

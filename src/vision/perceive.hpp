@@ -26,6 +26,9 @@ struct PerceptionParams {
   // in oracle_depth, whose 3D comes from the true depth buffer as it is.
   bool smooth = true;
   SmoothingParams smoothing;
+  // Links turning more than this in the left image are cut before contours
+  // are formed (cut_sharp_turns; ours, the source gives no number).
+  double max_contour_turn = 35.0 * CV_PI / 180.0;
   int min_contour_size = 3;  // thesis §4.4 / §5.2: a 3D contour holds at least three primitives
 };
 

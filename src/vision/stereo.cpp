@@ -567,6 +567,24 @@ std::vector<int> order_contour(const std::vector<int>& members, const std::vecto
   return order;
 }
 
+void cut_sharp_turns(Links& links, const std::vector<Primitive3D>& primitives, const std::vector<Primitive2D>& left,
+                     double max_turn) {
+  auto orientation = [&](int i) {
+    const int l = primitives[i].left_index;
+    return l >= 0 && l < static_cast<int>(left.size()) ? left[l].orientation : std::nan("");
+  };
+  for (int i = 0; i < static_cast<int>(links.size()); ++i) {
+    auto& l = links[i];
+    l.erase(std::remove_if(l.begin(), l.end(),
+                           [&](int j) {
+                             const double a = orientation(i), b = orientation(j);
+                             if (std::isnan(a) || std::isnan(b)) return false;
+                             return std::abs(std::remainder(a - b, CV_PI)) > max_turn;
+                           }),
+            l.end());
+  }
+}
+
 std::vector<Contour3D> contours_3d(const std::vector<Primitive3D>& primitives, const Links& links,
                                    const std::vector<Primitive2D>& left, int min_size) {
   const int n = static_cast<int>(primitives.size());

@@ -168,6 +168,14 @@ void smooth_along_links(std::vector<Primitive3D>& primitives, const Links& links
                         const std::vector<Primitive2D>& left, const render::StereoCalibration& calib,
                         const SmoothingParams& params = {});
 
+// Removes the 3D links whose left-image primitives turn by more than
+// `max_turn` (rad, undirected orientations): a contour is a smooth edge, and a
+// link across a box corner (which the primitives' 5 px spacing and the
+// corner's blended orientation let through) would make one contour of a whole
+// face outline, leaving no pair of distinct contours to grasp between.
+void cut_sharp_turns(Links& links, const std::vector<Primitive3D>& primitives, const std::vector<Primitive2D>& left,
+                     double max_turn);
+
 // The thesis's two-pass ordering (§4.4) of `members` by the 2D distance of
 // `centres[member]`: sort by distance to e0, then again by distance to the
 // last element. "e0 picked randomly" is made deterministic: e0 is
