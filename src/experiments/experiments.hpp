@@ -9,6 +9,7 @@ harness::Experiment ft_calibration_experiment();
 harness::Experiment arm_tracking_experiment();
 harness::Experiment scripted_grasp_experiment();
 harness::Experiment random_grasp_experiment();
+harness::Experiment grasp_reflex_experiment();
 
 // The registry of built-in experiments.
 const harness::Registry& builtin_registry();

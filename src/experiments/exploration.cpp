@@ -103,6 +103,17 @@ ExplorationResult explore(RobotSession& robot, const Strategy& strategy, const E
   out.limit_torque = s.attempt.detector.limit_torque;
   auto& ctx = robot.context();
   std::uint64_t plan_counter = 0;
+  const auto& wc = ctx.workcell;
+  // The objects' poses at the start, for reset_scene_after_attempt.
+  std::vector<double> start_qpos(ctx.data->qpos, ctx.data->qpos + ctx.model()->nq);
+  auto reset_objects = [&] {
+    for (std::size_t k = 0; k < wc.object_body.size(); ++k) {
+      if (wc.object_qpos[k] < 0) continue;
+      std::copy_n(start_qpos.begin() + wc.object_qpos[k], 7, ctx.data->qpos + wc.object_qpos[k]);
+      std::fill_n(ctx.data->qvel + wc.object_dof[k], 6, 0.0);
+    }
+    mj_forward(ctx.model(), ctx.data);
+  };
   for (int cycle = 0; cycle < s.max_cycles && static_cast<int>(out.attempts.size()) < s.max_attempts; ++cycle) {
     // Perceive: what the robot knows of the scene for planning.
     mj_forward(ctx.model(), ctx.data);
@@ -146,9 +157,15 @@ ExplorationResult explore(RobotSession& robot, const Strategy& strategy, const E
       if (static_cast<int>(out.attempts.size()) >= s.max_attempts) break;
       auto result = execute_grasp(robot, plan, g, s.attempt, sensor_noise);
       out.attempts.push_back(result);
+      if (s.reset_scene_after_attempt) {
+        reset_objects();
+        continue;
+      }
       // A success or an unstable grasp changed the scene: perceive again.
       if (result.outcome == "success" || result.outcome == "unstable") break;
     }
+    // The scene is the same after every attempt: one cycle tests its list.
+    if (s.reset_scene_after_attempt) break;
   }
   return out;
 }

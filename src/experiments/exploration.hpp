@@ -46,6 +46,10 @@ struct ExplorationSettings {
   int max_processed_per_cycle = 3000;
   int max_cycles = 100;
   SceneKnowledge knowledge = SceneKnowledge::oracle;
+  // [A] §9 tested every hypothesis on the scene as it was: after each attempt
+  // the objects go back to their poses at the start (a lab resetting the
+  // scene), and a success does not end the cycle.
+  bool reset_scene_after_attempt = false;
   AttemptSettings attempt;
 };
 

@@ -30,6 +30,9 @@ std::vector<harness::ParamDecl> exploration_param_decls() {
   auto p = attempt_param_decls();
   p.push_back({"attempts", ParamKind::Integer, 30.0, "grasp attempts per scene (thesis §7.2: 30)", 1.0, 1000.0, {}});
   p.push_back({"per_cycle", ParamKind::Integer, 5.0, "executable grasps per exploration cycle (thesis §7: 5)", 1.0, 100.0, {}});
+  p.push_back({"reset_scene_after_attempt", ParamKind::Bool, false,
+               "put the objects back after every attempt and do not end the cycle on a success ([A] §9 tested "
+               "every hypothesis on the same scene)", std::nullopt, std::nullopt, {}});
   return p;
 }
 
@@ -53,6 +56,7 @@ ExplorationSettings exploration_settings(const harness::Params& p) {
   s.max_attempts = p.integer("attempts");
   s.per_cycle = p.integer("per_cycle");
   s.knowledge = scene_knowledge_from(p.str("scene_knowledge"));
+  s.reset_scene_after_attempt = p.flag("reset_scene_after_attempt");
   return s;
 }
 

@@ -1,0 +1,25 @@
+# Thesis §7.1: object 7 (can) alone; three trials, each a different pose
+# (the randomiser drops it with a random yaw, usually upright). Table 7.9.
+experiment: grasp_reflex
+description: "Thesis §7.1, object 7 (can) alone in three poses (Tables 7.1-7.16 counts)."
+cameras:
+  stereo: {lens: 43deg, position: [1.05, -0.30, 0.45], look_at: [0.45, 0.0, -0.22]}
+scene:
+  floor: foam
+  randomiser:
+    count: 1
+    pool: [can]
+    region: {min: [0.40, -0.08], max: [0.52, 0.08]}
+    drop_height: 0.03
+params:
+  attempts: 10
+quick_params:
+  attempts: 2
+trials: 3
+quick_trials: 1
+seed: 7
+save_images: true
+expect:
+  primitives_3d: {min: 30}
+quick_expect:
+  primitives_3d: {min: 30}

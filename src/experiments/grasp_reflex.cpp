@@ -1,0 +1,266 @@
+// `grasp_reflex` ([A]; thesis [F] ch. 4, 5, 7): the early grasping reflex.
+// Every exploration cycle the robot renders its stereo pair, builds the early
+// cognitive vision representation (2D primitives, stereo, 3D contours), makes
+// EGA hypotheses from pairs of co-planar, co-colour contours (or primitive
+// pairs, [A]), ranks them and tries them through the same exploration cycle
+// as random grasping. It knows nothing of the objects but what it perceived:
+// the planner models each perceived contour primitive as a small cube
+// (thesis Fig. 5.7) unless `scene_knowledge` says otherwise.
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cstdio>
+
+#include "experiments/experiments.hpp"
+#include "experiments/grasp_params.hpp"
+#include "grasp/ega.hpp"
+#include "grasp/selection.hpp"
+#include "render/stereo_renderer.hpp"
+#include "vision/draw.hpp"
+#include "vision/perceive.hpp"
+
+namespace oac::experiments {
+
+namespace {
+
+using harness::ParamKind;
+
+vision::PerceptionMode perception_mode_from(const std::string& name) {
+  if (name == "stereo") return vision::PerceptionMode::stereo;
+  if (name == "oracle_depth") return vision::PerceptionMode::oracle_depth;
+  throw std::invalid_argument("unknown perception mode '" + name + "'");
+}
+
+grasp::RelationCombination relations_from(const std::string& name) {
+  if (name == "none") return {false, false};
+  if (name == "pl") return {true, false};
+  if (name == "col") return {false, true};
+  if (name == "pl+col") return {true, true};
+  throw std::invalid_argument("unknown relation combination '" + name + "'");
+}
+
+// What the first cycle saw: the scene before the robot touched it.
+struct FirstLook {
+  bool done = false;
+  double primitives_2d = 0, primitives_3d = 0, contours = 0, similar_contour_pairs = 0;
+  double hypotheses = 0, hypotheses_no_grouping = 0;
+  double perception_ms = 0, hypotheses_ms = 0;
+  grasp::AarnoCounts aarno_counts;  // [A] Table 2, every combination of relations
+};
+
+// [A] Table 2's columns as metric names.
+const std::vector<std::pair<std::string, std::pair<bool, grasp::RelationCombination>>>& aarno_count_columns() {
+  static const std::vector<std::pair<std::string, std::pair<bool, grasp::RelationCombination>>> columns = {
+      {"aarno_count_no_grouping", {false, {false, false}}}, {"aarno_count_pl", {false, {true, false}}},
+      {"aarno_count_col", {false, {false, true}}},          {"aarno_count_pl_col", {false, {true, true}}},
+      {"aarno_count_gr", {true, {false, false}}},           {"aarno_count_gr_pl", {true, {true, false}}},
+      {"aarno_count_gr_col", {true, {false, true}}},        {"aarno_count_gr_pl_col", {true, {true, true}}}};
+  return columns;
+}
+
+cv::Point2d project_or_nan(const render::CameraModel& cam, const Eigen::Vector3d& p) {
+  const cv::Vec3d q(p.x(), p.y(), p.z());
+  if (render::to_camera(cam, q)[2] <= 0) return {std::nan(""), std::nan("")};
+  return render::project(cam, q);
+}
+
+// The cycle's picture, as the thesis's WandererX figures: the left image with
+// the primitives, the 3D contours (projected) and the chosen grasps.
+cv::Mat cycle_picture(const cv::Mat& left_bgr, const vision::SceneRepresentation& scene,
+                      const render::StereoCalibration& calib, const std::vector<grasp::GraspHypothesis>& chosen) {
+  cv::Mat img = vision::draw_primitives(left_bgr, scene.left);
+  static const cv::Scalar palette[] = {{255, 80, 80}, {80, 255, 80}, {80, 80, 255}, {255, 255, 0}, {255, 0, 255},
+                                       {0, 255, 255}, {255, 160, 0}, {160, 0, 255}};
+  int k = 0;
+  for (const auto& c : scene.contours) {
+    std::vector<cv::Point2d> pts;
+    for (int i : c.primitives) pts.push_back(project_or_nan(calib.left, scene.primitives[i].position));
+    vision::draw_contour(img, pts, palette[k++ % 8]);
+  }
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    const auto& g = chosen[i];
+    const Eigen::Vector3d x = g.tcp.linear().col(0), c = g.tcp.translation();
+    const double half = std::max(g.initial_opening, 0.01) / 2;
+    vision::draw_grasp(img,
+                       {project_or_nan(calib.left, c + half * x), project_or_nan(calib.left, c - half * x),
+                        project_or_nan(calib.left, c - 0.04 * g.tcp.linear().col(2))},
+                       {255, 255, 255}, std::to_string(i + 1) + " " + g.label);
+  }
+  return img;
+}
+
+harness::TrialResult run_grasp_reflex(harness::TrialContext& ctx) {
+  const auto& p = ctx.params;
+  RobotSession robot(ctx, robot::kHome);
+  Rng sensor_noise(ctx.seed, "ft_noise");
+  ExplorationSettings settings = exploration_settings(p);
+  settings.attempt.detector = prepare_grasping(robot, p, sensor_noise);
+
+  vision::PerceptionParams perception;
+  perception.mode = perception_mode_from(p.str("perception"));
+  grasp::EgaParams ega;
+  ega.definition = grasp::ega_definition_from_string(p.str("ega_definition"));
+  ega.popovic.ega.orthogonality_c = p.num("orthogonality_c");
+  ega.popovic.similarity.min_coplanarity = p.num("min_coplanarity");
+  ega.popovic.similarity.min_cocolority = p.num("min_cocolority");
+  ega.popovic.similarity.min_similar_share = p.num("min_similar_share");
+  ega.aarno.relations.min_coplanarity = p.num("min_coplanarity");
+  ega.aarno.relations.min_cocolority = p.num("min_cocolority");
+  ega.aarno.combination = relations_from(p.str("aarno_relations"));
+  ega.aarno.use_grouping = p.flag("aarno_grouping");
+  ega.aarno.grouping.min_large_group_size = p.integer("aarno_min_group_size");
+  grasp::SelectionParams selection;
+  selection.method = grasp::selection_method_from_string(p.str("selection"));
+  const grasp::RegionOfInterest roi = ega.popovic.roi;
+
+  FirstLook first;
+  std::vector<grasp::GraspHypothesis> cycle_hypotheses;
+  std::vector<Eigen::Isometry3d> tried;
+  vision::SceneRepresentation last_scene;
+  render::StereoCalibration last_calib;
+  cv::Mat last_left;
+  std::vector<std::string> images;
+  std::map<std::string, int> generated_by_type;
+
+  Strategy strategy;
+  strategy.name = "reflex";
+  strategy.perceive = [&](harness::TrialContext& c, int) {
+    auto& renderer = c.renderer();
+    const auto t0 = std::chrono::steady_clock::now();
+    const render::StereoFrame frame = renderer.render(c.data);
+    last_calib = renderer.calibration(c.data);
+    vision::PerceptionTimings timings;
+    last_scene = vision::perceive(frame, last_calib, perception, &timings);
+    const auto t1 = std::chrono::steady_clock::now();
+    const cv::Vec3d centre = last_calib.left.t_base_cam;
+    auto generation = grasp::generate_egas(last_scene, Eigen::Vector3d(centre[0], centre[1], centre[2]), ega);
+    const auto t2 = std::chrono::steady_clock::now();
+
+    cycle_hypotheses.clear();
+    for (const auto& h : generation.hypotheses) {
+      cycle_hypotheses.push_back(h.grasp);
+      ++generated_by_type[h.grasp.label];
+    }
+    // The exploration cycle takes hypotheses by decreasing score; encode the
+    // chosen ranking (verticality, or the diversity-aware one) in the score.
+    const auto order = grasp::rank_hypotheses(cycle_hypotheses, selection, tried);
+    std::vector<grasp::GraspHypothesis> ranked;
+    ranked.reserve(order.size());
+    for (std::size_t r = 0; r < order.size(); ++r) {
+      ranked.push_back(cycle_hypotheses[order[r]]);
+      ranked.back().score = static_cast<double>(order.size() - r);
+    }
+    cycle_hypotheses = std::move(ranked);
+
+    if (!first.done) {
+      first.done = true;
+      first.primitives_2d = static_cast<double>(last_scene.left.size());
+      first.primitives_3d = static_cast<double>(last_scene.primitives.size());
+      first.contours = static_cast<double>(last_scene.contours.size());
+      first.similar_contour_pairs = generation.popovic_stats.similar_contour_pairs;
+      first.hypotheses = static_cast<double>(generation.hypotheses.size());
+      first.hypotheses_no_grouping = static_cast<double>(generation.hypotheses_no_grouping);
+      first.perception_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+      first.hypotheses_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+      // aarno2007 counted them while generating; popovic2008 counts here (Table 2 columns for every scene).
+      first.aarno_counts = ega.definition == grasp::EgaDefinition::aarno2007
+                               ? generation.aarno_counts
+                               : grasp::count_aarno_hypotheses(last_scene, ega.aarno);
+    }
+    if (!c.image_dir.empty()) last_left = frame.left.clone();
+
+    // The planner's knowledge: every contour primitive in the region of
+    // interest (outside it lie the robot's own arm and the background).
+    std::vector<Eigen::Vector3d> points;
+    for (const auto& contour : last_scene.contours)
+      for (int i : contour.primitives)
+        if (roi.contains(last_scene.primitives[i].position)) points.push_back(last_scene.primitives[i].position);
+    return points;
+  };
+  strategy.propose = [&](harness::TrialContext&, int, int batch) {
+    // One ranked list per cycle: the representation gives what it gives.
+    return batch == 0 ? cycle_hypotheses : std::vector<grasp::GraspHypothesis>{};
+  };
+  strategy.accepted = [&](harness::TrialContext& c, int cycle, const std::vector<grasp::GraspHypothesis>& chosen) {
+    for (const auto& g : chosen) tried.push_back(g.tcp);
+    if (c.image_dir.empty() || last_left.empty()) return;
+    char name[64];
+    std::snprintf(name, sizeof name, "trial%04d_cycle%02d_reflex.png", c.index, cycle);
+    cv::imwrite((c.image_dir / name).string(), cycle_picture(last_left, last_scene, last_calib, chosen));
+    images.push_back(std::filesystem::relative(c.image_dir / name, c.run_dir).string());
+  };
+
+  const robot::CollisionWorld cell = cell_collision_world(ctx, p);
+  const auto before = object_heights(ctx.workcell, ctx.data);
+  const auto result = explore(robot, strategy, settings, cell, sensor_noise);
+
+  harness::TrialResult r;
+  r.metrics = result.metrics();
+  r.metrics["primitives_2d"] = first.primitives_2d;
+  r.metrics["primitives_3d"] = first.primitives_3d;
+  r.metrics["contours"] = first.contours;
+  r.metrics["similar_contour_pairs"] = first.similar_contour_pairs;
+  r.metrics["hypotheses_first_cycle"] = first.hypotheses;
+  r.metrics["hypotheses_no_grouping"] = first.hypotheses_no_grouping;
+  r.metrics["wall_perception_ms"] = first.perception_ms;
+  r.metrics["wall_hypotheses_ms"] = first.hypotheses_ms;
+  for (const auto& [name, column] : aarno_count_columns())
+    r.metrics[name] = static_cast<double>(first.aarno_counts.count(column.first, column.second));
+  // Thesis Table 7.22: the EGA types of the successful grasps.
+  for (int type = 1; type <= 5; ++type) r.metrics["successful_ega" + std::to_string(type)] = 0;
+  for (const auto& a : result.attempts)
+    if (a.outcome == "success" && a.label.rfind("EGA", 0) == 0) r.metrics["successful_ega" + a.label.substr(3)] += 1;
+  r.metrics["objects_in_storage_truth"] = objects_in_storage(ctx.workcell, ctx.data);
+  r.metrics["objects_lifted_truth"] = static_cast<double>(lifted_objects(ctx.workcell, before, ctx.data).size());
+  r.details = result.to_json();
+  r.details["generated_by_type"] = generated_by_type;
+  r.events = robot.events();
+  r.images = save_trial_images(ctx, "after");
+  r.images.insert(r.images.begin(), images.begin(), images.end());
+  return r;
+}
+
+}  // namespace
+
+harness::Experiment grasp_reflex_experiment() {
+  harness::Experiment e;
+  e.name = "grasp_reflex";
+  e.description =
+      "The early grasping reflex: EGA hypotheses from the stereo pair's 3D contours, tried through the exploration cycle.";
+  e.source = "[A] Aarno et al. 2007; thesis [F] ch. 4-5, §7.1-7.2, Tables 7.1-7.22";
+  e.params = exploration_param_decls();
+  for (auto& d : e.params)
+    if (d.name == "scene_knowledge") d.default_value = std::string("perceived");
+  e.params.push_back({"perception", ParamKind::String, std::string("stereo"),
+                      "stereo (the robot's own), or oracle_depth (3D from the true depth buffer)", std::nullopt,
+                      std::nullopt, {"stereo", "oracle_depth"}});
+  e.params.push_back({"ega_definition", ParamKind::String, std::string("popovic2008"),
+                      "popovic2008 (thesis §5.1, EGA1-4 from similar contours) or aarno2007 ([A] §5-8, EGA1-5)",
+                      std::nullopt, std::nullopt, {"popovic2008", "aarno2007"}});
+  e.params.push_back({"selection", ParamKind::String, std::string("verticality"),
+                      "verticality (thesis §7) or diverse (verticality, near-duplicates of earlier ones last)",
+                      std::nullopt, std::nullopt, {"verticality", "diverse"}});
+  e.params.push_back({"orthogonality_c", ParamKind::Number, 0.25, "C of eq. 5.5, |Θ·D| < C for EGA1/2", 0.0, 1.0, {}});
+  e.params.push_back({"min_coplanarity", ParamKind::Number, 0.85, "co-planarity threshold (ours; the source gives none)", 0.0, 1.0, {}});
+  e.params.push_back({"min_cocolority", ParamKind::Number, 0.85, "co-colority threshold (ours)", 0.0, 1.0, {}});
+  e.params.push_back({"min_similar_share", ParamKind::Number, 0.6, "N_s/N_t above which two contours are similar (thesis §4.4)", 0.0, 1.0, {}});
+  e.params.push_back({"aarno_relations", ParamKind::String, std::string("pl+col"),
+                      "aarno2007: relations a pair must fulfil ([A] Table 1: pl co-planarity, col co-colority)",
+                      std::nullopt, std::nullopt, {"none", "pl", "col", "pl+col"}});
+  e.params.push_back({"aarno_grouping", ParamKind::Bool, true, "aarno2007: use [A] §8's grouping", std::nullopt, std::nullopt, {}});
+  e.params.push_back({"aarno_min_group_size", ParamKind::Integer, 5.0,
+                      "aarno2007: primitives a large group needs to be kept ([A] §8 \"sufficiently large\", no number; "
+                      "ours: our contours break at facet and shadow edges, 5 keeps an object's rim pieces)",
+                      1.0, 1000.0, {}});
+  e.metrics = exploration_metric_names();
+  for (const char* m : {"primitives_2d", "primitives_3d", "contours", "similar_contour_pairs", "hypotheses_first_cycle",
+                        "hypotheses_no_grouping", "wall_perception_ms", "wall_hypotheses_ms", "successful_ega1", "successful_ega2",
+                        "successful_ega3", "successful_ega4", "successful_ega5"})
+    e.metrics.push_back(m);
+  for (const auto& column : aarno_count_columns()) e.metrics.push_back(column.first);
+  e.run_trial = run_grasp_reflex;
+  return e;
+}
+
+}  // namespace oac::experiments
