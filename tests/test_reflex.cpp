@@ -124,3 +124,19 @@ TEST(Reflex, ResetSceneTestsEveryHypothesisOnTheSameScene) {
   EXPECT_EQ(m["objects_in_storage_truth"].get<double>(), 0.0);
   fs::remove_all(dir);
 }
+
+// oracle_edges: the same reflex on primitives sampled from the true edges
+// (every one lies on the box), so perception errors are out of the loop.
+TEST(Reflex, OracleEdgesFeedTheSameReflex) {
+  const auto dir = fresh_dir("oracle_edges");
+  ASSERT_EQ(run_cli({"run", data("box_oracle_edges.yaml"), "--out", dir.string()}), 0);
+  const auto r = records(dir / "trials.jsonl");
+  ASSERT_EQ(r.size(), 1u);
+  ASSERT_EQ(r[0]["status"], "ok") << r[0].dump();
+  const auto& m = r[0]["metrics"];
+  EXPECT_GT(m["primitives_3d"].get<double>(), 20);
+  EXPECT_GE(m["contours"].get<double>(), 4);
+  EXPECT_GT(m["hypotheses_generated"].get<double>(), 0);
+  EXPECT_EQ(m["attempts"].get<double>(), 1.0);
+  fs::remove_all(dir);
+}

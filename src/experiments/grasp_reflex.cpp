@@ -18,6 +18,7 @@
 #include "grasp/selection.hpp"
 #include "render/stereo_renderer.hpp"
 #include "vision/draw.hpp"
+#include "vision/oracle_edges.hpp"
 #include "vision/perceive.hpp"
 
 namespace oac::experiments {
@@ -29,6 +30,7 @@ using harness::ParamKind;
 vision::PerceptionMode perception_mode_from(const std::string& name) {
   if (name == "stereo") return vision::PerceptionMode::stereo;
   if (name == "oracle_depth") return vision::PerceptionMode::oracle_depth;
+  if (name == "oracle_edges") return vision::PerceptionMode::oracle_edges;
   throw std::invalid_argument("unknown perception mode '" + name + "'");
 }
 
@@ -131,7 +133,9 @@ harness::TrialResult run_grasp_reflex(harness::TrialContext& ctx) {
     const render::StereoFrame frame = renderer.render(c.data);
     last_calib = renderer.calibration(c.data);
     vision::PerceptionTimings timings;
-    last_scene = vision::perceive(frame, last_calib, perception, &timings);
+    last_scene = perception.mode == vision::PerceptionMode::oracle_edges
+                     ? vision::oracle_edge_representation(c.model(), c.data, c.workcell.object_body, frame, last_calib)
+                     : vision::perceive(frame, last_calib, perception, &timings);
     const auto t1 = std::chrono::steady_clock::now();
     const cv::Vec3d centre = last_calib.left.t_base_cam;
     auto generation = grasp::generate_egas(last_scene, Eigen::Vector3d(centre[0], centre[1], centre[2]), ega);
@@ -233,8 +237,9 @@ harness::Experiment grasp_reflex_experiment() {
   for (auto& d : e.params)
     if (d.name == "scene_knowledge") d.default_value = std::string("perceived");
   e.params.push_back({"perception", ParamKind::String, std::string("stereo"),
-                      "stereo (the robot's own), or oracle_depth (3D from the true depth buffer)", std::nullopt,
-                      std::nullopt, {"stereo", "oracle_depth"}});
+                      "stereo (the robot's own), oracle_depth (3D from the true depth buffer) or oracle_edges "
+                      "(3D primitives sampled from the true object edges)",
+                      std::nullopt, std::nullopt, {"stereo", "oracle_depth", "oracle_edges"}});
   e.params.push_back({"ega_definition", ParamKind::String, std::string("popovic2008"),
                       "popovic2008 (thesis §5.1, EGA1-4 from similar contours) or aarno2007 ([A] §5-8, EGA1-5)",
                       std::nullopt, std::nullopt, {"popovic2008", "aarno2007"}});

@@ -1,5 +1,7 @@
 #include "vision/perceive.hpp"
 
+#include <stdexcept>
+
 #include <chrono>
 
 namespace oac::vision {
@@ -16,6 +18,8 @@ double ms_since(Clock::time_point start) {
 
 SceneRepresentation perceive(const render::StereoFrame& frame, const render::StereoCalibration& calib,
                              const PerceptionParams& params, PerceptionTimings* timings) {
+  if (params.mode == PerceptionMode::oracle_edges)
+    throw std::invalid_argument("perceive: oracle_edges reads the simulator; call oracle_edge_representation");
   PerceptionTimings t;
   const auto start = Clock::now();
   const bool stereo = params.mode == PerceptionMode::stereo;

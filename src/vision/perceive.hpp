@@ -13,6 +13,7 @@ namespace oac::vision {
 enum class PerceptionMode {
   stereo,        // the robot's own: 3D from stereo correspondences
   oracle_depth,  // 2D primitives from the left image, 3D from the true left depth buffer
+  oracle_edges,  // 3D primitives sampled from the true object edges (vision/oracle_edges.hpp; perceive() refuses it)
 };
 
 struct PerceptionParams {
