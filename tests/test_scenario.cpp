@@ -157,7 +157,7 @@ TEST(ScenarioLoad, MinimalFileGetsDefaults) {
 
 TEST(ScenarioLoad, SceneFromTakesTheOtherFilesSceneOnly) {
   const Scenario full = load_scenario(data("valid_full.yaml"));
-  const Scenario s = load_scenario(data("scene_from_ok.yaml"));
+  const Scenario s = load_scenario(data("minimal_scene_from.yaml"));
   EXPECT_EQ(s.scene_from, data("valid_full.yaml").lexically_normal());
   ASSERT_EQ(s.workcell.scene.objects.size(), full.workcell.scene.objects.size());
   ASSERT_FALSE(full.workcell.scene.objects.empty());
@@ -167,16 +167,19 @@ TEST(ScenarioLoad, SceneFromTakesTheOtherFilesSceneOnly) {
   EXPECT_EQ(s.workcell.scene.randomiser.has_value(), full.workcell.scene.randomiser.has_value());
   // Everything else is this file's own.
   EXPECT_EQ(s.trials, 2);
-  EXPECT_EQ(s.name, "scene_from_ok");
+  EXPECT_EQ(s.name, "minimal_scene_from");
   EXPECT_NE(s.workcell.camera.lens, full.workcell.camera.lens);
 }
 
-// An error inside the referenced file names that file and its line.
+// An error inside the referenced file is reported at this file's scene_from
+// line, and names the other file, its line and field.
 TEST(ScenarioLoad, SceneFromReportsErrorsOfTheReferencedFile) {
   const InputError e = load_error("scene_from_bad_target.yaml");
-  EXPECT_EQ(std::filesystem::path(e.file).lexically_normal(), data("negative_mass.yaml").lexically_normal());
-  EXPECT_EQ(e.line, 5);
-  EXPECT_EQ(e.field, "scene.objects[0].mass");
+  EXPECT_EQ(std::filesystem::path(e.file), data("scene_from_bad_target.yaml"));
+  EXPECT_EQ(e.line, 2);
+  EXPECT_EQ(e.field, "scene_from");
+  const std::string inner = data("negative_mass.yaml").string() + ":5: scene.objects[0].mass:";
+  EXPECT_NE(e.reason.find(inner), std::string::npos) << e.reason;
 }
 
 struct BadFile {

@@ -692,7 +692,12 @@ Scenario load_scenario_at_depth(const std::filesystem::path& file, int depth) {
     if (!std::filesystem::is_regular_file(other, ec))
       r.fail(*from, "no scenario file " + in_quotes(other.lexically_normal().string()));
     if (depth >= 4) r.fail(*from, "scene_from chains deeper than 4 files (a cycle?)");
-    s.workcell.scene = load_scenario_at_depth(other, depth + 1).workcell.scene;
+    try {
+      s.workcell.scene = load_scenario_at_depth(other, depth + 1).workcell.scene;
+    } catch (const InputError& e) {
+      // Name this file's line first (where the user looks), then the problem in the other.
+      r.fail(*from, std::string("in ") + e.what());
+    }
     s.scene_from = other.lexically_normal();
   }
 
