@@ -356,7 +356,7 @@ TEST(PopovicPipeline, SimilarContoursToParentsToEgas) {
 
 TEST(PopovicPipeline, RegionOfInterestDiscardsParentPairs) {
   // Near the robot base (x = 0.1) and below the ROI's floor margin.
-  for (const Eigen::Vector3d& origin : {Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0.5, 0, -0.24)}) {
+  for (const Eigen::Vector3d& origin : {Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0.5, 0, -0.245)}) {
     const auto s = two_contours(5, 5, 0.04, origin);
     const auto r = popovic_hypotheses(s, kCamera);
     EXPECT_EQ(r.similar_contour_pairs, 1);
@@ -366,7 +366,8 @@ TEST(PopovicPipeline, RegionOfInterestDiscardsParentPairs) {
   }
   RegionOfInterest roi;
   EXPECT_TRUE(roi.contains({0.5, 0, -0.2}));
-  EXPECT_FALSE(roi.contains({0.5, 0, -0.24}));
+  EXPECT_TRUE(roi.contains({0.5, 0, -0.235}));  // a plate's rim, 15 mm above the floor
+  EXPECT_FALSE(roi.contains({0.5, 0, -0.245}));
 }
 
 // --- aarno2007 ---------------------------------------------------------------

@@ -33,11 +33,15 @@ EgaDefinition ega_definition_from_string(const std::string& name);
 // An axis-aligned box in the robot base frame.
 struct RegionOfInterest {
   // Thesis §7: X[250, 1000] Y[-1000, 1000] Z[-228, 500] mm of the robot frame.
-  // Our base frame uses the thesis's numbers as they are (as
-  // random_grasps.hpp does for the random box): the floor lies at z = -0.25
-  // (sim::CellLayout), so z >= -0.228 drops the floor's own edges and x >=
-  // 0.25 the robot base and the storage box at x = 0.05.
-  Eigen::Vector3d min{0.250, -1.000, -0.228};
+  // X and Y are used as they are (as random_grasps.hpp does for the random
+  // box): x >= 0.25 drops the robot base and the storage box at x = 0.05.
+  // Z: the thesis does not say where its floor was; -228 mm is there to drop
+  // the floor's own edges. Our floor lies at z = -0.25 (sim::CellLayout, an
+  // estimate), where -228 mm would also drop the rim of the plate (20 mm),
+  // which the thesis did grasp ([A] §9, thesis Table 7.12). We keep the
+  // intent: 10 mm above our floor, above the reconstruction noise of edges
+  // lying on it (docs/vision.md).
+  Eigen::Vector3d min{0.250, -1.000, -0.240};
   Eigen::Vector3d max{1.000, 1.000, 0.500};
   bool contains(const Eigen::Vector3d& p) const;
 };
