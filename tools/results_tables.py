@@ -124,7 +124,7 @@ def thesis_objects(root):
     out = ["| object | trials | " + " | ".join(f"{r} sim | thesis" for r in rows) +
            " | hypotheses (mean) | unreachable | in collision | no path |",
            "|---|---|" + "---|---|" * len(rows) + "---|---|---|---|"]
-    for run in sorted(Path(root).glob("object*")):
+    for run in sorted(p for p in Path(root).glob("object*") if p.is_dir()):
         number = int(run.name[6:8])
         ms = trial_metrics(run)
         thesis = THESIS_OBJECTS.get(number)
