@@ -30,11 +30,12 @@ THESIS_REFLEX = {
 # [A] Table 1: (successful, tested) per scene and column; Table 2: counts.
 AARNO_SCENES = ["plate", "cup", "cup_knife", "three_objects"]
 AARNO_COMBOS = ["gr", "pl_gr", "col_gr", "gr_pl_col"]
+# (printed percentage, successful, tested): [A] prints 9% for 9/53 (17%); kept as printed.
 AARNO_TABLE1 = {
-    "plate": [(9, 10), (4, 6), (6, 7), (4, 5)],
-    "cup": [(14, 66), (10, 37), (13, 49), (7, 24)],
-    "cup_knife": [(9, 45), (3, 32), (9, 35), (3, 20)],
-    "three_objects": [(27, 434), (7, 98), (12, 139), (9, 53)],
+    "plate": [(90, 9, 10), (67, 4, 6), (86, 6, 7), (80, 4, 5)],
+    "cup": [(21, 14, 66), (27, 10, 37), (27, 13, 49), (29, 7, 24)],
+    "cup_knife": [(20, 9, 45), (9, 3, 32), (26, 9, 35), (15, 3, 20)],
+    "three_objects": [(6, 27, 434), (7, 7, 98), (9, 12, 139), (9, 9, 53)],
 }
 AARNO_COUNT_METRICS = ["aarno_count_no_grouping", "aarno_count_pl", "aarno_count_col", "aarno_count_pl_col",
                        "aarno_count_gr", "aarno_count_gr_pl", "aarno_count_gr_col", "aarno_count_gr_pl_col"]
@@ -103,11 +104,11 @@ def aarno(root):
            "|---|" + "---|---|" * len(AARNO_COMBOS)]
     for scene in AARNO_SCENES:
         cells = []
-        for combo, (s, t) in zip(AARNO_COMBOS, AARNO_TABLE1[scene]):
+        for combo, (pct, s, t) in zip(AARNO_COMBOS, AARNO_TABLE1[scene]):
             m = trial_metrics(Path(root, f"{scene}_{combo}"))[0]
             ok, tested = m.get("successful", 0), m.get("attempts", 0)
             rate = f"{100 * ok / tested:.0f}% ({ok:.0f}/{tested:.0f})" if tested else "– (0/0)"
-            cells.append(f"{rate} | {100 * s / t:.0f}% ({s}/{t})")
+            cells.append(f"{rate} | {pct}% ({s}/{t})")
         out.append(f"| {scene} | " + " | ".join(cells) + " |")
     names = ["(no gr)", "+pl", "+col", "+pl+col", "gr", "gr+pl", "gr+col", "gr+pl+col"]
     out += ["", "[A] Table 2, hypotheses generated (first look), sim / [A]:", "",
