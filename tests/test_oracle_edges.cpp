@@ -376,7 +376,13 @@ TEST(OracleEdges, CupHasNoPrimitivesOnTheSeamsOfItsWall) {
       // the view ray grazes the wall there, and the edge runs up the wall.
       const Vector3d radial_world = rotate_z(Vector3d(local.x(), local.y(), 0).normalized(), kCupYaw);
       const Vector3d ray = (P.position - eye).normalized();
-      EXPECT_LT(std::abs(ray.dot(radial_world)), 0.25) << "primitive " << i << " on the wall facing the camera (a seam?)";
+      // On a flared polygonal wall the silhouette runs along a vertex where the
+      // ray passes between a front and a back face: |ray . radial| is at most
+      // sin(half a segment) plus the flare's share |ray_z| tan(beta), and a
+      // sampling margin; a seam facing the camera has |ray . radial| near 1.
+      const double flare = (kCupRadius - kCupBaseRadius) / kCupHeight;
+      const double grazing = std::sin(half_segment) + std::abs(ray.z()) * flare + 0.03;
+      EXPECT_LT(std::abs(ray.dot(radial_world)), grazing) << "primitive " << i << " on the wall facing the camera (a seam?)";
       EXPECT_LT(angle_deg(P.orientation, axis_dir), 15.0) << "primitive " << i << " not along the wall";
       ++(ray.cross(radial_world).z() > 0 ? silhouette_left : silhouette_right);
     }
@@ -400,7 +406,9 @@ TEST(OracleEdges, CupHasNoPrimitivesOnTheSeamsOfItsWall) {
   EXPECT_GE(rim, 40);
   // Both silhouette lines (~75 mm, ~14 mm per primitive as they recede), the
   // right one partly behind the handle.
-  EXPECT_GE(silhouette_left, 4);
+  // At least half of the left line (the count depends on the ring's segment
+  // count, which moves the vertex the silhouette runs along).
+  EXPECT_GE(silhouette_left, 3);
   EXPECT_GE(silhouette_right, 2);
   EXPECT_GE(handle, 5);
   // At least one long rim contour.
@@ -501,7 +509,9 @@ TEST(OracleEdges, EveryObjectTypeGivesItsOutline) {
         hi = std::max(hi, z);
       }
     EXPECT_GT(c[2], lo - 0.003) << "primitive " << i << " floats in front of its pixels";
-    EXPECT_LT(c[2], hi + 0.003) << "primitive " << i << " is hidden behind its pixels";
+    // A silhouette on a polygonal ring runs along a vertex the adjacent front
+    // face can hide by up to the wall thickness (3 mm) plus a pixel's footprint.
+    EXPECT_LT(c[2], hi + 0.004) << "primitive " << i << " is hidden behind its pixels";
     const int o = nearest_object(cv::Vec3d(rep.primitives[i].position.data()));
     if (o >= 0) ++per_object[std::size_t(o)];
   }
