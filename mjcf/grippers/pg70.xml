@@ -10,7 +10,12 @@
     <site name="tcp" pos="0 0 0.135" size="0.004" rgba="1 0 0 1" group="5"/>
     <!--@payload-->
     <body name="pg70_finger_pos" pos="0 0 0.093">
-      <joint name="pg70_finger_pos" class="pg70_finger" axis="1 0 0"/>
+      <!-- The drive's velocity damping (400 N s/m on top of the guide's 20)
+           lives here rather than in the controller: MuJoCo integrates joint
+           damping implicitly, so it stays stable at any time step, where the
+           same term in the control law (explicit) is unstable above ~1.5 ms
+           for the jaw's 0.15 kg. -->
+      <joint name="pg70_finger_pos" class="pg70_finger" axis="1 0 0" damping="420"/>
       <geom name="pg70_finger_pos" class="pg70_finger" size="0.010 0.015 0.030" pos="0.010 0 0.030" mass="0.05"/>
     </body>
     <body name="pg70_finger_neg" pos="0 0 0.093">

@@ -88,12 +88,12 @@ GraspPlanStatus plan_grasp(const grasp::GraspHypothesis& g, const robot::Collisi
 
   // Approach and grasp on the same branch and the same side of the gripper's
   // symmetry, so the straight tool line between them exists (thesis §5.2).
-  struct Pair { Joints approach, grasp; double cost; };
+  struct Pair { Joints approach, grasp; bool turned; double cost; };
   std::vector<Pair> pairs;
   for (const auto& a : approach_solutions)
     for (const auto& gr : grasp_solutions)
       if (a.branch == gr.branch && a.turned == gr.turned)
-        pairs.push_back({a.q, gr.q, robot::joint_distance(home, a.q)});
+        pairs.push_back({a.q, gr.q, a.turned, robot::joint_distance(home, a.q)});
   if (pairs.empty()) return done(GraspPlanStatus::unreachable);
   // Closest to home first: faster and less prone to collision; home is elbow up.
   std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.cost < y.cost; });
@@ -106,7 +106,12 @@ GraspPlanStatus plan_grasp(const grasp::GraspHypothesis& g, const robot::Collisi
     robot::StraightLineOptions line_options;
     line_options.max_step = s.tool_line_step;
     line_options.jaw_opening = jaw;
-    const auto line = robot::straight_tool_line(world, p.approach, grasp_pose, line_options);
+    // The line ends in the grasp pose the pair was solved for: for a pair
+    // of the gripper's turned symmetry that is the grasp turned by 180 deg
+    // about Z_TCP, so the tool descends without turning its wrist on the way.
+    Eigen::Isometry3d line_goal = grasp_pose;
+    if (p.turned) line_goal.linear() = grasp_pose.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ());
+    const auto line = robot::straight_tool_line(world, p.approach, line_goal, line_options);
     if (!line.ok()) continue;
     any_free_line = true;
     robot::PlannerOptions options;
@@ -155,6 +160,7 @@ std::vector<std::string> lifted_objects(const sim::Workcell& wc, const std::vect
 
 AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const grasp::GraspHypothesis& g,
                             const AttemptSettings& s, Rng& sensor_noise) {
+  const auto wall_start = std::chrono::steady_clock::now();
   AttemptResult r;
   r.label = g.label;
   r.grasp_type = grasp::to_string(g.type);
@@ -162,6 +168,15 @@ AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const gr
   mjData* d = robot.context().data;
   const auto& wc = robot.context().workcell;
   const double t_start = d->time;
+  double phase_start = t_start;
+  auto phase_done = [&](const char* name) {
+    r.phase_sim_seconds.emplace_back(name, d->time - phase_start);
+    phase_start = d->time;
+  };
+  auto finish = [&] {
+    r.sim_seconds = d->time - t_start;
+    r.execute_wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
   const auto before = object_heights(wc, d);
   const bool closing = g.type == grasp::GraspType::closing;
 
@@ -169,6 +184,7 @@ AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const gr
   robot.gripper().force_limit = s.grip_force;
   robot.gripper().command(std::clamp(g.initial_opening, 0.0, robot::PG70::max_opening) / 2);
   settle_fingers(robot, s.finger_settle_s);
+  phase_done("preshape");
 
   // Home -> approach -> grasp with the detector armed; on a collision stop and
   // go back along the same path to home.
@@ -178,7 +194,9 @@ AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const gr
   const std::vector<Joints> to_grasp(plan.approach_to_grasp.begin() + 1, plan.approach_to_grasp.end());
   bool free = robot.guarded_move(to_approach, s.free_motion);
   bool reached_approach = free;
-  if (free) free = robot.guarded_move(to_grasp, s.tool_motion);
+  phase_done("to_approach");
+  if (free) free = robot.guarded_move_along(to_grasp, s.tool_motion, s.tool_line_speed);
+  phase_done("tool_line");
   robot.disarm_detector();
   r.detector_max_force = robot.detector_trace().max_force;
   r.detector_max_torque = robot.detector_trace().max_torque;
@@ -190,13 +208,15 @@ AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const gr
     r.early_failure = "R_fe";
     r.finger_home = robot::finger_distance(d, robot.ids());
     r.lifted_truth = lifted_objects(wc, before, d);
-    r.sim_seconds = d->time - t_start;
+    phase_done("back_off");
+    finish();
     return r;
   }
 
   // Grasp: close (or open) against the object under the force limit.
   robot.gripper().command(closing ? 0.0 : robot::PG70::max_jaw);
   settle_fingers(robot, s.finger_settle_s);
+  phase_done("close");
   r.finger_after_grasp = robot::finger_distance(d, robot.ids());
   const bool empty_now = closing ? r.finger_after_grasp <= s.empty_margin
                                  : r.finger_after_grasp >= robot::PG70::max_opening - s.empty_margin;
@@ -206,9 +226,12 @@ AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const gr
   else if (closing && g.pinch && r.finger_after_grasp > s.pinch_delta_min) r.early_failure = "R_ft";
 
   // Unapproach and go home: the lift test.
-  robot.move(reversed(plan.approach_to_grasp), s.tool_motion);
+  robot.move_along(reversed(plan.approach_to_grasp), s.tool_motion, s.tool_line_speed);
+  phase_done("unapproach");
   robot.move(reversed(plan.home_to_approach), s.free_motion);
+  phase_done("to_home");
   robot.hold(0.3);
+  phase_done("hold_home");
   r.finger_home = robot::finger_distance(d, robot.ids());
   const bool held_home = closing ? r.finger_home > s.empty_margin
                                  : r.finger_home < robot::PG70::max_opening - s.empty_margin;
@@ -226,11 +249,13 @@ AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const gr
       settle_fingers(robot, s.finger_settle_s);
       robot.hold(0.5);
       robot.move({robot::kHome}, s.free_motion);
+      phase_done("storage");
     }
   }
   robot.gripper().command(robot::PG70::max_jaw);
   settle_fingers(robot, s.finger_settle_s);
-  r.sim_seconds = d->time - t_start;
+  phase_done("open");
+  finish();
   return r;
 }
 

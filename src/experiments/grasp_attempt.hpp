@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "experiments/session.hpp"
@@ -22,6 +23,10 @@ struct AttemptSettings {
   double approach_distance = 0.10;                 // m back from the grasp along -Z_TCP (estimate)
   robot::TrajectoryLimits free_motion{0.35, 4.0};  // home <-> approach (estimate: the thesis's attempts took ~30 s)
   robot::TrajectoryLimits tool_motion{0.10, 2.0};  // approach <-> grasp
+  // m/s: TCP speed along the tool line (estimate: a guarded approach speed,
+  // the peak the earlier 5 mm stop-and-go steps reached), travelled as one
+  // motion that stops only at its ends.
+  double tool_line_speed = 0.05;
   double finger_settle_s = 1.5;                    // s allowed for the fingers to close or open
   double empty_margin = 0.001;                     // m: "distance bigger than zero" read with this tolerance
   double pinch_delta_min = 0.030;                  // m: Delta_min of [A] for R_ft (pinch grasps)
@@ -60,6 +65,11 @@ struct AttemptResult {
   std::vector<std::string> lifted_truth;  // objects that truly left the floor (scoring only)
   double sim_seconds = 0;
   double planning_seconds = 0;
+  // Measurements of the simulation itself, not of the robot, so not in the
+  // trial record (they would make records differ between runs):
+  double execute_wall_seconds = 0;  // wall time of execute_grasp
+  // Simulated seconds per phase of the attempt, in order (bench_grasp_attempt).
+  std::vector<std::pair<std::string, double>> phase_sim_seconds;
   nlohmann::json to_json() const;
 };
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "render/calibration.hpp"
+#include "robot/kinematics.hpp"
 #include "render/image_io.hpp"
 #include "render/stereo_renderer.hpp"
 
@@ -57,13 +58,45 @@ void RobotSession::arm_detector(const CollisionDetector& detector, Rng* noise) {
   detector_armed_ = true;
 }
 
-bool RobotSession::guarded_move(const std::vector<robot::Joints>& waypoints, const robot::TrajectoryLimits& limits) {
-  start_move(waypoints, limits);
+bool RobotSession::follow_guarded() {
   while (moving()) {
     step();
     if (trace_.fired) return false;
   }
   return true;
+}
+
+bool RobotSession::guarded_move(const std::vector<robot::Joints>& waypoints, const robot::TrajectoryLimits& limits) {
+  start_move(waypoints, limits);
+  return follow_guarded();
+}
+
+bool RobotSession::guarded_move_along(const std::vector<robot::Joints>& path, const robot::TrajectoryLimits& limits,
+                                      double max_tcp_speed) {
+  start_path(path, limits, max_tcp_speed);
+  return follow_guarded();
+}
+
+void RobotSession::start_path(const std::vector<robot::Joints>& path, const robot::TrajectoryLimits& limits,
+                              double max_tcp_speed) {
+  std::vector<robot::Joints> points{trajectory_.sample(ctx_.data->time).q};
+  points.insert(points.end(), path.begin(), path.end());
+  std::vector<double> min_seconds;
+  if (max_tcp_speed > 0) {
+    Eigen::Vector3d previous = robot::fk_tcp(points.front()).translation();
+    for (std::size_t k = 1; k < points.size(); ++k) {
+      const Eigen::Vector3d p = robot::fk_tcp(points[k]).translation();
+      min_seconds.push_back((p - previous).norm() / max_tcp_speed);
+      previous = p;
+    }
+  }
+  trajectory_ = robot::make_path_trajectory(points, ctx_.data->time, limits, min_seconds);
+}
+
+void RobotSession::move_along(const std::vector<robot::Joints>& path, const robot::TrajectoryLimits& limits,
+                              double max_tcp_speed) {
+  start_path(path, limits, max_tcp_speed);
+  while (moving()) step();
 }
 
 void RobotSession::hold(double seconds) {

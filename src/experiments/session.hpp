@@ -45,6 +45,11 @@ class RobotSession {
   void move(const std::vector<robot::Joints>& waypoints, const robot::TrajectoryLimits& limits = {});
   // Starts a move without waiting; step() follows it.
   void start_move(const std::vector<robot::Joints>& waypoints, const robot::TrajectoryLimits& limits = {});
+  // A move along a path of closely spaced waypoints (the tool line) without
+  // stopping at each (robot::make_path_trajectory), the TCP no faster than
+  // `max_tcp_speed` (m/s; 0: only the joint limits) along it.
+  void start_path(const std::vector<robot::Joints>& path, const robot::TrajectoryLimits& limits, double max_tcp_speed);
+  void move_along(const std::vector<robot::Joints>& path, const robot::TrajectoryLimits& limits, double max_tcp_speed);
   bool moving() const;
 
   const robot::Rx60Ids& ids() const { return ids_; }
@@ -65,6 +70,8 @@ class RobotSession {
   // Moves through waypoints with the detector armed; returns false (with the
   // arm stopped where the detector fired) on a collision.
   bool guarded_move(const std::vector<robot::Joints>& waypoints, const robot::TrajectoryLimits& limits = {});
+  bool guarded_move_along(const std::vector<robot::Joints>& path, const robot::TrajectoryLimits& limits,
+                          double max_tcp_speed);
 
  private:
   harness::TrialContext& ctx_;
@@ -78,6 +85,8 @@ class RobotSession {
   Rng* detector_noise_ = nullptr;
   bool detector_armed_ = false;
   DetectorTrace trace_;
+
+  bool follow_guarded();
 };
 
 // The engine that places a trial's randomised objects: the randomiser's own

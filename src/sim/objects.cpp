@@ -103,6 +103,19 @@ std::string two_digits(int i) {
 // ---------------------------------------------------------------------------
 // Building blocks
 
+// Segments per ring. Every pair of geoms of two bodies that MuJoCo 2.2.2's
+// broad phase lets through is tested (it has no mid phase), so two vessels
+// side by side cost segments x segments tests per step, and every segment
+// near the floor a plane test: the counts keep a ring round to within 2.5 %
+// of its radius (14-gon: 1.0 mm on a 40 mm mug) or, for the wide vessels,
+// within 2 % (16-gon: 2.1 mm on the 110 mm plate), down from 20-32 segments
+// (0.3-0.5 mm). docs/performance.md has the cost and the settling statistics.
+constexpr int kRingSegments = 14;       // cups, mugs, glasses, cans, tins, vases, the bottle
+constexpr int kWideRingSegments = 16;   // bowls, the pan, the plate rim
+constexpr int kSmallRingSegments = 8;   // the bottle's neck and cap (12-16 mm radius)
+// A ring wall taller than this many radii is split into stacked boxes (add_wall).
+constexpr double kStackHeightPerRadius = 3.0;
+
 // Walls of vessels stop this far above the floor so an upright vessel stands
 // on its bottom disc alone: a ring of boxes touching the floor would add four
 // contacts per segment (~80 per cup) for no change in behaviour.
@@ -126,11 +139,26 @@ void add_wall(std::vector<Part>& parts, const std::string& prefix, double r_bott
   const double inset = wall / 2 * std::cos(tilt);
   const double rm = (r_bottom + r_top) / 2 - inset;
   const double half_width = std::max(r_bottom, r_top) * std::tan(kPi / segments);
+  // A wall much taller than wide (the bottle's body) is cut along its slant
+  // into `stacks` boxes per segment, the same solid: MuJoCo bounds every geom
+  // by a sphere, and boxes as tall as the wall make the vessel's broad-phase
+  // box several times its width, so that it pairs with every neighbour
+  // within 10 cm (each pair costing segments x segments tests per step).
+  const int stacks = std::max(1, static_cast<int>(std::lround(height / (kStackHeightPerRadius * std::max(r_bottom, r_top)))));
   for (int i = 0; i < segments; ++i) {
     const double theta = 2 * kPi * i / segments;
     const Quat q = quat_mul(axis_angle({0, 0, 1}, theta), axis_angle({0, 1, 0}, tilt));
-    parts.push_back(make_part(prefix + two_digits(i), Shape::box, {wall / 2, half_width, slant / 2},
-                              {rm * std::cos(theta), rm * std::sin(theta), z0 + height / 2}, q));
+    const Vec3 along{std::sin(tilt) * std::cos(theta), std::sin(tilt) * std::sin(theta), std::cos(tilt)};
+    const Vec3 centre{rm * std::cos(theta), rm * std::sin(theta), z0 + height / 2};
+    for (int j = 0; j < stacks; ++j) {
+      const double offset = (j + 0.5 - stacks / 2.0) * slant / stacks;
+      // The lowest box keeps the ring's name (wall00 ...), stacked ones add _s1, _s2.
+      parts.push_back(make_part(prefix + two_digits(i) + (j ? "_s" + std::to_string(j) : ""), Shape::box,
+                                {wall / 2, half_width, slant / (2 * stacks)},
+                                {centre[0] + offset * along[0], centre[1] + offset * along[1],
+                                 centre[2] + offset * along[2]},
+                                q));
+    }
   }
 }
 
@@ -189,6 +217,7 @@ class Sizes {
 
 using PartBuilder = std::vector<Part> (*)(const Sizes&);
 
+
 // ---------------------------------------------------------------------------
 // The types
 
@@ -196,7 +225,7 @@ std::vector<Part> build_mug(const Sizes& s) {
   std::vector<Part> parts;
   const double r = s("radius"), h = s("height"), wall = s("wall"), bottom = s("bottom");
   add_disc(parts, "bottom", r - wall / 2, 0, bottom);
-  add_wall(parts, "wall", r, r, kWallClearance, h, wall, 20);
+  add_wall(parts, "wall", r, r, kWallClearance, h, wall, kRingSegments);
   add_arc_handle(parts, r, r, wall, 0.22 * h, 0.82 * h, s("handle_reach"), s("handle_radius"));
   return parts;
 }
@@ -205,7 +234,7 @@ std::vector<Part> build_cup(const Sizes& s) {
   std::vector<Part> parts;
   const double r = s("radius"), rb = s("base_radius"), h = s("height"), wall = s("wall");
   add_disc(parts, "bottom", rb - wall / 2, 0, s("bottom"));
-  add_wall(parts, "wall", rb, r, kWallClearance, h, wall, 20);
+  add_wall(parts, "wall", rb, r, kWallClearance, h, wall, kRingSegments);
   const double z_low = 0.30 * h, z_high = 0.85 * h;
   auto radius_at = [&](double z) { return rb + (r - rb) * z / h; };
   add_arc_handle(parts, radius_at(z_low), radius_at(z_high), wall, z_low, z_high, s("handle_reach"),
@@ -217,7 +246,7 @@ std::vector<Part> build_glass(const Sizes& s) {
   std::vector<Part> parts;
   const double wall = s("wall");
   add_disc(parts, "bottom", s("base_radius") - wall / 2, 0, s("bottom"));
-  add_wall(parts, "wall", s("base_radius"), s("radius"), kWallClearance, s("height"), wall, 20);
+  add_wall(parts, "wall", s("base_radius"), s("radius"), kWallClearance, s("height"), wall, kRingSegments);
   return parts;
 }
 
@@ -228,14 +257,14 @@ std::vector<Part> build_bowl_with(const Sizes& s, int segments) {
   add_wall(parts, "wall", s("base_radius"), s("radius"), kWallClearance, s("height"), wall, segments);
   return parts;
 }
-std::vector<Part> build_bowl(const Sizes& s) { return build_bowl_with(s, 24); }
-std::vector<Part> build_large_bowl(const Sizes& s) { return build_bowl_with(s, 28); }
+std::vector<Part> build_bowl(const Sizes& s) { return build_bowl_with(s, kWideRingSegments); }
+std::vector<Part> build_large_bowl(const Sizes& s) { return build_bowl_with(s, kWideRingSegments); }
 
 std::vector<Part> build_plate(const Sizes& s) {
   std::vector<Part> parts;
   const double t = s("thickness"), rb = s("base_radius");
   add_disc(parts, "bottom", rb - t / 2, 0, t);
-  add_wall(parts, "rim", rb, s("radius"), kWallClearance, s("height"), t, 32);
+  add_wall(parts, "rim", rb, s("radius"), kWallClearance, s("height"), t, kWideRingSegments);
   return parts;
 }
 
@@ -244,7 +273,7 @@ std::vector<Part> build_pan(const Sizes& s) {
   const double r = s("radius"), h = s("height"), wall = s("wall");
   const double rb = r - 0.15 * h;  // a slight flare, as on a frying pan
   add_disc(parts, "bottom", rb - wall / 2, 0, s("bottom"));
-  add_wall(parts, "wall", rb, r, kWallClearance, h, wall, 24);
+  add_wall(parts, "wall", rb, r, kWallClearance, h, wall, kWideRingSegments);
   const double len = s("handle_length"), ht = s("handle_thickness"), hw = s("handle_width");
   const double embed = wall;  // into the wall, so the handle is joined to it
   parts.push_back(make_part("handle", Shape::box, {(len + embed) / 2, hw / 2, ht / 2},
@@ -256,7 +285,7 @@ std::vector<Part> build_tin(const Sizes& s) {
   std::vector<Part> parts;
   const double r = s("radius"), wall = s("wall");
   add_disc(parts, "bottom", r - wall / 2, 0, s("bottom"));
-  add_wall(parts, "wall", r, r, kWallClearance, s("height"), wall, 20);
+  add_wall(parts, "wall", r, r, kWallClearance, s("height"), wall, kRingSegments);
   return parts;
 }
 
@@ -264,7 +293,7 @@ std::vector<Part> build_can(const Sizes& s) {
   std::vector<Part> parts;
   const double r = s("radius"), h = s("height"), wall = s("wall");
   add_disc(parts, "bottom", r - wall / 2, 0, 2 * wall);
-  add_wall(parts, "wall", r, r, kWallClearance, h, wall, 20);
+  add_wall(parts, "wall", r, r, kWallClearance, h, wall, kRingSegments);
   // The lid sits below the rim, so the rim stays an edge a finger can catch.
   add_disc(parts, "lid", r - wall / 2, h - s("rim_depth") - 2 * wall, 2 * wall);
   return parts;
@@ -274,7 +303,7 @@ std::vector<Part> build_vase(const Sizes& s) {
   std::vector<Part> parts;
   const double wall = s("wall");
   add_disc(parts, "bottom", s("base_radius") - wall / 2, 0, s("bottom"));
-  add_wall(parts, "wall", s("base_radius"), s("radius"), kWallClearance, s("height"), wall, 20);
+  add_wall(parts, "wall", s("base_radius"), s("radius"), kWallClearance, s("height"), wall, kRingSegments);
   return parts;
 }
 
@@ -286,15 +315,15 @@ std::vector<Part> build_bottle(const Sizes& s) {
   const double z_shoulder = h - cap_h - neck_h - shoulder_h;
   const double z_neck = z_shoulder + shoulder_h;
   add_disc(parts, "bottom", r - wall / 2, 0, 2 * wall);
-  add_wall(parts, "wall", r, r, kWallClearance, z_shoulder, wall, 20);
-  add_wall(parts, "shoulder", r, rn, z_shoulder, z_neck, wall, 20);
-  add_wall(parts, "neck", rn, rn, z_neck, z_neck + neck_h + 0.004, wall, 12);
+  add_wall(parts, "wall", r, r, kWallClearance, z_shoulder, wall, kRingSegments);
+  add_wall(parts, "shoulder", r, rn, z_shoulder, z_neck, wall, kRingSegments);
+  add_wall(parts, "neck", rn, rn, z_neck, z_neck + neck_h + 0.004, wall, kSmallRingSegments);
   // The cap is a short ring with a top disc, like a real screw cap: a ring
   // gives a finger one or two box-box patches where crossed solid boxes
   // would each add their own.
   const double cap_r = rn + 0.003, cap_wall = 0.003;
   const size_t first_cap = parts.size();
-  add_wall(parts, "cap", cap_r, cap_r, h - cap_h, h, cap_wall, 12);
+  add_wall(parts, "cap", cap_r, cap_r, h - cap_h, h, cap_wall, kSmallRingSegments);
   add_disc(parts, "cap_top", cap_r - cap_wall / 2, h - 0.004, 0.004);
   for (size_t i = first_cap; i < parts.size(); ++i) parts[i].rgba = std::array<double, 4>{0.06, 0.06, 0.07, 1};
   return parts;

@@ -85,8 +85,15 @@ std::string floor_and_cell(const SceneSpec& scene) {
     << " group=\"0\"/>\n";
   // The robot stands on a pedestal: its base frame is 0.25 m above the floor
   // (an estimate that maps the thesis's robot-frame boxes onto the floor).
-  o << "    <geom name=\"pedestal\" type=\"cylinder\" size=\"0.12 " << num(-z / 2) << "\" pos=\"0 0 " << num(z / 2)
-    << "\" material=\"pedestal\" group=\"1\"/>\n";
+  // A body of its own, fixed like the world: MuJoCo 2.2.2 pairs the world
+  // body with every body and then tests each of their geom pairs, so a
+  // pedestal geom in the world body would be tested against every object
+  // part in every step; in a body it goes through the sweep-and-prune broad
+  // phase with the rest and meets only what comes near it.
+  o << "    <body name=\"pedestal\">\n"
+    << "      <geom name=\"pedestal\" type=\"cylinder\" size=\"0.12 " << num(-z / 2) << "\" pos=\"0 0 " << num(z / 2)
+    << "\" material=\"pedestal\" group=\"1\"/>\n"
+    << "    </body>\n";
   if (scene.storage_box) {
     const double cx = CellLayout::storage_box_center[0], cy = CellLayout::storage_box_center[1];
     const double hx = 0.16, hy = 0.12, hz = 0.06, t = 0.006;
@@ -152,7 +159,10 @@ std::string build_mjcf(const WorkcellSpec& spec) {
   std::ostringstream o;
   o << "<mujoco model=\"oacbench_" << spec.robot << "\">\n"
     << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
-    << "  <option timestep=\"" << num(spec.timestep) << "\" cone=\"elliptic\" impratio=\"2\">\n"
+    // Sparse constraint Jacobians: "auto" picks dense below 60 dofs, and the
+    // cell with 6-10 objects has 50-70; a contact touches at most two bodies'
+    // dofs, and sparse halves the solver's time here (docs/performance.md).
+    << "  <option timestep=\"" << num(spec.timestep) << "\" cone=\"elliptic\" impratio=\"2\" jacobian=\"sparse\">\n"
     << "    <flag energy=\"enable\"/>\n"
     << "  </option>\n"
     << "  <size nconmax=\"300\" njmax=\"1200\"/>\n"
