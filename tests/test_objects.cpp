@@ -64,6 +64,13 @@ std::string floor_scene(const std::string& body) {
          body + "  </worldbody>\n</mujoco>\n";
 }
 
+std::string floor_scene(const ObjectType& type, const ObjectInstance& inst) {
+  const std::string assets = type.assets(inst);
+  std::string xml = floor_scene(type.mjcf(inst));
+  if (!assets.empty()) xml.insert(xml.rfind("</mujoco>"), "  <asset>\n" + assets + "  </asset>\n");
+  return xml;
+}
+
 // Size variants: the defaults, every parameter at its minimum, at its maximum,
 // and at the middle of its range.
 std::vector<std::pair<std::string, ObjectInstance>> variants(const ObjectType& type) {
@@ -154,7 +161,11 @@ TEST(Objects, OutputIsDeterministicAndDistinct) {
     EXPECT_TRUE(bodies.insert(text).second) << "two types give the same body";
     EXPECT_NE(text.find("<body name=\"obj_same\""), std::string::npos);
     EXPECT_NE(text.find("<freejoint name=\"obj_same_joint\"/>"), std::string::npos);
-    EXPECT_EQ(text.find("mesh"), std::string::npos);
+    // Collision geometry is MuJoCo primitives only; a mesh is a drawn-only ring.
+    for (std::size_t at = text.find("type=\"mesh\""); at != std::string::npos; at = text.find("type=\"mesh\"", at + 1)) {
+      const std::string line = text.substr(text.rfind('\n', at) + 1, text.find('\n', at) - text.rfind('\n', at) - 1);
+      EXPECT_NE(line.find("contype=\"0\" conaffinity=\"0\" mass=\"0\""), std::string::npos) << line;
+    }
     // A changed size changes the text.
     ObjectInstance bigger = inst;
     const auto& p = t.params.front();
@@ -186,7 +197,7 @@ TEST(Objects, PoseFrictionAndColourReachTheGeoms) {
   inst.friction = 0.37;
   inst.rgba = {0.1, 0.2, 0.3, 1};
   std::string error;
-  ModelPtr m = compile(floor_scene(mug->mjcf(inst)), &error);
+  ModelPtr m = compile(floor_scene(*mug, inst), &error);
   ASSERT_TRUE(m) << error;
   const int b = object_body(m.get(), inst);
   ASSERT_GE(b, 0);
@@ -197,12 +208,17 @@ TEST(Objects, PoseFrictionAndColourReachTheGeoms) {
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_bodyid[g] != b) continue;
     ++geoms;
+    EXPECT_NEAR(m->geom_rgba[4 * g + 2], 0.3f, 1e-6);
+    if (m->geom_type[g] == mjGEOM_MESH) {  // the drawn ring: no contacts
+      EXPECT_EQ(m->geom_group[g], 2);
+      continue;
+    }
     EXPECT_NEAR(m->geom_friction[3 * g + 0], 0.37, 1e-9);
     EXPECT_NEAR(m->geom_friction[3 * g + 1], 0.01, 1e-9);
     EXPECT_NEAR(m->geom_friction[3 * g + 2], 0.0005, 1e-9);
-    EXPECT_NEAR(m->geom_rgba[4 * g + 2], 0.3f, 1e-6);
     EXPECT_EQ(m->geom_condim[g], 4);  // from class "object"
-    EXPECT_EQ(m->geom_group[g], 2);
+    // Drawn (2), or a wall segment that collides but is not drawn (3).
+    EXPECT_EQ(m->geom_group[g], m->geom_type[g] == mjGEOM_BOX ? 3 : 2);
     const std::string name = mj_id2name(m.get(), mjOBJ_GEOM, g);
     EXPECT_EQ(name.rfind("obj_m_", 0), 0u) << name;
   }
@@ -216,7 +232,7 @@ TEST(Objects, EveryTypeCompilesWeighsRightAndRestsUpright) {
       SCOPED_TRACE(t.name + " / " + label);
       inst.pose.pos = {0, 0, 0.01};  // dropped from 1 cm
       std::string error;
-      ModelPtr m = compile(floor_scene(t.mjcf(inst)), &error);
+      ModelPtr m = compile(floor_scene(t, inst), &error);
       ASSERT_TRUE(m) << error;
       const int b = object_body(m.get(), inst);
       ASSERT_GE(b, 0);
@@ -225,6 +241,9 @@ TEST(Objects, EveryTypeCompilesWeighsRightAndRestsUpright) {
       const double radius = t.bounding_radius(inst);
       for (int g = 0; g < m->ngeom; ++g) {
         if (m->geom_bodyid[g] != b) continue;
+        // The bounding radius spaces drops, so it bounds what collides; a
+        // drawn-only ring lies on its wall's segments (RoundWallsAreDrawn...).
+        if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
         const mjtNum* p = m->geom_pos + 3 * g;
         const double reach = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) + m->geom_rbound[g];
         EXPECT_LE(reach, radius + 1e-9) << mj_id2name(m.get(), mjOBJ_GEOM, g);
@@ -268,7 +287,7 @@ TEST(Objects, VesselsAreOpenWithABrimAtTheirHeight) {
     ASSERT_NE(t, nullptr);
     const ObjectInstance inst = make_instance(*t, "v");
     std::string error;
-    ModelPtr m = compile(floor_scene(t->mjcf(inst)), &error);
+    ModelPtr m = compile(floor_scene(*t, inst), &error);
     ASSERT_TRUE(m) << error;
     DataPtr d(mj_makeData(m.get()));
     mj_forward(m.get(), d.get());
@@ -291,7 +310,7 @@ TEST(Objects, VesselsAreOpenWithABrimAtTheirHeight) {
   const ObjectType* can = find_object_type("can");
   const ObjectInstance inst = make_instance(*can, "c");
   std::string error;
-  ModelPtr m = compile(floor_scene(can->mjcf(inst)), &error);
+  ModelPtr m = compile(floor_scene(*can, inst), &error);
   ASSERT_TRUE(m) << error;
   DataPtr d(mj_makeData(m.get()));
   mj_forward(m.get(), d.get());
@@ -374,3 +393,83 @@ TEST(Objects, HeavyBlockSlipsOutOfA200NGripWhileABoxIsLifted) {
 }
 
 }  // namespace
+
+// Round walls collide as box segments but are drawn as smooth rings (a
+// mesh without collisions or mass): the cameras see a round brim.
+TEST(Objects, RoundWallsAreDrawnSmoothAndCollideAsBoxes) {
+  for (const char* name : {"mug", "cup", "bowl", "plate", "can", "bottle"}) {
+    SCOPED_TRACE(name);
+    const ObjectType* t = find_object_type(name);
+    const ObjectInstance inst = make_instance(*t, "v");
+    std::string error;
+    ModelPtr m = compile(floor_scene(*t, inst), &error);
+    ASSERT_TRUE(m) << error;
+    int meshes = 0, drawn_boxes = 0, hidden_boxes = 0;
+    double mesh_mass = 0;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_type[g] == mjGEOM_MESH) {
+        ++meshes;
+        EXPECT_EQ(m->geom_contype[g], 0);
+        EXPECT_EQ(m->geom_conaffinity[g], 0);
+        EXPECT_EQ(m->geom_group[g], 2);
+      } else if (m->geom_type[g] == mjGEOM_BOX) {
+        (m->geom_group[g] == 2 ? drawn_boxes : hidden_boxes) += 1;
+      }
+    }
+    (void)mesh_mass;
+    EXPECT_GE(meshes, 1);
+    EXPECT_GE(hidden_boxes, 8);  // the segments
+    if (std::string(name) != "can" && std::string(name) != "bottle") {
+      EXPECT_EQ(drawn_boxes, 0);
+    }
+  }
+  // Seen from above at a segment's corner, just outside the radius: the
+  // drawn ring is round (no hit), the colliding polygon's corner is there.
+  const ObjectType* mug = find_object_type("mug");
+  const ObjectInstance inst = make_instance(*mug, "m");
+  std::string error;
+  ModelPtr m = compile(floor_scene(*mug, inst), &error);
+  ASSERT_TRUE(m) << error;
+  DataPtr d(mj_makeData(m.get()));
+  mj_forward(m.get(), d.get());
+  const double r = inst.size.at("radius");
+  // A corner of the 14-gon lies half a segment (pi/14) from a face centre.
+  const double a = M_PI / 14, rr = r * 1.01;
+  const mjtNum from[3] = {rr * std::cos(a), rr * std::sin(a), 1}, down[3] = {0, 0, -1};
+  const mjtByte drawn[mjNGROUP] = {0, 0, 1, 0, 0, 0}, colliding[mjNGROUP] = {0, 0, 0, 1, 0, 0};
+  int geom = -1;
+  // flg_static 0: the floor is static (and mj_ray tests static geoms whatever their group).
+  const double drawn_hit = mj_ray(m.get(), d.get(), from, down, drawn, 0, -1, &geom);
+  EXPECT_LT(drawn_hit, 0) << (geom >= 0 ? mj_id2name(m.get(), mjOBJ_GEOM, geom) : "");
+  EXPECT_GT(mj_ray(m.get(), d.get(), from, down, colliding, 0, -1, &geom), 0);
+  EXPECT_EQ(m->geom_type[geom], mjGEOM_BOX);
+}
+
+// The true circles (scoring only) lie on the geometry: the brim's outer edge
+// where a ray down the outer face meets the top of the wall.
+TEST(Objects, BrimCirclesLieOnTheWallsTop) {
+  for (const char* name : {"mug", "cup", "bowl", "large_bowl", "glass", "tin", "vase", "pan", "can", "plate"}) {
+    SCOPED_TRACE(name);
+    const ObjectType* t = find_object_type(name);
+    const ObjectInstance inst = make_instance(*t, "v");
+    const auto circles = t->circles(inst);
+    const auto brim = std::find_if(circles.begin(), circles.end(), [](const oac::sim::ObjectCircle& c) { return c.brim; });
+    ASSERT_NE(brim, circles.end());
+    EXPECT_DOUBLE_EQ(brim->outer_radius, inst.size.at("radius"));
+    EXPECT_GT(brim->inner_radius, 0.5 * brim->outer_radius);
+    EXPECT_LT(brim->inner_radius, brim->outer_radius);
+    std::string error;
+    ModelPtr m = compile(floor_scene(*t, inst), &error);
+    ASSERT_TRUE(m) << error;
+    DataPtr d(mj_makeData(m.get()));
+    mj_forward(m.get(), d.get());
+    const mjtByte drawn[mjNGROUP] = {0, 0, 1, 0, 0, 0};
+    const double mid = (brim->outer_radius + brim->inner_radius) / 2;
+    const mjtNum from[3] = {mid, 0, 1}, down[3] = {0, 0, -1};
+    int geom = -1;
+    const double hit = mj_ray(m.get(), d.get(), from, down, drawn, 1, -1, &geom);
+    ASSERT_GE(hit, 0);
+    EXPECT_NEAR(1 - hit, brim->centre[2], 0.002);
+  }
+  EXPECT_TRUE(find_object_type("box")->circles(make_instance(*find_object_type("box"), "b")).empty());
+}

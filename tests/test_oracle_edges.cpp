@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -81,11 +82,25 @@ struct Scene {
     calib = renderer.calibration(data.get());
     box_body = wc.object_body[0];
     cup_body = wc.object_body[1];
-    // The wall is a ring of boxes (sim/objects.cpp); its polygon's corners
-    // stand out of the circle by 1/cos(pi/n).
-    while (mj_name2id(wc.model.get(), mjOBJ_GEOM, ("obj_cup_wall" + std::string(cup_segments < 10 ? "0" : "") +
-                                                   std::to_string(cup_segments)).c_str()) >= 0)
-      ++cup_segments;
+    // The drawn wall is a mesh ring of n facets (sim/objects.cpp; its
+    // collision boxes are not drawn): its corners stand out of the circle by
+    // 1/cos(pi/n). n: the distinct directions of its vertices.
+    const int ring = mj_name2id(wc.model.get(), mjOBJ_GEOM, "obj_cup_wall_visual");
+    if (ring >= 0) {
+      const int mesh = wc.model->geom_dataid[ring];
+      // The mesh frame is MuJoCo's (centred, principal axes): directions about the body's Z.
+      const int body = wc.model->geom_bodyid[ring];
+      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Rg(data->geom_xmat + 9 * ring), Rb(data->xmat + 9 * body);
+      std::set<long> directions;
+      for (int k = 0; k < wc.model->mesh_vertnum[mesh]; ++k) {
+        const float* f = wc.model->mesh_vert + 3 * (wc.model->mesh_vertadr[mesh] + k);
+        const Vector3d w = Rg * Vector3d(f[0], f[1], f[2]) + Eigen::Map<const Vector3d>(data->geom_xpos + 3 * ring) -
+                           Eigen::Map<const Vector3d>(data->xpos + 3 * body);
+        const Vector3d b = Rb.transpose() * w;
+        directions.insert(std::lround(1e3 * (std::atan2(b.y(), b.x()) + M_PI)) % 6283);
+      }
+      cup_segments = int(directions.size());
+    }
   }
   int cup_segments = 0;
 
@@ -346,6 +361,7 @@ TEST(OracleEdges, CupHasNoPrimitivesOnTheSeamsOfItsWall) {
   const Vector3d eye = s.eye();
   const Vector3d axis_dir = Vector3d::UnitZ();
   ASSERT_GE(s.cup_segments, 8);
+  std::printf("cup: drawn ring of %d facets\n", s.cup_segments);
   const double half_segment = kPi / s.cup_segments;
   int rim = 0, bottom = 0, silhouette_left = 0, silhouette_right = 0, handle = 0;
   for (std::size_t i = 0; i < rep.primitives.size(); ++i) {
@@ -381,8 +397,14 @@ TEST(OracleEdges, CupHasNoPrimitivesOnTheSeamsOfItsWall) {
       // sin(half a segment) plus the flare's share |ray_z| tan(beta), and a
       // sampling margin; a seam facing the camera has |ray . radial| near 1.
       const double flare = (kCupRadius - kCupBaseRadius) / kCupHeight;
-      const double grazing = std::sin(half_segment) + std::abs(ray.z()) * flare + 0.03;
-      EXPECT_LT(std::abs(ray.dot(radial_world)), grazing) << "primitive " << i << " on the wall facing the camera (a seam?)";
+      // The drawn ring is nearly round (64 facets), so the silhouette's pixel
+      // quantisation moves it around the wall: a point one pixel footprint f
+      // inside a silhouette of radius R lies sqrt(2 f / R) rad round from it.
+      const double footprint = (P.position - eye).norm() / s.calib.left.K(0, 0);
+      const double quantisation = std::sqrt(2 * footprint / outer);
+      const double grazing = std::sin(half_segment) + std::abs(ray.z()) * flare + quantisation + 0.03;
+      EXPECT_LT(std::abs(ray.dot(radial_world)), grazing) << "primitive " << i << " on the wall facing the camera (a seam?) at local "
+                                                           << local.transpose() << " radius " << radius << " outer " << outer;
       EXPECT_LT(angle_deg(P.orientation, axis_dir), 15.0) << "primitive " << i << " not along the wall";
       ++(ray.cross(radial_world).z() > 0 ? silhouette_left : silhouette_right);
     }

@@ -10,7 +10,9 @@
 
 #include "harness/experiment.hpp"
 #include "harness/scenario.hpp"
+#include "core/rng.hpp"
 #include "sim/objects.hpp"
+#include "sim/world.hpp"
 
 namespace oac::harness {
 namespace {
@@ -134,6 +136,30 @@ TEST(ScenarioLoad, FullFileReadsEveryKey) {
   EXPECT_EQ(s.expect[1].line, 56);  // the metric's line, not its first bound's
 }
 
+TEST(ScenarioLoad, RandomiserUprightProbabilityReachesTheDrops) {
+  const Scenario s = load_scenario(data("minimal_randomiser_upright.yaml"));
+  ASSERT_TRUE(s.workcell.scene.randomiser.has_value());
+  EXPECT_DOUBLE_EQ(s.workcell.scene.randomiser->upright_probability, 1.0);
+  EXPECT_DOUBLE_EQ(sim::RandomiserSpec{}.upright_probability, 0.7);
+  const auto wc = sim::make_workcell(s.workcell, 3);
+  auto d = sim::make_data(wc.model.get());
+  // Every drop upright, whatever the seed; the default (0.7) tilts some of 60.
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    Rng rng(seed);
+    sim::place_random_objects(wc, d.get(), rng);
+    mj_forward(wc.model.get(), d.get());
+    for (int body : wc.object_body) EXPECT_GT(d->xmat[9 * body + 8], 1 - 1e-9);  // body Z along world Z
+  }
+  int tilted = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    Rng rng(seed);
+    sim::place_random_objects(wc, d.get(), rng, 0.7);
+    mj_forward(wc.model.get(), d.get());
+    for (int body : wc.object_body) tilted += d->xmat[9 * body + 8] < 0.99;
+  }
+  EXPECT_GT(tilted, 5);
+}
+
 TEST(ScenarioLoad, MinimalFileGetsDefaults) {
   const Scenario s = load_scenario(data("minimal.yaml"));
   const sim::WorkcellSpec defaults;
@@ -234,6 +260,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"vertical_camera.yaml", 5, "cameras.stereo.look_at", "vertical"},
         BadFile{"rpy_and_quat.yaml", 8, "scene.objects[0].pose.quat", "not both"},
         BadFile{"randomiser_bad_region.yaml", 6, "scene.randomiser.region.max[1]", "greater than min"},
+        BadFile{"randomiser_bad_upright.yaml", 6, "scene.randomiser.upright_probability", "1.5"},
         BadFile{"quick_above_trials.yaml", 3, "quick_trials", "within [1, 4]"},
         BadFile{"two_documents.yaml", 3, "", "one YAML document"},
         BadFile{"param_nan.yaml", 3, "params.gain", "finite"},

@@ -500,7 +500,7 @@ std::array<double, 2> read_region_corner(const Reader& r, const Item& item) {
 }
 
 sim::RandomiserSpec read_randomiser(const Reader& r, const Item& item) {
-  const Fields f = r.map(item, {"count", "pool", "region", "drop_height", "seed"});
+  const Fields f = r.map(item, {"count", "pool", "region", "drop_height", "upright_probability", "seed"});
   sim::RandomiserSpec spec;
   spec.count = static_cast<int>(r.integer(f.require("count"), 1, 30));
   const Item pool = f.require("pool");
@@ -522,6 +522,7 @@ sim::RandomiserSpec read_randomiser(const Reader& r, const Item& item) {
     spec.drop_height = r.positive(*h, " m");
     if (spec.drop_height > 0.5) r.fail(*h, "must be <= 0.5 m, got " + num_text(spec.drop_height));
   }
+  if (const auto u = f.get("upright_probability")) spec.upright_probability = r.number_in(*u, 0.0, 1.0);
   if (const auto s = f.get("seed")) spec.seed = r.seed(*s);
   return spec;
 }

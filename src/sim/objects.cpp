@@ -36,7 +36,18 @@ struct Part {
   Quat quat = kIdentity;
   double mass_weight = 0;       // share of the body mass: the part's volume
   std::optional<std::array<double, 4>> rgba;  // only where the thesis names another colour
+  // MuJoCo geom group; -1: the "object" class's (2, drawn). 3 is not drawn.
+  int group = -1;
+  // A visual-only smooth ring (a mesh, no collisions, no mass) over the box
+  // segments of a round wall; see add_wall.
+  struct Ring { double r_bottom = 0, r_top = 0, z0 = 0, z1 = 0, wall = 0; };
+  std::optional<Ring> visual_ring;
 };
+
+// The segments of a drawn smooth ring: within 0.12 % of the radius (0.05 mm
+// on a 40 mm mug), so an edge of the rendered brim is round to a tenth of a
+// pixel at 1 m.
+constexpr int kVisualRingSegments = 64;
 
 Quat quat_mul(const Quat& a, const Quat& b) {
   return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
@@ -73,6 +84,7 @@ double volume(Shape shape, const Vec3& s) {
 
 // Radius of the sphere about the geom centre that MuJoCo itself uses (geom_rbound).
 double part_rbound(const Part& p) {
+  if (p.visual_ring) return 0;
   const Vec3& s = p.size;
   switch (p.shape) {
     case Shape::box: return norm(s);
@@ -125,6 +137,13 @@ constexpr double kWallClearance = 0.001;
 // radius r_bottom to r_top, as `segments` tilted boxes of thickness `wall`.
 // The segments are sized for the wider end, so at the narrow end neighbours
 // overlap a little instead of leaving slits.
+//
+// The boxes collide but are not drawn (group 3): a drawn polygon's corners
+// stand out by 2.5 % of the radius and its edge direction jumps 26 deg at
+// each, which a real cup's brim does not do and which breaks the circle
+// detector's 1 px / 10 deg support test ([B] §2.2; docs/objects.md). What the
+// cameras see is a smooth ring of the same outer radius and thickness, a
+// mesh with no collisions and no mass.
 void add_wall(std::vector<Part>& parts, const std::string& prefix, double r_bottom, double r_top,
               double z0, double z1, double wall, int segments) {
   const double height = z1 - z0;
@@ -158,9 +177,15 @@ void add_wall(std::vector<Part>& parts, const std::string& prefix, double r_bott
                                 {centre[0] + offset * along[0], centre[1] + offset * along[1],
                                  centre[2] + offset * along[2]},
                                 q));
+      parts.back().group = 3;
     }
   }
+  Part ring;
+  ring.name = prefix + "_visual";
+  ring.visual_ring = Part::Ring{r_bottom, r_top, z0, z1, wall / std::cos(tilt)};
+  parts.push_back(std::move(ring));
 }
+
 
 // A flat disc (bottom or lid) of outer radius `radius` from z0 to z0 + thickness.
 void add_disc(std::vector<Part>& parts, const std::string& name, double radius, double z0,
@@ -217,6 +242,59 @@ class Sizes {
 
 using PartBuilder = std::vector<Part> (*)(const Sizes&);
 
+// ---------------------------------------------------------------------------
+// Circular edges (scoring only), from the same sizes the builders use
+
+// The bottle's proportions, shared by build_bottle and its circles.
+constexpr double kBottleCapHeight = 0.022, kBottleNeckHeight = 0.025;
+double bottle_shoulder_height(double r, double neck_r) { return 1.2 * (r - neck_r); }
+
+ObjectCircle edge(std::string name, double z, double outer, double inner, bool brim) {
+  ObjectCircle c;
+  c.name = std::move(name);
+  c.centre = {0, 0, z};
+  c.outer_radius = outer;
+  c.inner_radius = inner;
+  c.brim = brim;
+  return c;
+}
+
+// The rim of a wall from `r_bottom` (foot) to `r_top` (brim) of thickness
+// `wall`: add_wall puts the outer face on the radii, so the inner face lies
+// wall / cos(tilt) further in.
+ObjectCircle rim(double r_bottom, double r_top, double height, double wall) {
+  const double tilt = std::atan2(r_top - r_bottom, height);
+  return edge("brim", height, r_top, r_top - wall / std::cos(tilt), true);
+}
+
+std::vector<ObjectCircle> circles_of(const std::string& type, const Sizes& s) {
+  if (type == "mug" || type == "tin")
+    return {rim(s("radius"), s("radius"), s("height"), s("wall")), edge("foot", 0, s("radius"), s("radius"), false)};
+  if (type == "cup" || type == "glass" || type == "bowl" || type == "large_bowl" || type == "vase")
+    return {rim(s("base_radius"), s("radius"), s("height"), s("wall")),
+            edge("foot", 0, s("base_radius"), s("base_radius"), false)};
+  if (type == "plate")
+    return {rim(s("base_radius"), s("radius"), s("height"), s("thickness")),
+            edge("foot", 0, s("base_radius"), s("base_radius"), false)};
+  if (type == "pan") {
+    const double rb = s("radius") - 0.15 * s("height");  // as build_pan
+    return {rim(rb, s("radius"), s("height"), s("wall")), edge("foot", 0, rb, rb, false)};
+  }
+  if (type == "can") {
+    const double r = s("radius"), wall = s("wall");
+    return {rim(r, r, s("height"), wall), edge("lid", s("height") - s("rim_depth"), r - wall, r - wall, false),
+            edge("foot", 0, r, r, false)};
+  }
+  if (type == "bottle") {
+    // As build_bottle: the cap is a ring of radius neck + 3 mm with a top disc.
+    const double h = s("height"), r = s("radius"), rn = s("neck_radius");
+    const double cap_r = rn + 0.003;
+    const double z_shoulder = h - kBottleCapHeight - kBottleNeckHeight - bottle_shoulder_height(r, rn);
+    return {edge("cap", h, cap_r, cap_r, false), edge("shoulder", z_shoulder, r, r, false),
+            edge("foot", 0, r, r, false)};
+  }
+  return {};
+}
 
 // ---------------------------------------------------------------------------
 // The types
@@ -311,7 +389,7 @@ std::vector<Part> build_vase(const Sizes& s) {
 std::vector<Part> build_bottle(const Sizes& s) {
   std::vector<Part> parts;
   const double r = s("radius"), h = s("height"), rn = s("neck_radius"), wall = s("wall");
-  const double cap_h = 0.022, neck_h = 0.025, shoulder_h = 1.2 * (r - rn);
+  const double cap_h = kBottleCapHeight, neck_h = kBottleNeckHeight, shoulder_h = bottle_shoulder_height(r, rn);
   const double z_shoulder = h - cap_h - neck_h - shoulder_h;
   const double z_neck = z_shoulder + shoulder_h;
   add_disc(parts, "bottom", r - wall / 2, 0, 2 * wall);
@@ -445,6 +523,63 @@ size_t size_count(Shape s) {
   return 3;
 }
 
+// The closed mesh of a smooth ring (outer and inner face, top and bottom
+// annulus), vertices in the body frame, faces counter-clockwise seen from
+// outside. Each face set has its own vertices so MuJoCo does not smooth the
+// normals across the brim's edge.
+std::string ring_mesh_mjcf(const std::string& name, const Part::Ring& r) {
+  const int n = kVisualRingSegments;
+  std::vector<Vec3> v;
+  auto at = [](double radius, double theta, double z) { return Vec3{radius * std::cos(theta), radius * std::sin(theta), z}; };
+  // Four rings of 2n vertices: outer face (bottom, top), inner face, top annulus, bottom annulus.
+  const double ob = r.r_bottom, ot = r.r_top, ib = r.r_bottom - r.wall, it = r.r_top - r.wall;
+  for (int i = 0; i < n; ++i) {
+    const double th = 2 * kPi * i / n;
+    v.push_back(at(ob, th, r.z0)); v.push_back(at(ot, th, r.z1));   // outer: 4i, 4i+1 (block 0)
+  }
+  for (int i = 0; i < n; ++i) {
+    const double th = 2 * kPi * i / n;
+    v.push_back(at(ib, th, r.z0)); v.push_back(at(it, th, r.z1));   // inner (block 1)
+  }
+  for (int i = 0; i < n; ++i) {
+    const double th = 2 * kPi * i / n;
+    v.push_back(at(ot, th, r.z1)); v.push_back(at(it, th, r.z1));   // top (block 2)
+  }
+  for (int i = 0; i < n; ++i) {
+    const double th = 2 * kPi * i / n;
+    v.push_back(at(ob, th, r.z0)); v.push_back(at(ib, th, r.z0));   // bottom (block 3)
+  }
+  std::vector<std::array<int, 3>> f;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    auto idx = [&](int block, int k, int which) { return block * 2 * n + 2 * k + which; };
+    // Outer face, normal outwards: (bottom i, bottom j, top j), (bottom i, top j, top i).
+    f.push_back({idx(0, i, 0), idx(0, j, 0), idx(0, j, 1)});
+    f.push_back({idx(0, i, 0), idx(0, j, 1), idx(0, i, 1)});
+    // Inner face, normal towards the axis: the opposite winding.
+    f.push_back({idx(1, i, 0), idx(1, j, 1), idx(1, j, 0)});
+    f.push_back({idx(1, i, 0), idx(1, i, 1), idx(1, j, 1)});
+    // Top annulus, normal up: (outer i, outer j, inner j), (outer i, inner j, inner i).
+    f.push_back({idx(2, i, 0), idx(2, j, 0), idx(2, j, 1)});
+    f.push_back({idx(2, i, 0), idx(2, j, 1), idx(2, i, 1)});
+    // Bottom annulus, normal down.
+    f.push_back({idx(3, i, 0), idx(3, j, 1), idx(3, j, 0)});
+    f.push_back({idx(3, i, 0), idx(3, i, 1), idx(3, j, 1)});
+  }
+  std::string out = "  <mesh name=\"" + name + "\" vertex=\"";
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (k) out += ' ';
+    append_numbers(out, v[k], 3, 7);
+  }
+  out += "\" face=\"";
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    if (k) out += ' ';
+    out += std::to_string(f[k][0]) + ' ' + std::to_string(f[k][1]) + ' ' + std::to_string(f[k][2]);
+  }
+  out += "\"/>\n";
+  return out;
+}
+
 std::string body_mjcf(const ObjectInstance& inst, const std::vector<Part>& parts) {
   if (!(inst.mass > 0)) throw std::invalid_argument("object '" + inst.name + "': mass must be > 0");
   double total_weight = 0;
@@ -460,11 +595,21 @@ std::string body_mjcf(const ObjectInstance& inst, const std::vector<Part>& parts
   out += "\">\n";
   if (!inst.fixed) out += "  <freejoint name=\"" + prefix + "_joint\"/>\n";
 
+  size_t last_solid = 0;
+  for (size_t i = 0; i < parts.size(); ++i)
+    if (!parts[i].visual_ring) last_solid = i;
   double assigned = 0;
   for (size_t i = 0; i < parts.size(); ++i) {
     const Part& p = parts[i];
-    // The last part takes the remainder so the parsed masses sum to inst.mass.
-    const double mass = i + 1 < parts.size() ? inst.mass * p.mass_weight / total_weight : inst.mass - assigned;
+    if (p.visual_ring) {
+      out += "  <geom name=\"" + prefix + "_" + p.name + "\" class=\"object\" type=\"mesh\" mesh=\"" + prefix + "_" +
+             p.name + "\" contype=\"0\" conaffinity=\"0\" mass=\"0\" rgba=\"";
+      append_numbers(out, p.rgba.value_or(inst.rgba), 4, 6);
+      out += "\"/>\n";
+      continue;
+    }
+    // The last solid part takes the remainder so the parsed masses sum to inst.mass.
+    const double mass = i != last_solid ? inst.mass * p.mass_weight / total_weight : inst.mass - assigned;
     assigned += mass;
     out += "  <geom name=\"" + prefix + "_" + p.name + "\" class=\"object\" type=\"";
     out += shape_name(p.shape);
@@ -476,6 +621,7 @@ std::string body_mjcf(const ObjectInstance& inst, const std::vector<Part>& parts
       out += "\" quat=\"";
       append_numbers(out, p.quat, 4);
     }
+    if (p.group >= 0) out += "\" group=\"" + std::to_string(p.group);
     out += "\" mass=\"";
     append_number(out, mass, 17);
     out += "\" friction=\"";
@@ -492,6 +638,14 @@ double parts_bounding_radius(const std::vector<Part>& parts) {
   double r = 0;
   for (const auto& p : parts) r = std::max(r, norm(p.pos) + part_rbound(p));
   return r;
+}
+
+// The <asset> entries an instance's geoms refer to (its smooth rings' meshes).
+std::string assets_mjcf(const ObjectInstance& inst, const std::vector<Part>& parts) {
+  std::string out;
+  for (const auto& p : parts)
+    if (p.visual_ring) out += ring_mesh_mjcf("obj_" + inst.name + "_" + p.name, *p.visual_ring);
+  return out;
 }
 
 // ---------------------------------------------------------------------------
@@ -691,6 +845,14 @@ const std::vector<TypeSpec>& registry() {
       s[i].type.mjcf = [i](const ObjectInstance& inst) {
         const TypeSpec& spec = registry()[i];
         return body_mjcf(inst, spec.build(Sizes(spec.type, inst)));
+      };
+      s[i].type.assets = [i](const ObjectInstance& inst) {
+        const TypeSpec& spec = registry()[i];
+        return assets_mjcf(inst, spec.build(Sizes(spec.type, inst)));
+      };
+      s[i].type.circles = [i](const ObjectInstance& inst) {
+        const TypeSpec& spec = registry()[i];
+        return circles_of(spec.type.name, Sizes(spec.type, inst));
       };
       s[i].type.bounding_radius = [i](const ObjectInstance& inst) {
         const TypeSpec& spec = registry()[i];

@@ -36,6 +36,21 @@ struct ObjectInstance {
   bool fixed = false;                       // welded to the world (no free joint)
 };
 
+// A circular edge of an object, in its body frame, for scoring circle
+// detection ([B]); never an input to a strategy. Open vessels' brims are what
+// the brim grasp is for; the other circles (a foot on the floor, a can's
+// recessed lid, a bottle's cap or shoulder) are real circles in the images a
+// detector may also find, so finding one is not a false circle.
+struct ObjectCircle {
+  std::string name;                          // "brim", "foot", "lid", "cap", "shoulder"
+  std::array<double, 3> centre{0, 0, 0};     // m, body frame
+  std::array<double, 3> normal{0, 0, 1};     // unit, body frame
+  // The edge as seen: a rim has the wall's outer and inner face (both
+  // radii); a flat disc's edge has one (inner = outer).
+  double outer_radius = 0, inner_radius = 0;
+  bool brim = false;
+};
+
 struct ObjectType {
   std::string name;
   std::string description;
@@ -48,8 +63,12 @@ struct ObjectType {
   // fixed). The body's total mass equals inst.mass. The body frame origin is at
   // the bottom centre of the object's resting footprint, Z up when upright.
   std::function<std::string(const ObjectInstance&)> mjcf;
+  // The <asset> entries (meshes) the body MJCF refers to; empty when none.
+  std::function<std::string(const ObjectInstance&)> assets;
   // Radius of a bounding sphere about the body origin (m), for spacing drops.
   std::function<double(const ObjectInstance&)> bounding_radius;
+  // Its circular edges (empty for a type without any).
+  std::function<std::vector<ObjectCircle>(const ObjectInstance&)> circles;
 };
 
 const std::vector<ObjectType>& object_types();

@@ -189,6 +189,9 @@ std::string build_mjcf(const WorkcellSpec& spec) {
     o << type->mjcf(obj);
   }
   o << "  </worldbody>\n";
+  std::string assets;
+  for (const auto& obj : spec.scene.objects) assets += find_object_type(obj.type)->assets(obj);
+  if (!assets.empty()) o << "  <asset>\n" << assets << "  </asset>\n";
   for (const auto& part : bundle->chain) {
     const auto top = root / (part + ".top.xml");
     if (std::filesystem::exists(top)) o << "  <include file=\"" << top.string() << "\"/>\n";

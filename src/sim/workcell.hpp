@@ -36,6 +36,7 @@ struct RandomiserSpec {
   std::array<double, 2> region_min{0.30, -0.30};  // x, y in the robot base frame
   std::array<double, 2> region_max{0.65, 0.30};
   double drop_height = 0.12;                // m above the floor of the lowest point
+  double upright_probability = 0.7;         // share of drops upright (else tilted 17-180 deg)
   std::optional<std::uint64_t> seed;        // fixed layout for every trial when set
 };
 

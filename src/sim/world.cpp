@@ -119,6 +119,7 @@ void step(const mjModel* m, mjData* d, int n) {
 void place_random_objects(const Workcell& wc, mjData* d, Rng& rng, double upright_probability) {
   if (!wc.spec.scene.randomiser) return;
   const auto& r = *wc.spec.scene.randomiser;
+  if (upright_probability < 0) upright_probability = r.upright_probability;
   struct Placed { double x, y, z, radius; };
   std::vector<Placed> placed;
   const std::size_t first = wc.objects.size() - static_cast<std::size_t>(wc.n_random_objects);

@@ -63,7 +63,8 @@ void step(const mjModel* m, mjData* d, int n = 1);
 
 // Puts the randomised objects at random drop poses above the floor, spaced so
 // that their bounding spheres do not overlap (then physics settles them).
-void place_random_objects(const Workcell& wc, mjData* d, Rng& rng, double upright_probability = 0.7);
+// `upright_probability` < 0: the randomiser's own (RandomiserSpec).
+void place_random_objects(const Workcell& wc, mjData* d, Rng& rng, double upright_probability = -1);
 
 // Kinetic energy of the free objects (J), their highest speed (m/s) and angular speed.
 struct ObjectMotion {

@@ -293,6 +293,67 @@ Geom make_geom(const mjModel* m, const mjData* d, int id, int body_slot, const V
   return g;
 }
 
+// A drawn ring (sim/objects.cpp draws a vessel's wall as a closed mesh of
+// kVisualRingSegments facets over its hidden collision segments) as the same
+// number of thin boxes: one per facet, between the ring's outer and inner
+// cone, found from the mesh's vertices in the body frame (the ring's axis is
+// the body's Z). The boxes' seams are congruent-box seams, so they give no
+// edges, as the mesh's facets do not. Empty when the mesh is not such a ring.
+std::vector<Geom> ring_boxes(const mjModel* m, const mjData* d, int id, int body_slot, const Vector3d& eye_world) {
+  const int mesh = m->geom_dataid[id];
+  if (mesh < 0) return {};
+  const int body = m->geom_bodyid[id];
+  Matrix3d body_R, geom_R;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      body_R(r, c) = d->xmat[9 * body + 3 * r + c];
+      geom_R(r, c) = d->geom_xmat[9 * id + 3 * r + c];
+    }
+  const Vector3d body_p(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+  const Vector3d geom_p(d->geom_xpos[3 * id], d->geom_xpos[3 * id + 1], d->geom_xpos[3 * id + 2]);
+  std::vector<Vector3d> v;
+  for (int k = 0; k < m->mesh_vertnum[mesh]; ++k) {
+    const float* f = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + k);
+    v.push_back(body_R.transpose() * (geom_R * Vector3d(f[0], f[1], f[2]) + geom_p - body_p));
+  }
+  if (v.size() < 8) return {};
+  double z0 = 1e9, z1 = -1e9;
+  for (const auto& p : v) z0 = std::min(z0, p.z()), z1 = std::max(z1, p.z());
+  double ob = 0, ot = 0, ib = 1e9, it = 1e9;  // outer / inner radius at the bottom and top
+  std::vector<long> angles;  // the facets' corner directions, 1e-4 rad bins
+  for (const auto& p : v) {
+    const double r = std::hypot(p.x(), p.y());
+    if (std::abs(p.z() - z0) < 1e-6) ob = std::max(ob, r), ib = std::min(ib, r);
+    else if (std::abs(p.z() - z1) < 1e-6) ot = std::max(ot, r), it = std::min(it, r);
+    else return {};  // not a ring: vertices between its two ends
+    angles.push_back(std::lround(1e4 * (std::atan2(p.y(), p.x()) + kPi)) % std::lround(2e4 * kPi));
+  }
+  std::sort(angles.begin(), angles.end());
+  const int segments = int(std::unique(angles.begin(), angles.end()) - angles.begin());
+  if (segments < 8 || !(ib < ob) || !(it < ot)) return {};
+  const double height = z1 - z0;
+  const double tilt = std::atan2((ot + it) / 2 - (ob + ib) / 2, height);
+  const double thickness = ((ob - ib) + (ot - it)) / 2 * std::cos(tilt);
+  const double slant = height / std::cos(tilt);
+  const double rm = (ob + ib + ot + it) / 4;
+  const double half_width = std::max(ob, ot) * std::tan(kPi / segments);
+  std::vector<Geom> out;
+  for (int i = 0; i < segments; ++i) {
+    const double theta = 2 * kPi * i / segments;
+    Geom g;
+    g.id = id;
+    g.body_slot = body_slot;
+    g.type = mjGEOM_BOX;
+    g.size = Vector3d(thickness / 2, half_width, slant / 2);
+    g.R = body_R * (Eigen::AngleAxisd(theta, Vector3d::UnitZ()) * Eigen::AngleAxisd(tilt, Vector3d::UnitY())).toRotationMatrix();
+    g.centre = body_p + body_R * Vector3d(rm * std::cos(theta), rm * std::sin(theta), (z0 + z1) / 2);
+    g.rbound = g.size.norm();
+    g.eye = g.to_local(eye_world);
+    out.push_back(g);
+  }
+  return out;
+}
+
 // ---------------------------------------------------------------------------
 // The left camera
 
@@ -500,8 +561,16 @@ SceneRepresentation oracle_edge_representation(const mjModel* m, const mjData* d
   std::vector<std::vector<int>> body_geoms(object_bodies.size());
   for (std::size_t slot = 0; slot < object_bodies.size(); ++slot)
     for (int g = 0; g < m->ngeom; ++g) {
-      if (m->geom_bodyid[g] != object_bodies[slot] || !supported(m->geom_type[g])) continue;
+      if (m->geom_bodyid[g] != object_bodies[slot]) continue;
       if (m->geom_group[g] > 2 || m->geom_rgba[4 * g + 3] <= 0) continue;
+      if (m->geom_type[g] == mjGEOM_MESH) {
+        for (auto& box : ring_boxes(m, d, g, int(slot), cam.t)) {
+          body_geoms[slot].push_back(int(geoms.size()));
+          geoms.push_back(std::move(box));
+        }
+        continue;
+      }
+      if (!supported(m->geom_type[g])) continue;
       body_geoms[slot].push_back(int(geoms.size()));
       geoms.push_back(make_geom(m, d, g, int(slot), cam.t));
     }
