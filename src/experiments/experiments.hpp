@@ -10,6 +10,7 @@ harness::Experiment arm_tracking_experiment();
 harness::Experiment scripted_grasp_experiment();
 harness::Experiment random_grasp_experiment();
 harness::Experiment grasp_reflex_experiment();
+harness::Experiment circle_grasp_experiment();
 
 // The registry of built-in experiments.
 const harness::Registry& builtin_registry();

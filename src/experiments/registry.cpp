@@ -11,6 +11,7 @@ const harness::Registry& builtin_registry() {
     r.add(scripted_grasp_experiment());
     r.add(random_grasp_experiment());
     r.add(grasp_reflex_experiment());
+    r.add(circle_grasp_experiment());
     return r;
   }();
   return registry;

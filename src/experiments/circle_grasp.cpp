@@ -1,0 +1,275 @@
+// `circle_grasp` ([B], Başeski et al.; deliverable §3.1): 3D circles from the
+// stereo pair and the brim grasp. Every exploration cycle the robot renders
+// its stereo pair, builds the early cognitive vision representation, detects
+// 3D circles (vision/circles.hpp) and offers brim grasps on them (grasp/
+// brim.hpp) to the same exploration cycle as the reflex and random grasping.
+// The first look is scored against the scene's true circles (scoring only).
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "experiments/circle_scoring.hpp"
+#include "experiments/experiments.hpp"
+#include "experiments/grasp_params.hpp"
+#include "grasp/brim.hpp"
+#include "grasp/ega.hpp"
+#include "render/stereo_renderer.hpp"
+#include "vision/circles.hpp"
+#include "vision/draw.hpp"
+#include "vision/perceive.hpp"
+
+namespace oac::experiments {
+
+namespace {
+
+using harness::ParamKind;
+
+Eigen::Vector3d to_eigen(const cv::Vec3d& v) { return {v[0], v[1], v[2]}; }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+// What the first cycle saw, scored against the scene's true circles.
+struct FirstLook {
+  bool done = false;
+  std::vector<TrueCircle> truth;
+  std::vector<CircleEstimate> estimates;
+  CircleScore score;
+  double circles_ms = 0, perception_ms = 0;
+  vision::CircleTimings timings;
+  std::size_t primitives_2d = 0, primitives_3d = 0;
+};
+
+nlohmann::json first_look_json(const FirstLook& f) {
+  nlohmann::json truth = nlohmann::json::array(), detections = nlohmann::json::array();
+  for (std::size_t i = 0; i < f.truth.size(); ++i) {
+    const auto& t = f.truth[i];
+    nlohmann::json j = {{"object", t.object},
+                        {"circle", t.name},
+                        {"brim", t.brim},
+                        {"centre_m", {t.centre.x(), t.centre.y(), t.centre.z()}},
+                        {"normal", {t.normal.x(), t.normal.y(), t.normal.z()}},
+                        {"outer_radius_m", t.outer_radius},
+                        {"inner_radius_m", t.inner_radius},
+                        {"tilt_deg", t.tilt_deg},
+                        {"visible_fraction", t.visible_fraction},
+                        {"detection", f.score.detection_of_truth[i]}};
+    truth.push_back(j);
+  }
+  for (std::size_t i = 0; i < f.estimates.size(); ++i) {
+    const auto& e = f.estimates[i];
+    const auto& m = f.score.detections[i];
+    nlohmann::json j = {{"centre_m", {e.centre.x(), e.centre.y(), e.centre.z()}},
+                        {"normal", {e.normal.x(), e.normal.y(), e.normal.z()}},
+                        {"radius_m", e.radius},
+                        {"truth", m.truth}};
+    if (m.truth >= 0) {
+      j["center_error_mm"] = 1000 * m.centre_error;
+      j["radius_error_mm"] = 1000 * m.radius_error;
+      j["normal_error_deg"] = m.normal_error_deg;
+    }
+    detections.push_back(j);
+  }
+  return {{"true_circles", truth}, {"detections", detections}};
+}
+
+harness::TrialResult run_circle_grasp(harness::TrialContext& ctx) {
+  const auto& p = ctx.params;
+  RobotSession robot(ctx, robot::kHome);
+  Rng sensor_noise(ctx.seed, "ft_noise");
+  ExplorationSettings settings = exploration_settings(p);
+  settings.attempt.detector = prepare_grasping(robot, p, sensor_noise);
+
+  vision::PerceptionParams perception;
+  perception.mode = p.str("perception") == "oracle_depth" ? vision::PerceptionMode::oracle_depth
+                                                          : vision::PerceptionMode::stereo;
+  vision::CircleParams circles;
+  circles.significance.max_distance_px = p.num("alpha1_px");
+  circles.significance.max_angle = p.num("alpha2_deg") * CV_PI / 180.0;
+  circles.min_significance = p.num("alpha3");
+  circles.min_projected_significance = p.num("min_projected_significance");
+  circles.merge_distance_px = p.num("merge_distance_px");
+  grasp::BrimParams brim;
+  brim.depth = p.num("brim_depth");
+  brim.samples = p.integer("brim_samples");
+  CircleMatchParams matching;
+  const grasp::RegionOfInterest roi;
+
+  FirstLook first;
+  std::vector<grasp::GraspHypothesis> cycle_hypotheses;
+  std::vector<vision::DetectedCircle> last_circles;
+  render::StereoCalibration last_calib;
+  cv::Mat last_left;
+  std::vector<std::string> images;
+  int circles_detected_total = 0;
+
+  Strategy strategy;
+  strategy.name = "circle_brim";
+  strategy.perceive = [&](harness::TrialContext& c, int) {
+    auto& renderer = c.renderer();
+    const auto t0 = std::chrono::steady_clock::now();
+    const render::StereoFrame frame = renderer.render(c.data);
+    last_calib = renderer.calibration(c.data);
+    const auto scene = vision::perceive(frame, last_calib, perception);
+    const auto t1 = std::chrono::steady_clock::now();
+    vision::CircleTimings timings;
+    last_circles = vision::detect_circles(scene, last_calib, circles, &timings);
+    const auto t2 = std::chrono::steady_clock::now();
+    circles_detected_total += static_cast<int>(last_circles.size());
+
+    // Brim grasps on every circle: the standard t of each circle (most
+    // significant first), then the next t of each, and so on; planning
+    // skips the unreachable and colliding ones (the paper's "standard t
+    // unless it collides").
+    cycle_hypotheses.clear();
+    const double n_circles = static_cast<double>(last_circles.size());
+    for (std::size_t i = 0; i < last_circles.size(); ++i) {
+      grasp::BrimCircle b;
+      b.centre = to_eigen(last_circles[i].circle.centre);
+      b.normal = to_eigen(last_circles[i].circle.normal);
+      b.radius = last_circles[i].circle.radius;
+      if (!roi.contains(b.centre)) continue;
+      auto grasps = grasp::brim_grasps(b, Eigen::Vector3d::Zero(), brim);
+      for (std::size_t k = 0; k < grasps.size(); ++k) {
+        grasps[k].score = -(static_cast<double>(k) * n_circles + static_cast<double>(i));
+        cycle_hypotheses.push_back(grasps[k]);
+      }
+    }
+    std::stable_sort(cycle_hypotheses.begin(), cycle_hypotheses.end(),
+                     [](const auto& a, const auto& b) { return a.score > b.score; });
+
+    if (!first.done) {
+      first.done = true;
+      first.truth = true_circles(c.workcell, c.data, last_calib, frame.left_depth);
+      for (const auto& d : last_circles)
+        first.estimates.push_back({to_eigen(d.circle.centre), to_eigen(d.circle.normal), d.circle.radius});
+      first.score = score_circles(first.truth, first.estimates, matching);
+      first.perception_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+      first.circles_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+      first.timings = timings;
+      first.primitives_2d = scene.left.size();
+      first.primitives_3d = scene.primitives.size();
+    }
+    if (!c.image_dir.empty()) last_left = frame.left.clone();
+
+    // The planner's knowledge, as the reflex's: the perceived contour
+    // primitives inside the region of interest, as small cubes.
+    std::vector<Eigen::Vector3d> points;
+    for (const auto& contour : scene.contours)
+      for (int i : contour.primitives)
+        if (roi.contains(scene.primitives[i].position)) points.push_back(scene.primitives[i].position);
+    return points;
+  };
+  strategy.propose = [&](harness::TrialContext&, int, int batch) {
+    return batch == 0 ? cycle_hypotheses : std::vector<grasp::GraspHypothesis>{};
+  };
+  strategy.accepted = [&](harness::TrialContext& c, int cycle, const std::vector<grasp::GraspHypothesis>& chosen) {
+    if (c.image_dir.empty() || last_left.empty()) return;
+    cv::Mat img = last_left.clone();
+    vision::draw_circles(img, last_circles, last_calib);
+    for (std::size_t i = 0; i < chosen.size(); ++i) {
+      const auto& g = chosen[i];
+      const Eigen::Vector3d x = g.tcp.linear().col(0), o = g.tcp.translation();
+      auto px = [&](const Eigen::Vector3d& q) { return render::project(last_calib.left, cv::Vec3d(q.x(), q.y(), q.z())); };
+      const double half = g.initial_opening / 2;
+      vision::draw_grasp(img, {px(o + half * x), px(o - half * x), px(o - 0.04 * g.tcp.linear().col(2))},
+                         {80, 255, 80}, std::to_string(i + 1) + " " + g.label);
+    }
+    char name[64];
+    std::snprintf(name, sizeof name, "trial%04d_cycle%02d_circles.png", c.index, cycle);
+    cv::imwrite((c.image_dir / name).string(), img);
+    images.push_back(std::filesystem::relative(c.image_dir / name, c.run_dir).string());
+  };
+
+  const robot::CollisionWorld cell = cell_collision_world(ctx, p);
+  const auto before = object_heights(ctx.workcell, ctx.data);
+  const auto result = explore(robot, strategy, settings, cell, sensor_noise);
+
+  harness::TrialResult r;
+  r.metrics = result.metrics();
+  const auto& s = first.score;
+  r.metrics["true_brims"] = s.visible_brims;
+  r.metrics["brims_detected"] = s.detected_brims;
+  if (s.visible_brims > 0) r.metrics["circle_recall"] = static_cast<double>(s.detected_brims) / s.visible_brims;
+  r.metrics["false_circles"] = s.false_circles;
+  r.metrics["duplicate_circles"] = s.duplicates;
+  r.metrics["circles_detected"] = static_cast<double>(first.estimates.size());
+  std::vector<double> centre, radius, normal;
+  for (std::size_t ti = 0; ti < first.truth.size(); ++ti) {
+    const int di = s.detection_of_truth[ti];
+    if (di < 0 || !first.truth[ti].brim) continue;
+    centre.push_back(1000 * s.detections[static_cast<std::size_t>(di)].centre_error);
+    radius.push_back(1000 * s.detections[static_cast<std::size_t>(di)].radius_error);
+    normal.push_back(s.detections[static_cast<std::size_t>(di)].normal_error_deg);
+  }
+  if (!centre.empty()) {
+    r.metrics["center_error_mm"] = median(centre);
+    r.metrics["radius_error_mm"] = median(radius);
+    r.metrics["normal_error_deg"] = median(normal);
+  }
+  double max_tilt = 0;
+  for (const auto& t : first.truth)
+    if (t.brim) max_tilt = std::max(max_tilt, t.tilt_deg);
+  r.metrics["max_brim_tilt_deg"] = max_tilt;
+  r.metrics["primitives_2d"] = static_cast<double>(first.primitives_2d);
+  r.metrics["primitives_3d"] = static_cast<double>(first.primitives_3d);
+  r.metrics["wall_perception_ms"] = first.perception_ms;
+  r.metrics["wall_circles_ms"] = first.circles_ms;
+  int brim_attempts = 0, brim_successes = 0;
+  for (const auto& a : result.attempts)
+    if (a.label == "brim") {
+      ++brim_attempts;
+      brim_successes += a.outcome == "success";
+    }
+  if (brim_attempts > 0) r.metrics["brim_success_rate"] = static_cast<double>(brim_successes) / brim_attempts;
+  r.metrics["objects_in_storage_truth"] = objects_in_storage(ctx.workcell, ctx.data);
+  r.metrics["objects_lifted_truth"] = static_cast<double>(lifted_objects(ctx.workcell, before, ctx.data).size());
+  r.details = result.to_json();
+  r.details["first_look"] = first_look_json(first);
+  r.details["circle_stages"] = {{"contours", first.timings.contours}, {"merged", first.timings.merged},
+                                {"fitted", first.timings.fitted},     {"verified", first.timings.verified},
+                                {"with_3d", first.timings.with_3d},   {"groups", first.timings.groups}};
+  r.events = robot.events();
+  r.images = save_trial_images(ctx, "after");
+  r.images.insert(r.images.begin(), images.begin(), images.end());
+  return r;
+}
+
+}  // namespace
+
+harness::Experiment circle_grasp_experiment() {
+  harness::Experiment e;
+  e.name = "circle_grasp";
+  e.description = "3D circles from the stereo pair ([B]) and brim grasps on them, tried through the exploration cycle.";
+  e.source = "[B] Başeski et al. 2008, §2-3; deliverable §3.1";
+  e.params = exploration_param_decls();
+  for (auto& d : e.params)
+    if (d.name == "scene_knowledge") d.default_value = std::string("perceived");
+  e.params.push_back({"perception", ParamKind::String, std::string("stereo"),
+                      "stereo (the robot's own) or oracle_depth (3D from the true depth buffer)", std::nullopt,
+                      std::nullopt, {"stereo", "oracle_depth"}});
+  e.params.push_back({"alpha1_px", ParamKind::Number, 1.0, "α1 of [B] eq. (2): a supporting primitive's distance to the ellipse, px", 0.1, 10.0, {}});
+  e.params.push_back({"alpha2_deg", ParamKind::Number, 10.0, "α2 of [B] eq. (3): its orientation against the ellipse's tangent, deg", 0.5, 45.0, {}});
+  e.params.push_back({"alpha3", ParamKind::Number, 0.6, "α3 of [B] §2.2: the covered share of the perimeter a true ellipse needs", 0.05, 1.0, {}});
+  e.params.push_back({"min_projected_significance", ParamKind::Number, 0.6,
+                      "[B] §2.4: the projected 3D circle's significance a group's best needs to be kept (ours: α3)", 0.0, 1.0, {}});
+  e.params.push_back({"merge_distance_px", ParamKind::Number, 15.0,
+                      "[B] §2.1: contours are merged when their closest end points are this close (ours: 3 primitive spacings)", 1.0, 100.0, {}});
+  e.params.push_back({"brim_depth", ParamKind::Number, 0.02, "h of [B] eq. (6): the finger ends this far below the brim, m", 0.0, 0.06, {}});
+  e.params.push_back({"brim_samples", ParamKind::Integer, 16.0, "t sampled around each circle (the manifold of eq. 6)", 1.0, 72.0, {}});
+  e.metrics = exploration_metric_names();
+  for (const char* m : {"true_brims", "brims_detected", "circle_recall", "false_circles", "duplicate_circles",
+                        "circles_detected", "center_error_mm", "radius_error_mm", "normal_error_deg", "max_brim_tilt_deg",
+                        "primitives_2d", "primitives_3d", "wall_perception_ms", "wall_circles_ms", "brim_success_rate",
+                        "objects_in_storage_truth", "objects_lifted_truth"})
+    if (std::find(e.metrics.begin(), e.metrics.end(), m) == e.metrics.end()) e.metrics.push_back(m);
+  e.run_trial = run_circle_grasp;
+  return e;
+}
+
+}  // namespace oac::experiments
