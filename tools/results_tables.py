@@ -5,6 +5,8 @@
     tools/results_tables.py reflex DIR1 DIR2 ...       (grasp_reflex runs of complex scenes 1-5, in order)
     tools/results_tables.py aarno DIR                  (DIR/<scene>_<combination> runs of scenarios/grasp_reflex/aarno)
     tools/results_tables.py thesis_objects DIR         (DIR/objectNN_<type> runs of scenarios/grasp_reflex/thesis_objects)
+    tools/results_tables.py circles DIR                (a suite folder with circle_grasp-<group>-<name> runs and their
+                                                        circle_grasp-reflex-<group>_<name> twins)
 """
 import json
 import sys
@@ -141,9 +143,53 @@ def thesis_objects(root):
     return "\n".join(out)
 
 
+def median(values):
+    v = sorted(values)
+    n = len(v)
+    return float("nan") if n == 0 else (v[n // 2] if n % 2 else (v[n // 2 - 1] + v[n // 2]) / 2)
+
+
+def circles(root):
+    """Per scene: detection (summed over trials) and brim grasps, beside the reflex on the same scene."""
+    root = Path(root)
+    out = ["| scene | trials | tilt ° | brims seen | found | false | dup. | centre mm | radius mm | normal ° "
+           "| brim attempts | brim successes | reflex attempts | reflex successes |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    totals = {"seen": 0, "found": 0, "false": 0, "att": 0, "succ": 0, "ratt": 0, "rsucc": 0, "trials": 0}
+    for run in sorted(root.glob("circle_grasp-*")):
+        if run.name.startswith("circle_grasp-reflex-"):
+            continue
+        group_name = run.name[len("circle_grasp-"):]
+        group, name = group_name.split("-", 1)
+        ms = trial_metrics(run)
+        twin = root / f"circle_grasp-reflex-{group}_{name}"
+        rs = trial_metrics(twin) if twin.exists() else []
+        seen = sum(m.get("true_brims", 0) for m in ms)
+        found = sum(m.get("brims_detected", 0) for m in ms)
+        false = sum(m.get("false_circles", 0) for m in ms)
+        dup = sum(m.get("duplicate_circles", 0) for m in ms)
+        att = sum(m.get("attempts", 0) for m in ms)
+        succ = sum(m.get("successful", 0) for m in ms)
+        ratt = sum(m.get("attempts", 0) for m in rs)
+        rsucc = sum(m.get("successful", 0) for m in rs)
+        err = lambda k: median([m[k] for m in ms if k in m])
+        tilt = max(m.get("max_brim_tilt_deg", 0) for m in ms)
+        out.append(f"| {group}/{name} | {len(ms)} | {tilt:.0f} | {seen:.0f} | {found:.0f} | {false:.0f} | {dup:.0f} | "
+                   f"{err('center_error_mm'):.1f} | {err('radius_error_mm'):.1f} | {err('normal_error_deg'):.1f} | "
+                   f"{att:.0f} | {succ:.0f} | {ratt:.0f} | {rsucc:.0f} |")
+        for k, v in (("seen", seen), ("found", found), ("false", false), ("att", att), ("succ", succ),
+                     ("ratt", ratt), ("rsucc", rsucc), ("trials", len(ms))):
+            totals[k] += v
+    t = totals
+    out.append(f"| **all** | {t['trials']} | | {t['seen']:.0f} | {t['found']:.0f} | {t['false']:.0f} | | | | | "
+               f"{t['att']:.0f} | {t['succ']:.0f} | {t['ratt']:.0f} | {t['rsucc']:.0f} |")
+    return "\n".join(out)
+
+
 if __name__ == "__main__":
     commands = {"random_grasp": lambda a: random_grasp(a), "reflex": lambda a: reflex(a),
-                "aarno": lambda a: aarno(a[0]), "thesis_objects": lambda a: thesis_objects(a[0])}
+                "aarno": lambda a: aarno(a[0]), "thesis_objects": lambda a: thesis_objects(a[0]),
+                "circles": lambda a: circles(a[0])}
     if len(sys.argv) < 3 or sys.argv[1] not in commands:
         sys.exit(__doc__)
     print(commands[sys.argv[1]](sys.argv[2:]))

@@ -256,8 +256,9 @@ harness::Experiment circle_grasp_experiment() {
   e.params.push_back({"alpha1_px", ParamKind::Number, 1.0, "α1 of [B] eq. (2): a supporting primitive's distance to the ellipse, px", 0.1, 10.0, {}});
   e.params.push_back({"alpha2_deg", ParamKind::Number, 10.0, "α2 of [B] eq. (3): its orientation against the ellipse's tangent, deg", 0.5, 45.0, {}});
   e.params.push_back({"alpha3", ParamKind::Number, 0.6, "α3 of [B] §2.2: the covered share of the perimeter a true ellipse needs", 0.05, 1.0, {}});
-  e.params.push_back({"min_projected_significance", ParamKind::Number, 0.6,
-                      "[B] §2.4: the projected 3D circle's significance a group's best needs to be kept (ours: α3)", 0.0, 1.0, {}});
+  e.params.push_back({"min_projected_significance", ParamKind::Number, 0.45,
+                      "[B] §2.4: the projected 3D circle's significance a group's best needs to be kept ([B] gives none; "
+                      "ours, measured: docs/circles.md)", 0.0, 1.0, {}});
   e.params.push_back({"merge_distance_px", ParamKind::Number, 15.0,
                       "[B] §2.1: contours are merged when their closest end points are this close (ours: 3 primitive spacings)", 1.0, 100.0, {}});
   e.params.push_back({"brim_depth", ParamKind::Number, 0.02, "h of [B] eq. (6): the finger ends this far below the brim, m", 0.0, 0.06, {}});

@@ -179,8 +179,14 @@ struct CircleParams {
   double similar_perimeter = 0.15;
   double similar_angle = 20.0 * CV_PI / 180.0;
   double round_eccentricity = 0.2;
-  // A group is dropped when its best projected circle's significance is below this (α3 by default).
-  double min_projected_significance = 0.6;
+  // A group is dropped when its best projected circle's significance is below
+  // this. [B] §2.4 keeps the most significant and gives no threshold. Ours:
+  // the projected 3D circle carries the 3D error on top of the ellipse's (at
+  // 1 m, 0.7 mm is 1 px = α1), so α3 = 0.6 dropped correct brims: over the 47
+  // circle_grasp scenes 49/56 upright brims kept at 0.6, 53/56 at 0.45, and on
+  // 5 complex and 15 single-object reflex scenes no more false circles at 0.45
+  // (docs/circles.md).
+  double min_projected_significance = 0.45;
 };
 
 // Chains of the left image's 2D primitives along `links`: at a junction
