@@ -159,11 +159,7 @@ harness::TrialResult run_circle_grasp(harness::TrialContext& ctx) {
 
     // The planner's knowledge, as the reflex's: the perceived contour
     // primitives inside the region of interest, as small cubes.
-    std::vector<Eigen::Vector3d> points;
-    for (const auto& contour : scene.contours)
-      for (int i : contour.primitives)
-        if (roi.contains(scene.primitives[i].position)) points.push_back(scene.primitives[i].position);
-    return points;
+    return perceived_contour_points(scene, roi);
   };
   strategy.propose = [&](harness::TrialContext&, int, int batch) {
     return batch == 0 ? cycle_hypotheses : std::vector<grasp::GraspHypothesis>{};
@@ -172,14 +168,7 @@ harness::TrialResult run_circle_grasp(harness::TrialContext& ctx) {
     if (c.image_dir.empty() || last_left.empty()) return;
     cv::Mat img = last_left.clone();
     vision::draw_circles(img, last_circles, last_calib);
-    for (std::size_t i = 0; i < chosen.size(); ++i) {
-      const auto& g = chosen[i];
-      const Eigen::Vector3d x = g.tcp.linear().col(0), o = g.tcp.translation();
-      auto px = [&](const Eigen::Vector3d& q) { return render::project(last_calib.left, cv::Vec3d(q.x(), q.y(), q.z())); };
-      const double half = g.initial_opening / 2;
-      vision::draw_grasp(img, {px(o + half * x), px(o - half * x), px(o - 0.04 * g.tcp.linear().col(2))},
-                         {80, 255, 80}, std::to_string(i + 1) + " " + g.label);
-    }
+    draw_hypotheses(img, last_calib.left, chosen, {80, 255, 80});
     char name[64];
     std::snprintf(name, sizeof name, "trial%04d_cycle%02d_circles.png", c.index, cycle);
     cv::imwrite((c.image_dir / name).string(), img);

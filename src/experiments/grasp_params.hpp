@@ -1,10 +1,16 @@
 #pragma once
 // Parameters shared by the grasping experiments (thesis §5.2, ch. 6, §7),
 // declared once so every grasping scenario names them the same way.
+#include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "experiments/exploration.hpp"
+#include "grasp/ega.hpp"
 #include "harness/experiment.hpp"
+#include "render/calibration.hpp"
+#include "vision/primitives.hpp"
 
 namespace oac::experiments {
 
@@ -23,5 +29,19 @@ robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, con
 // The trial's set-up common to grasping: settle the scene, calibrate the F/T
 // dead load (thesis §6.2); returns the detector to arm.
 CollisionDetector prepare_grasping(RobotSession& robot, const harness::Params& p, Rng& sensor_noise);
+
+// The robot's object knowledge from one perception pass (thesis Fig. 5.7):
+// every 3D contour primitive inside the region of interest (outside it lie
+// the robot's own arm and the background), for SceneKnowledge::perceived.
+std::vector<Eigen::Vector3d> perceived_contour_points(const vision::SceneRepresentation& scene,
+                                                      const grasp::RegionOfInterest& roi);
+
+// The pixel of a base-frame point in `cam`, NaN behind the camera.
+cv::Point2d project_or_nan(const render::CameraModel& cam, const Eigen::Vector3d& p);
+
+// Each hypothesis drawn into a cycle's picture: the two finger ends, the
+// approach direction, and "<rank> <label>" (rank from 1, in list order).
+void draw_hypotheses(cv::Mat& img, const render::CameraModel& cam, const std::vector<grasp::GraspHypothesis>& chosen,
+                     cv::Scalar colour);
 
 }  // namespace oac::experiments

@@ -61,12 +61,6 @@ const std::vector<std::pair<std::string, std::pair<bool, grasp::RelationCombinat
   return columns;
 }
 
-cv::Point2d project_or_nan(const render::CameraModel& cam, const Eigen::Vector3d& p) {
-  const cv::Vec3d q(p.x(), p.y(), p.z());
-  if (render::to_camera(cam, q)[2] <= 0) return {std::nan(""), std::nan("")};
-  return render::project(cam, q);
-}
-
 // The cycle's picture, as the thesis's WandererX figures: the left image with
 // the primitives, the 3D contours (projected) and the chosen grasps.
 cv::Mat cycle_picture(const cv::Mat& left_bgr, const vision::SceneRepresentation& scene,
@@ -80,15 +74,7 @@ cv::Mat cycle_picture(const cv::Mat& left_bgr, const vision::SceneRepresentation
     for (int i : c.primitives) pts.push_back(project_or_nan(calib.left, scene.primitives[i].position));
     vision::draw_contour(img, pts, palette[k++ % 8]);
   }
-  for (std::size_t i = 0; i < chosen.size(); ++i) {
-    const auto& g = chosen[i];
-    const Eigen::Vector3d x = g.tcp.linear().col(0), c = g.tcp.translation();
-    const double half = std::max(g.initial_opening, 0.01) / 2;
-    vision::draw_grasp(img,
-                       {project_or_nan(calib.left, c + half * x), project_or_nan(calib.left, c - half * x),
-                        project_or_nan(calib.left, c - 0.04 * g.tcp.linear().col(2))},
-                       {255, 255, 255}, std::to_string(i + 1) + " " + g.label);
-  }
+  draw_hypotheses(img, calib.left, chosen, {255, 255, 255});
   return img;
 }
 
@@ -176,11 +162,7 @@ harness::TrialResult run_grasp_reflex(harness::TrialContext& ctx) {
 
     // The planner's knowledge: every contour primitive in the region of
     // interest (outside it lie the robot's own arm and the background).
-    std::vector<Eigen::Vector3d> points;
-    for (const auto& contour : last_scene.contours)
-      for (int i : contour.primitives)
-        if (roi.contains(last_scene.primitives[i].position)) points.push_back(last_scene.primitives[i].position);
-    return points;
+    return perceived_contour_points(last_scene, roi);
   };
   strategy.propose = [&](harness::TrialContext&, int, int batch) {
     // One ranked list per cycle: the representation gives what it gives.
