@@ -4,3 +4,10 @@ foreach(src ${OAC_BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE oac_app benchmark::benchmark)
 endforeach()
+
+# CGAL's optimal oriented bounding box is the reference of bench_mvbb only.
+find_package(CGAL QUIET)
+if(TARGET bench_mvbb AND CGAL_FOUND)
+  target_link_libraries(bench_mvbb PRIVATE CGAL::CGAL)
+  target_compile_definitions(bench_mvbb PRIVATE CGAL_EIGEN3_ENABLED OACBENCH_HAVE_CGAL)
+endif()

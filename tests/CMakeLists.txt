@@ -15,6 +15,15 @@ foreach(src ${OAC_TEST_SOURCES})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
 endforeach()
 
+# CGAL's optimal oriented bounding box is the reference of test_mvbb only
+# (CGAL 5.5 is header-only; its CGAL::CGAL target brings GMP/MPFR, and the
+# OBB needs Eigen).
+find_package(CGAL QUIET)
+if(TARGET test_mvbb AND CGAL_FOUND)
+  target_link_libraries(test_mvbb PRIVATE CGAL::CGAL)
+  target_compile_definitions(test_mvbb PRIVATE CGAL_EIGEN3_ENABLED OACBENCH_HAVE_CGAL)
+endif()
+
 # Every shipped scenario passes the schema, and the quick suite meets every
 # shipped expectation (the suite exits 1 when one fails).
 file(GLOB_RECURSE OAC_SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)

@@ -13,6 +13,7 @@ PACKAGES=(
   libmujoco-dev libosmesa6-dev
   libopencv-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libfcl-dev libompl-dev libnlopt-cxx-dev libqhull-dev libassimp-dev libsqlite3-dev
+  libcgal-dev libcgal-demo assimp-testmodels
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib
 )

@@ -1,3 +1,8 @@
 file(GLOB OAC_GRASP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(oac_grasp STATIC ${OAC_GRASP_SOURCES})
-target_link_libraries(oac_grasp PUBLIC oac_vision oac_robot oac_core Eigen3::Eigen)
+# Mesh inputs (point_cloud.cpp): assimp (Debian libassimp-dev ships
+# assimpConfig.cmake with the assimp::assimp target) and zlib for reading the
+# CGAL sample meshes straight out of their data.tar.gz.
+find_package(assimp REQUIRED)
+find_package(ZLIB REQUIRED)
+target_link_libraries(oac_grasp PUBLIC oac_vision oac_robot oac_core Eigen3::Eigen PRIVATE assimp::assimp ZLIB::ZLIB)
