@@ -11,6 +11,7 @@ harness::Experiment scripted_grasp_experiment();
 harness::Experiment random_grasp_experiment();
 harness::Experiment grasp_reflex_experiment();
 harness::Experiment circle_grasp_experiment();
+harness::Experiment mvbb_decomposition_experiment();
 
 // The registry of built-in experiments.
 const harness::Registry& builtin_registry();

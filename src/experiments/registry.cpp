@@ -12,6 +12,7 @@ const harness::Registry& builtin_registry() {
     r.add(random_grasp_experiment());
     r.add(grasp_reflex_experiment());
     r.add(circle_grasp_experiment());
+    r.add(mvbb_decomposition_experiment());
     return r;
   }();
   return registry;

@@ -1,0 +1,11 @@
+# [C] Table I: the duck model decomposed at gain t = 0.94.
+experiment: mvbb_decomposition
+description: "[C] Table I: duck, t = 0.94."
+params:
+  model: duck
+  gain: 0.94
+trials: 1
+seed: 1
+expect:
+  points_outside: {max: 0}
+  boxes: {min: 1}

@@ -1,0 +1,11 @@
+# [C] Table I: the mug model decomposed at gain t = 0.90.
+experiment: mvbb_decomposition
+description: "[C] Table I: mug, t = 0.90."
+params:
+  model: mug
+  gain: 0.90
+trials: 1
+seed: 1
+expect:
+  points_outside: {max: 0}
+  boxes: {min: 1}
