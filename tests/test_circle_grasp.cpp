@@ -2,8 +2,6 @@
 // the scene's true circles, brim grasps executed in physics, the same numbers
 // for any --jobs; and the scorer's matching rules on their own.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -11,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "cli_run.hpp"
 #include "experiments/circle_scoring.hpp"
 
 namespace fs = std::filesystem;
@@ -19,33 +18,9 @@ using namespace oac;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("oacbench_test_circles_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
-
-int run_cli(const std::vector<std::string>& args) {
-  std::string cmd = OACBENCH_BINARY;
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " >/dev/null 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-std::vector<json> records(const fs::path& file) {
-  std::vector<json> out;
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line)) {
-    json j = json::parse(line);
-    j.erase("wall_seconds");
-    for (auto it = j["metrics"].begin(); it != j["metrics"].end();)
-      it = it.key().rfind("wall_", 0) == 0 ? j["metrics"].erase(it) : std::next(it);
-    out.push_back(j);
-  }
-  return out;
-}
+fs::path fresh_dir(const std::string& name) { return oac::test::fresh_dir("circles", name); }
+using oac::test::run_cli;
+std::vector<json> records(const fs::path& file) { return oac::test::records(file, true); }
 
 std::string data(const std::string& name) { return (fs::path(OACBENCH_TEST_DATA) / "circles" / name).string(); }
 

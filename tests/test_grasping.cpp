@@ -1,43 +1,21 @@
 // Grasp execution end to end through the command line: outcomes from physics,
 // the F/T stop and back-off, and the same numbers for any --jobs.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+
+#include "cli_run.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("oacbench_test_grasping_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
-
-int run_cli(const std::vector<std::string>& args) {
-  std::string cmd = OACBENCH_BINARY;
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " >/dev/null 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-std::vector<json> records(const fs::path& file) {
-  std::vector<json> out;
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line)) {
-    json j = json::parse(line);
-    j.erase("wall_seconds");
-    out.push_back(j);
-  }
-  return out;
-}
+fs::path fresh_dir(const std::string& name) { return oac::test::fresh_dir("grasping", name); }
+using oac::test::run_cli;
+std::vector<json> records(const fs::path& file) { return oac::test::records(file, false); }
 
 const fs::path kScenarios = fs::path(OACBENCH_TEST_DATA) / ".." / ".." / "scenarios";
 

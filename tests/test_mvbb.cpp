@@ -6,15 +6,13 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
-#include <fstream>
 #include <sstream>
-
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include <Eigen/Geometry>
 
+#include "cli_run.hpp"
 #include "grasp/box_decomposition.hpp"
 #include "grasp/mvbb.hpp"
 #include "grasp/point_cloud.hpp"
@@ -442,20 +440,16 @@ TEST(MvbbDecomposition, ThroughTheCliEveryPointInABoxAndRepeatable) {
   const std::filesystem::path scenario = std::filesystem::path(OACBENCH_SOURCE_DIR) / "scenarios" / "mvbb_decomposition" / "duck_t098.yaml";
   std::vector<nlohmann::json> runs;
   for (int k = 0; k < 2; ++k) {
-    const auto out = std::filesystem::temp_directory_path() / ("oacbench_mvbb_cli_" + std::to_string(k) + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(out);
-    const std::string cmd = std::string(OACBENCH_BINARY) + " run '" + scenario.string() + "' --out '" + out.string() + "' >/dev/null 2>&1";
-    ASSERT_EQ(std::system(cmd.c_str()), 0);
-    std::ifstream in(out / "trials.jsonl");
-    std::string line;
-    ASSERT_TRUE(std::getline(in, line));
-    auto j = nlohmann::json::parse(line);
+    const auto out = oac::test::fresh_dir("mvbb", "cli" + std::to_string(k));
+    ASSERT_EQ(oac::test::run_cli({"run", scenario.string(), "--out", out.string()}), 0);
+    const auto trials = oac::test::records(out / "trials.jsonl", false);
+    ASSERT_EQ(trials.size(), 1u);
+    auto j = trials[0];
     EXPECT_EQ(j["metrics"]["points_outside"], 0.0);
     EXPECT_GE(j["metrics"]["boxes"].get<double>(), 2.0);
     EXPECT_LT(j["metrics"]["volume_ratio"].get<double>(), 1.0);
     EXPECT_EQ(j["details"]["leaves"].size(), j["metrics"]["boxes"].get<std::size_t>());
     j["metrics"].erase("decompose_ms");
-    j.erase("wall_seconds");
     runs.push_back(j);
   }
   EXPECT_EQ(runs[0], runs[1]);

@@ -2,46 +2,21 @@
 // from the rendered pair, EGA labels on the attempts, the same numbers for any
 // --jobs, [A]'s grouping reduction, and [A]'s reset-the-scene protocol.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+
+#include "cli_run.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("oacbench_test_reflex_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
-
-int run_cli(const std::vector<std::string>& args) {
-  std::string cmd = OACBENCH_BINARY;
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " >/dev/null 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-// trials.jsonl without what depends on the machine (wall_* fields and metrics).
-std::vector<json> records(const fs::path& file) {
-  std::vector<json> out;
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line)) {
-    json j = json::parse(line);
-    j.erase("wall_seconds");
-    for (auto it = j["metrics"].begin(); it != j["metrics"].end();)
-      it = it.key().rfind("wall_", 0) == 0 ? j["metrics"].erase(it) : std::next(it);
-    out.push_back(j);
-  }
-  return out;
-}
+fs::path fresh_dir(const std::string& name) { return oac::test::fresh_dir("reflex", name); }
+using oac::test::run_cli;
+std::vector<json> records(const fs::path& file) { return oac::test::records(file, true); }
 
 std::string data(const std::string& name) { return (fs::path(OACBENCH_TEST_DATA) / "reflex" / name).string(); }
 
