@@ -2,7 +2,6 @@
 // point cloud wrapped in an approximate minimum-volume bounding box and split
 // into boxes while the gain Θ* stays below t. Geometry only: no physics and
 // no images; the trials of a run differ only in the MVBB's sampling seed.
-#include <algorithm>
 #include <chrono>
 
 #include "experiments/experiments.hpp"
@@ -15,19 +14,13 @@ namespace {
 
 using harness::ParamKind;
 
-const std::vector<std::string>& model_names() {
-  static const std::vector<std::string> names = {"bunny00", "homer", "duck", "elephant", "cow", "mushroom",
-                                                 "camel",   "hand",  "pig",  "mug",      "can", "box"};
-  return names;
-}
-
 harness::TrialResult run_mvbb_decomposition(harness::TrialContext& ctx) {
   const auto& p = ctx.params;
   const std::string name = p.str("model");
-  const auto models = grasp::reference_models(static_cast<std::size_t>(p.integer("object_samples")), ctx.seed);
-  const auto it = std::find_if(models.begin(), models.end(), [&](const auto& m) { return m.name == name; });
-  if (it == models.end())
+  const auto models = grasp::reference_models({name}, static_cast<std::size_t>(p.integer("object_samples")), ctx.seed);
+  if (models.empty())
     throw std::runtime_error("model '" + name + "' is not installed (tools/setup.sh installs libcgal-dev and assimp-testmodels)");
+  const grasp::PointCloud& points = models.front().points;
 
   grasp::DecompositionParams d;
   d.gain_threshold = p.num("gain");
@@ -37,16 +30,16 @@ harness::TrialResult run_mvbb_decomposition(harness::TrialContext& ctx) {
   d.mvbb.sample_size = static_cast<std::size_t>(p.integer("mvbb_sample"));
   d.mvbb.seed = ctx.seed;
   const auto t0 = std::chrono::steady_clock::now();
-  const grasp::BoxTree tree = grasp::decompose(it->points, d);
+  const grasp::BoxTree tree = grasp::decompose(points, d);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
   harness::TrialResult r;
   const auto leaves = tree.leaves();
-  r.metrics["points"] = static_cast<double>(it->points.size());
+  r.metrics["points"] = static_cast<double>(points.size());
   r.metrics["boxes"] = static_cast<double>(leaves.size());
   r.metrics["decompose_ms"] = ms;  // wall time: the one metric that differs between runs
   r.metrics["volume_ratio"] = tree.leaf_volume() / tree.nodes.front().box.volume();
-  r.metrics["points_outside"] = static_cast<double>(grasp::points_outside(tree, it->points));
+  r.metrics["points_outside"] = static_cast<double>(grasp::points_outside(tree, points));
   r.metrics["noise_points"] = static_cast<double>(tree.noise_points());
   r.metrics["root_volume"] = tree.nodes.front().box.volume();  // in the model's units cubed (m^3 for ours)
   nlohmann::json boxes = nlohmann::json::array();
@@ -69,7 +62,7 @@ harness::Experiment mvbb_decomposition_experiment() {
   e.source = "[C] Huebner et al. 2008, §III, Table I";
   e.params.push_back({"model", ParamKind::String, std::string("bunny00"),
                       "CGAL sample mesh (vertices), assimp's duck, or our mug / can / box (surface samples)", std::nullopt,
-                      std::nullopt, model_names()});
+                      std::nullopt, grasp::reference_model_names()});
   e.params.push_back({"gain", ParamKind::Number, 0.98, "t of [C] eq. 2: a split is kept while Θ* < t (Table I: 0.90, 0.94, 0.98)", 0.0, 1.0, {}});
   e.params.push_back({"grid_cells", ParamKind::Integer, 32.0, "grid cells along a box's longest edge for the split measures (ours)", 2.0, 1024.0, {}});
   e.params.push_back({"min_points", ParamKind::Integer, 10.0, "a child box with fewer points is dropped as noise (ours)", 1.0, 100000.0, {}});

@@ -360,26 +360,44 @@ PointCloud object_surface_points(const sim::ObjectInstance& instance, std::size_
   return sample_surface(body_surface(model.get(), data.get(), body), count, seed);
 }
 
-std::vector<NamedCloud> reference_models(std::size_t object_samples, std::uint64_t seed) {
-  std::vector<NamedCloud> out;
+const std::vector<std::string>& reference_model_names() {
+  static const std::vector<std::string> names = {"bunny00", "homer", "duck", "elephant", "cow", "mushroom",
+                                                 "camel",   "hand",  "pig",  "mug",      "can", "box"};
+  return names;
+}
+
+std::vector<NamedCloud> reference_models(const std::vector<std::string>& names, std::size_t object_samples,
+                                         std::uint64_t seed) {
+  static const std::vector<std::string> cgal_meshes = {"bunny00", "homer", "elephant", "cow", "mushroom", "camel", "hand", "pig"};
+  const char* duck = "/usr/share/assimp/models/Collada/duck.dae";
+  const auto is_cgal = [&](const std::string& n) { return std::find(cgal_meshes.begin(), cgal_meshes.end(), n) != cgal_meshes.end(); };
+  // The CGAL meshes asked for, in one pass over the archive.
+  std::map<std::string, std::string> files;
+  std::vector<std::string> members;
+  for (const auto& n : names)
+    if (is_cgal(n)) members.push_back("data/meshes/" + n + ".off");
   const std::string tarball = cgal_data_tarball();
-  if (!tarball.empty()) {
-    const std::vector<std::string> names = {"bunny00", "homer", "elephant", "cow", "mushroom", "camel", "hand", "pig"};
-    std::vector<std::string> members;
-    for (const auto& n : names) members.push_back("data/meshes/" + n + ".off");
-    const auto files = read_tar_gz_members(tarball, members);
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      std::istringstream in(files.at(members[i]));
-      out.push_back({names[i], mesh_vertices(parse_off(in, tarball + ":" + members[i]))});
+  if (!members.empty() && !tarball.empty()) files = read_tar_gz_members(tarball, members);
+  std::vector<NamedCloud> out;
+  for (const auto& n : names) {
+    if (is_cgal(n)) {
+      const std::string member = "data/meshes/" + n + ".off";
+      if (!files.count(member)) continue;
+      std::istringstream in(files.at(member));
+      out.push_back({n, mesh_vertices(parse_off(in, tarball + ":" + member))});
+    } else if (n == "duck") {
+      if (std::filesystem::exists(duck)) out.push_back({n, mesh_vertices(read_mesh(duck))});
+    } else if (const auto* type = sim::find_object_type(n)) {
+      out.push_back({n, object_surface_points(sim::make_instance(*type, n), object_samples, seed)});
+    } else {
+      throw std::invalid_argument("reference_models: unknown model '" + n + "'");
     }
   }
-  const char* duck = "/usr/share/assimp/models/Collada/duck.dae";
-  if (std::filesystem::exists(duck))
-    out.insert(out.begin() + std::min<std::ptrdiff_t>(2, static_cast<std::ptrdiff_t>(out.size())),
-               {"duck", mesh_vertices(read_mesh(duck))});
-  for (const char* type : {"mug", "can", "box"})
-    out.push_back({type, object_surface_points(sim::make_instance(*sim::find_object_type(type), type), object_samples, seed)});
   return out;
+}
+
+std::vector<NamedCloud> reference_models(std::size_t object_samples, std::uint64_t seed) {
+  return reference_models(reference_model_names(), object_samples, seed);
 }
 
 }  // namespace oac::grasp

@@ -85,6 +85,12 @@ struct NamedCloud {
   std::string name;
   PointCloud points;
 };
+// Their names, in that order.
+const std::vector<std::string>& reference_model_names();
 std::vector<NamedCloud> reference_models(std::size_t object_samples = 2000, std::uint64_t seed = 1);
+// Only the named ones, in the order given (a CGAL mesh read alone, not the
+// whole set); std::invalid_argument for a name not among them.
+std::vector<NamedCloud> reference_models(const std::vector<std::string>& names, std::size_t object_samples = 2000,
+                                         std::uint64_t seed = 1);
 
 }  // namespace oac::grasp
