@@ -179,8 +179,7 @@ harness::TrialResult run_circle_grasp(harness::TrialContext& ctx) {
   const auto before = object_heights(ctx.workcell, ctx.data);
   const auto result = explore(robot, strategy, settings, cell, sensor_noise);
 
-  harness::TrialResult r;
-  r.metrics = result.metrics();
+  harness::TrialResult r = exploration_trial_result(ctx, robot, result, before, images);
   const auto& s = first.score;
   r.metrics["true_brims"] = s.visible_brims;
   r.metrics["brims_detected"] = s.detected_brims;
@@ -216,16 +215,10 @@ harness::TrialResult run_circle_grasp(harness::TrialContext& ctx) {
       brim_successes += a.outcome == "success";
     }
   if (brim_attempts > 0) r.metrics["brim_success_rate"] = static_cast<double>(brim_successes) / brim_attempts;
-  r.metrics["objects_in_storage_truth"] = objects_in_storage(ctx.workcell, ctx.data);
-  r.metrics["objects_lifted_truth"] = static_cast<double>(lifted_objects(ctx.workcell, before, ctx.data).size());
-  r.details = result.to_json();
   r.details["first_look"] = first_look_json(first);
   r.details["circle_stages"] = {{"contours", first.timings.contours}, {"merged", first.timings.merged},
                                 {"fitted", first.timings.fitted},     {"verified", first.timings.verified},
                                 {"with_3d", first.timings.with_3d},   {"groups", first.timings.groups}};
-  r.events = robot.events();
-  r.images = save_trial_images(ctx, "after");
-  r.images.insert(r.images.begin(), images.begin(), images.end());
   return r;
 }
 

@@ -86,6 +86,21 @@ CollisionDetector prepare_grasping(RobotSession& robot, const harness::Params& p
   return detector;
 }
 
+harness::TrialResult exploration_trial_result(harness::TrialContext& ctx, const RobotSession& robot,
+                                              const ExplorationResult& result, const std::vector<double>& heights_before,
+                                              const std::vector<std::string>& cycle_images) {
+  harness::TrialResult r;
+  r.metrics = result.metrics();
+  r.metrics["objects_in_storage_truth"] = objects_in_storage(ctx.workcell, ctx.data);
+  r.metrics["objects_lifted_truth"] = static_cast<double>(lifted_objects(ctx.workcell, heights_before, ctx.data).size());
+  r.details = result.to_json();
+  r.events = robot.events();
+  r.images = cycle_images;
+  const auto after = save_trial_images(ctx, "after");
+  r.images.insert(r.images.end(), after.begin(), after.end());
+  return r;
+}
+
 std::vector<Eigen::Vector3d> perceived_contour_points(const vision::SceneRepresentation& scene,
                                                       const grasp::RegionOfInterest& roi) {
   std::vector<Eigen::Vector3d> points;

@@ -30,6 +30,14 @@ robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, con
 // dead load (thesis §6.2); returns the detector to arm.
 CollisionDetector prepare_grasping(RobotSession& robot, const harness::Params& p, Rng& sensor_noise);
 
+// The record every exploration experiment starts from: the exploration's
+// metrics and details, the objects in storage and lifted (scoring only), the
+// F/T events, and the trial's images (`cycle_images` first, then the after
+// pictures).
+harness::TrialResult exploration_trial_result(harness::TrialContext& ctx, const RobotSession& robot,
+                                              const ExplorationResult& result, const std::vector<double>& heights_before,
+                                              const std::vector<std::string>& cycle_images = {});
+
 // The robot's object knowledge from one perception pass (thesis Fig. 5.7):
 // every 3D contour primitive inside the region of interest (outside it lie
 // the robot's own arm and the background), for SceneKnowledge::perceived.

@@ -181,8 +181,7 @@ harness::TrialResult run_grasp_reflex(harness::TrialContext& ctx) {
   const auto before = object_heights(ctx.workcell, ctx.data);
   const auto result = explore(robot, strategy, settings, cell, sensor_noise);
 
-  harness::TrialResult r;
-  r.metrics = result.metrics();
+  harness::TrialResult r = exploration_trial_result(ctx, robot, result, before, images);
   r.metrics["primitives_2d"] = first.primitives_2d;
   r.metrics["primitives_3d"] = first.primitives_3d;
   r.metrics["contours"] = first.contours;
@@ -197,13 +196,7 @@ harness::TrialResult run_grasp_reflex(harness::TrialContext& ctx) {
   for (int type = 1; type <= 5; ++type) r.metrics["successful_ega" + std::to_string(type)] = 0;
   for (const auto& a : result.attempts)
     if (a.outcome == "success" && a.label.rfind("EGA", 0) == 0) r.metrics["successful_ega" + a.label.substr(3)] += 1;
-  r.metrics["objects_in_storage_truth"] = objects_in_storage(ctx.workcell, ctx.data);
-  r.metrics["objects_lifted_truth"] = static_cast<double>(lifted_objects(ctx.workcell, before, ctx.data).size());
-  r.details = result.to_json();
   r.details["generated_by_type"] = generated_by_type;
-  r.events = robot.events();
-  r.images = save_trial_images(ctx, "after");
-  r.images.insert(r.images.begin(), images.begin(), images.end());
   return r;
 }
 

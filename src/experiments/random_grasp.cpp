@@ -34,14 +34,7 @@ harness::TrialResult run_random_grasp(harness::TrialContext& ctx) {
   const auto before = object_heights(ctx.workcell, ctx.data);
   const auto result = explore(robot, strategy, settings, cell, sensor_noise);
 
-  harness::TrialResult r;
-  r.metrics = result.metrics();
-  r.metrics["objects_in_storage_truth"] = objects_in_storage(ctx.workcell, ctx.data);
-  r.metrics["objects_lifted_truth"] = static_cast<double>(lifted_objects(ctx.workcell, before, ctx.data).size());
-  r.details = result.to_json();
-  r.events = robot.events();
-  r.images = save_trial_images(ctx, "after");
-  return r;
+  return exploration_trial_result(ctx, robot, result, before);
 }
 
 }  // namespace
