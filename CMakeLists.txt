@@ -42,6 +42,7 @@ add_subdirectory(src/vision)
 add_subdirectory(src/robot)
 add_subdirectory(src/grasp)
 add_subdirectory(src/harness)
+add_subdirectory(src/results)
 add_subdirectory(src/experiments)
 add_subdirectory(src/app)
 

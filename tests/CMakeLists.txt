@@ -31,3 +31,12 @@ add_test(NAME shipped_scenarios_validate COMMAND oacbench validate ${OAC_SHIPPED
 add_test(NAME suite_quick COMMAND oacbench suite --quick --out ${CMAKE_BINARY_DIR}/suite-quick)
 set_tests_properties(suite_quick PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
 set_tests_properties(shipped_scenarios_validate PROPERTIES ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
+
+# The quick suite's metrics against their committed baseline (docs/results-db.md,
+# "Baselines"; regenerate with tools/update_baseline.sh). Runs after
+# suite_quick, on its output folder.
+set_tests_properties(suite_quick PROPERTIES FIXTURES_SETUP quick_suite_results)
+add_test(NAME baseline_check_quick
+         COMMAND oacbench check ${CMAKE_BINARY_DIR}/suite-quick --against ${CMAKE_SOURCE_DIR}/tests/baselines/quick.json)
+set_tests_properties(baseline_check_quick PROPERTIES FIXTURES_REQUIRED quick_suite_results
+                                                     ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")

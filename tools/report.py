@@ -5,7 +5,9 @@
 
 DIR is either one run folder (`oacbench run --out DIR`: DIR/summary.json and
 DIR/trials.jsonl) or a suite folder (`oacbench suite --out DIR`: one such run
-folder per scenario, read one level deep, sorted by name). The page is written
+folder per scenario, read one level deep, sorted by name); a compare folder
+(`oacbench compare --out DIR`, with DIR/compare.json) gets a Compare section
+with bar charts of the success rates first. The page is written
 to DIR/report.html, the plots to DIR/report_files/*.png. The page loads
 nothing from the network: plots and stereo images are relative links, or
 embedded as base64 with --embed (one self-contained file to mail around).
@@ -708,7 +710,7 @@ def run_section_html(run: Run, index: int, plots: dict, page_folder: Path, embed
 
 
 def page_html(root: Path, runs: list[Run], plots: dict, embed: bool, plot_note: str | None,
-              plot_failures: list[str], max_images: int) -> str:
+              plot_failures: list[str], max_images: int, compare_section: str = "") -> str:
     generated = datetime.datetime.now().astimezone()
     failures = ""
     if plot_failures:
@@ -729,6 +731,7 @@ def page_html(root: Path, runs: list[Run], plots: dict, embed: bool, plot_note: 
 <h1>oacbench report</h1>
 {header_html(root, runs, generated)}
 {global_note}{failures}
+{compare_section}
 <h2>Overview</h2>
 {overview_html(runs)}
 {sections}
@@ -737,6 +740,156 @@ trial; dashed lines are the expectation bounds on the mean, min or max over tria
 </body>
 </html>
 """
+
+
+
+# ----------------------------------------------------------------------------
+# The compare page (`oacbench compare`: DIR/compare.json, docs/compare.md)
+
+COMPARE_FILE = "compare.json"
+COMPARE_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b")
+
+
+def read_compare(root: Path) -> dict | None:
+    path = root / COMPARE_FILE
+    if not path.is_file():
+        return None
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    return data if isinstance(data, dict) and isinstance(data.get("scenes"), list) else None
+
+
+def compare_groups(compare: dict) -> list[tuple[str, dict]]:
+    """(label, {strategy: stats}) per scene, plus all scenes pooled when there are several."""
+    groups = [(str(s.get("scene", "?")), s.get("strategies", {})) for s in compare["scenes"]]
+    if len(groups) > 1 and isinstance(compare.get("overall"), dict):
+        groups.append(("all scenes", compare["overall"].get("strategies", {})))
+    return groups
+
+
+def plot_compare_rates(pyplot, compare: dict, rate: str, interval: str, title: str,
+                       out_file: Path) -> bool:
+    """Grouped bars (one group per scene, one bar per strategy) with Wilson whiskers."""
+    strategies = [str(s) for s in compare.get("strategies", [])]
+    groups = compare_groups(compare)
+    if not strategies or not groups:
+        return False
+    width = 0.8 / len(strategies)
+    figure, axes = pyplot.subplots(figsize=(max(4.5, 1.1 * len(groups) * max(1, len(strategies)) / 2 + 2), 3.6),
+                                   dpi=100)
+    try:
+        for k, strategy in enumerate(strategies):
+            xs, heights, low_err, high_err = [], [], [], []
+            for g, (_, stats) in enumerate(groups):
+                st = stats.get(strategy)
+                if not isinstance(st, dict):
+                    continue
+                value = as_number(st.get(rate))
+                ci = st.get(interval) or [None, None]
+                low, high = as_number(ci[0]), as_number(ci[1])
+                if value is None or low is None or high is None:
+                    continue
+                xs.append(g - 0.4 + width * (k + 0.5))
+                heights.append(value)
+                low_err.append(max(0.0, value - low))
+                high_err.append(max(0.0, high - value))
+            axes.bar(xs, heights, width=width * 0.92, color=COMPARE_COLOURS[k % len(COMPARE_COLOURS)],
+                     yerr=[low_err, high_err], capsize=3, ecolor="#333", label=strategy)
+        axes.set_xticks(range(len(groups)))
+        axes.set_xticklabels([label for label, _ in groups], rotation=30, ha="right", fontsize=7)
+        axes.set_ylim(0, 1.05)
+        axes.set_ylabel("success rate")
+        axes.set_title(title, fontsize=10)
+        axes.grid(axis="y", alpha=0.3)
+        axes.legend(fontsize=7, frameon=False)
+        figure.savefig(out_file, format="png", bbox_inches="tight")
+    finally:
+        pyplot.close(figure)
+    return True
+
+
+def fmt_interval(ci) -> str:
+    if not isinstance(ci, list) or len(ci) != 2:
+        return "–"
+    return f"[{fmt_number(ci[0], 3)}, {fmt_number(ci[1], 3)}]"
+
+
+def compare_html(root: Path, compare: dict, pyplot, embed: bool, plot_note: str | None) -> str:
+    """The compare page: the statistics table, the paired tests and the bar charts."""
+    rows = []
+    for label, stats in compare_groups(compare):
+        for strategy, st in stats.items():
+            outcomes = st.get("outcomes") or {}
+            outcome_text = ", ".join(f"{k} {v}" for k, v in sorted(outcomes.items())) or "–"
+            rows.append("<tr>" + "".join([
+                f"<td>{esc(label)}</td>", f"<td>{esc(strategy)}</td>",
+                f'<td class="num">{esc(st.get("trials"))}</td>',
+                f'<td class="num">{esc(st.get("trial_successes"))} ({fmt_number(st.get("trial_success_rate"), 3)})</td>',
+                f'<td class="num">{fmt_interval(st.get("trial_success_ci95"))}</td>',
+                f'<td class="num">{esc(st.get("successful"))}/{esc(st.get("attempts"))} '
+                f'({fmt_number(st.get("attempt_success_rate"), 3)})</td>',
+                f'<td class="num">{fmt_interval(st.get("attempt_success_ci95"))}</td>',
+                f'<td class="num">{fmt_number(st.get("attempts_to_first_success"), 3)}</td>',
+                f"<td>{esc(outcome_text)}</td>",
+                f'<td class="num">{fmt_number(st.get("hypotheses_generated_mean"), 4)}</td>',
+                f'<td class="num">{fmt_number(st.get("sim_seconds_per_attempt"), 3)}</td>',
+                f'<td class="num">{fmt_number(st.get("wall_seconds_per_attempt"), 3)}</td>',
+            ]) + "</tr>")
+    stats_table = table(["scene", "strategy", "trials", "trials with success", "95 % Wilson",
+                         "attempt successes", "95 % Wilson", "attempts to 1st success", "outcomes",
+                         "hypotheses generated", "sim s / attempt", "wall s / attempt"], rows)
+    pair_rows = []
+    scenes = [(str(s.get("scene", "?")), s.get("pairs", [])) for s in compare["scenes"]]
+    if len(scenes) > 1 and isinstance(compare.get("overall"), dict):
+        scenes.append(("all scenes", compare["overall"].get("pairs", [])))
+    for label, pairs in scenes:
+        for p in pairs:
+            p_value = as_number(p.get("p_value"))
+            css = "pass" if p_value is not None and p_value < 0.05 else "none"
+            pair_rows.append("<tr>" + "".join([
+                f"<td>{esc(label)}</td>", f"<td>{esc(p.get('a'))} vs {esc(p.get('b'))}</td>",
+                f'<td class="num">{esc(p.get("pairs"))}</td>', f'<td class="num">{esc(p.get("both"))}</td>',
+                f'<td class="num">{esc(p.get("a_only"))}</td>', f'<td class="num">{esc(p.get("b_only"))}</td>',
+                f'<td class="num">{esc(p.get("neither"))}</td>', f'<td class="num">{fmt_number(p_value, 4)}</td>',
+                f'<td class="{css}">{esc(p.get("verdict"))}</td>',
+            ]) + "</tr>")
+    rule = ("a trial succeeds when it grasped at least one object" if compare.get("paired_success") != "first"
+            else "a trial succeeds when its first attempt succeeded")
+    pairs_table = table(["scene", "pair", "paired trials", "both", "a only", "b only", "neither",
+                         "p (exact McNemar)", "verdict"], pair_rows)
+    charts = ""
+    if plot_note:
+        charts = f'<p class="notice">{esc(plot_note)}</p>'
+    elif pyplot is not None:
+        folder = root / PLOT_FOLDER
+        folder.mkdir(parents=True, exist_ok=True)
+        figures = []
+        for rate, interval, title, name in (
+                ("attempt_success_rate", "attempt_success_ci95", "success rate per attempt (95 % Wilson)",
+                 "compare_attempt_success.png"),
+                ("trial_success_rate", "trial_success_ci95", "trials with a success (95 % Wilson)",
+                 "compare_trial_success.png")):
+            out_file = folder / name
+            try:
+                if plot_compare_rates(pyplot, compare, rate, interval, title, out_file):
+                    src = data_url(out_file) if embed else relative_url(out_file, root)
+                    figures.append(f'<img class="plot" src="{esc(src)}" alt="{esc(title)}">')
+            except Exception as error:  # a bad chart must not cost the page
+                figures.append(f'<p class="notice">chart failed: {esc(type(error).__name__)}: {esc(error)}</p>')
+        charts = '<div class="plots">' + "\n".join(figures) + "</div>"
+    return "\n".join([
+        '<section id="compare">',
+        "<h2>Compare</h2>",
+        f"<p>Strategies {esc(', '.join(str(s) for s in compare.get('strategies', [])))} on the same scenes "
+        "with the same per-trial seeds (docs/compare.md).</p>",
+        charts, stats_table,
+        f"<h3>Paired tests</h3><p>Paired by trial index; {esc(rule)}. Exact McNemar: two-sided binomial "
+        "test on the discordant pairs; p &lt; 0.05 counts as a difference.</p>",
+        pairs_table,
+        "</section>",
+    ])
 
 
 # ----------------------------------------------------------------------------
@@ -802,7 +955,7 @@ def main(argv: list[str]) -> int:
         used_anchors.add(anchor)
         run.anchor = anchor
 
-    plots, plot_failures, plot_note = {}, [], None
+    plots, plot_failures, plot_note, pyplot = {}, [], None, None
     if args.no_plots:
         plot_note = "Plots were turned off (--no-plots)."
     else:
@@ -816,7 +969,10 @@ def main(argv: list[str]) -> int:
             for failure in plot_failures:
                 print(f"report: warning: plot failed: {failure}", file=sys.stderr)
 
-    page = page_html(root, runs, plots, args.embed, plot_note, plot_failures, max(args.max_images, 0))
+    compare = read_compare(root)
+    compare_section = compare_html(root, compare, pyplot, args.embed, plot_note) if compare else ""
+    page = page_html(root, runs, plots, args.embed, plot_note, plot_failures, max(args.max_images, 0),
+                     compare_section)
     out_file = root / REPORT_FILE
     partial = out_file.with_suffix(".html.part")
     partial.write_text(page, encoding="utf-8")

@@ -16,6 +16,7 @@ PACKAGES=(
   libcgal-dev libcgal-demo assimp-testmodels
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib
+  slurm-wlm munge
 )
 
 missing=()

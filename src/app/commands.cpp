@@ -7,11 +7,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "core/paths.hpp"
 #include "experiments/experiments.hpp"
 #include "harness/runner.hpp"
 #include "harness/scenario.hpp"
+#include "results/baseline.hpp"
+#include "results/compare.hpp"
+#include "results/database.hpp"
+#include "results/shards.hpp"
 #include "render/calibration.hpp"
 #include "render/image_io.hpp"
 #include "render/stereo_renderer.hpp"
@@ -102,8 +107,79 @@ void print_summary_line(const nlohmann::json& summary) {
 
 std::string joined_command(int argc, char** argv) {
   std::string s;
-  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
+  for (int i = 0; i < argc; ++i) {
+    if (i) s += ' ';
+    s += argv[i];
+  }
   return s;
+}
+
+// The results database of a command (docs/results-db.md): --db PATH, else
+// results.sqlite in the command's output folder.
+struct Recorder {
+  std::unique_ptr<results::ResultsDb> db;
+  results::Provenance provenance;
+  std::string command, command_line;
+};
+
+Recorder open_recorder(const std::string& db_flag, const fs::path& out_dir, const std::string& command,
+                       const std::string& command_line) {
+  Recorder r;
+  r.db = std::make_unique<results::ResultsDb>(db_flag.empty() ? out_dir / "results.sqlite" : fs::path(db_flag));
+  r.provenance = results::current_provenance();
+  r.command = command;
+  r.command_line = command_line;
+  return r;
+}
+
+// Runs a scenario and appends the run and each trial, as it finishes, to the database.
+harness::RunOutcome run_recorded(Recorder& rec, const Loaded& l, harness::RunOptions o, const std::string& scenario_key,
+                                 const std::string& strategy = "") {
+  results::RunRecord run;
+  run.command = rec.command;
+  run.command_line = rec.command_line;
+  run.scenario = l.scenario.name;
+  run.scenario_key = scenario_key;
+  run.scenario_file = l.scenario.file.string();
+  run.experiment = l.experiment->name;
+  run.strategy = strategy;
+  run.seed = o.seed.value_or(l.scenario.seed);
+  run.trials_planned = harness::effective_trials(l.scenario, o);
+  run.shard_index = o.shard_index;
+  run.shard_count = o.shard_count;
+  run.out_dir = o.out.string();
+  run.params = l.params.to_json();
+  const std::int64_t id = rec.db->begin_run(run, rec.provenance);
+  o.on_trial = [&rec, id](const nlohmann::json& record) { rec.db->add_trial(id, record); };
+  harness::RunOutcome outcome;
+  try {
+    outcome = harness::run_scenario(l.scenario, *l.experiment, l.params, o);
+  } catch (...) {
+    rec.db->finish_run(id, "failed", 2);
+    throw;
+  }
+  rec.db->finish_run(id, outcome.exit_code == 130 ? "interrupted" : "finished", outcome.exit_code);
+  return outcome;
+}
+
+// A scene's folder name under compare's output: its suite name when shipped, else the file stem.
+std::string scene_name(const fs::path& file) {
+  const fs::path rel = fs::weakly_canonical(file).lexically_relative(fs::weakly_canonical(scenarios_dir()));
+  if (!rel.empty() && *rel.begin() != "..") return suite_name(scenarios_dir() / rel);
+  return file.stem().string();
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const auto comma = text.find(',', pos);
+    const std::string item = text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    if (!item.empty()) out.push_back(item);
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
+  return out;
 }
 
 }  // namespace
@@ -135,6 +211,9 @@ int main_entry(int argc, char** argv) {
   run->add_option("--frames", run_frames, "also record a stereo image sequence of every trial into this folder");
   run->add_option("--every", run_opts.frame_every, "seconds of simulated time between recorded frames")->check(CLI::PositiveNumber);
   run->add_flag("--resume", run_opts.resume, "run only the trials missing from an interrupted run in --out");
+  std::string run_shard, run_db;
+  run->add_option("--shard", run_shard, "K/N: run only the trials i with i % N == K (0-based; merge puts the shards together)");
+  run->add_option("--db", run_db, "results database to append to (default: OUT/results.sqlite)");
 
   bool suite_quick = false;
   std::string suite_out;
@@ -145,6 +224,45 @@ int main_entry(int argc, char** argv) {
   suite->add_option("--out", suite_out, "output folder")->required();
   suite->add_option("--jobs,-j", suite_jobs, "worker threads per scenario")->check(CLI::Range(0, 1024));
   suite->add_option("--filter", suite_filter, "only scenarios whose name contains this text");
+  std::string suite_db;
+  suite->add_option("--db", suite_db, "results database to append to (default: OUT/results.sqlite)");
+
+  std::vector<std::string> compare_files;
+  std::string compare_strategies, compare_out, compare_db, compare_paired = "any";
+  int compare_trials = 0, compare_jobs = 0;
+  long long compare_seed = -1;
+  bool compare_quick = false;
+  auto* compare = app.add_subcommand("compare", "Run several grasp strategies on the same scenes and seeds, and test their differences");
+  compare->add_option("files", compare_files, "scenario files (their scenes)")->required()->check(CLI::ExistingFile);
+  compare->add_option("--strategies", compare_strategies, "comma-separated: reflex, random, circle_brim (or experiment names)")->required();
+  compare->add_option("--out", compare_out, "output folder")->required();
+  compare->add_option("--trials", compare_trials, "trials per scene and strategy (default: the file's)")->check(CLI::Range(1, 10000000));
+  compare->add_option("--seed", compare_seed, "run seed (default: the file's)")->check(CLI::NonNegativeNumber);
+  compare->add_option("--jobs,-j", compare_jobs, "worker threads")->check(CLI::Range(0, 1024));
+  compare->add_flag("--quick", compare_quick, "the files' quick variant (quick_params, quick_trials)");
+  compare->add_option("--paired-on", compare_paired, "per-trial success of the paired test: any (an object grasped) or first (first attempt succeeded)")
+      ->check(CLI::IsMember({"any", "first"}));
+  compare->add_option("--db", compare_db, "results database to append to (default: OUT/results.sqlite)");
+
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  auto* merge = app.add_subcommand("merge", "Merge the output folders of run --shard K/N into one run's trials.jsonl and summary.json");
+  merge->add_option("dirs", merge_dirs, "the shards' output folders")->required()->check(CLI::ExistingDirectory);
+  merge->add_option("--out", merge_out, "output folder")->required();
+
+  auto* baseline = app.add_subcommand("baseline", "Metric baselines");
+  baseline->require_subcommand(1);
+  std::string baseline_dir, baseline_to;
+  auto* baseline_save = baseline->add_subcommand("save", "Store each scenario's metric means with their spread");
+  baseline_save->add_option("dir", baseline_dir, "results folder of run or suite")->required()->check(CLI::ExistingDirectory);
+  baseline_save->add_option("--to", baseline_to, "baseline file (JSON)")->required();
+
+  std::string check_dir, check_against;
+  results::CheckRule check_rule;
+  auto* check = app.add_subcommand("check", "Fail (exit 1) when a metric moved beyond its noise from a baseline");
+  check->add_option("dir", check_dir, "results folder of run or suite")->required()->check(CLI::ExistingDirectory);
+  check->add_option("--against", check_against, "baseline file (baseline save)")->required()->check(CLI::ExistingFile);
+  check->add_option("--z", check_rule.z, "z of the interval (default 3.29, two-sided 99.9 %)")->check(CLI::PositiveNumber);
 
   std::string render_file, render_out;
   int render_frames = 50;
@@ -199,13 +317,24 @@ int main_entry(int argc, char** argv) {
       if (run_trials > 0) run_opts.trials = run_trials;
       if (run_seed >= 0) run_opts.seed = static_cast<std::uint64_t>(run_seed);
       run_opts.command_line = joined_command(argc, argv);
+      if (!run_shard.empty()) {
+        const results::Shard shard = results::parse_shard(run_shard);
+        run_opts.shard_index = shard.index;
+        run_opts.shard_count = shard.count;
+      }
+      Recorder rec = open_recorder(run_db, run_out, "run", run_opts.command_line);
       harness::install_interrupt_handlers();
-      const auto outcome = harness::run_scenario(l.scenario, *l.experiment, l.params, run_opts);
+      const auto outcome = run_recorded(rec, l, run_opts, l.scenario.name);
       if (outcome.exit_code == 130) {
         std::fprintf(stderr, "interrupted: finished trials are in %s/trials.jsonl; --resume continues\n", run_out.c_str());
         return 130;
       }
       print_summary_line(outcome.summary);
+      if (run_opts.shard_count > 1 && outcome.exit_code == 1) {
+        // A shard holds only some trials; its expectations are judged after merge.
+        std::printf("    (shard %d/%d: expectations are judged on the merged run)\n", run_opts.shard_index, run_opts.shard_count);
+        return 0;
+      }
       return outcome.exit_code;
     }
     if (suite->parsed()) {
@@ -221,6 +350,7 @@ int main_entry(int argc, char** argv) {
         }
       }
       if (bad) return 2;
+      Recorder rec = open_recorder(suite_db, suite_out, "suite", joined_command(argc, argv));
       harness::install_interrupt_handlers();
       int rc = 0;
       for (auto& l : scenarios) {
@@ -228,7 +358,7 @@ int main_entry(int argc, char** argv) {
         o.out = fs::path(suite_out) / suite_name(l.scenario.file);
         o.jobs = suite_jobs;
         o.command_line = joined_command(argc, argv);
-        const auto outcome = harness::run_scenario(l.scenario, *l.experiment, l.params, o);
+        const auto outcome = run_recorded(rec, l, o, suite_name(l.scenario.file));
         if (outcome.exit_code == 130) return 130;
         print_summary_line(outcome.summary);
         rc = std::max(rc, outcome.exit_code);
@@ -271,6 +401,90 @@ int main_entry(int argc, char** argv) {
       return 0;
     }
     if (report->parsed()) return run_report(report_dir);
+    if (compare->parsed()) {
+      std::vector<std::string> strategies = split_list(compare_strategies);
+      std::vector<std::string> experiments;
+      for (const auto& name : strategies) {
+        const std::string e = results::strategy_experiment(name);
+        if (e.empty() || !experiments::builtin_registry().find(e)) {
+          std::fprintf(stderr, "--strategies: unknown strategy '%s' (known: reflex, random, circle_brim)\n", name.c_str());
+          return 2;
+        }
+        experiments.push_back(e);
+      }
+      if (strategies.size() < 2) {
+        std::fprintf(stderr, "--strategies: give at least two\n");
+        return 2;
+      }
+      // Load everything first: a bad file fails before any trial runs.
+      struct Planned { std::string scene; fs::path file; std::vector<Loaded> runs; };
+      std::vector<Planned> plan;
+      for (const auto& f : compare_files) {
+        harness::Scenario s = harness::load_scenario(f);
+        if (compare_quick) s = harness::quick_variant(s);
+        Planned p{scene_name(f), f, {}};
+        for (std::size_t k = 0; k < strategies.size(); ++k) {
+          const harness::Experiment* e = experiments::builtin_registry().find(experiments[k]);
+          std::vector<std::string> dropped;
+          harness::Scenario v = results::strategy_variant(s, *e, dropped);
+          for (const auto& name : dropped)
+            std::printf("note: %s: %s does not declare parameter '%s'; dropped for it\n", p.scene.c_str(), strategies[k].c_str(),
+                        name.c_str());
+          harness::Params params = harness::validate_against(v, *e);
+          p.runs.push_back({std::move(v), e, std::move(params)});
+        }
+        plan.push_back(std::move(p));
+      }
+      Recorder rec = open_recorder(compare_db, compare_out, "compare", joined_command(argc, argv));
+      harness::install_interrupt_handlers();
+      std::vector<results::SceneRecords> scenes;
+      for (const auto& p : plan) {
+        results::SceneRecords sr{p.scene, p.file.string(), {}};
+        for (std::size_t k = 0; k < strategies.size(); ++k) {
+          harness::RunOptions o;
+          // One level deep, so the report finds every run folder as in a suite.
+          o.out = fs::path(compare_out) / (p.scene + "-" + strategies[k]);
+          o.jobs = compare_jobs;
+          if (compare_trials > 0) o.trials = compare_trials;
+          if (compare_seed >= 0) o.seed = static_cast<std::uint64_t>(compare_seed);
+          o.command_line = joined_command(argc, argv);
+          const auto outcome = run_recorded(rec, p.runs[k], o, p.scene + "-" + strategies[k], strategies[k]);
+          if (outcome.exit_code == 130) return 130;
+          sr.by_strategy.push_back(results::read_trial_records(o.out / "trials.jsonl"));
+        }
+        scenes.push_back(std::move(sr));
+      }
+      nlohmann::json result = results::compare_statistics(strategies, scenes, results::trial_success_from(compare_paired));
+      result["command"] = joined_command(argc, argv);
+      result["quick"] = compare_quick;
+      write_file_atomic(fs::path(compare_out) / "compare.json", result.dump(2) + "\n");
+      std::fputs(results::format_compare_table(result).c_str(), stdout);
+      std::fflush(stdout);
+      return run_report(compare_out) == 0 ? 0 : 1;
+    }
+    if (merge->parsed()) {
+      std::vector<fs::path> dirs(merge_dirs.begin(), merge_dirs.end());
+      const auto outcome = results::merge_shards(dirs, merge_out, experiments::builtin_registry(), joined_command(argc, argv));
+      print_summary_line(outcome.summary);
+      return outcome.exit_code;
+    }
+    if (baseline_save->parsed()) {
+      const nlohmann::json b = results::make_baseline(baseline_dir);
+      if (b["scenarios"].empty()) {
+        std::fprintf(stderr, "baseline: no summary.json under %s\n", baseline_dir.c_str());
+        return 2;
+      }
+      if (fs::path(baseline_to).has_parent_path()) fs::create_directories(fs::path(baseline_to).parent_path());
+      write_file_atomic(baseline_to, b.dump(2) + "\n");
+      std::printf("baseline: %zu scenarios -> %s\n", b["scenarios"].size(), baseline_to.c_str());
+      return 0;
+    }
+    if (check->parsed()) {
+      const nlohmann::json b = nlohmann::json::parse(read_text_file(check_against));
+      const results::CheckReport r = results::check_against(check_dir, b, check_rule);
+      std::fputs(results::format_check_report(r).c_str(), stdout);
+      return r.failures() > 0 ? 1 : 0;
+    }
   } catch (const harness::InputError& err) {
     print_input_error(err);
     return 2;

@@ -207,6 +207,8 @@ json summarise(const Scenario& s, const Experiment& e, const Params& params, std
 }
 
 RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& params, const RunOptions& o) {
+  if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count)
+    throw InputError(s.file.string(), 0, "--shard", "K/N needs 0 <= K < N");
   const auto t0 = std::chrono::steady_clock::now();
   const int n = effective_trials(s, o);
   const std::uint64_t seed = o.seed.value_or(s.seed);
@@ -229,13 +231,14 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
   write_file_atomic(o.out / "workcell.xml", workcell.xml);
 
   std::vector<int> pending;
-  for (int i = 0; i < n; ++i)
+  for (int i = o.shard_index; i < n; i += o.shard_count)
     if (!done.count(i)) pending.push_back(i);
 
   LineAppender appender(trials_path);
   std::atomic<std::size_t> next{0};
   std::atomic<int> completed{0};
   std::mutex progress_mutex;
+  std::mutex on_trial_mutex;
   const bool show_progress = o.progress && ::isatty(STDERR_FILENO);
   const int jobs = std::max(1, std::min<int>(o.jobs > 0 ? o.jobs : static_cast<int>(std::thread::hardware_concurrency()),
                                              static_cast<int>(pending.size())));
@@ -298,6 +301,10 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
                     {"sim_seconds", data->time}, {"wall_seconds", seconds_since(trial_start)}};
         if (!result.message.empty()) record["message"] = result.message;
         appender.append(record.dump());
+        if (o.on_trial) {
+          std::lock_guard lock(on_trial_mutex);
+          o.on_trial(record);
+        }
         const int c = completed.fetch_add(1) + 1;
         if (show_progress) {
           std::lock_guard lock(progress_mutex);
@@ -341,6 +348,8 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
 
   outcome.summary = summarise(s, e, params, seed, all, seconds_since(t0));
   if (!o.command_line.empty()) outcome.summary["command"] = o.command_line;
+  if (o.shard_count > 1)
+    outcome.summary["shard"] = {{"index", o.shard_index}, {"count", o.shard_count}, {"trials_total", n}};
   write_file_atomic(o.out / "summary.json", outcome.summary.dump(2) + "\n");
   outcome.exit_code = outcome.summary["all_expectations_pass"].get<bool>() ? 0 : 1;
   return outcome;

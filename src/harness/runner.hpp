@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -27,6 +28,14 @@ struct RunOptions {
   bool quick = false;                       // suite --quick: the scenario's quick trial count
   bool progress = true;                     // a progress line when stderr is a terminal
   std::string command_line;
+  // --shard K/N: only the trials whose index i has i % N == K (each keeps its
+  // own seed trial_seed(seed, i)), so N shards together are one run.
+  int shard_index = 0;
+  int shard_count = 1;
+  // Called once per trial finished in this invocation, with its trials.jsonl
+  // record, after the line is written (the results database hooks in here).
+  // Called from worker threads, one call at a time.
+  std::function<void(const nlohmann::json& record)> on_trial;
 };
 
 struct RunOutcome {

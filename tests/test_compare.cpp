@@ -1,0 +1,194 @@
+// compare: the statistics against hand-computed values, the same scenes for
+// every strategy, and one short end-to-end run.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "cli_run.hpp"
+#include "core/paths.hpp"
+#include "core/rng.hpp"
+#include "experiments/exploration.hpp"
+#include "experiments/experiments.hpp"
+#include "experiments/session.hpp"
+#include "harness/experiment.hpp"
+#include "results/compare.hpp"
+#include "results/stats.hpp"
+#include "results_cli.hpp"
+#include "robot/rx60.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using oac::results::mcnemar_exact_p;
+using oac::results::wilson_interval;
+
+namespace {
+const std::string kScenarios = std::string(OACBENCH_SOURCE_DIR) + "/scenarios/";
+}
+
+TEST(CompareStats, WilsonIntervalMatchesHandComputedValues) {
+  // 8/10: centre (0.8 + 1.92/10) / 1.384 = 0.7167, half 1.416 * sqrt(0.016 + 0.0096) = 0.2266.
+  auto i = wilson_interval(8, 10);
+  EXPECT_NEAR(i.low, 0.4902, 1e-4);
+  EXPECT_NEAR(i.high, 0.9433, 1e-4);
+  // 0/10: [0, z^2 / (n + z^2)] = [0, 3.8415 / 13.8415].
+  i = wilson_interval(0, 10);
+  EXPECT_NEAR(i.low, 0.0, 1e-12);
+  EXPECT_NEAR(i.high, 0.27753, 1e-4);
+  i = wilson_interval(10, 10);
+  EXPECT_NEAR(i.low, 1 - 0.27753, 1e-4);
+  EXPECT_NEAR(i.high, 1.0, 1e-12);
+  // 1/2: centre 0.5, half 1.96 / 2.921 * sqrt(0.125 + 0.2401) = 0.4054.
+  i = wilson_interval(1, 2);
+  EXPECT_NEAR(i.low, 0.0945, 1e-4);
+  EXPECT_NEAR(i.high, 0.9055, 1e-4);
+  i = wilson_interval(0, 0);
+  EXPECT_EQ(i.low, 0.0);
+  EXPECT_EQ(i.high, 1.0);
+}
+
+TEST(CompareStats, ExactMcNemarMatchesTheBinomialTail) {
+  // b = 1, c = 9: 2 (C(10,0) + C(10,1)) / 2^10 = 22 / 1024.
+  EXPECT_NEAR(mcnemar_exact_p(1, 9), 22.0 / 1024.0, 1e-12);
+  EXPECT_NEAR(mcnemar_exact_p(9, 1), 22.0 / 1024.0, 1e-12);
+  // 0 vs 5: 2 / 32.
+  EXPECT_NEAR(mcnemar_exact_p(0, 5), 0.0625, 1e-12);
+  // 2 vs 8: 2 (1 + 10 + 45) / 1024.
+  EXPECT_NEAR(mcnemar_exact_p(2, 8), 112.0 / 1024.0, 1e-12);
+  // Balanced or no discordant pairs: no evidence at all.
+  EXPECT_EQ(mcnemar_exact_p(3, 3), 1.0);
+  EXPECT_EQ(mcnemar_exact_p(0, 0), 1.0);
+  // Large n stays finite: 0 vs 30 is 2 / 2^30.
+  EXPECT_NEAR(mcnemar_exact_p(0, 30) / (2.0 / 1073741824.0), 1.0, 1e-9);
+}
+
+TEST(CompareStats, PairsTrialsByIndex) {
+  auto rec = [](int trial, double successes) {
+    return json{{"trial", trial}, {"status", "ok"}, {"metrics", {{"successful", successes}, {"attempts", 2}}}};
+  };
+  oac::results::SceneRecords scene{"s", "f", {}};
+  // a succeeds on trials 0-5, b only on trial 0: five discordant pairs, all for a.
+  std::vector<json> a, b;
+  for (int i = 0; i < 6; ++i) a.push_back(rec(i, 1));
+  for (int i = 0; i < 6; ++i) b.push_back(rec(i, i == 0 ? 1 : 0));
+  std::reverse(b.begin(), b.end());  // order does not matter, the index does
+  scene.by_strategy = {a, b};
+  const json c = oac::results::compare_statistics({"a", "b"}, {scene}, oac::results::TrialSuccess::any);
+  const json& p = c["scenes"][0]["pairs"][0];
+  EXPECT_EQ(p["both"], 1);
+  EXPECT_EQ(p["a_only"], 5);
+  EXPECT_EQ(p["b_only"], 0);
+  EXPECT_NEAR(p["p_value"].get<double>(), 0.0625, 1e-12);
+  EXPECT_EQ(c["scenes"][0]["strategies"]["a"]["attempts"], 12);
+  EXPECT_EQ(c["scenes"][0]["strategies"]["b"]["successful"], 1);
+}
+
+TEST(Compare, DropsParametersTheStrategyDoesNotDeclare) {
+  const auto& registry = oac::experiments::builtin_registry();
+  const auto s = oac::harness::load_scenario(kScenarios + "random_grasp/complex_scene_1.yaml");
+  std::vector<std::string> dropped;
+  const auto v = oac::results::strategy_variant(s, *registry.find("grasp_reflex"), dropped);
+  EXPECT_EQ(v.experiment, "grasp_reflex");
+  EXPECT_EQ(dropped, std::vector<std::string>{"batch_size"});  // a quick_param of random_grasp
+  EXPECT_TRUE(v.expect.empty());
+  EXPECT_EQ(v.params.count("attempts"), 1u);
+  EXPECT_NO_THROW(oac::harness::validate_against(v, *registry.find("grasp_reflex")));
+}
+
+// The claim compare rests on: for one trial index every strategy starts its
+// grasping from the same settled scene. The model is built from the same
+// scene with the run seed's "model" stream (no grasping experiment changes the
+// workcell), the layout is drawn from Rng(trial seed, "layout"), and the
+// settling runs before any strategy-specific draw.
+TEST(Compare, EveryStrategySettlesTheSameObjectPoses) {
+  const auto& registry = oac::experiments::builtin_registry();
+  for (const char* file : {"settle/foam_10_random.yaml", "random_grasp/complex_scene_2.yaml"}) {
+    const auto scene = oac::harness::load_scenario(kScenarios + file);
+    std::vector<std::vector<double>> poses_by_trial;
+    for (int index = 0; index < 2; ++index) {
+      std::vector<double> first;
+      for (const auto& strategy : oac::results::known_strategies()) {
+        const oac::harness::Experiment& e = *registry.find(strategy.experiment);
+        std::vector<std::string> dropped;
+        const auto v = oac::results::strategy_variant(scene, e, dropped);
+        const auto params = oac::harness::validate_against(v, e);
+        oac::sim::WorkcellSpec spec = v.workcell;
+        if (e.prepare_workcell) e.prepare_workcell(spec, params);
+        const auto wc = oac::sim::make_workcell(spec, oac::stream_seed(v.seed, oac::label_hash("model")));
+        auto data = oac::sim::make_data(wc.model.get());
+        const std::uint64_t seed = oac::trial_seed(v.seed, static_cast<std::uint64_t>(index));
+        oac::Rng rng(seed);
+        mj_resetData(wc.model.get(), data.get());
+        std::function<oac::render::StereoRenderer&()> no_renderer = []() -> oac::render::StereoRenderer& {
+          throw std::logic_error("settling does not render");
+        };
+        oac::harness::TrialContext ctx{v, params, wc, data.get(), index, seed, rng, no_renderer, {}, {}, {}};
+        oac::experiments::RobotSession robot(ctx, oac::robot::kHome);
+        oac::experiments::settle_scene(robot);
+        std::vector<double> poses;
+        for (int body : wc.object_body) {
+          poses.insert(poses.end(), data->xpos + 3 * body, data->xpos + 3 * body + 3);
+          poses.insert(poses.end(), data->xquat + 4 * body, data->xquat + 4 * body + 4);
+        }
+        ASSERT_FALSE(poses.empty());
+        if (first.empty()) {
+          first = poses;
+        } else {
+          EXPECT_EQ(poses, first) << file << " trial " << index << ": " << strategy.name << " settles differently";
+        }
+      }
+      poses_by_trial.push_back(first);
+    }
+    // With a randomiser the trial index matters (else the check above would be vacuous).
+    if (std::string(file).rfind("settle/", 0) == 0) {
+      EXPECT_NE(poses_by_trial[0], poses_by_trial[1]);
+    }
+  }
+}
+
+TEST(Compare, EndToEndTwoQuickTrials) {
+  const fs::path dir = oac::test::fresh_dir("compare", "e2e");
+  // The reflex's file: its cameras see the scene (compare gives every strategy the file's cameras).
+  const auto r = oac::test::run_cli_captured({"compare", kScenarios + "grasp_reflex/complex/complex_scene_1.yaml", "--strategies",
+                                              "random,reflex", "--trials", "2", "--quick", "-j", "2", "--out", dir.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("exact McNemar"), std::string::npos) << r.output;
+  const json c = json::parse(oac::read_text_file(dir / "compare.json"));
+  ASSERT_EQ(c["scenes"].size(), 1u);
+  const json& scene = c["scenes"][0];
+  EXPECT_EQ(scene["scene"], "grasp_reflex-complex-complex_scene_1");
+  const fs::path random_dir = dir / "grasp_reflex-complex-complex_scene_1-random";
+  const fs::path reflex_dir = dir / "grasp_reflex-complex-complex_scene_1-reflex";
+  const auto random = oac::test::records(random_dir / "trials.jsonl", true);
+  const auto reflex = oac::test::records(reflex_dir / "trials.jsonl", true);
+  ASSERT_EQ(random.size(), 2u);
+  ASSERT_EQ(reflex.size(), 2u);
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(random[i]["seed"], reflex[i]["seed"]) << "trial " << i;
+  EXPECT_EQ(oac::read_text_file(random_dir / "workcell.xml"), oac::read_text_file(reflex_dir / "workcell.xml"));
+  for (const char* strategy : {"random", "reflex"}) {
+    const json& s = scene["strategies"][strategy];
+    const auto& recs = std::string(strategy) == "random" ? random : reflex;
+    double attempts = 0, successes = 0;
+    for (const auto& t : recs) {
+      attempts += t["metrics"]["attempts"].get<double>();
+      successes += t["metrics"]["successful"].get<double>();
+    }
+    EXPECT_EQ(s["trials"], 2);
+    EXPECT_EQ(s["attempts"].get<double>(), attempts);
+    EXPECT_EQ(s["successful"].get<double>(), successes);
+    const auto ci = wilson_interval(static_cast<long long>(successes), static_cast<long long>(attempts));
+    EXPECT_DOUBLE_EQ(s["attempt_success_ci95"][0].get<double>(), ci.low);
+    EXPECT_DOUBLE_EQ(s["attempt_success_ci95"][1].get<double>(), ci.high);
+    EXPECT_TRUE(s["hypotheses_generated_mean"].is_number());
+  }
+  const json& pair = scene["pairs"][0];
+  EXPECT_EQ(pair["pairs"], 2);
+  EXPECT_DOUBLE_EQ(pair["p_value"].get<double>(), mcnemar_exact_p(pair["a_only"].get<long long>(), pair["b_only"].get<long long>()));
+  // Both strategies' runs are in the results database.
+  EXPECT_TRUE(fs::exists(dir / "results.sqlite"));
+  // The report has the compare page (when the report could run at all).
+  if (fs::exists(dir / "report.html")) {
+    const std::string html = oac::read_text_file(dir / "report.html");
+    EXPECT_NE(html.find("id=\"compare\""), std::string::npos);
+  }
+  fs::remove_all(dir);
+}
