@@ -12,6 +12,7 @@ harness::Experiment random_grasp_experiment();
 harness::Experiment grasp_reflex_experiment();
 harness::Experiment circle_grasp_experiment();
 harness::Experiment mvbb_decomposition_experiment();
+harness::Experiment poking_experiment();
 
 // The registry of built-in experiments.
 const harness::Registry& builtin_registry();

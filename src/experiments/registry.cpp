@@ -13,6 +13,7 @@ const harness::Registry& builtin_registry() {
     r.add(grasp_reflex_experiment());
     r.add(circle_grasp_experiment());
     r.add(mvbb_decomposition_experiment());
+    r.add(poking_experiment());
     return r;
   }();
   return registry;

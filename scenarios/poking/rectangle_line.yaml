@@ -1,0 +1,21 @@
+# A 10 x 6 cm rectangle along the straight path.
+experiment: poking
+description: "[E]: rectangle, 30 cm straight path."
+params:
+  shape: rectangle
+  path: line
+  learning_curves: false
+  response_points: 0
+trials: 2
+quick_trials: 1
+seed: 8
+quick_params:
+  test_pokes: 30
+  train_pokes: 120
+  online_initial_pokes: 0
+  analytic: false
+expect:
+  prediction_error: {max: 0.6}
+  tracking_error_mean_m: {max: 0.02}
+  final_error_m: {max: 0.04}
+  open_loop_tracking_error_mean_m: {min: 0.03}

@@ -1,0 +1,152 @@
+#pragma once
+// The poking world of [E] (Fig. 1) in MuJoCo instead of ODE: one planar
+// polygonal prism on a table, a free cylindrical finger moved along straight
+// lines at a fixed speed (prescribed motion: the finger stands for a position-
+// controlled robot), and a top-down camera whose image gives the object's pose.
+//
+// The object rests on small support spheres (a grid under its face, or three
+// points for an uneven pressure distribution), so the pressure distribution is
+// known to the scene and the same points feed the quasi-static reference.
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "learning/shapes.hpp"
+#include "sim/world.hpp"
+
+namespace oac::learning {
+
+class TopViewRenderer;
+
+struct PokingWorldSpec {
+  std::string shape = "square";
+  double mass = 0.2;                        // kg (ours; [E] gives none)
+  double height = 0.03;                     // m, prism height
+  double friction = 0.4;                    // object-table sliding friction coefficient
+  double finger_friction = 0.3;             // finger-object friction coefficient
+  double finger_radius = 0.01;              // m
+  std::string support = "grid";             // "grid": spheres every 2 cm under the face; "tripod": three of them
+  Vec2 com_offset{0, 0};                    // centre of mass relative to the area centroid (uneven pressure)
+  double timestep = 0.002;                  // s
+  double push_length = 0.03;                // m of finger travel after nominal contact
+  double push_speed = 0.1;                  // m/s
+  double approach = 0.005;                  // m between finger and boundary at the start of a poke
+  double retract = 0.01;                    // m the finger backs off after the push
+  double settle_time = 0.1;                 // s of rest before the end image
+  int image_size = 400;                     // px, square top view
+  double camera_height = 1.0;               // m above the table
+  double camera_fovy_deg = 34.0;            // the view covers ~0.6 m of table
+};
+
+struct Pose2 {
+  double x = 0, y = 0, theta = 0;
+};
+
+// A poke ([E]): the contact point as arc length along the outline from vertex
+// 0 and the push angle relative to the inward normal there (rad, + is CCW).
+// The finger disc arrives tangent to the outline at that point and pushes
+// along the angle (its centre on the line through point - normal · radius).
+struct Poke {
+  double s = 0;
+  double angle = 0;
+};
+
+// The object's motion in its own frame at the start of the poke.
+struct Outcome {
+  double dx = 0, dy = 0, dtheta = 0;
+};
+Outcome relative_motion(const Pose2& before, const Pose2& after);
+Pose2 compose(const Pose2& pose, const Outcome& motion);
+double wrap_angle(double a);
+
+enum class Measurement { Image, Oracle };
+Measurement measurement_from_name(const std::string& name);  // "image" | "oracle"
+
+struct PokeRecord {
+  Poke poke;
+  Pose2 start_true, end_true;
+  Pose2 start_measured, end_measured;       // equal to the true poses in oracle mode
+  Outcome measured, truth;
+  std::vector<Vec2> finger_path;            // world xy of the finger centre (when recorded)
+  std::vector<Vec2> object_path;            // world xy of the object centroid (when recorded)
+  bool touched = false;                     // the finger touched the object
+  bool blocked = false;                     // the start position was on the object: nothing done
+};
+
+// A support point of the object and its normal load at rest (for the
+// quasi-static reference): position in the object frame, force in N.
+struct SupportLoad {
+  Vec2 point;
+  double normal_force = 0;
+};
+
+std::string build_poking_mjcf(const PokingWorldSpec& spec, const Shape& shape);
+// The support sphere centres (object frame) the spec gives a shape.
+std::vector<Vec2> support_points(const PokingWorldSpec& spec, const Shape& shape);
+
+class PokingWorld {
+ public:
+  explicit PokingWorld(PokingWorldSpec spec, Measurement measurement = Measurement::Image);
+  ~PokingWorld();
+  PokingWorld(const PokingWorld&) = delete;
+  PokingWorld& operator=(const PokingWorld&) = delete;
+
+  const PokingWorldSpec& spec() const { return spec_; }
+  const Shape& shape() const { return shape_; }
+  double perimeter() const { return perimeter_; }
+  const mjModel* model() const { return model_.get(); }
+  mjData* data() { return data_.get(); }
+  Measurement measurement() const { return measurement_; }
+
+  // Puts the object at rest at `pose` and parks the finger away from it.
+  void reset(const Pose2& pose);
+  Pose2 true_pose() const;
+  // The pose from the top view (image mode) or the truth (oracle mode).
+  Pose2 measure();
+  // The object's pose from the rendered top view: centroid of the top face
+  // (depth band, contour filled) back-projected with the measured depth,
+  // orientation from the marker's direction.
+  Pose2 measure_from_image();
+  cv::Mat top_view();                       // BGR, the last rendered image when available
+
+  // Whether the finger's start disc and approach path stay clear of the
+  // object (the L-shape's inner corner hides some pokes).
+  bool feasible(const Poke& poke) const;
+  // Executes a poke placed relative to `believed` (where the robot thinks the
+  // object is: the measured pose); `start_measured` is that measurement.
+  // A start position on the object itself (a blind placement can put it there)
+  // would land the finger on the top face: the poke is then not executed
+  // (`blocked`). Without `measure_end` the end pose is not measured (blind
+  // execution); end_measured is then the truth and must not be used.
+  PokeRecord poke(const Poke& poke, const Pose2& believed, bool record_paths = false, int record_every = 10,
+                  bool measure_end = true);
+  // Contact normal forces of the support spheres at rest (object at the
+  // current state, after a settle).
+  std::vector<SupportLoad> support_loads();
+
+  // Simulated seconds over the world's life (resets included).
+  double simulated_time() const { return simulated_; }
+
+ private:
+  void set_finger(const Vec2& p, const Vec2& v);
+  void step_finger(const Vec2& from, const Vec2& velocity, double duration, PokeRecord* rec, int record_every);
+
+  PokingWorldSpec spec_;
+  Shape shape_;
+  double perimeter_ = 0;
+  Measurement measurement_;
+  sim::ModelPtr model_;
+  sim::DataPtr data_;
+  int object_qpos_ = 0, object_dof_ = 0, finger_qpos_ = 0, finger_dof_ = 0;
+  int object_body_ = 0, object_geom_first_ = 0, object_geom_count_ = 0, finger_geom_ = 0;
+  std::vector<int> support_geoms_;
+  std::unique_ptr<TopViewRenderer> renderer_;
+  cv::Mat last_view_, last_depth_;
+  double simulated_ = 0;
+};
+
+}  // namespace oac::learning
