@@ -236,7 +236,8 @@ TEST(Objects, EveryTypeCompilesWeighsRightAndRestsUpright) {
       ASSERT_TRUE(m) << error;
       const int b = object_body(m.get(), inst);
       ASSERT_GE(b, 0);
-      EXPECT_NEAR(m->body_mass[b], inst.mass, 1e-9);
+      // The whole object (the elastic cup's wall pieces are child bodies).
+      EXPECT_NEAR(m->body_subtreemass[b], inst.mass, 1e-9);
 
       const double radius = t.bounding_radius(inst);
       for (int g = 0; g < m->ngeom; ++g) {

@@ -475,6 +475,10 @@ TEST(OracleEdges, EveryObjectTypeGivesItsOutline) {
   spec.scene.storage_box = false;
   int k = 0;
   for (const auto& type : sim::object_types()) {
+    // The elastic cup is the squeeze apparatus of [D] §III-D, not a scene
+    // object: its wall pieces leave gaps that show the inside, so an edge of a
+    // piece stands in front of the pixels seen through the gap.
+    if (type.name == "elastic_cup") continue;
     sim::ObjectInstance o = sim::make_instance(type, type.name);
     o.pose.pos = {0.20 + 0.17 * (k / 5), -0.40 + 0.2 * (k % 5), sim::CellLayout::floor_z};
     o.pose.quat = yaw_quat(0.4 * k);

@@ -21,6 +21,14 @@
       <geom type="box" material="finger_dark" contype="1" conaffinity="1" condim="4" friction="0.4 0.02 0.001" solref="0.004 1" solimp="0.95 0.99 0.001" group="1"/>
       <joint type="slide" axis="1 0 0" limited="true" range="0 0.034" damping="20" armature="0.1"/>
     </default>
+    <!-- The MicroNav's rubber actuation tip (docs/tactile.md): rubber's friction,
+         and its contact parameters dominate the mix with whatever it touches.
+         Its compliance is not modelled: a soft MuJoCo contact is soft in the
+         friction directions too (a lifted cup crept down at 1 mm/s with
+         solimp 0.9-0.95); this is the fingers' and objects' stiff contact. -->
+    <default class="tactile_tip">
+      <geom type="mesh" material="tactile_rubber" contype="1" conaffinity="1" condim="3" friction="1.0 0.005 0.0001" solref="0.004 1" solimp="0.99 0.995 0.001" solmix="1000" mass="0.0005" group="1"/>
+    </default>
     <default class="object">
       <geom condim="4" friction="0.8 0.01 0.0005" solref="0.004 1" solimp="0.95 0.99 0.001" group="2"/>
     </default>

@@ -13,6 +13,10 @@ const harness::Registry& builtin_registry() {
     r.add(grasp_reflex_experiment());
     r.add(circle_grasp_experiment());
     r.add(mvbb_decomposition_experiment());
+    r.add(tactile_calibration_experiment());
+    r.add(surface_normals_experiment());
+    r.add(haptic_weight_experiment());
+    r.add(elasticity_experiment());
     r.add(poking_experiment());
     return r;
   }();

@@ -88,12 +88,18 @@ struct TrialResult {
   double sim_time = 0;                      // simulated seconds
 };
 
+// The robot bundles with the RX60 arm, which most experiments drive.
+inline const std::vector<std::string> kArmRobots = {"rx60_pg70", "rx60_pg70_tactile"};
+
 struct Experiment {
   std::string name;
   std::string description;
   std::string source;                       // where in the seed it comes from
   std::vector<ParamDecl> params;
   std::vector<std::string> metrics;         // names it reports (expectations must use these)
+  // The robot bundles it can run on (`robot:` of the scenario); empty: the
+  // RX60 cells (kArmRobots).
+  std::vector<std::string> robots;
   // Changes to the workcell the experiment needs (e.g. which objects), before compile.
   std::function<void(sim::WorkcellSpec&, const Params&)> prepare_workcell;
   std::function<TrialResult(TrialContext&)> run_trial;

@@ -676,7 +676,10 @@ Scenario load_scenario_at_depth(const std::filesystem::path& file, int depth) {
     if (!is_plain_name(s.name)) r.fail(*n, "may use only letters, digits, '_', '-' and '.', got " + in_quotes(s.name));
   }
   if (const auto d = top.get("description")) s.description = r.text(*d);
-  if (const auto rb = top.get("robot")) s.workcell.robot = read_robot(r, *rb);
+  if (const auto rb = top.get("robot")) {
+    s.workcell.robot = read_robot(r, *rb);
+    s.robot_line = rb->line;
+  }
   if (const auto c = top.get("cameras")) {
     const Fields cams = r.map(*c, {"stereo"});
     if (const auto st = cams.get("stereo")) s.workcell.camera = read_stereo(r, *st);

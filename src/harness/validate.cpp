@@ -176,6 +176,12 @@ Params validate_against(const Scenario& s, const Experiment& e) {
     p.values[key] = value;
   }
 
+  const auto& robots = e.robots.empty() ? kArmRobots : e.robots;
+  if (std::find(robots.begin(), robots.end(), s.workcell.robot) == robots.end())
+    throw InputError(file, s.robot_line ? s.robot_line : s.experiment_line, "robot",
+                     "experiment '" + e.name + "' runs on " + join(robots) + ", not '" + s.workcell.robot + "'" +
+                         (s.robot_line ? "" : " (the default; name the robot with `robot:`)"));
+
   for (const auto& x : s.expect)
     if (std::find(e.metrics.begin(), e.metrics.end(), x.metric) == e.metrics.end())
       throw InputError(file, x.line, (s.is_quick_variant && s.quick_expect ? "quick_expect." : "expect.") + x.metric,

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -472,6 +473,61 @@ std::vector<Part> build_knife(const Sizes& s) {
                     {total / 2 - blade_l / 2 - 0.005, 0, blade_t / 2})};
 }
 
+// A steel disc, one of the "metal items" [D] §III-C filled its cup with.
+std::vector<Part> build_weight_disc(const Sizes& s) {
+  return {make_part("body", Shape::cylinder, {s("radius"), s("thickness") / 2, 0}, {0, 0, s("thickness") / 2})};
+}
+
+// The plastic cup of [D] §III-D, which the fingers squeeze: the rigid base
+// here (the parts), its wall in elastic_cup_mjcf.
+std::vector<Part> build_elastic_cup_base(const Sizes& s) {
+  return {make_part("base", Shape::cylinder, {s("base_radius"), 0.002, 0}, {0, 0, 0.002})};
+}
+
+// The wall of the elastic cup: `rings` rows of `segments` wall pieces, each
+// on a radial slide joint with a spring whose stiffness falls linearly from
+// the bottom row to the top ([D] §III-D: "more rigid close to the cup
+// bottom"; MuJoCo 2.2.2 has no shell elements, docs/tactile.md). The pieces
+// do not touch each other (contype 2, conaffinity 1), only what presses them.
+std::string elastic_cup_wall(const ObjectInstance& inst, const Sizes& s, double wall_mass) {
+  const int rings = static_cast<int>(std::lround(s("rings")));
+  const int segments = static_cast<int>(std::lround(s("segments")));
+  const double h = s("height"), r_top = s("radius"), r_bottom = s("base_radius"), t = s("wall");
+  const double k_top = s("stiffness_top"), k_bottom = s("stiffness_bottom");
+  const double row = (h - 0.004) / rings;
+  const double piece_mass = wall_mass / (rings * segments);
+  std::string out;
+  char buf[1024];
+  for (int i = 0; i < rings; ++i) {
+    const double z = 0.004 + (i + 0.5) * row;
+    const double radius = r_bottom + (r_top - r_bottom) * z / h - t / 2;
+    const double k = k_bottom + (k_top - k_bottom) * (i + 0.5) / rings;
+    // A piece weighs a fraction of a gram: alone on its spring it would ring
+    // at a period of a few time steps. The joint's armature (a numerical
+    // mass along the slide) slows it to about 20 steps, and the damping is
+    // critical for that (a plastic wall does not ring).
+    const double armature = 0.02;
+    const double damping = 2.0 * std::sqrt(k * (piece_mass + armature));
+    const double half_arc = 0.47 * 2 * kPi * radius / segments;
+    for (int j = 0; j < segments; ++j) {
+      const double a = 2 * kPi * (j + 0.5) / segments;
+      const std::string name = "obj_" + inst.name + "_wall_" + std::to_string(i) + "_" + std::to_string(j);
+      std::snprintf(buf, sizeof buf,
+                    "  <body name=\"%s\" pos=\"%.9g %.9g %.9g\" quat=\"%.9g 0 0 %.9g\">\n"
+                    "    <joint name=\"%s\" type=\"slide\" axis=\"1 0 0\" stiffness=\"%.9g\" damping=\"%.9g\""
+                    " limited=\"true\" range=\"-0.02 0.003\" armature=\"%.9g\"/>\n"
+                    "    <geom name=\"%s\" class=\"object\" type=\"box\" size=\"%.9g %.9g %.9g\" mass=\"%.9g\""
+                    " friction=\"%.9g 0.01 0.0005\" contype=\"2\" conaffinity=\"1\" rgba=\"%.3g %.3g %.3g %.3g\"/>\n"
+                    "  </body>\n",
+                    name.c_str(), radius * std::cos(a), radius * std::sin(a), z, std::cos(a / 2), std::sin(a / 2),
+                    name.c_str(), k, damping, armature, name.c_str(), t / 2, half_arc, 0.48 * row, piece_mass, inst.friction,
+                    inst.rgba[0], inst.rgba[1], inst.rgba[2], inst.rgba[3]);
+      out += buf;
+    }
+  }
+  return out;
+}
+
 // A bowl (a flattened ellipsoid) and a flat handle, lying on the floor along X.
 std::vector<Part> build_spoon(const Sizes& s) {
   const double total = s("length"), bl = s("bowl_length"), bw = s("bowl_width");
@@ -833,6 +889,22 @@ std::vector<TypeSpec> type_specs() {
         param("bowl_length", 0.050, 0.030, 0.070, "length of the bowl"),
         param("bowl_width", 0.036, 0.020, 0.050, "width of the bowl")},
       0.03, 0.6, {0.70, 0.70, 0.74, 1}, build_spoon));
+  specs.push_back(type(
+      "weight_disc", "steel disc, a weight to fill a cup with", "[D] section III-C (\"filling the cup with metal items\")",
+      P{param("radius", 0.020, 0.005, 0.040, "radius"), param("thickness", 0.005, 0.001, 0.030, "thickness")},
+      0.05, 0.5, {0.55, 0.57, 0.60, 1}, build_weight_disc));
+  specs.push_back(type(
+      "elastic_cup", "thin plastic cup whose wall gives when squeezed, stiffer toward the bottom",
+      "[D] section III-D, Fig. 8(c) (59 mm at the top, 57.5 mm at the bottom, footnote 2)",
+      P{param("radius", 0.0295, 0.015, 0.045, "outer radius at the top"),
+        param("base_radius", 0.02875, 0.015, 0.045, "outer radius at the bottom"),
+        param("height", 0.070, 0.040, 0.150, "height (low enough for the PG70's 60 mm fingers to reach its bottom)"),
+        param("wall", 0.002, 0.001, 0.005, "wall thickness"),
+        param("rings", 12, 2, 24, "rows of wall pieces (a count; rows finer than the 10 mm element pitch)"),
+        param("segments", 12, 6, 24, "wall pieces per row (a count)"),
+        param("stiffness_top", 600, 50, 20000, "N/m: a piece's radial spring in the top row (estimate)"),
+        param("stiffness_bottom", 3000, 50, 50000, "N/m: a piece's radial spring in the bottom row (estimate)")},
+      0.02, 0.8, {0.92, 0.92, 0.95, 0.85}, build_elastic_cup_base));
   return specs;
 }
 
@@ -844,6 +916,14 @@ const std::vector<TypeSpec>& registry() {
     for (size_t i = 0; i < s.size(); ++i) {
       s[i].type.mjcf = [i](const ObjectInstance& inst) {
         const TypeSpec& spec = registry()[i];
+        if (spec.type.name == "elastic_cup") {
+          // The base takes 40 % of the mass, the wall pieces the rest.
+          ObjectInstance base = inst;
+          base.mass = 0.4 * inst.mass;
+          std::string xml = body_mjcf(base, spec.build(Sizes(spec.type, inst)));
+          xml.insert(xml.rfind("</body>"), elastic_cup_wall(inst, Sizes(spec.type, inst), 0.6 * inst.mass));
+          return xml;
+        }
         return body_mjcf(inst, spec.build(Sizes(spec.type, inst)));
       };
       s[i].type.assets = [i](const ObjectInstance& inst) {
@@ -856,6 +936,10 @@ const std::vector<TypeSpec>& registry() {
       };
       s[i].type.bounding_radius = [i](const ObjectInstance& inst) {
         const TypeSpec& spec = registry()[i];
+        if (spec.type.name == "elastic_cup") {
+          const Sizes sz(spec.type, inst);
+          return std::hypot(std::max(sz("radius"), sz("base_radius")), sz("height"));
+        }
         return parts_bounding_radius(spec.build(Sizes(spec.type, inst)));
       };
     }

@@ -130,6 +130,14 @@ const std::vector<RobotBundle>& robot_bundles() {
   static const std::vector<RobotBundle> bundles = {
       {"rx60_pg70", "Staubli RX60 + Schunk FTACL 50-80 F/T sensor + PowerCube PG70 parallel gripper (the SDU cell)",
        {"robots/rx60", "sensors/ftacl50-80", "grippers/pg70"}},
+      {"rx60_pg70_tactile", "the SDU cell with the five-sided tactile fingers on the PG70 (deliverable Fig. 1(a))",
+       {"robots/rx60", "sensors/ftacl50-80", "grippers/pg70_tactile"}},
+      {"tactile_probe", "one MicroNav element on a rod, carried by an ideal Cartesian mount without the arm ([D] §II, §III-A/B)",
+       {"robots/cartesian_mount", "grippers/tactile_probe"}},
+      {"cartesian_pg70", "the plain PG70 on an ideal Cartesian mount without the arm (the tactile fingers' baseline)",
+       {"robots/cartesian_mount", "grippers/pg70"}},
+      {"cartesian_pg70_tactile", "the PG70 with the five-sided tactile fingers on an ideal Cartesian mount without the arm ([D] §III-C/D)",
+       {"robots/cartesian_mount", "grippers/pg70_tactile"}},
   };
   return bundles;
 }

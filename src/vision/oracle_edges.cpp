@@ -561,7 +561,11 @@ SceneRepresentation oracle_edge_representation(const mjModel* m, const mjData* d
   std::vector<std::vector<int>> body_geoms(object_bodies.size());
   for (std::size_t slot = 0; slot < object_bodies.size(); ++slot)
     for (int g = 0; g < m->ngeom; ++g) {
-      if (m->geom_bodyid[g] != object_bodies[slot]) continue;
+      // An object may be several bodies (the elastic cup's wall pieces are
+      // children of its base).
+      int body = m->geom_bodyid[g];
+      while (body > 0 && body != object_bodies[slot]) body = m->body_parentid[body];
+      if (body != object_bodies[slot]) continue;
       if (m->geom_group[g] > 2 || m->geom_rgba[4 * g + 3] <= 0) continue;
       if (m->geom_type[g] == mjGEOM_MESH) {
         for (auto& box : ring_boxes(m, d, g, int(slot), cam.t)) {

@@ -1,0 +1,98 @@
+// Issue 7, performance: "two five-sided fingers in contact add at most 10 %
+// to the step time". The PG70 on the Cartesian mount squeezes a box (and,
+// second case, the mug of the weight experiment), once with the plain
+// fingers and once with the tactile ones; the step time is measured after the
+// grasp has settled, and the tactile readings of all 40 elements separately.
+//
+// Usage: bench_tactile [Google Benchmark flags]
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <stdexcept>
+
+#include "sim/workcell.hpp"
+#include "sim/world.hpp"
+#include "tactile/elements.hpp"
+
+namespace {
+
+using namespace oac;
+
+mjtNum now_us() {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct Grasp {
+  sim::Workcell cell;
+  sim::DataPtr data;
+};
+
+// The gripper 13.5 cm above the TCP, tool down, closed on `object` with a
+// constant drive force, settled.
+Grasp squeeze(const std::string& robot, const std::string& object) {
+  sim::WorkcellSpec spec;
+  spec.robot = robot;
+  spec.scene.floor = "hard";
+  spec.scene.storage_box = false;
+  auto inst = sim::make_instance(*sim::find_object_type(object), "target");
+  if (object == "box") inst.size = {{"length", 0.04}, {"width", 0.05}, {"height", 0.08}};
+  if (object == "mug") inst.size["radius"] = 0.030;
+  inst.pose.pos = {0.45, 0, sim::CellLayout::floor_z};
+  inst.fixed = true;
+  spec.scene.objects.push_back(inst);
+  Grasp g{sim::make_workcell(spec, 1), nullptr};
+  const mjModel* m = g.cell.model.get();
+  g.data = sim::make_data(m);
+  mjData* d = g.data.get();
+  const int mocap = m->body_mocapid[mj_name2id(m, mjOBJ_BODY, "mount_target")];
+  const int q = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "mount_free")];
+  const double z = sim::CellLayout::floor_z + 0.05 + 0.135;
+  d->mocap_pos[3 * mocap + 0] = 0.45;
+  d->mocap_pos[3 * mocap + 2] = z;
+  d->qpos[q] = 0.45;
+  d->qpos[q + 1] = 0;
+  d->qpos[q + 2] = z;
+  d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "pg70_finger_pos")]] = 0.034;
+  d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "pg70_finger_neg")]] = 0.034;
+  mj_forward(m, d);
+  d->ctrl[mj_name2id(m, mjOBJ_ACTUATOR, "pg70_drive")] = -20.0;  // closing, 20 N
+  sim::step(m, d, 1500);
+  return g;
+}
+
+void BM_StepSqueezing(benchmark::State& state, const std::string& robot, const std::string& object) {
+  Grasp g = squeeze(robot, object);
+  const mjModel* m = g.cell.model.get();
+  mjData* d = g.data.get();
+  mjcb_time = now_us;
+  for (int t = 0; t < mjNTIMER; ++t) d->timer[t] = {0, 0};
+  for (auto _ : state) mj_step(m, d);
+  mjcb_time = nullptr;
+  // Where a step's time goes (MuJoCo's stage timers, µs per step).
+  auto per_step = [&](int t) { return d->timer[t].number ? d->timer[t].duration / d->timer[mjTIMER_STEP].number : 0.0; };
+  state.counters["collision_us"] = per_step(mjTIMER_POS_COLLISION);
+  state.counters["solver_us"] = per_step(mjTIMER_CONSTRAINT);
+  state.counters["contacts"] = d->ncon;
+  tactile::TactileSensors sensors(m, tactile::MicronavParams{}, 1);
+  int reading = 0;
+  for (const auto& r : sensors.read(d, nullptr)) reading += r.element_force() > 0;
+  state.counters["elements_reading"] = reading;
+}
+
+void BM_ReadAllElements(benchmark::State& state) {
+  Grasp g = squeeze("cartesian_pg70_tactile", "mug");
+  tactile::TactileSensors sensors(g.cell.model.get(), tactile::MicronavParams{}, 1);
+  Rng noise(1, "bench");
+  for (auto _ : state) benchmark::DoNotOptimize(sensors.read(g.data.get(), &noise));
+  state.counters["elements"] = static_cast<double>(sensors.elements().size());
+}
+
+BENCHMARK_CAPTURE(BM_StepSqueezing, plain_box, std::string("cartesian_pg70"), std::string("box"))->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_StepSqueezing, tactile_box, std::string("cartesian_pg70_tactile"), std::string("box"))->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_StepSqueezing, plain_mug, std::string("cartesian_pg70"), std::string("mug"))->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_StepSqueezing, tactile_mug, std::string("cartesian_pg70_tactile"), std::string("mug"))->MinTime(1.0);
+BENCHMARK(BM_ReadAllElements)->MinTime(0.5);
+
+}  // namespace
+
+BENCHMARK_MAIN();

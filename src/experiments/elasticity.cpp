@@ -1,0 +1,179 @@
+// `elasticity` ([D] §III-D, Figs. 10-11): the PG70 with tactile arrays closes
+// at constant speed on a plastic cup until the arrays read a force threshold,
+// at five heights from the bottom to the top; the force over the decrement of
+// the finger distance is Hooke's law, its slope the local stiffness. Then
+// repeats at the top and at the bottom: the decrement needed for 5 N forms
+// two clusters, which [D] found clearly apart.
+#include <algorithm>
+#include <cmath>
+
+#include "experiments/experiments.hpp"
+#include "experiments/tactile_rig.hpp"
+#include "sim/workcell.hpp"
+
+namespace oac::experiments {
+
+namespace {
+
+using harness::ParamKind;
+
+constexpr double kTcpOnTool = 0.135;        // the TCP on the PG70's axis (mjcf/grippers/pg70.xml)
+constexpr double kHousingAboveTcp = 0.042;  // the housing's lower face above the TCP
+
+struct Squeeze {
+  double height = 0;
+  std::vector<double> decrement_mm, force_n;  // from the first reading on
+  double decrement_at_threshold_mm = std::nan("");
+  tactile::LineFit hooke;                     // force over decrement, N/mm
+};
+
+double mean_of(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? std::nan("") : s / v.size();
+}
+
+double std_of(const std::vector<double>& v) {
+  if (v.size() < 2) return std::nan("");
+  const double m = mean_of(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / (v.size() - 1));
+}
+
+harness::TrialResult run_elasticity(harness::TrialContext& ctx) {
+  const auto& p = ctx.params;
+  const mjModel* m = ctx.model();
+  const tactile::TactileSensors sensors(m, micronav_params(p), ctx.seed);
+  const auto inner_pos = sensors.array("fpos_inner"), inner_neg = sensors.array("fneg_inner");
+  if (inner_pos.empty() || inner_neg.empty()) throw std::runtime_error("elasticity needs the tactile fingers (cartesian_pg70_tactile)");
+  int cup = -1;
+  for (std::size_t i = 0; i < ctx.workcell.objects.size(); ++i)
+    if (ctx.workcell.objects[i].type == "elastic_cup") cup = static_cast<int>(i);
+  if (cup < 0) throw std::runtime_error("elasticity needs an elastic_cup in the scene");
+  const int cup_body = ctx.workcell.object_body[cup];
+  const double cup_height = ctx.workcell.objects[cup].size.at("height");
+  Rng noise(ctx.seed, "tactile_noise");
+  Rng jitter(ctx.seed, "grasp_jitter");
+
+  MountRig rig(ctx);
+  mj_forward(m, ctx.data);  // the cup's pose, before anything has stepped
+  rig.gripper().speed = p.num("close_speed_mm_s") / 1000.0;
+  const double threshold = p.num("force_threshold_n");
+  const double pos_jitter = p.num("grasp_jitter_mm") / 1000.0;
+  const int every = std::max(1, static_cast<int>(std::lround(p.num("sample_every_s") / m->opt.timestep)));
+
+  auto squeeze = [&](double height) {
+    Squeeze s;
+    s.height = height;
+    const Eigen::Vector3d c(ctx.data->xpos[3 * cup_body], ctx.data->xpos[3 * cup_body + 1], sim::CellLayout::floor_z);
+    const Eigen::Vector3d tcp = c + Eigen::Vector3d(jitter.normal(0, pos_jitter), jitter.normal(0, pos_jitter),
+                                                    height + jitter.normal(0, pos_jitter));
+    rig.set_jaw(robot::PG70::max_jaw);
+    rig.place(tcp + Eigen::Vector3d(0, 0, kTcpOnTool), tilted_tool(0, 0));
+    rig.hold(0.1);
+    rig.gripper().command(0);
+    double contact_distance = -1;
+    for (int step = 1; step * m->opt.timestep < 20.0; ++step) {
+      rig.step();
+      if (step % every) continue;
+      const auto r = sensors.read(ctx.data, &noise);
+      // The grip force: the mean of the two fingers' inner arrays.
+      const double f = 0.5 * (tactile::array_force(r, inner_pos) + tactile::array_force(r, inner_neg));
+      if (f <= 0) continue;
+      if (contact_distance < 0) contact_distance = rig.finger_distance();
+      const double dec = (contact_distance - rig.finger_distance()) * 1000;
+      s.decrement_mm.push_back(dec);
+      s.force_n.push_back(f);
+      if (f >= threshold) {
+        s.decrement_at_threshold_mm = dec;
+        break;
+      }
+      if (rig.jaw() < 0.001) break;  // closed through: nothing to squeeze
+    }
+    // Hooke's law on the squeeze, past the first touch (where one row of
+    // elements after the other comes into contact on the slightly conical wall).
+    std::vector<double> x, y;
+    for (std::size_t i = 0; i < s.force_n.size(); ++i)
+      if (s.force_n[i] >= p.num("fit_from_fraction") * threshold) x.push_back(s.decrement_mm[i]), y.push_back(s.force_n[i]);
+    s.hooke = tactile::fit_line(x, y);
+    rig.gripper().command(robot::PG70::max_jaw);
+    for (double t = 0; t < 3.0 && rig.jaw() < robot::PG70::max_jaw - 0.0005; t += m->opt.timestep) rig.step();
+    rig.hold(0.2);
+    return s;
+  };
+
+  const int heights = p.integer("heights");
+  // The PG70's fingers are 60 mm long: the housing stands 42 mm above the
+  // TCP, so it must clear the rim.
+  const double low = std::max(p.num("lowest_height_m"), cup_height - kHousingAboveTcp + 0.003);
+  const double high = std::min(p.num("highest_height_m"), cup_height - 0.012);
+  std::vector<Squeeze> profile;
+  for (int k = 0; k < heights; ++k) profile.push_back(squeeze(low + (high - low) * k / std::max(1, heights - 1)));
+  std::vector<double> top, bottom;
+  for (int i = 0; i < p.integer("repeats_top"); ++i) top.push_back(squeeze(high).decrement_at_threshold_mm);
+  for (int i = 0; i < p.integer("repeats_bottom"); ++i) bottom.push_back(squeeze(low).decrement_at_threshold_mm);
+
+  harness::TrialResult r;
+  nlohmann::json fig10 = nlohmann::json::array();
+  int missed = 0;
+  for (const auto& s : profile) {
+    fig10.push_back({{"height_m", s.height}, {"decrement_mm", s.decrement_mm}, {"force_n", s.force_n},
+                     {"stiffness_n_per_mm", s.hooke.slope}, {"hooke_residual_n", s.hooke.residual}});
+    if (std::isnan(s.decrement_at_threshold_mm)) ++missed;
+  }
+  auto drop_nan = [&](std::vector<double>& v) {
+    const auto before = v.size();
+    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
+    missed += static_cast<int>(before - v.size());
+  };
+  drop_nan(top);
+  drop_nan(bottom);
+  r.metrics["stiffness_top"] = profile.back().hooke.slope;
+  r.metrics["stiffness_bottom"] = profile.front().hooke.slope;
+  // Hooke's law holds when the line explains the squeeze: residual over the force range.
+  double worst = 0;
+  for (const auto& s : profile) worst = std::max(worst, s.hooke.residual / threshold);
+  r.metrics["hooke_residual_fraction"] = worst;
+  // Stiffness rising toward the bottom: the slope of stiffness over height
+  // (negative when the bottom is stiffer).
+  std::vector<double> hs, ks;
+  for (const auto& s : profile) hs.push_back(s.height), ks.push_back(s.hooke.slope);
+  r.metrics["stiffness_slope_per_m"] = tactile::fit_line(hs, ks).slope;
+  r.metrics["distance_top_mm"] = mean_of(top);
+  r.metrics["distance_bottom_mm"] = mean_of(bottom);
+  // The gap between the two clusters of Fig. 11 over their spread.
+  const double spread = std_of(top) + std_of(bottom);
+  r.metrics["separation"] = spread > 0 ? (mean_of(top) - mean_of(bottom)) / spread : std::nan("");
+  r.metrics["missed"] = missed;
+  r.details["fig10"] = fig10;
+  r.details["fig11"] = {{"top_mm", top}, {"bottom_mm", bottom}, {"top_height_m", high}, {"bottom_height_m", low}};
+  r.sim_time = ctx.data->time;
+  return r;
+}
+
+}  // namespace
+
+harness::Experiment elasticity_experiment() {
+  harness::Experiment e;
+  e.name = "elasticity";
+  e.description = "Squeeze a plastic cup at constant speed to a force threshold at five heights (Hooke's law per height), then repeats at the top and the bottom to 5 N.";
+  e.source = "[D] section III-D, Figs. 10-11";
+  e.robots = {"cartesian_pg70_tactile"};
+  e.params = micronav_param_decls();
+  e.params.push_back({"force_threshold_n", ParamKind::Number, 5.0, "N: the close stops here ([D] Fig. 11: 5 N)", 0.5, 50.0, {}});
+  e.params.push_back({"close_speed_mm_s", ParamKind::Number, 5.0, "mm/s per jaw, constant ([D]: slowly, constant velocity)", 0.1, 83.0, {}});
+  e.params.push_back({"heights", ParamKind::Integer, 5.0, "grasp heights from the bottom to the top ([D]: five)", 2.0, 20.0, {}});
+  e.params.push_back({"lowest_height_m", ParamKind::Number, 0.028, "m: TCP height of the bottom grasp above the table (at least where the housing clears the rim)", 0.02, 0.2, {}});
+  e.params.push_back({"highest_height_m", ParamKind::Number, 0.058, "m: TCP height of the top grasp (at most 12 mm under the rim)", 0.02, 0.2, {}});
+  e.params.push_back({"repeats_top", ParamKind::Integer, 11.0, "repeats at the top ([D]: 11)", 0.0, 100.0, {}});
+  e.params.push_back({"repeats_bottom", ParamKind::Integer, 16.0, "repeats at the bottom ([D]: 16)", 0.0, 100.0, {}});
+  e.params.push_back({"grasp_jitter_mm", ParamKind::Number, 0.05, "mm: std of the grasp position from repeat to repeat (the RX60 repeats to 0.02 mm; the cup stays put)", 0.0, 10.0, {}});
+  e.params.push_back({"fit_from_fraction", ParamKind::Number, 0.2, "Hooke's line fitted from this fraction of the threshold force up", 0.0, 0.9, {}});
+  e.params.push_back({"sample_every_s", ParamKind::Number, 0.01, "s between samples of force and finger distance", 0.001, 1.0, {}});
+  e.metrics = {"stiffness_top", "stiffness_bottom", "hooke_residual_fraction", "stiffness_slope_per_m", "distance_top_mm", "distance_bottom_mm", "separation", "missed"};
+  e.run_trial = run_elasticity;
+  return e;
+}
+
+}  // namespace oac::experiments

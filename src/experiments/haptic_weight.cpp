@@ -1,0 +1,197 @@
+// `haptic_weight` ([D] §III-C, Figs. 8-9): the PG70 with tactile arrays
+// grasps a cup until each inner array reads at least the grip force, lifts
+// it 1 cm, and the readings before and after give d = s - n over the N-S
+// pairs (N is up, the lifting direction). The cup is filled step by step with
+// steel discs; the least-squares line of d over the weight, and repeats at the
+// full weight for the spread.
+#include <algorithm>
+#include <cmath>
+
+#include "experiments/experiments.hpp"
+#include "experiments/tactile_rig.hpp"
+#include "sim/workcell.hpp"
+
+namespace oac::experiments {
+
+namespace {
+
+using harness::ParamKind;
+using tactile::Quadrant;
+
+constexpr double kTcpOnTool = 0.135;  // the TCP on the PG70's axis (mjcf/grippers/pg70.xml)
+
+struct Lift {
+  double weight_n = 0;              // the true weight lifted (scoring)
+  double d_before = 0, d_after = 0; // mean s - n over the inner elements that read
+  double grip_n = 0;                // the arrays' force when the close stopped
+  bool held = false;
+};
+
+// Mean s - n over the elements of both inner arrays that read anything.
+double mean_s_minus_n(const std::vector<tactile::ElementReading>& r, const std::vector<int>& elements) {
+  double sum = 0;
+  int n = 0;
+  for (int k : elements)
+    if (r[k].element_force() > 0) sum += r[k].force[Quadrant::S] - r[k].force[Quadrant::N], ++n;
+  return n ? sum / n : 0.0;
+}
+
+harness::TrialResult run_haptic_weight(harness::TrialContext& ctx) {
+  const auto& p = ctx.params;
+  const mjModel* m = ctx.model();
+  const tactile::TactileSensors sensors(m, micronav_params(p), ctx.seed);
+  const auto inner_pos = sensors.array("fpos_inner"), inner_neg = sensors.array("fneg_inner");
+  if (inner_pos.empty() || inner_neg.empty()) throw std::runtime_error("haptic_weight needs the tactile fingers (cartesian_pg70_tactile)");
+  std::vector<int> inner = inner_pos;
+  inner.insert(inner.end(), inner_neg.begin(), inner_neg.end());
+  Rng noise(ctx.seed, "tactile_noise");
+  Rng jitter(ctx.seed, "grasp_jitter");
+
+  // The cup is the scene's first object that is not a disc; the discs fill it.
+  int cup = -1;
+  std::vector<int> discs;
+  for (std::size_t i = 0; i < ctx.workcell.objects.size(); ++i)
+    (ctx.workcell.objects[i].type == "weight_disc" ? discs.push_back(static_cast<int>(i)) : void(cup < 0 ? cup = static_cast<int>(i) : 0));
+  if (cup < 0) throw std::runtime_error("haptic_weight needs a cup in the scene");
+  const auto& cup_inst = ctx.workcell.objects[cup];
+  const int cup_body = ctx.workcell.object_body[cup];
+  const double bottom = cup_inst.size.count("bottom") ? cup_inst.size.at("bottom") : 0.005;
+
+  MountRig rig(ctx);
+  const double grip = p.num("grip_force_n");
+  const double lift = p.num("lift_m");
+  const double grasp_height = p.num("grasp_height_m");
+  const double pos_jitter = p.num("grasp_jitter_mm") / 1000.0;
+  rig.gripper().speed = p.num("close_speed_mm_s") / 1000.0;
+
+  auto grasp_and_lift = [&](double weight_n) {
+    Lift out;
+    out.weight_n = weight_n;
+    const Eigen::Vector3d c(ctx.data->xpos[3 * cup_body], ctx.data->xpos[3 * cup_body + 1], sim::CellLayout::floor_z);
+    const Eigen::Vector3d tcp = c + Eigen::Vector3d(jitter.normal(0, pos_jitter), jitter.normal(0, pos_jitter),
+                                                    grasp_height + jitter.normal(0, pos_jitter));
+    rig.set_jaw(robot::PG70::max_jaw);
+    rig.place(tcp + Eigen::Vector3d(0, 0, kTcpOnTool), tilted_tool(0, 0));
+    rig.hold(0.1);
+    // Close slowly until each inner array reads the grip force ([D]: 0.5 N).
+    rig.gripper().command(0);
+    const double dt = m->opt.timestep;
+    for (double t = 0; t < 10.0; t += dt) {
+      rig.step();
+      const auto r = sensors.read(ctx.data, &noise);
+      if (tactile::array_force(r, inner_pos) >= grip && tactile::array_force(r, inner_neg) >= grip) {
+        out.grip_n = 0.5 * (tactile::array_force(r, inner_pos) + tactile::array_force(r, inner_neg));
+        break;
+      }
+    }
+    // The PG70 holds a grasp by its force limit: it keeps closing with the
+    // force the arrays read when the close stopped. The limit is the sum over
+    // both jaws (Schunk's definition): each finger presses with half of it.
+    const double limit = rig.gripper().force_limit;
+    rig.gripper().force_limit = 2.0 * std::max(out.grip_n, grip);
+    rig.hold(0.1);
+    const int samples = p.integer("samples");
+    out.d_before = mean_s_minus_n(average_readings(rig, sensors, samples, noise), inner);
+    const double z0 = ctx.data->xpos[3 * cup_body + 2];
+    rig.move_by({0, 0, lift}, p.num("lift_speed_mm_s") / 1000.0);
+    rig.hold(p.num("hold_s"));
+    out.d_after = mean_s_minus_n(average_readings(rig, sensors, samples, noise), inner);
+    out.held = ctx.data->xpos[3 * cup_body + 2] - z0 > 0.5 * lift;
+    // Put it back down and let go.
+    rig.move_by({0, 0, -lift}, p.num("lift_speed_mm_s") / 1000.0);
+    rig.gripper().force_limit = limit;
+    rig.gripper().command(robot::PG70::max_jaw);
+    for (double t = 0; t < 3.0 && rig.jaw() < robot::PG70::max_jaw - 0.0005; t += m->opt.timestep) rig.step();
+    rig.hold(0.2);
+    rig.move_by({0, 0, 0.06}, 0.05);
+    return out;
+  };
+
+  const double g = -m->opt.gravity[2];
+  double weight = m->body_mass[cup_body] * g;
+  // The discs wait where the scene put them, away from the cup.
+  rig.place(Eigen::Vector3d(0.45, 0, 0.3), tilted_tool(0, 0));
+  rig.hold(0.2);
+
+  std::vector<Lift> sweep, repeats;
+  double stack = bottom;
+  const int fill = std::min<int>(p.integer("fill_steps"), static_cast<int>(discs.size()));
+  for (int k = 0; k <= fill; ++k) {
+    if (k > 0) {
+      const auto& disc = ctx.workcell.objects[discs[k - 1]];
+      const int q = ctx.workcell.object_qpos[discs[k - 1]];
+      ctx.data->qpos[q] = ctx.data->xpos[3 * cup_body];
+      ctx.data->qpos[q + 1] = ctx.data->xpos[3 * cup_body + 1];
+      ctx.data->qpos[q + 2] = sim::CellLayout::floor_z + stack + 0.001;
+      for (int i = 0; i < 4; ++i) ctx.data->qpos[q + 3 + i] = i == 0 ? 1 : 0;
+      for (int i = 0; i < 6; ++i) ctx.data->qvel[ctx.workcell.object_dof[discs[k - 1]] + i] = 0;
+      mj_forward(m, ctx.data);
+      stack += disc.size.at("thickness");
+      weight += m->body_mass[ctx.workcell.object_body[discs[k - 1]]] * g;
+      rig.hold(0.5);
+    }
+    sweep.push_back(grasp_and_lift(weight));
+  }
+  for (int i = 0; i < p.integer("repeats_full"); ++i) repeats.push_back(grasp_and_lift(weight));
+
+  harness::TrialResult r;
+  std::vector<double> w, d;
+  nlohmann::json fig9 = nlohmann::json::array();
+  int dropped = 0;
+  for (const auto& l : sweep) {
+    fig9.push_back({{"weight_n", l.weight_n}, {"d_n", l.d_after - l.d_before}, {"d_after_n", l.d_after},
+                    {"grip_n", l.grip_n}, {"held", l.held}});
+    if (!l.held) {
+      ++dropped;
+      continue;
+    }
+    w.push_back(l.weight_n);
+    d.push_back(l.d_after - l.d_before);
+  }
+  std::vector<double> full;
+  for (const auto& l : repeats) {
+    if (!l.held) ++dropped;
+    else full.push_back(l.d_after - l.d_before);
+  }
+  const tactile::LineFit fit = tactile::fit_line(w, d);
+  double mean = 0, var = 0;
+  for (double x : full) mean += x / full.size();
+  for (double x : full) var += (x - mean) * (x - mean);
+  r.metrics["slope"] = fit.slope;
+  r.metrics["offset_n"] = fit.offset;
+  r.metrics["residual"] = fit.residual;
+  r.metrics["std_at_full_n"] = full.size() > 1 ? std::sqrt(var / (full.size() - 1)) : std::nan("");
+  r.metrics["mean_at_full_n"] = mean;
+  r.metrics["full_weight_g"] = weight / g * 1000;
+  r.metrics["dropped"] = dropped;
+  r.details["fig9"] = fig9;
+  r.details["repeats_d_n"] = full;
+  r.sim_time = ctx.data->time;
+  return r;
+}
+
+}  // namespace
+
+harness::Experiment haptic_weight_experiment() {
+  harness::Experiment e;
+  e.name = "haptic_weight";
+  e.description = "Grasp a cup with the tactile arrays, lift it 1 cm, d = s - n over the N-S pairs; the cup filled step by step; the line of d over weight and the spread of repeats at the full weight.";
+  e.source = "[D] section III-C, Figs. 8-9";
+  e.robots = {"cartesian_pg70_tactile"};
+  e.params = micronav_param_decls();
+  e.params.push_back({"grip_force_n", ParamKind::Number, 0.5, "N each inner array must read before lifting ([D] §III-C: 0.5 N)", 0.05, 50.0, {}});
+  e.params.push_back({"lift_m", ParamKind::Number, 0.01, "m: lift height ([D]: 1 cm)", 0.001, 0.1, {}});
+  e.params.push_back({"lift_speed_mm_s", ParamKind::Number, 10.0, "mm/s: lift speed ([D]: slowly)", 0.1, 100.0, {}});
+  e.params.push_back({"hold_s", ParamKind::Number, 0.5, "s: wait after the lift for the tips to settle ([D]: until equilibrium)", 0.0, 10.0, {}});
+  e.params.push_back({"close_speed_mm_s", ParamKind::Number, 2.0, "mm/s per jaw while closing ([D]: slowly)", 0.1, 83.0, {}});
+  e.params.push_back({"grasp_height_m", ParamKind::Number, 0.065, "m: TCP height above the table (the housing, 42 mm above the TCP, must clear the rim)", 0.02, 0.2, {}});
+  e.params.push_back({"grasp_jitter_mm", ParamKind::Number, 0.5, "mm: std of the grasp position from repeat to repeat (estimate)", 0.0, 10.0, {}});
+  e.params.push_back({"fill_steps", ParamKind::Integer, 6.0, "discs added one by one (each a measurement)", 0.0, 50.0, {}});
+  e.params.push_back({"repeats_full", ParamKind::Integer, 20.0, "repeats at the full weight ([D]: 20 at 400 g)", 0.0, 200.0, {}});
+  e.params.push_back({"samples", ParamKind::Integer, 50.0, "readings (1 kHz) averaged before and after lifting", 1.0, 10000.0, {}});
+  e.metrics = {"slope", "offset_n", "residual", "std_at_full_n", "mean_at_full_n", "full_weight_g", "dropped"};
+  e.run_trial = run_haptic_weight;
+  return e;
+}
+
+}  // namespace oac::experiments

@@ -1,0 +1,127 @@
+// `tactile_calibration` ([D] §II, Fig. 3): one MicroNav element on the probe
+// is pressed perpendicular onto a force-measuring plate at rising force; the
+// plate's force and the four sub-sensors' conductances are sampled, and a
+// least-squares line of conductance over force is fitted below 4 N per
+// quadrant. Every trial is a new element (its own part-to-part spread).
+#include <algorithm>
+#include <cmath>
+
+#include "experiments/experiments.hpp"
+#include "experiments/tactile_rig.hpp"
+#include "sim/workcell.hpp"
+
+namespace oac::experiments {
+
+namespace {
+
+using harness::ParamKind;
+using tactile::Quadrant;
+
+constexpr const char* kQuadrantNames[4] = {"n", "s", "w", "e"};
+
+harness::TrialResult run_tactile_calibration(harness::TrialContext& ctx) {
+  const auto& p = ctx.params;
+  const tactile::MicronavParams model = micronav_params(p);
+  const tactile::TactileSensors sensors(ctx.model(), model, ctx.seed);
+  const int probe = sensors.find("tac_probe_0");
+  if (probe < 0) throw std::runtime_error("tactile_calibration needs the tactile_probe robot");
+  const auto& element = sensors.elements()[probe];
+  Rng noise(ctx.seed, "tactile_noise");
+
+  MountRig rig(ctx);
+  // Start with the tip 2 mm above the plate (the floor).
+  place_tip_above_floor(rig, element, 0.0003, tilted_tool(0, 0));
+  rig.hold(0.2);
+
+  // The plate measures the force it takes from the tip (the digital scale of [D]).
+  auto plate_force = [&] {
+    double f = 0;
+    for (const auto& c : tactile::tip_contacts(ctx.model(), ctx.data, element)) f -= c.force.z();
+    return f;
+  };
+  const double speed = p.num("press_speed_mm_s") / 1000.0;
+  const double max_force = p.num("max_force_n");
+  const int every = std::max(1, static_cast<int>(std::lround(p.num("sample_every_s") / ctx.model()->opt.timestep)));
+  std::vector<double> force;
+  std::array<std::vector<double>, 4> conductance;
+  double break_force = -1, last_silent = 0;
+  int step = 0;
+  // Down to the plate, then the press: the tool is carried stiffly, so the
+  // force rises by about 700 N per mm and the press is slow.
+  rig.move_by(Eigen::Vector3d(0, 0, -0.003), p.num("approach_speed_mm_s") / 1000.0, [&] { return plate_force() > 0.01; });
+  rig.move_by(Eigen::Vector3d(0, 0, -0.002), speed, [&] {
+    if (++step % every) return false;
+    const double f = plate_force();
+    const auto r = tactile::read_element(model, element.part, sensors.calibration(),
+                                         tactile::tip_contacts(ctx.model(), ctx.data, element), &noise);
+    const bool reads = std::any_of(r.conductance.begin(), r.conductance.end(), [](double g) { return g > 0; });
+    if (!reads) last_silent = f;
+    if (reads && break_force < 0) break_force = 0.5 * (last_silent + f);
+    force.push_back(f);
+    for (int q = 0; q < 4; ++q) conductance[q].push_back(r.conductance[q]);
+    return f >= max_force;
+  });
+
+  harness::TrialResult r;
+  const double fit_max = p.num("fit_max_force_n");
+  std::array<tactile::LineFit, 4> fits;
+  double slope_sum = 0, offset_sum = 0, residual_max = 0, bend_sum = 0;
+  int fitted = 0;
+  for (int q = 0; q < 4; ++q) {
+    std::vector<double> x, y;
+    for (std::size_t i = 0; i < force.size(); ++i)
+      if (conductance[q][i] > 0 && force[i] <= fit_max) x.push_back(force[i]), y.push_back(conductance[q][i]);
+    fits[q] = tactile::fit_line(x, y);
+    if (fits[q].n < 5) continue;
+    ++fitted;
+    slope_sum += fits[q].slope;
+    offset_sum += fits[q].offset;
+    residual_max = std::max(residual_max, fits[q].residual);
+    // How far the highest sample falls below the line's extension.
+    if (!force.empty()) bend_sum += conductance[q].back() / (fits[q].slope * force.back() + fits[q].offset);
+    r.details["fit_" + std::string(kQuadrantNames[q])] = {{"slope", fits[q].slope}, {"offset", fits[q].offset},
+                                                          {"residual", fits[q].residual}, {"n", fits[q].n}};
+  }
+  if (fitted < 4 || force.empty() || force.back() < max_force * 0.95) {
+    r.status = "failed";
+    r.message = "the press did not reach " + std::to_string(max_force) + " N with every quadrant reading";
+    return r;
+  }
+  const double mean_slope = slope_sum / 4;
+  r.metrics["slope"] = mean_slope;
+  r.metrics["offset"] = offset_sum / 4;
+  r.metrics["residual"] = residual_max;
+  r.metrics["break_force_n"] = break_force;
+  r.metrics["line_zero_force_n"] = -(offset_sum / 4) / mean_slope;
+  r.metrics["w_slope_ratio"] = fits[Quadrant::W].slope / ((fits[Quadrant::N].slope + fits[Quadrant::S].slope + fits[Quadrant::E].slope) / 3);
+  r.metrics["bend_at_max_force"] = bend_sum / 4;
+  r.metrics["max_force_n"] = force.back();
+  // Fig. 3: conductance of every sub-sensor over force.
+  nlohmann::json series = nlohmann::json::object();
+  series["force_n"] = force;
+  for (int q = 0; q < 4; ++q) series[std::string("conductance_") + kQuadrantNames[q] + "_us"] = conductance[q];
+  r.details["fig3"] = series;
+  r.sim_time = ctx.data->time;
+  return r;
+}
+
+}  // namespace
+
+harness::Experiment tactile_calibration_experiment() {
+  harness::Experiment e;
+  e.name = "tactile_calibration";
+  e.description = "One MicroNav element pressed perpendicular onto a force plate at rising force; the line of conductance over force below 4 N per quadrant.";
+  e.source = "[D] section II, Fig. 3";
+  e.robots = {"tactile_probe"};
+  e.params = micronav_param_decls();
+  e.params.push_back({"max_force_n", ParamKind::Number, 6.0, "N: the press stops here (beyond the fit range, to show the bend)", 0.5, 30.0, {}});
+  e.params.push_back({"fit_max_force_n", ParamKind::Number, 4.0, "N: samples up to this force are fitted ([D] §II: above 4 N disregarded)", 0.3, 30.0, {}});
+  e.params.push_back({"approach_speed_mm_s", ParamKind::Number, 0.1, "mm/s: the probe's speed toward the plate (from 0.3 mm) until it touches", 0.001, 50.0, {}});
+  e.params.push_back({"press_speed_mm_s", ParamKind::Number, 0.02, "mm/s: the press from the first touch (the force rises about 700 N per mm)", 0.001, 50.0, {}});
+  e.params.push_back({"sample_every_s", ParamKind::Number, 0.001, "s between samples of force and conductance", 0.001, 1.0, {}});
+  e.metrics = {"slope", "offset", "residual", "break_force_n", "line_zero_force_n", "w_slope_ratio", "bend_at_max_force", "max_force_n"};
+  e.run_trial = run_tactile_calibration;
+  return e;
+}
+
+}  // namespace oac::experiments

@@ -1,0 +1,183 @@
+#include "experiments/tactile_rig.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/workcell.hpp"
+#include "sim/world.hpp"
+
+namespace oac::experiments {
+
+namespace {
+
+// The mount's home orientation: tool axis (z) down, as in the MJCF.
+const Eigen::Quaterniond kHome(0, 1, 0, 0);
+
+}  // namespace
+
+MountRig::MountRig(harness::TrialContext& ctx) : ctx_(ctx) {
+  const mjModel* m = ctx.model();
+  const int target = mj_name2id(m, mjOBJ_BODY, "mount_target");
+  const int joint = mj_name2id(m, mjOBJ_JOINT, "mount_free");
+  if (target < 0 || joint < 0) throw std::runtime_error("the robot has no Cartesian mount (mount_target, mount_free)");
+  mocap_ = m->body_mocapid[target];
+  mount_qpos_ = m->jnt_qposadr[joint];
+  mount_dof_ = m->jnt_dofadr[joint];
+  const int drive = mj_name2id(m, mjOBJ_ACTUATOR, "pg70_drive");
+  if (drive >= 0) {
+    ids_.gripper_actuator = drive;
+    const int fp = mj_name2id(m, mjOBJ_JOINT, "pg70_finger_pos");
+    const int fn = mj_name2id(m, mjOBJ_JOINT, "pg70_finger_neg");
+    ids_.finger_pos_qpos = m->jnt_qposadr[fp];
+    ids_.finger_neg_qpos = m->jnt_qposadr[fn];
+    ids_.finger_pos_dof = m->jnt_dofadr[fp];
+    ids_.finger_neg_dof = m->jnt_dofadr[fn];
+    gripper_.setpoint = gripper_.target_jaw = ctx.data->qpos[ids_.finger_pos_qpos];
+  }
+}
+
+void MountRig::place(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+  mjData* d = ctx_.data;
+  for (int i = 0; i < 3; ++i) d->mocap_pos[3 * mocap_ + i] = p[i];
+  d->mocap_quat[4 * mocap_ + 0] = q.w();
+  d->mocap_quat[4 * mocap_ + 1] = q.x();
+  d->mocap_quat[4 * mocap_ + 2] = q.y();
+  d->mocap_quat[4 * mocap_ + 3] = q.z();
+  for (int i = 0; i < 3; ++i) d->qpos[mount_qpos_ + i] = p[i];
+  d->qpos[mount_qpos_ + 3] = q.w();
+  d->qpos[mount_qpos_ + 4] = q.x();
+  d->qpos[mount_qpos_ + 5] = q.y();
+  d->qpos[mount_qpos_ + 6] = q.z();
+  for (int i = 0; i < 6; ++i) d->qvel[mount_dof_ + i] = 0;
+  mj_forward(ctx_.model(), d);
+}
+
+Eigen::Vector3d MountRig::position() const {
+  const mjtNum* p = ctx_.data->mocap_pos + 3 * mocap_;
+  return {p[0], p[1], p[2]};
+}
+
+Eigen::Quaterniond MountRig::orientation() const {
+  const mjtNum* q = ctx_.data->mocap_quat + 4 * mocap_;
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+}
+
+void MountRig::step() {
+  if (has_gripper()) gripper_.apply(ctx_.model(), ctx_.data, ids_, ctx_.model()->opt.timestep);
+  ctx_.step();
+}
+
+void MountRig::hold(double seconds) {
+  const int n = static_cast<int>(std::lround(seconds / ctx_.model()->opt.timestep));
+  for (int i = 0; i < n; ++i) step();
+}
+
+bool MountRig::move_by(const Eigen::Vector3d& delta, double speed, const std::function<bool()>& stop) {
+  const double dt = ctx_.model()->opt.timestep;
+  const int n = std::max(1, static_cast<int>(std::ceil(delta.norm() / (speed * dt))));
+  const Eigen::Vector3d start = position();
+  for (int i = 1; i <= n; ++i) {
+    const Eigen::Vector3d p = start + delta * (static_cast<double>(i) / n);
+    for (int k = 0; k < 3; ++k) ctx_.data->mocap_pos[3 * mocap_ + k] = p[k];
+    step();
+    if (stop && stop()) return true;
+  }
+  return false;
+}
+
+void MountRig::turn_about(const Eigen::Vector3d& pivot, const Eigen::Quaterniond& rotation) {
+  const Eigen::Vector3d p = pivot + rotation * (position() - pivot);
+  const Eigen::Quaterniond q = (rotation * orientation()).normalized();
+  for (int k = 0; k < 3; ++k) ctx_.data->mocap_pos[3 * mocap_ + k] = p[k];
+  ctx_.data->mocap_quat[4 * mocap_ + 0] = q.w();
+  ctx_.data->mocap_quat[4 * mocap_ + 1] = q.x();
+  ctx_.data->mocap_quat[4 * mocap_ + 2] = q.y();
+  ctx_.data->mocap_quat[4 * mocap_ + 3] = q.z();
+}
+
+void MountRig::set_jaw(double jaw) {
+  mjData* d = ctx_.data;
+  d->qpos[ids_.finger_pos_qpos] = d->qpos[ids_.finger_neg_qpos] = jaw;
+  d->qvel[ids_.finger_pos_dof] = d->qvel[ids_.finger_neg_dof] = 0;
+  gripper_.setpoint = gripper_.target_jaw = jaw;
+  mj_forward(ctx_.model(), d);
+}
+
+double MountRig::jaw() const { return ctx_.data->qpos[ids_.finger_pos_qpos]; }
+
+double MountRig::finger_distance() const {
+  if (!has_gripper()) return 0;
+  // The plain PG70's fingers meet at zero jaw travel; the tactile fingers keep
+  // that (their inner tips stand where the plain finger's face is).
+  return ctx_.data->qpos[ids_.finger_pos_qpos] + ctx_.data->qpos[ids_.finger_neg_qpos];
+}
+
+Eigen::Quaterniond tilted_tool(double tilt, double roll) {
+  // In the element (= tool) frame the surface lies along d; the home pose has
+  // d = z. Turning the tool by Q with Q d = z brings the surface to d.
+  const Eigen::Vector3d axis(-std::sin(roll), std::cos(roll), 0.0);
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(-tilt, axis));
+  return (kHome * q).normalized();
+}
+
+bool press(MountRig& rig, const Eigen::Vector3d& direction, double distance, double approach_speed, double press_speed,
+           const std::function<bool()>& touching, const std::function<bool()>& done) {
+  const Eigen::Vector3d unit = direction.normalized();
+  const Eigen::Vector3d start = rig.position();
+  if (!rig.move_by(unit * distance, approach_speed, touching)) return false;
+  const double left = distance - (rig.position() - start).norm();
+  return rig.move_by(unit * left, press_speed, done);
+}
+
+void place_tip_above_floor(MountRig& rig, const tactile::Element& element, double gap, const Eigen::Quaterniond& q) {
+  auto& ctx = rig.context();
+  const Eigen::Vector3d guess(0.45, 0.0, 0.0);
+  rig.place(guess, q);
+  const double low = tactile::tip_lowest_z(ctx.model(), ctx.data, element);
+  rig.place(guess + Eigen::Vector3d(0, 0, sim::CellLayout::floor_z + gap - low), q);
+}
+
+std::vector<harness::ParamDecl> micronav_param_decls() {
+  using harness::ParamKind;
+  const tactile::MicronavParams d;
+  return {
+      {"break_force_n", ParamKind::Number, d.break_force, "N: below it nothing reads ([D] §II)", 0.0, 5.0, {}},
+      {"knee_force_n", ParamKind::Number, d.knee_force, "N per quadrant where the conductance bends ([D] Fig. 3: 4 N on the element)", 0.05, 50.0, {}},
+      {"part_tolerance", ParamKind::Number, d.part_tolerance, "+- fraction of an element's gain from part to part ([D] §II: 15-25 %)", 0.0, 0.9, {}},
+      {"quadrant_mismatch", ParamKind::Number, d.quadrant_mismatch, "std of the sub-sensors' gains within an element (estimate)", 0.0, 0.5, {}},
+      {"noise_us", ParamKind::Number, d.noise_std, "µS: conductance noise per sample (estimate)", 0.0, 100.0, {}},
+      {"adc_bits", ParamKind::Integer, static_cast<double>(d.adc_bits), "ADC resolution (estimate)", 4.0, 24.0, {}},
+      {"spread_mm", ParamKind::Number, d.spread * 1000, "mm: width of the tip's load spread over the sensing plane (estimate)", 0.1, 20.0, {}},
+      {"moment_coupling", ParamKind::Number, d.moment_coupling, "share of a tangential force's moment the tip passes on ([D] §II footnote)", 0.0, 1.0, {}},
+  };
+}
+
+tactile::MicronavParams micronav_params(const harness::Params& p) {
+  tactile::MicronavParams m;
+  m.break_force = p.num("break_force_n");
+  m.knee_force = p.num("knee_force_n");
+  m.part_tolerance = p.num("part_tolerance");
+  m.quadrant_mismatch = p.num("quadrant_mismatch");
+  m.noise_std = p.num("noise_us");
+  m.adc_bits = p.integer("adc_bits");
+  m.spread = p.num("spread_mm") / 1000.0;
+  m.moment_coupling = p.num("moment_coupling");
+  return m;
+}
+
+std::vector<tactile::ElementReading> average_readings(MountRig& rig, const tactile::TactileSensors& sensors,
+                                                      int samples, Rng& noise) {
+  std::vector<tactile::ElementReading> mean(sensors.elements().size());
+  for (int s = 0; s < samples; ++s) {
+    rig.step();
+    const auto r = sensors.read(rig.context().data, &noise);
+    for (std::size_t k = 0; k < r.size(); ++k)
+      for (int q = 0; q < 4; ++q) {
+        mean[k].conductance[q] += r[k].conductance[q] / samples;
+        mean[k].force[q] += r[k].force[q] / samples;
+      }
+  }
+  return mean;
+}
+
+}  // namespace oac::experiments

@@ -1,0 +1,151 @@
+#include "tactile/elements.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace oac::tactile {
+
+namespace {
+
+constexpr const char* kPrefix = "tac_";
+
+Eigen::Matrix3d site_rotation(const mjData* d, int site) {
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r(i, j) = d->site_xmat[9 * site + 3 * i + j];
+  return r;
+}
+
+// The force the contact exerts on `geom` (world frame): MuJoCo's contact
+// frame has its normal (first row) pointing from geom1 to geom2, and
+// mj_contactForce gives the force on geom2 in that frame.
+Eigen::Vector3d force_on(const mjModel* m, const mjData* d, int contact, int geom) {
+  mjtNum f[6];
+  mj_contactForce(m, d, contact, f);
+  const mjContact& c = d->contact[contact];
+  Eigen::Vector3d w = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 3; ++i) w[i] += f[k] * c.frame[3 * k + i];
+  return c.geom2 == geom ? w : Eigen::Vector3d(-w);
+}
+
+// Whether a contact (element frame) lies over the element's square; the
+// tolerance keeps a contact on the pad's outer edge with its element.
+bool over(const TipContact& c, double half) {
+  const double edge = half + 5e-4;
+  return std::abs(c.position.x()) <= edge && std::abs(c.position.y()) <= edge;
+}
+
+TipContact in_element_frame(const mjData* d, int site, const Eigen::Vector3d& pos, const Eigen::Vector3d& force) {
+  const Eigen::Matrix3d r = site_rotation(d, site);
+  const Eigen::Vector3d origin(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
+  return {r.transpose() * (pos - origin), r.transpose() * force};
+}
+
+}  // namespace
+
+std::vector<Element> find_elements(const mjModel* m, const MicronavParams& p, std::uint64_t sensor_seed) {
+  std::vector<Element> out;
+  for (int s = 0; s < m->nsite; ++s) {
+    const char* name = mj_id2name(m, mjOBJ_SITE, s);
+    if (!name || std::string(name).rfind(kPrefix, 0) != 0) continue;
+    Element e;
+    e.name = name;
+    const auto last = e.name.rfind('_');
+    e.array = e.name.substr(4, last == std::string::npos || last < 4 ? std::string::npos : last - 4);
+    e.site = s;
+    e.tip_geom = mj_name2id(m, mjOBJ_GEOM, (e.name + "_tip").c_str());
+    if (e.tip_geom < 0) e.tip_geom = mj_name2id(m, mjOBJ_GEOM, ("tac_" + e.array + "_pad").c_str());
+    if (e.tip_geom < 0)
+      throw std::runtime_error("tactile element " + e.name + " has neither a geom " + e.name + "_tip nor tac_" + e.array + "_pad");
+    e.part = draw_element(p, stream_seed(sensor_seed, label_hash(name)));
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+std::vector<TipContact> tip_contacts(const mjModel* m, const mjData* d, const Element& e, double half) {
+  std::vector<TipContact> out;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if (c.geom1 != e.tip_geom && c.geom2 != e.tip_geom) continue;
+    if (c.exclude) continue;  // in the margin but not active: no force
+    const auto t = in_element_frame(d, e.site, Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]), force_on(m, d, i, e.tip_geom));
+    if (over(t, half)) out.push_back(t);
+  }
+  return out;
+}
+
+double tip_lowest_z(const mjModel* m, const mjData* d, const Element& e) {
+  const int g = e.tip_geom;
+  const int mesh = m->geom_dataid[g];
+  if (m->geom_type[g] != mjGEOM_MESH || mesh < 0) return d->geom_xpos[3 * g + 2] - m->geom_rbound[g];
+  double low = 1e9;
+  const float* v = m->mesh_vert + 3 * m->mesh_vertadr[mesh];
+  const mjtNum* R = d->geom_xmat + 9 * g;
+  for (int i = 0; i < m->mesh_vertnum[mesh]; ++i) {
+    const double z = d->geom_xpos[3 * g + 2] + R[6] * v[3 * i] + R[7] * v[3 * i + 1] + R[8] * v[3 * i + 2];
+    low = std::min(low, z);
+  }
+  return low;
+}
+
+TactileSensors::TactileSensors(const mjModel* m, const MicronavParams& p, std::uint64_t sensor_seed,
+                               CommonCalibration calibration)
+    : model_(m), params_(p), calibration_(calibration), elements_(find_elements(m, p, sensor_seed)),
+      elements_of_geom_(m->ngeom) {
+  for (std::size_t k = 0; k < elements_.size(); ++k) elements_of_geom_[elements_[k].tip_geom].push_back(static_cast<int>(k));
+}
+
+int TactileSensors::find(const std::string& name) const {
+  for (std::size_t k = 0; k < elements_.size(); ++k)
+    if (elements_[k].name == name) return static_cast<int>(k);
+  return -1;
+}
+
+std::vector<int> TactileSensors::array(const std::string& array_name) const {
+  std::vector<int> out;
+  for (std::size_t k = 0; k < elements_.size(); ++k)
+    if (elements_[k].array == array_name) out.push_back(static_cast<int>(k));
+  return out;
+}
+
+std::vector<std::vector<TipContact>> TactileSensors::contacts(const mjData* d) const {
+  std::vector<std::vector<TipContact>> out(elements_.size());
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if (c.exclude) continue;
+    for (int geom : {c.geom1, c.geom2}) {
+      const auto& carried = elements_of_geom_[geom];
+      if (carried.empty()) continue;
+      const Eigen::Vector3d pos(c.pos[0], c.pos[1], c.pos[2]);
+      const Eigen::Vector3d force = force_on(model_, d, i, geom);
+      // A pad's contact goes to the first element it lies over.
+      for (int k : carried) {
+        const auto t = in_element_frame(d, elements_[k].site, pos, force);
+        if (carried.size() == 1 || over(t, params_.half_width)) {
+          out[k].push_back(t);
+          break;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<ElementReading> TactileSensors::read(const mjData* d, Rng* noise) const {
+  const auto per_element = contacts(d);
+  std::vector<ElementReading> out;
+  out.reserve(elements_.size());
+  for (std::size_t k = 0; k < elements_.size(); ++k)
+    out.push_back(read_element(params_, elements_[k].part, calibration_, per_element[k], noise));
+  return out;
+}
+
+double array_force(const std::vector<ElementReading>& readings, const std::vector<int>& array) {
+  double f = 0;
+  for (int k : array) f += readings[k].element_force();
+  return f;
+}
+
+}  // namespace oac::tactile

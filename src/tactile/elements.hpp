@@ -1,0 +1,70 @@
+#pragma once
+// The tactile elements a model carries, found by name, and their readings
+// from the contact list. An element is a site `tac_<array>_<k>` (the element
+// frame of micronav.hpp: origin at the sensing plane's centre, x toward N,
+// y toward W, z out of the finger) and its rubber tip: a geom of its own,
+// `tac_<array>_<k>_tip`, or the module's pad `tac_<array>_pad`, which several
+// elements share, each reading the contacts over its own square.
+#include <mujoco/mujoco.h>
+
+#include <string>
+#include <vector>
+
+#include "tactile/micronav.hpp"
+
+namespace oac::tactile {
+
+struct Element {
+  std::string name;                 // "tac_<array>_<k>"
+  std::string array;                // "<array>", e.g. "fpos_inner" or "probe"
+  int site = -1;
+  int tip_geom = -1;                // its own tip, or the pad it shares
+  ElementCalibration part;          // this element's own gains
+};
+
+// Every element of the model, in site order; part-to-part spreads are drawn
+// from `sensor_seed` and the element's name, so adding an element elsewhere
+// does not change another's.
+std::vector<Element> find_elements(const mjModel* m, const MicronavParams& p, std::uint64_t sensor_seed);
+
+// The contacts on one element's tip now, in its frame (mj_contactForce); on
+// a shared pad only those over the element's square (half width `half`).
+std::vector<TipContact> tip_contacts(const mjModel* m, const mjData* d, const Element& e, double half = 0.005);
+
+// The lowest world z of an element's tip now (its mesh's vertices): where
+// the tool stands, for placing the apparatus, not a reading.
+double tip_lowest_z(const mjModel* m, const mjData* d, const Element& e);
+
+// All elements' readings at once (one pass over the contact list).
+class TactileSensors {
+ public:
+  TactileSensors(const mjModel* m, const MicronavParams& p, std::uint64_t sensor_seed,
+                 CommonCalibration calibration);
+  TactileSensors(const mjModel* m, const MicronavParams& p, std::uint64_t sensor_seed)
+      : TactileSensors(m, p, sensor_seed, nominal_calibration(p)) {}
+
+  const std::vector<Element>& elements() const { return elements_; }
+  const MicronavParams& params() const { return params_; }
+  const CommonCalibration& calibration() const { return calibration_; }
+  // Index of an element by name, -1 if absent.
+  int find(const std::string& name) const;
+  // Indices of an array's elements.
+  std::vector<int> array(const std::string& array_name) const;
+
+  // Contacts per element now (element order).
+  std::vector<std::vector<TipContact>> contacts(const mjData* d) const;
+  // Readings of every element now; `noise` may be null.
+  std::vector<ElementReading> read(const mjData* d, Rng* noise) const;
+
+ private:
+  const mjModel* model_;
+  MicronavParams params_;
+  CommonCalibration calibration_;
+  std::vector<Element> elements_;
+  std::vector<std::vector<int>> elements_of_geom_;  // geom id -> the elements it carries
+};
+
+// The sum of an array's element forces f_m (N).
+double array_force(const std::vector<ElementReading>& readings, const std::vector<int>& array);
+
+}  // namespace oac::tactile

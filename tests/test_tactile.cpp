@@ -1,0 +1,237 @@
+// The MicroNav sensor model ([D] §II) and the tactile elements in MuJoCo.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/workcell.hpp"
+#include "sim/world.hpp"
+#include "tactile/elements.hpp"
+#include "tactile/micronav.hpp"
+
+namespace oac::tactile {
+namespace {
+
+TipContact press(double force, double x = 0, double y = 0, double tx = 0, double ty = 0, double z = 0.002) {
+  return {Eigen::Vector3d(x, y, z), Eigen::Vector3d(tx, ty, -force)};
+}
+
+ElementReading read(const MicronavParams& p, const std::vector<TipContact>& c, Rng* noise = nullptr) {
+  return read_element(p, {{p.gain, p.gain, p.gain, p.gain}}, nominal_calibration(p), c, noise);
+}
+
+TEST(Micronav, NothingReadsBelowTheBreakForce) {
+  MicronavParams p;
+  Rng noise(1, "test");
+  for (double f : {0.0, 0.05, 0.1, 0.15, 0.19}) {
+    const auto r = read(p, {press(f)}, &noise);
+    for (double g : r.conductance) EXPECT_EQ(g, 0.0) << f;
+    EXPECT_EQ(r.element_force(), 0.0) << f;
+  }
+  EXPECT_GT(read(p, {press(0.3)}, &noise).element_force(), 0.0);
+}
+
+TEST(Micronav, LinearBelowFourNewtonAndBendsAbove) {
+  MicronavParams p;
+  Rng noise(2, "test");
+  std::vector<double> f, g;
+  for (double x = 0.3; x <= 4.0; x += 0.1) {
+    f.push_back(x);
+    g.push_back(read(p, {press(x)}, &noise).conductance[N]);
+  }
+  const LineFit fit = fit_line(f, g);
+  // The stated residual: the noise and one ADC step, nothing systematic.
+  const double lsb = p.adc_full_scale / 1023.0;
+  EXPECT_LT(fit.residual, 1.5 * std::hypot(p.noise_std, lsb / std::sqrt(12.0)));
+  EXPECT_GT(fit.slope, 0.0);
+  // The break force is where the line crosses zero.
+  EXPECT_NEAR(-fit.offset / fit.slope, p.break_force, 0.03);
+  // Above 4 N the conductance falls below the line's extension.
+  const double at8 = read(p, {press(8.0)}).conductance[N];
+  EXPECT_LT(at8, 0.9 * (fit.slope * 8.0 + fit.offset));
+  // Calibrated, a centred load reads its force on every sub-sensor.
+  const auto r = read(p, {press(2.0)});
+  for (double q : r.force) EXPECT_NEAR(q, 2.0, 0.02);
+}
+
+TEST(Micronav, PureNormalForceGivesNoContactVector) {
+  MicronavParams p;
+  Rng noise(3, "test");
+  for (double f : {0.5, 1.0, 2.0, 3.5}) {
+    const auto v = read(p, {press(f)}, &noise).contact_vector();
+    EXPECT_LT(v.norm(), 0.05) << f;
+  }
+}
+
+TEST(Micronav, LoadTowardNorthGivesPositiveFirstComponent) {
+  MicronavParams p;
+  // Off-centre toward N, and a tangential force toward N at the tip's height
+  // (what a tilt toward N gives), each turn P_1 positive and leave P_2 alone.
+  const auto off = read(p, {press(2.0, 0.002)}).contact_vector();
+  EXPECT_GT(off.x(), 0.2);
+  EXPECT_NEAR(off.y(), 0.0, 0.02);
+  const auto shear = read(p, {press(2.0, 0, 0, 0.5)}).contact_vector();
+  EXPECT_GT(shear.x(), 0.05);
+  // The footnote of [D] §II: the tangential force acts through the tip's
+  // torque, so with a rigid-free tip (no moment passed on) it reads nothing.
+  MicronavParams soft = p;
+  soft.moment_coupling = 0;
+  EXPECT_NEAR(read(soft, {press(2.0, 0, 0, 0.5)}).contact_vector().x(), 0.0, 1e-9);
+  // West is P_2 > 0, and the vector grows monotonically with the offset.
+  EXPECT_GT(read(p, {press(2.0, 0, 0.002)}).contact_vector().y(), 0.2);
+  double last = -1;
+  for (double x = 0; x <= 0.005; x += 0.0005) {
+    const double v = read(p, {press(2.0, x)}).contact_vector().x();
+    EXPECT_GT(v, last);
+    last = v;
+  }
+}
+
+TEST(Micronav, PartToPartSpreadIsSeededAndWithinTolerance) {
+  MicronavParams p;
+  double lo = 1e9, hi = 0;
+  for (std::uint64_t s = 0; s < 200; ++s) {
+    const auto a = draw_element(p, s), b = draw_element(p, s);
+    EXPECT_EQ(a.gain, b.gain);
+    for (double g : a.gain) {
+      lo = std::min(lo, g / p.gain);
+      hi = std::max(hi, g / p.gain);
+    }
+  }
+  EXPECT_LT(lo, 0.85);
+  EXPECT_GT(hi, 1.15);
+  EXPECT_GT(lo, 0.70);
+  EXPECT_LT(hi, 1.30);
+  EXPECT_NE(draw_element(p, 1).gain, draw_element(p, 2).gain);
+}
+
+// One element on the probe pressed down onto the hard floor through the mount.
+struct ProbeWorld {
+  sim::Workcell cell;
+  mjData* d;
+  int mocap;
+  ProbeWorld() : cell(make()), d(mj_makeData(cell.model.get())) {
+    mj_forward(cell.model.get(), d);
+    mocap = cell.model->body_mocapid[mj_name2id(cell.model.get(), mjOBJ_BODY, "mount_target")];
+  }
+  ~ProbeWorld() { mj_deleteData(d); }
+  static sim::Workcell make() {
+    sim::WorkcellSpec spec;
+    spec.robot = "tactile_probe";
+    spec.scene.floor = "hard";
+    spec.scene.storage_box = false;
+    return sim::make_workcell(spec, 1);
+  }
+};
+
+TEST(TactileElements, ProbeReadsTheFloorsPushAndNothingInTheAir) {
+  ProbeWorld w;
+  const mjModel* m = w.cell.model.get();
+  TactileSensors sensors(m, MicronavParams{}, 7);
+  ASSERT_EQ(sensors.elements().size(), 1u);
+  EXPECT_EQ(sensors.elements()[0].array, "probe");
+  // In the air.
+  for (int i = 0; i < 200; ++i) mj_step(m, w.d);
+  EXPECT_EQ(sensors.read(w.d, nullptr)[0].element_force(), 0.0);
+  // Bring the apex 2 mm above the floor, then lower the mount until it is
+  // 0.3 mm into the floor.
+  const int site = sensors.elements()[0].site;
+  const double apex_above_site = 0.0020;
+  const double floor_z = sim::CellLayout::floor_z;
+  w.d->mocap_pos[3 * w.mocap + 2] -= w.d->site_xpos[3 * site + 2] - apex_above_site - floor_z - 0.002;
+  for (int i = 0; i < 500; ++i) mj_step(m, w.d);
+  EXPECT_EQ(sensors.read(w.d, nullptr)[0].element_force(), 0.0);
+  // Lower the mount until the floor pushes with 2 N (the scale of [D] §II),
+  // then hold.
+  auto normal_force = [&] {
+    double f = 0;
+    const auto per_element = sensors.contacts(w.d);
+    for (const auto& c : per_element[0]) f -= c.force.z();
+    return f;
+  };
+  double depth_at_2n = 0;
+  for (int i = 0; i < 20000 && normal_force() < 2.0; ++i) {
+    w.d->mocap_pos[3 * w.mocap + 2] -= 0.000002;
+    mj_step(m, w.d);
+    depth_at_2n = floor_z - (w.d->site_xpos[3 * site + 2] - apex_above_site);
+  }
+  for (int i = 0; i < 300; ++i) mj_step(m, w.d);
+  // The contact is stiff (docs/tactile.md): 2 N within a millimetre.
+  EXPECT_LT(depth_at_2n, 0.001);
+  const auto contacts = sensors.contacts(w.d)[0];
+  ASSERT_FALSE(contacts.empty());
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  for (const auto& c : contacts) total += c.force;
+  // The floor pushes the tip in, along the element's -z, near its centre.
+  EXPECT_LT(total.z(), -0.3);
+  EXPECT_LT(std::hypot(total.x(), total.y()), 0.1 * -total.z());
+  const auto r = sensors.read(w.d, nullptr)[0];
+  EXPECT_NEAR(r.element_force(), -total.z(), 0.25 * -total.z());
+  EXPECT_LT(r.contact_vector().norm(), 0.1);
+}
+
+}  // namespace
+}  // namespace oac::tactile
+
+namespace oac::tactile {
+namespace {
+
+// The PG70 with the five-sided fingers on the mount, closed with a constant
+// drive force on a box standing between the fingers (free, so that it takes
+// the same force from both: on a fixed box the split is indeterminate).
+struct SqueezedBox {
+  sim::Workcell cell;
+  sim::DataPtr data;
+  explicit SqueezedBox(double drive_force) : cell(make()), data(sim::make_data(cell.model.get())) {
+    const mjModel* m = cell.model.get();
+    mjData* d = data.get();
+    const int mocap = m->body_mocapid[mj_name2id(m, mjOBJ_BODY, "mount_target")];
+    const int q = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "mount_free")];
+    const double z = sim::CellLayout::floor_z + 0.05 + 0.135;
+    d->mocap_pos[3 * mocap] = d->qpos[q] = 0.45;
+    d->mocap_pos[3 * mocap + 1] = d->qpos[q + 1] = 0;
+    d->mocap_pos[3 * mocap + 2] = d->qpos[q + 2] = z;
+    d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "pg70_finger_pos")]] = 0.034;
+    d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "pg70_finger_neg")]] = 0.034;
+    mj_forward(m, d);
+    d->ctrl[mj_name2id(m, mjOBJ_ACTUATOR, "pg70_drive")] = -drive_force;
+    sim::step(m, d, 1500);
+  }
+  static sim::Workcell make() {
+    sim::WorkcellSpec spec;
+    spec.robot = "cartesian_pg70_tactile";
+    spec.scene.floor = "hard";
+    spec.scene.storage_box = false;
+    auto box = sim::make_instance(*sim::find_object_type("box"), "target");
+    box.size = {{"length", 0.04}, {"width", 0.05}, {"height", 0.08}};
+    box.pose.pos = {0.45, 0, sim::CellLayout::floor_z};
+    spec.scene.objects.push_back(box);
+    return sim::make_workcell(spec, 1);
+  }
+};
+
+TEST(TactileElements, FiveSidedFingersCarryFiveArraysOfFourAndReadTheGrip) {
+  SqueezedBox g(8.0);
+  const mjModel* m = g.cell.model.get();
+  TactileSensors sensors(m, MicronavParams{}, 3);
+  ASSERT_EQ(sensors.elements().size(), 40u);
+  for (const char* array : {"fpos_inner", "fpos_outer", "fpos_flank_yp", "fpos_flank_yn", "fpos_tip", "fneg_inner",
+                            "fneg_outer", "fneg_flank_yp", "fneg_flank_yn", "fneg_tip"})
+    EXPECT_EQ(sensors.array(array).size(), 4u) << array;
+  const auto r = sensors.read(g.data.get(), nullptr);
+  // Only the inner arrays touch the box.
+  for (std::size_t k = 0; k < r.size(); ++k)
+    if (sensors.elements()[k].array.find("inner") == std::string::npos) EXPECT_EQ(r[k].element_force(), 0.0) << sensors.elements()[k].name;
+  // Each finger presses with half the drive force (the coupling shares it);
+  // the arrays read that within the part-to-part spread.
+  for (const char* array : {"fpos_inner", "fneg_inner"}) {
+    double actual = 0;
+    const auto contacts = sensors.contacts(g.data.get());
+    for (int k : sensors.array(array))
+      for (const auto& c : contacts[k]) actual -= c.force.z();
+    EXPECT_NEAR(actual, 4.0, 0.6) << array;
+    EXPECT_NEAR(array_force(r, sensors.array(array)), actual, 0.3 * actual) << array;
+  }
+}
+
+}  // namespace
+}  // namespace oac::tactile

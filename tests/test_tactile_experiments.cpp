@@ -1,0 +1,113 @@
+// The tactile experiments of [D] end to end through the CLI, on small
+// variants of the shipped scenarios: each asserts the property the paper
+// measured, which a wrong sensor model or a wrong procedure would break.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "cli_run.hpp"
+
+namespace oac {
+namespace {
+
+std::filesystem::path shipped(const std::string& name) {
+  return std::filesystem::path(OACBENCH_TEST_DATA).parent_path().parent_path() / "scenarios" / "tactile" / name;
+}
+
+// A copy of a shipped scenario with extra params (appended to its params block).
+std::filesystem::path variant(const std::filesystem::path& dir, const std::string& name, const std::string& params) {
+  std::ifstream in(shipped(name));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Drop the shipped expectations and quick blocks: the test asserts its own.
+  for (const std::string key : {"\nexpect:", "\nquick_params:"}) {
+    const auto at = text.find(key);
+    if (at == std::string::npos) continue;
+    auto end = text.find("\n", at + 1);
+    while (end != std::string::npos && end + 1 < text.size() && text[end + 1] == ' ') end = text.find("\n", end + 1);
+    text.erase(at, end == std::string::npos ? std::string::npos : end - at);
+  }
+  if (text.find("\nparams:\n") != std::string::npos)
+    text.replace(text.find("\nparams:\n"), 9, "\nparams:\n" + params);
+  else
+    text += "\nparams:\n" + params;
+  std::filesystem::create_directories(dir);
+  const auto file = dir / name;
+  std::ofstream(file) << text;
+  return file;
+}
+
+nlohmann::json only_trial(const std::filesystem::path& out) {
+  const auto r = test::records(out / "trials.jsonl", true);
+  EXPECT_EQ(r.size(), 1u);
+  return r.empty() ? nlohmann::json{} : r[0];
+}
+
+TEST(TactileExperiments, CalibrationFindsTheBreakForceAndALineThatBendsAbove4N) {
+  const auto dir = test::fresh_dir("tactile", "calibration");
+  ASSERT_EQ(test::run_cli({"run", variant(dir, "calibration.yaml", "  max_force_n: 6.0\n").string(), "--out",
+                           (dir / "out").string(), "--trials", "1"}), 0);
+  const auto t = only_trial(dir / "out");
+  ASSERT_EQ(t["status"], "ok");
+  const auto& m = t["metrics"];
+  EXPECT_NEAR(m["break_force_n"].get<double>(), 0.2, 0.05);
+  EXPECT_NEAR(m["line_zero_force_n"].get<double>(), 0.2, 0.05);
+  EXPECT_LT(m["residual"].get<double>(), 3.0);          // µS: noise and ADC, nothing systematic
+  EXPECT_LT(m["bend_at_max_force"].get<double>(), 0.97);  // above 4 N it falls under the line
+  EXPECT_NEAR(m["w_slope_ratio"].get<double>(), 1.0, 0.1);
+}
+
+TEST(TactileExperiments, SurfaceNormalsFollowTiltAndRollAndTurnAmbiguousNear04Rad) {
+  const auto dir = test::fresh_dir("tactile", "normals");
+  ASSERT_EQ(test::run_cli({"run", variant(dir, "surface_normals.yaml", "  repeats: 2\n").string(), "--out",
+                           (dir / "out").string(), "--trials", "1"}), 0);
+  const auto t = only_trial(dir / "out");
+  const auto& m = t["metrics"];
+  EXPECT_GE(m["tilt_unambiguous_rad"].get<double>(), 0.29);
+  EXPECT_LE(m["tilt_unambiguous_rad"].get<double>(), 0.50);
+  EXPECT_LT(m["tilt_error_deg"].get<double>(), 3.0);
+  const auto& fig5 = t["details"]["fig5"];
+  ASSERT_EQ(fig5.size(), 4u);
+  // Roll 0 tilts toward N: P_1 rises with the tilt up to 3 pi/32, P_2 stays near 0.
+  const auto& north = fig5[0];
+  for (int a = 0; a < 3; ++a) EXPECT_LT(north["p1_mean"][a].get<double>(), north["p1_mean"][a + 1].get<double>());
+  EXPECT_LT(std::abs(north["p2_mean"][3].get<double>()), 0.1);
+  // Roll pi/2 tilts toward W: P_2 rises instead.
+  const auto& west = fig5[3];
+  EXPECT_GT(west["p2_mean"][3].get<double>(), 0.5);
+  EXPECT_LT(std::abs(west["p1_mean"][3].get<double>()), 0.1);
+}
+
+TEST(TactileExperiments, WeightShowsInSMinusNAfterTheLift) {
+  const auto dir = test::fresh_dir("tactile", "weight");
+  ASSERT_EQ(test::run_cli({"run", variant(dir, "weight.yaml", "  fill_steps: 3\n  repeats_full: 0\n").string(), "--out",
+                           (dir / "out").string(), "--trials", "1"}), 0);
+  const auto t = only_trial(dir / "out");
+  EXPECT_EQ(t["metrics"]["dropped"].get<double>(), 0.0);
+  const auto& fig9 = t["details"]["fig9"];
+  ASSERT_EQ(fig9.size(), 4u);
+  // Heavier cups pull the tips down harder: d = s - n grows with the weight.
+  EXPECT_LT(fig9[0]["d_n"].get<double>(), fig9[3]["d_n"].get<double>());
+  EXPECT_GT(t["metrics"]["slope"].get<double>(), 0.03);
+}
+
+TEST(TactileExperiments, ElasticCupIsStifferAtTheBottom) {
+  const auto dir = test::fresh_dir("tactile", "elasticity");
+  ASSERT_EQ(test::run_cli({"run", variant(dir, "elasticity.yaml", "  heights: 2\n  repeats_top: 2\n  repeats_bottom: 2\n").string(),
+                           "--out", (dir / "out").string(), "--trials", "1"}), 0);
+  const auto t = only_trial(dir / "out");
+  const auto& m = t["metrics"];
+  EXPECT_EQ(m["missed"].get<double>(), 0.0);
+  // Fewer millimetres to 5 N at the bottom than at the top (Fig. 11).
+  EXPECT_LT(m["distance_bottom_mm"].get<double>() * 1.3, m["distance_top_mm"].get<double>());
+  EXPECT_LT(m["hooke_residual_fraction"].get<double>(), 0.15);
+}
+
+TEST(TactileExperiments, ProbeExperimentsRefuseTheArmRobot) {
+  const auto dir = test::fresh_dir("tactile", "robot");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "bad.yaml") << "experiment: surface_normals\nrobot: rx60_pg70\ntrials: 1\n";
+  EXPECT_EQ(test::run_cli({"validate", (dir / "bad.yaml").string()}), 2);
+}
+
+}  // namespace
+}  // namespace oac
