@@ -40,3 +40,11 @@ add_test(NAME baseline_check_quick
          COMMAND oacbench check ${CMAKE_BINARY_DIR}/suite-quick --against ${CMAKE_SOURCE_DIR}/tests/baselines/quick.json)
 set_tests_properties(baseline_check_quick PROPERTIES FIXTURES_REQUIRED quick_suite_results
                                                      ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
+
+# The pandas example of docs/results-db.md on the quick suite's database:
+# trials loaded, a metric plotted over git revisions (Debian's python3, which
+# has python3-pandas and python3-matplotlib).
+add_test(NAME results_pandas_example
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/results_pandas.py ${CMAKE_BINARY_DIR}/suite-quick/results.sqlite
+                 --scenario calibration --metric slope --out ${CMAKE_BINARY_DIR}/results_pandas_example.png)
+set_tests_properties(results_pandas_example PROPERTIES FIXTURES_REQUIRED quick_suite_results)

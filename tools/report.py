@@ -687,6 +687,193 @@ def all_trials_html(run: Run) -> str:
             + "</details>")
 
 
+
+# ----------------------------------------------------------------------------
+# Figures beside the source: for experiments that record a paper figure's data
+# in their trial details, the first ok trial drawn like the paper's figure.
+
+
+def first_ok_details(run: Run) -> dict | None:
+    for record in run.trials.records:
+        if trial_status(record) == "ok" and isinstance(record.get("details"), dict):
+            return record["details"]
+    return None
+
+
+def _fig_tactile_calibration(pyplot, d: dict):
+    series = d.get("fig3")
+    if not isinstance(series, dict):
+        return []
+    figure, axes = pyplot.subplots(figsize=(5.2, 3.8), dpi=100)
+    force = series.get("force_n", [])
+    for key, colour, label in (("n", "red", "N"), ("s", "blue", "S"), ("e", "green", "E"), ("w", "purple", "W")):
+        values = series.get(f"conductance_{key}_us", [])
+        if values:
+            axes.plot(force, values, color=colour, linewidth=1.0, label=label)
+    axes.axvline(4.0, color="grey", linestyle=":", linewidth=1)
+    axes.set_xlabel("force on the plate (N)")
+    axes.set_ylabel("conductance (µS)")
+    axes.set_title("[D] Fig. 3: conductance over force", fontsize=10)
+    axes.legend(fontsize=8)
+    return [("fig3", figure)]
+
+
+def _fig_surface_normals(pyplot, d: dict):
+    curves = d.get("fig5")
+    if not isinstance(curves, list) or not curves:
+        return []
+    figure, grid = pyplot.subplots(1, len(curves), figsize=(3.0 * len(curves), 3.2), dpi=100, sharey=True)
+    grid = grid if hasattr(grid, "__len__") else [grid]
+    for axes, curve in zip(grid, curves):
+        tilt = curve.get("tilt_rad", [])
+        axes.plot(tilt, curve.get("p1_mean", []), "o-", color="red", markersize=3, label="P1 (N-S)")
+        axes.plot(tilt, curve.get("p2_mean", []), "o-", color="blue", markersize=3, label="P2 (W-E)")
+        axes.set_title(f"roll {curve.get('roll_rad', 0):.2f} rad", fontsize=9)
+        axes.set_xlabel("tilt (rad)")
+    grid[0].set_ylabel("P")
+    grid[0].legend(fontsize=7)
+    figure.suptitle("[D] Fig. 5: contact vector over tilt", fontsize=10)
+    return [("fig5", figure)]
+
+
+def _fig_haptic_weight(pyplot, d: dict):
+    points = d.get("fig9")
+    if not isinstance(points, list) or not points:
+        return []
+    figure, axes = pyplot.subplots(figsize=(4.8, 3.6), dpi=100)
+    held = [(p["weight_n"], p["d_n"]) for p in points if p.get("held")]
+    dropped = [(p["weight_n"], p["d_n"]) for p in points if not p.get("held")]
+    if held:
+        axes.scatter(*zip(*held), color="#1f77b4", s=18, label="lift")
+        if len(held) >= 2:
+            xs, ys = zip(*held)
+            mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+            sxx = sum((x - mx) ** 2 for x in xs)
+            slope = sum((x - mx) * (y - my) for x, y in held) / sxx if sxx else 0.0
+            axes.plot([min(xs), max(xs)], [my + slope * (min(xs) - mx), my + slope * (max(xs) - mx)],
+                      "k:", label=f"least squares ({slope:.3f})")
+    if dropped:
+        axes.scatter(*zip(*dropped), color="#d62728", marker="x", label="slipped")
+    repeats = d.get("repeats_d_n") or []
+    if repeats and points:
+        axes.scatter([points[-1]["weight_n"]] * len(repeats), repeats, color="grey", s=8, alpha=0.6,
+                     label="repeats at the full weight")
+    axes.set_xlabel("weight (N)")
+    axes.set_ylabel("d = s - n (N)")
+    axes.set_title("[D] Fig. 9: d over weight", fontsize=10)
+    axes.legend(fontsize=7)
+    return [("fig9", figure)]
+
+
+def _fig_elasticity(pyplot, d: dict):
+    out = []
+    squeezes = d.get("fig10")
+    if isinstance(squeezes, list) and squeezes:
+        figure, axes = pyplot.subplots(figsize=(4.8, 3.6), dpi=100)
+        for squeeze in squeezes:
+            axes.plot(squeeze.get("decrement_mm", []), squeeze.get("force_n", []), linewidth=1.2,
+                      label=f"{1000 * squeeze.get('height_m', 0):.0f} mm")
+        axes.set_xlabel("finger distance decrement (mm)")
+        axes.set_ylabel("force (N)")
+        axes.set_title("[D] Fig. 10: force over decrement, per height", fontsize=10)
+        axes.legend(fontsize=7, title="TCP height", title_fontsize=7)
+        out.append(("fig10", figure))
+    clusters = d.get("fig11")
+    if isinstance(clusters, dict):
+        figure, axes = pyplot.subplots(figsize=(4.2, 3.2), dpi=100)
+        for key, colour, label in (("top_mm", "red", "top"), ("bottom_mm", "blue", "bottom")):
+            values = clusters.get(key) or []
+            axes.scatter(range(len(values)), values, color=colour, s=14, label=label)
+        axes.set_xlabel("repeat")
+        axes.set_ylabel("decrement to 5 N (mm)")
+        axes.set_title("[D] Fig. 11: repeatability", fontsize=10)
+        axes.legend(fontsize=7)
+        out.append(("fig11", figure))
+    return out
+
+
+def _fig_poking(pyplot, d: dict):
+    out = []
+    response = d.get("response")
+    if isinstance(response, list) and response:
+        figure, grid = pyplot.subplots(1, 3, figsize=(10.5, 3.0), dpi=100)
+        s = [r["s"] for r in response]
+        for k, (axes, name) in enumerate(zip(grid, ("dx (m)", "dy (m)", "dθ (rad)"))):
+            axes.plot(s, [r["actual"][k] for r in response], ".", color="black", markersize=4, label="actual")
+            axes.plot(s, [r["learned"][k] for r in response], "-", color="#d62728", label="learned")
+            axes.set_xlabel("contact point s (m)")
+            axes.set_ylabel(name)
+        grid[0].legend(fontsize=7)
+        figure.suptitle("[E] Fig. 2: actual and learned response", fontsize=10)
+        out.append(("fig2", figure))
+    paths = d.get("paths")
+    if isinstance(paths, dict) and paths.get("desired"):
+        figure, axes = pyplot.subplots(figsize=(5.2, 4.0), dpi=100)
+        desired = paths["desired"]
+        axes.plot([p[0] for p in desired], [p[1] for p in desired], "k--", linewidth=1, label="desired")
+        for key, colour in (("feedback", "#1f77b4"), ("open_loop", "#d62728")):
+            run = paths.get(key)
+            if not isinstance(run, dict):
+                continue
+            obj, finger = run.get("object") or [], run.get("finger") or []
+            axes.plot([p[0] for p in obj], [p[1] for p in obj], "-", color=colour, label=f"object, {key}")
+            axes.plot([p[0] for p in finger], [p[1] for p in finger], ".", color=colour, markersize=2, alpha=0.4,
+                      label=f"pusher, {key}")
+        axes.set_aspect("equal", adjustable="datalim")
+        axes.set_xlabel("x (m)")
+        axes.set_ylabel("y (m)")
+        axes.set_title("[E] Fig. 3: desired, actual and pusher paths", fontsize=10)
+        axes.legend(fontsize=6)
+        out.append(("fig3", figure))
+    return out
+
+
+SOURCE_FIGURES = {
+    "tactile_calibration": _fig_tactile_calibration,
+    "surface_normals": _fig_surface_normals,
+    "haptic_weight": _fig_haptic_weight,
+    "elasticity": _fig_elasticity,
+    "poking": _fig_poking,
+}
+
+
+def make_source_figures(pyplot, runs: list[Run], plot_folder: Path) -> tuple[dict, list[str]]:
+    """(run index, "figure:NAME") -> file, for the experiments in SOURCE_FIGURES."""
+    figures, failures = {}, []
+    for index, run in enumerate(runs):
+        draw = SOURCE_FIGURES.get(str(run.summary.get("experiment", "")))
+        details = first_ok_details(run) if draw else None
+        if details is None:
+            continue
+        try:
+            drawn = draw(pyplot, details)
+        except (KeyError, TypeError, ValueError, IndexError) as error:
+            failures.append(f"{run.name}: source figure: {error}")
+            continue
+        for name, figure in drawn:
+            plot_folder.mkdir(parents=True, exist_ok=True)
+            out_file = plot_folder / f"{slug(run.anchor or run.name)}-{name}.png"
+            try:
+                figure.tight_layout()
+                figure.savefig(out_file)
+                figures[(index, "figure:" + name)] = out_file
+            finally:
+                pyplot.close(figure)
+    return figures, failures
+
+
+def source_figures_html(index: int, plots: dict, page_folder: Path, embed: bool) -> str:
+    figures = []
+    for (i, key), path in sorted(plots.items(), key=lambda item: str(item[0][1])):
+        if i != index or not str(key).startswith("figure:"):
+            continue
+        src = data_url(path) if embed else relative_url(path, page_folder)
+        figures.append(f'<img class="plot" src="{esc(src)}" alt="{esc(key)}">')
+    if not figures:
+        return ""
+    return ("<h3>Beside the source (first ok trial)</h3>" + '<div class="plots">' + "\n".join(figures) + "</div>")
+
+
 def run_section_html(run: Run, index: int, plots: dict, page_folder: Path, embed: bool,
                      plot_note: str | None, max_images: int) -> str:
     verdict = run_verdict(run)
@@ -701,6 +888,7 @@ def run_section_html(run: Run, index: int, plots: dict, page_folder: Path, embed
         "<h3>Metrics</h3>", metrics_html(run),
         "<h3>Expectations</h3>", expectations_html(run),
         "<h3>Per-trial values</h3>", plots_html(run, index, plots, page_folder, embed, plot_note),
+        source_figures_html(index, plots, page_folder, embed),
         problem_trials_html(run),
         images_html(run, page_folder, embed, max_images),
         all_trials_html(run),
@@ -966,6 +1154,9 @@ def main(argv: list[str]) -> int:
             print(f"report: warning: {plot_note}", file=sys.stderr)
         else:
             plots, plot_failures = make_plots(pyplot, runs, root / PLOT_FOLDER)
+            figures, figure_failures = make_source_figures(pyplot, runs, root / PLOT_FOLDER)
+            plots.update(figures)
+            plot_failures += figure_failures
             for failure in plot_failures:
                 print(f"report: warning: plot failed: {failure}", file=sys.stderr)
 

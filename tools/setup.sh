@@ -15,7 +15,7 @@ PACKAGES=(
   libfcl-dev libompl-dev libnlopt-cxx-dev libqhull-dev libassimp-dev libsqlite3-dev
   libcgal-dev libcgal-demo assimp-testmodels
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-matplotlib
+  python3 python3-matplotlib python3-pandas
   slurm-wlm munge
 )
 
