@@ -46,5 +46,5 @@ set_tests_properties(baseline_check_quick PROPERTIES FIXTURES_REQUIRED quick_sui
 # has python3-pandas and python3-matplotlib).
 add_test(NAME results_pandas_example
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/results_pandas.py ${CMAKE_BINARY_DIR}/suite-quick/results.sqlite
-                 --scenario calibration --metric slope --out ${CMAKE_BINARY_DIR}/results_pandas_example.png)
+                 --scenario tactile-calibration --metric slope --out ${CMAKE_BINARY_DIR}/results_pandas_example.png)
 set_tests_properties(results_pandas_example PROPERTIES FIXTURES_REQUIRED quick_suite_results)
