@@ -220,7 +220,9 @@ TEST(TactileElements, FiveSidedFingersCarryFiveArraysOfFourAndReadTheGrip) {
   const auto r = sensors.read(g.data.get(), nullptr);
   // Only the inner arrays touch the box.
   for (std::size_t k = 0; k < r.size(); ++k)
-    if (sensors.elements()[k].array.find("inner") == std::string::npos) EXPECT_EQ(r[k].element_force(), 0.0) << sensors.elements()[k].name;
+    if (sensors.elements()[k].array.find("inner") == std::string::npos) {
+      EXPECT_EQ(r[k].element_force(), 0.0) << sensors.elements()[k].name;
+    }
   // Each finger presses with half the drive force (the coupling shares it);
   // the arrays read that within the part-to-part spread.
   for (const char* array : {"fpos_inner", "fneg_inner"}) {

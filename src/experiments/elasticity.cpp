@@ -17,7 +17,6 @@ namespace {
 
 using harness::ParamKind;
 
-constexpr double kTcpOnTool = 0.135;        // the TCP on the PG70's axis (mjcf/grippers/pg70.xml)
 constexpr double kHousingAboveTcp = 0.042;  // the housing's lower face above the TCP
 
 struct Squeeze {
@@ -69,8 +68,7 @@ harness::TrialResult run_elasticity(harness::TrialContext& ctx) {
     const Eigen::Vector3d c(ctx.data->xpos[3 * cup_body], ctx.data->xpos[3 * cup_body + 1], sim::CellLayout::floor_z);
     const Eigen::Vector3d tcp = c + Eigen::Vector3d(jitter.normal(0, pos_jitter), jitter.normal(0, pos_jitter),
                                                     height + jitter.normal(0, pos_jitter));
-    rig.set_jaw(robot::PG70::max_jaw);
-    rig.place(tcp + Eigen::Vector3d(0, 0, kTcpOnTool), tilted_tool(0, 0));
+    rig.place_open_gripper(tcp);
     rig.hold(0.1);
     rig.gripper().command(0);
     double contact_distance = -1;
@@ -97,9 +95,7 @@ harness::TrialResult run_elasticity(harness::TrialContext& ctx) {
     for (std::size_t i = 0; i < s.force_n.size(); ++i)
       if (s.force_n[i] >= p.num("fit_from_fraction") * threshold) x.push_back(s.decrement_mm[i]), y.push_back(s.force_n[i]);
     s.hooke = tactile::fit_line(x, y);
-    rig.gripper().command(robot::PG70::max_jaw);
-    for (double t = 0; t < 3.0 && rig.jaw() < robot::PG70::max_jaw - 0.0005; t += m->opt.timestep) rig.step();
-    rig.hold(0.2);
+    rig.open_gripper();
     return s;
   };
 

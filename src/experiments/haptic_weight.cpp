@@ -18,7 +18,6 @@ namespace {
 using harness::ParamKind;
 using tactile::Quadrant;
 
-constexpr double kTcpOnTool = 0.135;  // the TCP on the PG70's axis (mjcf/grippers/pg70.xml)
 
 struct Lift {
   double weight_n = 0;              // the true weight lifted (scoring)
@@ -50,8 +49,12 @@ harness::TrialResult run_haptic_weight(harness::TrialContext& ctx) {
   // The cup is the scene's first object that is not a disc; the discs fill it.
   int cup = -1;
   std::vector<int> discs;
-  for (std::size_t i = 0; i < ctx.workcell.objects.size(); ++i)
-    (ctx.workcell.objects[i].type == "weight_disc" ? discs.push_back(static_cast<int>(i)) : void(cup < 0 ? cup = static_cast<int>(i) : 0));
+  for (std::size_t i = 0; i < ctx.workcell.objects.size(); ++i) {
+    if (ctx.workcell.objects[i].type == "weight_disc")
+      discs.push_back(static_cast<int>(i));
+    else if (cup < 0)
+      cup = static_cast<int>(i);
+  }
   if (cup < 0) throw std::runtime_error("haptic_weight needs a cup in the scene");
   const auto& cup_inst = ctx.workcell.objects[cup];
   const int cup_body = ctx.workcell.object_body[cup];
@@ -70,8 +73,7 @@ harness::TrialResult run_haptic_weight(harness::TrialContext& ctx) {
     const Eigen::Vector3d c(ctx.data->xpos[3 * cup_body], ctx.data->xpos[3 * cup_body + 1], sim::CellLayout::floor_z);
     const Eigen::Vector3d tcp = c + Eigen::Vector3d(jitter.normal(0, pos_jitter), jitter.normal(0, pos_jitter),
                                                     grasp_height + jitter.normal(0, pos_jitter));
-    rig.set_jaw(robot::PG70::max_jaw);
-    rig.place(tcp + Eigen::Vector3d(0, 0, kTcpOnTool), tilted_tool(0, 0));
+    rig.place_open_gripper(tcp);
     rig.hold(0.1);
     // Close slowly until each inner array reads the grip force ([D]: 0.5 N).
     rig.gripper().command(0);
@@ -100,9 +102,7 @@ harness::TrialResult run_haptic_weight(harness::TrialContext& ctx) {
     // Put it back down and let go.
     rig.move_by({0, 0, -lift}, p.num("lift_speed_mm_s") / 1000.0);
     rig.gripper().force_limit = limit;
-    rig.gripper().command(robot::PG70::max_jaw);
-    for (double t = 0; t < 3.0 && rig.jaw() < robot::PG70::max_jaw - 0.0005; t += m->opt.timestep) rig.step();
-    rig.hold(0.2);
+    rig.open_gripper();
     rig.move_by({0, 0, 0.06}, 0.05);
     return out;
   };

@@ -13,6 +13,9 @@ namespace {
 // The mount's home orientation: tool axis (z) down, as in the MJCF.
 const Eigen::Quaterniond kHome(0, 1, 0, 0);
 
+// The PG70's TCP site on the tool axis beyond the mount (grippers/pg70.xml).
+constexpr double kPg70TcpOnTool = 0.135;
+
 }  // namespace
 
 MountRig::MountRig(harness::TrialContext& ctx) : ctx_(ctx) {
@@ -85,16 +88,6 @@ bool MountRig::move_by(const Eigen::Vector3d& delta, double speed, const std::fu
   return false;
 }
 
-void MountRig::turn_about(const Eigen::Vector3d& pivot, const Eigen::Quaterniond& rotation) {
-  const Eigen::Vector3d p = pivot + rotation * (position() - pivot);
-  const Eigen::Quaterniond q = (rotation * orientation()).normalized();
-  for (int k = 0; k < 3; ++k) ctx_.data->mocap_pos[3 * mocap_ + k] = p[k];
-  ctx_.data->mocap_quat[4 * mocap_ + 0] = q.w();
-  ctx_.data->mocap_quat[4 * mocap_ + 1] = q.x();
-  ctx_.data->mocap_quat[4 * mocap_ + 2] = q.y();
-  ctx_.data->mocap_quat[4 * mocap_ + 3] = q.z();
-}
-
 void MountRig::set_jaw(double jaw) {
   mjData* d = ctx_.data;
   d->qpos[ids_.finger_pos_qpos] = d->qpos[ids_.finger_neg_qpos] = jaw;
@@ -106,10 +99,21 @@ void MountRig::set_jaw(double jaw) {
 double MountRig::jaw() const { return ctx_.data->qpos[ids_.finger_pos_qpos]; }
 
 double MountRig::finger_distance() const {
-  if (!has_gripper()) return 0;
-  // The plain PG70's fingers meet at zero jaw travel; the tactile fingers keep
-  // that (their inner tips stand where the plain finger's face is).
-  return ctx_.data->qpos[ids_.finger_pos_qpos] + ctx_.data->qpos[ids_.finger_neg_qpos];
+  // The tactile fingers' inner tips stand where the plain finger's face is,
+  // so the PG70's finger distance holds for both.
+  return has_gripper() ? robot::finger_distance(ctx_.data, ids_) : 0.0;
+}
+
+void MountRig::place_open_gripper(const Eigen::Vector3d& tcp) {
+  set_jaw(robot::PG70::max_jaw);
+  place(tcp + Eigen::Vector3d(0, 0, kPg70TcpOnTool), tilted_tool(0, 0));
+}
+
+void MountRig::open_gripper() {
+  gripper_.command(robot::PG70::max_jaw);
+  const double dt = ctx_.model()->opt.timestep;
+  for (double t = 0; t < 3.0 && jaw() < robot::PG70::max_jaw - 0.0005; t += dt) step();
+  hold(0.2);
 }
 
 Eigen::Quaterniond tilted_tool(double tilt, double roll) {

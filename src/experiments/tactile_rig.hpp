@@ -29,14 +29,15 @@ class MountRig {
   // Moves the commanded position by `delta` at `speed` (m/s) and stops early
   // when `stop` says so (checked every step); returns whether it stopped early.
   bool move_by(const Eigen::Vector3d& delta, double speed, const std::function<bool()>& stop = {});
-  // Turns the commanded orientation by `rotation` (world frame) about the
-  // point `pivot` (world) in one step.
-  void turn_about(const Eigen::Vector3d& pivot, const Eigen::Quaterniond& rotation);
-
   bool has_gripper() const { return ids_.gripper_actuator >= 0; }
   // Sets both jaws (m per finger) at once, at rest, and the drive to hold them.
   void set_jaw(double jaw);
   double jaw() const;
+  // Puts the open gripper, tool axis down, with its TCP (the site `tcp`) at
+  // `tcp`, at rest.
+  void place_open_gripper(const Eigen::Vector3d& tcp);
+  // Opens the gripper fully and waits until it is open.
+  void open_gripper();
   robot::GripperDrive& gripper() { return gripper_; }
   // Opening between the finger faces (m).
   double finger_distance() const;

@@ -29,13 +29,6 @@ Eigen::Vector3d force_on(const mjModel* m, const mjData* d, int contact, int geo
   return c.geom2 == geom ? w : Eigen::Vector3d(-w);
 }
 
-// Whether a contact (element frame) lies over the element's square; the
-// tolerance keeps a contact on the pad's outer edge with its element.
-bool over(const TipContact& c, double half) {
-  const double edge = half + 5e-4;
-  return std::abs(c.position.x()) <= edge && std::abs(c.position.y()) <= edge;
-}
-
 TipContact in_element_frame(const mjData* d, int site, const Eigen::Vector3d& pos, const Eigen::Vector3d& force) {
   const Eigen::Matrix3d r = site_rotation(d, site);
   const Eigen::Vector3d origin(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
@@ -55,23 +48,20 @@ std::vector<Element> find_elements(const mjModel* m, const MicronavParams& p, st
     e.array = e.name.substr(4, last == std::string::npos || last < 4 ? std::string::npos : last - 4);
     e.site = s;
     e.tip_geom = mj_name2id(m, mjOBJ_GEOM, (e.name + "_tip").c_str());
-    if (e.tip_geom < 0) e.tip_geom = mj_name2id(m, mjOBJ_GEOM, ("tac_" + e.array + "_pad").c_str());
-    if (e.tip_geom < 0)
-      throw std::runtime_error("tactile element " + e.name + " has neither a geom " + e.name + "_tip nor tac_" + e.array + "_pad");
+    if (e.tip_geom < 0) throw std::runtime_error("tactile element " + e.name + " has no geom " + e.name + "_tip");
     e.part = draw_element(p, stream_seed(sensor_seed, label_hash(name)));
     out.push_back(std::move(e));
   }
   return out;
 }
 
-std::vector<TipContact> tip_contacts(const mjModel* m, const mjData* d, const Element& e, double half) {
+std::vector<TipContact> tip_contacts(const mjModel* m, const mjData* d, const Element& e) {
   std::vector<TipContact> out;
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
     if (c.geom1 != e.tip_geom && c.geom2 != e.tip_geom) continue;
     if (c.exclude) continue;  // in the margin but not active: no force
-    const auto t = in_element_frame(d, e.site, Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]), force_on(m, d, i, e.tip_geom));
-    if (over(t, half)) out.push_back(t);
+    out.push_back(in_element_frame(d, e.site, Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]), force_on(m, d, i, e.tip_geom)));
   }
   return out;
 }
@@ -93,8 +83,8 @@ double tip_lowest_z(const mjModel* m, const mjData* d, const Element& e) {
 TactileSensors::TactileSensors(const mjModel* m, const MicronavParams& p, std::uint64_t sensor_seed,
                                CommonCalibration calibration)
     : model_(m), params_(p), calibration_(calibration), elements_(find_elements(m, p, sensor_seed)),
-      elements_of_geom_(m->ngeom) {
-  for (std::size_t k = 0; k < elements_.size(); ++k) elements_of_geom_[elements_[k].tip_geom].push_back(static_cast<int>(k));
+      element_of_geom_(m->ngeom, -1) {
+  for (std::size_t k = 0; k < elements_.size(); ++k) element_of_geom_[elements_[k].tip_geom] = static_cast<int>(k);
 }
 
 int TactileSensors::find(const std::string& name) const {
@@ -116,18 +106,10 @@ std::vector<std::vector<TipContact>> TactileSensors::contacts(const mjData* d) c
     const mjContact& c = d->contact[i];
     if (c.exclude) continue;
     for (int geom : {c.geom1, c.geom2}) {
-      const auto& carried = elements_of_geom_[geom];
-      if (carried.empty()) continue;
-      const Eigen::Vector3d pos(c.pos[0], c.pos[1], c.pos[2]);
-      const Eigen::Vector3d force = force_on(model_, d, i, geom);
-      // A pad's contact goes to the first element it lies over.
-      for (int k : carried) {
-        const auto t = in_element_frame(d, elements_[k].site, pos, force);
-        if (carried.size() == 1 || over(t, params_.half_width)) {
-          out[k].push_back(t);
-          break;
-        }
-      }
+      const int k = element_of_geom_[geom];
+      if (k < 0) continue;
+      out[k].push_back(in_element_frame(d, elements_[k].site, Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]),
+                                        force_on(model_, d, i, geom)));
     }
   }
   return out;

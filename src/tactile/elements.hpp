@@ -2,9 +2,7 @@
 // The tactile elements a model carries, found by name, and their readings
 // from the contact list. An element is a site `tac_<array>_<k>` (the element
 // frame of micronav.hpp: origin at the sensing plane's centre, x toward N,
-// y toward W, z out of the finger) and its rubber tip: a geom of its own,
-// `tac_<array>_<k>_tip`, or the module's pad `tac_<array>_pad`, which several
-// elements share, each reading the contacts over its own square.
+// y toward W, z out of the finger) and its rubber tip geom `tac_<array>_<k>_tip`.
 #include <mujoco/mujoco.h>
 
 #include <string>
@@ -18,7 +16,7 @@ struct Element {
   std::string name;                 // "tac_<array>_<k>"
   std::string array;                // "<array>", e.g. "fpos_inner" or "probe"
   int site = -1;
-  int tip_geom = -1;                // its own tip, or the pad it shares
+  int tip_geom = -1;
   ElementCalibration part;          // this element's own gains
 };
 
@@ -27,9 +25,8 @@ struct Element {
 // does not change another's.
 std::vector<Element> find_elements(const mjModel* m, const MicronavParams& p, std::uint64_t sensor_seed);
 
-// The contacts on one element's tip now, in its frame (mj_contactForce); on
-// a shared pad only those over the element's square (half width `half`).
-std::vector<TipContact> tip_contacts(const mjModel* m, const mjData* d, const Element& e, double half = 0.005);
+// The contacts on one element's tip now, in its frame (mj_contactForce).
+std::vector<TipContact> tip_contacts(const mjModel* m, const mjData* d, const Element& e);
 
 // The lowest world z of an element's tip now (its mesh's vertices): where
 // the tool stands, for placing the apparatus, not a reading.
@@ -61,7 +58,7 @@ class TactileSensors {
   MicronavParams params_;
   CommonCalibration calibration_;
   std::vector<Element> elements_;
-  std::vector<std::vector<int>> elements_of_geom_;  // geom id -> the elements it carries
+  std::vector<int> element_of_geom_;  // geom id -> element index or -1
 };
 
 // The sum of an array's element forces f_m (N).
