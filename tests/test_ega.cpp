@@ -392,6 +392,8 @@ TEST(AarnoEga, ParametersOfEachType) {
   for (const auto& e : aarno_egas(a, b, kCamera)) {
     const GraspHypothesis g = to_hypothesis(e);
     expect_rotation(g.tcp);
+    // [A] §5: only EGA4 is judged by its side tactile sensors (R_fc).
+    EXPECT_EQ(g.side_contact_expected, e.type == 4);
     const Eigen::Vector3d z = g.tcp.linear().col(2), x = g.tcp.linear().col(0);
     const Eigen::Vector3d p(e.x, e.y, e.z);
     switch (e.type) {

@@ -96,3 +96,61 @@ TEST(Grasping, HeavyBlockIsNeverASuccess) {
   }
   fs::remove_all(dir);
 }
+
+namespace {
+
+json only_attempt(const fs::path& scenario, const std::string& dir_name, const std::string& robot = "") {
+  const auto dir = fresh_dir(dir_name);
+  fs::path file = scenario;
+  if (!robot.empty()) {  // the same scenario on another robot bundle, without its expectations
+    std::ifstream in(scenario);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto at = text.find("robot: rx60_pg70_tactile");
+    EXPECT_NE(at, std::string::npos);
+    text.replace(at, std::string("robot: rx60_pg70_tactile").size(), "robot: " + robot);
+    text = text.substr(0, text.find("\nexpect:") + 1);
+    file = dir.parent_path() / (dir_name + ".yaml");
+    std::ofstream(file) << text;
+  }
+  EXPECT_EQ(run_cli({"run", file.string(), "--out", dir.string(), "--trials", "1"}), 0);
+  const auto r = records(dir / "trials.jsonl").at(0);
+  fs::remove_all(dir);
+  return r;
+}
+
+}  // namespace
+
+// [A] §5: the EGA4-type grasp fails when, positioned and opened, its fingers'
+// side tactile sensors feel nothing (R_fc).
+TEST(Grasping, OpeningInsideAMugTouchesTheSideArrays) {
+  const auto r = only_attempt(kScenarios / "scripted_grasp" / "opening_inside_mug_tactile.yaml", "rfc_mug");
+  const auto& att = r["details"]["attempt"];
+  EXPECT_EQ(att["side_contact"], true);
+  EXPECT_GT(att["side_force_n"].get<double>(), 1.0);
+  EXPECT_EQ(att["early_failure"], "none");
+  EXPECT_EQ(att["outcome"], "success");
+  // Held against the inner wall: neither closed nor fully open.
+  EXPECT_GT(att["finger_after_grasp_m"].get<double>(), 0.005);
+  EXPECT_LT(att["finger_after_grasp_m"].get<double>(), 0.060);
+}
+
+TEST(Grasping, OpeningInFreeAirIsTheSideContactFailure) {
+  const auto r = only_attempt(kScenarios / "scripted_grasp" / "opening_in_air_tactile.yaml", "rfc_air");
+  const auto& att = r["details"]["attempt"];
+  EXPECT_EQ(att["side_contact"], false);
+  EXPECT_EQ(att["side_force_n"].get<double>(), 0.0);
+  EXPECT_EQ(att["early_failure"], "R_fc");
+  EXPECT_EQ(att["outcome"], "unsuccessful");
+  EXPECT_EQ(r["metrics"]["early_failure_R_fc"].get<double>(), 1.0);
+}
+
+TEST(Grasping, WithoutSideArraysOnlyTheFingerDistanceTells) {
+  // The plain fingers cannot measure R_fc: the same free-air opening is R_fh,
+  // and inside the mug the record claims no side contact either way.
+  const auto air = only_attempt(kScenarios / "scripted_grasp" / "opening_in_air_tactile.yaml", "rfc_air_plain", "rx60_pg70");
+  EXPECT_FALSE(air["details"]["attempt"].contains("side_contact"));
+  EXPECT_EQ(air["details"]["attempt"]["early_failure"], "R_fh");
+  const auto mug = only_attempt(kScenarios / "scripted_grasp" / "opening_inside_mug_tactile.yaml", "rfc_mug_plain", "rx60_pg70");
+  EXPECT_FALSE(mug["details"]["attempt"].contains("side_contact"));
+  EXPECT_EQ(mug["details"]["attempt"]["early_failure"], "none");
+}

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "robot/planner.hpp"
+#include "tactile/elements.hpp"
 
 namespace oac::experiments {
 
@@ -46,6 +47,22 @@ void settle_fingers(RobotSession& robot, double max_seconds) {
   }
 }
 
+// [A] §5 R_fc: reads the side arrays once; nothing when the fingers have none.
+void read_side_contact(RobotSession& robot, Rng& sensor_noise, AttemptResult& r) {
+  const mjModel* m = robot.context().model();
+  const tactile::TactileSensors sensors(m, tactile::MicronavParams{}, robot.context().seed);
+  std::vector<int> side;
+  for (const auto& name : kSideTactileArrays) {
+    const auto a = sensors.array(name);
+    side.insert(side.end(), a.begin(), a.end());
+  }
+  if (side.empty()) return;
+  const auto readings = sensors.read(robot.context().data, &sensor_noise);
+  r.side_force = tactile::array_force(readings, side);
+  // Below the break force an element reads nothing at all, so any reading is a contact.
+  r.side_contact = std::any_of(side.begin(), side.end(), [&](int i) { return readings[i].element_force() > 0; });
+}
+
 }  // namespace
 
 const char* to_string(GraspPlanStatus s) {
@@ -71,6 +88,10 @@ nlohmann::json AttemptResult::to_json() const {
           {"sim_seconds", sim_seconds}};
   // The reflex's hypotheses are EGAs: name the type where other tools look for it.
   if (label.rfind("EGA", 0) == 0) j["ega"] = label;
+  if (side_contact) {
+    j["side_contact"] = *side_contact;
+    j["side_force_n"] = side_force;
+  }
   return j;
 }
 
@@ -220,8 +241,12 @@ AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const gr
   r.finger_after_grasp = robot::finger_distance(d, robot.ids());
   const bool empty_now = closing ? r.finger_after_grasp <= s.empty_margin
                                  : r.finger_after_grasp >= robot::PG70::max_opening - s.empty_margin;
+  if (g.side_contact_expected) read_side_contact(robot, sensor_noise, r);
   r.early_failure = "none";
-  if (closing && empty_now) r.early_failure = "R_fl";
+  // [A] §5 names R_fc, not R_fh, as the failure of the grasp that expects side
+  // contact; without side arrays only the finger distance can tell.
+  if (r.side_contact && !*r.side_contact) r.early_failure = "R_fc";
+  else if (closing && empty_now) r.early_failure = "R_fl";
   else if (!closing && empty_now) r.early_failure = "R_fh";
   else if (closing && g.pinch && r.finger_after_grasp > s.pinch_delta_min) r.early_failure = "R_ft";
 

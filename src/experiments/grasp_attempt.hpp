@@ -62,6 +62,11 @@ struct AttemptResult {
   double finger_home = -1;         // m
   double detector_max_force = 0;   // N: max |F_d| while the detector was armed
   double detector_max_torque = 0;  // N m
+  // [A] §5 R_fc, measured only for grasps that expect it on a robot with side
+  // tactile arrays: whether an element there read a force after opening, and
+  // the arrays' summed force f_m (N).
+  std::optional<bool> side_contact;
+  double side_force = 0;
   std::vector<std::string> lifted_truth;  // objects that truly left the floor (scoring only)
   double sim_seconds = 0;
   double planning_seconds = 0;
@@ -72,6 +77,13 @@ struct AttemptResult {
   std::vector<std::pair<std::string, double>> phase_sim_seconds;
   nlohmann::json to_json() const;
 };
+
+// The tactile arrays on the fingers' sides ([A] §5: "a tactile sensor is
+// required on the side of the fingers"): the five-sided finger's outer face,
+// which an opening grasp presses against the object, and its flanks, whose
+// outer edges meet a round wall first (a 30 mm wide finger in a mug).
+inline const std::vector<std::string> kSideTactileArrays = {"fpos_outer",    "fneg_outer",    "fpos_flank_yp",
+                                                            "fpos_flank_yn", "fneg_flank_yp", "fneg_flank_yn"};
 
 // Executes a planned grasp; the robot must be at home.
 AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const grasp::GraspHypothesis& g,

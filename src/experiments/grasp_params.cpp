@@ -68,7 +68,8 @@ ExplorationSettings exploration_settings(const harness::Params& p) {
 std::vector<std::string> exploration_metric_names() {
   return {"attempts", "successful", "unstable", "collisions", "unsuccessful", "unreachable", "in_collision", "no_path",
           "cycles", "hypotheses_generated", "hypotheses_processed", "accepted", "detector_force_margin_n",
-          "detector_torque_margin_nm", "objects_in_storage_truth", "objects_lifted_truth"};
+          "detector_torque_margin_nm", "objects_in_storage_truth", "objects_lifted_truth", "early_failure_R_fe",
+          "early_failure_R_fl", "early_failure_R_ft", "early_failure_R_fh", "early_failure_R_fc"};
 }
 
 robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, const harness::Params& p) {
@@ -93,6 +94,11 @@ harness::TrialResult exploration_trial_result(harness::TrialContext& ctx, const 
   r.metrics = result.metrics();
   r.metrics["objects_in_storage_truth"] = objects_in_storage(ctx.workcell, ctx.data);
   r.metrics["objects_lifted_truth"] = static_cast<double>(lifted_objects(ctx.workcell, heights_before, ctx.data).size());
+  // [A] §5's reinforcements per class, over the executed attempts.
+  for (const char* reinforcement : {"R_fe", "R_fl", "R_ft", "R_fh", "R_fc"})
+    r.metrics[std::string("early_failure_") + reinforcement] = static_cast<double>(
+        std::count_if(result.attempts.begin(), result.attempts.end(),
+                      [&](const AttemptResult& a) { return a.early_failure == reinforcement; }));
   r.details = result.to_json();
   r.events = robot.events();
   r.images = cycle_images;

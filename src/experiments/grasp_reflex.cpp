@@ -101,6 +101,7 @@ harness::TrialResult run_grasp_reflex(harness::TrialContext& ctx) {
   grasp::SelectionParams selection;
   selection.method = grasp::selection_method_from_string(p.str("selection"));
   const grasp::RegionOfInterest roi = ega.popovic.roi;
+  const std::string only_ega = p.str("only_ega");
 
   FirstLook first;
   std::vector<grasp::GraspHypothesis> cycle_hypotheses;
@@ -129,8 +130,8 @@ harness::TrialResult run_grasp_reflex(harness::TrialContext& ctx) {
 
     cycle_hypotheses.clear();
     for (const auto& h : generation.hypotheses) {
-      cycle_hypotheses.push_back(h.grasp);
       ++generated_by_type[h.grasp.label];
+      if (only_ega == "all" || h.grasp.label == only_ega) cycle_hypotheses.push_back(h.grasp);
     }
     // The exploration cycle takes hypotheses by decreasing score; encode the
     // chosen ranking (verticality, or the diversity-aware one) in the score.
@@ -233,6 +234,10 @@ harness::Experiment grasp_reflex_experiment() {
                       "aarno2007: primitives a large group needs to be kept ([A] §8 \"sufficiently large\", no number; "
                       "ours: our contours break at facet and shadow edges, 5 keeps an object's rim pieces)",
                       1.0, 1000.0, {}});
+  e.params.push_back({"only_ega", ParamKind::String, std::string("all"),
+                      "try only this EGA type's hypotheses (all are still generated and counted), to study one type "
+                      "as [A] Figs. 8-9 do",
+                      std::nullopt, std::nullopt, {"all", "EGA1", "EGA2", "EGA3", "EGA4", "EGA5"}});
   e.metrics = exploration_metric_names();
   for (const char* m : {"primitives_2d", "primitives_3d", "contours", "similar_contour_pairs", "hypotheses_first_cycle",
                         "hypotheses_no_grouping", "wall_perception_ms", "wall_hypotheses_ms", "successful_ega1", "successful_ega2",

@@ -50,6 +50,7 @@ harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx) {
   g.type = p.str("grasp_type") == "opening" ? grasp::GraspType::opening : grasp::GraspType::closing;
   g.initial_opening = p.num("opening");
   g.label = "scripted";
+  g.side_contact_expected = p.flag("side_contact_expected");
 
   const robot::CollisionWorld cell = cell_collision_world(ctx, p);
   const auto knowledge = scene_knowledge_from(p.str("scene_knowledge"));
@@ -74,6 +75,11 @@ harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx) {
     r.metrics[metric_of.at(a.outcome)] = 1;
     r.metrics["detector_max_force_n"] = a.detector_max_force;
     r.metrics["finger_home_mm"] = a.finger_home * 1000.0;
+    if (a.side_contact) {
+      r.metrics["side_contact"] = *a.side_contact ? 1.0 : 0.0;
+      r.metrics["side_force_n"] = a.side_force;
+    }
+    r.metrics["early_failure_R_fc"] = a.early_failure == "R_fc" ? 1.0 : 0.0;
     r.metrics["object_lifted_truth"] =
         std::find(a.lifted_truth.begin(), a.lifted_truth.end(), p.str("object")) != a.lifted_truth.end() ? 1.0 : 0.0;
   }
@@ -101,8 +107,13 @@ harness::Experiment scripted_grasp_experiment() {
   e.params.push_back({"yaw_deg", ParamKind::Number, 0.0, "yaw relative to the object's yaw", -360.0, 360.0, {}});
   e.params.push_back({"grasp_type", ParamKind::String, std::string("closing"), "closing or opening", std::nullopt, std::nullopt, {"closing", "opening"}});
   e.params.push_back({"opening", ParamKind::Number, 0.068, "m: finger distance before the grasp", 0.0, 0.068, {}});
+  e.params.push_back({"side_contact_expected", ParamKind::Bool, false,
+                      "the fingers' sides should touch after opening, as [A]'s EGA4: on a robot with side tactile "
+                      "arrays (rx60_pg70_tactile) no reading there is the early failure R_fc",
+                      std::nullopt, std::nullopt, {}});
   e.metrics = {"successful", "unstable", "collisions", "unsuccessful", "unreachable", "in_collision", "no_path",
-               "detector_max_force_n", "finger_home_mm", "object_lifted_truth", "final_tcp_height_m"};
+               "detector_max_force_n", "finger_home_mm", "object_lifted_truth", "final_tcp_height_m",
+               "side_contact", "side_force_n", "early_failure_R_fc"};
   e.run_trial = run_scripted_grasp;
   return e;
 }

@@ -175,6 +175,7 @@ GraspHypothesis to_hypothesis(const AarnoEga& e, double tcp_depth_offset) {
   g.tcp.translation() = Eigen::Vector3d(e.x, e.y, e.z) + tcp_depth_offset * r.col(2);
   g.type = (e.type == 2 || e.type == 4) ? GraspType::opening : GraspType::closing;
   g.pinch = e.type == 1 || e.type == 3;
+  g.side_contact_expected = e.type == 4;
   g.initial_opening = e.delta;
   g.label = ega_label(e.type);
   g.score = verticality(g);

@@ -165,7 +165,8 @@ Eigen::Matrix3d aarno_rotation(const AarnoEga& e);
 AarnoEga aarno_parameters(int type, const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation, double delta);
 
 // The GraspHypothesis of an AarnoEga: TCP at the gripper centre moved by
-// tcp_depth_offset along Z; type and pinch as above; label "EGA<type>".
+// tcp_depth_offset along Z; type and pinch as above; side contact expected
+// for EGA4 ([A] §5 R_fc); label "EGA<type>".
 GraspHypothesis to_hypothesis(const AarnoEga& e, double tcp_depth_offset = 0.0);
 
 // --- Grouping: [A] §8 --------------------------------------------------------

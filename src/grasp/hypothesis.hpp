@@ -21,6 +21,9 @@ struct GraspHypothesis {
   double initial_opening = 0.068;   // m, finger distance before the grasp
   std::string label;                // "random", "EGA1", ...
   bool pinch = false;               // a narrow pinch is expected ([A]: EGA1, EGA3), for R_ft
+  // The fingers' sides should touch the object once the gripper is positioned
+  // and opened ([A] §5, EGA4): with side tactile arrays, no contact there is R_fc.
+  bool side_contact_expected = false;
   double score = 0;                 // ranking score, higher first
 };
 
