@@ -828,12 +828,39 @@ def _fig_poking(pyplot, d: dict):
     return out
 
 
+def _fig_discovery(pyplot, d: dict):
+    out = []
+    requests = d.get("teacher_requests_per_episode")
+    if isinstance(requests, list) and requests:
+        figure, axes = pyplot.subplots(figsize=(5.2, 3.0), dpi=100)
+        axes.bar(range(len(requests)), requests, color="#1f77b4")
+        axes.set_xlabel("episode (arrangement)")
+        axes.set_ylabel("teacher requests")
+        axes.set_title("[G] §5.1: asking the teacher, per episode", fontsize=10)
+        out.append(("teacher", figure))
+    for oac in d.get("oacs") or []:
+        if not str(oac.get("name", "")).startswith("PFR") or not oac.get("p_history"):
+            continue
+        figure, axes = pyplot.subplots(figsize=(5.2, 3.0), dpi=100)
+        p, phi = oac["p_history"], oac.get("phi_s_history") or []
+        axes.plot(range(1, len(p) + 1), p, "o-", color="black", markersize=3, label="P = |O' - <O'>|")
+        axes.plot(range(1, len(phi) + 1), phi, "--", color="#d62728", label="Φ_S")
+        axes.set_yscale("symlog", linthresh=0.1)
+        axes.set_xlabel(f"performance of {oac['name']}")
+        axes.legend(fontsize=7)
+        axes.set_title("[G] Fig. 5B analogue: PFR's inner model", fontsize=10)
+        out.append(("fig5b", figure))
+        break
+    return out
+
+
 SOURCE_FIGURES = {
     "tactile_calibration": _fig_tactile_calibration,
     "surface_normals": _fig_surface_normals,
     "haptic_weight": _fig_haptic_weight,
     "elasticity": _fig_elasticity,
     "poking": _fig_poking,
+    "discovery_by_doing": _fig_discovery,
 }
 
 

@@ -17,6 +17,7 @@ harness::Experiment surface_normals_experiment();
 harness::Experiment haptic_weight_experiment();
 harness::Experiment elasticity_experiment();
 harness::Experiment poking_experiment();
+harness::Experiment discovery_by_doing_experiment();
 
 // The registry of built-in experiments.
 const harness::Registry& builtin_registry();

@@ -18,6 +18,7 @@ const harness::Registry& builtin_registry() {
     r.add(haptic_weight_experiment());
     r.add(elasticity_experiment());
     r.add(poking_experiment());
+    r.add(discovery_by_doing_experiment());
     return r;
   }();
   return registry;
