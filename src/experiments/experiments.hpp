@@ -16,6 +16,8 @@ harness::Experiment tactile_calibration_experiment();
 harness::Experiment surface_normals_experiment();
 harness::Experiment haptic_weight_experiment();
 harness::Experiment elasticity_experiment();
+harness::Experiment surface_exploration_experiment();
+harness::Experiment ft_haptics_experiment();
 harness::Experiment poking_experiment();
 harness::Experiment discovery_by_doing_experiment();
 

@@ -17,6 +17,8 @@ const harness::Registry& builtin_registry() {
     r.add(surface_normals_experiment());
     r.add(haptic_weight_experiment());
     r.add(elasticity_experiment());
+    r.add(surface_exploration_experiment());
+    r.add(ft_haptics_experiment());
     r.add(poking_experiment());
     r.add(discovery_by_doing_experiment());
     return r;
