@@ -854,6 +854,29 @@ def _fig_discovery(pyplot, d: dict):
     return out
 
 
+def _fig_embodiment(pyplot, d: dict):
+    frames = d.get("frames")
+    if not isinstance(frames, list) or not frames:
+        return []
+    figure, axes = pyplot.subplots(figsize=(6.0, 3.2), dpi=100)
+    t = [f["time"] for f in frames]
+    axes.plot(t, [f["tool_integrated_fraction"] for f in frames], "o-", color="#d62728", markersize=3,
+              label="tool primitives labelled body")
+    axes.plot(t, [f["gripper_body_fraction"] for f in frames], "s-", color="black", markersize=3,
+              label="gripper primitives labelled body")
+    axes.plot(t, [f["false_body_fraction"] for f in frames], "x-", color="#1f77b4", markersize=3,
+              label="world primitives labelled body")
+    for phase_start in [f for i, f in enumerate(frames) if i == 0 or frames[i - 1]["phase"] != f["phase"]]:
+        axes.axvline(phase_start["time"], color="grey", linewidth=0.5)
+        axes.text(phase_start["time"], 1.03, phase_start["phase"], fontsize=6, rotation=0)
+    axes.set_ylim(-0.05, 1.1)
+    axes.set_xlabel("simulated time (s)")
+    axes.set_ylabel("fraction")
+    axes.legend(fontsize=6, loc="center right")
+    axes.set_title("[G] Fig. 4: the body image over time", fontsize=10)
+    return [("integration", figure)]
+
+
 SOURCE_FIGURES = {
     "tactile_calibration": _fig_tactile_calibration,
     "surface_normals": _fig_surface_normals,
@@ -861,6 +884,7 @@ SOURCE_FIGURES = {
     "elasticity": _fig_elasticity,
     "poking": _fig_poking,
     "discovery_by_doing": _fig_discovery,
+    "temporary_embodiment": _fig_embodiment,
 }
 
 

@@ -20,6 +20,7 @@ harness::Experiment surface_exploration_experiment();
 harness::Experiment ft_haptics_experiment();
 harness::Experiment poking_experiment();
 harness::Experiment discovery_by_doing_experiment();
+harness::Experiment temporary_embodiment_experiment();
 
 // The registry of built-in experiments.
 const harness::Registry& builtin_registry();

@@ -21,6 +21,7 @@ const harness::Registry& builtin_registry() {
     r.add(ft_haptics_experiment());
     r.add(poking_experiment());
     r.add(discovery_by_doing_experiment());
+    r.add(temporary_embodiment_experiment());
     return r;
   }();
   return registry;

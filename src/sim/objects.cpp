@@ -531,7 +531,7 @@ std::string elastic_cup_wall(const ObjectInstance& inst, const Sizes& s, double 
 // A bowl (a flattened ellipsoid) and a flat handle, lying on the floor along X.
 std::vector<Part> build_spoon(const Sizes& s) {
   const double total = s("length"), bl = s("bowl_length"), bw = s("bowl_width");
-  const double bowl_h = 0.006, handle_t = 0.003;
+  const double bowl_h = 0.006, handle_t = s("handle_thickness");
   const double handle_l = total - bl + 0.006;  // overlaps the bowl a little
   return {make_part("bowl", Shape::ellipsoid, {bl / 2, bw / 2, bowl_h}, {total / 2 - bl / 2, 0, bowl_h}),
           make_part("handle", Shape::box, {handle_l / 2, 0.006, handle_t / 2},
@@ -887,7 +887,8 @@ std::vector<TypeSpec> type_specs() {
       "spoon", "spoon lying flat: ellipsoid bowl, flat handle", "generic",
       P{param("length", 0.170, 0.100, 0.250, "overall length along X"),
         param("bowl_length", 0.050, 0.030, 0.070, "length of the bowl"),
-        param("bowl_width", 0.036, 0.020, 0.050, "width of the bowl")},
+        param("bowl_width", 0.036, 0.020, 0.050, "width of the bowl"),
+        param("handle_thickness", 0.003, 0.002, 0.012, "thickness of the flat handle (a wooden spoon's is thicker)")},
       0.03, 0.6, {0.70, 0.70, 0.74, 1}, build_spoon));
   specs.push_back(type(
       "weight_disc", "steel disc, a weight to fill a cup with", "[D] section III-C (\"filling the cup with metal items\")",

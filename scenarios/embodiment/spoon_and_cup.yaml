@@ -1,0 +1,29 @@
+# [G] §4.1, Fig. 4 and the deliverable's Fig. 7: the robot learns its body
+# image by moving, takes a spoon, whose primitives join the body image while
+# it moves with it, pushes a newcomer (a box) with the held spoon, gets bored,
+# puts the spoon down and the spoon leaves the body image. An upside-down
+# green cup stands by as world.
+experiment: temporary_embodiment
+description: "[G] Fig. 4: body image from motion; a held spoon joins it, pushes a newcomer and leaves it again."
+cameras:
+  stereo: {lens: 43deg, position: [1.05, -0.30, 0.45], look_at: [0.45, 0.0, -0.22]}
+scene:
+  floor: foam
+  objects:
+    - {type: spoon, name: spoon, size: {handle_thickness: 0.008}, pose: {position: [0.42, 0.10, -0.25], rpy_deg: [0, 0, 20]}}
+    - {type: cup, name: green_cup, color: [0.15, 0.65, 0.2, 1], pose: {position: [0.40, -0.20, -0.18], rpy_deg: [180, 0, 0]}}
+    - {type: box, name: newcomer, pose: {position: [0.84, 0.55, -0.25], rpy_deg: [0, 0, 0]}}
+params:
+  tool: spoon
+  newcomer: newcomer
+trials: 2
+quick_trials: 1
+seed: 7
+save_images: true
+expect:
+  gripper_body_fraction: {min: 0.4, stat: min}
+  false_body_fraction: {max: 0.02, stat: max}
+  tool_held: {min: 1.0, stat: min}
+  tool_integrated_fraction_final: {min: 0.5, stat: min}
+  tool_push_success: {min: 1.0, stat: min}
+  deintegration_time_s: {min: 0.0, stat: min}

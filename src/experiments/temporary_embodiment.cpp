@@ -1,0 +1,632 @@
+// `temporary_embodiment` ([G] §4.1, Fig. 4; deliverable §4.2, Fig. 7): the
+// RX60 learns its body image from the rendered stereo pair while it moves
+// (processes D, B, C), takes a spoon (F), moves it around until the spoon's
+// primitives join the body image step by step (C), pushes a newcomer with the
+// held spoon rather than grasping it (F, E), gets bored, puts the spoon down
+// and the spoon leaves the body image. Every label comes from the 3D
+// primitives and the robot's own joint sensors (embodiment/body_image.hpp);
+// what each primitive truly lies on (mj_ray) only scores. docs/embodiment.md.
+#include <cmath>
+#include <filesystem>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "embodiment/body_image.hpp"
+#include "experiments/exploration.hpp"
+#include "experiments/experiments.hpp"
+#include "experiments/grasp_attempt.hpp"
+#include "experiments/grasp_params.hpp"
+#include "render/stereo_renderer.hpp"
+#include "vision/draw.hpp"
+#include "vision/perceive.hpp"
+
+namespace oac::experiments {
+
+namespace {
+
+using harness::ParamKind;
+using robot::Joints;
+
+constexpr int kNone = -1, kRobot = -2, kFloor = -3;
+
+Eigen::Isometry3d pose_of_body(const mjData* d, int body) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) T.linear()(i, j) = d->xmat[9 * body + 3 * i + j];
+  T.translation() = Eigen::Vector3d(d->xpos + 3 * body);
+  return T;
+}
+
+// Scoring only: what a primitive truly lies on. A ray from the left camera
+// towards it (and four rays 3 mm beside it, since edge primitives sit on an
+// outline) names the geom whose hit lies closest to the primitive's depth.
+int owner_of(const mjModel* m, const mjData* d, const Eigen::Vector3d& camera, const Eigen::Vector3d& p,
+             const std::vector<int>& object_body, int robot_root) {
+  const Eigen::Vector3d axis = (p - camera).normalized();
+  Eigen::Vector3d u = axis.cross(Eigen::Vector3d::UnitZ());
+  if (u.norm() < 1e-6) u = Eigen::Vector3d::UnitX();
+  u.normalize();
+  const Eigen::Vector3d v = axis.cross(u);
+  const double depth = (p - camera).norm();
+  int best_geom = -1;
+  double best = 0.02;
+  for (const Eigen::Vector3d& offset : {Eigen::Vector3d::Zero().eval(), (0.003 * u).eval(), (-0.003 * u).eval(),
+                                        (0.003 * v).eval(), (-0.003 * v).eval()}) {
+    const Eigen::Vector3d dir = (p + offset - camera).normalized();
+    int geom = -1;
+    const double hit = mj_ray(m, d, camera.data(), dir.data(), nullptr, 1, -1, &geom);
+    if (geom < 0 || hit < 0) continue;
+    if (std::abs(hit - depth) < best) best = std::abs(hit - depth), best_geom = geom;
+  }
+  if (best_geom < 0) return kNone;
+  const int body = m->geom_bodyid[best_geom];
+  for (std::size_t k = 0; k < object_body.size(); ++k)
+    for (int b = body; b > 0; b = m->body_parentid[b])
+      if (b == object_body[k]) return static_cast<int>(k);
+  if (m->body_rootid[body] == robot_root && body != 0) return kRobot;
+  return kFloor;
+}
+
+struct FrameRecord {
+  int frame = 0;
+  std::string phase;
+  double time = 0;
+  int primitives = 0, body = 0;
+  int robot = 0, robot_body = 0;      // truth: on the robot near the TCP (gripper and wrist)
+  int tool = 0, tool_body = 0;        // truth: on the held tool (while held)
+  int world = 0, world_body = 0;      // truth: on anything else
+  int drifting = 0, drifting_body = 0;
+  int body_points = 0;
+  bool evidence = false;
+  double tool_height = 0;             // truth: the tool's height above the floor (scoring)
+};
+
+nlohmann::json frame_json(const FrameRecord& f) {
+  auto frac = [](int part, int whole) { return whole > 0 ? static_cast<double>(part) / whole : 0.0; };
+  return {{"frame", f.frame},
+          {"phase", f.phase},
+          {"time", f.time},
+          {"primitives", f.primitives},
+          {"body", f.body},
+          {"body_points", f.body_points},
+          {"evidence", f.evidence},
+          {"gripper_body_fraction", frac(f.robot_body, f.robot)},
+          {"tool_integrated_fraction", frac(f.tool_body, f.tool)},
+          {"false_body_fraction", frac(f.world_body, f.world)},
+          {"drifting_body_fraction", frac(f.drifting_body, f.drifting)},
+          {"tool_primitives", f.tool},
+          {"tool_height_truth", f.tool_height}};
+}
+
+class EmbodimentRun {
+ public:
+  EmbodimentRun(harness::TrialContext& ctx, RobotSession& robot, const embodiment::BodyImageParams& bp)
+      : ctx_(ctx), robot_(robot), body_(bp), motion_rng_(ctx.seed, "motions"), drift_rng_(ctx.seed, "drift") {
+    const mjModel* m = ctx.model();
+    robot_root_ = m->body_rootid[m->site_bodyid[robot.ids().tcp_site]];
+    perception_.mode = vision::PerceptionMode::stereo;
+  }
+
+  int tool = -1;      // object index of the held tool, while held
+  int tool_object = -1;  // the tool's object index (scoring its height)
+  int drifting = -1;  // object index of the box that moves on its own
+  std::vector<FrameRecord> frames;
+  std::vector<std::string> images;
+
+  Eigen::Isometry3d tcp_from_joints() const { return robot::fk_tcp(robot::arm_qpos(ctx_.data, robot_.ids())); }
+
+  // Moves the TCP to a random pose above the table (process D) and perceives.
+  bool wander(const std::string& phase, const robot::TrajectoryLimits& limits = {0.5, 4.0}) {
+    for (int tries = 0; tries < 20; ++tries) {
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      // Holding, the hand stays level and high: a tilted spoon turns in the
+      // fingers and its end finds the floor.
+      const double yaw = motion_rng_.uniform(-1.0, 1.0), tilt = tool >= 0 ? 0.0 : motion_rng_.uniform(-0.3, 0.3);
+      T.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI + tilt, Eigen::Vector3d::UnitX()))
+                       .toRotationMatrix();
+      T.translation() = Eigen::Vector3d(motion_rng_.uniform(0.36, 0.54), motion_rng_.uniform(-0.10, 0.12),
+                                        sim::CellLayout::floor_z + motion_rng_.uniform(tool >= 0 ? 0.17 : 0.13, 0.26));
+      // Holding a tool, no half-turn of the hand (it would swing the tool round).
+      const auto q = robot::choose_closest(tool >= 0 ? robot::ik_tcp(T) : robot::ik_tcp_symmetric(T),
+                                           robot::arm_qpos(ctx_.data, robot_.ids()));
+      if (q && tool >= 0) {
+        const Joints now = robot::arm_qpos(ctx_.data, robot_.ids());
+        double largest = 0;
+        for (int j = 0; j < 6; ++j) largest = std::max(largest, std::abs((*q)[j] - now[j]));
+        if (largest > 1.2) continue;
+      }
+      if (!q) continue;
+      robot_.move({*q}, limits);
+      robot_.hold(0.3);
+      perceive(phase);
+      return true;
+    }
+    return false;
+  }
+
+  void hold_still(const std::string& phase) {
+    robot_.hold(0.3);
+    perceive(phase);
+  }
+
+  // One frame: render, perceive, update the body image, score.
+  void perceive(const std::string& phase) {
+    if (drifting >= 0 && phase == "learn_body") drift();
+    mjData* d = ctx_.data;
+    const mjModel* m = ctx_.model();
+    mj_forward(m, d);
+    auto& renderer = ctx_.renderer();
+    const render::StereoFrame frame = renderer.render(d);
+    const render::StereoCalibration calib = renderer.calibration(d);
+    const vision::SceneRepresentation scene = vision::perceive(frame, calib, perception_);
+    // The table's own texture lies on the table plane, which the robot knows.
+    std::vector<Eigen::Vector3d> points;
+    std::vector<int> index;
+    for (std::size_t i = 0; i < scene.primitives.size(); ++i)
+      if (scene.primitives[i].position.z() > sim::CellLayout::floor_z + 0.008) {
+        points.push_back(scene.primitives[i].position);
+        index.push_back(static_cast<int>(i));
+      }
+    const Eigen::Isometry3d tcp = tcp_from_joints();
+    auto in_view = [&](const Eigen::Vector3d& p) {
+      const cv::Vec3d c = render::to_camera(calib.left, cv::Vec3d(p.x(), p.y(), p.z()));
+      if (c[2] <= 0) return false;
+      const cv::Point2d px = render::project(calib.left, cv::Vec3d(p.x(), p.y(), p.z()));
+      return px.x >= 0 && px.y >= 0 && px.x < calib.image_size.width && px.y < calib.image_size.height;
+    };
+    const auto update = body_.update(points, tcp, in_view);
+
+    FrameRecord f;
+    f.frame = static_cast<int>(frames.size());
+    f.phase = phase;
+    f.time = d->time;
+    f.primitives = static_cast<int>(points.size());
+    f.evidence = update.evidence;
+    f.body_points = body_.body_points();
+    if (tool_object >= 0) f.tool_height = d->xpos[3 * ctx_.workcell.object_body[tool_object] + 2] - sim::CellLayout::floor_z;
+    const Eigen::Vector3d camera(calib.left.t_base_cam[0], calib.left.t_base_cam[1], calib.left.t_base_cam[2]);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const bool body = update.body[i];
+      f.body += body;
+      const int owner = owner_of(m, d, camera, points[i], ctx_.workcell.object_body, robot_root_);
+      if (owner == kNone) continue;
+      if (owner == kRobot) {
+        if ((tcp.inverse() * points[i]).norm() < 0.12) f.robot++, f.robot_body += body;
+      } else if (owner >= 0 && owner == tool) {
+        f.tool++, f.tool_body += body;
+      } else {
+        f.world++, f.world_body += body;
+        if (owner >= 0 && owner == drifting) f.drifting++, f.drifting_body += body;
+      }
+    }
+    frames.push_back(f);
+    last_scene_ = scene;
+    last_body_ = update.body;
+    last_index_ = index;
+    // Process G's memory of the world: what it has seen so far, to tell new
+    // primitives from known ones.
+    last_novel_.clear();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (update.body[i]) continue;
+      bool known = false;
+      for (const auto& w : world_memory_) known = known || (w - points[i]).squaredNorm() < 0.02 * 0.02;
+      if (!known) last_novel_.push_back(points[i]);
+    }
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (!update.body[i]) world_memory_.push_back(points[i]);
+    if (!ctx_.image_dir.empty()) save_picture(frame.left);
+  }
+
+  // [G] Fig. 4 / deliverable Fig. 7: body primitives black-grey, the world's in their colours.
+  void save_picture(const cv::Mat& left) {
+    std::vector<vision::Primitive2D> drawn;
+    for (std::size_t k = 0; k < last_index_.size(); ++k) {
+      const auto& p3 = last_scene_.primitives[last_index_[k]];
+      if (p3.left_index < 0 || p3.left_index >= static_cast<int>(last_scene_.left.size())) continue;
+      vision::Primitive2D p = last_scene_.left[p3.left_index];
+      if (last_body_[k]) {
+        p.colour_left = vision::Colour(0.05f, 0.05f, 0.05f);
+        p.colour_middle = vision::Colour(0.3f, 0.3f, 0.3f);
+        p.colour_right = vision::Colour(0.6f, 0.6f, 0.6f);
+      }
+      drawn.push_back(p);
+    }
+    char name[64];
+    std::snprintf(name, sizeof name, "trial%04d_frame%03d.png", ctx_.index, static_cast<int>(frames.size()) - 1);
+    cv::imwrite((ctx_.image_dir / name).string(), vision::draw_primitives(left, drawn));
+    images.push_back(std::filesystem::relative(ctx_.image_dir / name, ctx_.run_dir).string());
+  }
+
+  // Novelty (process G): the largest group of primitives of the last frame
+  // that no earlier frame showed near them (single linkage, 3 cm), if it has
+  // at least `min_size`; its centre.
+  std::optional<Eigen::Vector3d> novel_object(int min_size, int* size = nullptr) const {
+    const std::size_t n = last_novel_.size();
+    std::vector<int> group(n, -1);
+    int groups = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (group[i] >= 0) continue;
+      std::vector<std::size_t> stack{i};
+      group[i] = groups;
+      while (!stack.empty()) {
+        const std::size_t a = stack.back();
+        stack.pop_back();
+        for (std::size_t b = 0; b < n; ++b)
+          if (group[b] < 0 && (last_novel_[a] - last_novel_[b]).squaredNorm() < 0.03 * 0.03) group[b] = groups, stack.push_back(b);
+      }
+      ++groups;
+    }
+    std::vector<int> count(groups, 0);
+    for (int g : group) ++count[g];
+    const auto best = std::max_element(count.begin(), count.end());
+    if (best == count.end() || *best < min_size) return std::nullopt;
+    const int g = static_cast<int>(best - count.begin());
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < n; ++i)
+      if (group[i] == g) c += last_novel_[i];
+    if (size) *size = *best;
+    return c / *best;
+  }
+
+  const embodiment::BodyImage& body() const { return body_; }
+  const vision::SceneRepresentation& last_scene() const { return last_scene_; }
+  const std::vector<bool>& last_body() const { return last_body_; }
+  const std::vector<int>& last_index() const { return last_index_; }
+
+ private:
+  // The box that moves on its own: a few centimetres in a random direction
+  // between frames, whatever the robot does.
+  // The object that moves on its own: before every learning frame it is put
+  // beside the gripper, 8 cm off the TCP at a new random bearing and turn,
+  // at rest; between frames it falls where physics takes it. It is near the
+  // body (proximity holds) but its motion has nothing to do with the robot's.
+  void drift() {
+    mjData* d = ctx_.data;
+    const mjModel* m = ctx_.model();
+    const int body = ctx_.workcell.object_body[drifting];
+    const int jnt = m->body_jntadr[body];
+    if (jnt < 0) return;
+    mj_forward(m, d);
+    const Eigen::Isometry3d tcp = tcp_from_joints();
+    const double bearing = drift_rng_.uniform(0.0, 2.0 * M_PI);
+    const double turn = drift_rng_.uniform(-M_PI, M_PI);
+    const Eigen::Vector3d at = tcp * Eigen::Vector3d(0.08 * std::cos(bearing), 0.08 * std::sin(bearing), 0.0);
+    const Eigen::Quaterniond q_world(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()));
+    double* q = d->qpos + m->jnt_qposadr[jnt];
+    q[0] = at.x(), q[1] = at.y(), q[2] = at.z();
+    q[3] = q_world.w(), q[4] = q_world.x(), q[5] = q_world.y(), q[6] = q_world.z();
+    double* v = d->qvel + m->jnt_dofadr[jnt];
+    for (int k = 0; k < 6; ++k) v[k] = 0;
+    mj_forward(m, d);
+  }
+
+  harness::TrialContext& ctx_;
+  RobotSession& robot_;
+  embodiment::BodyImage body_;
+  Rng motion_rng_, drift_rng_;
+  int robot_root_ = 0;
+  vision::PerceptionParams perception_;
+  vision::SceneRepresentation last_scene_;
+  std::vector<bool> last_body_;
+  std::vector<int> last_index_;
+  std::vector<Eigen::Vector3d> world_memory_, last_novel_;
+};
+
+int object_named(const sim::Workcell& wc, const std::string& name) {
+  for (std::size_t i = 0; i < wc.objects.size(); ++i)
+    if (wc.objects[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+void settle_gripper(RobotSession& robot, double seconds) { robot.hold(seconds); }
+
+// The part of the body image a held tool added: points born after the grasp,
+// at the height of the fingers or below (TCP z is the approach direction) and
+// farther from the TCP's axis than the gripper reaches - what the robot can
+// tell from its own image, not from the truth.
+std::vector<Eigen::Vector3d> tool_part(const embodiment::BodyImage& body, int born_from, double gripper_reach) {
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& b : body.points())
+    if (b.confidence >= body.params().threshold && b.born >= born_from && b.in_tcp.z() > -0.02 &&
+        b.in_tcp.head<2>().norm() > gripper_reach)
+      out.push_back(b.in_tcp);
+  return out;
+}
+
+std::optional<Eigen::Vector3d> farthest_tool_point(const embodiment::BodyImage& body, int born_from, double gripper_reach) {
+  std::optional<Eigen::Vector3d> best;
+  for (const auto& q : tool_part(body, born_from, gripper_reach))
+    if (!best || q.head<2>().norm() > best->head<2>().norm()) best = q;
+  return best;
+}
+
+harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
+  const auto& p = ctx.params;
+  harness::TrialResult r;
+  RobotSession robot(ctx, robot::kHome);
+  settle_scene(robot);
+  embodiment::BodyImageParams bp;
+  bp.threshold = p.num("body_threshold");
+  EmbodimentRun run(ctx, robot, bp);
+  run.drifting = p.str("drifting_object").empty() ? -1 : object_named(ctx.workcell, p.str("drifting_object"));
+  const int tool = object_named(ctx.workcell, p.str("tool"));
+  const int newcomer = object_named(ctx.workcell, p.str("newcomer"));
+  if (tool < 0) throw std::runtime_error("temporary_embodiment: no object named '" + p.str("tool") + "'");
+  run.tool_object = tool;
+
+  // 1. Process D and C: the arm moves around (or, to show that motion is what
+  // teaches, stays where it is) and learns its body.
+  const int learn = p.integer("learn_frames");
+  const bool move = p.flag("learn_by_moving");
+  run.wander("learn_body");
+  for (int k = 1; k < learn; ++k) move ? (void)run.wander("learn_body") : run.hold_still("learn_body");
+  const FrameRecord learned = run.frames.back();
+
+  // 2. Process F: the grasp of the spoon, felt by the fingers (haptics).
+  Rng sensor_noise(ctx.seed, "ft_noise");
+  robot.move({robot::kHome}, {0.5, 4.0});
+  AttemptSettings settings = attempt_settings(p);
+  settings.detector = prepare_grasping(robot, p, sensor_noise);
+  mj_forward(ctx.model(), ctx.data);
+  const Eigen::Isometry3d spoon = pose_of_body(ctx.data, ctx.workcell.object_body[tool]);
+  const double spoon_yaw = std::atan2(spoon.linear()(1, 0), spoon.linear()(0, 0));
+  grasp::GraspHypothesis g;
+  g.tcp.linear() = (Eigen::AngleAxisd(spoon_yaw + M_PI / 2, Eigen::Vector3d::UnitZ()) *
+                    Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+                       .toRotationMatrix();
+  g.tcp.translation() = spoon * Eigen::Vector3d(p.num("tool_grasp_x"), 0.0, p.num("tool_grasp_z"));
+  g.type = grasp::GraspType::closing;
+  g.initial_opening = robot::PG70::max_opening;
+  g.label = "tool";
+  const robot::CollisionWorld cell = cell_collision_world(ctx, p);
+  GraspPlan plan;
+  const auto status = plan_grasp(g, cell.with_oracle_objects(ctx.data, {ctx.workcell.object_body[tool]}), robot::kHome,
+                                 settings, stream_seed(ctx.seed, 1), plan);
+  bool held = false;
+  double grasped_at = 0;
+  if (status == GraspPlanStatus::ok) {
+    robot.gripper().force_limit = p.num("grip_force");
+    robot.gripper().command(robot::PG70::max_jaw);
+    robot.move(plan.home_to_approach, settings.free_motion);
+    robot.move_along(plan.approach_to_grasp, settings.tool_motion, settings.tool_line_speed);
+    robot.gripper().command(0.0);
+    settle_gripper(robot, 1.5);
+    std::vector<Joints> back(plan.approach_to_grasp.rbegin(), plan.approach_to_grasp.rend());
+    robot.move_along(back, settings.tool_motion, settings.tool_line_speed);
+    held = robot::finger_distance(ctx.data, robot.ids()) > settings.empty_margin;
+    grasped_at = ctx.data->time;
+  }
+  r.details["tool_grasp"] = {{"plan", to_string(status)}, {"held", held}};
+
+  // 3. Process D with the tool, and C: it joins the body image step by step.
+  double integration_time = -1;
+  // Holding, the arm moves gently: the light grip that keeps the spoon's
+  // round bowl from popping out does not hold it through hard accelerations.
+  const robot::TrajectoryLimits gentle{p.num("holding_speed_fraction"), 1.0};
+  const int tool_born = run.body().frames();
+  if (held) {
+    run.tool = tool;
+    for (int k = 0; k < p.integer("tool_frames"); ++k) {
+      run.wander("holding", gentle);
+      const auto& f = run.frames.back();
+      if (integration_time < 0 && f.tool > 0 && static_cast<double>(f.tool_body) / f.tool >= 0.5)
+        integration_time = f.time - grasped_at;
+    }
+  }
+
+  // 4. Process G, F and E: a newcomer enters; holding, the robot pushes it
+  // with the tool's end (the body point farthest from the TCP) instead of grasping.
+  double push_success = 0;
+  nlohmann::json push = nlohmann::json::object();
+  if (held && newcomer >= 0) {
+    const int body = ctx.workcell.object_body[newcomer];
+    const int jnt = ctx.model()->body_jntadr[body];
+    double* q = ctx.data->qpos + ctx.model()->jnt_qposadr[jnt];
+    q[0] = p.num("newcomer_x");
+    q[1] = p.num("newcomer_y");
+    mj_forward(ctx.model(), ctx.data);
+    robot.hold(1.0);
+    run.wander("newcomer", gentle);
+    // Novelty: the largest group of primitives where none were seen before.
+    int novel = 0;
+    const auto novel_centre = run.novel_object(p.integer("novel_min_primitives"), &novel);
+    push["novel_primitives"] = novel;
+    const auto tip = farthest_tool_point(run.body(), tool_born, p.num("gripper_reach"));
+    if (tip) push["tool_end_in_tcp"] = {tip->x(), tip->y(), tip->z()};
+    if (novel_centre) push["novel_centre"] = {novel_centre->x(), novel_centre->y(), novel_centre->z()};
+    if (novel_centre && tip) {
+      const Eigen::Vector3d centre = *novel_centre;
+      Eigen::Vector3d dir(centre.x() - 0.30, centre.y(), 0);
+      dir.normalize();
+      const double yaw = std::atan2(dir.y(), dir.x());
+      // Fingers down, turned so the tool's end leads along the push.
+      const double tip_yaw = std::atan2(tip->y(), tip->x());
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()) *
+                    Eigen::AngleAxisd(-tip_yaw, Eigen::Vector3d::UnitZ()))
+                       .toRotationMatrix();
+      const double push_height = sim::CellLayout::floor_z + p.num("push_height");
+      auto tcp_for_tip = [&](const Eigen::Vector3d& tip_world) {
+        Eigen::Isometry3d X = T;
+        X.translation() = tip_world - T.linear() * *tip;
+        return X;
+      };
+      const Eigen::Vector3d before_tip = Eigen::Vector3d(centre.x(), centre.y(), push_height) - dir * p.num("push_start");
+      const Eigen::Vector3d after_tip = before_tip + dir * (p.num("push_start") + p.num("push_length"));
+      const auto above = robot::choose_closest(robot::ik_tcp(tcp_for_tip(before_tip + Eigen::Vector3d(0, 0, 0.08))),
+                                               robot::arm_qpos(ctx.data, robot.ids()));
+      const Eigen::Vector3d newcomer_before(ctx.data->xpos + 3 * body);
+      if (above) {
+        robot.move({*above}, gentle);
+        std::vector<Joints> line;
+        Joints last = *above;
+        bool ok = true;
+        const int steps = 24;
+        for (int s = 0; s <= steps; ++s) {
+          const double t = static_cast<double>(s) / steps;
+          // Down to the push height over the first quarter, then along the push.
+          Eigen::Vector3d at = t < 0.25 ? Eigen::Vector3d(before_tip + Eigen::Vector3d(0, 0, 0.08 * (1 - 4 * t)))
+                                        : Eigen::Vector3d(before_tip + (after_tip - before_tip) * ((t - 0.25) / 0.75));
+          const auto qs = robot::choose_closest(robot::ik_tcp(tcp_for_tip(at)), last);
+          if (!qs) {
+            // Out of reach from here on: the push ends where the arm can go.
+            ok = s > steps / 4;
+            break;
+          }
+          line.push_back(*qs);
+          last = *qs;
+        }
+        // Who touches the newcomer during the push (scoring): the tool, or
+        // the robot's own gripper.
+        bool tool_touched = false, robot_touched = false;
+        if (ok) {
+          robot.start_path(line, settings.tool_motion, 0.05);
+          const mjModel* m = ctx.model();
+          const int tool_body = ctx.workcell.object_body[tool];
+          const int robot_root = m->body_rootid[m->site_bodyid[robot.ids().tcp_site]];
+          auto check = [&] {
+            for (int c = 0; c < ctx.data->ncon; ++c) {
+              const int b1 = m->geom_bodyid[ctx.data->contact[c].geom1], b2 = m->geom_bodyid[ctx.data->contact[c].geom2];
+              if (b1 != body && b2 != body) continue;
+              const int other = b1 == body ? b2 : b1;
+              if (other == tool_body) tool_touched = true;
+              else if (other != 0 && m->body_rootid[other] == robot_root) robot_touched = true;
+            }
+          };
+          while (robot.moving()) {
+            robot.step();
+            check();
+          }
+          robot.hold(0.3);
+        }
+        const Eigen::Vector3d newcomer_after(ctx.data->xpos + 3 * body);
+        const double moved = (newcomer_after - newcomer_before).head<2>().norm();
+        push["reachable"] = ok;
+        push["push_steps"] = static_cast<int>(line.size());
+        push["newcomer_moved_m"] = moved;
+        push["tool_touched"] = tool_touched;
+        push["gripper_touched"] = robot_touched;
+        push_success = ok && moved > 0.01 && tool_touched && !robot_touched ? 1.0 : 0.0;
+        // Back up before looking again.
+        const auto up = robot::choose_closest(
+            robot::ik_tcp(tcp_for_tip(after_tip + Eigen::Vector3d(0, 0, 0.10))), robot::arm_qpos(ctx.data, robot.ids()));
+        if (up) robot.move({*up}, gentle);
+      } else {
+        push["reachable"] = false;
+      }
+    }
+  }
+
+  // 5. Boredom: after a while the robot puts the tool down; moving on, the
+  // tool leaves the body image.
+  double deintegration_time = -1;
+  if (held) {
+    const auto down = robot::choose_closest(
+        robot::ik_tcp_symmetric(Eigen::Translation3d(0.45, -0.12, sim::CellLayout::floor_z + 0.05) *
+                                Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())),
+        robot::arm_qpos(ctx.data, robot.ids()));
+    if (down) robot.move({*down}, gentle);
+    robot.gripper().command(robot::PG70::max_jaw);
+    settle_gripper(robot, 1.5);
+    const double released_at = ctx.data->time;
+    run.tool = -1;
+    auto tool_points = [&] { return static_cast<int>(tool_part(run.body(), tool_born, p.num("gripper_reach")).size()); };
+    for (int k = 0; k < p.integer("after_frames"); ++k) {
+      run.wander("released");
+      if (deintegration_time < 0 && tool_points() == 0) deintegration_time = ctx.data->time - released_at;
+    }
+  }
+
+  // Metrics over the phases.
+  auto mean_over = [&](const std::string& phase, auto fraction) {
+    double s = 0;
+    int n = 0;
+    for (const auto& f : run.frames)
+      if (f.phase == phase) s += fraction(f), ++n;
+    return n ? s / n : 0.0;
+  };
+  auto frac = [](int part, int whole) { return whole > 0 ? static_cast<double>(part) / whole : 0.0; };
+  int world = 0, world_body = 0, drifting = 0, drifting_body = 0;
+  for (const auto& f : run.frames) {
+    world += f.world, world_body += f.world_body;
+    if (f.phase == "learn_body") drifting += f.drifting, drifting_body += f.drifting_body;  // where it drifts
+  }
+  r.metrics["drifting_primitives"] = drifting;
+  r.metrics["body_points_learned"] = learned.body_points;
+  // Over the last three learning frames: how much of the gripper one view shows varies.
+  {
+    int robot = 0, robot_body = 0, seen = 0;
+    for (auto it = run.frames.rbegin(); it != run.frames.rend(); ++it)
+      if (it->phase == "learn_body" && seen < 3) robot += it->robot, robot_body += it->robot_body, ++seen;
+    r.metrics["gripper_body_fraction"] = frac(robot_body, robot);
+  }
+  r.metrics["false_body_fraction"] = frac(world_body, world);
+  r.metrics["drifting_body_fraction"] = frac(drifting_body, drifting);
+  r.metrics["tool_held"] = held ? 1.0 : 0.0;
+  r.metrics["tool_integrated_fraction_final"] = 0;
+  for (const auto& f : run.frames)
+    if (f.phase == "holding") r.metrics["tool_integrated_fraction_final"] = frac(f.tool_body, f.tool);
+  r.metrics["tool_integrated_fraction_mean"] = mean_over("holding", [&](const FrameRecord& f) { return frac(f.tool_body, f.tool); });
+  r.metrics["tool_integration_time_s"] = integration_time;
+  r.metrics["tool_push_success"] = push_success;
+  r.metrics["deintegration_time_s"] = deintegration_time;
+  nlohmann::json frames = nlohmann::json::array();
+  for (const auto& f : run.frames) frames.push_back(frame_json(f));
+  r.details["frames"] = frames;
+  r.details["push"] = push;
+  r.images = run.images;
+  r.events = robot.events();
+  return r;
+}
+
+}  // namespace
+
+harness::Experiment temporary_embodiment_experiment() {
+  harness::Experiment e;
+  e.name = "temporary_embodiment";
+  e.description = "The body image learned from motion; a held spoon joins it, pushes a newcomer, and leaves it again ([G] §4.1).";
+  e.source = "[G] Wörgötter et al. §4.1, Fig. 4, seed lines 2128-2477; deliverable §4.2, Fig. 7";
+  e.params = attempt_param_decls();
+  for (auto& d : e.params)
+    if (d.name == "grip_force") d.default_value = 10.0;
+  auto num = [&](const char* n, double v, const char* doc, double lo, double hi) {
+    e.params.push_back({n, ParamKind::Number, v, doc, lo, hi, {}});
+  };
+  auto integer = [&](const char* n, int v, const char* doc, int lo, int hi) {
+    e.params.push_back({n, ParamKind::Integer, static_cast<double>(v), doc, lo, hi, {}});
+  };
+  auto text = [&](const char* n, const char* v, const char* doc) {
+    e.params.push_back({n, ParamKind::String, std::string(v), doc, std::nullopt, std::nullopt, {}});
+  };
+  integer("learn_frames", 10, "frames while the arm learns its body (process D, C)", 1, 200);
+  e.params.push_back({"learn_by_moving", ParamKind::Bool, true,
+                      "move between the learning frames (false: hold still, and no body can be learned)", std::nullopt,
+                      std::nullopt, {}});
+  integer("tool_frames", 12, "frames moving with the tool held (process D, C)", 0, 200);
+  integer("after_frames", 8, "frames moving after the tool is put down", 0, 200);
+  text("tool", "spoon", "the object taken as the tool");
+  text("newcomer", "", "the object that enters later and is pushed with the tool (empty: none)");
+  text("drifting_object", "", "an object that moves on its own beside the gripper between frames (empty: none; a test device)");
+  num("newcomer_x", 0.50, "m: where the newcomer enters", 0.2, 0.8);
+  num("newcomer_y", -0.10, "m: where the newcomer enters", -0.5, 0.5);
+  // Across the spoon's flat handle next to the bowl: flat faces hold it
+  // against turning about the grasp axis, which a point contact on the round
+  // bowl does not (the spoon swung down and fell).
+  num("tool_grasp_x", 0.02, "m: the grasp along the tool's axis (the spoon's handle next to its bowl)", -0.2, 0.2);
+  num("tool_grasp_z", 0.021, "m: TCP height above the tool's frame (the finger ends 3 mm above the floor)", -0.1, 0.2);
+  num("push_height", 0.02, "m above the floor at which the tool's end pushes", 0.0, 0.2);
+  num("push_start", 0.07, "m before the newcomer's centre where the push starts", 0.0, 0.3);
+  num("push_length", 0.08, "m of push past that start", 0.0, 0.3);
+  num("holding_speed_fraction", 0.15, "of the joint speeds while the tool is held (ours)", 0.01, 1.0);
+  integer("novel_min_primitives", 10, "primitives a new group needs to count as a new object (process G)", 1, 1000);
+  num("body_threshold", 0.6, "confidence from which a body-image point is body", 0.05, 1.0);
+  num("gripper_reach", 0.06, "m from the TCP's axis beyond which a new body point at finger height is the tool's, not the gripper's", 0.0, 0.5);
+  e.metrics = {"body_points_learned", "gripper_body_fraction", "false_body_fraction", "drifting_body_fraction",
+               "drifting_primitives", "tool_held",
+               "tool_integrated_fraction_final", "tool_integrated_fraction_mean", "tool_integration_time_s",
+               "tool_push_success", "deintegration_time_s"};
+  e.run_trial = run_temporary_embodiment;
+  return e;
+}
+
+}  // namespace oac::experiments

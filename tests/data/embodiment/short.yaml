@@ -1,0 +1,20 @@
+# A short temporary_embodiment run for the tests: fewer frames in each phase.
+experiment: temporary_embodiment
+description: short run for the tests
+cameras:
+  stereo: {lens: 43deg, position: [1.05, -0.30, 0.45], look_at: [0.45, 0.0, -0.22]}
+scene:
+  floor: foam
+  objects:
+    - {type: spoon, name: spoon, size: {handle_thickness: 0.008}, pose: {position: [0.42, 0.10, -0.25], rpy_deg: [0, 0, 20]}}
+    - {type: box, name: drifter, size: {length: 0.05, width: 0.04, height: 0.04}, pose: {position: [0.80, -0.50, -0.25]}}
+    - {type: box, name: newcomer, pose: {position: [0.84, 0.55, -0.25], rpy_deg: [0, 0, 0]}}
+params:
+  tool: spoon
+  newcomer: newcomer
+  drifting_object: drifter
+  learn_frames: 8
+  tool_frames: 6
+  after_frames: 5
+trials: 1
+seed: 7

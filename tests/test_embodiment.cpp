@@ -1,0 +1,196 @@
+// Temporary embodiment ([G] §4.1): the body image learned from the robot's own
+// motion, on synthetic primitives and end to end on the rendered cell.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_run.hpp"
+#include "core/rng.hpp"
+#include "embodiment/body_image.hpp"
+
+using oac::embodiment::BodyImage;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A TCP pose that wanders: each frame a new place and turn above the table.
+Eigen::Isometry3d wander(int k) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = (Eigen::AngleAxisd(0.4 * std::sin(1.3 * k), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  T.translation() = Eigen::Vector3d(0.45 + 0.06 * std::sin(0.9 * k), 0.05 * std::cos(1.7 * k), -0.05 + 0.03 * std::sin(2.3 * k));
+  return T;
+}
+
+// The gripper's outline, fixed in the TCP frame.
+std::vector<Eigen::Vector3d> gripper_in_tcp() {
+  std::vector<Eigen::Vector3d> g;
+  for (int i = 0; i < 12; ++i) g.emplace_back(-0.03 + 0.005 * i, 0.015, -0.02);
+  for (int i = 0; i < 12; ++i) g.emplace_back(-0.03 + 0.005 * i, -0.015, -0.02);
+  return g;
+}
+
+std::vector<Eigen::Vector3d> table_points() {
+  std::vector<Eigen::Vector3d> t;
+  for (int i = 0; i < 20; ++i) t.emplace_back(0.35 + 0.01 * i, -0.15, -0.2);
+  return t;
+}
+
+auto everywhere = [](const Eigen::Vector3d&) { return true; };
+
+std::vector<Eigen::Vector3d> seen(const Eigen::Isometry3d& tcp, const std::vector<Eigen::Vector3d>& in_tcp,
+                                  const std::vector<Eigen::Vector3d>& world) {
+  std::vector<Eigen::Vector3d> out = world;
+  for (const auto& q : in_tcp) out.push_back(tcp * q);
+  return out;
+}
+
+}  // namespace
+
+TEST(BodyImage, WhatMovesWithTheMotorCommandsBecomesBodyAndTheTableDoesNot) {
+  BodyImage body;
+  const auto gripper = gripper_in_tcp();
+  const auto table = table_points();
+  oac::embodiment::FrameUpdate u;
+  for (int k = 0; k < 6; ++k) u = body.update(seen(wander(k), gripper, table), wander(k), everywhere);
+  ASSERT_EQ(u.body.size(), table.size() + gripper.size());
+  for (std::size_t i = 0; i < table.size(); ++i) EXPECT_FALSE(u.body[i]);
+  for (std::size_t i = table.size(); i < u.body.size(); ++i) EXPECT_TRUE(u.body[i]);
+}
+
+TEST(BodyImage, WithoutMotionThereIsNoBody) {
+  BodyImage body;
+  const auto gripper = gripper_in_tcp();
+  oac::embodiment::FrameUpdate u;
+  for (int k = 0; k < 10; ++k) u = body.update(seen(wander(0), gripper, table_points()), wander(0), everywhere);
+  EXPECT_FALSE(u.evidence);
+  EXPECT_EQ(body.body_points(), 0);
+  EXPECT_TRUE(body.points().empty());
+}
+
+TEST(BodyImage, SomethingNearTheGripperMovingOnItsOwnIsNotIntegrated) {
+  BodyImage body;
+  oac::Rng rng(5);
+  const auto gripper = gripper_in_tcp();
+  int drifter_body = 0, drifter_seen = 0;
+  for (int k = 0; k < 20; ++k) {
+    const Eigen::Isometry3d tcp = wander(k);
+    // A small box's edge 6-9 cm from the TCP, at a new place every frame.
+    const Eigen::Vector3d centre(rng.uniform(-0.09, 0.09), rng.uniform(-0.09, 0.09), 0.0);
+    std::vector<Eigen::Vector3d> drifter;
+    for (int i = 0; i < 6; ++i) drifter.push_back(tcp * (centre + Eigen::Vector3d(0.005 * i, 0, 0)));
+    auto all = seen(tcp, gripper, drifter);
+    const auto u = body.update(all, tcp, everywhere);
+    if (k < 5) continue;
+    for (std::size_t i = 0; i < drifter.size(); ++i) drifter_body += u.body[i], ++drifter_seen;
+  }
+  EXPECT_EQ(drifter_body, 0) << "of " << drifter_seen;
+  // The gripper itself was learned all the same.
+  const auto labels = body.label(seen(wander(20), gripper, {}), wander(20));
+  EXPECT_EQ(std::count(labels.begin(), labels.end(), true), static_cast<long>(gripper.size()));
+}
+
+TEST(BodyImage, AHeldToolJoinsFromTheBodyOutwardAndLeavesWhenLetGo) {
+  BodyImage body;
+  const auto gripper = gripper_in_tcp();
+  for (int k = 0; k < 6; ++k) body.update(seen(wander(k), gripper, {}), wander(k), everywhere);
+  // A stick held in the fingers, reaching 20 cm out: beyond the first
+  // candidates' reach from the TCP, so its far end can only join through the
+  // parts nearer the hand (proximity, [G] §2).
+  std::vector<Eigen::Vector3d> stick;
+  for (int i = 0; i < 40; ++i) stick.emplace_back(0.0, 0.02 + 0.005 * i, 0.01);
+  // How much of the stick, as it would be held now, the body image covers.
+  auto stick_covered = [&](int k) {
+    const auto labels = body.label(seen(wander(k), stick, {}), wander(k));
+    return static_cast<double>(std::count(labels.begin(), labels.end(), true)) / static_cast<double>(stick.size());
+  };
+  std::vector<double> covered;
+  int near_first = -1, far_first = -1;
+  for (int k = 6; k < 30; ++k) {
+    auto tool = gripper;
+    tool.insert(tool.end(), stick.begin(), stick.end());
+    body.update(seen(wander(k), tool, {}), wander(k), everywhere);
+    covered.push_back(stick_covered(k));
+    const auto ends = body.label({wander(k) * stick.front(), wander(k) * stick.back()}, wander(k));
+    if (near_first < 0 && ends[0]) near_first = k;
+    if (far_first < 0 && ends[1]) far_first = k;
+  }
+  EXPECT_EQ(covered.front(), 0.0);
+  EXPECT_EQ(covered.back(), 1.0);
+  // Step by step: the near end joined before the far end.
+  ASSERT_GE(near_first, 0);
+  ASSERT_GE(far_first, 0);
+  EXPECT_LT(near_first, far_first);
+  const auto end = body.farthest_body_point();
+  ASSERT_TRUE(end.has_value());
+  EXPECT_NEAR(end->norm(), stick.back().norm(), 0.02);
+  // Let go: the stick lies still on the table while the hand moves on.
+  std::vector<Eigen::Vector3d> dropped;
+  for (const auto& q : stick) dropped.push_back(wander(29) * q);
+  int frames_to_leave = -1;
+  for (int k = 30; k < 60 && frames_to_leave < 0; ++k) {
+    body.update(seen(wander(k), gripper, dropped), wander(k), everywhere);
+    if (stick_covered(k) == 0.0) frames_to_leave = k - 30;
+  }
+  EXPECT_GE(frames_to_leave, 1);  // not at once: the image forgets gradually
+  const auto still = body.label(seen(wander(59), gripper, {}), wander(59));
+  EXPECT_EQ(std::count(still.begin(), still.end(), true), static_cast<long>(gripper.size()));
+  // And the dropped stick is world.
+  const auto labels = body.label(dropped, wander(59));
+  EXPECT_EQ(std::count(labels.begin(), labels.end(), true), 0);
+}
+
+namespace {
+
+nlohmann::json run_short(const std::string& name, const std::vector<std::pair<std::string, std::string>>& params) {
+  const fs::path dir = oac::test::fresh_dir("embodiment", name);
+  fs::create_directories(dir);
+  std::ifstream in(fs::path(OACBENCH_TEST_DATA) / "embodiment" / "short.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& [key, value] : params) {  // replace the key's line, or add it under params
+    const std::string line = "  " + key + ": " + value + "\n";
+    const auto at = text.find("  " + key + ":");
+    if (at != std::string::npos) text.replace(at, text.find('\n', at) - at + 1, line);
+    else text.insert(text.find("params:\n") + 8, line);
+  }
+  std::ofstream(dir / "s.yaml") << text;
+  EXPECT_EQ(oac::test::run_cli({"run", (dir / "s.yaml").string(), "--out", (dir / "out").string()}), 0);
+  const auto records = oac::test::records(dir / "out" / "trials.jsonl", true);
+  fs::remove_all(dir);
+  return records.empty() ? nlohmann::json() : records[0];
+}
+
+}  // namespace
+
+// On the rendered cell: the body image from the stereo pair's primitives and
+// the robot's joints; the truth (what each primitive lies on) only scores.
+TEST(TemporaryEmbodiment, TheRobotLearnsItsBodyTakesTheSpoonInPushesWithItAndLetsItGo) {
+  const auto r = run_short("full", {});
+  ASSERT_EQ(r["status"], "ok");
+  const auto& m = r["metrics"];
+  EXPECT_GT(m["body_points_learned"].get<double>(), 5);
+  EXPECT_GT(m["gripper_body_fraction"].get<double>(), 0.4);
+  EXPECT_LT(m["false_body_fraction"].get<double>(), 0.02);
+  // The drifting box was seen beside the gripper, and never became body.
+  EXPECT_GT(m["drifting_primitives"].get<double>(), 20);
+  EXPECT_LT(m["drifting_body_fraction"].get<double>(), 0.02);
+  EXPECT_EQ(m["tool_held"].get<double>(), 1.0);
+  EXPECT_GT(m["tool_integrated_fraction_final"].get<double>(), 0.5);
+  EXPECT_GT(m["tool_integration_time_s"].get<double>(), 0.0);
+  // The push with the tool's end moved the newcomer, and only the tool touched it.
+  EXPECT_EQ(m["tool_push_success"].get<double>(), 1.0);
+  EXPECT_EQ(r["details"]["push"]["gripper_touched"], false);
+  EXPECT_GT(m["deintegration_time_s"].get<double>(), 0.0);
+}
+
+TEST(TemporaryEmbodiment, AnArmThatDoesNotMoveLearnsNoBody) {
+  const auto r = run_short("still", {{"learn_by_moving", "false"}, {"tool_frames", "0"}, {"after_frames", "0"},
+                                     {"newcomer", "\"\""}});
+  ASSERT_EQ(r["status"], "ok");
+  EXPECT_EQ(r["metrics"]["body_points_learned"].get<double>(), 0.0);
+  EXPECT_EQ(r["metrics"]["gripper_body_fraction"].get<double>(), 0.0);
+}
