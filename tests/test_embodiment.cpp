@@ -168,7 +168,7 @@ nlohmann::json run_short(const std::string& name, const std::vector<std::pair<st
 
 // On the rendered cell: the body image from the stereo pair's primitives and
 // the robot's joints; the truth (what each primitive lies on) only scores.
-TEST(TemporaryEmbodiment, TheRobotLearnsItsBodyTakesTheSpoonInPushesWithItAndLetsItGo) {
+TEST(TemporaryEmbodiment, TheRobotLearnsItsBodyPushesTheCupTakesTheSpoonPushesWithItAndLetsItGo) {
   const auto r = run_short("full", {});
   ASSERT_EQ(r["status"], "ok");
   const auto& m = r["metrics"];
@@ -178,6 +178,10 @@ TEST(TemporaryEmbodiment, TheRobotLearnsItsBodyTakesTheSpoonInPushesWithItAndLet
   // The drifting box was seen beside the gripper, and never became body.
   EXPECT_GT(m["drifting_primitives"].get<double>(), 20);
   EXPECT_LT(m["drifting_body_fraction"].get<double>(), 0.02);
+  // The upside-down cup: the reflex's grasp fails (felt), so it is pushed.
+  EXPECT_EQ(m["first_grasp_success"].get<double>(), 0.0);
+  EXPECT_GE(r["details"]["first_newcomer"]["attempts"].size(), 1u);
+  EXPECT_EQ(m["pushed_after_failed_grasp"].get<double>(), 1.0);
   EXPECT_EQ(m["tool_held"].get<double>(), 1.0);
   EXPECT_GT(m["tool_integrated_fraction_final"].get<double>(), 0.5);
   EXPECT_GT(m["tool_integration_time_s"].get<double>(), 0.0);
@@ -189,7 +193,7 @@ TEST(TemporaryEmbodiment, TheRobotLearnsItsBodyTakesTheSpoonInPushesWithItAndLet
 
 TEST(TemporaryEmbodiment, AnArmThatDoesNotMoveLearnsNoBody) {
   const auto r = run_short("still", {{"learn_by_moving", "false"}, {"tool_frames", "0"}, {"after_frames", "0"},
-                                     {"newcomer", "\"\""}});
+                                     {"newcomer", "\"\""}, {"first_newcomer", "\"\""}});
   ASSERT_EQ(r["status"], "ok");
   EXPECT_EQ(r["metrics"]["body_points_learned"].get<double>(), 0.0);
   EXPECT_EQ(r["metrics"]["gripper_body_fraction"].get<double>(), 0.0);

@@ -1,8 +1,9 @@
 # [G] §4.1, Fig. 4 and the deliverable's Fig. 7: the robot learns its body
-# image by moving, takes a spoon, whose primitives join the body image while
-# it moves with it, pushes a newcomer (a box) with the held spoon, gets bored,
-# puts the spoon down and the spoon leaves the body image. An upside-down
-# green cup stands by as world.
+# image by moving. An upside-down green cup enters: the reflex tries to grasp
+# it, the fingers feel the failure, and the robot pushes it instead. Then it
+# takes a spoon, whose primitives join the body image while it moves with it,
+# pushes a second newcomer (a box) with the held spoon, gets bored, puts the
+# spoon down and the spoon leaves the body image.
 experiment: temporary_embodiment
 description: "[G] Fig. 4: body image from motion; a held spoon joins it, pushes a newcomer and leaves it again."
 cameras:
@@ -11,11 +12,15 @@ scene:
   floor: foam
   objects:
     - {type: spoon, name: spoon, size: {handle_thickness: 0.008}, pose: {position: [0.42, 0.10, -0.25], rpy_deg: [0, 0, 20]}}
-    - {type: cup, name: green_cup, color: [0.15, 0.65, 0.2, 1], pose: {position: [0.40, -0.20, -0.18], rpy_deg: [180, 0, 0]}}
+    # Wider than the gripper opens (90 mm at its upturned foot), and open side down: no grasp holds it.
+    - {type: cup, name: green_cup, color: [0.15, 0.65, 0.2, 1], size: {radius: 0.055, base_radius: 0.045, height: 0.07}, pose: {position: [0.84, -0.55, -0.18], rpy_deg: [180, 0, 0]}}
     - {type: box, name: newcomer, pose: {position: [0.84, 0.55, -0.25], rpy_deg: [0, 0, 0]}}
 params:
   tool: spoon
   newcomer: newcomer
+  first_newcomer: green_cup
+  first_newcomer_x: 0.40
+  first_newcomer_y: -0.20
 trials: 2
 quick_trials: 1
 seed: 7
@@ -26,4 +31,6 @@ expect:
   tool_held: {min: 1.0, stat: min}
   tool_integrated_fraction_final: {min: 0.5, stat: min}
   tool_push_success: {min: 1.0, stat: min}
+  first_grasp_success: {max: 0.0, stat: max}
+  pushed_after_failed_grasp: {min: 1.0, stat: min}
   deintegration_time_s: {min: 0.0, stat: min}

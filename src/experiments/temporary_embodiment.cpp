@@ -16,6 +16,7 @@
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_attempt.hpp"
 #include "experiments/grasp_params.hpp"
+#include "grasp/ega.hpp"
 #include "render/stereo_renderer.hpp"
 #include "vision/draw.hpp"
 #include "vision/perceive.hpp"
@@ -362,11 +363,106 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
   for (int k = 1; k < learn; ++k) move ? (void)run.wander("learn_body") : run.hold_still("learn_body");
   const FrameRecord learned = run.frames.back();
 
-  // 2. Process F: the grasp of the spoon, felt by the fingers (haptics).
   Rng sensor_noise(ctx.seed, "ft_noise");
   robot.move({robot::kHome}, {0.5, 4.0});
   AttemptSettings settings = attempt_settings(p);
   settings.detector = prepare_grasping(robot, p, sensor_noise);
+  const robot::CollisionWorld cell = cell_collision_world(ctx, p);
+
+  // 2. Processes G, F, E on an object that enters first ([G] Fig. 4B: the
+  // upside-down cup): novelty, a reflex grasp, felt to fail, then a push.
+  const int first = p.str("first_newcomer").empty() ? -1 : object_named(ctx.workcell, p.str("first_newcomer"));
+  nlohmann::json first_log = nlohmann::json::object();
+  double first_grasped = 0, pushed_after_failure = 0;
+  if (first >= 0) {
+    const int body = ctx.workcell.object_body[first];
+    double* q = ctx.data->qpos + ctx.model()->jnt_qposadr[ctx.model()->body_jntadr[body]];
+    q[0] = p.num("first_newcomer_x");
+    q[1] = p.num("first_newcomer_y");
+    mj_forward(ctx.model(), ctx.data);
+    robot.hold(1.0);
+    run.wander("novelty");
+    robot.move({robot::kHome}, {0.5, 4.0});
+    int novel = 0;
+    const auto centre = run.novel_object(p.integer("novel_min_primitives"), &novel);
+    first_log["novel_primitives"] = novel;
+    if (centre) {
+      first_log["novel_centre"] = {centre->x(), centre->y(), centre->z()};
+      // The reflex ([A]'s EGAs) on the new primitives' region.
+      grasp::EgaParams ega;
+      ega.definition = grasp::EgaDefinition::aarno2007;
+      const cv::Vec3d cam = ctx.renderer().calibration(ctx.data).left.t_base_cam;
+      auto generation = grasp::generate_egas(run.last_scene(), Eigen::Vector3d(cam[0], cam[1], cam[2]), ega);
+      std::vector<grasp::GraspHypothesis> near;
+      for (const auto& h : generation.hypotheses)
+        if ((h.grasp.tcp.translation() - *centre).head<2>().norm() < 0.08) near.push_back(h.grasp);
+      std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
+      first_log["hypotheses"] = static_cast<int>(near.size());
+      nlohmann::json attempts = nlohmann::json::array();
+      int tried = 0;
+      for (std::size_t k = 0; k < near.size() && tried < p.integer("first_grasp_attempts"); ++k) {
+        GraspPlan plan;
+        // The planner knows the other objects as they are (oracle), not the new one.
+        if (plan_grasp(near[k], cell.with_oracle_objects(ctx.data, {body}), robot::kHome, settings,
+                       stream_seed(ctx.seed, 100 + k), plan) != GraspPlanStatus::ok)
+          continue;
+        ++tried;
+        const auto a = execute_grasp(robot, plan, near[k], settings, sensor_noise);
+        attempts.push_back(a.to_json());
+        if (a.outcome == "success") {
+          first_grasped = 1;
+          break;
+        }
+      }
+      first_log["attempts"] = attempts;
+      if (!first_grasped) {
+        // The fingers felt no object (or the arm was stopped): push it instead,
+        // fingers closed, from the robot's side through its centre.
+        robot.gripper().command(0.0);
+        robot.hold(1.0);
+        Eigen::Vector3d dir(centre->x() - 0.30, centre->y(), 0);
+        dir.normalize();
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.linear() = (Eigen::AngleAxisd(std::atan2(dir.y(), dir.x()), Eigen::Vector3d::UnitZ()) *
+                      Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+                         .toRotationMatrix();
+        const double tcp_height = sim::CellLayout::floor_z + p.num("push_height") + 0.02;
+        const Eigen::Vector3d from = Eigen::Vector3d(centre->x(), centre->y(), tcp_height) - dir * p.num("first_push_start");
+        const Eigen::Vector3d object_before(ctx.data->xpos + 3 * body);
+        std::vector<Joints> line;
+        auto last = robot::choose_closest(robot::ik_tcp(Eigen::Translation3d(from + Eigen::Vector3d(0, 0, 0.10)) * T),
+                                          robot::arm_qpos(ctx.data, robot.ids()));
+        if (last) {
+          robot.move({*last}, {0.5, 4.0});
+          const int steps = 20;
+          for (int st = 0; st <= steps; ++st) {
+            const double t = static_cast<double>(st) / steps;
+            const Eigen::Vector3d at = t < 0.25 ? Eigen::Vector3d(from + Eigen::Vector3d(0, 0, 0.10 * (1 - 4 * t)))
+                                                : Eigen::Vector3d(from + dir * (p.num("first_push_start") + p.num("push_length")) *
+                                                                             ((t - 0.25) / 0.75));
+            const auto qs = robot::choose_closest(robot::ik_tcp(Eigen::Translation3d(at) * T), *last);
+            if (!qs) break;
+            line.push_back(*qs);
+            last = qs;
+          }
+          if (!line.empty()) robot.move_along(line, settings.tool_motion, 0.05);
+          robot.hold(0.3);
+          const auto up = robot::choose_closest(
+              robot::ik_tcp(Eigen::Translation3d(robot::fk_tcp(*last).translation() + Eigen::Vector3d(0, 0, 0.10)) * T), *last);
+          if (up) robot.move({*up}, {0.5, 4.0});
+        }
+        const double moved = (Eigen::Vector3d(ctx.data->xpos + 3 * body) - object_before).head<2>().norm();
+        first_log["pushed_m"] = moved;
+        pushed_after_failure = moved > 0.01 ? 1.0 : 0.0;
+        robot.move({robot::kHome}, {0.5, 4.0});
+        robot.gripper().command(robot::PG70::max_jaw);
+        robot.hold(1.0);
+      }
+    }
+  }
+  r.details["first_newcomer"] = first_log;
+
+  // 3. Process F: the grasp of the spoon, felt by the fingers (haptics).
   mj_forward(ctx.model(), ctx.data);
   const Eigen::Isometry3d spoon = pose_of_body(ctx.data, ctx.workcell.object_body[tool]);
   const double spoon_yaw = std::atan2(spoon.linear()(1, 0), spoon.linear()(0, 0));
@@ -378,7 +474,6 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
   g.type = grasp::GraspType::closing;
   g.initial_opening = robot::PG70::max_opening;
   g.label = "tool";
-  const robot::CollisionWorld cell = cell_collision_world(ctx, p);
   GraspPlan plan;
   const auto status = plan_grasp(g, cell.with_oracle_objects(ctx.data, {ctx.workcell.object_body[tool]}), robot::kHome,
                                  settings, stream_seed(ctx.seed, 1), plan);
@@ -398,7 +493,7 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
   }
   r.details["tool_grasp"] = {{"plan", to_string(status)}, {"held", held}};
 
-  // 3. Process D with the tool, and C: it joins the body image step by step.
+  // 4. Process D with the tool, and C: it joins the body image step by step.
   double integration_time = -1;
   // Holding, the arm moves gently: the light grip that keeps the spoon's
   // round bowl from popping out does not hold it through hard accelerations.
@@ -414,7 +509,7 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
     }
   }
 
-  // 4. Process G, F and E: a newcomer enters; holding, the robot pushes it
+  // 5. Process G, F and E: a newcomer enters; holding, the robot pushes it
   // with the tool's end (the body point farthest from the TCP) instead of grasping.
   double push_success = 0;
   nlohmann::json push = nlohmann::json::object();
@@ -517,7 +612,7 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
     }
   }
 
-  // 5. Boredom: after a while the robot puts the tool down; moving on, the
+  // 6. Boredom: after a while the robot puts the tool down; moving on, the
   // tool leaves the body image.
   double deintegration_time = -1;
   if (held) {
@@ -563,6 +658,8 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
   r.metrics["false_body_fraction"] = frac(world_body, world);
   r.metrics["drifting_body_fraction"] = frac(drifting_body, drifting);
   r.metrics["tool_held"] = held ? 1.0 : 0.0;
+  r.metrics["first_grasp_success"] = first_grasped;
+  r.metrics["pushed_after_failed_grasp"] = pushed_after_failure;
   r.metrics["tool_integrated_fraction_final"] = 0;
   for (const auto& f : run.frames)
     if (f.phase == "holding") r.metrics["tool_integrated_fraction_final"] = frac(f.tool_body, f.tool);
@@ -606,6 +703,11 @@ harness::Experiment temporary_embodiment_experiment() {
   integer("after_frames", 8, "frames moving after the tool is put down", 0, 200);
   text("tool", "spoon", "the object taken as the tool");
   text("newcomer", "", "the object that enters later and is pushed with the tool (empty: none)");
+  text("first_newcomer", "", "an object that enters before the tool is taken: grasped by the reflex, or pushed when that fails (empty: none)");
+  num("first_newcomer_x", 0.45, "m: where the first newcomer enters", 0.2, 0.8);
+  num("first_newcomer_y", -0.15, "m: where the first newcomer enters", -0.5, 0.5);
+  integer("first_grasp_attempts", 3, "reflex grasps tried on the first newcomer before pushing it", 0, 30);
+  num("first_push_start", 0.12, "m before the first newcomer's centre where the push with the fingers starts", 0.0, 0.3);
   text("drifting_object", "", "an object that moves on its own beside the gripper between frames (empty: none; a test device)");
   num("newcomer_x", 0.50, "m: where the newcomer enters", 0.2, 0.8);
   num("newcomer_y", -0.10, "m: where the newcomer enters", -0.5, 0.5);
@@ -622,7 +724,7 @@ harness::Experiment temporary_embodiment_experiment() {
   num("body_threshold", 0.6, "confidence from which a body-image point is body", 0.05, 1.0);
   num("gripper_reach", 0.06, "m from the TCP's axis beyond which a new body point at finger height is the tool's, not the gripper's", 0.0, 0.5);
   e.metrics = {"body_points_learned", "gripper_body_fraction", "false_body_fraction", "drifting_body_fraction",
-               "drifting_primitives", "tool_held",
+               "drifting_primitives", "tool_held", "first_grasp_success", "pushed_after_failed_grasp",
                "tool_integrated_fraction_final", "tool_integrated_fraction_mean", "tool_integration_time_s",
                "tool_push_success", "deintegration_time_s"};
   e.run_trial = run_temporary_embodiment;
