@@ -19,11 +19,10 @@ int BodyImage::body_points() const {
       std::count_if(points_.begin(), points_.end(), [&](const BodyPoint& b) { return b.confidence >= params_.threshold; }));
 }
 
-std::optional<Eigen::Vector3d> BodyImage::farthest_body_point(int born_from) const {
+std::optional<Eigen::Vector3d> BodyImage::farthest_body_point() const {
   std::optional<Eigen::Vector3d> best;
   for (const auto& b : points_)
-    if (b.confidence >= params_.threshold && b.born >= born_from && (!best || b.in_tcp.norm() > best->norm()))
-      best = b.in_tcp;
+    if (b.confidence >= params_.threshold && (!best || b.in_tcp.norm() > best->norm())) best = b.in_tcp;
   return best;
 }
 

@@ -62,9 +62,8 @@ class BodyImage {
 
   const std::vector<BodyPoint>& points() const { return points_; }
   int body_points() const;
-  // The body point farthest from the TCP (TCP frame) among those born from
-  // frame `born_from` on: the end of a tool taken after that frame.
-  std::optional<Eigen::Vector3d> farthest_body_point(int born_from = 0) const;
+  // The body point farthest from the TCP (TCP frame): the end of a held tool.
+  std::optional<Eigen::Vector3d> farthest_body_point() const;
   const BodyImageParams& params() const { return params_; }
   int frames() const { return frames_; }
 

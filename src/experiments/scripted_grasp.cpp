@@ -12,14 +12,6 @@ namespace {
 
 using harness::ParamKind;
 
-Eigen::Isometry3d body_pose(const mjData* d, int body) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) T.linear()(i, j) = d->xmat[9 * body + 3 * i + j];
-  T.translation() = Eigen::Vector3d(d->xpos + 3 * body);
-  return T;
-}
-
 harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx) {
   const auto& p = ctx.params;
   RobotSession robot(ctx, robot::kHome);

@@ -139,6 +139,14 @@ robot::FtReading average_ft_reading(RobotSession& robot, int samples, Rng& noise
   return mean;
 }
 
+Eigen::Isometry3d body_pose(const mjData* d, int body) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) T.linear()(i, j) = d->xmat[9 * body + 3 * i + j];
+  T.translation() = Eigen::Vector3d(d->xpos + 3 * body);
+  return T;
+}
+
 std::vector<std::string> save_trial_images(harness::TrialContext& ctx, const std::string& label) {
   if (ctx.image_dir.empty()) return {};
   char prefix[64];

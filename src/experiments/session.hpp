@@ -103,6 +103,9 @@ extern const robot::Joints kFtCalibrationOrientations[3];
 // The mean of `samples` consecutive F/T readings (1 kHz) with sensor noise.
 robot::FtReading average_ft_reading(RobotSession& robot, int samples, Rng& noise, const robot::FtNoise& model = {});
 
+// A body's pose in the world now (d->xpos / d->xmat: kinematics must be current).
+Eigen::Isometry3d body_pose(const mjData* d, int body);
+
 // Saves the current stereo pair (left/right PNG, depth, calibration) into the
 // trial's image folder, if it has one; returns the files relative to the run folder.
 std::vector<std::string> save_trial_images(harness::TrialContext& ctx, const std::string& label);

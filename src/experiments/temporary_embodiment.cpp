@@ -8,6 +8,7 @@
 // what each primitive truly lies on (mj_ray) only scores. docs/embodiment.md.
 #include <cmath>
 #include <filesystem>
+#include <functional>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -29,14 +30,6 @@ using harness::ParamKind;
 using robot::Joints;
 
 constexpr int kNone = -1, kRobot = -2, kFloor = -3;
-
-Eigen::Isometry3d pose_of_body(const mjData* d, int body) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) T.linear()(i, j) = d->xmat[9 * body + 3 * i + j];
-  T.translation() = Eigen::Vector3d(d->xpos + 3 * body);
-  return T;
-}
 
 // Scoring only: what a primitive truly lies on. A ray from the left camera
 // towards it (and four rays 3 mm beside it, since edge primitives sit on an
@@ -319,7 +312,32 @@ int object_named(const sim::Workcell& wc, const std::string& name) {
   return -1;
 }
 
-void settle_gripper(RobotSession& robot, double seconds) { robot.hold(seconds); }
+// An object enters the scene: it is put at (x, y) on the table at once.
+void enter_scene(harness::TrialContext& ctx, int body, double x, double y) {
+  double* q = ctx.data->qpos + ctx.model()->jnt_qposadr[ctx.model()->body_jntadr[body]];
+  q[0] = x;
+  q[1] = y;
+  mj_forward(ctx.model(), ctx.data);
+}
+
+// The joint waypoints of a push: down from `drop` above `from` over the first
+// quarter of the `steps`, then `along` from there; each pose (`pose_at` a
+// position) solved closest to the one before. The path ends where the arm
+// can no longer follow.
+std::vector<Joints> push_path(const Eigen::Vector3d& from, const Eigen::Vector3d& along, double drop, int steps,
+                              const std::function<Eigen::Isometry3d(const Eigen::Vector3d&)>& pose_at, Joints last) {
+  std::vector<Joints> path;
+  for (int k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) / steps;
+    const Eigen::Vector3d at = t < 0.25 ? Eigen::Vector3d(from + Eigen::Vector3d(0, 0, drop * (1 - 4 * t)))
+                                        : Eigen::Vector3d(from + along * ((t - 0.25) / 0.75));
+    const auto q = robot::choose_closest(robot::ik_tcp(pose_at(at)), last);
+    if (!q) break;
+    path.push_back(*q);
+    last = *q;
+  }
+  return path;
+}
 
 // The part of the body image a held tool added: points born after the grasp,
 // at the height of the fingers or below (TCP z is the approach direction) and
@@ -376,10 +394,7 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
   double first_grasped = 0, pushed_after_failure = 0;
   if (first >= 0) {
     const int body = ctx.workcell.object_body[first];
-    double* q = ctx.data->qpos + ctx.model()->jnt_qposadr[ctx.model()->body_jntadr[body]];
-    q[0] = p.num("first_newcomer_x");
-    q[1] = p.num("first_newcomer_y");
-    mj_forward(ctx.model(), ctx.data);
+    enter_scene(ctx, body, p.num("first_newcomer_x"), p.num("first_newcomer_y"));
     robot.hold(1.0);
     run.wander("novelty");
     robot.move({robot::kHome}, {0.5, 4.0});
@@ -429,22 +444,14 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
         const double tcp_height = sim::CellLayout::floor_z + p.num("push_height") + 0.02;
         const Eigen::Vector3d from = Eigen::Vector3d(centre->x(), centre->y(), tcp_height) - dir * p.num("first_push_start");
         const Eigen::Vector3d object_before(ctx.data->xpos + 3 * body);
-        std::vector<Joints> line;
         auto last = robot::choose_closest(robot::ik_tcp(Eigen::Translation3d(from + Eigen::Vector3d(0, 0, 0.10)) * T),
                                           robot::arm_qpos(ctx.data, robot.ids()));
         if (last) {
           robot.move({*last}, {0.5, 4.0});
-          const int steps = 20;
-          for (int st = 0; st <= steps; ++st) {
-            const double t = static_cast<double>(st) / steps;
-            const Eigen::Vector3d at = t < 0.25 ? Eigen::Vector3d(from + Eigen::Vector3d(0, 0, 0.10 * (1 - 4 * t)))
-                                                : Eigen::Vector3d(from + dir * (p.num("first_push_start") + p.num("push_length")) *
-                                                                             ((t - 0.25) / 0.75));
-            const auto qs = robot::choose_closest(robot::ik_tcp(Eigen::Translation3d(at) * T), *last);
-            if (!qs) break;
-            line.push_back(*qs);
-            last = qs;
-          }
+          const auto line = push_path(from, dir * (p.num("first_push_start") + p.num("push_length")), 0.10, 20,
+                                      [&](const Eigen::Vector3d& at) { return Eigen::Isometry3d(Eigen::Translation3d(at) * T); },
+                                      *last);
+          if (!line.empty()) last = line.back();
           if (!line.empty()) robot.move_along(line, settings.tool_motion, 0.05);
           robot.hold(0.3);
           const auto up = robot::choose_closest(
@@ -464,7 +471,7 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
 
   // 3. Process F: the grasp of the spoon, felt by the fingers (haptics).
   mj_forward(ctx.model(), ctx.data);
-  const Eigen::Isometry3d spoon = pose_of_body(ctx.data, ctx.workcell.object_body[tool]);
+  const Eigen::Isometry3d spoon = body_pose(ctx.data, ctx.workcell.object_body[tool]);
   const double spoon_yaw = std::atan2(spoon.linear()(1, 0), spoon.linear()(0, 0));
   grasp::GraspHypothesis g;
   g.tcp.linear() = (Eigen::AngleAxisd(spoon_yaw + M_PI / 2, Eigen::Vector3d::UnitZ()) *
@@ -485,7 +492,7 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
     robot.move(plan.home_to_approach, settings.free_motion);
     robot.move_along(plan.approach_to_grasp, settings.tool_motion, settings.tool_line_speed);
     robot.gripper().command(0.0);
-    settle_gripper(robot, 1.5);
+    robot.hold(1.5);
     std::vector<Joints> back(plan.approach_to_grasp.rbegin(), plan.approach_to_grasp.rend());
     robot.move_along(back, settings.tool_motion, settings.tool_line_speed);
     held = robot::finger_distance(ctx.data, robot.ids()) > settings.empty_margin;
@@ -515,11 +522,7 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
   nlohmann::json push = nlohmann::json::object();
   if (held && newcomer >= 0) {
     const int body = ctx.workcell.object_body[newcomer];
-    const int jnt = ctx.model()->body_jntadr[body];
-    double* q = ctx.data->qpos + ctx.model()->jnt_qposadr[jnt];
-    q[0] = p.num("newcomer_x");
-    q[1] = p.num("newcomer_y");
-    mj_forward(ctx.model(), ctx.data);
+    enter_scene(ctx, body, p.num("newcomer_x"), p.num("newcomer_y"));
     robot.hold(1.0);
     run.wander("newcomer", gentle);
     // Novelty: the largest group of primitives where none were seen before.
@@ -553,24 +556,11 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
       const Eigen::Vector3d newcomer_before(ctx.data->xpos + 3 * body);
       if (above) {
         robot.move({*above}, gentle);
-        std::vector<Joints> line;
-        Joints last = *above;
-        bool ok = true;
         const int steps = 24;
-        for (int s = 0; s <= steps; ++s) {
-          const double t = static_cast<double>(s) / steps;
-          // Down to the push height over the first quarter, then along the push.
-          Eigen::Vector3d at = t < 0.25 ? Eigen::Vector3d(before_tip + Eigen::Vector3d(0, 0, 0.08 * (1 - 4 * t)))
-                                        : Eigen::Vector3d(before_tip + (after_tip - before_tip) * ((t - 0.25) / 0.75));
-          const auto qs = robot::choose_closest(robot::ik_tcp(tcp_for_tip(at)), last);
-          if (!qs) {
-            // Out of reach from here on: the push ends where the arm can go.
-            ok = s > steps / 4;
-            break;
-          }
-          line.push_back(*qs);
-          last = *qs;
-        }
+        const auto line = push_path(before_tip, after_tip - before_tip, 0.08, steps, tcp_for_tip, *above);
+        // Out of reach before the end, the push ends where the arm can go, if
+        // it got past the way down.
+        const bool ok = static_cast<int>(line.size()) > steps / 4;
         // Who touches the newcomer during the push (scoring): the tool, or
         // the robot's own gripper.
         bool tool_touched = false, robot_touched = false;
@@ -622,7 +612,7 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
         robot::arm_qpos(ctx.data, robot.ids()));
     if (down) robot.move({*down}, gentle);
     robot.gripper().command(robot::PG70::max_jaw);
-    settle_gripper(robot, 1.5);
+    robot.hold(1.5);
     const double released_at = ctx.data->time;
     run.tool = -1;
     auto tool_points = [&] { return static_cast<int>(tool_part(run.body(), tool_born, p.num("gripper_reach")).size()); };
