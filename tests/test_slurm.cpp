@@ -186,7 +186,8 @@ TEST(Slurm, ArrayOfShardsAndMergeEqualASingleMachineRun) {
     const std::string info = shell_output("scontrol -o show job " + merge_job);
     const auto at = info.find("JobState=");
     job_state = at == std::string::npos ? info : info.substr(at + 9, info.find(' ', at) - at - 9);
-    if (job_state != "PENDING" && job_state != "RUNNING" && job_state != "CONFIGURING") break;
+    // COMPLETING is transient: the job's processes have exited, slurmd is still cleaning up.
+    if (job_state != "PENDING" && job_state != "RUNNING" && job_state != "CONFIGURING" && job_state != "COMPLETING") break;
     ASSERT_TRUE(daemons.all_alive()) << "a daemon died:\n" << log_of(dir);
     std::this_thread::sleep_for(std::chrono::milliseconds(250));
   }
