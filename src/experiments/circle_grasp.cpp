@@ -97,6 +97,10 @@ harness::TrialResult run_circle_grasp(harness::TrialContext& ctx) {
   grasp::BrimParams brim;
   brim.depth = p.num("brim_depth");
   brim.samples = p.integer("brim_samples");
+  const bool brim_touch = p.flag("brim_touch");
+  settings.attempt.touch_force = p.num("brim_touch_force");
+  settings.attempt.touch_torque = p.num("brim_touch_torque");
+  settings.attempt.touch_backoff = p.num("brim_touch_backoff");
   CircleMatchParams matching;
   const grasp::RegionOfInterest roi;
 
@@ -137,6 +141,7 @@ harness::TrialResult run_circle_grasp(harness::TrialContext& ctx) {
       auto grasps = grasp::brim_grasps(b, Eigen::Vector3d::Zero(), brim);
       for (std::size_t k = 0; k < grasps.size(); ++k) {
         grasps[k].score = -(static_cast<double>(k) * n_circles + static_cast<double>(i));
+        grasps[k].approach_until_touch = brim_touch;
         cycle_hypotheses.push_back(grasps[k]);
       }
     }
@@ -208,12 +213,14 @@ harness::TrialResult run_circle_grasp(harness::TrialContext& ctx) {
   r.metrics["primitives_3d"] = static_cast<double>(first.primitives_3d);
   r.metrics["wall_perception_ms"] = first.perception_ms;
   r.metrics["wall_circles_ms"] = first.circles_ms;
-  int brim_attempts = 0, brim_successes = 0;
+  int brim_attempts = 0, brim_successes = 0, touch_stops = 0;
   for (const auto& a : result.attempts)
     if (a.label == "brim") {
       ++brim_attempts;
       brim_successes += a.outcome == "success";
+      touch_stops += a.stopped_at_touch;
     }
+  r.metrics["brim_touch_stops"] = touch_stops;
   if (brim_attempts > 0) r.metrics["brim_success_rate"] = static_cast<double>(brim_successes) / brim_attempts;
   r.details["first_look"] = first_look_json(first);
   r.details["circle_stages"] = {{"contours", first.timings.contours}, {"merged", first.timings.merged},
@@ -244,11 +251,21 @@ harness::Experiment circle_grasp_experiment() {
   e.params.push_back({"merge_distance_px", ParamKind::Number, 15.0,
                       "[B] §2.1: contours are merged when their closest end points are this close (ours: 3 primitive spacings)", 1.0, 100.0, {}});
   e.params.push_back({"brim_depth", ParamKind::Number, 0.02, "h of [B] eq. (6): the finger ends this far below the brim, m", 0.0, 0.06, {}});
+  e.params.push_back({"brim_touch", ParamKind::Bool, true,
+                      "[B] §3.2 leaves h to \"the requirements of the scene\": the approach stops where the wrist F/T "
+                      "sensor first feels a touch (a closed lid, a bottom nearer than h) and the grasp is made there; "
+                      "false: always h", std::nullopt, std::nullopt, {}});
+  e.params.push_back({"brim_touch_force", ParamKind::Number, 3.0,
+                      "N of |F_d| on the straight approach that counts as a touch (ours: 1/5 of L_force)", 0.5, 15.0, {}});
+  e.params.push_back({"brim_touch_torque", ParamKind::Number, 0.1,
+                      "N m of |T_d| that counts as a touch (ours: 1/5 of L_torque)", 0.02, 0.5, {}});
+  e.params.push_back({"brim_touch_backoff", ParamKind::Number, 0.0015,
+                      "m the fingers back off from where the touch stopped them (ours)", 0.0, 0.01, {}});
   e.params.push_back({"brim_samples", ParamKind::Integer, 16.0, "t sampled around each circle (the manifold of eq. 6)", 1.0, 72.0, {}});
   e.metrics = exploration_metric_names();
   for (const char* m : {"true_brims", "brims_detected", "circle_recall", "false_circles", "duplicate_circles",
                         "circles_detected", "center_error_mm", "radius_error_mm", "normal_error_deg", "max_brim_tilt_deg",
-                        "primitives_2d", "primitives_3d", "wall_perception_ms", "wall_circles_ms", "brim_success_rate",
+                        "primitives_2d", "primitives_3d", "wall_perception_ms", "wall_circles_ms", "brim_success_rate", "brim_touch_stops",
                         "objects_in_storage_truth", "objects_lifted_truth"})
     if (std::find(e.metrics.begin(), e.metrics.end(), m) == e.metrics.end()) e.metrics.push_back(m);
   e.run_trial = run_circle_grasp;

@@ -28,6 +28,32 @@ std::vector<Joints> reversed(std::vector<Joints> v) {
   return v;
 }
 
+// After a touch stopped the tool line: back off `touch_backoff` along -Z_TCP
+// (the arm's own encoders give where it stopped) and return the way out,
+// the tool line's waypoints above that point, nearest first.
+std::vector<Joints> back_off_from_touch(RobotSession& robot, const GraspPlan& plan, const grasp::GraspHypothesis& g,
+                                        const AttemptSettings& s, double& short_of_grasp) {
+  const Joints stopped = robot::arm_qpos(robot.context().data, robot.ids());
+  const Eigen::Isometry3d backed = robot::fk_tcp(stopped) * Eigen::Translation3d(0, 0, -s.touch_backoff);
+  const Eigen::Vector3d z = g.tcp.linear().col(2);
+  const Eigen::Vector3d start = robot::fk_tcp(plan.approach).translation();
+  const double depth = (backed.translation() - start).dot(z);
+  short_of_grasp = (g.tcp.translation() - backed.translation()).dot(z);
+  // The IK solution nearest the stopped configuration (same branch and turn).
+  const auto solutions = robot::ik_tcp_symmetric(backed);
+  const auto nearest = std::min_element(solutions.begin(), solutions.end(), [&](const Joints& a, const Joints& b) {
+    double da = 0, db = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) da += std::abs(a[i] - stopped[i]), db += std::abs(b[i] - stopped[i]);
+    return da < db;
+  });
+  if (nearest != solutions.end()) robot.move({*nearest}, s.tool_motion);
+  std::vector<Joints> way_out;
+  for (const Joints& q : plan.approach_to_grasp)
+    if ((robot::fk_tcp(q).translation() - start).dot(z) < depth) way_out.push_back(q);
+  if (way_out.empty()) way_out.push_back(plan.approach);
+  return reversed(way_out);
+}
+
 // Waits until the fingers stop moving (or the time is up).
 void settle_fingers(RobotSession& robot, double max_seconds) {
   const auto& ids = robot.ids();
@@ -91,6 +117,11 @@ nlohmann::json AttemptResult::to_json() const {
   if (side_contact) {
     j["side_contact"] = *side_contact;
     j["side_force_n"] = side_force;
+  }
+  if (!collision_phase.empty()) j["collision_phase"] = collision_phase;
+  if (stopped_at_touch) {
+    j["stopped_at_touch"] = true;
+    j["touch_short_of_grasp_m"] = touch_short_of_grasp;
   }
   return j;
 }
@@ -216,7 +247,19 @@ AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const gr
   bool free = robot.guarded_move(to_approach, s.free_motion);
   bool reached_approach = free;
   phase_done("to_approach");
-  if (free) free = robot.guarded_move_along(to_grasp, s.tool_motion, s.tool_line_speed);
+  if (free && g.approach_until_touch) {
+    robot.stop_at_touch(s.touch_force, s.touch_torque);
+    const Eigen::Vector3d z = g.tcp.linear().col(2);
+    std::vector<Joints> fast, slow;
+    for (const Joints& q : to_grasp)
+      ((g.tcp.translation() - robot::fk_tcp(q).translation()).dot(z) > s.touch_zone ? fast : slow).push_back(q);
+    if (!fast.empty()) free = robot.guarded_move_along(fast, s.tool_motion, s.tool_line_speed);
+    if (free && !robot.detector_trace().touched && !slow.empty())
+      free = robot.guarded_move_along(slow, s.tool_motion, s.touch_speed);
+    robot.stop_at_touch(0);
+  } else if (free) {
+    free = robot.guarded_move_along(to_grasp, s.tool_motion, s.tool_line_speed);
+  }
   phase_done("tool_line");
   robot.disarm_detector();
   r.detector_max_force = robot.detector_trace().max_force;
@@ -227,11 +270,18 @@ AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const gr
     robot.move(reversed(plan.home_to_approach), s.free_motion);
     r.outcome = "collision";
     r.early_failure = "R_fe";
+    r.collision_phase = reached_approach ? "tool_line" : "to_approach";
     r.finger_home = robot::finger_distance(d, robot.ids());
     r.lifted_truth = lifted_objects(wc, before, d);
     phase_done("back_off");
     finish();
     return r;
+  }
+  std::vector<Joints> unapproach = reversed(plan.approach_to_grasp);
+  if (robot.detector_trace().touched) {
+    r.stopped_at_touch = true;
+    unapproach = back_off_from_touch(robot, plan, g, s, r.touch_short_of_grasp);
+    phase_done("touch_back_off");
   }
 
   // Grasp: close (or open) against the object under the force limit.
@@ -251,7 +301,7 @@ AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const gr
   else if (closing && g.pinch && r.finger_after_grasp > s.pinch_delta_min) r.early_failure = "R_ft";
 
   // Unapproach and go home: the lift test.
-  robot.move_along(reversed(plan.approach_to_grasp), s.tool_motion, s.tool_line_speed);
+  robot.move_along(unapproach, s.tool_motion, s.tool_line_speed);
   phase_done("unapproach");
   robot.move(reversed(plan.home_to_approach), s.free_motion);
   phase_done("to_home");

@@ -36,6 +36,16 @@ struct AttemptSettings {
   double tool_line_step = 0.005;                   // m between IK solutions on the tool line
   bool place_in_storage = true;
   CollisionDetector detector;                      // armed on home -> approach -> grasp (thesis §5.2)
+  // For hypotheses that approach until touch (grasp::GraspHypothesis):
+  double touch_force = 3.0;     // N of |F_d| on the tool line that counts as a touch (ours: 1/5 of L_force)
+  double touch_torque = 0.1;    // N m of |T_d|, the same (1/5 of L_torque): a touch off the axis shows as torque first
+  double touch_backoff = 0.0015;  // m back along -Z_TCP from where the touch stopped the arm (ours)
+  // The tool line's last `touch_zone` m run at `touch_speed`: a finger
+  // meeting a rigid lid stops the position-controlled arm within one 1 ms
+  // step, with 40-47 N at 5 cm/s and 8 N, 0.6 N m at 1 cm/s (measured on the
+  // closed can), past L_force or L_torque before a touch could be felt.
+  double touch_zone = 0.03;     // m (ours: h = 2 cm and 1 cm for the perceived brim's error)
+  double touch_speed = 0.005;   // m/s (ours)
 };
 
 // Why a hypothesis cannot be executed (thesis Table 7.1 rows).
@@ -67,6 +77,11 @@ struct AttemptResult {
   // the arrays' summed force f_m (N).
   std::optional<bool> side_contact;
   double side_force = 0;
+  // An approach-until-touch hypothesis whose tool line was stopped by a touch:
+  // how far short of the planned grasp (along Z_TCP) the grasp was made.
+  std::string collision_phase;  // for a collision: to_approach or tool_line
+  bool stopped_at_touch = false;
+  double touch_short_of_grasp = 0;  // m
   std::vector<std::string> lifted_truth;  // objects that truly left the floor (scoring only)
   double sim_seconds = 0;
   double planning_seconds = 0;

@@ -48,6 +48,10 @@ void RobotSession::step() {
       trace_.fired_at = d->time;
       // Stop: hold the configuration the arm has reached.
       trajectory_ = robot::make_trajectory({robot::arm_qpos(d, ids_)}, d->time);
+    } else if (touch_force_ > 0 && !trace_.touched && (f > touch_force_ || (touch_torque_ > 0 && t > touch_torque_))) {
+      trace_.touched = true;
+      trace_.touched_at = d->time;
+      trajectory_ = robot::make_trajectory({robot::arm_qpos(d, ids_)}, d->time);
     }
   }
 }

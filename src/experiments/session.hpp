@@ -31,6 +31,9 @@ struct DetectorTrace {
   double max_torque = 0;              // max |T_d| (N m)
   bool fired = false;
   double fired_at = -1;               // s
+  // With stop_at_touch: |F_d| passed the touch force and the arm stopped there.
+  bool touched = false;
+  double touched_at = -1;             // s
 };
 
 class RobotSession {
@@ -65,6 +68,13 @@ class RobotSession {
   // fires. `noise` draws the sensor noise.
   void arm_detector(const CollisionDetector& detector, Rng* noise);
   void disarm_detector() { detector_armed_ = false; }
+  // While the detector is armed, a |F_d| above `force` (N) or a |T_d| above
+  // `torque` (N m) stops the arm where it is, as a touch, not a collision;
+  // force 0 turns it off.
+  void stop_at_touch(double force, double torque = 0) {
+    touch_force_ = force;
+    touch_torque_ = torque;
+  }
   const DetectorTrace& detector_trace() const { return trace_; }
   void reset_detector_trace() { trace_ = {}; }
   // Moves through waypoints with the detector armed; returns false (with the
@@ -84,6 +94,7 @@ class RobotSession {
   CollisionDetector detector_;
   Rng* detector_noise_ = nullptr;
   bool detector_armed_ = false;
+  double touch_force_ = 0, touch_torque_ = 0;
   DetectorTrace trace_;
 
   bool follow_guarded();

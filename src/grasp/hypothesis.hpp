@@ -24,6 +24,10 @@ struct GraspHypothesis {
   // The fingers' sides should touch the object once the gripper is positioned
   // and opened ([A] §5, EGA4): with side tactile arrays, no contact there is R_fc.
   bool side_contact_expected = false;
+  // The straight approach stops where the F/T sensor first feels a touch, and
+  // the grasp is made there, backed off a little ([B] §3.2: the depth "can be
+  // chosen according to the requirements of the scene"; the brim grasp).
+  bool approach_until_touch = false;
   double score = 0;                 // ranking score, higher first
 };
 
