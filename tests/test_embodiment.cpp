@@ -10,6 +10,7 @@
 #include "cli_run.hpp"
 #include "core/rng.hpp"
 #include "embodiment/body_image.hpp"
+#include "embodiment/boredom.hpp"
 
 using oac::embodiment::BodyImage;
 namespace fs = std::filesystem;
@@ -142,6 +143,53 @@ TEST(BodyImage, AHeldToolJoinsFromTheBodyOutwardAndLeavesWhenLetGo) {
   // And the dropped stick is world.
   const auto labels = body.label(dropped, wander(59));
   EXPECT_EQ(std::count(labels.begin(), labels.end(), true), 0);
+}
+
+// Boredom ([G] §4.1 F, §5): predicted moves one after the other make the
+// robot bored; a surprise or another OAC starts the count again.
+TEST(Boredom, GrowsOnlyWithPredictedMovesAndFiresAtTheThreshold) {
+  oac::embodiment::Boredom boredom({0.25, 4});
+  // The tool still joining the body image: much of what moves is unpredicted.
+  for (double p : {0.9, 0.6, 0.4}) EXPECT_FALSE(boredom.after_move(p, true).bored);
+  EXPECT_EQ(boredom.b(), 0);
+  EXPECT_FALSE(boredom.after_move(0.1, true).bored);
+  EXPECT_FALSE(boredom.after_move(0.2, true).bored);
+  EXPECT_EQ(boredom.b(), 2);
+  // Nothing near the body moved: the move tells nothing either way.
+  const auto blind = boredom.after_move(0.0, false);
+  EXPECT_EQ(blind.b, 2);
+  EXPECT_EQ(blind.reason, "nothing observed");
+  // A surprise starts the count again.
+  const auto surprise = boredom.after_move(0.5, true);
+  EXPECT_EQ(surprise.b, 0);
+  EXPECT_EQ(surprise.reason, "surprise");
+  for (int k = 1; k < 4; ++k) EXPECT_FALSE(boredom.after_move(0.05, true).bored) << k;
+  // Another OAC (a push) in between resets B (box lines 17-18).
+  boredom.other_oac();
+  EXPECT_EQ(boredom.b(), 0);
+  for (int k = 1; k < 4; ++k) EXPECT_FALSE(boredom.after_move(0.05, true).bored) << k;
+  const auto fourth = boredom.after_move(0.05, true);
+  EXPECT_TRUE(fourth.bored);
+  EXPECT_EQ(fourth.b, 4);
+  EXPECT_EQ(fourth.reason, "predicted");
+}
+
+// The body image's prediction of a motion: while a held stick is joining,
+// part of what moves near the body is unpredicted; once joined, none is.
+TEST(BodyImage, WhatAHeldToolDoesBecomesPredictable) {
+  BodyImage body;
+  const auto gripper = gripper_in_tcp();
+  for (int k = 0; k < 6; ++k) body.update(seen(wander(k), gripper, {}), wander(k), everywhere);
+  std::vector<Eigen::Vector3d> tool = gripper;
+  for (int i = 0; i < 20; ++i) tool.emplace_back(0.0, 0.02 + 0.005 * i, 0.01);
+  std::vector<double> p;
+  for (int k = 6; k < 24; ++k) {
+    const auto u = body.update(seen(wander(k), tool, table_points()), wander(k), everywhere);
+    ASSERT_GT(u.moving_near_body, 0);
+    p.push_back(u.unpredictability());
+  }
+  EXPECT_GT(p.front(), 0.3);   // the stick is new: nearly half of what moves
+  EXPECT_EQ(p.back(), 0.0);    // joined: all of it predicted
 }
 
 namespace {

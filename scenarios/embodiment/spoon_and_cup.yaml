@@ -11,7 +11,7 @@ cameras:
 scene:
   floor: foam
   objects:
-    - {type: spoon, name: spoon, size: {handle_thickness: 0.008}, pose: {position: [0.42, 0.10, -0.25], rpy_deg: [0, 0, 20]}}
+    - {type: spoon, name: spoon, size: {handle_thickness: 0.008}, pose: {position: [0.84, 0.36, -0.25], rpy_deg: [0, 0, 20]}}
     # Wider than the gripper opens (90 mm at its upturned foot), and open side down: no grasp holds it.
     - {type: cup, name: green_cup, color: [0.15, 0.65, 0.2, 1], size: {radius: 0.055, base_radius: 0.045, height: 0.07}, pose: {position: [0.84, -0.55, -0.18], rpy_deg: [180, 0, 0]}}
     - {type: box, name: newcomer, pose: {position: [0.84, 0.55, -0.25], rpy_deg: [0, 0, 0]}}
@@ -21,6 +21,8 @@ params:
   first_newcomer: green_cup
   first_newcomer_x: 0.40
   first_newcomer_y: -0.20
+  tool_x: 0.42
+  tool_y: 0.10
 trials: 2
 quick_trials: 1
 seed: 7

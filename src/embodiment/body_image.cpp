@@ -51,6 +51,20 @@ FrameUpdate BodyImage::update(const std::vector<Eigen::Vector3d>& primitives, co
       if (!near_any(p, last_primitives_, params_.static_radius)) moving_in_tcp.push_back(to_tcp * p);
     std::vector<bool> explained(moving_in_tcp.size(), false);
     const double r2 = params_.match_radius * params_.match_radius;
+    // The prediction before this frame's evidence: the body points as they were.
+    {
+      std::vector<Eigen::Vector3d> body_before;
+      for (const auto& b : points_)
+        if (b.confidence >= params_.threshold) body_before.push_back(b.in_tcp);
+      for (const auto& q : moving_in_tcp) {
+        if (q.norm() > params_.tcp_proximity && !near_any(q, body_before, params_.body_proximity)) continue;
+        const bool predicted = near_any(q, body_before, params_.match_radius);
+        ++u.moving_near_body;
+        u.predicted += predicted;
+        u.near_in_tcp.push_back(q);
+        u.near_predicted.push_back(predicted);
+      }
+    }
     for (auto& b : points_) {
       if (!in_view(tcp * b.in_tcp)) continue;
       bool seen = false;

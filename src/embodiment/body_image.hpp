@@ -46,6 +46,18 @@ struct FrameUpdate {
   std::vector<bool> body;         // per primitive of the frame, after the update
   bool evidence = false;          // the robot moved enough since the last frame
   int confirmed = 0, weakened = 0, added = 0, removed = 0;
+  // What the image predicted of this motion ([G] §5's Unpredictability for
+  // the motion of the body and what it holds): of the moving primitives
+  // proximate to the body (`moving_near_body`), those a body point predicted
+  // where they were seen (`predicted`). With evidence only.
+  int moving_near_body = 0, predicted = 0;
+  // Those primitives one by one (TCP frame), and whether each was predicted.
+  std::vector<Eigen::Vector3d> near_in_tcp;
+  std::vector<bool> near_predicted;
+  // 1 - predicted / moving_near_body; 0 when nothing near the body moved.
+  double unpredictability() const {
+    return moving_near_body > 0 ? 1.0 - static_cast<double>(predicted) / moving_near_body : 0.0;
+  }
 };
 
 class BodyImage {

@@ -266,6 +266,10 @@ AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const gr
   else r.outcome = "success";
 
   // A held object goes into the storage box; the gripper returns to home open.
+  if (r.outcome == "success" && s.keep_holding) {
+    finish();
+    return r;
+  }
   if (r.outcome == "success" && s.place_in_storage) {
     const auto drop = robot::choose_closest(robot::ik_tcp_symmetric(storage_drop_pose()), robot::kHome);
     if (drop) {

@@ -35,6 +35,9 @@ struct AttemptSettings {
   double path_resolution = 0.02;                   // rad between collision-checked states on a path
   double tool_line_step = 0.005;                   // m between IK solutions on the tool line
   bool place_in_storage = true;
+  // A success is kept in the hand at home instead (the fingers stay closed):
+  // temporary_embodiment's reflex grasp of the tool it goes on to hold.
+  bool keep_holding = false;
   CollisionDetector detector;                      // armed on home -> approach -> grasp (thesis §5.2)
 };
 

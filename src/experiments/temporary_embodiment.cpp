@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "embodiment/body_image.hpp"
+#include "embodiment/boredom.hpp"
 #include "experiments/exploration.hpp"
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_attempt.hpp"
@@ -73,6 +74,12 @@ struct FrameRecord {
   int body_points = 0;
   bool evidence = false;
   double tool_height = 0;             // truth: the tool's height above the floor (scoring)
+  // What the body image predicted of this motion, and the boredom (holding).
+  int moving_near_body = 0, predicted = 0;
+  double unpredictability = 0;
+  int boredom_b = -1;                 // B after this frame's move (-1: not holding)
+  std::string boredom_reason;
+  int novel = 0;                      // primitives in the largest new group (process G)
 };
 
 nlohmann::json frame_json(const FrameRecord& f) {
@@ -89,18 +96,33 @@ nlohmann::json frame_json(const FrameRecord& f) {
           {"false_body_fraction", frac(f.world_body, f.world)},
           {"drifting_body_fraction", frac(f.drifting_body, f.drifting)},
           {"tool_primitives", f.tool},
-          {"tool_height_truth", f.tool_height}};
+          {"tool_height_truth", f.tool_height},
+          {"moving_near_body", f.moving_near_body},
+          {"predicted", f.predicted},
+          {"unpredictability", f.unpredictability},
+          {"boredom_b", f.boredom_b},
+          {"boredom_reason", f.boredom_reason},
+          {"novel_primitives", f.novel}};
 }
+
+// A group of new primitives (process G): scene indices and centre.
+struct NovelGroup {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  std::vector<int> members;  // indices into the frame's scene.primitives
+};
 
 class EmbodimentRun {
  public:
-  EmbodimentRun(harness::TrialContext& ctx, RobotSession& robot, const embodiment::BodyImageParams& bp)
-      : ctx_(ctx), robot_(robot), body_(bp), motion_rng_(ctx.seed, "motions"), drift_rng_(ctx.seed, "drift") {
+  EmbodimentRun(harness::TrialContext& ctx, RobotSession& robot, const embodiment::BodyImageParams& bp,
+                double table_plane_margin)
+      : ctx_(ctx), robot_(robot), body_(bp), motion_rng_(ctx.seed, "motions"), drift_rng_(ctx.seed, "drift"),
+        table_plane_margin_(table_plane_margin) {
     const mjModel* m = ctx.model();
     robot_root_ = m->body_rootid[m->site_bodyid[robot.ids().tcp_site]];
     perception_.mode = vision::PerceptionMode::stereo;
   }
 
+  double novelty_max_height = 0.12;  // m above the floor: where new objects are looked for
   int tool = -1;      // object index of the held tool, while held
   int tool_object = -1;  // the tool's object index (scoring its height)
   int drifting = -1;  // object index of the box that moves on its own
@@ -157,7 +179,7 @@ class EmbodimentRun {
     std::vector<Eigen::Vector3d> points;
     std::vector<int> index;
     for (std::size_t i = 0; i < scene.primitives.size(); ++i)
-      if (scene.primitives[i].position.z() > sim::CellLayout::floor_z + 0.008) {
+      if (scene.primitives[i].position.z() > sim::CellLayout::floor_z + table_plane_margin_) {
         points.push_back(scene.primitives[i].position);
         index.push_back(static_cast<int>(i));
       }
@@ -177,6 +199,12 @@ class EmbodimentRun {
     f.primitives = static_cast<int>(points.size());
     f.evidence = update.evidence;
     f.body_points = body_.body_points();
+    // The unpredictability of what the hand holds: the moving primitives near
+    // the body at the fingers' height or below (TCP z points down from the
+    // hand), not the arm above it, whose links move otherwise than the TCP.
+    for (std::size_t k = 0; k < update.near_in_tcp.size(); ++k)
+      if (update.near_in_tcp[k].z() > -0.02) ++f.moving_near_body, f.predicted += update.near_predicted[k];
+    f.unpredictability = f.moving_near_body > 0 ? 1.0 - static_cast<double>(f.predicted) / f.moving_near_body : 0.0;
     if (tool_object >= 0) f.tool_height = d->xpos[3 * ctx_.workcell.object_body[tool_object] + 2] - sim::CellLayout::floor_z;
     const Eigen::Vector3d camera(calib.left.t_base_cam[0], calib.left.t_base_cam[1], calib.left.t_base_cam[2]);
     for (std::size_t i = 0; i < points.size(); ++i) {
@@ -199,12 +227,26 @@ class EmbodimentRun {
     last_index_ = index;
     // Process G's memory of the world: what it has seen so far, to tell new
     // primitives from known ones.
+    // What moves with the body is the body's own business, not something new
+    // in the world: primitives proximate to the TCP or to a body point
+    // (the body image's proximity) are not novel.
     last_novel_.clear();
+    std::vector<Eigen::Vector3d> body_now;
+    for (const auto& b : body_.points())
+      if (b.confidence >= body_.params().threshold) body_now.push_back(tcp * b.in_tcp);
+    const double table_objects_top = sim::CellLayout::floor_z + novelty_max_height;
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (update.body[i]) continue;
+      // New objects are looked for on the table: the arm's links, which move
+      // but are not body (they do not move rigidly with the TCP), rise above it.
+      if (points[i].z() > table_objects_top) continue;
+      if ((points[i] - tcp.translation()).norm() < body_.params().tcp_proximity) continue;
+      bool near_body = false;
+      for (const auto& b : body_now) near_body = near_body || (b - points[i]).norm() < body_.params().body_proximity;
+      if (near_body) continue;
       bool known = false;
       for (const auto& w : world_memory_) known = known || (w - points[i]).squaredNorm() < 0.02 * 0.02;
-      if (!known) last_novel_.push_back(points[i]);
+      if (!known) last_novel_.push_back(index[i]);
     }
     for (std::size_t i = 0; i < points.size(); ++i)
       if (!update.body[i]) world_memory_.push_back(points[i]);
@@ -234,8 +276,9 @@ class EmbodimentRun {
   // Novelty (process G): the largest group of primitives of the last frame
   // that no earlier frame showed near them (single linkage, 3 cm), if it has
   // at least `min_size`; its centre.
-  std::optional<Eigen::Vector3d> novel_object(int min_size, int* size = nullptr) const {
+  std::optional<NovelGroup> novel_object(int min_size, int* size = nullptr) const {
     const std::size_t n = last_novel_.size();
+    auto at = [&](std::size_t k) -> const Eigen::Vector3d& { return last_scene_.primitives[last_novel_[k]].position; };
     std::vector<int> group(n, -1);
     int groups = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -246,20 +289,21 @@ class EmbodimentRun {
         const std::size_t a = stack.back();
         stack.pop_back();
         for (std::size_t b = 0; b < n; ++b)
-          if (group[b] < 0 && (last_novel_[a] - last_novel_[b]).squaredNorm() < 0.03 * 0.03) group[b] = groups, stack.push_back(b);
+          if (group[b] < 0 && (at(a) - at(b)).squaredNorm() < 0.03 * 0.03) group[b] = groups, stack.push_back(b);
       }
       ++groups;
     }
     std::vector<int> count(groups, 0);
     for (int g : group) ++count[g];
     const auto best = std::max_element(count.begin(), count.end());
+    if (size) *size = best == count.end() ? 0 : *best;
     if (best == count.end() || *best < min_size) return std::nullopt;
     const int g = static_cast<int>(best - count.begin());
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    NovelGroup out;
     for (std::size_t i = 0; i < n; ++i)
-      if (group[i] == g) c += last_novel_[i];
-    if (size) *size = *best;
-    return c / *best;
+      if (group[i] == g) out.centre += at(i), out.members.push_back(last_novel_[i]);
+    out.centre /= *best;
+    return out;
   }
 
   const embodiment::BodyImage& body() const { return body_; }
@@ -303,7 +347,9 @@ class EmbodimentRun {
   vision::SceneRepresentation last_scene_;
   std::vector<bool> last_body_;
   std::vector<int> last_index_;
-  std::vector<Eigen::Vector3d> world_memory_, last_novel_;
+  double table_plane_margin_ = 0.008;
+  std::vector<Eigen::Vector3d> world_memory_;
+  std::vector<int> last_novel_;  // scene indices of the last frame's new primitives
 };
 
 int object_named(const sim::Workcell& wc, const std::string& name) {
@@ -359,117 +405,157 @@ std::optional<Eigen::Vector3d> farthest_tool_point(const embodiment::BodyImage& 
   return best;
 }
 
-harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
+// What the reflex ([A]'s EGAs, process F) makes of a new object: the
+// hypotheses whose TCP lies within `radius` of the novel group, best
+// verticality first, and what became of the group's primitives on the way
+// (the region of interest, [A] §8's large groups): the log says why a
+// newcomer got no hypothesis.
+struct ReflexChoice {
+  std::vector<grasp::GraspHypothesis> near;
+  nlohmann::json log = nlohmann::json::object();
+};
+
+// The fingers end this far along Z_TCP past the TCP (mjcf/grippers/pg70.xml;
+// grasp/ega.hpp's file comment).
+constexpr double kTcpToFingerEnd = 0.018;
+
+// A grasp goes no deeper than the table plane the robot knows: when its
+// finger ends would lie less than `clearance` above the floor, the TCP backs
+// off along its approach until they do. Returns how far (0: untouched, or an
+// approach too flat to back off from the floor).
+double stop_short_of_table(grasp::GraspHypothesis& g, double clearance) {
+  const Eigen::Vector3d z = g.tcp.linear().col(2);
+  const double end = g.tcp.translation().z() + kTcpToFingerEnd * z.z();
+  const double lowest = sim::CellLayout::floor_z + clearance;
+  if (end >= lowest || z.z() > -0.5) return 0.0;
+  const double back = (lowest - end) / -z.z();
+  g.tcp.translation() -= back * z;
+  return back;
+}
+
+ReflexChoice reflex_hypotheses(const vision::SceneRepresentation& scene, const Eigen::Vector3d& camera,
+                               const NovelGroup& novel, const grasp::EgaParams& ega, double radius,
+                               double finger_floor_clearance) {
+  ReflexChoice out;
+  const auto& roi = ega.aarno.roi;
+  std::vector<bool> keep(scene.primitives.size());
+  for (std::size_t i = 0; i < keep.size(); ++i) keep[i] = roi.contains(scene.primitives[i].position);
+  const grasp::Grouping groups = grasp::group_primitives(scene, ega.aarno.grouping, keep);
+  int in_roi = 0, grouped = 0;
+  double lowest = 1e9, highest = -1e9;
+  for (int i : novel.members) {
+    const double h = scene.primitives[i].position.z() - sim::CellLayout::floor_z;
+    lowest = std::min(lowest, h), highest = std::max(highest, h);
+    in_roi += keep[i];
+    grouped += groups.large_group[i] >= 0;
+  }
+  auto generation = grasp::generate_egas(scene, camera, ega);
+  for (const auto& h : generation.hypotheses) {
+    if ((h.grasp.tcp.translation() - novel.centre).head<2>().norm() >= radius) continue;
+    out.near.push_back(h.grasp);
+    if (stop_short_of_table(out.near.back(), finger_floor_clearance) > 0) out.log["raised"] = out.log.value("raised", 0) + 1;
+  }
+  std::stable_sort(out.near.begin(), out.near.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
+  out.log["novel_primitives"] = static_cast<int>(novel.members.size());
+  out.log["novel_height_min_m"] = lowest;
+  out.log["novel_height_max_m"] = highest;
+  out.log["novel_in_region_of_interest"] = in_roi;
+  out.log["novel_in_large_groups"] = grouped;
+  out.log["hypotheses_scene"] = static_cast<int>(generation.hypotheses.size());
+  out.log["hypotheses"] = static_cast<int>(out.near.size());
+  return out;
+}
+
+struct MeetResult {
+  bool grasped = false;  // the reflex's grasp succeeded (and, with keep_holding, is held)
+  bool pushed = false;   // it failed, and the push moved the object more than 1 cm
+  nlohmann::json log = nlohmann::json::object();
+};
+
+// Processes G, F and E on an object that has just entered ([G] §4.1): novelty
+// finds it, the reflex tries to grasp it, and if the fingers (or the wrist's
+// F/T sensor) say that failed, the robot pushes it with its closed fingers,
+// from the robot's side through its centre.
+MeetResult meet_newcomer(harness::TrialContext& ctx, RobotSession& robot, EmbodimentRun& run, int object,
+                         const grasp::EgaParams& ega, const AttemptSettings& settings, const robot::CollisionWorld& cell,
+                         Rng& sensor_noise, int attempts_allowed, std::uint64_t seed_offset) {
   const auto& p = ctx.params;
-  harness::TrialResult r;
-  RobotSession robot(ctx, robot::kHome);
-  settle_scene(robot);
-  embodiment::BodyImageParams bp;
-  bp.threshold = p.num("body_threshold");
-  EmbodimentRun run(ctx, robot, bp);
-  run.drifting = p.str("drifting_object").empty() ? -1 : object_named(ctx.workcell, p.str("drifting_object"));
-  const int tool = object_named(ctx.workcell, p.str("tool"));
-  const int newcomer = object_named(ctx.workcell, p.str("newcomer"));
-  if (tool < 0) throw std::runtime_error("temporary_embodiment: no object named '" + p.str("tool") + "'");
-  run.tool_object = tool;
-
-  // 1. Process D and C: the arm moves around (or, to show that motion is what
-  // teaches, stays where it is) and learns its body.
-  const int learn = p.integer("learn_frames");
-  const bool move = p.flag("learn_by_moving");
-  run.wander("learn_body");
-  for (int k = 1; k < learn; ++k) move ? (void)run.wander("learn_body") : run.hold_still("learn_body");
-  const FrameRecord learned = run.frames.back();
-
-  Rng sensor_noise(ctx.seed, "ft_noise");
-  robot.move({robot::kHome}, {0.5, 4.0});
-  AttemptSettings settings = attempt_settings(p);
-  settings.detector = prepare_grasping(robot, p, sensor_noise);
-  const robot::CollisionWorld cell = cell_collision_world(ctx, p);
-
-  // 2. Processes G, F, E on an object that enters first ([G] Fig. 4B: the
-  // upside-down cup): novelty, a reflex grasp, felt to fail, then a push.
-  const int first = p.str("first_newcomer").empty() ? -1 : object_named(ctx.workcell, p.str("first_newcomer"));
-  nlohmann::json first_log = nlohmann::json::object();
-  double first_grasped = 0, pushed_after_failure = 0;
-  if (first >= 0) {
-    const int body = ctx.workcell.object_body[first];
-    enter_scene(ctx, body, p.num("first_newcomer_x"), p.num("first_newcomer_y"));
-    robot.hold(1.0);
-    run.wander("novelty");
-    robot.move({robot::kHome}, {0.5, 4.0});
-    int novel = 0;
-    const auto centre = run.novel_object(p.integer("novel_min_primitives"), &novel);
-    first_log["novel_primitives"] = novel;
-    if (centre) {
-      first_log["novel_centre"] = {centre->x(), centre->y(), centre->z()};
-      // The reflex ([A]'s EGAs) on the new primitives' region.
-      grasp::EgaParams ega;
-      ega.definition = grasp::EgaDefinition::aarno2007;
-      const cv::Vec3d cam = ctx.renderer().calibration(ctx.data).left.t_base_cam;
-      auto generation = grasp::generate_egas(run.last_scene(), Eigen::Vector3d(cam[0], cam[1], cam[2]), ega);
-      std::vector<grasp::GraspHypothesis> near;
-      for (const auto& h : generation.hypotheses)
-        if ((h.grasp.tcp.translation() - *centre).head<2>().norm() < 0.08) near.push_back(h.grasp);
-      std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
-      first_log["hypotheses"] = static_cast<int>(near.size());
-      nlohmann::json attempts = nlohmann::json::array();
-      int tried = 0;
-      for (std::size_t k = 0; k < near.size() && tried < p.integer("first_grasp_attempts"); ++k) {
-        GraspPlan plan;
-        // The planner knows the other objects as they are (oracle), not the new one.
-        if (plan_grasp(near[k], cell.with_oracle_objects(ctx.data, {body}), robot::kHome, settings,
-                       stream_seed(ctx.seed, 100 + k), plan) != GraspPlanStatus::ok)
-          continue;
-        ++tried;
-        const auto a = execute_grasp(robot, plan, near[k], settings, sensor_noise);
-        attempts.push_back(a.to_json());
-        if (a.outcome == "success") {
-          first_grasped = 1;
-          break;
-        }
-      }
-      first_log["attempts"] = attempts;
-      if (!first_grasped) {
-        // The fingers felt no object (or the arm was stopped): push it instead,
-        // fingers closed, from the robot's side through its centre.
-        robot.gripper().command(0.0);
-        robot.hold(1.0);
-        Eigen::Vector3d dir(centre->x() - 0.30, centre->y(), 0);
-        dir.normalize();
-        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-        T.linear() = (Eigen::AngleAxisd(std::atan2(dir.y(), dir.x()), Eigen::Vector3d::UnitZ()) *
-                      Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
-                         .toRotationMatrix();
-        const double tcp_height = sim::CellLayout::floor_z + p.num("push_height") + 0.02;
-        const Eigen::Vector3d from = Eigen::Vector3d(centre->x(), centre->y(), tcp_height) - dir * p.num("first_push_start");
-        const Eigen::Vector3d object_before(ctx.data->xpos + 3 * body);
-        auto last = robot::choose_closest(robot::ik_tcp(Eigen::Translation3d(from + Eigen::Vector3d(0, 0, 0.10)) * T),
-                                          robot::arm_qpos(ctx.data, robot.ids()));
-        if (last) {
-          robot.move({*last}, {0.5, 4.0});
-          const auto line = push_path(from, dir * (p.num("first_push_start") + p.num("push_length")), 0.10, 20,
-                                      [&](const Eigen::Vector3d& at) { return Eigen::Isometry3d(Eigen::Translation3d(at) * T); },
-                                      *last);
-          if (!line.empty()) last = line.back();
-          if (!line.empty()) robot.move_along(line, settings.tool_motion, 0.05);
-          robot.hold(0.3);
-          const auto up = robot::choose_closest(
-              robot::ik_tcp(Eigen::Translation3d(robot::fk_tcp(*last).translation() + Eigen::Vector3d(0, 0, 0.10)) * T), *last);
-          if (up) robot.move({*up}, {0.5, 4.0});
-        }
-        const double moved = (Eigen::Vector3d(ctx.data->xpos + 3 * body) - object_before).head<2>().norm();
-        first_log["pushed_m"] = moved;
-        pushed_after_failure = moved > 0.01 ? 1.0 : 0.0;
-        robot.move({robot::kHome}, {0.5, 4.0});
-        robot.gripper().command(robot::PG70::max_jaw);
-        robot.hold(1.0);
-      }
+  MeetResult out;
+  const int body = ctx.workcell.object_body[object];
+  int novel_size = 0;
+  const auto novel = run.novel_object(p.integer("novel_min_primitives"), &novel_size);
+  out.log["novel_primitives"] = novel_size;
+  if (!novel) return out;
+  const Eigen::Vector3d centre = novel->centre;
+  out.log["novel_centre"] = {centre.x(), centre.y(), centre.z()};
+  const cv::Vec3d cam = ctx.renderer().calibration(ctx.data).left.t_base_cam;
+  const ReflexChoice choice =
+      reflex_hypotheses(run.last_scene(), Eigen::Vector3d(cam[0], cam[1], cam[2]), *novel, ega, p.num("reflex_radius"),
+                        p.num("finger_floor_clearance"));
+  out.log["reflex"] = choice.log;
+  nlohmann::json attempts = nlohmann::json::array();
+  int tried = 0;
+  nlohmann::json planned = nlohmann::json::array();
+  for (std::size_t k = 0; k < choice.near.size() && tried < attempts_allowed; ++k) {
+    GraspPlan plan;
+    // The planner knows the other objects as they are (oracle), not the new one.
+    const auto status = plan_grasp(choice.near[k], cell.with_oracle_objects(ctx.data, {body}), robot::kHome, settings,
+                                   stream_seed(ctx.seed, seed_offset + k), plan);
+    planned.push_back(choice.near[k].label + " " + to_string(status));
+    out.log["planned"] = planned;
+    if (status != GraspPlanStatus::ok) continue;
+    ++tried;
+    const auto a = execute_grasp(robot, plan, choice.near[k], settings, sensor_noise);
+    auto j = a.to_json();
+    j["hypothesis_rank"] = static_cast<int>(k);
+    attempts.push_back(j);
+    if (a.outcome == "success") {
+      out.grasped = true;
+      break;
     }
   }
-  r.details["first_newcomer"] = first_log;
+  out.log["attempts"] = attempts;
+  if (out.grasped) return out;
+  // The fingers felt no object (or the arm was stopped): push it instead.
+  robot.gripper().command(0.0);
+  robot.hold(1.0);
+  Eigen::Vector3d dir(centre.x() - 0.30, centre.y(), 0);
+  dir.normalize();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = (Eigen::AngleAxisd(std::atan2(dir.y(), dir.x()), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  const double tcp_height = sim::CellLayout::floor_z + p.num("push_height") + 0.02;
+  const Eigen::Vector3d from = Eigen::Vector3d(centre.x(), centre.y(), tcp_height) - dir * p.num("first_push_start");
+  const Eigen::Vector3d object_before(ctx.data->xpos + 3 * body);
+  auto last = robot::choose_closest(robot::ik_tcp(Eigen::Translation3d(from + Eigen::Vector3d(0, 0, 0.10)) * T),
+                                    robot::arm_qpos(ctx.data, robot.ids()));
+  if (last) {
+    robot.move({*last}, {0.5, 4.0});
+    const auto line = push_path(from, dir * (p.num("first_push_start") + p.num("push_length")), 0.10, 20,
+                                [&](const Eigen::Vector3d& at) { return Eigen::Isometry3d(Eigen::Translation3d(at) * T); },
+                                *last);
+    if (!line.empty()) last = line.back();
+    if (!line.empty()) robot.move_along(line, settings.tool_motion, 0.05);
+    robot.hold(0.3);
+    const auto up = robot::choose_closest(
+        robot::ik_tcp(Eigen::Translation3d(robot::fk_tcp(*last).translation() + Eigen::Vector3d(0, 0, 0.10)) * T), *last);
+    if (up) robot.move({*up}, {0.5, 4.0});
+  }
+  const double moved = (Eigen::Vector3d(ctx.data->xpos + 3 * body) - object_before).head<2>().norm();
+  out.log["pushed_m"] = moved;
+  out.pushed = moved > 0.01;
+  robot.move({robot::kHome}, {0.5, 4.0});
+  robot.gripper().command(robot::PG70::max_jaw);
+  robot.hold(1.0);
+  return out;
+}
 
-  // 3. Process F: the grasp of the spoon, felt by the fingers (haptics).
+// The grasp given in the scenario (`oracle`): across the tool's axis at
+// tool_grasp_x along it, from the true pose of the tool.
+bool oracle_tool_grasp(harness::TrialContext& ctx, RobotSession& robot, int tool, const AttemptSettings& settings,
+                       const robot::CollisionWorld& cell, nlohmann::json& log) {
+  const auto& p = ctx.params;
   mj_forward(ctx.model(), ctx.data);
   const Eigen::Isometry3d spoon = body_pose(ctx.data, ctx.workcell.object_body[tool]);
   const double spoon_yaw = std::atan2(spoon.linear()(1, 0), spoon.linear()(0, 0));
@@ -484,128 +570,269 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
   GraspPlan plan;
   const auto status = plan_grasp(g, cell.with_oracle_objects(ctx.data, {ctx.workcell.object_body[tool]}), robot::kHome,
                                  settings, stream_seed(ctx.seed, 1), plan);
+  log["plan"] = to_string(status);
+  if (status != GraspPlanStatus::ok) return false;
+  robot.gripper().force_limit = settings.grip_force;
+  robot.gripper().command(robot::PG70::max_jaw);
+  robot.move(plan.home_to_approach, settings.free_motion);
+  robot.move_along(plan.approach_to_grasp, settings.tool_motion, settings.tool_line_speed);
+  robot.gripper().command(0.0);
+  robot.hold(1.5);
+  std::vector<Joints> back(plan.approach_to_grasp.rbegin(), plan.approach_to_grasp.rend());
+  robot.move_along(back, settings.tool_motion, settings.tool_line_speed);
+  return robot::finger_distance(ctx.data, robot.ids()) > settings.empty_margin;
+}
+
+// Process E with the tool: push the novel group's centre, led by the tool's
+// end (the body point born after the grasp farthest from the TCP's axis).
+// Returns whether the newcomer moved more than 1 cm, the tool touched it and
+// the gripper did not; `push` gets the details.
+bool push_with_tool(harness::TrialContext& ctx, RobotSession& robot, const EmbodimentRun& run, const NovelGroup& novel,
+                    int newcomer, int tool, int tool_born, const AttemptSettings& settings,
+                    const robot::TrajectoryLimits& gentle, nlohmann::json& push) {
+  const auto& p = ctx.params;
+  const int body = ctx.workcell.object_body[newcomer];
+  const auto tip = farthest_tool_point(run.body(), tool_born, p.num("gripper_reach"));
+  const Eigen::Vector3d centre = novel.centre;
+  push["novel_centre"] = {centre.x(), centre.y(), centre.z()};
+  if (!tip) return false;
+  push["tool_end_in_tcp"] = {tip->x(), tip->y(), tip->z()};
+  Eigen::Vector3d dir(centre.x() - 0.30, centre.y(), 0);
+  dir.normalize();
+  const double yaw = std::atan2(dir.y(), dir.x());
+  // Fingers down, turned so the tool's end leads along the push.
+  const double tip_yaw = std::atan2(tip->y(), tip->x());
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()) *
+                Eigen::AngleAxisd(-tip_yaw, Eigen::Vector3d::UnitZ()))
+                   .toRotationMatrix();
+  const double push_height = sim::CellLayout::floor_z + p.num("push_height");
+  auto tcp_for_tip = [&](const Eigen::Vector3d& tip_world) {
+    Eigen::Isometry3d X = T;
+    X.translation() = tip_world - T.linear() * *tip;
+    return X;
+  };
+  const Eigen::Vector3d before_tip = Eigen::Vector3d(centre.x(), centre.y(), push_height) - dir * p.num("push_start");
+  const Eigen::Vector3d after_tip = before_tip + dir * (p.num("push_start") + p.num("push_length"));
+  const auto above = robot::choose_closest(robot::ik_tcp(tcp_for_tip(before_tip + Eigen::Vector3d(0, 0, 0.08))),
+                                           robot::arm_qpos(ctx.data, robot.ids()));
+  if (!above) {
+    push["reachable"] = false;
+    return false;
+  }
+  const Eigen::Vector3d newcomer_before(ctx.data->xpos + 3 * body);
+  robot.move({*above}, gentle);
+  const int steps = 24;
+  const auto line = push_path(before_tip, after_tip - before_tip, 0.08, steps, tcp_for_tip, *above);
+  // Out of reach before the end, the push ends where the arm can go, if it
+  // got past the way down.
+  const bool ok = static_cast<int>(line.size()) > steps / 4;
+  // Who touches the newcomer during the push (scoring): the tool, or the
+  // robot's own gripper.
+  bool tool_touched = false, robot_touched = false;
+  if (ok) {
+    robot.start_path(line, settings.tool_motion, 0.05);
+    const mjModel* m = ctx.model();
+    const int tool_body = ctx.workcell.object_body[tool];
+    const int robot_root = m->body_rootid[m->site_bodyid[robot.ids().tcp_site]];
+    auto check = [&] {
+      for (int c = 0; c < ctx.data->ncon; ++c) {
+        const int b1 = m->geom_bodyid[ctx.data->contact[c].geom1], b2 = m->geom_bodyid[ctx.data->contact[c].geom2];
+        if (b1 != body && b2 != body) continue;
+        const int other = b1 == body ? b2 : b1;
+        if (other == tool_body) tool_touched = true;
+        else if (other != 0 && m->body_rootid[other] == robot_root) robot_touched = true;
+      }
+    };
+    while (robot.moving()) {
+      robot.step();
+      check();
+    }
+    robot.hold(0.3);
+  }
+  const Eigen::Vector3d newcomer_after(ctx.data->xpos + 3 * body);
+  const double moved = (newcomer_after - newcomer_before).head<2>().norm();
+  push["reachable"] = ok;
+  push["push_steps"] = static_cast<int>(line.size());
+  push["newcomer_moved_m"] = moved;
+  push["tool_touched"] = tool_touched;
+  push["gripper_touched"] = robot_touched;
+  // Back up before looking again.
+  const auto up = robot::choose_closest(robot::ik_tcp(tcp_for_tip(after_tip + Eigen::Vector3d(0, 0, 0.10))),
+                                        robot::arm_qpos(ctx.data, robot.ids()));
+  if (up) robot.move({*up}, gentle);
+  return ok && moved > 0.01 && tool_touched && !robot_touched;
+}
+
+harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
+  const auto& p = ctx.params;
+  harness::TrialResult r;
+  RobotSession robot(ctx, robot::kHome);
+  settle_scene(robot);
+  embodiment::BodyImageParams bp;
+  bp.threshold = p.num("body_threshold");
+  EmbodimentRun run(ctx, robot, bp, p.num("table_plane_margin"));
+  run.novelty_max_height = p.num("novelty_max_height");
+  run.drifting = p.str("drifting_object").empty() ? -1 : object_named(ctx.workcell, p.str("drifting_object"));
+  const int tool = object_named(ctx.workcell, p.str("tool"));
+  const int newcomer = object_named(ctx.workcell, p.str("newcomer"));
+  if (tool < 0) throw std::runtime_error("temporary_embodiment: no object named '" + p.str("tool") + "'");
+  const std::string tool_grasp = p.str("tool_grasp");
+  run.tool_object = tool;
+
+  // 1. Process D and C: the arm moves around (or, to show that motion is what
+  // teaches, stays where it is) and learns its body.
+  const int learn = p.integer("learn_frames");
+  const bool move = p.flag("learn_by_moving");
+  run.wander("learn_body");
+  for (int k = 1; k < learn; ++k) move ? (void)run.wander("learn_body") : run.hold_still("learn_body");
+  const FrameRecord learned = run.frames.back();
+
+  Rng sensor_noise(ctx.seed, "ft_noise");
+  robot.move({robot::kHome}, {0.5, 4.0});
+  AttemptSettings settings = attempt_settings(p);
+  settings.detector = prepare_grasping(robot, p, sensor_noise);
+  settings.place_in_storage = false;
+  const robot::CollisionWorld cell = cell_collision_world(ctx, p);
+  // The reflex: [A]'s EGAs with grouping and the relations pl+col; its
+  // region of interest starts `reflex_floor_clearance` above the floor.
+  grasp::EgaParams ega;
+  ega.definition = grasp::EgaDefinition::aarno2007;
+  ega.aarno.grouping.min_large_group_size = p.integer("aarno_min_group_size");
+  ega.aarno.roi.min.z() = sim::CellLayout::floor_z + p.num("reflex_floor_clearance");
+
+  // 2. Processes G, F, E on an object that enters first ([G] Fig. 4B: the
+  // upside-down cup): novelty, a reflex grasp, felt to fail, then a push.
+  const int first = p.str("first_newcomer").empty() ? -1 : object_named(ctx.workcell, p.str("first_newcomer"));
+  double first_grasped = 0, pushed_after_failure = 0;
+  if (first >= 0) {
+    enter_scene(ctx, ctx.workcell.object_body[first], p.num("first_newcomer_x"), p.num("first_newcomer_y"));
+    robot.hold(1.0);
+    run.wander("novelty");
+    robot.move({robot::kHome}, {0.5, 4.0});
+    const MeetResult met = meet_newcomer(ctx, robot, run, first, ega, settings, cell, sensor_noise,
+                                         p.integer("first_grasp_attempts"), 100);
+    first_grasped = met.grasped ? 1.0 : 0.0;
+    pushed_after_failure = met.pushed ? 1.0 : 0.0;
+    r.details["first_newcomer"] = met.log;
+    // It looks again: what it moved is known where it now lies.
+    run.hold_still("looked_again");
+  }
+
+  // 3. Process F: the tool. It enters the scene (if it is not there yet) and
+  // the reflex grasps it from its primitives, felt by the fingers; or
+  // (`oracle`) the grasp given in the scenario takes it.
   bool held = false;
   double grasped_at = 0;
-  if (status == GraspPlanStatus::ok) {
-    robot.gripper().force_limit = p.num("grip_force");
-    robot.gripper().command(robot::PG70::max_jaw);
-    robot.move(plan.home_to_approach, settings.free_motion);
-    robot.move_along(plan.approach_to_grasp, settings.tool_motion, settings.tool_line_speed);
-    robot.gripper().command(0.0);
-    robot.hold(1.5);
-    std::vector<Joints> back(plan.approach_to_grasp.rbegin(), plan.approach_to_grasp.rend());
-    robot.move_along(back, settings.tool_motion, settings.tool_line_speed);
-    held = robot::finger_distance(ctx.data, robot.ids()) > settings.empty_margin;
-    grasped_at = ctx.data->time;
+  nlohmann::json tool_log = nlohmann::json::object();
+  tool_log["mode"] = tool_grasp;
+  if (p.flag("tool_enters")) {
+    enter_scene(ctx, ctx.workcell.object_body[tool], p.num("tool_x"), p.num("tool_y"));
+    robot.hold(1.0);
+    run.wander("tool_enters");
+    robot.move({robot::kHome}, {0.5, 4.0});
   }
-  r.details["tool_grasp"] = {{"plan", to_string(status)}, {"held", held}};
+  if (tool_grasp == "oracle") {
+    held = oracle_tool_grasp(ctx, robot, tool, settings, cell, tool_log);
+  } else {
+    AttemptSettings keep = settings;
+    keep.keep_holding = true;
+    const MeetResult met =
+        meet_newcomer(ctx, robot, run, tool, ega, keep, cell, sensor_noise, p.integer("tool_grasp_attempts"), 200);
+    tool_log["reflex"] = met.log;
+    held = met.grasped && robot::finger_distance(ctx.data, robot.ids()) > settings.empty_margin;
+    // The attempt ends at home. Holding, the arm goes to the level hand above
+    // the table the moves start from, gently.
+    if (held) {
+      const auto start = robot::choose_closest(
+          robot::ik_tcp(Eigen::Translation3d(0.45, 0.0, sim::CellLayout::floor_z + 0.20) *
+                        Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())),
+          robot::arm_qpos(ctx.data, robot.ids()));
+      if (start) robot.move({*start}, {p.num("holding_speed_fraction"), 1.0});
+      held = robot::finger_distance(ctx.data, robot.ids()) > settings.empty_margin;
+    }
+  }
+  grasped_at = ctx.data->time;
+  tool_log["held"] = held;
+  r.details["tool_grasp"] = tool_log;
 
   // 4. Process D with the tool, and C: it joins the body image step by step.
+  // Every move is a performance of the OAC "move with it held"; boredom grows
+  // with each move the body image predicted (F). A newcomer enters after
+  // `newcomer_after_moves`; novelty (G) makes the robot push it with the held
+  // tool, reluctant to let go (F, E). Bored, it lets the tool go.
   double integration_time = -1;
   // Holding, the arm moves gently: the light grip that keeps the spoon's
   // round bowl from popping out does not hold it through hard accelerations.
   const robot::TrajectoryLimits gentle{p.num("holding_speed_fraction"), 1.0};
   const int tool_born = run.body().frames();
+  embodiment::BoredomParams boredom_params;
+  boredom_params.success_threshold = p.num("success_threshold");
+  boredom_params.boredom_threshold = p.integer("boredom_threshold");
+  embodiment::Boredom boredom(boredom_params);
+  double push_success = 0;
+  int pushes = 0, moves = 0, bored_after = -1, push_move = -1;
+  nlohmann::json push = nlohmann::json::object();
+  nlohmann::json boredom_log = nlohmann::json::object();
+  bool newcomer_entered = false;
   if (held) {
     run.tool = tool;
-    for (int k = 0; k < p.integer("tool_frames"); ++k) {
-      run.wander("holding", gentle);
-      const auto& f = run.frames.back();
+    for (; moves < p.integer("max_holding_moves"); ) {
+      const bool enters = newcomer >= 0 && !newcomer_entered && moves == p.integer("newcomer_after_moves");
+      if (enters) {
+        enter_scene(ctx, ctx.workcell.object_body[newcomer], p.num("newcomer_x"), p.num("newcomer_y"));
+        robot.hold(1.0);
+        newcomer_entered = true;
+      }
+      ++moves;
+      if (!run.wander(enters ? "newcomer" : "holding", gentle)) continue;  // no pose reachable: no frame
+      FrameRecord& f = run.frames.back();
       if (integration_time < 0 && f.tool > 0 && static_cast<double>(f.tool_body) / f.tool >= 0.5)
         integration_time = f.time - grasped_at;
-    }
-  }
-
-  // 5. Process G, F and E: a newcomer enters; holding, the robot pushes it
-  // with the tool's end (the body point farthest from the TCP) instead of grasping.
-  double push_success = 0;
-  nlohmann::json push = nlohmann::json::object();
-  if (held && newcomer >= 0) {
-    const int body = ctx.workcell.object_body[newcomer];
-    enter_scene(ctx, body, p.num("newcomer_x"), p.num("newcomer_y"));
-    robot.hold(1.0);
-    run.wander("newcomer", gentle);
-    // Novelty: the largest group of primitives where none were seen before.
-    int novel = 0;
-    const auto novel_centre = run.novel_object(p.integer("novel_min_primitives"), &novel);
-    push["novel_primitives"] = novel;
-    const auto tip = farthest_tool_point(run.body(), tool_born, p.num("gripper_reach"));
-    if (tip) push["tool_end_in_tcp"] = {tip->x(), tip->y(), tip->z()};
-    if (novel_centre) push["novel_centre"] = {novel_centre->x(), novel_centre->y(), novel_centre->z()};
-    if (novel_centre && tip) {
-      const Eigen::Vector3d centre = *novel_centre;
-      Eigen::Vector3d dir(centre.x() - 0.30, centre.y(), 0);
-      dir.normalize();
-      const double yaw = std::atan2(dir.y(), dir.x());
-      // Fingers down, turned so the tool's end leads along the push.
-      const double tip_yaw = std::atan2(tip->y(), tip->x());
-      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-      T.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()) *
-                    Eigen::AngleAxisd(-tip_yaw, Eigen::Vector3d::UnitZ()))
-                       .toRotationMatrix();
-      const double push_height = sim::CellLayout::floor_z + p.num("push_height");
-      auto tcp_for_tip = [&](const Eigen::Vector3d& tip_world) {
-        Eigen::Isometry3d X = T;
-        X.translation() = tip_world - T.linear() * *tip;
-        return X;
-      };
-      const Eigen::Vector3d before_tip = Eigen::Vector3d(centre.x(), centre.y(), push_height) - dir * p.num("push_start");
-      const Eigen::Vector3d after_tip = before_tip + dir * (p.num("push_start") + p.num("push_length"));
-      const auto above = robot::choose_closest(robot::ik_tcp(tcp_for_tip(before_tip + Eigen::Vector3d(0, 0, 0.08))),
-                                               robot::arm_qpos(ctx.data, robot.ids()));
-      const Eigen::Vector3d newcomer_before(ctx.data->xpos + 3 * body);
-      if (above) {
-        robot.move({*above}, gentle);
-        const int steps = 24;
-        const auto line = push_path(before_tip, after_tip - before_tip, 0.08, steps, tcp_for_tip, *above);
-        // Out of reach before the end, the push ends where the arm can go, if
-        // it got past the way down.
-        const bool ok = static_cast<int>(line.size()) > steps / 4;
-        // Who touches the newcomer during the push (scoring): the tool, or
-        // the robot's own gripper.
-        bool tool_touched = false, robot_touched = false;
-        if (ok) {
-          robot.start_path(line, settings.tool_motion, 0.05);
-          const mjModel* m = ctx.model();
-          const int tool_body = ctx.workcell.object_body[tool];
-          const int robot_root = m->body_rootid[m->site_bodyid[robot.ids().tcp_site]];
-          auto check = [&] {
-            for (int c = 0; c < ctx.data->ncon; ++c) {
-              const int b1 = m->geom_bodyid[ctx.data->contact[c].geom1], b2 = m->geom_bodyid[ctx.data->contact[c].geom2];
-              if (b1 != body && b2 != body) continue;
-              const int other = b1 == body ? b2 : b1;
-              if (other == tool_body) tool_touched = true;
-              else if (other != 0 && m->body_rootid[other] == robot_root) robot_touched = true;
-            }
-          };
-          while (robot.moving()) {
-            robot.step();
-            check();
-          }
-          robot.hold(0.3);
-        }
-        const Eigen::Vector3d newcomer_after(ctx.data->xpos + 3 * body);
-        const double moved = (newcomer_after - newcomer_before).head<2>().norm();
-        push["reachable"] = ok;
-        push["push_steps"] = static_cast<int>(line.size());
-        push["newcomer_moved_m"] = moved;
-        push["tool_touched"] = tool_touched;
-        push["gripper_touched"] = robot_touched;
-        push_success = ok && moved > 0.01 && tool_touched && !robot_touched ? 1.0 : 0.0;
-        // Back up before looking again.
-        const auto up = robot::choose_closest(
-            robot::ik_tcp(tcp_for_tip(after_tip + Eigen::Vector3d(0, 0, 0.10))), robot::arm_qpos(ctx.data, robot.ids()));
-        if (up) robot.move({*up}, gentle);
-      } else {
-        push["reachable"] = false;
+      int novel_size = 0;
+      const auto novel = run.novel_object(p.integer("novel_min_primitives"), &novel_size);
+      f.novel = novel_size;
+      if (novel && newcomer >= 0 && pushes == 0) {
+        // Novelty (G): holding, another grasp is inhibited (F); push with the tool (E).
+        push["novel_primitives"] = novel_size;
+        push["at_move"] = moves;
+        push_success = push_with_tool(ctx, robot, run, *novel, newcomer, tool, tool_born, settings, gentle, push) ? 1.0 : 0.0;
+        ++pushes;
+        push_move = moves;
+        boredom.other_oac();  // box lines 17-18
+        f.boredom_b = boredom.b();
+        f.boredom_reason = "novelty: push";
+        continue;
+      }
+      if (novel) {
+        // Something new that is not pushed (the pushed newcomer, seen at its
+        // new place): the holding is not boring, B starts again.
+        boredom.other_oac();
+        f.boredom_b = boredom.b();
+        f.boredom_reason = "novelty";
+        continue;
+      }
+      const auto step = boredom.after_move(f.unpredictability, f.moving_near_body > 0);
+      f.boredom_b = step.b;
+      f.boredom_reason = step.reason;
+      if (step.bored) {
+        bored_after = moves;
+        boredom_log["fired_at_move"] = moves;
+        boredom_log["fired_at_frame"] = f.frame;
+        boredom_log["why"] = std::to_string(step.b) + " moves in a row predicted by the body image (P < " +
+                             std::to_string(boredom_params.success_threshold) + "), no novelty";
+        break;
       }
     }
   }
+  boredom_log["moves"] = moves;
+  boredom_log["b_final"] = boredom.b();
 
-  // 6. Boredom: after a while the robot puts the tool down; moving on, the
-  // tool leaves the body image.
-  double deintegration_time = -1;
-  if (held) {
+  // 5. Bored: the robot puts the tool down and, moving on, the tool leaves
+  // the body image. Never bored (max_holding_moves reached), it keeps it.
+  double deintegration_time = -1, release_time = -1;
+  if (held && bored_after > 0) {
+    release_time = ctx.data->time - grasped_at;
     const auto down = robot::choose_closest(
         robot::ik_tcp_symmetric(Eigen::Translation3d(0.45, -0.12, sim::CellLayout::floor_z + 0.05) *
                                 Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())),
@@ -621,6 +848,12 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
       if (deintegration_time < 0 && tool_points() == 0) deintegration_time = ctx.data->time - released_at;
     }
   }
+  r.details["boredom"] = boredom_log;
+  r.metrics["released_by_boredom"] = bored_after > 0 ? 1.0 : 0.0;
+  r.metrics["bored_after_moves"] = bored_after;
+  r.metrics["moves_after_push_to_boredom"] = bored_after > 0 && push_move > 0 ? bored_after - push_move : -1;
+  r.metrics["holding_time_s"] = release_time;
+  r.metrics["tool_pushes"] = pushes;
 
   // Metrics over the phases.
   auto mean_over = [&](const std::string& phase, auto fraction) {
@@ -689,7 +922,10 @@ harness::Experiment temporary_embodiment_experiment() {
   e.params.push_back({"learn_by_moving", ParamKind::Bool, true,
                       "move between the learning frames (false: hold still, and no body can be learned)", std::nullopt,
                       std::nullopt, {}});
-  integer("tool_frames", 12, "frames moving with the tool held (process D, C)", 0, 200);
+  integer("max_holding_moves", 30, "moves with the tool held at most: a robot that never gets bored keeps it this long", 0, 500);
+  integer("newcomer_after_moves", 8, "moves with the tool held before the newcomer enters", 0, 500);
+  num("success_threshold", 0.25, "Phi_S: a move whose unpredicted share of moving primitives near the body is below this was predicted ([G] §5)", 0.0, 1.0);
+  integer("boredom_threshold", 4, "Phi_B on B: predicted moves in a row after which the robot is bored and lets go ([G] §4.1 F, §5 box line 4)", 1, 500);
   integer("after_frames", 8, "frames moving after the tool is put down", 0, 200);
   text("tool", "spoon", "the object taken as the tool");
   text("newcomer", "", "the object that enters later and is pushed with the tool (empty: none)");
@@ -701,7 +937,22 @@ harness::Experiment temporary_embodiment_experiment() {
   text("drifting_object", "", "an object that moves on its own beside the gripper between frames (empty: none; a test device)");
   num("newcomer_x", 0.50, "m: where the newcomer enters", 0.2, 0.8);
   num("newcomer_y", -0.10, "m: where the newcomer enters", -0.5, 0.5);
-  // Across the spoon's flat handle next to the bowl: flat faces hold it
+  text("tool_grasp", "reflex", "how the tool is grasped: reflex ([A]'s EGAs on its primitives) or oracle (tool_grasp_x/z from its true pose)");
+  e.params.back().choices = {"reflex", "oracle"};
+  e.params.push_back({"tool_enters", ParamKind::Bool, true,
+                      "the tool enters the scene at (tool_x, tool_y) after the first newcomer, and novelty finds it (false: it lies where the scene put it)",
+                      std::nullopt, std::nullopt, {}});
+  num("tool_x", 0.42, "m: where the tool enters", 0.2, 0.8);
+  num("tool_y", 0.10, "m: where the tool enters", -0.5, 0.5);
+  integer("tool_grasp_attempts", 3, "reflex grasps tried on the tool", 0, 30);
+  num("reflex_radius", 0.08, "m: the reflex takes EGAs whose TCP lies this close (in the table plane) to the novel group's centre", 0.01, 0.5);
+  integer("aarno_min_group_size", 10, "[A] §8: primitives a large group needs ('sufficiently large')", 1, 1000);
+  num("reflex_floor_clearance", 0.005,
+      "m: the reflex's region of interest starts this far above the floor (grasp_reflex: 10 mm; here 5 mm, above the "
+      "floor's edges, measured within 4 mm, and below the 8 mm handle's, docs/embodiment.md)", -0.05, 0.1);
+  num("finger_floor_clearance", 0.003, "m: the reflex's grasps stop with the finger ends this far above the floor (the table plane the robot knows)", 0.0, 0.05);
+  num("table_plane_margin", 0.005, "m: primitives lower than this above the floor lie on the table plane, which the robot knows (not body, not novel)", 0.0, 0.05);
+  // Oracle mode only. Across the spoon's flat handle next to the bowl: flat faces hold it
   // against turning about the grasp axis, which a point contact on the round
   // bowl does not (the spoon swung down and fell).
   num("tool_grasp_x", 0.02, "m: the grasp along the tool's axis (the spoon's handle next to its bowl)", -0.2, 0.2);
@@ -710,13 +961,15 @@ harness::Experiment temporary_embodiment_experiment() {
   num("push_start", 0.07, "m before the newcomer's centre where the push starts", 0.0, 0.3);
   num("push_length", 0.08, "m of push past that start", 0.0, 0.3);
   num("holding_speed_fraction", 0.15, "of the joint speeds while the tool is held (ours)", 0.01, 1.0);
+  num("novelty_max_height", 0.12, "m above the floor up to which new primitives are looked for as new objects on the table (the arm rises above)", 0.01, 1.0);
   integer("novel_min_primitives", 10, "primitives a new group needs to count as a new object (process G)", 1, 1000);
   num("body_threshold", 0.6, "confidence from which a body-image point is body", 0.05, 1.0);
   num("gripper_reach", 0.06, "m from the TCP's axis beyond which a new body point at finger height is the tool's, not the gripper's", 0.0, 0.5);
   e.metrics = {"body_points_learned", "gripper_body_fraction", "false_body_fraction", "drifting_body_fraction",
                "drifting_primitives", "tool_held", "first_grasp_success", "pushed_after_failed_grasp",
                "tool_integrated_fraction_final", "tool_integrated_fraction_mean", "tool_integration_time_s",
-               "tool_push_success", "deintegration_time_s"};
+               "tool_push_success", "deintegration_time_s", "released_by_boredom", "bored_after_moves",
+               "moves_after_push_to_boredom", "holding_time_s", "tool_pushes"};
   e.run_trial = run_temporary_embodiment;
   return e;
 }
