@@ -148,7 +148,7 @@ TEST(BodyImage, AHeldToolJoinsFromTheBodyOutwardAndLeavesWhenLetGo) {
 // Boredom ([G] §4.1 F, §5): predicted moves one after the other make the
 // robot bored; a surprise or another OAC starts the count again.
 TEST(Boredom, GrowsOnlyWithPredictedMovesAndFiresAtTheThreshold) {
-  oac::embodiment::Boredom boredom({0.25, 4});
+  oac::embodiment::Boredom boredom({0.25, 4});  // Φ_B = 4 here
   // The tool still joining the body image: much of what moves is unpredicted.
   for (double p : {0.9, 0.6, 0.4}) EXPECT_FALSE(boredom.after_move(p, true).bored);
   EXPECT_EQ(boredom.b(), 0);
@@ -230,6 +230,13 @@ TEST(TemporaryEmbodiment, TheRobotLearnsItsBodyPushesTheCupTakesTheSpoonPushesWi
   EXPECT_EQ(m["first_grasp_success"].get<double>(), 0.0);
   EXPECT_GE(r["details"]["first_newcomer"]["attempts"].size(), 1u);
   EXPECT_EQ(m["pushed_after_failed_grasp"].get<double>(), 1.0);
+  // The reflex chose the spoon's grasp from its primitives ([A]'s EGAs) and
+  // the fingers felt it held.
+  const auto& tool = r["details"]["tool_grasp"];
+  EXPECT_EQ(tool["mode"], "reflex");
+  ASSERT_GE(tool["reflex"]["attempts"].size(), 1u);
+  EXPECT_EQ(tool["reflex"]["attempts"].back()["outcome"], "success");
+  EXPECT_EQ(tool["reflex"]["attempts"].back()["ega"].get<std::string>().rfind("EGA", 0), 0u);
   EXPECT_EQ(m["tool_held"].get<double>(), 1.0);
   EXPECT_GT(m["tool_integrated_fraction_final"].get<double>(), 0.5);
   EXPECT_GT(m["tool_integration_time_s"].get<double>(), 0.0);
@@ -237,10 +244,31 @@ TEST(TemporaryEmbodiment, TheRobotLearnsItsBodyPushesTheCupTakesTheSpoonPushesWi
   EXPECT_EQ(m["tool_push_success"].get<double>(), 1.0);
   EXPECT_EQ(r["details"]["push"]["gripper_touched"], false);
   EXPECT_GT(m["deintegration_time_s"].get<double>(), 0.0);
+  // Boredom let the spoon go: not before the push, and only after
+  // boredom_threshold (5) moves in a row that the body image predicted.
+  EXPECT_EQ(m["tool_pushes"].get<double>(), 1.0);
+  EXPECT_EQ(m["released_by_boredom"].get<double>(), 1.0);
+  EXPECT_GE(m["moves_after_push_to_boredom"].get<double>(), 5.0);
+  const auto& frames = r["details"]["frames"];
+  const int fired = r["details"]["boredom"]["fired_at_frame"].get<int>();
+  ASSERT_GE(fired, 5);
+  for (int k = fired - 4; k <= fired; ++k) {
+    EXPECT_EQ(frames[k]["boredom_reason"], "predicted") << k;
+    EXPECT_LT(frames[k]["unpredictability"].get<double>(), 0.25) << k;
+    EXPECT_EQ(frames[k]["boredom_b"].get<int>(), k - fired + 5) << k;
+  }
+  // While the spoon was still joining the body image, its moves surprised:
+  // the first holding move predicted little.
+  for (const auto& f : frames)
+    if (f["phase"] == "holding") {
+      EXPECT_GT(f["unpredictability"].get<double>(), 0.5);
+      break;
+    }
+  EXPECT_EQ(frames[fired + 1]["phase"], "released");
 }
 
 TEST(TemporaryEmbodiment, AnArmThatDoesNotMoveLearnsNoBody) {
-  const auto r = run_short("still", {{"learn_by_moving", "false"}, {"tool_frames", "0"}, {"after_frames", "0"},
+  const auto r = run_short("still", {{"learn_by_moving", "false"}, {"max_holding_moves", "0"}, {"after_frames", "0"},
                                      {"newcomer", "\"\""}, {"first_newcomer", "\"\""}});
   ASSERT_EQ(r["status"], "ok");
   EXPECT_EQ(r["metrics"]["body_points_learned"].get<double>(), 0.0);

@@ -30,7 +30,7 @@ struct BoredomParams {
   // move otherwise (the forearm, reconstruction scatter) and are never body.
   double success_threshold = 0.25;
   // Φ_B on B: predicted moves in a row after which the robot is bored.
-  int boredom_threshold = 4;
+  int boredom_threshold = 5;
 };
 
 // What one move did to the boredom, and why.

@@ -923,9 +923,9 @@ harness::Experiment temporary_embodiment_experiment() {
                       "move between the learning frames (false: hold still, and no body can be learned)", std::nullopt,
                       std::nullopt, {}});
   integer("max_holding_moves", 30, "moves with the tool held at most: a robot that never gets bored keeps it this long", 0, 500);
-  integer("newcomer_after_moves", 8, "moves with the tool held before the newcomer enters", 0, 500);
+  integer("newcomer_after_moves", 4, "moves with the tool held before the newcomer enters", 0, 500);
   num("success_threshold", 0.25, "Phi_S: a move whose unpredicted share of moving primitives near the body is below this was predicted ([G] §5)", 0.0, 1.0);
-  integer("boredom_threshold", 4, "Phi_B on B: predicted moves in a row after which the robot is bored and lets go ([G] §4.1 F, §5 box line 4)", 1, 500);
+  integer("boredom_threshold", 5, "Phi_B on B: predicted moves in a row after which the robot is bored and lets go ([G] §4.1 F, §5 box line 4)", 1, 500);
   integer("after_frames", 8, "frames moving after the tool is put down", 0, 200);
   text("tool", "spoon", "the object taken as the tool");
   text("newcomer", "", "the object that enters later and is pushed with the tool (empty: none)");

@@ -21,7 +21,6 @@ params:
   tool_y: 0.10
   first_grasp_attempts: 1
   learn_frames: 8
-  newcomer_after_moves: 6
   after_frames: 5
 trials: 1
 seed: 7
