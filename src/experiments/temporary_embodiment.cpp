@@ -950,7 +950,7 @@ harness::Experiment temporary_embodiment_experiment() {
   num("reflex_floor_clearance", 0.005,
       "m: the reflex's region of interest starts this far above the floor (grasp_reflex: 10 mm; here 5 mm, above the "
       "floor's edges, measured within 4 mm, and below the 8 mm handle's, docs/embodiment.md)", -0.05, 0.1);
-  num("finger_floor_clearance", 0.003, "m: the reflex's grasps stop with the finger ends this far above the floor (the table plane the robot knows)", 0.0, 0.05);
+  num("finger_floor_clearance", 0.003, "m: the reflex's grasps stop with the finger ends this far above the floor (the table plane the robot knows; negative: into it)", -0.05, 0.05);
   num("table_plane_margin", 0.005, "m: primitives lower than this above the floor lie on the table plane, which the robot knows (not body, not novel)", 0.0, 0.05);
   // Oracle mode only. Across the spoon's flat handle next to the bowl: flat faces hold it
   // against turning about the grasp axis, which a point contact on the round
