@@ -1,9 +1,11 @@
 // `temporary_embodiment` ([G] §4.1, Fig. 4; deliverable §4.2, Fig. 7): the
 // RX60 learns its body image from the rendered stereo pair while it moves
-// (processes D, B, C), takes a spoon (F), moves it around until the spoon's
-// primitives join the body image step by step (C), pushes a newcomer with the
-// held spoon rather than grasping it (F, E), gets bored, puts the spoon down
-// and the spoon leaves the body image. Every label comes from the 3D
+// (processes D, B, C); an entering spoon is found by novelty (G) and grasped
+// by the reflex's EGAs on its primitives (F); moving it around, the spoon's
+// primitives join the body image step by step (C); it pushes a newcomer with
+// the held spoon rather than grasping it (F, E); bored by moves the body
+// image predicts (F, embodiment/boredom.hpp), it puts the spoon down and the
+// spoon leaves the body image. Every label comes from the 3D
 // primitives and the robot's own joint sensors (embodiment/body_image.hpp);
 // what each primitive truly lies on (mj_ray) only scores. docs/embodiment.md.
 #include <cmath>
