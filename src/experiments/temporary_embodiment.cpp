@@ -733,6 +733,9 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
     robot.hold(1.0);
     run.wander("tool_enters");
     robot.move({robot::kHome}, {0.5, 4.0});
+  } else if (tool_grasp != "oracle") {
+    // A tool that lay there all along is not new: the reflex has no trigger.
+    run.hold_still("tool_seen");
   }
   if (tool_grasp == "oracle") {
     held = oracle_tool_grasp(ctx, robot, tool, settings, cell, tool_log);
@@ -942,7 +945,7 @@ harness::Experiment temporary_embodiment_experiment() {
   text("tool_grasp", "reflex", "how the tool is grasped: reflex ([A]'s EGAs on its primitives) or oracle (tool_grasp_x/z from its true pose)");
   e.params.back().choices = {"reflex", "oracle"};
   e.params.push_back({"tool_enters", ParamKind::Bool, true,
-                      "the tool enters the scene at (tool_x, tool_y) after the first newcomer, and novelty finds it (false: it lies where the scene put it)",
+                      "the tool enters the scene at (tool_x, tool_y) after the first newcomer, and novelty finds it (false: it lies where the scene put it, is not new, and only the oracle grasp takes it)",
                       std::nullopt, std::nullopt, {}});
   num("tool_x", 0.42, "m: where the tool enters", 0.2, 0.8);
   num("tool_y", 0.10, "m: where the tool enters", -0.5, 0.5);
