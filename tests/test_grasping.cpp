@@ -154,3 +154,24 @@ TEST(Grasping, WithoutSideArraysOnlyTheFingerDistanceTells) {
   EXPECT_FALSE(mug["details"]["attempt"].contains("side_contact"));
   EXPECT_EQ(mug["details"]["attempt"]["early_failure"], "none");
 }
+
+// [B] §3.2 leaves the brim grasp's depth h to the scene: on the closed can the
+// inner finger meets the lid 4 mm under the rim, long before h = 2 cm. With the
+// approach stopped at the first touch the grasp holds; at the fixed depth it
+// is the F/T collision stop.
+TEST(Grasping, BrimGraspOnAClosedCanStopsAtTheLidAndHolds) {
+  const auto touch = only_attempt(kScenarios / "scripted_grasp" / "closed_can_brim_touch.yaml", "can_touch");
+  const auto& att = touch["details"]["attempt"];
+  EXPECT_EQ(att["outcome"], "success");
+  EXPECT_EQ(att["stopped_at_touch"], true);
+  // Stopped 16 mm short of h (the lid's 4 mm, give or take the backoff and the
+  // foam), below the detector's limits.
+  EXPECT_NEAR(att["touch_short_of_grasp_m"].get<double>(), 0.016 + 0.0015, 0.003);
+  EXPECT_LT(att["detector_max_force_n"].get<double>(), 15.0);
+  EXPECT_EQ(touch["metrics"]["object_lifted_truth"].get<double>(), 1.0);
+
+  const auto fixed = only_attempt(kScenarios / "scripted_grasp" / "closed_can_brim_fixed.yaml", "can_fixed");
+  EXPECT_EQ(fixed["details"]["attempt"]["outcome"], "collision");
+  EXPECT_EQ(fixed["details"]["attempt"]["collision_phase"], "tool_line");
+  EXPECT_FALSE(fixed["details"]["attempt"].contains("stopped_at_touch"));
+}

@@ -43,6 +43,7 @@ harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx) {
   g.initial_opening = p.num("opening");
   g.label = "scripted";
   g.side_contact_expected = p.flag("side_contact_expected");
+  g.approach_until_touch = p.flag("approach_until_touch");
 
   const robot::CollisionWorld cell = cell_collision_world(ctx, p);
   const auto knowledge = scene_knowledge_from(p.str("scene_knowledge"));
@@ -72,6 +73,10 @@ harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx) {
       r.metrics["side_force_n"] = a.side_force;
     }
     r.metrics["early_failure_R_fc"] = a.early_failure == "R_fc" ? 1.0 : 0.0;
+    if (g.approach_until_touch) {
+      r.metrics["stopped_at_touch"] = a.stopped_at_touch ? 1.0 : 0.0;
+      r.metrics["touch_short_of_grasp_mm"] = a.touch_short_of_grasp * 1000.0;
+    }
     r.metrics["object_lifted_truth"] =
         std::find(a.lifted_truth.begin(), a.lifted_truth.end(), p.str("object")) != a.lifted_truth.end() ? 1.0 : 0.0;
   }
@@ -103,9 +108,13 @@ harness::Experiment scripted_grasp_experiment() {
                       "the fingers' sides should touch after opening, as [A]'s EGA4: on a robot with side tactile "
                       "arrays (rx60_pg70_tactile) no reading there is the early failure R_fc",
                       std::nullopt, std::nullopt, {}});
+  e.params.push_back({"approach_until_touch", ParamKind::Bool, false,
+                      "the straight approach stops at the first touch the F/T sensor feels and the grasp is made "
+                      "there, backed off (the brim grasp's depth by touch, docs/circles.md)",
+                      std::nullopt, std::nullopt, {}});
   e.metrics = {"successful", "unstable", "collisions", "unsuccessful", "unreachable", "in_collision", "no_path",
                "detector_max_force_n", "finger_home_mm", "object_lifted_truth", "final_tcp_height_m",
-               "side_contact", "side_force_n", "early_failure_R_fc"};
+               "side_contact", "side_force_n", "early_failure_R_fc", "stopped_at_touch", "touch_short_of_grasp_mm"};
   e.run_trial = run_scripted_grasp;
   return e;
 }
