@@ -31,9 +31,11 @@ find_package(Threads REQUIRED)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 
-# The shipped models and scenarios are found through this path unless OACBENCH_DATA_DIR is set.
-add_compile_definitions(OACBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                        OACBENCH_VERSION="${PROJECT_VERSION}")
+add_compile_definitions(OACBENCH_VERSION="${PROJECT_VERSION}")
+# The checkout's path reaches only the files that need it (core/paths.cpp and
+# the tests), so objects elsewhere do not depend on where the checkout lies
+# and a compiler cache can share them between checkouts.
+set(OACBENCH_SOURCE_DIR_DEFINITION OACBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_subdirectory(src/core)
 add_subdirectory(src/sim)

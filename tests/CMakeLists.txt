@@ -10,7 +10,7 @@ foreach(src ${OAC_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE oac_app GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE OACBENCH_BINARY="$<TARGET_FILE:oacbench>"
+  target_compile_definitions(${name} PRIVATE ${OACBENCH_SOURCE_DIR_DEFINITION} OACBENCH_BINARY="$<TARGET_FILE:oacbench>"
                                              OACBENCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
 endforeach()

@@ -11,8 +11,10 @@ namespace oac {
 
 std::filesystem::path data_dir() {
   if (const char* env = std::getenv("OACBENCH_DATA_DIR"); env && *env) return env;
-  return OACBENCH_SOURCE_DIR;
+  return source_dir();
 }
+
+std::filesystem::path source_dir() { return OACBENCH_SOURCE_DIR; }
 
 std::string read_text_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -6,6 +6,8 @@ namespace oac {
 // Root of the shipped data (mjcf/, scenarios/, tools/): $OACBENCH_DATA_DIR if set,
 // else the source tree the binary was built from.
 std::filesystem::path data_dir();
+// The checkout this binary was built from (for provenance: its git revision).
+std::filesystem::path source_dir();
 inline std::filesystem::path mjcf_dir() { return data_dir() / "mjcf"; }
 inline std::filesystem::path scenarios_dir() { return data_dir() / "scenarios"; }
 inline std::filesystem::path tools_dir() { return data_dir() / "tools"; }

@@ -12,6 +12,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "core/paths.hpp"
+
 namespace oac::results {
 
 namespace {
@@ -130,12 +132,10 @@ Provenance current_provenance() {
   Provenance p;
   char host[256] = {};
   if (::gethostname(host, sizeof host - 1) == 0) p.machine = host;
-#ifdef OACBENCH_SOURCE_DIR
-  const std::string git = std::string("git -C '") + OACBENCH_SOURCE_DIR + "' ";
+  const std::string git = "git -C '" + source_dir().string() + "' ";
   p.git_revision = command_output(git + "rev-parse HEAD 2>/dev/null");
   if (!p.git_revision.empty())
     p.git_dirty = !command_output(git + "status --porcelain --untracked-files=no 2>/dev/null").empty();
-#endif
   return p;
 }
 
