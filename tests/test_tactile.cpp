@@ -86,6 +86,68 @@ TEST(Micronav, LoadTowardNorthGivesPositiveFirstComponent) {
   }
 }
 
+// [D] §II footnote: W "growing clearly faster than the remaining three
+// sub-sensors" came from "a tangential force component acting upon the sensor
+// tip, which in turn leads to a torque applied to the sensing area".
+double we_imbalance(const ElementReading& r) {
+  const double w = r.conductance[W], e = r.conductance[E];
+  return w + e > 0 ? (w - e) / (w + e) : 0.0;
+}
+
+TEST(Micronav, TangentialForceUnbalancesWAndEThroughTheTipsTorque) {
+  MicronavParams p;
+  // A pure normal force: W and E alike.
+  EXPECT_EQ(we_imbalance(read(p, {press(2.0)})), 0.0);
+  // Toward W (+y) loads W, toward E loads E, by the same amount, and the
+  // imbalance grows with the tangential force.
+  double last = 0;
+  for (double ft : {0.1, 0.2, 0.4, 0.8, 1.2}) {
+    const double toward_w = we_imbalance(read(p, {press(2.0, 0, 0, 0, ft)}));
+    const double toward_e = we_imbalance(read(p, {press(2.0, 0, 0, 0, -ft)}));
+    EXPECT_GT(toward_w, last) << ft;
+    EXPECT_NEAR(toward_e, -toward_w, 0.01) << ft;
+    last = toward_w;
+  }
+  EXPECT_GT(last, 0.1);
+  // It acts through the moment about the sensing plane: the higher the tip,
+  // the larger ("reducing height ... of the actuation tip" removes it), and a
+  // force at the plane itself, or a tip that passes no moment, reads none.
+  EXPECT_LT(we_imbalance(read(p, {press(2.0, 0, 0, 0, 0.5, 0.001)})), we_imbalance(read(p, {press(2.0, 0, 0, 0, 0.5, 0.003)})));
+  EXPECT_NEAR(we_imbalance(read(p, {press(2.0, 0, 0, 0, 0.5, 0.0)})), 0.0, 1e-12);
+  MicronavParams no_moment = p;
+  no_moment.moment_coupling = 0;
+  EXPECT_NEAR(we_imbalance(read(no_moment, {press(2.0, 0, 0, 0, 0.5)})), 0.0, 1e-12);
+  // Only the W-E pair parts; N and S stay equal.
+  const auto r = read(p, {press(2.0, 0, 0, 0, 0.5)});
+  EXPECT_NEAR(r.conductance[N], r.conductance[S], 1e-9);
+}
+
+TEST(Micronav, TangentialPushProportionalToTheForceSteepensTheWLine) {
+  // Fig. 3 with the footnote's tangential component: a push toward W that
+  // rises with the press (a fixed share k of the normal force) makes W's
+  // line of conductance over force steeper than the other three, the more so
+  // the larger k; with k = 0 all four lines are alike.
+  MicronavParams p;
+  auto slope_ratio = [&](double k) {
+    std::array<std::vector<double>, 4> g;
+    std::vector<double> f;
+    for (double x = 0.4; x <= 3.0; x += 0.1) {
+      f.push_back(x);
+      const auto r = read(p, {press(x, 0, 0, 0, k * x)});
+      for (int q = 0; q < 4; ++q) g[q].push_back(r.conductance[q]);
+    }
+    const double others = (fit_line(f, g[N]).slope + fit_line(f, g[S]).slope + fit_line(f, g[E]).slope) / 3;
+    return fit_line(f, g[W]).slope / others;
+  };
+  EXPECT_NEAR(slope_ratio(0.0), 1.0, 0.005);  // one ADC count at most
+  double last = 1.0;
+  for (double k : {0.1, 0.3, 0.6}) {
+    const double ratio = slope_ratio(k);
+    EXPECT_GT(ratio, last + 0.02) << k;
+    last = ratio;
+  }
+}
+
 TEST(Micronav, PartToPartSpreadIsSeededAndWithinTolerance) {
   MicronavParams p;
   double lo = 1e9, hi = 0;

@@ -3,6 +3,7 @@
 // measured, which a wrong sensor model or a wrong procedure would break.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "cli_run.hpp"
@@ -54,6 +55,30 @@ TEST(TactileExperiments, CalibrationFindsTheBreakForceAndALineThatBendsAbove4N) 
   EXPECT_LT(m["residual"].get<double>(), 3.0);          // µS: noise and ADC, nothing systematic
   EXPECT_LT(m["bend_at_max_force"].get<double>(), 0.97);  // above 4 N it falls under the line
   EXPECT_NEAR(m["w_slope_ratio"].get<double>(), 1.0, 0.1);
+}
+
+// [D] §II footnote: a tangential component on the tip makes W part from the
+// others "through a torque applied to the sensing area". The drag is real
+// (MuJoCo's friction on the tip); the imbalance comes only from its moment.
+TEST(TactileExperiments, CalibrationWithATangentialPushUnbalancesWThroughTheTipsTorque) {
+  auto run = [](const std::string& name, const std::string& params) {
+    const auto dir = test::fresh_dir("tactile", name);
+    EXPECT_EQ(test::run_cli({"run", variant(dir, "calibration.yaml", params).string(), "--out", (dir / "out").string(),
+                             "--trials", "1"}), 0);
+    return only_trial(dir / "out")["metrics"];
+  };
+  const auto straight = run("cal_straight", "  tip_drag_mm_s: 0.0\n");
+  const auto dragged = run("cal_dragged", "  tip_drag_mm_s: 0.02\n");
+  const auto no_moment = run("cal_no_moment", "  tip_drag_mm_s: 0.02\n  moment_coupling: 0.0\n");
+  // The perpendicular press: no push, W and E alike.
+  EXPECT_LT(std::abs(straight["tangential_ratio"].get<double>()), 0.01);
+  EXPECT_LT(std::abs(straight["we_imbalance"].get<double>()), 0.03);
+  // Dragged toward E: the plate pushes the tip toward W, and W reads more than E.
+  EXPECT_GT(dragged["tangential_ratio"].get<double>(), 0.05);
+  EXPECT_GT(dragged["we_imbalance"].get<double>(), 0.05);
+  // The same push with a tip that passes no moment: no imbalance.
+  EXPECT_NEAR(no_moment["tangential_ratio"].get<double>(), dragged["tangential_ratio"].get<double>(), 0.02);
+  EXPECT_LT(std::abs(no_moment["we_imbalance"].get<double>()), 0.03);
 }
 
 TEST(TactileExperiments, SurfaceNormalsFollowTiltAndRollAndTurnAmbiguousNear04Rad) {

@@ -3,6 +3,13 @@
 // plate's force and the four sub-sensors' conductances are sampled, and a
 // least-squares line of conductance over force is fitted below 4 N per
 // quadrant. Every trial is a new element (its own part-to-part spread).
+//
+// [D]'s footnote to Fig. 3: its W sub-sensor grew "clearly faster" than the
+// other three, from "a tangential force component acting upon the sensor
+// tip, which in turn leads to a torque applied to the sensing area". With
+// `tip_drag_mm_s` > 0 the tool moves sideways toward E while it presses, the
+// plate's friction pulls the tip toward W, and the footnote's effect shows in
+// `w_slope_ratio` and `we_imbalance` (docs/tactile.md).
 #include <algorithm>
 #include <cmath>
 
@@ -19,6 +26,19 @@ using tactile::Quadrant;
 
 constexpr const char* kQuadrantNames[4] = {"n", "s", "w", "e"};
 
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t h = v.size() / 2;
+  return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+}
+
+// The element's y axis (toward W) in the world frame.
+Eigen::Vector3d element_y_world(harness::TrialContext& ctx, const tactile::Element& element) {
+  const mjtNum* r = ctx.data->site_xmat + 9 * element.site;
+  return {r[1], r[4], r[7]};
+}
+
 harness::TrialResult run_tactile_calibration(harness::TrialContext& ctx) {
   const auto& p = ctx.params;
   const tactile::MicronavParams model = micronav_params(p);
@@ -33,31 +53,46 @@ harness::TrialResult run_tactile_calibration(harness::TrialContext& ctx) {
   place_tip_above_floor(rig, element, 0.0003, tilted_tool(0, 0));
   rig.hold(0.2);
 
-  // The plate measures the force it takes from the tip (the digital scale of [D]).
-  auto plate_force = [&] {
-    double f = 0;
-    for (const auto& c : tactile::tip_contacts(ctx.model(), ctx.data, element)) f -= c.force.z();
+  // The plate measures the force it takes from the tip (the digital scale of
+  // [D]); its tangential push on the tip toward W (element frame) scores the
+  // footnote's effect and is not a reading.
+  auto tip_force = [&] {
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    for (const auto& c : tactile::tip_contacts(ctx.model(), ctx.data, element)) f += c.force;
     return f;
   };
+  auto plate_force = [&] { return -tip_force().z(); };
   const double speed = p.num("press_speed_mm_s") / 1000.0;
   const double max_force = p.num("max_force_n");
   const int every = std::max(1, static_cast<int>(std::lround(p.num("sample_every_s") / ctx.model()->opt.timestep)));
-  std::vector<double> force;
+  // The sideways motion toward E (world frame: the element's y, W, is the
+  // tool's y, at home the world's -y), per metre of the 2 mm press path.
+  const double drag = p.num("tip_drag_mm_s") / 1000.0;
+  const Eigen::Vector3d toward_e = -Eigen::Vector3d(element_y_world(ctx, element));
+  auto path = [&](double down, double speed) {
+    return std::pair<Eigen::Vector3d, double>(Eigen::Vector3d(0, 0, -down) + toward_e * (down * drag / speed),
+                                              std::hypot(speed, drag));
+  };
+  std::vector<double> force, tangential;
   std::array<std::vector<double>, 4> conductance;
   double break_force = -1, last_silent = 0;
   int step = 0;
   // Down to the plate, then the press: the tool is carried stiffly, so the
   // force rises by about 700 N per mm and the press is slow.
-  rig.move_by(Eigen::Vector3d(0, 0, -0.003), p.num("approach_speed_mm_s") / 1000.0, [&] { return plate_force() > 0.01; });
-  rig.move_by(Eigen::Vector3d(0, 0, -0.002), speed, [&] {
+  const auto approach = path(0.003, p.num("approach_speed_mm_s") / 1000.0);
+  rig.move_by(approach.first, approach.second, [&] { return plate_force() > 0.01; });
+  const auto pressing = path(0.002, speed);
+  rig.move_by(pressing.first, pressing.second, [&] {
     if (++step % every) return false;
-    const double f = plate_force();
+    const Eigen::Vector3d on_tip = tip_force();
+    const double f = -on_tip.z();
     const auto r = tactile::read_element(model, element.part, sensors.calibration(),
                                          tactile::tip_contacts(ctx.model(), ctx.data, element), &noise);
     const bool reads = std::any_of(r.conductance.begin(), r.conductance.end(), [](double g) { return g > 0; });
     if (!reads) last_silent = f;
     if (reads && break_force < 0) break_force = 0.5 * (last_silent + f);
     force.push_back(f);
+    tangential.push_back(on_tip.y());
     for (int q = 0; q < 4; ++q) conductance[q].push_back(r.conductance[q]);
     return f >= max_force;
   });
@@ -94,11 +129,24 @@ harness::TrialResult run_tactile_calibration(harness::TrialContext& ctx) {
   r.metrics["break_force_n"] = break_force;
   r.metrics["line_zero_force_n"] = -(offset_sum / 4) / mean_slope;
   r.metrics["w_slope_ratio"] = fits[Quadrant::W].slope / ((fits[Quadrant::N].slope + fits[Quadrant::S].slope + fits[Quadrant::E].slope) / 3);
+  // The footnote's effect: how far W and E part, (w - e) / (w + e) of the
+  // conductances, and the tangential push toward W per newton of normal
+  // force that causes it, both as medians over the fitted samples.
+  std::vector<double> imbalance, push;
+  for (std::size_t i = 0; i < force.size(); ++i) {
+    const double w = conductance[Quadrant::W][i], e_ = conductance[Quadrant::E][i];
+    if (force[i] > fit_max || w + e_ <= 0) continue;
+    imbalance.push_back((w - e_) / (w + e_));
+    push.push_back(tangential[i] / force[i]);
+  }
+  r.metrics["we_imbalance"] = median(imbalance);
+  r.metrics["tangential_ratio"] = median(push);
   r.metrics["bend_at_max_force"] = bend_sum / 4;
   r.metrics["max_force_n"] = force.back();
   // Fig. 3: conductance of every sub-sensor over force.
   nlohmann::json series = nlohmann::json::object();
   series["force_n"] = force;
+  series["tangential_w_n"] = tangential;
   for (int q = 0; q < 4; ++q) series[std::string("conductance_") + kQuadrantNames[q] + "_us"] = conductance[q];
   r.details["fig3"] = series;
   r.sim_time = ctx.data->time;
@@ -118,8 +166,9 @@ harness::Experiment tactile_calibration_experiment() {
   e.params.push_back({"fit_max_force_n", ParamKind::Number, 4.0, "N: samples up to this force are fitted ([D] §II: above 4 N disregarded)", 0.3, 30.0, {}});
   e.params.push_back({"approach_speed_mm_s", ParamKind::Number, 0.1, "mm/s: the probe's speed toward the plate (from 0.3 mm) until it touches", 0.001, 50.0, {}});
   e.params.push_back({"press_speed_mm_s", ParamKind::Number, 0.02, "mm/s: the press from the first touch (the force rises about 700 N per mm)", 0.001, 50.0, {}});
+  e.params.push_back({"tip_drag_mm_s", ParamKind::Number, 0.0, "mm/s: the tool's sideways speed toward E while it presses, so that the plate's friction pulls the tip toward W ([D] §II footnote; 0: [D]'s perpendicular press)", 0.0, 50.0, {}});
   e.params.push_back({"sample_every_s", ParamKind::Number, 0.001, "s between samples of force and conductance", 0.001, 1.0, {}});
-  e.metrics = {"slope", "offset", "residual", "break_force_n", "line_zero_force_n", "w_slope_ratio", "bend_at_max_force", "max_force_n"};
+  e.metrics = {"slope", "offset", "residual", "break_force_n", "line_zero_force_n", "w_slope_ratio", "we_imbalance", "tangential_ratio", "bend_at_max_force", "max_force_n"};
   e.run_trial = run_tactile_calibration;
   return e;
 }
