@@ -4,6 +4,16 @@
 // fingers and once with the tactile ones; the step time is measured after the
 // grasp has settled, and the tactile readings of all 40 elements separately.
 //
+// CPU time on a shared machine varies by tens of per cent from run to run;
+// the instructions per step do not. This VM has no hardware counters, so they
+// are counted by callgrind, over the settled steps only:
+//
+//   valgrind --tool=callgrind --toggle-collect='*settled_steps*'
+//     build/bench_tactile --benchmark_filter=tactile_box --benchmark_min_time=0.01
+//
+// (instructions per step = the Ir total / the calls to settled_steps,
+// which callgrind_annotate --inclusive=yes lists).
+//
 // Usage: bench_tactile [Google Benchmark flags]
 #include <benchmark/benchmark.h>
 
@@ -20,6 +30,11 @@ using namespace oac;
 
 mjtNum now_us() {
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// The timed steps, in a function of their own that callgrind can count.
+[[gnu::noinline]] void settled_steps(const mjModel* m, mjData* d, int n) {
+  for (int i = 0; i < n; ++i) mj_step(m, d);
 }
 
 struct Grasp {
@@ -66,13 +81,22 @@ void BM_StepSqueezing(benchmark::State& state, const std::string& robot, const s
   mjData* d = g.data.get();
   mjcb_time = now_us;
   for (int t = 0; t < mjNTIMER; ++t) d->timer[t] = {0, 0};
-  for (auto _ : state) mj_step(m, d);
+  long long contacts = 0, rows = 0, steps = 0;
+  for (auto _ : state) {
+    settled_steps(m, d, 1);
+    contacts += d->ncon, rows += d->nefc, ++steps;
+  }
   mjcb_time = nullptr;
   // Where a step's time goes (MuJoCo's stage timers, µs per step).
   auto per_step = [&](int t) { return d->timer[t].number ? d->timer[t].duration / d->timer[mjTIMER_STEP].number : 0.0; };
+  state.counters["kinematics_us"] = per_step(mjTIMER_POS_KINEMATICS);
+  state.counters["inertia_us"] = per_step(mjTIMER_POS_INERTIA);
   state.counters["collision_us"] = per_step(mjTIMER_POS_COLLISION);
+  state.counters["make_us"] = per_step(mjTIMER_POS_MAKE);
+  state.counters["project_us"] = per_step(mjTIMER_POS_PROJECT);
   state.counters["solver_us"] = per_step(mjTIMER_CONSTRAINT);
-  state.counters["contacts"] = d->ncon;
+  state.counters["contacts"] = steps ? static_cast<double>(contacts) / steps : 0.0;
+  state.counters["rows"] = steps ? static_cast<double>(rows) / steps : 0.0;
   tactile::TactileSensors sensors(m, tactile::MicronavParams{}, 1);
   int reading = 0;
   for (const auto& r : sensors.read(d, nullptr)) reading += r.element_force() > 0;

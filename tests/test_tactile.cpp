@@ -148,6 +148,65 @@ TEST(Micronav, TangentialPushProportionalToTheForceSteepensTheWLine) {
   }
 }
 
+// quadrant_loads, written cell by cell as it was first: the sector of each
+// cell from its centre's coordinates. The table-driven version must give the
+// same sums to the bit (the readings, and so every tactile metric, rest on
+// them).
+std::array<double, 4> reference_quadrant_loads(const MicronavParams& p, const std::vector<TipContact>& contacts) {
+  constexpr int kCells = 24;
+  std::array<double, 4> loads{};
+  double normal_total = 0;
+  for (const auto& c : contacts) normal_total += std::max(0.0, -c.force.z());
+  if (normal_total <= p.break_force) return loads;
+  const double transmitted = (normal_total - p.break_force) / normal_total;
+  const double h = p.half_width, cell = 2.0 * h / kCells, sigma = std::max(p.spread, 1e-5);
+  const double norm = cell * cell / (2.0 * M_PI * sigma * sigma);
+  for (const auto& c : contacts) {
+    const double fn = -c.force.z();
+    if (fn <= 0) continue;
+    const double lever = p.moment_coupling * c.position.z() / fn;
+    const double cx = c.position.x() + lever * c.force.x(), cy = c.position.y() + lever * c.force.y();
+    std::array<double, kCells> gx{}, gy{};
+    for (int i = 0; i < kCells; ++i) {
+      const double u = -h + (i + 0.5) * cell;
+      gx[i] = std::exp(-0.5 * (u - cx) * (u - cx) / (sigma * sigma));
+      gy[i] = std::exp(-0.5 * (u - cy) * (u - cy) / (sigma * sigma));
+    }
+    const double scale = fn * transmitted * norm;
+    for (int i = 0; i < kCells; ++i) {
+      const double x = -h + (i + 0.5) * cell;
+      for (int j = 0; j < kCells; ++j) {
+        const double y = -h + (j + 0.5) * cell, load = scale * gx[i] * gy[j];
+        const double ax = std::abs(x), ay = std::abs(y);
+        const Quadrant along_n = x >= 0 ? N : S, along_w = y >= 0 ? W : E;
+        if (std::abs(ax - ay) < 1e-12) {
+          loads[along_n] += 0.5 * load;
+          loads[along_w] += 0.5 * load;
+        } else {
+          loads[ax > ay ? along_n : along_w] += load;
+        }
+      }
+    }
+  }
+  return loads;
+}
+
+TEST(Micronav, QuadrantLoadsAreTheCellByCellSumsToTheBit) {
+  Rng rng(5, "test");
+  for (int k = 0; k < 300; ++k) {
+    MicronavParams p;
+    p.spread = rng.uniform(0.5e-3, 5e-3);
+    p.half_width = rng.uniform(3e-3, 8e-3);
+    std::vector<TipContact> contacts;
+    const int n = 1 + static_cast<int>(rng.below(3));
+    for (int c = 0; c < n; ++c)
+      contacts.push_back(press(rng.uniform(0.0, 6.0), rng.uniform(-0.006, 0.006), rng.uniform(-0.006, 0.006),
+                               rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(0.0, 0.003)));
+    const auto fast = quadrant_loads(p, contacts), slow = reference_quadrant_loads(p, contacts);
+    for (int q = 0; q < 4; ++q) EXPECT_EQ(fast[q], slow[q]) << k << " " << q;
+  }
+}
+
 TEST(Micronav, PartToPartSpreadIsSeededAndWithinTolerance) {
   MicronavParams p;
   double lo = 1e9, hi = 0;

@@ -11,18 +11,29 @@ namespace {
 // the 10 mm element, well below the spread's 2.5 mm.
 constexpr int kCells = 24;
 
-// Adds a cell's load to the sector it lies in: the four triangles the
-// diagonals cut the square into, named by the compass direction they face.
-// A cell centred on a diagonal (the grid has them) is split between the two.
-void add_to_sector(std::array<double, 4>& loads, double x_north, double y_west, double load) {
-  const double ax = std::abs(x_north), ay = std::abs(y_west);
-  const Quadrant along_n = x_north >= 0 ? N : S, along_w = y_west >= 0 ? W : E;
-  if (std::abs(ax - ay) < 1e-12) {
-    loads[along_n] += 0.5 * load;
-    loads[along_w] += 0.5 * load;
-  } else {
-    loads[ax > ay ? along_n : along_w] += load;
-  }
+// The sectors are the four triangles the diagonals cut the square into,
+// named by the compass direction they face. Along a row of the grid (fixed
+// x, toward N or S) the cells run E, then the row's N or S band between the
+// diagonals, then W; the two cells centred on a diagonal are split between
+// their two sectors. The rows are summed in that layout, without testing each
+// cell, and each sector still takes its cells in the order cell by cell, so
+// the sums are the same to the bit (tests/test_tactile.cpp).
+void add_row(std::array<double, 4>& loads, int i, double row, const std::array<double, kCells>& gy) {
+  const int x2 = 2 * i + 1 - kCells;                        // twice the centre's x, in cells: exact
+  const int ax = x2 < 0 ? -x2 : x2;
+  const int lo = (kCells - 1 - ax) / 2, hi = (kCells - 1 + ax) / 2;  // the cells on the diagonals
+  const Quadrant toward = x2 >= 0 ? N : S;
+  double east = loads[E], band = loads[toward], west = loads[W];
+  for (int j = 0; j < lo; ++j) east += row * gy[j];
+  const double at_lo = row * gy[lo];
+  band += 0.5 * at_lo;
+  east += 0.5 * at_lo;
+  for (int j = lo + 1; j < hi; ++j) band += row * gy[j];
+  const double at_hi = row * gy[hi];
+  band += 0.5 * at_hi;
+  west += 0.5 * at_hi;
+  for (int j = hi + 1; j < kCells; ++j) west += row * gy[j];
+  loads[E] = east, loads[toward] = band, loads[W] = west;
 }
 
 }  // namespace
@@ -63,13 +74,7 @@ std::array<double, 4> quadrant_loads(const MicronavParams& p, const std::vector<
       gy[i] = std::exp(-0.5 * (u - cy) * (u - cy) / (sigma * sigma));
     }
     const double scale = fn * transmitted * norm;
-    for (int i = 0; i < kCells; ++i) {
-      const double x = -h + (i + 0.5) * cell;
-      for (int j = 0; j < kCells; ++j) {
-        const double y = -h + (j + 0.5) * cell;
-        add_to_sector(loads, x, y, scale * gx[i] * gy[j]);
-      }
-    }
+    for (int i = 0; i < kCells; ++i) add_row(loads, i, scale * gx[i], gy);
   }
   return loads;
 }
