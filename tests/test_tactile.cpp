@@ -338,6 +338,10 @@ TEST(TactileElements, FiveSidedFingersCarryFiveArraysOfFourAndReadTheGrip) {
   for (const char* array : {"fpos_inner", "fpos_outer", "fpos_flank_yp", "fpos_flank_yn", "fpos_tip", "fneg_inner",
                             "fneg_outer", "fneg_flank_yp", "fneg_flank_yn", "fneg_tip"})
     EXPECT_EQ(sensors.array(array).size(), 4u) << array;
+  // The packages are drawn by the sites, but their mass stays in the finger:
+  // the core (50 g), 20 tips (0.5 g) and 20 packages (0.3 g).
+  for (const char* finger : {"pg70_finger_pos", "pg70_finger_neg"})
+    EXPECT_NEAR(m->body_mass[mj_name2id(m, mjOBJ_BODY, finger)], 0.050 + 20 * 0.0005 + 20 * 0.0003, 1e-12) << finger;
   const auto r = sensors.read(g.data.get(), nullptr);
   // Only the inner arrays touch the box.
   for (std::size_t k = 0; k < r.size(); ++k)

@@ -32,6 +32,16 @@ SEGMENTS, RINGS = 32, 10
 # sphere collides analytically (docs/tactile.md).
 FINGER_TIP_R = 0.006
 TIP_TOP = SLAB + DOME_H  # apex above the sensing plane
+# The tactile finger's inertia as MuJoCo 2.2.2 compiled it from its geoms when
+# each element still had a package geom (0.3 g, 10 x 10 x 1.4 mm) on the
+# finger: mass, centre of mass (x for the positive finger) and principal
+# moments, printed with 17 digits so that the compiled model, and with it
+# every tactile trajectory, is the same to the bit without those geoms.
+FINGER_INERTIA = (
+    0.066000000000000017,
+    (0.013413592424242426, 1.9250748801234095e-20, 0.032257631515151534),
+    (2.2772226688617088e-05, 1.997555007387497e-05, 7.804039104937882e-06),
+)
 
 
 def f(v):
@@ -66,6 +76,19 @@ def element(name, centre, out, north, indent, tip="dome"):
     package = tuple(c + 0.5 * PACKAGE * o for c, o in zip(centre, out))
     axes = " ".join(f(v) for v in north + west)
     p = " " * indent
+    if tip != "dome":
+        # On the fingers the package is drawn by the element's site, which
+        # MuJoCo places every step anyway, rather than by a geom of its own:
+        # 40 more geoms cost a third of the fingers' added step time
+        # (docs/tactile.md, "Performance"). Its mass is in the finger's
+        # <inertial> (FINGER_INERTIA).
+        centre_s = tuple(c + (TIP_TOP - FINGER_TIP_R) * o for c, o in zip(sensing, out))
+        return (
+            f'{p}<geom name="{name}_tip" class="tactile_tip" type="sphere" size="{f(FINGER_TIP_R)}" '
+            f'pos="{" ".join(f(v) for v in centre_s)}"/>\n'
+            f'{p}<site name="{name}" type="box" size="{f(HALF)} {f(HALF)} {f(PACKAGE / 2)}" '
+            f'pos="{" ".join(f(v) for v in sensing)}" xyaxes="{axes}" material="fsr_package" group="1"/>\n'
+        )
     if tip == "dome":
         tip_geom = (f'{p}<geom name="{name}_tip" class="tactile_tip" mesh="micronav_tip" '
                     f'pos="{" ".join(f(v) for v in sensing)}" xyaxes="{axes}"/>\n')
@@ -103,6 +126,9 @@ def tactile_finger(side):
     up = (0.0, 0.0, -1.0)  # N toward the gripper base: the lifting direction ([D] §III-C)
     mid_x = s * (THICK + 0.010)
     o = []
+    mass, ipos, diag = FINGER_INERTIA
+    o.append(f'      <inertial pos="{s * ipos[0]!r} {ipos[1]!r} {ipos[2]!r}" quat="1 0 0 0" mass="{mass!r}" '
+             f'diaginertia="{diag[0]!r} {diag[1]!r} {diag[2]!r}"/>\n')
     o.append(f'      <geom name="pg70_finger_{side}" class="pg70_finger" size="0.010 0.015 {f(z_tip / 2)}" '
              f'pos="{f(mid_x)} 0 {f(z_tip / 2)}" mass="0.05"/>\n')
     grid_yz = [(y, z) for z in (zc - 0.005, zc + 0.005) for y in (-0.005, 0.005)]
