@@ -86,6 +86,127 @@ TEST(Micronav, LoadTowardNorthGivesPositiveFirstComponent) {
   }
 }
 
+// [D] §II footnote: W "growing clearly faster than the remaining three
+// sub-sensors" came from "a tangential force component acting upon the sensor
+// tip, which in turn leads to a torque applied to the sensing area".
+double we_imbalance(const ElementReading& r) {
+  const double w = r.conductance[W], e = r.conductance[E];
+  return w + e > 0 ? (w - e) / (w + e) : 0.0;
+}
+
+TEST(Micronav, TangentialForceUnbalancesWAndEThroughTheTipsTorque) {
+  MicronavParams p;
+  // A pure normal force: W and E alike.
+  EXPECT_EQ(we_imbalance(read(p, {press(2.0)})), 0.0);
+  // Toward W (+y) loads W, toward E loads E, by the same amount, and the
+  // imbalance grows with the tangential force.
+  double last = 0;
+  for (double ft : {0.1, 0.2, 0.4, 0.8, 1.2}) {
+    const double toward_w = we_imbalance(read(p, {press(2.0, 0, 0, 0, ft)}));
+    const double toward_e = we_imbalance(read(p, {press(2.0, 0, 0, 0, -ft)}));
+    EXPECT_GT(toward_w, last) << ft;
+    EXPECT_NEAR(toward_e, -toward_w, 0.01) << ft;
+    last = toward_w;
+  }
+  EXPECT_GT(last, 0.1);
+  // It acts through the moment about the sensing plane: the higher the tip,
+  // the larger ("reducing height ... of the actuation tip" removes it), and a
+  // force at the plane itself, or a tip that passes no moment, reads none.
+  EXPECT_LT(we_imbalance(read(p, {press(2.0, 0, 0, 0, 0.5, 0.001)})), we_imbalance(read(p, {press(2.0, 0, 0, 0, 0.5, 0.003)})));
+  EXPECT_NEAR(we_imbalance(read(p, {press(2.0, 0, 0, 0, 0.5, 0.0)})), 0.0, 1e-12);
+  MicronavParams no_moment = p;
+  no_moment.moment_coupling = 0;
+  EXPECT_NEAR(we_imbalance(read(no_moment, {press(2.0, 0, 0, 0, 0.5)})), 0.0, 1e-12);
+  // Only the W-E pair parts; N and S stay equal.
+  const auto r = read(p, {press(2.0, 0, 0, 0, 0.5)});
+  EXPECT_NEAR(r.conductance[N], r.conductance[S], 1e-9);
+}
+
+TEST(Micronav, TangentialPushProportionalToTheForceSteepensTheWLine) {
+  // Fig. 3 with the footnote's tangential component: a push toward W that
+  // rises with the press (a fixed share k of the normal force) makes W's
+  // line of conductance over force steeper than the other three, the more so
+  // the larger k; with k = 0 all four lines are alike.
+  MicronavParams p;
+  auto slope_ratio = [&](double k) {
+    std::array<std::vector<double>, 4> g;
+    std::vector<double> f;
+    for (double x = 0.4; x <= 3.0; x += 0.1) {
+      f.push_back(x);
+      const auto r = read(p, {press(x, 0, 0, 0, k * x)});
+      for (int q = 0; q < 4; ++q) g[q].push_back(r.conductance[q]);
+    }
+    const double others = (fit_line(f, g[N]).slope + fit_line(f, g[S]).slope + fit_line(f, g[E]).slope) / 3;
+    return fit_line(f, g[W]).slope / others;
+  };
+  EXPECT_NEAR(slope_ratio(0.0), 1.0, 0.005);  // one ADC count at most
+  double last = 1.0;
+  for (double k : {0.1, 0.3, 0.6}) {
+    const double ratio = slope_ratio(k);
+    EXPECT_GT(ratio, last + 0.02) << k;
+    last = ratio;
+  }
+}
+
+// quadrant_loads, written cell by cell as it was first: the sector of each
+// cell from its centre's coordinates. The table-driven version must give the
+// same sums to the bit (the readings, and so every tactile metric, rest on
+// them).
+std::array<double, 4> reference_quadrant_loads(const MicronavParams& p, const std::vector<TipContact>& contacts) {
+  constexpr int kCells = 24;
+  std::array<double, 4> loads{};
+  double normal_total = 0;
+  for (const auto& c : contacts) normal_total += std::max(0.0, -c.force.z());
+  if (normal_total <= p.break_force) return loads;
+  const double transmitted = (normal_total - p.break_force) / normal_total;
+  const double h = p.half_width, cell = 2.0 * h / kCells, sigma = std::max(p.spread, 1e-5);
+  const double norm = cell * cell / (2.0 * M_PI * sigma * sigma);
+  for (const auto& c : contacts) {
+    const double fn = -c.force.z();
+    if (fn <= 0) continue;
+    const double lever = p.moment_coupling * c.position.z() / fn;
+    const double cx = c.position.x() + lever * c.force.x(), cy = c.position.y() + lever * c.force.y();
+    std::array<double, kCells> gx{}, gy{};
+    for (int i = 0; i < kCells; ++i) {
+      const double u = -h + (i + 0.5) * cell;
+      gx[i] = std::exp(-0.5 * (u - cx) * (u - cx) / (sigma * sigma));
+      gy[i] = std::exp(-0.5 * (u - cy) * (u - cy) / (sigma * sigma));
+    }
+    const double scale = fn * transmitted * norm;
+    for (int i = 0; i < kCells; ++i) {
+      const double x = -h + (i + 0.5) * cell;
+      for (int j = 0; j < kCells; ++j) {
+        const double y = -h + (j + 0.5) * cell, load = scale * gx[i] * gy[j];
+        const double ax = std::abs(x), ay = std::abs(y);
+        const Quadrant along_n = x >= 0 ? N : S, along_w = y >= 0 ? W : E;
+        if (std::abs(ax - ay) < 1e-12) {
+          loads[along_n] += 0.5 * load;
+          loads[along_w] += 0.5 * load;
+        } else {
+          loads[ax > ay ? along_n : along_w] += load;
+        }
+      }
+    }
+  }
+  return loads;
+}
+
+TEST(Micronav, QuadrantLoadsAreTheCellByCellSumsToTheBit) {
+  Rng rng(5, "test");
+  for (int k = 0; k < 300; ++k) {
+    MicronavParams p;
+    p.spread = rng.uniform(0.5e-3, 5e-3);
+    p.half_width = rng.uniform(3e-3, 8e-3);
+    std::vector<TipContact> contacts;
+    const int n = 1 + static_cast<int>(rng.below(3));
+    for (int c = 0; c < n; ++c)
+      contacts.push_back(press(rng.uniform(0.0, 6.0), rng.uniform(-0.006, 0.006), rng.uniform(-0.006, 0.006),
+                               rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(0.0, 0.003)));
+    const auto fast = quadrant_loads(p, contacts), slow = reference_quadrant_loads(p, contacts);
+    for (int q = 0; q < 4; ++q) EXPECT_EQ(fast[q], slow[q]) << k << " " << q;
+  }
+}
+
 TEST(Micronav, PartToPartSpreadIsSeededAndWithinTolerance) {
   MicronavParams p;
   double lo = 1e9, hi = 0;
@@ -217,6 +338,10 @@ TEST(TactileElements, FiveSidedFingersCarryFiveArraysOfFourAndReadTheGrip) {
   for (const char* array : {"fpos_inner", "fpos_outer", "fpos_flank_yp", "fpos_flank_yn", "fpos_tip", "fneg_inner",
                             "fneg_outer", "fneg_flank_yp", "fneg_flank_yn", "fneg_tip"})
     EXPECT_EQ(sensors.array(array).size(), 4u) << array;
+  // The packages are drawn by the sites, but their mass stays in the finger:
+  // the core (50 g), 20 tips (0.5 g) and 20 packages (0.3 g).
+  for (const char* finger : {"pg70_finger_pos", "pg70_finger_neg"})
+    EXPECT_NEAR(m->body_mass[mj_name2id(m, mjOBJ_BODY, finger)], 0.050 + 20 * 0.0005 + 20 * 0.0003, 1e-12) << finger;
   const auto r = sensors.read(g.data.get(), nullptr);
   // Only the inner arrays touch the box.
   for (std::size_t k = 0; k < r.size(); ++k)
