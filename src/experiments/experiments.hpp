@@ -12,6 +12,7 @@ harness::Experiment random_grasp_experiment();
 harness::Experiment grasp_reflex_experiment();
 harness::Experiment circle_grasp_experiment();
 harness::Experiment mvbb_decomposition_experiment();
+harness::Experiment box_grasp_quality_experiment();
 harness::Experiment tactile_calibration_experiment();
 harness::Experiment surface_normals_experiment();
 harness::Experiment haptic_weight_experiment();

@@ -13,6 +13,7 @@ const harness::Registry& builtin_registry() {
     r.add(grasp_reflex_experiment());
     r.add(circle_grasp_experiment());
     r.add(mvbb_decomposition_experiment());
+    r.add(box_grasp_quality_experiment());
     r.add(tactile_calibration_experiment());
     r.add(surface_normals_experiment());
     r.add(haptic_weight_experiment());

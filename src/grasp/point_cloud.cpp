@@ -343,8 +343,12 @@ TriangleMesh body_surface(const mjModel* model, const mjData* data, int body_id,
 }
 
 PointCloud object_surface_points(const sim::ObjectInstance& instance, std::size_t count, std::uint64_t seed) {
+  return sample_surface(object_surface_mesh(instance), count, seed);
+}
+
+TriangleMesh object_surface_mesh(const sim::ObjectInstance& instance) {
   const sim::ObjectType* type = sim::find_object_type(instance.type);
-  if (type == nullptr) throw std::invalid_argument("object_surface_points: no object type '" + instance.type + "'");
+  if (type == nullptr) throw std::invalid_argument("object_surface_mesh: no object type '" + instance.type + "'");
   sim::ObjectInstance placed = instance;
   placed.pose = sim::Pose{};
   placed.fixed = true;  // the body frame is then the world frame
@@ -356,8 +360,20 @@ PointCloud object_surface_points(const sim::ObjectInstance& instance, std::size_
   std::unique_ptr<mjData, void (*)(mjData*)> data(mj_makeData(model.get()), mj_deleteData);
   mj_forward(model.get(), data.get());
   const int body = mj_name2id(model.get(), mjOBJ_BODY, ("obj_" + placed.name).c_str());
-  if (body < 0) throw std::runtime_error("object_surface_points: the MJCF of '" + placed.name + "' has no body obj_" + placed.name);
-  return sample_surface(body_surface(model.get(), data.get(), body), count, seed);
+  if (body < 0) throw std::runtime_error("object_surface_mesh: the MJCF of '" + placed.name + "' has no body obj_" + placed.name);
+  return body_surface(model.get(), data.get(), body);
+}
+
+TriangleMesh reference_mesh(const std::string& name) {
+  static const std::vector<std::string> cgal_meshes = {"bunny00", "homer", "elephant", "cow", "mushroom", "camel", "hand", "pig"};
+  if (std::find(cgal_meshes.begin(), cgal_meshes.end(), name) != cgal_meshes.end()) {
+    const std::string tarball = cgal_data_tarball();
+    if (tarball.empty()) throw std::runtime_error("reference_mesh: '" + name + "' needs libcgal-dev or libcgal-demo (tools/setup.sh)");
+    return read_off_from_tar_gz(tarball, "data/meshes/" + name + ".off");
+  }
+  if (name == "duck") return read_mesh("/usr/share/assimp/models/Collada/duck.dae");
+  if (const auto* type = sim::find_object_type(name)) return object_surface_mesh(sim::make_instance(*type, name));
+  throw std::invalid_argument("reference_mesh: unknown model '" + name + "'");
 }
 
 const std::vector<std::string>& reference_model_names() {

@@ -75,6 +75,9 @@ TriangleMesh body_surface(const mjModel* model, const mjData* data, int body_id,
 // footprint). Overlapping geoms give points inside the object too; a
 // camera would not see those.
 PointCloud object_surface_points(const sim::ObjectInstance& instance, std::size_t count, std::uint64_t seed);
+// The surface those points are sampled from (body_surface of the object
+// compiled alone), in its body frame.
+TriangleMesh object_surface_mesh(const sim::ObjectInstance& instance);
 
 // The models of the box-decomposition measurements ([C] Table I and the CGAL
 // comparison, docs/boxes.md): the vertices of CGAL's sample meshes bunny00,
@@ -85,6 +88,9 @@ struct NamedCloud {
   std::string name;
   PointCloud points;
 };
+// The mesh of one of them (a CGAL mesh, the duck, or object_surface_mesh of
+// our object), in its own units; std::invalid_argument for another name.
+TriangleMesh reference_mesh(const std::string& name);
 // Their names, in that order.
 const std::vector<std::string>& reference_model_names();
 std::vector<NamedCloud> reference_models(std::size_t object_samples = 2000, std::uint64_t seed = 1);

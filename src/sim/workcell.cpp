@@ -138,6 +138,10 @@ const std::vector<RobotBundle>& robot_bundles() {
        {"robots/cartesian_mount", "grippers/pg70"}},
       {"cartesian_pg70_tactile", "the PG70 with the five-sided tactile fingers on an ideal Cartesian mount without the arm ([D] §III-C/D)",
        {"robots/cartesian_mount", "grippers/pg70_tactile"}},
+      {"rx60_karlsruhe_hand", "the RX60 and F/T sensor with the Karlsruhe (ARMAR-III) five-finger hand on the flange ([C] §IV-B, docs/boxes.md)",
+       {"robots/rx60", "sensors/ftacl50-80", "hands/karlsruhe_hand"}},
+      {"cartesian_karlsruhe_hand", "the Karlsruhe five-finger hand on an ideal Cartesian mount: the free-floating wrist of GraspIt's evaluation ([C] §IV-B)",
+       {"robots/cartesian_mount", "hands/karlsruhe_hand"}},
   };
   return bundles;
 }

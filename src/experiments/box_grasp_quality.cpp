@@ -1,0 +1,245 @@
+// `box_grasp_quality` ([C] Huebner et al., §IV-B, Fig. 6): the Karlsruhe
+// five-finger hand grasps a model on the faces of its boxes (the root MVBB:
+// 6 faces x 4 hand rotations; each decomposition at the gains t: every leaf
+// face less the occluded and table ones, x 4) and, as the baseline, from
+// positions on a sphere around it (two spherical angles and the hand's
+// rotation in `sphere_step_deg` steps, 22,104 grasps at 10 deg). Every grasp:
+// approach until contact, retreat, close all fingers (GraspIt's auto-grasp,
+// kinematic), ε and V of the MuJoCo contacts (grasp/hand_grasp.hpp).
+//
+// Work split: the spherical grasps are dealt out over `shards` trials (grasp
+// i goes to trial i mod shards), so `--jobs` runs them in parallel and any
+// --jobs gives the same numbers; trial 0 also does every box grasp. Per
+// trial the sphere metrics are its shard's (the shards are interleaved and of
+// equal size at 10 deg and 36 shards, so the mean over trials of the share is
+// the model's share and the max of the best ε is the model's best).
+#include <chrono>
+#include <sstream>
+
+#include "experiments/experiments.hpp"
+#include "grasp/box_decomposition.hpp"
+#include "grasp/hand_grasp.hpp"
+#include "grasp/point_cloud.hpp"
+#include "sim/objects.hpp"
+
+namespace oac::experiments {
+
+namespace {
+
+using harness::ParamKind;
+
+std::vector<double> parse_gains(const std::string& text) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (item.find_first_not_of(" ") == std::string::npos) continue;
+    std::size_t used = 0;
+    const double g = std::stod(item, &used);
+    if (!(g > 0 && g <= 1)) throw std::invalid_argument("gains: each t must lie in (0, 1], got '" + item + "'");
+    out.push_back(g);
+  }
+  return out;
+}
+
+std::string gain_tag(double g) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "t%03d", static_cast<int>(std::lround(g * 100)));
+  return buf;
+}
+
+struct Tally {
+  int grasps = 0, force_closure = 0;
+  double best_epsilon = 0, best_volume = 0;
+  void add(const grasp::GraspQuality& q) {
+    ++grasps;
+    if (q.force_closure) {
+      ++force_closure;
+      if (q.epsilon > best_epsilon) {
+        best_epsilon = q.epsilon;
+        best_volume = q.volume;
+      }
+    }
+  }
+  double share() const { return grasps ? static_cast<double>(force_closure) / grasps : 0.0; }
+};
+
+harness::TrialResult run_box_grasp_quality(harness::TrialContext& ctx) {
+  const auto& p = ctx.params;
+  const std::string name = p.str("model");
+  const bool ours = sim::find_object_type(name) != nullptr;
+  grasp::TriangleMesh mesh = grasp::reference_mesh(name);
+  if (!ours) mesh = grasp::scaled_to_size(mesh, p.num("model_size"));
+  const grasp::GraspTarget target = grasp::make_grasp_target(mesh);
+
+  grasp::HandGraspParams hp;
+  hp.start_clearance = p.num("start_clearance");
+  hp.retreat = p.num("retreat");
+  hp.close_step = p.num("close_step_deg") * M_PI / 180.0;
+  hp.patch_cell = p.num("patch_cell");
+  hp.object_friction = p.num("friction");
+  grasp::HandGraspEvaluator hand(target, hp);
+
+  harness::TrialResult r;
+  const int shards = p.integer("shards");
+  const double step_deg = p.num("sphere_step_deg");
+  r.metrics["grasps_sphere_total"] = static_cast<double>(grasp::spherical_grasp_count(step_deg));
+  r.metrics["r_max"] = target.r_max;
+
+  const auto record = [](const grasp::HandGraspResult& g) {
+    return nlohmann::json::array({g.quality.epsilon, g.quality.volume, g.quality.force_closure ? 1 : 0,
+                                  static_cast<int>(g.contacts.size())});
+  };
+
+  // --- Box grasps (trial 0) ---
+  if (ctx.index == 0) {
+    const auto t0 = std::chrono::steady_clock::now();
+    grasp::PointCloud points = ours ? grasp::sample_surface(mesh, static_cast<std::size_t>(p.integer("object_samples")), ctx.scenario.seed)
+                                    : grasp::mesh_vertices(mesh);
+    grasp::DecompositionParams d;
+    d.cells_along_longest_edge = p.integer("grid_cells");
+    d.min_points = static_cast<std::size_t>(p.integer("min_points"));
+    d.mvbb.grid_size = p.integer("mvbb_grid");
+    d.mvbb.sample_size = static_cast<std::size_t>(p.integer("mvbb_sample"));
+    d.mvbb.seed = ctx.scenario.seed;
+    grasp::FaceFilter filter;
+    filter.probe = p.num("occlusion_probe");
+    if (p.flag("table")) {
+      double z_min = 1e300;
+      for (const auto& v : mesh.vertices) z_min = std::min(z_min, v.z());
+      filter.table_z = z_min;
+    }
+    const std::string task_name = p.str("task");
+    Tally all_box;
+    nlohmann::json levels = nlohmann::json::array();
+    // The root: all 24 hypotheses ([C] §IV-B); then each gain's leaves.
+    std::vector<double> gains = parse_gains(p.str("gains"));
+    gains.insert(gains.begin(), 0.0);  // 0: the root box alone
+    for (double g : gains) {
+      d.gain_threshold = g > 0 ? g : 0.0;
+      const grasp::BoxTree tree = grasp::decompose(points, d);
+      std::vector<grasp::OrientedBox> boxes;
+      if (g > 0)
+        for (int leaf : tree.leaves()) boxes.push_back(tree.nodes[static_cast<std::size_t>(leaf)].box);
+      else
+        boxes.push_back(tree.nodes.front().box);
+      std::vector<grasp::BoxFace> faces;
+      grasp::FaceSelection sel;
+      int task_box = -1;
+      if (g > 0) {
+        sel = grasp::graspable_faces(boxes, filter);
+        faces = sel.graspable;
+        if (task_name != "all") {
+          task_box = grasp::box_for_task(boxes, grasp::parse_grasp_task(task_name), target.centre_of_mass);
+          std::vector<grasp::BoxFace> kept;
+          for (const auto& f : faces)
+            if (f.box == task_box) kept.push_back(f);
+          faces = kept;
+        }
+      } else {
+        faces = grasp::box_faces(boxes.front());
+      }
+      Tally level;
+      nlohmann::json grasps = nlohmann::json::array();
+      for (const auto& f : faces)
+        for (const auto& pose : grasp::face_grasps(f)) {
+          const auto res = hand.evaluate(pose);
+          level.add(res.quality);
+          all_box.add(res.quality);
+          auto rec = record(res);
+          rec.push_back(f.box);
+          grasps.push_back(rec);
+        }
+      const std::string tag = g > 0 ? gain_tag(g) : "root";
+      r.metrics["grasps_" + tag] = level.grasps;
+      r.metrics["best_epsilon_" + tag] = level.best_epsilon;
+      r.metrics["force_closure_share_" + tag] = level.share();
+      if (g > 0) {
+        r.metrics["boxes_" + tag] = static_cast<double>(boxes.size());
+        r.metrics["faces_occluded_" + tag] = sel.occluded;
+        r.metrics["faces_on_table_" + tag] = sel.on_table;
+      }
+      levels.push_back({{"level", tag}, {"boxes", boxes.size()}, {"faces", faces.size()}, {"task_box", task_box},
+                        {"best_epsilon", level.best_epsilon}, {"best_volume", level.best_volume},
+                        {"grasps", grasps}});
+    }
+    r.metrics["grasps_box"] = all_box.grasps;
+    r.metrics["best_epsilon_box"] = all_box.best_epsilon;
+    r.metrics["best_volume_box"] = all_box.best_volume;
+    r.metrics["force_closure_share_box"] = all_box.share();
+    r.metrics["box_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.details["box"] = levels;
+    r.details["grasp_record"] = "[epsilon, volume, force_closure, merged contacts(, box)]";
+  }
+
+  // --- Spherical grasps: this trial's shard ---
+  if (ctx.index < shards) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto poses = grasp::spherical_grasps(target.centre_of_mass, step_deg);
+    Tally sphere;
+    nlohmann::json fc = nlohmann::json::array();
+    long calls = 0;
+    for (std::size_t i = static_cast<std::size_t>(ctx.index); i < poses.size(); i += static_cast<std::size_t>(shards)) {
+      const auto res = hand.evaluate(poses[i]);
+      calls += res.collision_calls;
+      sphere.add(res.quality);
+      if (res.quality.force_closure) fc.push_back({i, res.quality.epsilon, res.quality.volume});
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.metrics["grasps_sphere"] = sphere.grasps;
+    r.metrics["best_epsilon_sphere"] = sphere.best_epsilon;
+    r.metrics["best_volume_sphere"] = sphere.best_volume;
+    r.metrics["force_closure_share_sphere"] = sphere.share();
+    r.metrics["force_closure_sphere"] = sphere.force_closure;
+    r.metrics["sphere_ms_per_grasp"] = sphere.grasps ? 1000.0 * seconds / sphere.grasps : 0.0;  // wall time
+    r.metrics["collision_calls_per_grasp"] = sphere.grasps ? static_cast<double>(calls) / sphere.grasps : 0.0;
+    r.details["sphere_force_closure"] = fc;  // [grasp index, epsilon, volume]
+  }
+  return r;
+}
+
+}  // namespace
+
+harness::Experiment box_grasp_quality_experiment() {
+  harness::Experiment e;
+  e.name = "box_grasp_quality";
+  e.description = "The Karlsruhe hand's ε and V on box-face grasps against spherical grasps around the model ([C] Fig. 6).";
+  e.source = "[C] Huebner et al. 2008, §IV-B, Fig. 6; §V task semantics";
+  e.params.push_back({"model", ParamKind::String, std::string("bunny00"),
+                      "CGAL sample mesh, assimp's duck, or our mug / can / box", std::nullopt, std::nullopt,
+                      grasp::reference_model_names()});
+  e.params.push_back({"model_size", ParamKind::Number, 0.15,
+                      "m: the published meshes are scaled to this largest extent (ours keep their size; [C] gives none)", 0.02, 1.0, {}});
+  e.params.push_back({"gains", ParamKind::String, std::string("0.90,0.94,0.98"),
+                      "decompositions whose leaf faces are grasped ([C] §IV-B: 0.90, 0.94, 0.98), comma-separated", std::nullopt, std::nullopt, {}});
+  e.params.push_back({"sphere_step_deg", ParamKind::Number, 10.0,
+                      "deg: step of the two spherical angles and the hand rotation ([C] §IV-B: 10, 22,104 grasps)", 1.0, 180.0, {}});
+  e.params.push_back({"shards", ParamKind::Integer, 36.0,
+                      "trials the spherical grasps are dealt over (set trials to it)", 1.0, 100000.0, {}});
+  e.params.push_back({"task", ParamKind::String, std::string("all"),
+                      "[C] §V: grasp only the biggest (move_stably), smallest (show_to_camera) or outermost (hand_over) leaf box", std::nullopt,
+                      std::nullopt, {"all", "move_stably", "show_to_camera", "hand_over"}});
+  e.params.push_back({"table", ParamKind::Bool, true,
+                      "leaf faces on the table (the model's lowest z) are ungraspable ([C] §IV-B)", std::nullopt, std::nullopt, {}});
+  e.params.push_back({"occlusion_probe", ParamKind::Number, 0.01,
+                      "m: a face is occluded when points this far outside it lie in another box (ours)", 0.0, 0.1, {}});
+  e.params.push_back({"start_clearance", ParamKind::Number, 0.11,
+                      "m: the hand starts this far beyond the object's bounding sphere ([C]: 'a constant distance')", 0.05, 1.0, {}});
+  e.params.push_back({"retreat", ParamKind::Number, 0.005, "m back after the first contact ([C]: 'a small distance')", 0.0, 0.1, {}});
+  e.params.push_back({"close_step_deg", ParamKind::Number, 2.0, "deg per closing step (then bisected to 1/16)", 0.1, 20.0, {}});
+  e.params.push_back({"patch_cell", ParamKind::Number, 0.012, "m: cell of the convex surface patches MuJoCo collides", 0.002, 0.1, {}});
+  e.params.push_back({"friction", ParamKind::Number, 0.5, "μ of the object (the links 0.5, the rubber pads 1.0; the larger counts)", 0.0, 2.0, {}});
+  e.params.push_back({"grid_cells", ParamKind::Integer, 32.0, "decomposition: grid cells along a box's longest edge", 2.0, 1024.0, {}});
+  e.params.push_back({"min_points", ParamKind::Integer, 10.0, "decomposition: smaller children are noise", 1.0, 100000.0, {}});
+  e.params.push_back({"mvbb_grid", ParamKind::Integer, 3.0, "MVBB grid parameter ([C] §IV-A)", 1.0, 10.0, {}});
+  e.params.push_back({"mvbb_sample", ParamKind::Integer, 200.0, "MVBB sample size ([C] §IV-A)", 10.0, 100000.0, {}});
+  e.params.push_back({"object_samples", ParamKind::Integer, 2000.0, "surface samples of our mug, can, box for the boxes", 100.0, 1000000.0, {}});
+  e.metrics = {"best_epsilon_box", "best_epsilon_sphere", "force_closure_share_box", "force_closure_share_sphere", "grasps_box",
+               "grasps_sphere", "grasps_sphere_total", "best_volume_box", "best_volume_sphere", "force_closure_sphere",
+               "grasps_root", "best_epsilon_root", "force_closure_share_root", "box_seconds", "sphere_ms_per_grasp",
+               "collision_calls_per_grasp", "r_max"};
+  e.run_trial = run_box_grasp_quality;
+  return e;
+}
+
+}  // namespace oac::experiments
