@@ -226,9 +226,9 @@ harness::Experiment box_grasp_quality_experiment() {
   e.params.push_back({"start_clearance", ParamKind::Number, 0.11,
                       "m: the hand starts this far beyond the object's bounding sphere ([C]: 'a constant distance')", 0.05, 1.0, {}});
   e.params.push_back({"retreat", ParamKind::Number, 0.005, "m back after the first contact ([C]: 'a small distance')", 0.0, 0.1, {}});
-  e.params.push_back({"close_step_deg", ParamKind::Number, 2.0, "deg per closing step (then bisected to 1/16)", 0.1, 20.0, {}});
+  e.params.push_back({"close_step_deg", ParamKind::Number, 4.0, "deg per closing step (then bisected down to 1/8 deg)", 0.5, 20.0, {}});
   e.params.push_back({"patch_cell", ParamKind::Number, 0.012, "m: cell of the convex surface patches MuJoCo collides", 0.002, 0.1, {}});
-  e.params.push_back({"friction", ParamKind::Number, 0.5, "μ of the object (the links 0.5, the rubber pads 1.0; the larger counts)", 0.0, 2.0, {}});
+  e.params.push_back({"friction", ParamKind::Number, 0.5, "μ of the object and the hand links (GraspIt-style: one μ; [C] gives none)", 0.0, 2.0, {}});
   e.params.push_back({"grid_cells", ParamKind::Integer, 32.0, "decomposition: grid cells along a box's longest edge", 2.0, 1024.0, {}});
   e.params.push_back({"min_points", ParamKind::Integer, 10.0, "decomposition: smaller children are noise", 1.0, 100000.0, {}});
   e.params.push_back({"mvbb_grid", ParamKind::Integer, 3.0, "MVBB grid parameter ([C] §IV-A)", 1.0, 10.0, {}});

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -17,6 +19,14 @@ namespace oac::grasp {
 namespace {
 
 constexpr std::array<const char*, 5> kFingers = {"thumb", "index", "middle", "ring", "pinky"};
+
+std::string read_text_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::ostringstream o;
+  o << in.rdbuf();
+  return o.str();
+}
 
 std::string num(double v) {
   std::ostringstream o;
@@ -155,10 +165,22 @@ std::string HandGraspEvaluator::mjcf(const GraspTarget& target, const HandGraspP
     assets << "    <mesh name=\"patch_" << n << "\" vertex=\"";
     for (const auto& p : pts) assets << num(p.x()) << ' ' << num(p.y()) << ' ' << num(p.z()) << ' ';
     assets << "\"/>\n";
+    // All patches in one static body. (One body per patch was slower,
+    // 2.2.2's broadphase sorts the bodies on every call, and its body boxes
+    // ignore the margin, so contacts within the margin went missing.)
     geoms << "      <geom name=\"patch_" << n << "\" type=\"mesh\" mesh=\"patch_" << n
           << "\" contype=\"1\" conaffinity=\"1\" condim=\"3\" margin=\"" << num(params.contact_margin) << "\" friction=\""
           << num(params.object_friction) << " 0.005 0.0001\" rgba=\"0.7 0.6 0.4 1\" group=\"2\"/>\n";
     ++n;
+  }
+  // The hand fragment inline; unless `pads_collide`, the pads' rubber tips
+  // are left out of the collisions (the distal links' boxes touch instead,
+  // 3 mm further in): 20 geoms fewer per collision call.
+  std::string hand = read_text_file(root / "hands/karlsruhe_hand.xml");
+  for (const char* tag : {"<mujocoinclude>", "</mujocoinclude>"}) hand.erase(hand.find(tag), std::string(tag).size());
+  if (!params.pads_collide) {
+    const std::string from = "class=\"tactile_tip\" contype=\"2\" conaffinity=\"1\"", to = "class=\"tactile_tip\" contype=\"0\" conaffinity=\"0\"";
+    for (auto at = hand.find(from); at != std::string::npos; at = hand.find(from, at)) hand.replace(at, from.size(), to);
   }
   std::ostringstream o;
   o << "<mujoco model=\"hand_grasp\">\n"
@@ -172,7 +194,7 @@ std::string HandGraspEvaluator::mjcf(const GraspTarget& target, const HandGraspP
     << "    <body name=\"grasp_object\">\n" << geoms.str() << "    </body>\n"
     << "    <body name=\"hand_root\">\n"
     << "      <freejoint name=\"hand_root\"/>\n"
-    << "      <include file=\"" << (root / "hands/karlsruhe_hand.xml").string() << "\"/>\n"
+    << hand << "\n"
     << "    </body>\n"
     << "  </worldbody>\n"
     << "  <include file=\"" << (root / "hands/karlsruhe_hand.top.xml").string() << "\"/>\n"
@@ -209,9 +231,11 @@ HandGraspEvaluator::HandGraspEvaluator(const GraspTarget& target, const HandGras
     set_link(std::string("karlsruhe_") + kFingers[f] + "_proximal", 2 + 2 * static_cast<int>(f));
     set_link(std::string("karlsruhe_") + kFingers[f] + "_distal", 3 + 2 * static_cast<int>(f));
   }
-  const int object_body = mj_name2id(m, mjOBJ_BODY, "grasp_object");
   object_geom_.assign(static_cast<std::size_t>(m->ngeom), false);
-  for (int g = 0; g < m->ngeom; ++g) object_geom_[static_cast<std::size_t>(g)] = m->geom_bodyid[g] == object_body;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const char* gname = mj_id2name(m, mjOBJ_GEOM, g);
+    object_geom_[static_cast<std::size_t>(g)] = gname != nullptr && std::string(gname).rfind("patch_", 0) == 0;
+  }
   // The GCP in the hand root's frame, and the open hand's reach from it.
   mj_resetData(m, data_);
   mj_kinematics(m, data_);
@@ -425,8 +449,62 @@ HandGraspResult HandGraspEvaluator::evaluate(const GraspPose& pose) {
     r.contacts.push_back(ct);
     r.contact_links.push_back(link);
   }
-  if (!r.contacts.empty()) r.quality = grasp_quality(r.contacts, com, target_.r_max, params_.quality);
+  if (r.contacts.empty()) return r;
+  if (params_.skip_hull_without_closure &&
+      !may_be_force_closure(r.contacts, com, target_.r_max, params_.quality.friction_edges)) {
+    r.hull_skipped = true;  // not force closure for certain; V not computed
+    return r;
+  }
+  r.quality = grasp_quality(r.contacts, com, target_.r_max, params_.quality);
   return r;
+}
+
+namespace {
+
+// Whether the origin lies strictly inside the convex hull of 3D points: if
+// not, some plane through the origin has every point on one side, and such a
+// plane can be turned about the origin until it holds two of the points, so
+// the candidate normals ±(p_i × p_j) decide it.
+bool origin_strictly_inside(const std::vector<Eigen::Vector3d>& pts) {
+  if (pts.size() < 4) return false;
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  double scale = 0;
+  for (const auto& p : pts) {
+    scatter += p * p.transpose();
+    scale = std::max(scale, p.squaredNorm());
+  }
+  if (Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvalues()(0) <= 1e-12 * scale * static_cast<double>(pts.size()))
+    return false;  // flat or less: no interior
+  const double tol = 1e-12 * scale;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (std::size_t j = i + 1; j < pts.size(); ++j) {
+      const Eigen::Vector3d u = pts[i].cross(pts[j]);
+      if (u.squaredNorm() <= 1e-18 * scale * scale) continue;
+      bool all_le = true, all_ge = true;
+      for (const auto& p : pts) {
+        const double d = u.dot(p);
+        all_le = all_le && d <= tol;
+        all_ge = all_ge && d >= -tol;
+        if (!all_le && !all_ge) break;
+      }
+      if (all_le || all_ge) return false;
+    }
+  return true;
+}
+
+}  // namespace
+
+bool may_be_force_closure(const std::vector<Contact>& contacts, const Eigen::Vector3d& centre_of_mass, double r_max,
+                          int friction_edges) {
+  // The origin inside the 6D hull implies it inside both 3D projections
+  // (forces, torques) of it, which are the hulls of the projected wrenches.
+  std::vector<Eigen::Vector3d> forces, torques;
+  for (const auto& c : contacts)
+    for (const auto& w : contact_wrenches(c, centre_of_mass, r_max, friction_edges)) {
+      forces.push_back(w.head<3>());
+      torques.push_back(w.tail<3>());
+    }
+  return origin_strictly_inside(forces) && origin_strictly_inside(torques);
 }
 
 // --- Hypotheses -----------------------------------------------------------------

@@ -65,10 +65,10 @@ struct HandGraspParams {
   // target, (distance to target) = |target - com| + r_max + start_clearance;
   // 0.11 m clears the open hand (its farthest geom is 0.10 m from the GCP).
   double start_clearance = 0.11;
-  double approach_step = 0.004;       // m, coarse steps along the approach
+  double approach_step = 0.010;       // m, coarse steps along the approach (below a link's 18 mm: none jumps a part)
   double approach_tolerance = 0.0003; // m, bisection of the first contact
   double retreat = 0.005;             // m back after the contact ([C]: "a small distance")
-  double close_step = 0.035;          // rad (2 deg) per closing step
+  double close_step = 0.070;          // rad (4 deg) per closing step, then bisected
   double min_close_step = 0.0022;     // rad: a bisected step below this stops the joint
   double contact_margin = 0.001;      // m: a link within this of the object touches
   double patch_cell = 0.012;          // m, surface_patches cell
@@ -76,6 +76,15 @@ struct HandGraspParams {
   // the links touch with 0.5 and the rubber tips of the tactile pads with 1.0
   // (defaults.xml's tactile_tip). [C] does not give GraspIt's materials.
   double object_friction = 0.5;
+  // Whether the fingertip pads' rubber tips collide in the evaluation (they
+  // stand 3 mm off the distal links). Off by default: 20 geoms fewer per
+  // collision call; the contacts are then the distal boxes' with μ 0.5.
+  bool pads_collide = false;
+  // Grasps whose contact forces or torques alone cannot enclose the origin
+  // (may_be_force_closure) are not force closure for certain; their 6D hull
+  // (qhull, most of a grasp's cost) is skipped and V left at 0. [C] Fig. 6
+  // draws only force-closure grasps.
+  bool skip_hull_without_closure = true;
   QualityParams quality;
 };
 
@@ -103,6 +112,7 @@ struct HandGraspResult {
   std::vector<Contact> contacts;  // merged, one per touching link
   std::vector<int> contact_links; // index into hand_link_names() per merged contact
   GraspQuality quality;
+  bool hull_skipped = false;    // not force closure by may_be_force_closure; V not computed
   int collision_calls = 0;      // mj_collision calls (cost)
 };
 
@@ -140,6 +150,12 @@ class HandGraspEvaluator {
   Eigen::Isometry3d root_from_gcp_ = Eigen::Isometry3d::Identity();
   double hand_reach_ = 0.10;       // farthest hand geom from the GCP, open hand (m)
 };
+
+// A necessary condition for force closure, exact where it says no: the
+// origin strictly inside the hull of the contacts' edge forces and inside
+// that of their edge torques (the 6D hull's two 3D projections).
+bool may_be_force_closure(const std::vector<Contact>& contacts, const Eigen::Vector3d& centre_of_mass, double r_max,
+                          int friction_edges = 8);
 
 // --- Hypotheses ([C] §IV-B) ---------------------------------------------
 

@@ -1,0 +1,69 @@
+// The Karlsruhe hand's grasp evaluation (src/grasp/hand_grasp.hpp, issue 6:
+// "the spherical evaluation of one model (22,104 grasps) in at most 2 minutes
+// with --jobs 2", i.e. about 10 ms per grasp and core). Prints, per model, the
+// time per spherical grasp, how much of it is qhull (grasp_quality on the
+// merged contacts, timed again separately), the collision calls and the
+// merged contacts per grasp, and the model's compile time.
+//
+//   build/bench_hand_grasp [step_deg=30] [models=duck,bunny00,homer,mug,can]
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "grasp/hand_grasp.hpp"
+#include "sim/objects.hpp"
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace oac::grasp;
+  const double step = argc > 1 ? std::stod(argv[1]) : 30.0;
+  std::vector<std::string> models = {"duck", "bunny00", "homer", "mug", "can"};
+  if (argc > 2) {
+    models.clear();
+    std::stringstream in(argv[2]);
+    for (std::string m; std::getline(in, m, ',');) models.push_back(m);
+  }
+  std::printf("| model | patches | compile s | grasps | ms / grasp | of it qhull ms | collision calls | merged contacts | force closure |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& name : models) {
+    TriangleMesh mesh = reference_mesh(name);
+    if (!oac::sim::find_object_type(name)) mesh = scaled_to_size(mesh, 0.15);
+    const GraspTarget target = make_grasp_target(mesh);
+    auto t0 = std::chrono::steady_clock::now();
+    HandGraspEvaluator hand(target);
+    const double compile = seconds_since(t0);
+    int patches = 0;
+    for (int g = 0; g < hand.model()->ngeom; ++g) patches += hand.model()->geom_type[g] == mjGEOM_MESH;
+    const auto poses = spherical_grasps(target.centre_of_mass, step);
+    double calls = 0, contacts = 0, qhull = 0;
+    int closure = 0;
+    t0 = std::chrono::steady_clock::now();
+    std::vector<HandGraspResult> results;
+    for (const auto& p : poses) results.push_back(hand.evaluate(p));
+    const double total = seconds_since(t0);
+    for (const auto& r : results) {
+      calls += r.collision_calls;
+      contacts += static_cast<double>(r.contacts.size());
+      closure += r.quality.force_closure;
+      if (r.contacts.empty()) continue;
+      const auto tq = std::chrono::steady_clock::now();
+      const auto q = grasp_quality(r.contacts, target.centre_of_mass, target.r_max);
+      qhull += seconds_since(tq);
+      if (q.epsilon != r.quality.epsilon) std::fprintf(stderr, "quality differs on re-evaluation\n");
+    }
+    const double n = static_cast<double>(poses.size());
+    std::printf("| %s | %d | %.2f | %zu | %.2f | %.2f | %.1f | %.2f | %.3f |\n", name.c_str(), patches, compile, poses.size(),
+                1000 * total / n, 1000 * qhull / n, calls / n, contacts / n, closure / n);
+    std::fflush(stdout);
+  }
+  return 0;
+}
