@@ -877,6 +877,33 @@ def _fig_embodiment(pyplot, d: dict):
     return [("integration", figure)]
 
 
+def _fig_box_grasp_quality(pyplot, d: dict):
+    """[C] Fig. 6: (ε, V) of the force-closure grasps, spherical (this trial's
+    interleaved shard) against box-face grasps, the best ε of each marked."""
+    sphere = [g for g in d.get("sphere_force_closure") or [] if isinstance(g, list) and len(g) >= 3]
+    box = []
+    for level in d.get("box") or []:
+        for g in level.get("grasps") or []:
+            if isinstance(g, list) and len(g) >= 3 and g[2]:
+                box.append((g[0], g[1], level.get("level", "")))
+    if not sphere and not box:
+        return []
+    figure, axes = pyplot.subplots(figsize=(5.2, 4.0), dpi=100)
+    if sphere:
+        axes.plot([g[1] for g in sphere], [g[2] for g in sphere], "x", color="#7f7f7f", markersize=3, label="spherical")
+        best = max(sphere, key=lambda g: g[1])
+        axes.plot([best[1]], [best[2]], "s", color="black", markersize=7, label="best spherical")
+    if box:
+        axes.plot([b[0] for b in box], [b[1] for b in box], "D", color="#1f77b4", markersize=4, label="box faces")
+        best = max(box, key=lambda b: b[0])
+        axes.plot([best[0]], [best[1]], "D", color="#d62728", markersize=8, label=f"best box ({best[2]})")
+    axes.set_xlabel("ε")
+    axes.set_ylabel("V")
+    axes.legend(fontsize=7)
+    axes.set_title("[C] Fig. 6: grasp quality space, force-closure grasps", fontsize=10)
+    return [("fig6", figure)]
+
+
 SOURCE_FIGURES = {
     "tactile_calibration": _fig_tactile_calibration,
     "surface_normals": _fig_surface_normals,
@@ -885,6 +912,7 @@ SOURCE_FIGURES = {
     "poking": _fig_poking,
     "discovery_by_doing": _fig_discovery,
     "temporary_embodiment": _fig_embodiment,
+    "box_grasp_quality": _fig_box_grasp_quality,
 }
 
 

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -19,14 +17,6 @@ namespace oac::grasp {
 namespace {
 
 constexpr std::array<const char*, 5> kFingers = {"thumb", "index", "middle", "ring", "pinky"};
-
-std::string read_text_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::ostringstream o;
-  o << in.rdbuf();
-  return o.str();
-}
 
 std::string num(double v) {
   std::ostringstream o;
@@ -91,7 +81,7 @@ TriangleMesh scaled_to_size(const TriangleMesh& mesh, double size) {
   return out;
 }
 
-std::vector<std::vector<Eigen::Vector3d>> surface_patches(const TriangleMesh& mesh, double cell) {
+std::vector<std::vector<Eigen::Vector3d>> surface_patches(const TriangleMesh& mesh, double cell, double thickness) {
   std::map<std::tuple<long, long, long>, std::vector<int>> cells;  // ordered: deterministic
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     const auto& tri = mesh.triangles[i];
@@ -104,8 +94,18 @@ std::vector<std::vector<Eigen::Vector3d>> surface_patches(const TriangleMesh& me
   out.reserve(cells.size());
   for (const auto& [key, tris] : cells) {
     std::vector<Eigen::Vector3d> pts;
-    for (int i : tris)
-      for (int k : mesh.triangles[static_cast<std::size_t>(i)]) pts.push_back(mesh.vertices[static_cast<std::size_t>(k)]);
+    for (int i : tris) {
+      const auto& tri = mesh.triangles[static_cast<std::size_t>(i)];
+      const Eigen::Vector3d& a = mesh.vertices[static_cast<std::size_t>(tri[0])];
+      const Eigen::Vector3d& b = mesh.vertices[static_cast<std::size_t>(tri[1])];
+      const Eigen::Vector3d& c = mesh.vertices[static_cast<std::size_t>(tri[2])];
+      const Eigen::Vector3d nrm = (b - a).cross(c - a);
+      const Eigen::Vector3d unit = nrm.norm() > 0 ? Eigen::Vector3d(nrm.normalized()) : Eigen::Vector3d::Zero();
+      for (const auto* v : {&a, &b, &c}) {
+        pts.push_back(*v);
+        if (thickness > 0) pts.push_back(*v - thickness * unit);
+      }
+    }
     out.push_back(std::move(pts));
   }
   return out;
@@ -120,34 +120,8 @@ std::string HandGraspEvaluator::mjcf(const GraspTarget& target, const HandGraspP
   // can compile and collide; the outer surface stays where it is.
   const double thickness = 0.25 * params.patch_cell;
   std::ostringstream assets, geoms;
-  std::map<std::tuple<long, long, long>, std::vector<int>> cells;
-  const auto& mesh = target.mesh;
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-    const auto& tri = mesh.triangles[i];
-    const Eigen::Vector3d c = (mesh.vertices[static_cast<std::size_t>(tri[0])] + mesh.vertices[static_cast<std::size_t>(tri[1])] +
-                               mesh.vertices[static_cast<std::size_t>(tri[2])]) / 3.0;
-    const double cell = params.patch_cell;
-    cells[{std::lround(std::floor(c.x() / cell)), std::lround(std::floor(c.y() / cell)), std::lround(std::floor(c.z() / cell))}]
-        .push_back(static_cast<int>(i));
-  }
   int n = 0;
-  for (const auto& [key, tris] : cells) {
-    std::vector<Eigen::Vector3d> pts;
-    Eigen::Vector3d normal_sum = Eigen::Vector3d::Zero();
-    for (int i : tris) {
-      const auto& tri = mesh.triangles[static_cast<std::size_t>(i)];
-      const Eigen::Vector3d& a = mesh.vertices[static_cast<std::size_t>(tri[0])];
-      const Eigen::Vector3d& b = mesh.vertices[static_cast<std::size_t>(tri[1])];
-      const Eigen::Vector3d& c = mesh.vertices[static_cast<std::size_t>(tri[2])];
-      const Eigen::Vector3d nrm = (b - a).cross(c - a);
-      normal_sum += nrm;
-      const Eigen::Vector3d unit = nrm.norm() > 0 ? Eigen::Vector3d(nrm.normalized()) : Eigen::Vector3d::Zero();
-      for (const auto* v : {&a, &b, &c}) {
-        pts.push_back(*v);
-        pts.push_back(*v - thickness * unit);
-      }
-    }
-    (void)normal_sum;
+  for (const auto& pts : surface_patches(target.mesh, params.patch_cell, thickness)) {
     // The patch must span 3D for MuJoCo's hull: a degenerate one (all on one
     // line, or zero-area triangles) is skipped.
     Eigen::Vector3d lo = pts.front(), hi = pts.front();
@@ -176,7 +150,7 @@ std::string HandGraspEvaluator::mjcf(const GraspTarget& target, const HandGraspP
   // The hand fragment inline; unless `pads_collide`, the pads' rubber tips
   // are left out of the collisions (the distal links' boxes touch instead,
   // 3 mm further in): 20 geoms fewer per collision call.
-  std::string hand = read_text_file(root / "hands/karlsruhe_hand.xml");
+  std::string hand = oac::read_text_file(root / "hands/karlsruhe_hand.xml");
   for (const char* tag : {"<mujocoinclude>", "</mujocoinclude>"}) hand.erase(hand.find(tag), std::string(tag).size());
   if (!params.pads_collide) {
     const std::string from = "class=\"tactile_tip\" contype=\"2\" conaffinity=\"1\"", to = "class=\"tactile_tip\" contype=\"0\" conaffinity=\"0\"";

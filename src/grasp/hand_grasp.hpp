@@ -57,8 +57,11 @@ GraspTarget make_grasp_target(TriangleMesh mesh);
 // `size` (m).
 TriangleMesh scaled_to_size(const TriangleMesh& mesh, double size);
 // The triangles' vertices grouped by the cell of their centroids (cubic cells
-// of edge `cell`), one vertex list per non-empty cell, in cell order.
-std::vector<std::vector<Eigen::Vector3d>> surface_patches(const TriangleMesh& mesh, double cell);
+// of edge `cell`), one vertex list per non-empty cell, in cell order; with
+// `thickness` > 0 each vertex also appears moved that far against its
+// triangle's normal (inward for outward-oriented meshes), so that flat
+// patches have a volume.
+std::vector<std::vector<Eigen::Vector3d>> surface_patches(const TriangleMesh& mesh, double cell, double thickness = 0);
 
 struct HandGraspParams {
   // The GCP starts this far beyond the object's bounding sphere from the
