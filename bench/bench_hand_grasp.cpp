@@ -7,6 +7,7 @@
 //
 //   build/bench_hand_grasp [step_deg=30] [models=duck,bunny00,homer,mug,can]
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -21,6 +22,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// This thread's CPU seconds: on the shared machine the wall time depends on
+// the other sessions' load, the CPU time much less.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -32,8 +41,8 @@ int main(int argc, char** argv) {
     std::stringstream in(argv[2]);
     for (std::string m; std::getline(in, m, ',');) models.push_back(m);
   }
-  std::printf("| model | patches | compile s | grasps | ms / grasp | of it qhull ms | collision calls | merged contacts | force closure |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| model | patches | compile s | grasps | wall ms / grasp | CPU ms / grasp | qhull CPU ms / grasp (all, unskipped) | hulls skipped | collision calls | merged contacts | force closure |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& name : models) {
     TriangleMesh mesh = reference_mesh(name);
     if (!oac::sim::find_object_type(name)) mesh = scaled_to_size(mesh, 0.15);
@@ -47,22 +56,25 @@ int main(int argc, char** argv) {
     double calls = 0, contacts = 0, qhull = 0;
     int closure = 0;
     t0 = std::chrono::steady_clock::now();
+    const double cpu0 = thread_cpu_seconds();
     std::vector<HandGraspResult> results;
     for (const auto& p : poses) results.push_back(hand.evaluate(p));
-    const double total = seconds_since(t0);
+    const double total = seconds_since(t0), cpu = thread_cpu_seconds() - cpu0;
+    int skipped = 0;
     for (const auto& r : results) {
       calls += r.collision_calls;
       contacts += static_cast<double>(r.contacts.size());
       closure += r.quality.force_closure;
+      skipped += r.hull_skipped;
       if (r.contacts.empty()) continue;
-      const auto tq = std::chrono::steady_clock::now();
+      const double tq = thread_cpu_seconds();
       const auto q = grasp_quality(r.contacts, target.centre_of_mass, target.r_max);
-      qhull += seconds_since(tq);
-      if (q.epsilon != r.quality.epsilon) std::fprintf(stderr, "quality differs on re-evaluation\n");
+      qhull += thread_cpu_seconds() - tq;
+      if (q.force_closure != r.quality.force_closure) std::fprintf(stderr, "force closure differs on re-evaluation\n");
     }
     const double n = static_cast<double>(poses.size());
-    std::printf("| %s | %d | %.2f | %zu | %.2f | %.2f | %.1f | %.2f | %.3f |\n", name.c_str(), patches, compile, poses.size(),
-                1000 * total / n, 1000 * qhull / n, calls / n, contacts / n, closure / n);
+    std::printf("| %s | %d | %.2f | %zu | %.1f | %.1f | %.1f | %.2f | %.1f | %.2f | %.3f |\n", name.c_str(), patches, compile,
+                poses.size(), 1000 * total / n, 1000 * cpu / n, 1000 * qhull / n, skipped / n, calls / n, contacts / n, closure / n);
     std::fflush(stdout);
   }
   return 0;
