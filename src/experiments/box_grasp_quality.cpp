@@ -14,6 +14,9 @@
 // equal size at 10 deg and 36 shards, so the mean over trials of the share is
 // the model's share and the max of the best ε is the model's best).
 #include <chrono>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <sstream>
 
 #include "experiments/experiments.hpp"
@@ -21,6 +24,7 @@
 #include "grasp/hand_grasp.hpp"
 #include "grasp/point_cloud.hpp"
 #include "sim/objects.hpp"
+#include "sim/world.hpp"
 
 namespace oac::experiments {
 
@@ -64,21 +68,39 @@ struct Tally {
   double share() const { return grasps ? static_cast<double>(force_closure) / grasps : 0.0; }
 };
 
+// The target and its compiled model, shared by the trials of a run (and of
+// runs in one process): compiling ~500 patch meshes takes seconds, and every
+// shard needs the same model. Keyed by everything that shapes them.
+std::pair<std::shared_ptr<const grasp::GraspTarget>, std::shared_ptr<const mjModel>> cached_target(
+    const std::string& name, double size, const grasp::HandGraspParams& hp) {
+  static std::mutex mutex;
+  static std::map<std::string, std::pair<std::shared_ptr<const grasp::GraspTarget>, std::shared_ptr<const mjModel>>> cache;
+  char key[256];
+  std::snprintf(key, sizeof key, "%s|%.17g|%.17g|%.17g|%.17g|%d", name.c_str(), size, hp.patch_cell, hp.object_friction,
+                hp.contact_margin, hp.pads_collide ? 1 : 0);
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  grasp::TriangleMesh mesh = grasp::reference_mesh(name);
+  if (size > 0) mesh = grasp::scaled_to_size(mesh, size);
+  auto target = std::make_shared<const grasp::GraspTarget>(grasp::make_grasp_target(std::move(mesh)));
+  auto model = sim::compile_mjcf(grasp::HandGraspEvaluator::mjcf(*target, hp));
+  return cache[key] = {target, model};
+}
+
 harness::TrialResult run_box_grasp_quality(harness::TrialContext& ctx) {
   const auto& p = ctx.params;
   const std::string name = p.str("model");
   const bool ours = sim::find_object_type(name) != nullptr;
-  grasp::TriangleMesh mesh = grasp::reference_mesh(name);
-  if (!ours) mesh = grasp::scaled_to_size(mesh, p.num("model_size"));
-  const grasp::GraspTarget target = grasp::make_grasp_target(mesh);
-
   grasp::HandGraspParams hp;
   hp.start_clearance = p.num("start_clearance");
   hp.retreat = p.num("retreat");
   hp.close_step = p.num("close_step_deg") * M_PI / 180.0;
   hp.patch_cell = p.num("patch_cell");
   hp.object_friction = p.num("friction");
-  grasp::HandGraspEvaluator hand(target, hp);
+  const auto [target_ptr, model] = cached_target(name, ours ? 0.0 : p.num("model_size"), hp);
+  const grasp::GraspTarget& target = *target_ptr;
+  const grasp::TriangleMesh& mesh = target.mesh;
+  grasp::HandGraspEvaluator hand(target, hp, model);
 
   harness::TrialResult r;
   const int shards = p.integer("shards");

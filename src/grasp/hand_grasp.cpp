@@ -177,8 +177,11 @@ std::string HandGraspEvaluator::mjcf(const GraspTarget& target, const HandGraspP
 }
 
 HandGraspEvaluator::HandGraspEvaluator(const GraspTarget& target, const HandGraspParams& params)
-    : target_(target), params_(params) {
-  model_ = sim::compile_mjcf(mjcf(target_, params_));
+    : HandGraspEvaluator(target, params, sim::compile_mjcf(mjcf(target, params))) {}
+
+HandGraspEvaluator::HandGraspEvaluator(const GraspTarget& target, const HandGraspParams& params,
+                                       std::shared_ptr<const mjModel> model)
+    : target_(target), params_(params), model_(std::move(model)) {
   const mjModel* m = model_.get();
   data_ = mj_makeData(m);
   const int free_joint = mj_name2id(m, mjOBJ_JOINT, "hand_root");

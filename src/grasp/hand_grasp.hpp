@@ -122,6 +122,9 @@ struct HandGraspResult {
 class HandGraspEvaluator {
  public:
   HandGraspEvaluator(const GraspTarget& target, const HandGraspParams& params = {});
+  // With a model compiled from mjcf(target, params) before (shared between
+  // threads: the model is read-only, the data is this evaluator's).
+  HandGraspEvaluator(const GraspTarget& target, const HandGraspParams& params, std::shared_ptr<const mjModel> model);
   ~HandGraspEvaluator();
   HandGraspEvaluator(const HandGraspEvaluator&) = delete;
   HandGraspEvaluator& operator=(const HandGraspEvaluator&) = delete;
