@@ -103,12 +103,22 @@ TEST(KarlsruheHand, FingertipPadReadsThroughTheTactileModel) {
   EXPECT_EQ(tactile::array_force(after, sensors.array("middle_tip")), 0.0);
 }
 
-TEST(KarlsruheHand, RobotBundlesBuild) {
+TEST(KarlsruheHand, RobotBundlesBuildAndStayStable) {
   for (const char* bundle : {"rx60_karlsruhe_hand", "cartesian_karlsruhe_hand"}) {
     sim::WorkcellSpec spec;
     spec.robot = bundle;
     const sim::ModelPtr model = sim::compile_mjcf(sim::build_mjcf(spec));
-    EXPECT_GE(mj_name2id(model.get(), mjOBJ_SITE, "karlsruhe_gcp"), 0) << bundle;
+    const mjModel* m = model.get();
+    EXPECT_GE(mj_name2id(m, mjOBJ_SITE, "karlsruhe_gcp"), 0) << bundle;
+    // The fingers close in the cell (gravity on) for 0.5 s without diverging.
+    std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);
+    for (const char* f : {"thumb", "index", "middle", "ring", "pinky"})
+      d->ctrl[mj_name2id(m, mjOBJ_ACTUATOR, (std::string("karlsruhe_") + f).c_str())] = 1.2;
+    for (int i = 0; i < 500; ++i) mj_step(m, d.get());
+    for (int i = 0; i < m->nv; ++i) ASSERT_TRUE(std::isfinite(d->qvel[i])) << bundle;
+    const int j0 = mj_name2id(m, mjOBJ_JOINT, "karlsruhe_index_j0"), j1 = mj_name2id(m, mjOBJ_JOINT, "karlsruhe_index_j1");
+    EXPECT_NEAR(d->qpos[m->jnt_qposadr[j1]], d->qpos[m->jnt_qposadr[j0]], 0.02) << bundle;
+    EXPECT_GT(d->qpos[m->jnt_qposadr[j0]], 0.5) << bundle;
   }
 }
 

@@ -66,7 +66,8 @@ std::vector<std::vector<Eigen::Vector3d>> surface_patches(const TriangleMesh& me
 struct HandGraspParams {
   // The GCP starts this far beyond the object's bounding sphere from the
   // target, (distance to target) = |target - com| + r_max + start_clearance;
-  // 0.11 m clears the open hand (its farthest geom is 0.10 m from the GCP).
+  // 0.11 m clears the open hand (its geoms' bounding spheres reach 0.108 m
+  // from the GCP), so every start is collision free.
   double start_clearance = 0.11;
   double approach_step = 0.010;       // m, coarse steps along the approach (below a link's 18 mm: none jumps a part)
   double approach_tolerance = 0.0003; // m, bisection of the first contact
