@@ -5,7 +5,9 @@
 // merged contacts, timed again separately), the collision calls and the
 // merged contacts per grasp, and the model's compile time.
 //
-//   build/bench_hand_grasp [step_deg=30] [models=duck,bunny00,homer,mug,can]
+//   build/bench_hand_grasp [step_deg=30] [models=duck,bunny00,homer,mug,can] [pads]
+//
+// "pads": the fingertip pads' rubber tips collide too (HandGraspParams::pads_collide).
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -41,6 +43,8 @@ int main(int argc, char** argv) {
     std::stringstream in(argv[2]);
     for (std::string m; std::getline(in, m, ',');) models.push_back(m);
   }
+  HandGraspParams params;
+  params.pads_collide = argc > 3 && std::string(argv[3]) == "pads";
   std::printf("| model | patches | compile s | grasps | wall ms / grasp | CPU ms / grasp | qhull CPU ms / grasp (all, unskipped) | hulls skipped | collision calls | merged contacts | force closure |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& name : models) {
@@ -48,7 +52,7 @@ int main(int argc, char** argv) {
     if (!oac::sim::find_object_type(name)) mesh = scaled_to_size(mesh, 0.15);
     const GraspTarget target = make_grasp_target(mesh);
     auto t0 = std::chrono::steady_clock::now();
-    HandGraspEvaluator hand(target);
+    HandGraspEvaluator hand(target, params);
     const double compile = seconds_since(t0);
     int patches = 0;
     for (int g = 0; g < hand.model()->ngeom; ++g) patches += hand.model()->geom_type[g] == mjGEOM_MESH;

@@ -97,6 +97,7 @@ harness::TrialResult run_box_grasp_quality(harness::TrialContext& ctx) {
   hp.close_step = p.num("close_step_deg") * M_PI / 180.0;
   hp.patch_cell = p.num("patch_cell");
   hp.object_friction = p.num("friction");
+  hp.pads_collide = p.flag("pads_collide");
   const auto [target_ptr, model] = cached_target(name, ours ? 0.0 : p.num("model_size"), hp);
   const grasp::GraspTarget& target = *target_ptr;
   const grasp::TriangleMesh& mesh = target.mesh;
@@ -251,6 +252,9 @@ harness::Experiment box_grasp_quality_experiment() {
   e.params.push_back({"close_step_deg", ParamKind::Number, 4.0, "deg per closing step (then bisected down to 1/8 deg)", 0.5, 20.0, {}});
   e.params.push_back({"patch_cell", ParamKind::Number, 0.012, "m: cell of the convex surface patches MuJoCo collides", 0.002, 0.1, {}});
   e.params.push_back({"friction", ParamKind::Number, 0.5, "μ of the object and the hand links (GraspIt-style: one μ; [C] gives none)", 0.0, 2.0, {}});
+  e.params.push_back({"pads_collide", ParamKind::Bool, false,
+                      "the fingertip pads' rubber tips (μ 1.0, 3 mm proud) take part in the grasps (ours; GraspIt's hand has none)",
+                      std::nullopt, std::nullopt, {}});
   e.params.push_back({"grid_cells", ParamKind::Integer, 32.0, "decomposition: grid cells along a box's longest edge", 2.0, 1024.0, {}});
   e.params.push_back({"min_points", ParamKind::Integer, 10.0, "decomposition: smaller children are noise", 1.0, 100000.0, {}});
   e.params.push_back({"mvbb_grid", ParamKind::Integer, 3.0, "MVBB grid parameter ([C] §IV-A)", 1.0, 10.0, {}});
