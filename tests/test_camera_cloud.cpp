@@ -294,15 +294,15 @@ TEST(DenseStereo, RenderedBoxAtOneMetreMatchesTheTrueDepth) {
               quantile(e.abs_mm, 0.9), quantile(e.signed_mm, 0.5));
   EXPECT_NEAR(distance, 1.0, 0.1);
   // Measured (default parameters, half resolution, where one pixel of
-  // disparity is 21 mm of depth at 1 m): 1636 box points, median |e| 7.4 mm,
-  // p90 24 mm, median signed +4.0 mm (the uniform faces are filled in by
-  // SGBM's smoothness terms; their edges are smeared). The bounds leave room
-  // for that, not for a scale error: 2 % of the baseline or focal length is
-  // 20 mm at 1 m.
-  ASSERT_GE(e.box_points, 1000u);
-  EXPECT_LE(quantile(e.abs_mm, 0.5), 12.0);
-  EXPECT_LE(quantile(e.abs_mm, 0.9), 35.0);
-  EXPECT_LE(std::abs(quantile(e.signed_mm, 0.5)), 8.0);
+  // disparity is 21 mm of depth at 1 m): 871 box points (texture validation
+  // keeps the box's edges and shading, not its uniform faces), median |e|
+  // 4.9 mm, p90 12.1 mm, median signed +1.9 mm. Without texture validation:
+  // 1636 points, 7.4 / 24.2 / +4.0 mm. The bounds leave room for that, not
+  // for a scale error: 2 % of the baseline or focal length is 20 mm at 1 m.
+  ASSERT_GE(e.box_points, 500u);
+  EXPECT_LE(quantile(e.abs_mm, 0.5), 10.0);
+  EXPECT_LE(quantile(e.abs_mm, 0.9), 25.0);
+  EXPECT_LE(std::abs(quantile(e.signed_mm, 0.5)), 6.0);
 }
 
 TEST(DenseStereo, AWrongBaselineShowsAsADepthScaleError) {
@@ -369,17 +369,26 @@ namespace {
 // --gtest_also_run_disabled_tests --gtest_filter=*Sweep*.
 TEST(DenseStereoSweep, DISABLED_Parameters) {
   const RenderedScene& s = rendered_box();
-  for (int ds : {1, 2})
-    for (int bs : {3, 5, 7, 9})
-      for (int mode : {0, 1})
-        for (bool colour : {true, false}) {
+  for (double tex : {0.0, 1.0, 2.0, 4.0})
+  for (double grad : {0.5})
+  for (int ds : {2})
+    for (int bs : {5})
+      for (int mode : {0})
+        for (bool colour : {true}) {
           DenseStereoParams p;
+          p.max_disparity_gradient = grad;
+          p.min_texture = tex;
           p.downscale = ds;
           p.block_size = bs;
           p.mode = mode;
           p.colour = colour;
           const DenseCloud cloud = dense_stereo_cloud(s.frame, s.calib, p);
           const DepthErrors e = depth_errors(cloud, s);
+          std::size_t n1 = 0, n2 = 0;
+          const SegmentedScene seg = segment_objects(cloud.points, {});
+          if (!seg.objects.empty())
+            for (const auto& q : seg.objects[0]) n1 += on_box_surface(q, 0.005), n2 += on_box_surface(q, 0.01);
+          std::printf("tex %.1f grad %.2f cluster %zu: %zu within 5 mm, %zu within 1 cm\n", tex, grad, seg.objects.empty() ? 0 : seg.objects[0].size(), n1, n2);
           std::printf("ds %d bs %d mode %d colour %d: valid %.2f box pts %zu median %.2f p90 %.2f signed %.2f  %.0f ms\n", ds, bs,
                       mode, colour, cloud.valid_fraction, e.box_points, quantile(e.abs_mm, 0.5), quantile(e.abs_mm, 0.9),
                       quantile(e.signed_mm, 0.5), cloud.ms);

@@ -21,6 +21,7 @@ harness::Experiment ft_haptics_experiment();
 harness::Experiment poking_experiment();
 harness::Experiment discovery_by_doing_experiment();
 harness::Experiment temporary_embodiment_experiment();
+harness::Experiment box_grasp_experiment();
 
 // The registry of built-in experiments.
 const harness::Registry& builtin_registry();

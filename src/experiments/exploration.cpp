@@ -1,5 +1,7 @@
 #include "experiments/exploration.hpp"
 
+#include <map>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -125,6 +127,21 @@ ExplorationResult explore(RobotSession& robot, const Strategy& strategy, const E
     const robot::CollisionWorld world = s.knowledge == SceneKnowledge::oracle      ? cell.with_oracle_objects(ctx.data)
                                         : s.knowledge == SceneKnowledge::perceived ? cell.with_perceived_points(perceived)
                                                                                    : cell.without_objects();
+    // Worlds without one perceived object, made when a hypothesis targets it.
+    std::vector<std::vector<Eigen::Vector3d>> objects;
+    if (s.knowledge == SceneKnowledge::perceived && strategy.perceived_objects) objects = strategy.perceived_objects();
+    std::map<int, robot::CollisionWorld> without_target;
+    auto world_for = [&](const grasp::GraspHypothesis& g) -> const robot::CollisionWorld& {
+      if (g.target_object < 0 || g.target_object >= static_cast<int>(objects.size())) return world;
+      auto it = without_target.find(g.target_object);
+      if (it == without_target.end()) {
+        std::vector<Eigen::Vector3d> others;
+        for (std::size_t k = 0; k < objects.size(); ++k)
+          if (static_cast<int>(k) != g.target_object) others.insert(others.end(), objects[k].begin(), objects[k].end());
+        it = without_target.emplace(g.target_object, cell.with_perceived_points(others)).first;
+      }
+      return it->second;
+    };
     CycleCounts counts;
     std::vector<std::pair<grasp::GraspHypothesis, GraspPlan>> accepted;
     for (int batch = 0; static_cast<int>(accepted.size()) < s.per_cycle && counts.processed < s.max_processed_per_cycle;
@@ -138,7 +155,7 @@ ExplorationResult explore(RobotSession& robot, const Strategy& strategy, const E
         if (static_cast<int>(accepted.size()) >= s.per_cycle || counts.processed >= s.max_processed_per_cycle) break;
         ++counts.processed;
         GraspPlan plan;
-        const auto status = plan_grasp(g, world, robot::kHome, s.attempt, stream_seed(ctx.seed, ++plan_counter), plan);
+        const auto status = plan_grasp(g, world_for(g), robot::kHome, s.attempt, stream_seed(ctx.seed, ++plan_counter), plan);
         if (status == GraspPlanStatus::unreachable) ++counts.unreachable;
         else if (status == GraspPlanStatus::in_collision) ++counts.in_collision;
         else if (status == GraspPlanStatus::no_path) ++counts.no_path;

@@ -21,6 +21,12 @@ struct Strategy {
   // and returns the 3D points it perceived (robot base frame), which are the
   // robot's object knowledge under SceneKnowledge::perceived.
   std::function<std::vector<Eigen::Vector3d>(harness::TrialContext& ctx, int cycle)> perceive;
+  // Optional, under SceneKnowledge::perceived: the points of the last
+  // `perceive` split per object (their union is what it returned). A
+  // hypothesis with a target_object is then checked against the other
+  // objects' points only, as scripted_grasp leaves the grasped object out of
+  // its oracle world: the fingers are meant to touch it.
+  std::function<std::vector<std::vector<Eigen::Vector3d>>()> perceived_objects;
   std::function<std::vector<grasp::GraspHypothesis>(harness::TrialContext& ctx, int cycle, int batch)> propose;
   // Optional: told which hypotheses of the cycle were accepted for execution
   // (e.g. to draw them into the cycle's picture).

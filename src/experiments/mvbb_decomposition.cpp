@@ -1,12 +1,24 @@
 // `mvbb_decomposition` ([C] Huebner et al., §III and Table I): one model's
 // point cloud wrapped in an approximate minimum-volume bounding box and split
-// into boxes while the gain Θ* stays below t. Geometry only: no physics and
-// no images; the trials of a run differ only in the MVBB's sampling seed.
-#include <chrono>
+// into boxes while the gain Θ* stays below t. With `input: model` geometry
+// only: no physics and no images; the trials of a run differ only in the
+// MVBB's sampling seed. With `input: camera` (or `camera_oracle`) the clouds
+// come from the workcell's cameras ([C] Fig. 5(j)): the scene settles, the
+// stereo pair is rendered, dense stereo (or the true depth buffer), the
+// support plane removed, one cloud per cluster decomposed, and the clusters
+// scored against the true objects (scoring only).
+#include <opencv2/imgcodecs.hpp>
 
+#include <chrono>
+#include <cstdio>
+
+#include "experiments/camera_objects.hpp"
+#include "experiments/exploration.hpp"
 #include "experiments/experiments.hpp"
+#include "experiments/session.hpp"
 #include "grasp/box_decomposition.hpp"
 #include "grasp/point_cloud.hpp"
+#include "render/stereo_renderer.hpp"
 
 namespace oac::experiments {
 
@@ -14,21 +26,29 @@ namespace {
 
 using harness::ParamKind;
 
-harness::TrialResult run_mvbb_decomposition(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
-  const std::string name = p.str("model");
-  const auto models = grasp::reference_models({name}, static_cast<std::size_t>(p.integer("object_samples")), ctx.seed);
-  if (models.empty())
-    throw std::runtime_error("model '" + name + "' is not installed (tools/setup.sh installs libcgal-dev and assimp-testmodels)");
-  const grasp::PointCloud& points = models.front().points;
-
+grasp::DecompositionParams decomposition_params(const harness::Params& p, std::uint64_t seed) {
   grasp::DecompositionParams d;
   d.gain_threshold = p.num("gain");
   d.cells_along_longest_edge = p.integer("grid_cells");
   d.min_points = static_cast<std::size_t>(p.integer("min_points"));
   d.mvbb.grid_size = p.integer("mvbb_grid");
   d.mvbb.sample_size = static_cast<std::size_t>(p.integer("mvbb_sample"));
-  d.mvbb.seed = ctx.seed;
+  d.mvbb.seed = seed;
+  return d;
+}
+
+harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx);
+
+harness::TrialResult run_mvbb_decomposition(harness::TrialContext& ctx) {
+  const auto& p = ctx.params;
+  if (p.str("input") != "model") return run_camera_decomposition(ctx);
+  const std::string name = p.str("model");
+  const auto models = grasp::reference_models({name}, static_cast<std::size_t>(p.integer("object_samples")), ctx.seed);
+  if (models.empty())
+    throw std::runtime_error("model '" + name + "' is not installed (tools/setup.sh installs libcgal-dev and assimp-testmodels)");
+  const grasp::PointCloud& points = models.front().points;
+
+  const grasp::DecompositionParams d = decomposition_params(p, ctx.seed);
   const auto t0 = std::chrono::steady_clock::now();
   const grasp::BoxTree tree = grasp::decompose(points, d);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -53,6 +73,89 @@ harness::TrialResult run_mvbb_decomposition(harness::TrialContext& ctx) {
   return r;
 }
 
+harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx) {
+  const auto& p = ctx.params;
+  const CameraPathSettings settings = camera_path_settings(p);
+  RobotSession robot(ctx, robot::kHome);
+  settle_scene(robot);
+  mj_forward(ctx.model(), ctx.data);
+  const CameraObjects seen = perceive_objects(ctx, settings);
+  const auto& clusters = seen.scene.objects;
+
+  std::vector<grasp::BoxTree> trees;
+  std::vector<grasp::OrientedBox> roots;
+  double ms = 0, leaf_volume = 0, root_volume = 0;
+  std::size_t boxes = 0, outside = 0, noise = 0, points = 0;
+  nlohmann::json per_cluster = nlohmann::json::array();
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    const auto t0 = std::chrono::steady_clock::now();
+    trees.push_back(grasp::decompose(clusters[c], decomposition_params(p, stream_seed(ctx.seed, c))));
+    ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const auto& tree = trees.back();
+    roots.push_back(tree.nodes.front().box);
+    const auto leaves = tree.leaves();
+    boxes += leaves.size();
+    outside += grasp::points_outside(tree, clusters[c]);
+    noise += tree.noise_points();
+    points += clusters[c].size();
+    leaf_volume += tree.leaf_volume();
+    root_volume += tree.nodes.front().box.volume();
+    nlohmann::json lv = nlohmann::json::array();
+    for (int leaf : leaves) lv.push_back(box_json(tree.nodes[static_cast<std::size_t>(leaf)].box));
+    per_cluster.push_back({{"points", clusters[c].size()}, {"boxes", leaves.size()},
+                           {"volume_ratio", tree.leaf_volume() / tree.nodes.front().box.volume()},
+                           {"root", box_json(tree.nodes.front().box)}, {"leaves", lv}});
+  }
+  // Scoring only: the true objects, now.
+  const auto truth = true_objects(ctx);
+  const SceneScore score = score_clusters(clusters, roots, truth, settings.segmentation.workspace);
+  for (std::size_t c = 0; c < per_cluster.size(); ++c) per_cluster[c]["truth"] = score.to_json()["clusters"][c];
+
+  harness::TrialResult r;
+  r.metrics["cloud_points"] = static_cast<double>(seen.cloud.points.size());
+  r.metrics["valid_pixels"] = seen.cloud.valid_fraction;
+  r.metrics["plane_rms_mm"] = seen.scene.support.rms * 1e3;
+  // The fitted plane against the true floor under the workspace centre (scoring).
+  const Eigen::Vector3d below(0.5, 0.0, sim::CellLayout::floor_z);
+  r.metrics["plane_height_error_mm"] = seen.scene.support.plane.signed_distance(below) * 1e3;
+  r.metrics["plane_tilt_deg"] = std::acos(std::clamp(seen.scene.support.plane.normal.z(), -1.0, 1.0)) * 180 / M_PI;
+  r.metrics["clusters"] = static_cast<double>(clusters.size());
+  r.metrics["objects_truth"] = score.objects;
+  r.metrics["objects_found"] = score.objects_found;
+  r.metrics["cluster_count_error"] = static_cast<double>(clusters.size()) - score.objects;
+  r.metrics["split_objects"] = score.split_objects;
+  r.metrics["merged_clusters"] = score.merged_clusters;
+  r.metrics["spurious_clusters"] = score.spurious_clusters;
+  double centre_error = 0, surface = 0;
+  int matched = 0;
+  for (const auto& cs : score.clusters)
+    if (cs.object >= 0) centre_error += cs.centre_error, surface += cs.distance_to_surface, ++matched;
+  if (matched > 0) {
+    r.metrics["centre_error_mm"] = 1e3 * centre_error / matched;
+    r.metrics["surface_distance_mm"] = 1e3 * surface / matched;
+  }
+  r.metrics["points"] = static_cast<double>(points);
+  r.metrics["boxes"] = static_cast<double>(boxes);
+  r.metrics["decompose_ms"] = ms;
+  r.metrics["cloud_ms"] = seen.cloud_ms;
+  r.metrics["segment_ms"] = seen.segment_ms;
+  r.metrics["volume_ratio"] = root_volume > 0 ? leaf_volume / root_volume : 0;
+  r.metrics["points_outside"] = static_cast<double>(outside);
+  r.metrics["noise_points"] = static_cast<double>(noise);
+  r.metrics["root_volume"] = root_volume;
+  r.details["clusters"] = per_cluster;
+  r.details["score"] = score.to_json();
+  r.details["input"] = p.str("input");
+  if (!ctx.image_dir.empty()) {
+    char name[64];
+    std::snprintf(name, sizeof name, "trial%04d_clusters.png", ctx.index);
+    cv::imwrite((ctx.image_dir / name).string(),
+                cluster_picture(seen.left, ctx.renderer().calibration(ctx.data).left, clusters, trees));
+    r.images.push_back(std::filesystem::relative(ctx.image_dir / name, ctx.run_dir).string());
+  }
+  return r;
+}
+
 }  // namespace
 
 harness::Experiment mvbb_decomposition_experiment() {
@@ -68,8 +171,17 @@ harness::Experiment mvbb_decomposition_experiment() {
   e.params.push_back({"min_points", ParamKind::Integer, 10.0, "a child box with fewer points is dropped as noise (ours)", 1.0, 100000.0, {}});
   e.params.push_back({"mvbb_grid", ParamKind::Integer, 3.0, "grid parameter of the MVBB approximation ([C] §IV-A)", 1.0, 10.0, {}});
   e.params.push_back({"mvbb_sample", ParamKind::Integer, 200.0, "points sampled for the MVBB approximation ([C] §IV-A)", 10.0, 100000.0, {}});
+  e.params.push_back({"input", ParamKind::String, std::string("model"),
+                      "model (the named model's points), camera (the scene's objects through dense stereo, the "
+                      "table removed, clustered: [C] Fig. 5(j)) or camera_oracle (the same from the true depth buffer)",
+                      std::nullopt, std::nullopt, {"model", "camera", "camera_oracle"}});
+  for (auto& d : camera_path_param_decls()) e.params.push_back(d);
   e.params.push_back({"object_samples", ParamKind::Integer, 2000.0, "surface samples of the mug, can and box models", 100.0, 1000000.0, {}});
-  e.metrics = {"points", "boxes", "decompose_ms", "volume_ratio", "points_outside", "noise_points", "root_volume"};
+  e.metrics = {"points", "boxes", "decompose_ms", "volume_ratio", "points_outside", "noise_points", "root_volume",
+               // camera input only
+               "cloud_points", "valid_pixels", "plane_rms_mm", "plane_height_error_mm", "plane_tilt_deg", "clusters",
+               "objects_truth", "objects_found", "cluster_count_error", "split_objects", "merged_clusters",
+               "spurious_clusters", "centre_error_mm", "surface_distance_mm", "cloud_ms", "segment_ms"};
   e.run_trial = run_mvbb_decomposition;
   return e;
 }

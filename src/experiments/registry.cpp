@@ -22,6 +22,7 @@ const harness::Registry& builtin_registry() {
     r.add(poking_experiment());
     r.add(discovery_by_doing_experiment());
     r.add(temporary_embodiment_experiment());
+    r.add(box_grasp_experiment());
     return r;
   }();
   return registry;

@@ -25,6 +25,10 @@ struct GraspHypothesis {
   // and opened ([A] §5, EGA4): with side tactile arrays, no contact there is R_fc.
   bool side_contact_expected = false;
   double score = 0;                 // ranking score, higher first
+  // Which perceived object the grasp is for (the strategy's numbering), -1:
+  // none. With per-object knowledge the planner leaves that object's own
+  // points out of this grasp's collision checks (the fingers must touch it).
+  int target_object = -1;
 };
 
 // Thesis §7 ranking: verticality R_S = Z_TCP . -Z_W with Z_W = (0, 0, -1)^T.

@@ -81,11 +81,38 @@ DenseCloud dense_stereo_cloud(const render::StereoFrame& frame, const render::St
   sgbm->compute(left_match, right_match, disparity16);
   disparity16.convertTo(out.disparity, CV_32F, 1.0 / 16.0);
 
+  cv::Mat texture;
+  if (params.min_texture > 0) {
+    cv::Mat grey, grey_f, mean, mean_sq;
+    if (left_rect.channels() == 3) cv::cvtColor(left_rect, grey, cv::COLOR_BGR2GRAY);
+    else grey = left_rect;
+    grey.convertTo(grey_f, CV_32F);
+    const cv::Size w(params.texture_window, params.texture_window);
+    cv::blur(grey_f, mean, w);
+    cv::blur(grey_f.mul(grey_f), mean_sq, w);
+    texture = mean_sq - mean.mul(mean);  // variance
+  }
+  const double min_variance = params.min_texture * params.min_texture;
+
   // Reproject: [X Y Z W]^T = Q [u v d 1]^T in the rectified left frame, then
   // R1^T into the left camera frame and the camera pose into the base frame.
   const cv::Matx44d Qm(Q);
   const cv::Matx33d R1t = cv::Matx33d(R1).t();
   std::size_t valid = 0;
+  const cv::Mat& disp = out.disparity;
+  auto is_valid = [&](int v, int u) {
+    const float d = disp.at<float>(v, u);
+    return d >= out.min_disparity && d > 0;
+  };
+  // On a depth edge: a neighbour missing, or the central difference too steep.
+  auto on_edge = [&](int v, int u) {
+    if (params.max_disparity_gradient <= 0) return false;
+    if (v == 0 || u == 0 || v + 1 == disp.rows || u + 1 == disp.cols) return true;
+    if (!is_valid(v, u - 1) || !is_valid(v, u + 1) || !is_valid(v - 1, u) || !is_valid(v + 1, u)) return true;
+    const double gu = 0.5 * (disp.at<float>(v, u + 1) - disp.at<float>(v, u - 1));
+    const double gv = 0.5 * (disp.at<float>(v + 1, u) - disp.at<float>(v - 1, u));
+    return std::abs(gu) > params.max_disparity_gradient || std::abs(gv) > params.max_disparity_gradient;
+  };
   for (int v = 0; v < out.disparity.rows; ++v) {
     const float* row = out.disparity.ptr<float>(v);
     for (int u = 0; u < out.disparity.cols; ++u) {
@@ -93,6 +120,8 @@ DenseCloud dense_stereo_cloud(const render::StereoFrame& frame, const render::St
       if (!(d >= out.min_disparity) || d <= 0) continue;
       ++valid;
       if (v % params.pixel_stride != 0 || u % params.pixel_stride != 0) continue;
+      if (on_edge(v, u)) continue;
+      if (!texture.empty() && texture.at<float>(v, u) < min_variance) continue;
       const cv::Vec4d h = Qm * cv::Vec4d(u, v, d, 1.0);
       const cv::Vec3d p_rect(h[0] / h[3], h[1] / h[3], h[2] / h[3]);
       if (p_rect[2] < params.min_depth || p_rect[2] > params.max_depth) continue;

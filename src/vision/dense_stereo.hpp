@@ -36,6 +36,17 @@ struct DenseStereoParams {
   int pre_filter_cap = 63;
   int mode = 0;                     // cv::StereoSGBM::MODE_SGBM (5 paths); MODE_HH = 1 uses 8
   bool colour = true;               // match the BGR images (3 channels) rather than grey
+  // Pixels where the disparity changes faster than this (px per px, central
+  // differences along u and v) lie on a depth edge that SGBM's smoothness
+  // has ramped over a few pixels; their points float between the object and
+  // the background ("mixed pixels") and are dropped. 0: keep all.
+  double max_disparity_gradient = 0.5;
+  // Texture validation (as the Bumblebee2's Triclops library offers): a
+  // pixel whose grey-level standard deviation over a texture_window square
+  // is below this has nothing to match, and SGBM's smoothness only guesses
+  // its disparity from around it (uniform faces, shadows); 0: keep all.
+  double min_texture = 4.0;
+  int texture_window = 7;
   int pixel_stride = 1;             // keep every n-th valid pixel (rows and columns) at the matched scale
 };
 

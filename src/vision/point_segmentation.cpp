@@ -167,6 +167,33 @@ std::vector<std::vector<std::size_t>> voxel_clusters(const std::vector<Eigen::Ve
   return out;
 }
 
+std::vector<Eigen::Vector3d> radius_filter(const std::vector<Eigen::Vector3d>& points, double radius, int min_neighbours) {
+  if (!(radius > 0)) throw std::invalid_argument("radius_filter: radius must be > 0");
+  std::unordered_map<VoxelKey, std::vector<std::size_t>, VoxelHash> cells;
+  auto key = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d q = p / radius;
+    return VoxelKey{static_cast<std::int64_t>(std::floor(q.x())), static_cast<std::int64_t>(std::floor(q.y())),
+                    static_cast<std::int64_t>(std::floor(q.z()))};
+  };
+  for (std::size_t i = 0; i < points.size(); ++i) cells[key(points[i])].push_back(i);
+  const double r2 = radius * radius;
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const VoxelKey k = key(points[i]);
+    int n = 0;
+    for (int dx = -1; dx <= 1 && n < min_neighbours; ++dx)
+      for (int dy = -1; dy <= 1 && n < min_neighbours; ++dy)
+        for (int dz = -1; dz <= 1 && n < min_neighbours; ++dz) {
+          const auto it = cells.find({k.x + dx, k.y + dy, k.z + dz});
+          if (it == cells.end()) continue;
+          for (std::size_t j : it->second)
+            if (j != i && (points[j] - points[i]).squaredNorm() <= r2 && ++n >= min_neighbours) break;
+        }
+    if (n >= min_neighbours) out.push_back(points[i]);
+  }
+  return out;
+}
+
 std::vector<Eigen::Vector3d> voxel_downsample(const std::vector<Eigen::Vector3d>& points, double voxel_size) {
   if (!(voxel_size > 0)) throw std::invalid_argument("voxel_downsample: voxel_size must be > 0");
   std::map<VoxelKey, std::pair<Eigen::Vector3d, int>> voxels;
@@ -205,6 +232,8 @@ SegmentedScene segment_objects(const std::vector<Eigen::Vector3d>& points, const
     std::vector<Eigen::Vector3d> cloud;
     cloud.reserve(cluster.size());
     for (std::size_t i : cluster) cloud.push_back(above[i]);
+    if (params.outlier_min_neighbours > 0) cloud = radius_filter(cloud, params.outlier_radius, params.outlier_min_neighbours);
+    if (cloud.size() < params.clusters.min_points) continue;
     kept += cloud.size();
     scene.objects.push_back(std::move(cloud));
   }

@@ -62,6 +62,11 @@ struct ClusterParams {
 std::vector<std::vector<std::size_t>> voxel_clusters(const std::vector<Eigen::Vector3d>& points,
                                                      const ClusterParams& params = {});
 
+// The points with at least `min_neighbours` others within `radius` (a radius
+// outlier filter, as PCL's RadiusOutlierRemoval): stereo's stray points
+// between an object's edge and the background are sparser than its surface.
+std::vector<Eigen::Vector3d> radius_filter(const std::vector<Eigen::Vector3d>& points, double radius, int min_neighbours);
+
 // One point per occupied voxel (the mean of its points), in voxel-key order.
 std::vector<Eigen::Vector3d> voxel_downsample(const std::vector<Eigen::Vector3d>& points, double voxel_size);
 
@@ -80,6 +85,9 @@ struct SegmentationParams {
   double min_height = 0.008;        // m above the plane: lower points count as the plane (noise, foam)
   double max_height = 0.40;         // m above the plane: higher points are not objects on it
   ClusterParams clusters;
+  // Radius outlier filter on each cluster (0 neighbours: off).
+  double outlier_radius = 0.005;
+  int outlier_min_neighbours = 0;
 };
 
 struct SegmentedScene {

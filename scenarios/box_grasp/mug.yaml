@@ -1,0 +1,22 @@
+# [C] §IV-B on the robot: the mug (object 1) alone, five poses.
+# The scene (one object dropped with a random yaw per trial) is shared with
+# scenarios/grasp_reflex/box_scenes/mug.yaml, so the reflex meets the same objects.
+experiment: box_grasp
+description: "Box grasps from dense stereo: the mug (object 1) alone, five poses."
+cameras:
+  stereo: {lens: 43deg, position: [1.05, -0.30, 0.45], look_at: [0.45, 0.0, -0.22]}
+scene:
+  floor: foam
+  randomiser:
+    count: 1
+    pool: [mug]
+    region: {min: [0.40, -0.08], max: [0.52, 0.08]}
+    drop_height: 0.03
+params:
+  attempts: 5
+quick_params:
+  attempts: 2
+trials: 5
+quick_trials: 1
+seed: 1
+save_images: true

@@ -1,0 +1,188 @@
+// `box_grasp` ([C] §IV-B on the robot; issue 6 "On the robot"): box-face
+// grasps with the RX60 and the PG70 on objects seen through the dense-stereo
+// camera path. Every exploration cycle the robot renders its stereo pair,
+// builds the dense cloud (StereoSGBM; the true depth buffer under
+// `input: camera_oracle`), fits and removes the support plane, clusters the
+// rest per object, decomposes each cluster into boxes (fit-and-split, [C]
+// §III), makes parallel-gripper grasps on the graspable faces of the leaf
+// boxes, ranks them and tries them through the same exploration cycle, grasp
+// attempt and outcome classes as the reflex and random grasping. The planner
+// knows of the objects only what the cameras gave: the clusters' points,
+// one per 1 cm voxel, as small cubes (SceneKnowledge::perceived); a grasp is
+// checked against the other objects' points, not its own target's.
+#include <opencv2/imgcodecs.hpp>
+
+#include <chrono>
+#include <cstdio>
+
+#include "experiments/camera_objects.hpp"
+#include "experiments/experiments.hpp"
+#include "experiments/grasp_params.hpp"
+#include "grasp/box_grasps.hpp"
+#include "render/stereo_renderer.hpp"
+
+namespace oac::experiments {
+
+namespace {
+
+using harness::ParamKind;
+
+struct FirstLook {
+  bool done = false;
+  double cloud_points = 0, clusters = 0, boxes = 0, hypotheses = 0, cloud_ms = 0, segment_ms = 0, boxes_ms = 0;
+  grasp::BoxGraspCounts counts;
+  SceneScore score;
+};
+
+harness::TrialResult run_box_grasp(harness::TrialContext& ctx) {
+  const auto& p = ctx.params;
+  RobotSession robot(ctx, robot::kHome);
+  Rng sensor_noise(ctx.seed, "ft_noise");
+  ExplorationSettings settings = exploration_settings(p);
+  settings.attempt.detector = prepare_grasping(robot, p, sensor_noise);
+
+  const CameraPathSettings camera = camera_path_settings(p);
+  grasp::DecompositionParams decomposition;
+  decomposition.gain_threshold = p.num("gain");
+  decomposition.min_points = static_cast<std::size_t>(p.integer("min_points"));
+  grasp::BoxGraspParams box_params;
+  box_params.opening_margin = p.num("opening_margin");
+  box_params.tip_depth_share = p.num("tip_depth_share");
+  box_params.max_tip_depth = p.num("max_tip_depth");
+  const double knowledge_voxel = p.num("knowledge_voxel");
+
+  FirstLook first;
+  std::vector<grasp::GraspHypothesis> cycle_hypotheses;
+  CameraObjects last_seen;
+  std::vector<grasp::BoxTree> last_trees;
+  std::vector<std::string> images;
+  std::vector<std::vector<Eigen::Vector3d>> known_per_object;
+
+  Strategy strategy;
+  strategy.name = "box";
+  strategy.perceive = [&](harness::TrialContext& c, int cycle) {
+    mj_forward(c.model(), c.data);
+    last_seen = perceive_objects(c, camera);
+    const auto& clusters = last_seen.scene.objects;
+    const auto t0 = std::chrono::steady_clock::now();
+    last_trees.clear();
+    std::vector<grasp::BoxFaceGrasp> all;
+    grasp::BoxGraspCounts counts;
+    std::size_t boxes = 0;
+    for (std::size_t k = 0; k < clusters.size(); ++k) {
+      grasp::DecompositionParams d = decomposition;
+      d.mvbb.seed = stream_seed(c.seed, 1000 * static_cast<std::uint64_t>(cycle) + k);
+      last_trees.push_back(grasp::decompose(clusters[k], d));
+      boxes += last_trees.back().leaves().size();
+      auto grasps = grasp::box_face_grasps(last_trees.back(), last_seen.scene.support.plane, box_params, &counts);
+      grasp::rank_box_grasps(grasps, last_trees.back());
+      for (auto& g : grasps) g.grasp.target_object = static_cast<int>(k);
+      all.insert(all.end(), grasps.begin(), grasps.end());
+    }
+    // One list over all objects, by score (stable: ties keep cluster order, largest cluster first).
+    std::stable_sort(all.begin(), all.end(),
+                     [](const grasp::BoxFaceGrasp& a, const grasp::BoxFaceGrasp& b) { return a.grasp.score > b.grasp.score; });
+    cycle_hypotheses.clear();
+    for (const auto& b : all) cycle_hypotheses.push_back(b.grasp);
+    const double boxes_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+
+    if (!first.done) {
+      first.done = true;
+      first.cloud_points = static_cast<double>(last_seen.cloud.points.size());
+      first.clusters = static_cast<double>(clusters.size());
+      first.boxes = static_cast<double>(boxes);
+      first.hypotheses = static_cast<double>(cycle_hypotheses.size());
+      first.cloud_ms = last_seen.cloud_ms;
+      first.segment_ms = last_seen.segment_ms;
+      first.boxes_ms = boxes_ms;
+      first.counts = counts;
+      // Scoring only: the clusters of the untouched scene against the true objects.
+      std::vector<grasp::OrientedBox> roots;
+      for (const auto& t : last_trees) roots.push_back(t.nodes.front().box);
+      first.score = score_clusters(clusters, roots, true_objects(c), camera.segmentation.workspace);
+    }
+    // The planner's knowledge: the clusters' points, one per voxel.
+    std::vector<Eigen::Vector3d> known;
+    known_per_object.clear();
+    for (const auto& cloud : clusters) {
+      known_per_object.push_back(vision::voxel_downsample(cloud, knowledge_voxel));
+      known.insert(known.end(), known_per_object.back().begin(), known_per_object.back().end());
+    }
+    return known;
+  };
+  strategy.perceived_objects = [&] { return known_per_object; };
+  strategy.propose = [&](harness::TrialContext&, int, int batch) {
+    return batch == 0 ? cycle_hypotheses : std::vector<grasp::GraspHypothesis>{};
+  };
+  strategy.accepted = [&](harness::TrialContext& c, int cycle, const std::vector<grasp::GraspHypothesis>& chosen) {
+    if (c.image_dir.empty() || last_seen.left.empty()) return;
+    const auto cam = c.renderer().calibration(c.data).left;
+    cv::Mat img = cluster_picture(last_seen.left, cam, last_seen.scene.objects, last_trees);
+    draw_hypotheses(img, cam, chosen, {255, 255, 255});
+    char name[64];
+    std::snprintf(name, sizeof name, "trial%04d_cycle%02d_boxes.png", c.index, cycle);
+    cv::imwrite((c.image_dir / name).string(), img);
+    images.push_back(std::filesystem::relative(c.image_dir / name, c.run_dir).string());
+  };
+
+  const robot::CollisionWorld cell = cell_collision_world(ctx, p);
+  const auto before = object_heights(ctx.workcell, ctx.data);
+  const auto result = explore(robot, strategy, settings, cell, sensor_noise);
+
+  harness::TrialResult r = exploration_trial_result(ctx, robot, result, before, images);
+  r.metrics["success_rate"] = result.attempts.empty() ? 0.0 : r.metrics["successful"] / static_cast<double>(result.attempts.size());
+  r.metrics["cloud_points"] = first.cloud_points;
+  r.metrics["clusters"] = first.clusters;
+  r.metrics["boxes"] = first.boxes;
+  r.metrics["hypotheses_first_cycle"] = first.hypotheses;
+  r.metrics["faces"] = first.counts.faces;
+  r.metrics["faces_on_table"] = first.counts.faces_on_table + first.counts.faces_into_table;
+  r.metrics["faces_touching_box"] = first.counts.faces_touching_box;
+  r.metrics["closings_too_wide"] = first.counts.too_wide;
+  r.metrics["fingers_below_table"] = first.counts.fingers_below_table;
+  r.metrics["wall_cloud_ms"] = first.cloud_ms;
+  r.metrics["wall_segment_ms"] = first.segment_ms;
+  r.metrics["wall_boxes_ms"] = first.boxes_ms;
+  r.metrics["objects_truth"] = first.score.objects;
+  r.metrics["objects_found"] = first.score.objects_found;
+  r.metrics["cluster_count_error"] = first.clusters - first.score.objects;
+  double centre_error = 0;
+  int matched = 0;
+  for (const auto& cs : first.score.clusters)
+    if (cs.object >= 0) centre_error += cs.centre_error, ++matched;
+  if (matched > 0) r.metrics["centre_error_mm"] = 1e3 * centre_error / matched;
+  r.details["first_look"] = first.score.to_json();
+  return r;
+}
+
+}  // namespace
+
+harness::Experiment box_grasp_experiment() {
+  harness::Experiment e;
+  e.name = "box_grasp";
+  e.description =
+      "Box-face grasps with the PG70 on the box decomposition of dense-stereo clusters, tried through the exploration cycle.";
+  e.source = "[C] Huebner et al. 2008, §III, §IV-B (box grasps), Fig. 5(j) (stereo input); issue 6 \"On the robot\"";
+  e.params = exploration_param_decls();
+  for (auto& d : e.params)
+    if (d.name == "scene_knowledge") d.default_value = std::string("perceived");
+  e.params.push_back({"input", ParamKind::String, std::string("camera"),
+                      "camera (dense stereo on the rendered pair) or camera_oracle (the true depth buffer)", std::nullopt,
+                      std::nullopt, {"camera", "camera_oracle"}});
+  for (auto& d : camera_path_param_decls()) e.params.push_back(d);
+  e.params.push_back({"gain", ParamKind::Number, 0.94, "t of [C] eq. 2 for the decomposition (Table I's middle value)", 0.0, 1.0, {}});
+  e.params.push_back({"min_points", ParamKind::Integer, 10.0, "a child box with fewer points is dropped as noise", 1.0, 100000.0, {}});
+  e.params.push_back({"opening_margin", ParamKind::Number, 0.005, "m: box width + this must fit the 68 mm opening", 0.0, 0.06, {}});
+  e.params.push_back({"tip_depth_share", ParamKind::Number, 0.6, "finger ends this share of the box depth past the face", 0.05, 1.0, {}});
+  e.params.push_back({"max_tip_depth", ParamKind::Number, 0.045, "m: at most this deep", 0.005, 0.06, {}});
+  e.params.push_back({"knowledge_voxel", ParamKind::Number, 0.01, "m: the planner gets one cluster point per voxel of this edge", 0.002, 0.1, {}});
+  e.metrics = exploration_metric_names();
+  for (const char* m : {"success_rate", "cloud_points", "clusters", "boxes", "hypotheses_first_cycle", "faces", "faces_on_table",
+                        "faces_touching_box", "closings_too_wide", "fingers_below_table", "wall_cloud_ms", "wall_segment_ms",
+                        "wall_boxes_ms", "objects_truth", "objects_found", "cluster_count_error", "centre_error_mm"})
+    e.metrics.push_back(m);
+  e.run_trial = run_box_grasp;
+  return e;
+}
+
+}  // namespace oac::experiments
