@@ -84,17 +84,38 @@ TEST(BoxFaceGrasps, AWideBoxHasNoGraspAndTouchingBoxesHideTheirSharedFaces) {
     n.box.half_extents = {0.02, 0.02, 0.02};
     t.nodes.push_back(n);
   }
-  const BoxNode root = t.nodes[0];
-  t.nodes.insert(t.nodes.begin(), root);  // a root above them (its box does not matter here)
+  BoxNode root;
+  root.box.center = {0.45, 0.0, -0.23};
+  root.box.half_extents = {0.04, 0.02, 0.02};
+  t.nodes.insert(t.nodes.begin(), root);  // the root box around both
   t.nodes[0].split = true;
   t.nodes[0].children[0] = 1;
   t.nodes[0].children[1] = 2;
   t.nodes[1].parent = t.nodes[2].parent = 0;
   BoxGraspCounts c;
   const auto grasps = box_face_grasps(t, table(), {}, &c);
-  EXPECT_EQ(c.faces, 12);
+  EXPECT_EQ(c.faces, 18);  // the root's six ([C] grasps the root box too) and the leaves'
   EXPECT_EQ(c.faces_touching_box, 2);
-  for (const auto& g : grasps) EXPECT_FALSE(g.face_axis == 0 && ((g.leaf == 1) == (g.face_sign == 1)));
+  for (const auto& g : grasps)
+    if (g.leaf != 0) EXPECT_FALSE(g.face_axis == 0 && ((g.leaf == 1) == (g.face_sign == 1)));
+  // The root's top: closing across its 4 cm width only (8 cm is too wide).
+  EXPECT_EQ(std::count_if(grasps.begin(), grasps.end(), [](const BoxFaceGrasp& g) { return g.leaf == 0 && g.face_axis == 2; }), 1);
+}
+
+TEST(BoxFaceGrasps, FingersThatWouldStartInsideTheObjectAreLeftOut) {
+  // A 3 cm slab box of a top face whose object is 8 cm wide across the
+  // fingers: the open fingers (at +-34 mm) would start in the object's points.
+  const BoxTree t = one_box({0.05, 0.015, 0.025});
+  std::vector<Eigen::Vector3d> object;
+  for (int i = -10; i <= 10; ++i)
+    for (int j = -8; j <= 8; ++j) object.push_back({0.45 + 0.005 * i, 0.005 * j, -0.20});  // the 8 cm wide top
+  BoxGraspCounts without, with;
+  const auto a = box_face_grasps(t, table(), {}, &without);
+  const auto b = box_face_grasps(t, table(), {}, &with, &object);
+  EXPECT_EQ(std::count_if(a.begin(), a.end(), [](const BoxFaceGrasp& g) { return g.face_axis == 2; }), 1);
+  EXPECT_EQ(std::count_if(b.begin(), b.end(), [](const BoxFaceGrasp& g) { return g.face_axis == 2; }), 0);
+  EXPECT_GE(with.fingers_in_object, 1);
+  EXPECT_EQ(without.fingers_in_object, 0);
 }
 
 TEST(BoxGrasp, TeaBoxOnTheFloorIsGraspedFromDenseStereo) {

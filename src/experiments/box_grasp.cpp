@@ -74,7 +74,7 @@ harness::TrialResult run_box_grasp(harness::TrialContext& ctx) {
       d.mvbb.seed = stream_seed(c.seed, 1000 * static_cast<std::uint64_t>(cycle) + k);
       last_trees.push_back(grasp::decompose(clusters[k], d));
       boxes += last_trees.back().leaves().size();
-      auto grasps = grasp::box_face_grasps(last_trees.back(), last_seen.scene.support.plane, box_params, &counts);
+      auto grasps = grasp::box_face_grasps(last_trees.back(), last_seen.scene.support.plane, box_params, &counts, &clusters[k]);
       grasp::rank_box_grasps(grasps, last_trees.back());
       for (auto& g : grasps) g.grasp.target_object = static_cast<int>(k);
       all.insert(all.end(), grasps.begin(), grasps.end());
@@ -140,6 +140,7 @@ harness::TrialResult run_box_grasp(harness::TrialContext& ctx) {
   r.metrics["faces_touching_box"] = first.counts.faces_touching_box;
   r.metrics["closings_too_wide"] = first.counts.too_wide;
   r.metrics["fingers_below_table"] = first.counts.fingers_below_table;
+  r.metrics["fingers_in_object"] = first.counts.fingers_in_object;
   r.metrics["wall_cloud_ms"] = first.cloud_ms;
   r.metrics["wall_segment_ms"] = first.segment_ms;
   r.metrics["wall_boxes_ms"] = first.boxes_ms;
@@ -178,7 +179,7 @@ harness::Experiment box_grasp_experiment() {
   e.params.push_back({"knowledge_voxel", ParamKind::Number, 0.01, "m: the planner gets one cluster point per voxel of this edge", 0.002, 0.1, {}});
   e.metrics = exploration_metric_names();
   for (const char* m : {"success_rate", "cloud_points", "clusters", "boxes", "hypotheses_first_cycle", "faces", "faces_on_table",
-                        "faces_touching_box", "closings_too_wide", "fingers_below_table", "wall_cloud_ms", "wall_segment_ms",
+                        "faces_touching_box", "closings_too_wide", "fingers_below_table", "fingers_in_object", "wall_cloud_ms", "wall_segment_ms",
                         "wall_boxes_ms", "objects_truth", "objects_found", "cluster_count_error", "centre_error_mm"})
     e.metrics.push_back(m);
   e.run_trial = run_box_grasp;

@@ -21,7 +21,7 @@ std::vector<Eigen::Vector3d> finger_corners(const BoxGraspParams& p, double open
 }  // namespace
 
 std::vector<BoxFaceGrasp> box_face_grasps(const BoxTree& tree, const vision::Plane& table, const BoxGraspParams& params,
-                                          BoxGraspCounts* counts) {
+                                          BoxGraspCounts* counts, const std::vector<Eigen::Vector3d>* object_points) {
   BoxGraspCounts local;
   BoxGraspCounts& c = counts ? *counts : local;
   std::vector<BoxFaceGrasp> out;
@@ -29,7 +29,23 @@ std::vector<BoxFaceGrasp> box_face_grasps(const BoxTree& tree, const vision::Pla
   const Eigen::Vector3d up = table.normal;
   const double opening = params.max_opening;
   const auto corners = finger_corners(params, opening);
-  for (int leaf : leaves) {
+  // Points inside either open finger (TCP frame boxes).
+  auto points_in_fingers = [&](const Eigen::Isometry3d& tcp) {
+    if (!object_points) return 0;
+    const Eigen::Isometry3d inv = tcp.inverse();
+    int n = 0;
+    for (const auto& p : *object_points) {
+      const Eigen::Vector3d q = inv * p;
+      if (std::abs(q.x()) >= opening / 2 && std::abs(q.x()) <= opening / 2 + params.finger_thickness &&
+          std::abs(q.y()) <= params.finger_width / 2 && q.z() <= params.tcp_to_tip &&
+          q.z() >= params.tcp_to_tip - params.finger_length)
+        ++n;
+    }
+    return n;
+  };
+  std::vector<int> boxes = leaves;
+  if (!tree.nodes.empty() && tree.nodes[0].split) boxes.insert(boxes.begin(), 0);
+  for (int leaf : boxes) {
     const OrientedBox& box = tree.nodes[static_cast<std::size_t>(leaf)].box;
     for (int axis = 0; axis < 3; ++axis)
       for (int sign : {1, -1}) {
@@ -47,7 +63,7 @@ std::vector<BoxFaceGrasp> box_face_grasps(const BoxTree& tree, const vision::Pla
         const Eigen::Vector3d probe = centre + params.neighbour_probe * n;
         bool touching = false;
         for (int other : leaves)
-          if (other != leaf && tree.nodes[static_cast<std::size_t>(other)].box.contains(probe, 1e-6)) touching = true;
+          if (leaf != 0 && other != leaf && tree.nodes[static_cast<std::size_t>(other)].box.contains(probe, 1e-6)) touching = true;
         if (touching) {
           ++c.faces_touching_box;
           continue;
@@ -77,6 +93,10 @@ std::vector<BoxFaceGrasp> box_face_grasps(const BoxTree& tree, const vision::Pla
             ++c.fingers_below_table;
             continue;
           }
+          if (points_in_fingers(g.tcp) > params.max_points_in_fingers) {
+            ++c.fingers_in_object;
+            continue;
+          }
           g.type = GraspType::closing;
           g.initial_opening = opening;
           g.label = "box";
@@ -98,7 +118,7 @@ std::vector<BoxFaceGrasp> box_face_grasps(const BoxTree& tree, const vision::Pla
 
 void rank_box_grasps(std::vector<BoxFaceGrasp>& grasps, const BoxTree& tree) {
   double largest = 0;
-  for (int leaf : tree.leaves()) largest = std::max(largest, tree.nodes[static_cast<std::size_t>(leaf)].box.volume());
+  for (const auto& b : grasps) largest = std::max(largest, tree.nodes[static_cast<std::size_t>(b.leaf)].box.volume());
   for (auto& b : grasps) {
     const double v = tree.nodes[static_cast<std::size_t>(b.leaf)].box.volume();
     b.grasp.score = verticality(b.grasp) + 0.1 * (largest > 0 ? v / largest : 0);

@@ -44,11 +44,12 @@ struct BoxGraspParams {
   // A face is touching another leaf box when the point this far out of its
   // centre lies inside that box.
   double neighbour_probe = 0.010;
+  int max_points_in_fingers = 2;  // stereo noise
 };
 
 struct BoxFaceGrasp {
   GraspHypothesis grasp;
-  int leaf = -1;                  // node index in the tree
+  int leaf = -1;                  // node index in the tree (0: the root box)
   int face_axis = 0, face_sign = 1;  // the face normal is face_sign * box axis face_axis
   int closing_axis = 0;           // the box axis the fingers close across
   double width = 0;               // m: the box extent across the fingers
@@ -57,13 +58,20 @@ struct BoxFaceGrasp {
 // Why faces and closing axes were left out, for the record.
 struct BoxGraspCounts {
   int faces = 0, faces_into_table = 0, faces_on_table = 0, faces_touching_box = 0;
-  int closings = 0, too_wide = 0, fingers_below_table = 0, hypotheses = 0;
+  int closings = 0, too_wide = 0, fingers_below_table = 0, fingers_in_object = 0, hypotheses = 0;
 };
 
 // The hypotheses of one object's box tree, unranked (score 0), labelled
-// "box". `table` is the fitted support plane (normal up).
+// "box": on the faces of the root box ([C] §IV-B grasps the root box first)
+// and, when it was split, of every leaf. `table` is the fitted support plane
+// (normal up). With `object_points` (the object's cloud), a closing whose
+// open fingers would start inside more than `max_points_in_fingers` of them
+// is left out: a leaf box can be narrower than the object around it (a slab
+// of a partly seen top face), and its grasp would land the fingers on the
+// object.
 std::vector<BoxFaceGrasp> box_face_grasps(const BoxTree& tree, const vision::Plane& table,
-                                          const BoxGraspParams& params = {}, BoxGraspCounts* counts = nullptr);
+                                          const BoxGraspParams& params = {}, BoxGraspCounts* counts = nullptr,
+                                          const std::vector<Eigen::Vector3d>* object_points = nullptr);
 
 // The ranking of box_grasp (docs/boxes.md): verticality first (the thesis's
 // R_S, fingers pointing down highest: the most robust direction for a
