@@ -20,3 +20,8 @@ trials: 5
 quick_trials: 1
 seed: 1
 save_images: true
+expect:
+  objects_found: {min: 1, stat: min}
+  clusters: {min: 1, stat: min}
+quick_expect:
+  objects_found: {min: 1}

@@ -20,3 +20,8 @@ quick_params:
 trials: 1
 seed: 1
 save_images: true
+expect:
+  objects_found: {min: 5}
+  attempts: {min: 1}
+quick_expect:
+  objects_found: {min: 5}

@@ -15,3 +15,5 @@ seed: 1
 save_images: true
 expect:
   points_outside: {max: 0}
+  objects_found: {min: 5}
+  merged_clusters: {max: 0}

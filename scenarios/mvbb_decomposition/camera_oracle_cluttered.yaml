@@ -15,3 +15,6 @@ seed: 1
 save_images: true
 expect:
   points_outside: {max: 0}
+  objects_found: {min: 5}
+  cluster_count_error: {min: 0, max: 0}
+  merged_clusters: {max: 0}
