@@ -97,7 +97,9 @@ TEST(BoxFaceGrasps, AWideBoxHasNoGraspAndTouchingBoxesHideTheirSharedFaces) {
   EXPECT_EQ(c.faces, 18);  // the root's six ([C] grasps the root box too) and the leaves'
   EXPECT_EQ(c.faces_touching_box, 2);
   for (const auto& g : grasps)
-    if (g.leaf != 0) EXPECT_FALSE(g.face_axis == 0 && ((g.leaf == 1) == (g.face_sign == 1)));
+    if (g.leaf != 0) {
+      EXPECT_FALSE(g.face_axis == 0 && ((g.leaf == 1) == (g.face_sign == 1)));
+    }
   // The root's top: closing across its 4 cm width only (8 cm is too wide).
   EXPECT_EQ(std::count_if(grasps.begin(), grasps.end(), [](const BoxFaceGrasp& g) { return g.leaf == 0 && g.face_axis == 2; }), 1);
 }
