@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "experiments/experiments.hpp"
+#include "experiments/poking_arm.hpp"
 #include "learning/control.hpp"
 #include "learning/exploration.hpp"
 #include "learning/quasi_static.hpp"
@@ -204,18 +205,81 @@ harness::TrialResult run_poking(harness::TrialContext& ctx) {
   const Pose2 path_start{path.points.front().x(), path.points.front().y(), 0.0};
   nlohmann::json fig3 = nlohmann::json::object();
   fig3["desired"] = xy_list(path.points);
-  auto run_variant = [&](const std::string& name, PokeModel& m, Dataset& data, bool feedback, bool online) {
+  // `pusher: arm`: the same model, inverse and controller drive the RX60
+  // with the finger tool (experiments/poking_arm.hpp); the model learned with
+  // the free finger is transferred ([E]'s free finger learns, the robot executes).
+  const bool on_arm = p.str("pusher") == "arm";
+  std::unique_ptr<ArmPokingWorld> arm;
+  int arm_pokes = 0;
+  double arm_wall_ms = 0;
+  if (on_arm) arm = std::make_unique<ArmPokingWorld>(world_spec(p, shape), measurement);
+  auto run_variant = [&](const std::string& name, PokeModel& m, Dataset& data, bool feedback, bool online, bool free_finger = false) {
     FollowOptions o = follow;
     o.feedback = feedback;
     o.online = online;
     Rng rng(ctx.seed, name.c_str());
-    world.reset(path_start);
-    const FollowResult fr = follow_path(world, m, data, path, o, rng);
+    PokeScene* scene = &world;
+    if (on_arm && !free_finger) {
+      arm->reset(path_start);
+      scene = arm.get();
+    } else {
+      world.reset(path_start);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const FollowResult fr = follow_path(*scene, m, data, path, o, rng);
+    if (scene == arm.get()) {
+      arm_pokes += static_cast<int>(fr.pokes.size());
+      arm_wall_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
     poke_count += static_cast<int>(fr.pokes.size());
     fig3[name] = {{"object", xy_list(fr.object_path)}, {"finger", xy_list(fr.finger_path)}, {"pokes", fr.pokes.size()},
                   {"tracking_error_mean_m", fr.tracking_error_mean}, {"final_error_m", fr.final_error}, {"lost", fr.lost}};
     return fr;
   };
+  if (on_arm && p.integer("arm_test_pokes") > 0) {
+    // Transfer: held-out pokes made by the arm, against the free finger's
+    // outcome of the same poke and against the transferred model.
+    const std::size_t n = std::min<std::size_t>(test_pokes.size(), p.integer("arm_test_pokes"));
+    Dataset arm_test, arm_truth, free_truth(test_truth.begin(), test_truth.begin() + n);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t i = 0; i < n; ++i) {
+      arm->reset(home);
+      const PokeRecord rec = arm->execute(test_pokes[i], arm->measure(), true);
+      arm_test.push_back({test_pokes[i], rec.measured});
+      arm_truth.push_back({test_pokes[i], rec.truth});
+    }
+    arm_pokes += static_cast<int>(n);
+    arm_wall_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    poke_count += static_cast<int>(n);
+    const auto ea = rms_error(arm_test, predict);
+    r.metrics["arm_prediction_error"] = normalised(ea, spread);
+    r.metrics["arm_prediction_error_dx"] = ea[0];
+    r.metrics["arm_prediction_error_dy"] = ea[1];
+    r.metrics["arm_prediction_error_dtheta"] = ea[2];
+    // The same pokes by the free finger, for the same subset.
+    Dataset free_measured(test.begin(), test.begin() + n);
+    r.metrics["free_finger_prediction_error_subset"] = normalised(rms_error(free_measured, predict), spread);
+    double se[3] = {0, 0, 0}, angle = 0;
+    int moved = 0;
+    nlohmann::json pairs = nlohmann::json::array();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Outcome& a = arm_truth[i].outcome;
+      const Outcome& f = free_truth[i].outcome;
+      se[0] += std::pow(a.dx - f.dx, 2);
+      se[1] += std::pow(a.dy - f.dy, 2);
+      se[2] += std::pow(a.dtheta - f.dtheta, 2);
+      if (std::hypot(f.dx, f.dy) > 0.005) {
+        angle += std::abs(std::remainder(std::atan2(a.dy, a.dx) - std::atan2(f.dy, f.dx), 2 * M_PI));
+        ++moved;
+      }
+      pairs.push_back({{"s", test_pokes[i].s}, {"angle", test_pokes[i].angle}, {"arm", {a.dx, a.dy, a.dtheta}}, {"free", {f.dx, f.dy, f.dtheta}}});
+    }
+    r.metrics["arm_vs_free_dx_m"] = std::sqrt(se[0] / n);
+    r.metrics["arm_vs_free_dy_m"] = std::sqrt(se[1] / n);
+    r.metrics["arm_vs_free_dtheta"] = std::sqrt(se[2] / n);
+    r.metrics["arm_vs_free_direction_deg"] = moved ? angle / moved * 180.0 / M_PI : 0.0;
+    r.details["arm_vs_free"] = pairs;
+  }
   if (p.flag("track")) {
     Dataset data = train_data;
     const FollowResult fb = run_variant("feedback", model, data, true, false);
@@ -230,6 +294,16 @@ harness::TrialResult run_poking(harness::TrialContext& ctx) {
     r.metrics["open_loop_tracking_error_max_m"] = ol.tracking_error_max;
     r.metrics["open_loop_final_error_m"] = ol.final_error;
     r.metrics["open_loop_blocked_pokes"] = ol.blocked;
+    if (on_arm) {
+      // The free finger on the same path in the same trial, for comparison.
+      Dataset free_data = train_data, free_blind = train_data;
+      const FollowResult ffb = run_variant("free_finger_feedback", model, free_data, true, false, true);
+      const FollowResult fol = run_variant("free_finger_open_loop", model, free_blind, false, false, true);
+      r.metrics["free_finger_tracking_error_mean_m"] = ffb.tracking_error_mean;
+      r.metrics["free_finger_final_error_m"] = ffb.final_error;
+      r.metrics["free_finger_pokes"] = static_cast<double>(ffb.pokes.size());
+      r.metrics["free_finger_open_loop_tracking_error_mean_m"] = fol.tracking_error_mean;
+    }
     if (p.integer("online_initial_pokes") > 0) {
       // [E]: "already after a few explorative poking actions ... the robot can
       // update its knowledge base" while controlling.
@@ -249,10 +323,34 @@ harness::TrialResult run_poking(harness::TrialContext& ctx) {
     }
     r.details["paths"] = fig3;
   }
+  if (on_arm) {
+    // What the arm did besides moving the object (docs/poking.md).
+    double force = 0, lag = 0, deviation = 0, speed = 0, cycle = 0;
+    int executed = 0, unreachable = 0;
+    for (const auto& st : arm->all_stats()) {
+      if (!st.reachable) ++unreachable;
+      if (st.cycle_seconds <= 0) continue;
+      ++executed;
+      force = std::max(force, st.push_force_max);
+      lag = std::max(lag, st.tcp_tracking_error_max);
+      deviation = std::max(deviation, st.line_deviation_max);
+      speed += st.push_speed_mean;
+      cycle += st.cycle_seconds;
+    }
+    r.metrics["arm_push_force_max_n"] = force;
+    r.metrics["arm_tcp_tracking_error_max_m"] = lag;
+    r.metrics["arm_line_deviation_max_m"] = deviation;
+    r.metrics["arm_push_speed_mean"] = executed ? speed / executed : 0.0;
+    r.metrics["arm_cycle_s"] = executed ? cycle / executed : 0.0;
+    r.metrics["arm_unreachable_pokes"] = unreachable;
+    r.metrics["arm_pokes"] = arm_pokes;
+    r.metrics["wall_arm_poke_ms"] = arm_pokes ? arm_wall_ms / arm_pokes : 0.0;
+    for (const auto& ev : arm->events()) r.events.push_back(ev);
+  }
   r.metrics["total_pokes"] = poke_count;
   r.details["shape"] = shape;
   r.details["train_shape"] = train_shape;
-  r.sim_time = world.simulated_time() + (train_world ? train_world->simulated_time() : 0.0);
+  r.sim_time = world.simulated_time() + (train_world ? train_world->simulated_time() : 0.0) + (arm ? arm->simulated_time() : 0.0);
   return r;
 }
 
@@ -283,6 +381,9 @@ harness::Experiment poking_experiment() {
   e.params.push_back({"exploration", ParamKind::String, std::string("random"),
                       "pokes the control model learns from ([E]: random, systematic, demonstration)", std::nullopt, std::nullopt,
                       {"random", "systematic", "demonstration"}});
+  e.params.push_back({"pusher", ParamKind::String, std::string("free"),
+                      "who executes the control pokes: the free finger, or the RX60 with the finger tool (the free finger's model transferred)",
+                      std::nullopt, std::nullopt, {"free", "arm"}});
   e.params.push_back({"support", ParamKind::String, std::string("grid"),
                       "support points: grid (even pressure) or tripod (uneven)", std::nullopt, std::nullopt, {"grid", "tripod"}});
   num("mass", 0.2, "object mass, kg (ours)", 0.01, 10);
@@ -294,6 +395,7 @@ harness::Experiment poking_experiment() {
   num("push_speed", 0.1, "finger speed, m/s (ours)", 0.01, 0.5);
   num("angle_max_deg", 57.3, "push angles in ±this from the inward normal, deg", 5, 80);
   integer("test_pokes", 150, "held-out random pokes", 10, 5000);
+  integer("arm_test_pokes", 30, "pusher arm: held-out pokes also made by the arm (transfer check; 0: none)", 0, 5000);
   integer("train_pokes", 200, "exploration pokes of the control model", 5, 5000);
   e.params.push_back({"curve_pokes", ParamKind::String, std::string("10,25,50,100,200"), "learning curve sizes (comma separated)",
                       std::nullopt, std::nullopt, {}});
@@ -316,7 +418,12 @@ harness::Experiment poking_experiment() {
                "curve_error_random_first", "curve_error_random_last", "curve_error_systematic_first", "curve_error_systematic_last",
                "tracking_error_mean_m", "tracking_error_max_m", "final_error_m", "pokes", "open_loop_tracking_error_mean_m",
                "open_loop_tracking_error_max_m", "open_loop_final_error_m", "open_loop_blocked_pokes", "object_lost", "few_pokes_tracking_error_mean_m", "few_pokes_final_error_m",
-               "online_tracking_error_mean_m", "online_final_error_m", "online_pokes", "wall_train_ms", "total_pokes"};
+               "online_tracking_error_mean_m", "online_final_error_m", "online_pokes", "wall_train_ms", "total_pokes",
+               "arm_prediction_error", "arm_prediction_error_dx", "arm_prediction_error_dy", "arm_prediction_error_dtheta",
+               "free_finger_prediction_error_subset", "arm_vs_free_dx_m", "arm_vs_free_dy_m", "arm_vs_free_dtheta",
+               "arm_vs_free_direction_deg", "free_finger_tracking_error_mean_m", "free_finger_final_error_m", "free_finger_pokes",
+               "free_finger_open_loop_tracking_error_mean_m", "arm_push_force_max_n", "arm_tcp_tracking_error_max_m",
+               "arm_line_deviation_max_m", "arm_push_speed_mean", "arm_cycle_s", "arm_unreachable_pokes", "arm_pokes", "wall_arm_poke_ms"};
   e.run_trial = run_poking;
   return e;
 }

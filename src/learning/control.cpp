@@ -76,7 +76,7 @@ Path make_path(const std::string& name) {
   return from_points(name, std::move(pts));
 }
 
-FollowResult follow_path(PokingWorld& world, PokeModel& model, Dataset& data, const Path& path, const FollowOptions& options, Rng& rng) {
+FollowResult follow_path(PokeScene& world, PokeModel& model, Dataset& data, const Path& path, const FollowOptions& options, Rng& rng) {
   FollowResult result;
   Pose2 believed = world.measure();
   const Vec2 end = path.points.back();
@@ -96,7 +96,7 @@ FollowResult follow_path(PokingWorld& world, PokeModel& model, Dataset& data, co
         solve_inverse(predict, feasible, model.perimeter(), options.angle_max, Outcome{want_obj.x(), want_obj.y(), 0.0}, options.inverse);
     PokeRecord rec;
     try {
-      rec = world.poke(inv.poke, believed, true, 10, options.feedback);
+      rec = world.execute(inv.poke, believed, options.feedback);
     } catch (const std::runtime_error&) {
       // The measurement failed (the object left the view): nothing to steer by.
       result.lost = true;

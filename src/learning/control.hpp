@@ -51,8 +51,9 @@ struct FollowResult {
   bool lost = false;                        // the object left the view: control stopped
 };
 
-// The object must be at the path's start (PokingWorld::reset) when called.
+// The object must be at the path's start (PokingWorld::reset) when called;
+// `world` is the free finger or the arm (PokeScene).
 // `data` is the model's training set, extended by online updates.
-FollowResult follow_path(PokingWorld& world, PokeModel& model, Dataset& data, const Path& path, const FollowOptions& options, Rng& rng);
+FollowResult follow_path(PokeScene& world, PokeModel& model, Dataset& data, const Path& path, const FollowOptions& options, Rng& rng);
 
 }  // namespace oac::learning

@@ -88,35 +88,35 @@ std::vector<Vec2> support_points(const PokingWorldSpec& spec, const Shape& shape
   return {grid[best[0]], grid[best[1]], grid[best[2]]};
 }
 
-std::string build_poking_mjcf(const PokingWorldSpec& spec, const Shape& shape) {
-  const double a = area(shape.outline);
-  const double izz = spec.mass * polar_moment(shape.outline) / a;
-  const double ixy = 0.5 * izz + spec.mass * spec.height * spec.height / 12.0;
-  const auto supports = support_points(spec, shape);
+const char* poking_camera_name() { return "topview_camera"; }
+
+std::string poking_object_assets(const PokingWorldSpec& spec, const Shape& shape) {
   std::ostringstream o;
-  o << "<mujoco model=\"poking\">\n"
-    << "  <compiler angle=\"radian\"/>\n"
-    << "  <option timestep=\"" << num(spec.timestep) << "\" gravity=\"0 0 -9.81\" cone=\"pyramidal\"/>\n"
-    << "  <statistic extent=\"2\" center=\"0 0 0\"/>\n"
-    << "  <visual><global offwidth=\"" << spec.image_size << "\" offheight=\"" << spec.image_size << "\"/>"
-    << "<map znear=\"0.01\" zfar=\"5\"/><headlight ambient=\"0.4 0.4 0.4\" diffuse=\"0.5 0.5 0.5\"/></visual>\n"
-    << "  <asset>\n";
   for (std::size_t k = 0; k < shape.pieces.size(); ++k) {
     o << "    <mesh name=\"piece" << k << "\" vertex=\"";
     for (const auto& p : shape.pieces[k]) o << num(p.x()) << " " << num(p.y()) << " " << num(kPrismBottom) << " ";
     for (const auto& p : shape.pieces[k]) o << num(p.x()) << " " << num(p.y()) << " " << num(spec.height) << " ";
     o << "\"/>\n";
   }
-  o << "  </asset>\n  <worldbody>\n"
-    << "    <light directional=\"true\" pos=\"0 0 3\" dir=\"0 0 -1\" castshadow=\"false\" diffuse=\"0.4 0.4 0.4\"/>\n"
-    // contype/conaffinity: table 1, supports 1, prism and finger 2: the prism
-    // touches only the finger, the supports only the table.
-    << "    <geom name=\"table\" type=\"plane\" size=\"2 2 0.1\" rgba=\"0.55 0.55 0.55 1\" contype=\"1\" conaffinity=\"1\""
-    << " friction=\"" << num(spec.friction) << " 0.005 0.0001\"/>\n"
-    << "    <body name=\"" << kRig << "\" pos=\"0 0 " << num(spec.camera_height) << "\">\n"
-    << "      <camera name=\"" << kRig << "_camera\" pos=\"0 0 0\" fovy=\"" << num(spec.camera_fovy_deg) << "\"/>\n"
-    << "    </body>\n"
-    << "    <body name=\"object\" pos=\"0 0 0\">\n"
+  return o.str();
+}
+
+std::string poking_camera_body(const PokingWorldSpec& spec, const Eigen::Vector3d& origin, double yaw) {
+  std::ostringstream o;
+  o << "    <body name=\"" << kRig << "\" pos=\"" << num(origin.x()) << " " << num(origin.y()) << " "
+    << num(origin.z() + spec.camera_height) << "\" quat=\"" << num(std::cos(yaw / 2)) << " 0 0 " << num(std::sin(yaw / 2)) << "\">\n"
+    << "      <camera name=\"" << poking_camera_name() << "\" pos=\"0 0 0\" fovy=\"" << num(spec.camera_fovy_deg) << "\"/>\n"
+    << "    </body>\n";
+  return o.str();
+}
+
+std::string poking_object_body(const PokingWorldSpec& spec, const Shape& shape, const Eigen::Vector3d& origin) {
+  const double a = area(shape.outline);
+  const double izz = spec.mass * polar_moment(shape.outline) / a;
+  const double ixy = 0.5 * izz + spec.mass * spec.height * spec.height / 12.0;
+  const auto supports = support_points(spec, shape);
+  std::ostringstream o;
+  o << "    <body name=\"object\" pos=\"" << num(origin.x()) << " " << num(origin.y()) << " " << num(origin.z()) << "\">\n"
     << "      <freejoint name=\"object\"/>\n"
     << "      <inertial pos=\"" << num(spec.com_offset.x()) << " " << num(spec.com_offset.y()) << " " << num(0.5 * spec.height)
     << "\" mass=\"" << num(spec.mass) << "\" diaginertia=\"" << num(ixy) << " " << num(ixy) << " " << num(izz) << "\"/>\n";
@@ -130,7 +130,26 @@ std::string build_poking_mjcf(const PokingWorldSpec& spec, const Shape& shape) {
     o << "      <geom name=\"support" << k << "\" type=\"sphere\" size=\"" << num(kSupportRadius) << "\" pos=\""
       << num(supports[k].x()) << " " << num(supports[k].y()) << " " << num(kSupportRadius) << "\" contype=\"1\" conaffinity=\"1\""
       << " friction=\"" << num(spec.friction) << " 0.005 0.0001\" rgba=\"0.3 0.3 0.3 1\" mass=\"0\"/>\n";
-  o << "    </body>\n"
+  o << "    </body>\n";
+  return o.str();
+}
+
+std::string build_poking_mjcf(const PokingWorldSpec& spec, const Shape& shape) {
+  const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  std::ostringstream o;
+  o << "<mujoco model=\"poking\">\n"
+    << "  <compiler angle=\"radian\"/>\n"
+    << "  <option timestep=\"" << num(spec.timestep) << "\" gravity=\"0 0 -9.81\" cone=\"pyramidal\"/>\n"
+    << "  <statistic extent=\"2\" center=\"0 0 0\"/>\n"
+    << "  <visual><global offwidth=\"" << spec.image_size << "\" offheight=\"" << spec.image_size << "\"/>"
+    << "<map znear=\"0.01\" zfar=\"5\"/><headlight ambient=\"0.4 0.4 0.4\" diffuse=\"0.5 0.5 0.5\"/></visual>\n"
+    << "  <asset>\n" << poking_object_assets(spec, shape) << "  </asset>\n  <worldbody>\n"
+    << "    <light directional=\"true\" pos=\"0 0 3\" dir=\"0 0 -1\" castshadow=\"false\" diffuse=\"0.4 0.4 0.4\"/>\n"
+    // contype/conaffinity: table 1, supports 1, prism and finger 2: the prism
+    // touches only the finger, the supports only the table.
+    << "    <geom name=\"table\" type=\"plane\" size=\"2 2 0.1\" rgba=\"0.55 0.55 0.55 1\" contype=\"1\" conaffinity=\"1\""
+    << " friction=\"" << num(spec.friction) << " 0.005 0.0001\"/>\n"
+    << poking_camera_body(spec, origin) << poking_object_body(spec, shape, origin)
     << "    <body name=\"finger\" pos=\"0 0 0\">\n"
     << "      <joint name=\"finger_x\" type=\"slide\" axis=\"1 0 0\"/>\n"
     << "      <joint name=\"finger_y\" type=\"slide\" axis=\"0 1 0\"/>\n"
@@ -203,30 +222,37 @@ Pose2 PokingWorld::true_pose() const {
 }
 
 cv::Mat PokingWorld::top_view() {
-  if (!renderer_) renderer_ = std::make_unique<TopViewRenderer>(model_.get(), std::string(kRig) + "_camera", spec_.image_size, spec_.image_size);
+  if (!renderer_) renderer_ = std::make_unique<TopViewRenderer>(model_.get(), poking_camera_name(), spec_.image_size, spec_.image_size);
   mj_forward(model_.get(), data_.get());
   renderer_->render(data_.get(), last_view_, last_depth_);
   return last_view_;
 }
 
-Pose2 PokingWorld::measure_from_image() {
-  top_view();
-  const cv::Mat& bgr = last_view_;
-  const cv::Mat& depth = last_depth_;
-  const int n = spec_.image_size;
+Pose2 pose_from_top_view(const cv::Mat& bgr, const cv::Mat& depth, const PokingWorldSpec& spec, const Shape& shape) {
+  const int n = spec.image_size;
   // Camera calibration (known, not ground truth of the object): pinhole looking
   // straight down from camera_height, image x = world x, image up = world y.
-  const double f = 0.5 * n / std::tan(0.5 * spec_.camera_fovy_deg * M_PI / 180.0);
+  const double f = 0.5 * n / std::tan(0.5 * spec.camera_fovy_deg * M_PI / 180.0);
   const double c = 0.5 * (n - 1);
-  const double table_depth = spec_.camera_height;
+  const double table_depth = spec.camera_height;
+  const double highest = table_depth - spec.max_object_height;  // nearer than this is not the object
   // The top face: the nearest surface well above the table. The 30th nearest
   // pixel rather than the nearest: the depth buffer has the odd stray pixel at
   // silhouettes, and the marker alone has more than 30 pixels.
+  // Pixels that see the table (their ray meets the table plane inside it).
+  cv::Mat on_table(n, n, CV_8UC1, cv::Scalar(0));
+  for (int r = 0; r < n; ++r)
+    for (int k = 0; k < n; ++k) {
+      const Vec2 p((k - c) * table_depth / f, -(r - c) * table_depth / f);
+      if (p.x() >= spec.table_min.x() && p.x() <= spec.table_max.x() && p.y() >= spec.table_min.y() && p.y() <= spec.table_max.y())
+        on_table.at<unsigned char>(r, k) = 1;
+    }
   std::vector<float> near_pixels;
   for (int r = 0; r < n; ++r) {
     const float* d = depth.ptr<float>(r);
+    const unsigned char* t = on_table.ptr<unsigned char>(r);
     for (int k = 0; k < n; ++k)
-      if (d[k] > 0 && d[k] < table_depth - 0.005) near_pixels.push_back(d[k]);
+      if (t[k] && d[k] > highest && d[k] < table_depth - 0.005) near_pixels.push_back(d[k]);
   }
   if (near_pixels.size() < 50) throw std::runtime_error("poking: the object is not in the top view");
   std::nth_element(near_pixels.begin(), near_pixels.begin() + 30, near_pixels.end());
@@ -235,8 +261,9 @@ Pose2 PokingWorld::measure_from_image() {
   for (int r = 0; r < n; ++r) {
     const float* d = depth.ptr<float>(r);
     unsigned char* b = band.ptr<unsigned char>(r);
+    const unsigned char* t = on_table.ptr<unsigned char>(r);
     for (int k = 0; k < n; ++k)
-      if (d[k] > 0 && d[k] < top + 0.0015 + kMarkerThickness) b[k] = 255;
+      if (t[k] && d[k] > highest && d[k] < top + 0.0015 + kMarkerThickness) b[k] = 255;
   }
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(band, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
@@ -312,26 +339,47 @@ Pose2 PokingWorld::measure_from_image() {
   const Vec2 centre((su / sn - c) * depth_top / f, -(sv / sn - c) * depth_top / f);
   const Vec2 marker((mu / mn - c) * depth_top / f, -(mv / mn - c) * depth_top / f);
   const Vec2 dir = marker - centre;
-  const double theta = std::atan2(dir.y(), dir.x()) - std::atan2(shape_.marker.y(), shape_.marker.x());
+  const double theta = std::atan2(dir.y(), dir.x()) - std::atan2(shape.marker.y(), shape.marker.x());
   return {centre.x(), centre.y(), wrap_angle(theta)};
+}
+
+Pose2 PokingWorld::measure_from_image() {
+  top_view();
+  return pose_from_top_view(last_view_, last_depth_, spec_, shape_);
 }
 
 Pose2 PokingWorld::measure() { return measurement_ == Measurement::Image ? measure_from_image() : true_pose(); }
 
-bool PokingWorld::feasible(const Poke& poke) const {
-  const BoundaryPoint bp = boundary_point(shape_.outline, poke.s);
+bool poke_feasible(const PokingWorldSpec& spec, const Shape& shape, const Poke& poke) {
+  const BoundaryPoint bp = boundary_point(shape.outline, poke.s);
   const Vec2 d = rotate(bp.inward_normal, poke.angle);
-  const double r = spec_.finger_radius;
+  const double r = spec.finger_radius;
   // The finger centre runs along d to where the disc touches the outline at
   // the contact point (tangent there); every point before that must clear the
   // outline (neighbouring edges, the L's other arm).
   const Vec2 touch = bp.point - bp.inward_normal * r;
-  const Vec2 start = touch - d * spec_.approach;
+  const Vec2 start = touch - d * spec.approach;
   for (int i = 0; i <= 10; ++i) {
     const Vec2 p = start + (touch - start) * (0.09 * i);
-    if (inside(shape_.outline, p) || boundary_distance(shape_.outline, p) < 0.98 * r) return false;
+    if (inside(shape.outline, p) || boundary_distance(shape.outline, p) < 0.98 * r) return false;
   }
   return true;
+}
+
+bool PokingWorld::feasible(const Poke& poke) const { return poke_feasible(spec_, shape_, poke); }
+
+PokeLine poke_line(const PokingWorldSpec& spec, const Shape& shape, const Poke& poke, const Pose2& believed) {
+  const BoundaryPoint bp = boundary_point(shape.outline, poke.s);
+  const Vec2 d = rotate(rotate(bp.inward_normal, poke.angle), believed.theta);
+  // The disc touches the outline at the contact point, then pushes along d:
+  // its centre runs on the line through (contact - normal · r).
+  const Vec2 touch = Vec2(believed.x, believed.y) + rotate(bp.point - bp.inward_normal * spec.finger_radius, believed.theta);
+  return {touch - d * spec.approach, d};
+}
+
+bool lands_on_object(const PokingWorldSpec& spec, const Shape& shape, const Pose2& object, const Vec2& start) {
+  const Vec2 local = rotate(start - Vec2(object.x, object.y), -object.theta);
+  return inside(shape.outline, local) || boundary_distance(shape.outline, local) < spec.finger_radius;
 }
 
 void PokingWorld::step_finger(const Vec2& from, const Vec2& velocity, double duration, PokeRecord* rec, int record_every) {
@@ -360,26 +408,17 @@ PokeRecord PokingWorld::poke(const Poke& poke, const Pose2& believed, bool recor
   rec.poke = poke;
   rec.start_true = true_pose();
   rec.start_measured = believed;
-  const BoundaryPoint bp = boundary_point(shape_.outline, poke.s);
-  const Vec2 d_obj = rotate(bp.inward_normal, poke.angle);
-  const Vec2 d = rotate(d_obj, believed.theta);
-  // The disc touches the outline at the contact point, then pushes along d:
-  // its centre runs on the line through (contact - normal · r).
-  const Vec2 touch = Vec2(believed.x, believed.y) + rotate(bp.point - bp.inward_normal * spec_.finger_radius, believed.theta);
-  const Vec2 start = touch - d * spec_.approach;
+  const PokeLine line = poke_line(spec_, shape_, poke, believed);
+  const Vec2 start = line.start, d = line.direction;
   const double v = spec_.push_speed;
-  {
-    // Physics of the approach, not the strategy: the finger comes down at
-    // `start`; on the object it would land on its top face.
-    const Pose2 t = rec.start_true;
-    const Vec2 local = rotate(start - Vec2(t.x, t.y), -t.theta);
-    if (inside(shape_.outline, local) || boundary_distance(shape_.outline, local) < spec_.finger_radius) {
-      rec.blocked = true;
-      rec.end_true = rec.start_true;
-      rec.end_measured = measure_end && measurement_ == Measurement::Image ? measure_from_image() : rec.end_true;
-      rec.measured = relative_motion(rec.start_measured, rec.end_measured);
-      return rec;
-    }
+  // Physics of the approach, not the strategy: the finger comes down at
+  // `start`; on the object it would land on its top face.
+  if (lands_on_object(spec_, shape_, rec.start_true, start)) {
+    rec.blocked = true;
+    rec.end_true = rec.start_true;
+    rec.end_measured = measure_end && measurement_ == Measurement::Image ? measure_from_image() : rec.end_true;
+    rec.measured = relative_motion(rec.start_measured, rec.end_measured);
+    return rec;
   }
   set_finger(start, Vec2(0, 0));
   mj_forward(model_.get(), data_.get());
@@ -395,6 +434,11 @@ PokeRecord PokingWorld::poke(const Poke& poke, const Pose2& believed, bool recor
   rec.truth = relative_motion(rec.start_true, rec.end_true);
   rec.measured = relative_motion(rec.start_measured, rec.end_measured);
   return rec;
+}
+
+PokeRecord PokingWorld::execute(const Poke& poke, const Pose2& believed, bool measure_end) {
+  const int every = std::max(1, static_cast<int>(std::lround(0.02 / model_->opt.timestep)));
+  return this->poke(poke, believed, true, every, measure_end);
 }
 
 std::vector<SupportLoad> PokingWorld::support_loads() {

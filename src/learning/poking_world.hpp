@@ -40,6 +40,14 @@ struct PokingWorldSpec {
   int image_size = 400;                     // px, square top view
   double camera_height = 1.0;               // m above the table
   double camera_fovy_deg = 34.0;            // the view covers ~0.6 m of table
+  // The measurement looks for the object's top face no higher than this above
+  // the table (a region of interest: on the arm's table the robot's base and
+  // the parked arm are in view, higher up).
+  double max_object_height = 0.1;           // m
+  // The table's top in the table frame (the free world's is a plane): the
+  // measurement searches only pixels whose ray meets the table there (on the
+  // arm's table, the robot's pedestal is in view beyond its edge).
+  Vec2 table_min{-1e9, -1e9}, table_max{1e9, 1e9};
 };
 
 struct Pose2 {
@@ -88,7 +96,53 @@ std::string build_poking_mjcf(const PokingWorldSpec& spec, const Shape& shape);
 // The support sphere centres (object frame) the spec gives a shape.
 std::vector<Vec2> support_points(const PokingWorldSpec& spec, const Shape& shape);
 
-class PokingWorld {
+// Pieces of the poking scene's MJCF, shared by the free-finger world and the
+// arm's poking table (experiments/poking_arm): the prism's meshes (<asset>
+// entries), the object body (free joint, pieces, marker, supports; a top-level
+// body at `origin`, the table point under the camera), and the top-view camera
+// `camera_height` above that point. contype/conaffinity: table and supports 1,
+// prism and pusher 2.
+std::string poking_object_assets(const PokingWorldSpec& spec, const Shape& shape);
+std::string poking_object_body(const PokingWorldSpec& spec, const Shape& shape, const Eigen::Vector3d& origin);
+// `yaw`: the table frame's x axis in the world (the image's x axis).
+std::string poking_camera_body(const PokingWorldSpec& spec, const Eigen::Vector3d& origin, double yaw = 0.0);
+// The camera's name in those models.
+const char* poking_camera_name();
+
+// The object's pose, in the frame of the table point under the camera, from
+// the top view's colour and depth (PokingWorld::measure_from_image).
+Pose2 pose_from_top_view(const cv::Mat& bgr, const cv::Mat& depth, const PokingWorldSpec& spec, const Shape& shape);
+
+// Whether the finger's start disc and approach path stay clear of the outline.
+bool poke_feasible(const PokingWorldSpec& spec, const Shape& shape, const Poke& poke);
+
+// Where a poke placed relative to `believed` puts the finger centre: it starts
+// at `start` and runs along `direction` (unit, world plane) for approach +
+// push length; the disc touches the outline at the contact point after
+// `approach`.
+struct PokeLine {
+  Vec2 start, direction;
+};
+PokeLine poke_line(const PokingWorldSpec& spec, const Shape& shape, const Poke& poke, const Pose2& believed);
+// A finger coming down at `start` would land on the object at `object` (its top face).
+bool lands_on_object(const PokingWorldSpec& spec, const Shape& shape, const Pose2& object, const Vec2& start);
+
+// What feedback control needs of a world with one object and a pusher: the
+// free finger (PokingWorld) or the RX60 with a finger tool
+// (experiments/poking_arm.hpp). Poses are in the table frame of the camera.
+class PokeScene {
+ public:
+  virtual ~PokeScene() = default;
+  virtual double perimeter() const = 0;
+  virtual bool feasible(const Poke& poke) const = 0;
+  virtual Pose2 measure() = 0;
+  virtual Pose2 true_pose() const = 0;
+  // A poke as PokingWorld::poke, with the finger and object paths recorded
+  // every 20 ms of simulated time.
+  virtual PokeRecord execute(const Poke& poke, const Pose2& believed, bool measure_end) = 0;
+};
+
+class PokingWorld : public PokeScene {
  public:
   explicit PokingWorld(PokingWorldSpec spec, Measurement measurement = Measurement::Image);
   ~PokingWorld();
@@ -97,16 +151,16 @@ class PokingWorld {
 
   const PokingWorldSpec& spec() const { return spec_; }
   const Shape& shape() const { return shape_; }
-  double perimeter() const { return perimeter_; }
+  double perimeter() const override { return perimeter_; }
   const mjModel* model() const { return model_.get(); }
   mjData* data() { return data_.get(); }
   Measurement measurement() const { return measurement_; }
 
   // Puts the object at rest at `pose` and parks the finger away from it.
   void reset(const Pose2& pose);
-  Pose2 true_pose() const;
+  Pose2 true_pose() const override;
   // The pose from the top view (image mode) or the truth (oracle mode).
-  Pose2 measure();
+  Pose2 measure() override;
   // The object's pose from the rendered top view: centroid of the top face
   // (depth band, contour filled) back-projected with the measured depth,
   // orientation from the marker's direction.
@@ -115,7 +169,7 @@ class PokingWorld {
 
   // Whether the finger's start disc and approach path stay clear of the
   // object (the L-shape's inner corner hides some pokes).
-  bool feasible(const Poke& poke) const;
+  bool feasible(const Poke& poke) const override;
   // Executes a poke placed relative to `believed` (where the robot thinks the
   // object is: the measured pose); `start_measured` is that measurement.
   // A start position on the object itself (a blind placement can put it there)
@@ -124,6 +178,7 @@ class PokingWorld {
   // execution); end_measured is then the truth and must not be used.
   PokeRecord poke(const Poke& poke, const Pose2& believed, bool record_paths = false, int record_every = 10,
                   bool measure_end = true);
+  PokeRecord execute(const Poke& poke, const Pose2& believed, bool measure_end) override;
   // Contact normal forces of the support spheres at rest (object at the
   // current state, after a settle).
   std::vector<SupportLoad> support_loads();

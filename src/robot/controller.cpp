@@ -244,6 +244,7 @@ void apply_arm_control(const mjModel* m, mjData* d, const Rx60Ids& ids, const Jo
 }
 
 void GripperDrive::apply(const mjModel* m, mjData* d, const Rx60Ids& ids, double dt) {
+  if (!ids.has_gripper()) return;  // a tool without jaws
   const double step = speed * dt;
   setpoint += std::clamp(target_jaw - setpoint, -step, step);
   const double q = d->qpos[ids.finger_pos_qpos];

@@ -136,6 +136,12 @@ Eigen::Isometry3d default_tool() {
   return T;
 }
 
+Eigen::Isometry3d poking_finger_tool() {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0, 0, 0.070 + 0.100);  // F/T sensor with adapter + the finger to its tip
+  return T;
+}
+
 Eigen::Isometry3d fk_tcp(const Joints& q, const Eigen::Isometry3d& flange_to_tcp) { return fk_flange(q) * flange_to_tcp; }
 
 Eigen::Matrix<double, 6, 6> jacobian_flange(const Joints& q) {

@@ -33,6 +33,11 @@ Eigen::Isometry3d fk_flange(const Joints& q);
 // are the flange axes.
 Eigen::Isometry3d default_tool();
 
+// Flange to TCP of the poking finger (bundle rx60_poking_finger): the F/T
+// sensor's 0.070 m and the finger's 0.100 m to the centre of its tip
+// (grippers/poking_finger.xml), no rotation.
+Eigen::Isometry3d poking_finger_tool();
+
 // TCP frame (the site `tcp`) for a tool given as the flange-to-TCP transform.
 Eigen::Isometry3d fk_tcp(const Joints& q, const Eigen::Isometry3d& flange_to_tcp = default_tool());
 

@@ -50,6 +50,8 @@ struct Rx60Ids {
   int ft_site = -1;
   int ft_body = -1;                  // the tool-side body whose subtree is the dead load
   int ft_force_adr = -1, ft_torque_adr = -1;  // sensordata addresses
+  // False for a tool without jaws (the poking finger): the jaw ids stay -1.
+  bool has_gripper() const { return gripper_actuator >= 0; }
 };
 Rx60Ids find_rx60(const mjModel* m);
 
@@ -60,7 +62,7 @@ void set_configuration(const mjModel* m, mjData* d, const Rx60Ids& ids, const Jo
 Joints arm_qpos(const mjData* d, const Rx60Ids& ids);
 Joints arm_qvel(const mjData* d, const Rx60Ids& ids);
 
-// Opening between the finger faces (m), from the jaw joint readings.
+// Opening between the finger faces (m), from the jaw joint readings (0 without jaws).
 double finger_distance(const mjData* d, const Rx60Ids& ids);
 
 }  // namespace oac::robot

@@ -134,6 +134,8 @@ const std::vector<RobotBundle>& robot_bundles() {
        {"robots/rx60", "sensors/ftacl50-80", "grippers/pg70_tactile"}},
       {"tactile_probe", "one MicroNav element on a rod, carried by an ideal Cartesian mount without the arm ([D] §II, §III-A/B)",
        {"robots/cartesian_mount", "grippers/tactile_probe"}},
+      {"rx60_poking_finger", "Staubli RX60 + FTACL 50-80 + a 20 mm cylindrical poking finger ([E], docs/poking.md)",
+       {"robots/rx60", "sensors/ftacl50-80", "grippers/poking_finger"}},
       {"cartesian_pg70", "the plain PG70 on an ideal Cartesian mount without the arm (the tactile fingers' baseline)",
        {"robots/cartesian_mount", "grippers/pg70"}},
       {"cartesian_pg70_tactile", "the PG70 with the five-sided tactile fingers on an ideal Cartesian mount without the arm ([D] §III-C/D)",
@@ -146,6 +148,22 @@ const RobotBundle* find_robot_bundle(const std::string& name) {
   for (const auto& b : robot_bundles())
     if (b.name == name) return &b;
   return nullptr;
+}
+
+std::string robot_chain_mjcf(const RobotBundle& bundle) {
+  std::string body = nested_chain(bundle.chain);
+  for (const std::string mark : {std::string("<!--@payload-->"), std::string(kToolPlaceholder)})
+    for (auto at = body.find(mark); at != std::string::npos; at = body.find(mark)) body.erase(at, mark.size());
+  return body;
+}
+
+std::string robot_top_includes(const RobotBundle& bundle) {
+  std::string out;
+  for (const auto& part : bundle.chain) {
+    const auto top = mjcf_dir() / (part + ".top.xml");
+    if (std::filesystem::exists(top)) out += "  <include file=\"" + top.string() + "\"/>\n";
+  }
+  return out;
 }
 
 std::vector<ObjectInstance> randomiser_objects(const RandomiserSpec& r, std::uint64_t model_seed) {

@@ -73,6 +73,14 @@ struct RobotBundle {
 const std::vector<RobotBundle>& robot_bundles();
 const RobotBundle* find_robot_bundle(const std::string& name);
 
+// For models assembled outside build_mjcf (the arm's poking table,
+// docs/poking.md): the bundle's nested body fragments (arm first, placeholders
+// removed; to go in <worldbody>), and the <include> lines of its parts'
+// top-level fragments (actuators, sensors; to go in <mujoco>). The model also
+// needs mjcf/scenes/defaults.xml and assets.xml.
+std::string robot_chain_mjcf(const RobotBundle& bundle);
+std::string robot_top_includes(const RobotBundle& bundle);
+
 // The full MJCF text of a workcell. Objects of a randomised scene are placed at
 // their pre-drop poses by place_random_objects, not here.
 std::string build_mjcf(const WorkcellSpec& spec);
