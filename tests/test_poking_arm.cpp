@@ -115,3 +115,17 @@ TEST(PokingArm, FeedbackOnTheArmBeatsNoFeedback) {
   EXPECT_LT(fb.tracking_error_mean, 0.5 * blind.tracking_error_mean);
 }
 
+
+TEST(PokingArm, SamePokeSameOutcome) {
+  // Determinism: two worlds, the same poke sequence, bit-identical outcomes
+  // (each trial builds its own world, so --jobs cannot change them).
+  ArmPokingWorld a(PokingWorldSpec{}, Measurement::Image), b(PokingWorldSpec{}, Measurement::Image);
+  for (ArmPokingWorld* w : {&a, &b}) w->reset({0.05, -0.02, 0.3});
+  for (const Poke poke : {Poke{0.10, 0.4}, Poke{0.25, -0.2}}) {
+    const PokeRecord ra = a.execute(poke, a.measure(), true), rb = b.execute(poke, b.measure(), true);
+    EXPECT_EQ(ra.truth.dx, rb.truth.dx);
+    EXPECT_EQ(ra.truth.dtheta, rb.truth.dtheta);
+    EXPECT_EQ(ra.measured.dy, rb.measured.dy);
+    EXPECT_EQ(ra.object_path.size(), rb.object_path.size());
+  }
+}

@@ -23,8 +23,12 @@ quick_params:
   train_pokes: 100
   arm_test_pokes: 8
   online_initial_pokes: 0
+# Measured (docs/poking.md): feedback 7-8 mm mean, blind 25-43 mm mean and
+# 18-21 cm off at the end; the transferred model predicts the arm's pokes as
+# well as the free finger's.
 expect:
   tracking_error_mean_m: {max: 0.02}
   final_error_m: {max: 0.03}
-  open_loop_tracking_error_mean_m: {min: 0.03}
+  open_loop_tracking_error_mean_m: {min: 0.015}
+  open_loop_final_error_m: {min: 0.1}
   arm_unreachable_pokes: {max: 0}
