@@ -21,7 +21,7 @@ seed: 8
 quick_params:
   test_pokes: 50
   train_pokes: 100
-  arm_test_pokes: 8
+  arm_test_pokes: 4
   online_initial_pokes: 0
 # Measured (docs/poking.md): feedback 7-8 mm mean, blind 25-43 mm mean and
 # 18-21 cm off at the end; the transferred model predicts the arm's pokes as
