@@ -151,6 +151,21 @@ std::vector<nlohmann::json> ArmPokingWorld::events() const {
 
 bool ArmPokingWorld::feasible(const learning::Poke& poke) const { return learning::poke_feasible(spec_, shape_, poke); }
 
+bool ArmPokingWorld::feasible_from(const learning::Poke& poke, const Pose2& believed) const {
+  if (!feasible(poke)) return false;
+  const learning::PokeLine line = learning::poke_line(spec_, shape_, poke, believed);
+  const Vec2 end = line.start + line.direction * (spec_.approach + spec_.push_length);
+  const Vec2 back = end - line.direction * spec_.retract;
+  const double low = arm_.tip_clearance, high = spec_.height + arm_.hover;
+  robot::Joints reference = robot::kHome;
+  for (const auto& [p, h] : {std::pair{line.start, high}, std::pair{line.start, low}, std::pair{end, low}, std::pair{back, high}}) {
+    const Eigen::Vector3d tip = to_world(p, h);
+    reference[0] = std::atan2(tip.y(), tip.x());
+    if (!solve(tip, reference)) return false;
+  }
+  return true;
+}
+
 void ArmPokingWorld::new_session(const robot::Joints& q) {
   if (robot_) events_.insert(events_.end(), robot_->events().begin(), robot_->events().end());
   robot_ = std::make_unique<RobotSession>(*ctx_, q);

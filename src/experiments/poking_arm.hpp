@@ -73,6 +73,10 @@ class ArmPokingWorld : public learning::PokeScene {
 
   double perimeter() const override { return perimeter_; }
   bool feasible(const learning::Poke& poke) const override;
+  // Also within the arm's reach: IK for the vertical tool at the poke's
+  // hover, start, end and lifted points (the inverse then avoids pokes the
+  // arm cannot make, as it avoids the L's hidden ones).
+  bool feasible_from(const learning::Poke& poke, const learning::Pose2& believed) const override;
   // The object at rest at `pose` (table frame), the arm parked.
   void reset(const learning::Pose2& pose);
   learning::Pose2 true_pose() const override;
@@ -108,7 +112,7 @@ class ArmPokingWorld : public learning::PokeScene {
   harness::Params params_;
   sim::Workcell workcell_;
   sim::DataPtr data_;
-  Rng rng_{1, "arm_poking"};
+  Rng rng_{1, "arm_poking"};            // the TrialContext wants an engine; nothing here draws from it
   std::unique_ptr<harness::TrialContext> ctx_;
   std::unique_ptr<RobotSession> robot_;
   int object_qpos_ = 0, object_dof_ = 0, finger_geom_ = 0, object_geom_first_ = 0, object_geom_count_ = 0;

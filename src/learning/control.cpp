@@ -81,7 +81,8 @@ FollowResult follow_path(PokeScene& world, PokeModel& model, Dataset& data, cons
   Pose2 believed = world.measure();
   const Vec2 end = path.points.back();
   const auto predict = [&](const Poke& p) { return model.predict(p); };
-  const auto feasible = [&](const Poke& p) { return world.feasible(p); };
+  // Feasible from where the object is believed to be (the arm's reach).
+  const auto feasible = [&](const Poke& p) { return world.feasible_from(p, believed); };
   for (int k = 0; k < options.max_pokes; ++k) {
     const Vec2 here(believed.x, believed.y);
     const double progress = path.progress(here);

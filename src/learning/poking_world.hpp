@@ -135,6 +135,12 @@ class PokeScene {
   virtual ~PokeScene() = default;
   virtual double perimeter() const = 0;
   virtual bool feasible(const Poke& poke) const = 0;
+  // Whether the pusher can make `poke` on the object believed at `believed`:
+  // the free finger can wherever it is feasible; the arm only within reach.
+  virtual bool feasible_from(const Poke& poke, const Pose2& believed) const {
+    (void)believed;
+    return feasible(poke);
+  }
   virtual Pose2 measure() = 0;
   virtual Pose2 true_pose() const = 0;
   // A poke as PokingWorld::poke, with the finger and object paths recorded
