@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "experiments/poking_arm.hpp"
 #include "learning/control.hpp"
@@ -74,7 +75,9 @@ TEST(PokingArm, ArmPokeMovesTheObjectAsTheFreeFingerDoes) {
     EXPECT_TRUE(a.touched) << poke.s;
     const Vec2 tf(f.truth.dx, f.truth.dy), ta(a.truth.dx, a.truth.dy);
     ASSERT_GT(tf.norm(), 0.01);
-    // Tolerances (measured first, docs/poking.md): direction within 10 deg,
+    // Tolerances (measured first, docs/poking.md: over 60 held-out pokes the
+    // direction differs by 2.8-3.4 deg on average, the distance by -12 to
+    // +11 %, the rotation by 0.026-0.031 rad RMS): direction within 10 deg,
     // distance within 20 %, rotation within 0.1 rad.
     const double angle = std::abs(std::remainder(std::atan2(ta.y(), ta.x()) - std::atan2(tf.y(), tf.x()), 2 * M_PI));
     EXPECT_LT(angle, 10.0 * M_PI / 180.0) << poke.s << " " << poke.angle;
@@ -109,7 +112,11 @@ TEST(PokingArm, FeedbackOnTheArmBeatsNoFeedback) {
     return follow_path(arm, m, data, path, o, online);
   };
   const FollowResult fb = follow(true), blind = follow(false);
+  std::printf("arm, feedback: mean %.4f m, final %.4f m, %zu pokes; blind: mean %.4f m, final %.4f m\n", fb.tracking_error_mean,
+              fb.final_error, fb.pokes.size(), blind.tracking_error_mean, blind.final_error);
   EXPECT_FALSE(fb.lost);
+  // Measured (2026-12-17): feedback 6.8 mm mean, 2.8 mm final, 14 pokes;
+  // blind 44 mm mean, 20 cm final.
   EXPECT_LT(fb.tracking_error_mean, 0.02);              // issue 8's acceptance, on the arm
   EXPECT_LT(fb.final_error, 0.03);
   EXPECT_LT(fb.tracking_error_mean, 0.5 * blind.tracking_error_mean);
