@@ -76,12 +76,13 @@ Path make_path(const std::string& name) {
   return from_points(name, std::move(pts));
 }
 
-FollowResult follow_path(PokingWorld& world, PokeModel& model, Dataset& data, const Path& path, const FollowOptions& options, Rng& rng) {
+FollowResult follow_path(PokeScene& world, PokeModel& model, Dataset& data, const Path& path, const FollowOptions& options, Rng& rng) {
   FollowResult result;
   Pose2 believed = world.measure();
   const Vec2 end = path.points.back();
   const auto predict = [&](const Poke& p) { return model.predict(p); };
-  const auto feasible = [&](const Poke& p) { return world.feasible(p); };
+  // Feasible from where the object is believed to be (the arm's reach).
+  const auto feasible = [&](const Poke& p) { return world.feasible_from(p, believed); };
   for (int k = 0; k < options.max_pokes; ++k) {
     const Vec2 here(believed.x, believed.y);
     const double progress = path.progress(here);
@@ -96,7 +97,7 @@ FollowResult follow_path(PokingWorld& world, PokeModel& model, Dataset& data, co
         solve_inverse(predict, feasible, model.perimeter(), options.angle_max, Outcome{want_obj.x(), want_obj.y(), 0.0}, options.inverse);
     PokeRecord rec;
     try {
-      rec = world.poke(inv.poke, believed, true, 10, options.feedback);
+      rec = world.execute(inv.poke, believed, options.feedback);
     } catch (const std::runtime_error&) {
       // The measurement failed (the object left the view): nothing to steer by.
       result.lost = true;
