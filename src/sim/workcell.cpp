@@ -156,7 +156,7 @@ const RobotBundle* find_robot_bundle(const std::string& name) {
 
 std::string robot_chain_mjcf(const RobotBundle& bundle) {
   std::string body = nested_chain(bundle.chain);
-  for (const std::string mark : {std::string("<!--@payload-->"), std::string(kToolPlaceholder)})
+  for (const std::string& mark : {std::string("<!--@payload-->"), std::string(kToolPlaceholder)})
     for (auto at = body.find(mark); at != std::string::npos; at = body.find(mark)) body.erase(at, mark.size());
   return body;
 }
