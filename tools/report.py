@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Static HTML report of oacbench results.
 
-    /usr/bin/python3 tools/report.py DIR [--embed] [--no-plots] [--max-images N]
+    /usr/bin/python3 tools/report.py DIR [--embed] [--no-plots | --source-figures-only] [--max-images N]
 
 DIR is either one run folder (`oacbench run --out DIR`: DIR/summary.json and
 DIR/trials.jsonl) or a suite folder (`oacbench suite --out DIR`: one such run
@@ -1194,6 +1194,9 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     parser.add_argument("--embed", action="store_true",
                         help="embed plots and images as base64 (one self-contained file)")
     parser.add_argument("--no-plots", action="store_true", help="do not draw plots")
+    parser.add_argument("--source-figures-only", action="store_true",
+                        help="draw only the source papers' figures, not one plot per metric "
+                             "(`oacbench suite --quick`: the per-metric plots took most of its time)")
     parser.add_argument("--max-images", type=int, default=DEFAULT_MAX_IMAGES,
                         help=f"stereo images shown per scenario (default {DEFAULT_MAX_IMAGES})")
     return parser.parse_args(argv)
@@ -1232,7 +1235,10 @@ def main(argv: list[str]) -> int:
                          f"Install python3-matplotlib and run the report with {SYSTEM_PYTHON}.")
             print(f"report: warning: {plot_note}", file=sys.stderr)
         else:
-            plots, plot_failures = make_plots(pyplot, runs, root / PLOT_FOLDER)
+            if args.source_figures_only:
+                plot_note = "Only the source figures were drawn (--source-figures-only)."
+            else:
+                plots, plot_failures = make_plots(pyplot, runs, root / PLOT_FOLDER)
             figures, figure_failures = make_source_figures(pyplot, runs, root / PLOT_FOLDER)
             plots.update(figures)
             plot_failures += figure_failures

@@ -79,9 +79,9 @@ std::string shell_quote(const std::string& s) {
   return out + "'";
 }
 
-int run_report(const fs::path& dir) {
+int run_report(const fs::path& dir, const std::string& options = "") {
   const std::string cmd = python_interpreter() + " " + shell_quote((tools_dir() / "report.py").string()) + " " +
-                          shell_quote(dir.string());
+                          shell_quote(dir.string()) + (options.empty() ? "" : " " + options);
   const int rc = std::system(cmd.c_str());
   if (rc != 0) {
     std::fprintf(stderr, "report failed (%s)\n", cmd.c_str());
@@ -363,7 +363,10 @@ int main_entry(int argc, char** argv) {
         print_summary_line(outcome.summary);
         rc = std::max(rc, outcome.exit_code);
       }
-      const int report_rc = run_report(suite_out);
+      // The quick suite is the tests' run: its report draws the source figures
+      // (their code runs on real results) but not one plot per metric, which
+      // took about 8 of its 18 minutes; the full suite draws everything.
+      const int report_rc = run_report(suite_out, suite_quick ? "--source-figures-only" : "");
       return std::max(rc, report_rc == 0 ? 0 : 1);
     }
     if (render_cmd->parsed()) {
