@@ -190,7 +190,7 @@ harness::TrialResult run_box_grasp_quality(harness::TrialContext& ctx) {
     r.metrics["best_epsilon_box"] = all_box.best_epsilon;
     r.metrics["best_volume_box"] = all_box.best_volume;
     r.metrics["force_closure_share_box"] = all_box.share();
-    r.metrics["box_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.metrics["wall_box_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.details["box"] = levels;
     r.details["grasp_record"] = "[epsilon, volume, force_closure, merged contacts(, box)]";
   }
@@ -214,7 +214,7 @@ harness::TrialResult run_box_grasp_quality(harness::TrialContext& ctx) {
     r.metrics["best_volume_sphere"] = sphere.best_volume;
     r.metrics["force_closure_share_sphere"] = sphere.share();
     r.metrics["force_closure_sphere"] = sphere.force_closure;
-    r.metrics["sphere_ms_per_grasp"] = sphere.grasps ? 1000.0 * seconds / sphere.grasps : 0.0;  // wall time
+    r.metrics["wall_sphere_ms_per_grasp"] = sphere.grasps ? 1000.0 * seconds / sphere.grasps : 0.0;  // wall time
     r.metrics["collision_calls_per_grasp"] = sphere.grasps ? static_cast<double>(calls) / sphere.grasps : 0.0;
     r.details["sphere_force_closure"] = fc;  // [grasp index, epsilon, volume]
   }
@@ -262,7 +262,7 @@ harness::Experiment box_grasp_quality_experiment() {
   e.params.push_back({"object_samples", ParamKind::Integer, 2000.0, "surface samples of our mug, can, box for the boxes", 100.0, 1000000.0, {}});
   e.metrics = {"best_epsilon_box", "best_epsilon_sphere", "force_closure_share_box", "force_closure_share_sphere", "grasps_box",
                "grasps_sphere", "grasps_sphere_total", "best_volume_box", "best_volume_sphere", "force_closure_sphere",
-               "grasps_root", "best_epsilon_root", "force_closure_share_root", "box_seconds", "sphere_ms_per_grasp",
+               "grasps_root", "best_epsilon_root", "force_closure_share_root", "wall_box_seconds", "wall_sphere_ms_per_grasp",
                "collision_calls_per_grasp", "r_max"};
   e.run_trial = run_box_grasp_quality;
   return e;
