@@ -31,25 +31,32 @@ std::vector<Joints> reversed(std::vector<Joints> v) {
 // After a touch stopped the tool line: back off `touch_backoff` along -Z_TCP
 // (the arm's own encoders give where it stopped) and return the way out,
 // the tool line's waypoints above that point, nearest first.
+// How far each tool-line waypoint (approach first) still is from the grasp
+// pose, along the grasp's Z: the touch zone and the way out after a touch both
+// cut the line by it.
+std::vector<double> remaining_to_grasp(const GraspPlan& plan, const grasp::GraspHypothesis& g) {
+  const Eigen::Vector3d z = g.tcp.linear().col(2);
+  std::vector<double> remaining;
+  remaining.reserve(plan.approach_to_grasp.size());
+  for (const Joints& q : plan.approach_to_grasp)
+    remaining.push_back((g.tcp.translation() - robot::fk_tcp(q).translation()).dot(z));
+  return remaining;
+}
+
+// After a touch: back the fingers off along the tool, and return the way out,
+// the tool-line waypoints above that point in reverse.
 std::vector<Joints> back_off_from_touch(RobotSession& robot, const GraspPlan& plan, const grasp::GraspHypothesis& g,
-                                        const AttemptSettings& s, double& short_of_grasp) {
+                                        const std::vector<double>& remaining, const AttemptSettings& s,
+                                        double& short_of_grasp) {
   const Joints stopped = robot::arm_qpos(robot.context().data, robot.ids());
   const Eigen::Isometry3d backed = robot::fk_tcp(stopped) * Eigen::Translation3d(0, 0, -s.touch_backoff);
-  const Eigen::Vector3d z = g.tcp.linear().col(2);
-  const Eigen::Vector3d start = robot::fk_tcp(plan.approach).translation();
-  const double depth = (backed.translation() - start).dot(z);
-  short_of_grasp = (g.tcp.translation() - backed.translation()).dot(z);
-  // The IK solution nearest the stopped configuration (same branch and turn).
-  const auto solutions = robot::ik_tcp_symmetric(backed);
-  const auto nearest = std::min_element(solutions.begin(), solutions.end(), [&](const Joints& a, const Joints& b) {
-    double da = 0, db = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) da += std::abs(a[i] - stopped[i]), db += std::abs(b[i] - stopped[i]);
-    return da < db;
-  });
-  if (nearest != solutions.end()) robot.move({*nearest}, s.tool_motion);
+  short_of_grasp = (g.tcp.translation() - backed.translation()).dot(g.tcp.linear().col(2));
+  // The IK solution nearest the stopped configuration keeps its branch and turn.
+  if (const auto nearest = robot::choose_closest(robot::ik_tcp_symmetric(backed), stopped))
+    robot.move({*nearest}, s.tool_motion);
   std::vector<Joints> way_out;
-  for (const Joints& q : plan.approach_to_grasp)
-    if ((robot::fk_tcp(q).translation() - start).dot(z) < depth) way_out.push_back(q);
+  for (std::size_t i = 0; i < plan.approach_to_grasp.size(); ++i)
+    if (remaining[i] > short_of_grasp) way_out.push_back(plan.approach_to_grasp[i]);
   if (way_out.empty()) way_out.push_back(plan.approach);
   return reversed(way_out);
 }
@@ -247,12 +254,13 @@ AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const gr
   bool free = robot.guarded_move(to_approach, s.free_motion);
   bool reached_approach = free;
   phase_done("to_approach");
+  std::vector<double> tool_line_remaining;
   if (free && g.approach_until_touch) {
     robot.stop_at_touch(s.touch_force, s.touch_torque);
-    const Eigen::Vector3d z = g.tcp.linear().col(2);
+    tool_line_remaining = remaining_to_grasp(plan, g);
     std::vector<Joints> fast, slow;
-    for (const Joints& q : to_grasp)
-      ((g.tcp.translation() - robot::fk_tcp(q).translation()).dot(z) > s.touch_zone ? fast : slow).push_back(q);
+    for (std::size_t i = 1; i < plan.approach_to_grasp.size(); ++i)
+      (tool_line_remaining[i] > s.touch_zone ? fast : slow).push_back(plan.approach_to_grasp[i]);
     if (!fast.empty()) free = robot.guarded_move_along(fast, s.tool_motion, s.tool_line_speed);
     if (free && !robot.detector_trace().touched && !slow.empty())
       free = robot.guarded_move_along(slow, s.tool_motion, s.touch_speed);
@@ -280,7 +288,8 @@ AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const gr
   std::vector<Joints> unapproach = reversed(plan.approach_to_grasp);
   if (robot.detector_trace().touched) {
     r.stopped_at_touch = true;
-    unapproach = back_off_from_touch(robot, plan, g, s, r.touch_short_of_grasp);
+    if (tool_line_remaining.empty()) tool_line_remaining = remaining_to_grasp(plan, g);
+    unapproach = back_off_from_touch(robot, plan, g, tool_line_remaining, s, r.touch_short_of_grasp);
     phase_done("touch_back_off");
   }
 
