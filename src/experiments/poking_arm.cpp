@@ -9,6 +9,7 @@
 #include "core/paths.hpp"
 #include "robot/ft_sensor.hpp"
 #include "robot/kinematics.hpp"
+#include "sim/mjcf_text.hpp"
 
 namespace oac::experiments {
 
@@ -16,23 +17,12 @@ namespace {
 
 using learning::Pose2;
 using learning::Vec2;
+using learning::rotate;
 
 constexpr const char* kBundle = "rx60_poking_finger";
 // The table block: its near edge 1 cm in front of the pedestal (r 0.12 m), in
 // the robot base frame; it fills the rest of the camera's view.
 constexpr double kTableNearX = 0.13, kTableFarReach = 0.42, kTableHalfY = 0.45;
-
-std::string num(double v) {
-  std::ostringstream o;
-  o.precision(9);
-  o << v;
-  return o.str();
-}
-
-Vec2 rotate(const Vec2& v, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
 
 // The arm's cell around the poking world's object and camera: the RX60 on its
 // pedestal with the finger tool, a hard floor, a table block under the
@@ -60,15 +50,15 @@ std::string build_arm_poking_mjcf(const learning::PokingWorldSpec& spec, const l
     << "  <asset>\n" << learning::poking_object_assets(spec, shape) << "  </asset>\n"
     << "  <worldbody>\n"
     << "    <light directional=\"true\" pos=\"0 0 3\" dir=\"0 0 -1\" castshadow=\"false\" diffuse=\"0.4 0.4 0.4\"/>\n"
-    << "    <geom name=\"floor\" type=\"plane\" pos=\"0 0 " << num(floor_z) << "\" size=\"3 3 0.1\" material=\"hard_floor\""
+    << "    <geom name=\"floor\" type=\"plane\" pos=\"0 0 " << sim::mjcf_number(floor_z) << "\" size=\"3 3 0.1\" material=\"hard_floor\""
     << " contype=\"1\" conaffinity=\"1\"/>\n"
     << "    <body name=\"pedestal\">\n"
-    << "      <geom name=\"pedestal\" type=\"cylinder\" size=\"0.12 " << num(-floor_z / 2) << "\" pos=\"0 0 " << num(floor_z / 2)
+    << "      <geom name=\"pedestal\" type=\"cylinder\" size=\"0.12 " << sim::mjcf_number(-floor_z / 2) << "\" pos=\"0 0 " << sim::mjcf_number(floor_z / 2)
     << "\" material=\"pedestal\" group=\"1\"/>\n"
     << "    </body>\n"
-    << "    <body name=\"poking_table\" pos=\"" << num(0.5 * (x_near + x_far)) << " 0 " << num(floor_z + half_h) << "\">\n"
-    << "      <geom name=\"table\" type=\"box\" size=\"" << num(0.5 * (x_far - x_near)) << " " << num(half_y) << " " << num(half_h)
-    << "\" rgba=\"0.55 0.55 0.55 1\" contype=\"1\" conaffinity=\"1\" friction=\"" << num(spec.friction) << " 0.005 0.0001\"/>\n"
+    << "    <body name=\"poking_table\" pos=\"" << sim::mjcf_number(0.5 * (x_near + x_far)) << " 0 " << sim::mjcf_number(floor_z + half_h) << "\">\n"
+    << "      <geom name=\"table\" type=\"box\" size=\"" << sim::mjcf_number(0.5 * (x_far - x_near)) << " " << sim::mjcf_number(half_y) << " " << sim::mjcf_number(half_h)
+    << "\" rgba=\"0.55 0.55 0.55 1\" contype=\"1\" conaffinity=\"1\" friction=\"" << sim::mjcf_number(spec.friction) << " 0.005 0.0001\"/>\n"
     << "    </body>\n"
     << sim::robot_chain_mjcf(*bundle) << "\n"
     << learning::poking_camera_body(spec, origin, arm.table_yaw) << learning::poking_object_body(spec, shape, origin)

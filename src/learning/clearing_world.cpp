@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "learning/top_view.hpp"
+#include "sim/mjcf_text.hpp"
 
 namespace oac::learning {
 
@@ -27,39 +28,32 @@ constexpr double kPusherMass = 0.2;  // kg
 constexpr double kServoKp = 1000.0;
 const double kServoKv = 2.0 * std::sqrt(kServoKp * kPusherMass);
 
-std::string num(double v) {
-  std::ostringstream o;
-  o.precision(9);
-  o << v;
-  return o.str();
-}
-
 std::string build_clearing_mjcf(const ClearingWorldSpec& s, int box_count, double cam_x, double cam_y) {
   std::ostringstream o;
   o << "<mujoco model=\"clearing\">\n"
     << "  <compiler angle=\"radian\"/>\n"
-    << "  <option timestep=\"" << num(s.timestep) << "\" gravity=\"0 0 -9.81\" cone=\"elliptic\" noslip_iterations=\"10\"/>\n"
+    << "  <option timestep=\"" << sim::mjcf_number(s.timestep) << "\" gravity=\"0 0 -9.81\" cone=\"elliptic\" noslip_iterations=\"10\"/>\n"
     << "  <visual><global offwidth=\"" << s.image_size << "\" offheight=\"" << s.image_size << "\"/>"
     << "<map znear=\"0.01\" zfar=\"5\"/><headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.3 0.3 0.3\" specular=\"0 0 0\"/></visual>\n"
     << "  <worldbody>\n"
     << "    <light directional=\"true\" pos=\"0 0 3\" dir=\"0 0 -1\" castshadow=\"false\" diffuse=\"0.3 0.3 0.3\" specular=\"0 0 0\"/>\n"
     << "    <geom name=\"floor\" type=\"plane\" size=\"3 3 0.1\" rgba=\"" << kFloorGrey << " " << kFloorGrey << " "
-    << kFloorGrey << " 1\" friction=\"" << num(s.box_friction) << " 0.005 0.0001\"/>\n"
-    << "    <body name=\"rig\" pos=\"" << num(cam_x) << " " << num(cam_y) << " " << num(s.camera_height) << "\">\n"
-    << "      <camera name=\"" << kCamera << "\" pos=\"0 0 0\" fovy=\"" << num(s.camera_fovy_deg) << "\"/>\n"
+    << kFloorGrey << " 1\" friction=\"" << sim::mjcf_number(s.box_friction) << " 0.005 0.0001\"/>\n"
+    << "    <body name=\"rig\" pos=\"" << sim::mjcf_number(cam_x) << " " << sim::mjcf_number(cam_y) << " " << sim::mjcf_number(s.camera_height) << "\">\n"
+    << "      <camera name=\"" << kCamera << "\" pos=\"0 0 0\" fovy=\"" << sim::mjcf_number(s.camera_fovy_deg) << "\"/>\n"
     << "    </body>\n"
-    << "    <body name=\"pusher\" pos=\"0 0 " << num(kPusherLift) << "\">\n"
+    << "    <body name=\"pusher\" pos=\"0 0 " << sim::mjcf_number(kPusherLift) << "\">\n"
     << "      <joint name=\"pusher_x\" type=\"slide\" axis=\"1 0 0\"/>\n"
     << "      <joint name=\"pusher_y\" type=\"slide\" axis=\"0 1 0\"/>\n"
-    << "      <geom name=\"pusher\" type=\"cylinder\" size=\"" << num(s.pusher_radius) << " 0.025\" pos=\"0 0 0.025\""
-    << " rgba=\"0.1 0.3 0.85 1\" friction=\"0.2 0.005 0.0001\" mass=\"" << num(kPusherMass) << "\"/>\n"
+    << "      <geom name=\"pusher\" type=\"cylinder\" size=\"" << sim::mjcf_number(s.pusher_radius) << " 0.025\" pos=\"0 0 0.025\""
+    << " rgba=\"0.1 0.3 0.85 1\" friction=\"0.2 0.005 0.0001\" mass=\"" << sim::mjcf_number(kPusherMass) << "\"/>\n"
     << "    </body>\n";
   for (int k = 0; k < box_count; ++k) {
-    o << "    <body name=\"box" << k << "\" pos=\"" << num(-1.0 - 0.2 * k) << " 1.5 " << num(s.box_height / 2) << "\">\n"
+    o << "    <body name=\"box" << k << "\" pos=\"" << sim::mjcf_number(-1.0 - 0.2 * k) << " 1.5 " << sim::mjcf_number(s.box_height / 2) << "\">\n"
       << "      <freejoint name=\"box" << k << "\"/>\n"
-      << "      <geom name=\"box" << k << "\" type=\"box\" size=\"" << num(s.box_size / 2) << " " << num(s.box_size / 2) << " "
-      << num(s.box_height / 2) << "\" rgba=\"0.45 0.22 0.08 1\" mass=\"" << num(s.box_mass) << "\" friction=\""
-      << num(s.box_friction) << " 0.005 0.0001\" solref=\"0.004 1\" solimp=\"0.99 0.995 0.001\"/>\n"
+      << "      <geom name=\"box" << k << "\" type=\"box\" size=\"" << sim::mjcf_number(s.box_size / 2) << " " << sim::mjcf_number(s.box_size / 2) << " "
+      << sim::mjcf_number(s.box_height / 2) << "\" rgba=\"0.45 0.22 0.08 1\" mass=\"" << sim::mjcf_number(s.box_mass) << "\" friction=\""
+      << sim::mjcf_number(s.box_friction) << " 0.005 0.0001\" solref=\"0.004 1\" solimp=\"0.99 0.995 0.001\"/>\n"
       << "    </body>\n";
   }
   o << "  </worldbody>\n</mujoco>\n";

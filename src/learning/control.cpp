@@ -29,11 +29,6 @@ std::pair<double, double> closest(const Path& path, const Vec2& p) {
   return {at, best};
 }
 
-Vec2 rotate(const Vec2& v, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
-
 }  // namespace
 
 Vec2 Path::at(double t) const {

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "learning/top_view.hpp"
+#include "sim/mjcf_text.hpp"
 
 namespace oac::learning {
 
@@ -18,18 +19,6 @@ constexpr double kPrismBottom = 0.004;      // m: the prism floats just above th
 constexpr double kMarkerRadius = 0.008;     // m
 constexpr double kMarkerThickness = 0.0005;
 const char* kRig = "topview";
-
-std::string num(double v) {
-  std::ostringstream o;
-  o.precision(9);
-  o << v;
-  return o.str();
-}
-
-Vec2 rotate(const Vec2& v, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
 
 }  // namespace
 
@@ -94,8 +83,8 @@ std::string poking_object_assets(const PokingWorldSpec& spec, const Shape& shape
   std::ostringstream o;
   for (std::size_t k = 0; k < shape.pieces.size(); ++k) {
     o << "    <mesh name=\"piece" << k << "\" vertex=\"";
-    for (const auto& p : shape.pieces[k]) o << num(p.x()) << " " << num(p.y()) << " " << num(kPrismBottom) << " ";
-    for (const auto& p : shape.pieces[k]) o << num(p.x()) << " " << num(p.y()) << " " << num(spec.height) << " ";
+    for (const auto& p : shape.pieces[k]) o << sim::mjcf_number(p.x()) << " " << sim::mjcf_number(p.y()) << " " << sim::mjcf_number(kPrismBottom) << " ";
+    for (const auto& p : shape.pieces[k]) o << sim::mjcf_number(p.x()) << " " << sim::mjcf_number(p.y()) << " " << sim::mjcf_number(spec.height) << " ";
     o << "\"/>\n";
   }
   return o.str();
@@ -103,9 +92,9 @@ std::string poking_object_assets(const PokingWorldSpec& spec, const Shape& shape
 
 std::string poking_camera_body(const PokingWorldSpec& spec, const Eigen::Vector3d& origin, double yaw) {
   std::ostringstream o;
-  o << "    <body name=\"" << kRig << "\" pos=\"" << num(origin.x()) << " " << num(origin.y()) << " "
-    << num(origin.z() + spec.camera_height) << "\" quat=\"" << num(std::cos(yaw / 2)) << " 0 0 " << num(std::sin(yaw / 2)) << "\">\n"
-    << "      <camera name=\"" << poking_camera_name() << "\" pos=\"0 0 0\" fovy=\"" << num(spec.camera_fovy_deg) << "\"/>\n"
+  o << "    <body name=\"" << kRig << "\" pos=\"" << sim::mjcf_number(origin.x()) << " " << sim::mjcf_number(origin.y()) << " "
+    << sim::mjcf_number(origin.z() + spec.camera_height) << "\" quat=\"" << sim::mjcf_number(std::cos(yaw / 2)) << " 0 0 " << sim::mjcf_number(std::sin(yaw / 2)) << "\">\n"
+    << "      <camera name=\"" << poking_camera_name() << "\" pos=\"0 0 0\" fovy=\"" << sim::mjcf_number(spec.camera_fovy_deg) << "\"/>\n"
     << "    </body>\n";
   return o.str();
 }
@@ -116,20 +105,20 @@ std::string poking_object_body(const PokingWorldSpec& spec, const Shape& shape, 
   const double ixy = 0.5 * izz + spec.mass * spec.height * spec.height / 12.0;
   const auto supports = support_points(spec, shape);
   std::ostringstream o;
-  o << "    <body name=\"object\" pos=\"" << num(origin.x()) << " " << num(origin.y()) << " " << num(origin.z()) << "\">\n"
+  o << "    <body name=\"object\" pos=\"" << sim::mjcf_number(origin.x()) << " " << sim::mjcf_number(origin.y()) << " " << sim::mjcf_number(origin.z()) << "\">\n"
     << "      <freejoint name=\"object\"/>\n"
-    << "      <inertial pos=\"" << num(spec.com_offset.x()) << " " << num(spec.com_offset.y()) << " " << num(0.5 * spec.height)
-    << "\" mass=\"" << num(spec.mass) << "\" diaginertia=\"" << num(ixy) << " " << num(ixy) << " " << num(izz) << "\"/>\n";
+    << "      <inertial pos=\"" << sim::mjcf_number(spec.com_offset.x()) << " " << sim::mjcf_number(spec.com_offset.y()) << " " << sim::mjcf_number(0.5 * spec.height)
+    << "\" mass=\"" << sim::mjcf_number(spec.mass) << "\" diaginertia=\"" << sim::mjcf_number(ixy) << " " << sim::mjcf_number(ixy) << " " << sim::mjcf_number(izz) << "\"/>\n";
   for (std::size_t k = 0; k < shape.pieces.size(); ++k)
     o << "      <geom name=\"piece" << k << "\" type=\"mesh\" mesh=\"piece" << k << "\" rgba=\"0.8 0.12 0.1 1\" contype=\"2\""
-      << " conaffinity=\"2\" friction=\"" << num(spec.finger_friction) << " 0.005 0.0001\" mass=\"0\"/>\n";
-  o << "      <geom name=\"marker\" type=\"cylinder\" size=\"" << num(kMarkerRadius) << " " << num(kMarkerThickness / 2)
-    << "\" pos=\"" << num(shape.marker.x()) << " " << num(shape.marker.y()) << " " << num(spec.height + kMarkerThickness / 2)
+      << " conaffinity=\"2\" friction=\"" << sim::mjcf_number(spec.finger_friction) << " 0.005 0.0001\" mass=\"0\"/>\n";
+  o << "      <geom name=\"marker\" type=\"cylinder\" size=\"" << sim::mjcf_number(kMarkerRadius) << " " << sim::mjcf_number(kMarkerThickness / 2)
+    << "\" pos=\"" << sim::mjcf_number(shape.marker.x()) << " " << sim::mjcf_number(shape.marker.y()) << " " << sim::mjcf_number(spec.height + kMarkerThickness / 2)
     << "\" rgba=\"0.1 0.15 0.85 1\" contype=\"0\" conaffinity=\"0\" mass=\"0\"/>\n";
   for (std::size_t k = 0; k < supports.size(); ++k)
-    o << "      <geom name=\"support" << k << "\" type=\"sphere\" size=\"" << num(kSupportRadius) << "\" pos=\""
-      << num(supports[k].x()) << " " << num(supports[k].y()) << " " << num(kSupportRadius) << "\" contype=\"1\" conaffinity=\"1\""
-      << " friction=\"" << num(spec.friction) << " 0.005 0.0001\" rgba=\"0.3 0.3 0.3 1\" mass=\"0\"/>\n";
+    o << "      <geom name=\"support" << k << "\" type=\"sphere\" size=\"" << sim::mjcf_number(kSupportRadius) << "\" pos=\""
+      << sim::mjcf_number(supports[k].x()) << " " << sim::mjcf_number(supports[k].y()) << " " << sim::mjcf_number(kSupportRadius) << "\" contype=\"1\" conaffinity=\"1\""
+      << " friction=\"" << sim::mjcf_number(spec.friction) << " 0.005 0.0001\" rgba=\"0.3 0.3 0.3 1\" mass=\"0\"/>\n";
   o << "    </body>\n";
   return o.str();
 }
@@ -139,7 +128,7 @@ std::string build_poking_mjcf(const PokingWorldSpec& spec, const Shape& shape) {
   std::ostringstream o;
   o << "<mujoco model=\"poking\">\n"
     << "  <compiler angle=\"radian\"/>\n"
-    << "  <option timestep=\"" << num(spec.timestep) << "\" gravity=\"0 0 -9.81\" cone=\"pyramidal\"/>\n"
+    << "  <option timestep=\"" << sim::mjcf_number(spec.timestep) << "\" gravity=\"0 0 -9.81\" cone=\"pyramidal\"/>\n"
     << "  <statistic extent=\"2\" center=\"0 0 0\"/>\n"
     << "  <visual><global offwidth=\"" << spec.image_size << "\" offheight=\"" << spec.image_size << "\"/>"
     << "<map znear=\"0.01\" zfar=\"5\"/><headlight ambient=\"0.4 0.4 0.4\" diffuse=\"0.5 0.5 0.5\"/></visual>\n"
@@ -148,15 +137,15 @@ std::string build_poking_mjcf(const PokingWorldSpec& spec, const Shape& shape) {
     // contype/conaffinity: table 1, supports 1, prism and finger 2: the prism
     // touches only the finger, the supports only the table.
     << "    <geom name=\"table\" type=\"plane\" size=\"2 2 0.1\" rgba=\"0.55 0.55 0.55 1\" contype=\"1\" conaffinity=\"1\""
-    << " friction=\"" << num(spec.friction) << " 0.005 0.0001\"/>\n"
+    << " friction=\"" << sim::mjcf_number(spec.friction) << " 0.005 0.0001\"/>\n"
     << poking_camera_body(spec, origin) << poking_object_body(spec, shape, origin)
     << "    <body name=\"finger\" pos=\"0 0 0\">\n"
     << "      <joint name=\"finger_x\" type=\"slide\" axis=\"1 0 0\"/>\n"
     << "      <joint name=\"finger_y\" type=\"slide\" axis=\"0 1 0\"/>\n"
     // The finger's top stays below the object's top face, so it never hides the outline from the camera.
-    << "      <geom name=\"finger\" type=\"cylinder\" size=\"" << num(spec.finger_radius) << " " << num(0.35 * spec.height) << "\" pos=\"0 0 "
-    << num(0.4 * spec.height + 0.002) << "\" rgba=\"0.1 0.7 0.2 1\" contype=\"2\" conaffinity=\"2\" friction=\""
-    << num(spec.finger_friction) << " 0.005 0.0001\" mass=\"1\"/>\n"
+    << "      <geom name=\"finger\" type=\"cylinder\" size=\"" << sim::mjcf_number(spec.finger_radius) << " " << sim::mjcf_number(0.35 * spec.height) << "\" pos=\"0 0 "
+    << sim::mjcf_number(0.4 * spec.height + 0.002) << "\" rgba=\"0.1 0.7 0.2 1\" contype=\"2\" conaffinity=\"2\" friction=\""
+    << sim::mjcf_number(spec.finger_friction) << " 0.005 0.0001\" mass=\"1\"/>\n"
     << "    </body>\n  </worldbody>\n</mujoco>\n";
   return o.str();
 }

@@ -8,11 +8,6 @@ namespace oac::learning {
 
 namespace {
 
-Vec2 rotate(const Vec2& v, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
-
 // Closest outline point to p and the unit normal from p towards it (into the object).
 std::pair<Vec2, double> closest_point(const std::vector<Vec2>& outline, const Vec2& p) {
   double best = std::numeric_limits<double>::infinity();

@@ -65,6 +65,11 @@ Shape make_shape(const std::string& name) {
   throw std::invalid_argument("unknown poking shape '" + name + "'");
 }
 
+Vec2 rotate(const Vec2& v, double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
 double perimeter(const std::vector<Vec2>& outline) {
   double l = 0;
   for (std::size_t i = 0; i < outline.size(); ++i) l += (outline[(i + 1) % outline.size()] - outline[i]).norm();

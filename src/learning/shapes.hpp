@@ -24,6 +24,9 @@ struct Shape {
 const std::vector<std::string>& shape_names();
 Shape make_shape(const std::string& name);
 
+// v turned by angle a (rad) about the origin.
+Vec2 rotate(const Vec2& v, double a);
+
 double perimeter(const std::vector<Vec2>& outline);
 double area(const std::vector<Vec2>& outline);
 // Second moment of area about the centroid (m^4): J = ∫ r² dA.
