@@ -18,6 +18,7 @@
 #include "experiments/camera_objects.hpp"
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_params.hpp"
+#include "experiments/session.hpp"
 #include "grasp/box_grasps.hpp"
 #include "render/stereo_renderer.hpp"
 
@@ -119,10 +120,7 @@ harness::TrialResult run_box_grasp(harness::TrialContext& ctx) {
     const auto cam = c.renderer().calibration(c.data).left;
     cv::Mat img = cluster_picture(last_seen.left, cam, last_seen.scene.objects, last_trees);
     draw_hypotheses(img, cam, chosen, {255, 255, 255});
-    char name[64];
-    std::snprintf(name, sizeof name, "trial%04d_cycle%02d_boxes.png", c.index, cycle);
-    cv::imwrite((c.image_dir / name).string(), img);
-    images.push_back(std::filesystem::relative(c.image_dir / name, c.run_dir).string());
+    images.push_back(save_trial_picture(c, cycle_label(cycle, "boxes"), img));
   };
 
   const robot::CollisionWorld cell = cell_collision_world(ctx, p);

@@ -13,6 +13,7 @@
 #include "experiments/circle_scoring.hpp"
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_params.hpp"
+#include "experiments/session.hpp"
 #include "grasp/brim.hpp"
 #include "grasp/ega.hpp"
 #include "render/stereo_renderer.hpp"
@@ -174,10 +175,7 @@ harness::TrialResult run_circle_grasp(harness::TrialContext& ctx) {
     cv::Mat img = last_left.clone();
     vision::draw_circles(img, last_circles, last_calib);
     draw_hypotheses(img, last_calib.left, chosen, {80, 255, 80});
-    char name[64];
-    std::snprintf(name, sizeof name, "trial%04d_cycle%02d_circles.png", c.index, cycle);
-    cv::imwrite((c.image_dir / name).string(), img);
-    images.push_back(std::filesystem::relative(c.image_dir / name, c.run_dir).string());
+    images.push_back(save_trial_picture(c, cycle_label(cycle, "circles"), img));
   };
 
   const robot::CollisionWorld cell = cell_collision_world(ctx, p);

@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "experiments/experiments.hpp"
+#include "experiments/session.hpp"
 #include "learning/discovery.hpp"
 
 namespace oac::experiments {
@@ -114,10 +115,9 @@ harness::TrialResult run_discovery(harness::TrialContext& ctx) {
     episode_log.push_back({{"boxes", grid_json(boxes)}, {"steps", steps}, {"reached_goal", done},
                            {"teacher_requests", requests_per_episode.back()}});
     if (!ctx.image_dir.empty() && e < 3) {
-      char name[64];
-      std::snprintf(name, sizeof name, "trial%04d_episode%02d_end.png", ctx.index, e);
-      cv::imwrite((ctx.image_dir / name).string(), world.last_view());
-      r.images.push_back(std::filesystem::relative(ctx.image_dir / name, ctx.run_dir).string());
+      char label[32];
+      std::snprintf(label, sizeof label, "episode%02d_end", e);
+      r.images.push_back(save_trial_picture(ctx, label, world.last_view()));
     }
   }
 

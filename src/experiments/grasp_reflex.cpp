@@ -14,6 +14,7 @@
 
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_params.hpp"
+#include "experiments/session.hpp"
 #include "grasp/ega.hpp"
 #include "grasp/selection.hpp"
 #include "render/stereo_renderer.hpp"
@@ -172,10 +173,7 @@ harness::TrialResult run_grasp_reflex(harness::TrialContext& ctx) {
   strategy.accepted = [&](harness::TrialContext& c, int cycle, const std::vector<grasp::GraspHypothesis>& chosen) {
     for (const auto& g : chosen) tried.push_back(g.tcp);
     if (c.image_dir.empty() || last_left.empty()) return;
-    char name[64];
-    std::snprintf(name, sizeof name, "trial%04d_cycle%02d_reflex.png", c.index, cycle);
-    cv::imwrite((c.image_dir / name).string(), cycle_picture(last_left, last_scene, last_calib, chosen));
-    images.push_back(std::filesystem::relative(c.image_dir / name, c.run_dir).string());
+    images.push_back(save_trial_picture(c, cycle_label(cycle, "reflex"), cycle_picture(last_left, last_scene, last_calib, chosen)));
   };
 
   const robot::CollisionWorld cell = cell_collision_world(ctx, p);

@@ -147,11 +147,8 @@ harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx) {
   r.details["score"] = score.to_json();
   r.details["input"] = p.str("input");
   if (!ctx.image_dir.empty()) {
-    char name[64];
-    std::snprintf(name, sizeof name, "trial%04d_clusters.png", ctx.index);
-    cv::imwrite((ctx.image_dir / name).string(),
-                cluster_picture(seen.left, ctx.renderer().calibration(ctx.data).left, clusters, trees));
-    r.images.push_back(std::filesystem::relative(ctx.image_dir / name, ctx.run_dir).string());
+    r.images.push_back(save_trial_picture(
+        ctx, "clusters", cluster_picture(seen.left, ctx.renderer().calibration(ctx.data).left, clusters, trees)));
   }
   return r;
 }

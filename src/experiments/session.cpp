@@ -1,6 +1,9 @@
 #include "experiments/session.hpp"
 
 #include <cstdio>
+#include <filesystem>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include "render/calibration.hpp"
 #include "robot/kinematics.hpp"
@@ -149,6 +152,20 @@ Eigen::Isometry3d body_pose(const mjData* d, int body) {
     for (int j = 0; j < 3; ++j) T.linear()(i, j) = d->xmat[9 * body + 3 * i + j];
   T.translation() = Eigen::Vector3d(d->xpos + 3 * body);
   return T;
+}
+
+std::string save_trial_picture(const harness::TrialContext& ctx, const std::string& label, const cv::Mat& picture) {
+  if (ctx.image_dir.empty()) return {};
+  char name[96];
+  std::snprintf(name, sizeof name, "trial%04d_%s.png", ctx.index, label.c_str());
+  cv::imwrite((ctx.image_dir / name).string(), picture);
+  return std::filesystem::relative(ctx.image_dir / name, ctx.run_dir).string();
+}
+
+std::string cycle_label(int cycle, const std::string& kind) {
+  char label[64];
+  std::snprintf(label, sizeof label, "cycle%02d_%s", cycle, kind.c_str());
+  return label;
 }
 
 std::vector<std::string> save_trial_images(harness::TrialContext& ctx, const std::string& label) {

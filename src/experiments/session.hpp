@@ -3,6 +3,7 @@
 // every physics step (1 kHz, as the real controller), and the wrist F/T sensor
 // is watched for overloads, which become events in the trial record.
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 
 #include <set>
 #include <string>
@@ -120,5 +121,12 @@ Eigen::Isometry3d body_pose(const mjData* d, int body);
 // Saves the current stereo pair (left/right PNG, depth, calibration) into the
 // trial's image folder, if it has one; returns the files relative to the run folder.
 std::vector<std::string> save_trial_images(harness::TrialContext& ctx, const std::string& label);
+
+// Writes one picture as "trial<NNNN>_<label>.png" into the trial's image
+// folder and returns it relative to the run folder; empty (and nothing
+// written) when the trial keeps no images.
+std::string save_trial_picture(const harness::TrialContext& ctx, const std::string& label, const cv::Mat& picture);
+// "cycle<NN>_<kind>", the label of an exploration cycle's picture.
+std::string cycle_label(int cycle, const std::string& kind);
 
 }  // namespace oac::experiments
