@@ -28,7 +28,8 @@ endif()
 # shipped expectation (the suite exits 1 when one fails).
 file(GLOB_RECURSE OAC_SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
 add_test(NAME shipped_scenarios_validate COMMAND oacbench validate ${OAC_SHIPPED_SCENARIOS})
-add_test(NAME suite_quick COMMAND oacbench suite --quick --out ${CMAKE_BINARY_DIR}/suite-quick)
+# Two one-trial scenarios at a time keep both cores of the CI machine busy.
+add_test(NAME suite_quick COMMAND oacbench suite --quick --scenarios-at-once 2 --jobs 1 --out ${CMAKE_BINARY_DIR}/suite-quick)
 set_tests_properties(suite_quick PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
 set_tests_properties(shipped_scenarios_validate PROPERTIES ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
 

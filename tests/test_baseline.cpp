@@ -90,3 +90,43 @@ TEST(Baseline, CheckPassesOnTheSameResultsAndFailsOnAWorsenedMetric) {
   EXPECT_NE(worse.output.find("FAIL settle-foam time_to_rest_s"), std::string::npos) << worse.output;
   fs::remove_all(dir);
 }
+
+// A trial's records without what the machine decides: wall_* metrics (dropped
+// by records()) and the timings named *_ms, as the baseline leaves them out.
+std::vector<json> machine_free_records(const fs::path& file) {
+  auto out = oac::test::records(file, true);
+  for (auto& j : out)
+    for (auto it = j["metrics"].begin(); it != j["metrics"].end();) {
+      const std::string& k = it.key();
+      it = k.size() > 3 && k.compare(k.size() - 3, 3, "_ms") == 0 ? j["metrics"].erase(it) : std::next(it);
+    }
+  return out;
+}
+
+// Running scenarios at the same time changes nothing a scenario records: each
+// one's trials depend only on its own seed.
+TEST(Suite, ScenariosAtOnceRecordTheSameTrialsAsOneAtATime) {
+  const fs::path dir = oac::test::fresh_dir("baseline", "suite_at_once");
+  const std::string one = (dir / "one").string(), three = (dir / "three").string();
+  ASSERT_EQ(oac::test::run_cli({"suite", "--quick", "--filter", "_t09", "--jobs", "1", "--out", one}), 0);
+  const auto at_once = oac::test::run_cli_captured(
+      {"suite", "--quick", "--filter", "_t09", "--scenarios-at-once", "3", "--jobs", "1", "--out", three});
+  ASSERT_EQ(at_once.exit_code, 0) << at_once.output;
+  std::size_t folders = 0;
+  for (const auto& entry : fs::directory_iterator(one)) {
+    if (!fs::exists(entry.path() / "trials.jsonl")) continue;
+    ++folders;
+    const fs::path twin = fs::path(three) / entry.path().filename();
+    ASSERT_TRUE(fs::exists(twin / "trials.jsonl")) << twin;
+    EXPECT_EQ(machine_free_records(entry.path() / "trials.jsonl"), machine_free_records(twin / "trials.jsonl"))
+        << entry.path().filename();
+  }
+  EXPECT_GE(folders, 15u);
+  // Each scenario's summary line was printed once.
+  std::size_t lines = 0;
+  for (std::size_t at = at_once.output.find("mvbb_decomposition"); at != std::string::npos;
+       at = at_once.output.find("mvbb_decomposition", at + 1))
+    ++lines;
+  EXPECT_GE(lines, folders);
+  fs::remove_all(dir);
+}

@@ -17,7 +17,7 @@ BASELINE="$ROOT/tests/baselines/quick.json"
 cmake --build "$BUILD" -j"${JOBS:-2}" --target oacbench
 OUT="$BUILD/suite-quick"
 rm -rf "$OUT"  # no folders of renamed or removed scenarios in the baseline
-if ! "$BUILD/oacbench" suite --quick --out "$OUT"; then
+if ! "$BUILD/oacbench" suite --quick --scenarios-at-once 2 --jobs 1 --out "$OUT"; then
   if [ "$FORCE" -eq 0 ]; then
     echo "update_baseline: the quick suite failed (an expectation or the report, see FAILED above);" \
          "baseline not written (--force writes it anyway)" >&2

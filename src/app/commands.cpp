@@ -7,7 +7,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <exception>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 #include "core/paths.hpp"
 #include "experiments/experiments.hpp"
@@ -118,6 +121,8 @@ std::string joined_command(int argc, char** argv) {
 // results.sqlite in the command's output folder.
 struct Recorder {
   std::unique_ptr<results::ResultsDb> db;
+  // One connection, and a transaction per call: scenarios run at once take turns.
+  std::unique_ptr<std::mutex> db_mutex = std::make_unique<std::mutex>();
   results::Provenance provenance;
   std::string command, command_line;
 };
@@ -149,15 +154,24 @@ harness::RunOutcome run_recorded(Recorder& rec, const Loaded& l, harness::RunOpt
   run.shard_count = o.shard_count;
   run.out_dir = o.out.string();
   run.params = l.params.to_json();
-  const std::int64_t id = rec.db->begin_run(run, rec.provenance);
-  o.on_trial = [&rec, id](const nlohmann::json& record) { rec.db->add_trial(id, record); };
+  std::int64_t id = 0;
+  {
+    const std::lock_guard lock(*rec.db_mutex);
+    id = rec.db->begin_run(run, rec.provenance);
+  }
+  o.on_trial = [&rec, id](const nlohmann::json& record) {
+    const std::lock_guard lock(*rec.db_mutex);
+    rec.db->add_trial(id, record);
+  };
   harness::RunOutcome outcome;
   try {
     outcome = harness::run_scenario(l.scenario, *l.experiment, l.params, o);
   } catch (...) {
+    const std::lock_guard lock(*rec.db_mutex);
     rec.db->finish_run(id, "failed", 2);
     throw;
   }
+  const std::lock_guard lock(*rec.db_mutex);
   rec.db->finish_run(id, outcome.exit_code == 130 ? "interrupted" : "finished", outcome.exit_code);
   return outcome;
 }
@@ -217,12 +231,15 @@ int main_entry(int argc, char** argv) {
 
   bool suite_quick = false;
   std::string suite_out;
-  int suite_jobs = 0;
+  int suite_jobs = 0, suite_scenarios = 1;
   std::string suite_filter;
   auto* suite = app.add_subcommand("suite", "Run every shipped scenario, then write the report");
   suite->add_flag("--quick", suite_quick, "fewer trials per scenario (the test suite uses this)");
   suite->add_option("--out", suite_out, "output folder")->required();
   suite->add_option("--jobs,-j", suite_jobs, "worker threads per scenario")->check(CLI::Range(0, 1024));
+  suite->add_option("--scenarios-at-once", suite_scenarios,
+                    "scenarios run at the same time, each with --jobs threads (default 1; results do not depend on it)")
+      ->check(CLI::Range(1, 64));
   suite->add_option("--filter", suite_filter, "only scenarios whose name contains this text");
   std::string suite_db;
   suite->add_option("--db", suite_db, "results database to append to (default: OUT/results.sqlite)");
@@ -352,17 +369,53 @@ int main_entry(int argc, char** argv) {
       if (bad) return 2;
       Recorder rec = open_recorder(suite_db, suite_out, "suite", joined_command(argc, argv));
       harness::install_interrupt_handlers();
+      // Most quick scenarios are one trial, so one at a time leaves cores idle;
+      // each scenario's numbers depend only on its own seed and trials.
       int rc = 0;
-      for (auto& l : scenarios) {
-        harness::RunOptions o;
-        o.out = fs::path(suite_out) / suite_name(l.scenario.file);
-        o.jobs = suite_jobs;
-        o.command_line = joined_command(argc, argv);
-        const auto outcome = run_recorded(rec, l, o, suite_name(l.scenario.file));
-        if (outcome.exit_code == 130) return 130;
-        print_summary_line(outcome.summary);
-        rc = std::max(rc, outcome.exit_code);
+      bool interrupted = false;
+      std::exception_ptr failure;
+      std::mutex progress;
+      std::size_t next = 0;
+      auto worker = [&] {
+        for (;;) {
+          std::size_t k = 0;
+          {
+            const std::lock_guard lock(progress);
+            if (next >= scenarios.size() || interrupted || failure) return;
+            k = next++;
+          }
+          const Loaded& l = scenarios[k];
+          harness::RunOptions o;
+          o.out = fs::path(suite_out) / suite_name(l.scenario.file);
+          o.jobs = suite_jobs;
+          o.command_line = joined_command(argc, argv);
+          try {
+            const auto outcome = run_recorded(rec, l, o, suite_name(l.scenario.file));
+            const std::lock_guard lock(progress);
+            if (outcome.exit_code == 130) {
+              interrupted = true;
+              return;
+            }
+            print_summary_line(outcome.summary);
+            std::fflush(stdout);
+            rc = std::max(rc, outcome.exit_code);
+          } catch (...) {
+            const std::lock_guard lock(progress);
+            if (!failure) failure = std::current_exception();
+            return;
+          }
+        }
+      };
+      const std::size_t workers = std::min<std::size_t>(static_cast<std::size_t>(suite_scenarios), scenarios.size());
+      if (workers <= 1) {
+        worker();
+      } else {
+        std::vector<std::thread> pool;
+        for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(worker);
+        for (auto& t : pool) t.join();
       }
+      if (failure) std::rethrow_exception(failure);
+      if (interrupted) return 130;
       // The quick suite is the tests' run: its report draws the source figures
       // (their code runs on real results) but not one plot per metric, which
       // took about 8 of its 18 minutes; the full suite draws everything.
