@@ -377,6 +377,76 @@ TEST(PointCloud, ObjectSurfacePointsLieOnTheGeoms) {
   }
 }
 
+// The phone: its root box is the slab with the camera block (115 x 60 x
+// 11.5 mm), and it is not a box: the rounded corners leave the root box's
+// four short edges (along the thickness) without a single surface point
+// near them. A square-cornered slab would put hundreds there.
+TEST(PointCloud, PhoneIsARoundedSlab) {
+  const auto* type = oac::sim::find_object_type("phone");
+  ASSERT_NE(type, nullptr);
+  const auto phone = oac::sim::make_instance(*type, "phone");
+  const double l = phone.size.at("length"), w = phone.size.at("width");
+  const double t = phone.size.at("thickness") + phone.size.at("bump_height"), r = phone.size.at("corner_radius");
+  const auto points = oac::grasp::object_surface_points(phone, 4000, 3);
+  const OrientedBox box = oac::grasp::approximate_mvbb(points);
+  Eigen::Vector3d extents = 2.0 * box.half_extents;
+  std::sort(extents.data(), extents.data() + 3);
+  EXPECT_NEAR(extents[0], t, 0.0005);
+  EXPECT_NEAR(extents[1], w, 0.0005);
+  EXPECT_NEAR(extents[2], l, 0.0005);
+  Eigen::Index thin = 0;
+  box.half_extents.minCoeff(&thin);
+  // A rounded corner's surface is r (sqrt 2 - 1) from the square corner, in
+  // the plane of the slab (3.3 mm for r = 8 mm): nothing closer.
+  const double gap = 0.9 * r * (std::sqrt(2.0) - 1);
+  int near_edge = 0;
+  for (const auto& p : points) {
+    const Eigen::Vector3d local = box.to_local(p);
+    const int a = static_cast<int>((thin + 1) % 3), b = static_cast<int>((thin + 2) % 3);
+    const double da = box.half_extents[a] - std::abs(local[a]), db = box.half_extents[b] - std::abs(local[b]);
+    if (std::hypot(da, db) < gap) ++near_edge;
+  }
+  EXPECT_EQ(near_edge, 0);
+}
+
+// The open laptop decomposes into its two slabs: among the leaves at
+// t = 0.94 one is the base (thin axis vertical, 330 x 230 x 20 mm) and one
+// the lid (thin axis along the lid's normal, turned by the opening about
+// the hinge, 330 x 230 x 6 mm). Boxes cut across a slab, or one box around
+// both, would fail the extents or the axes.
+TEST(BoxDecomposition, OpenLaptopSplitsIntoBaseAndLid) {
+  const auto* type = oac::sim::find_object_type("laptop");
+  ASSERT_NE(type, nullptr);
+  const auto laptop = oac::sim::make_instance(*type, "laptop");
+  const double width = laptop.size.at("width"), depth = laptop.size.at("depth");
+  const double base_t = laptop.size.at("base_thickness"), lid_t = laptop.size.at("lid_thickness");
+  const double a = laptop.size.at("lid_angle_deg") * M_PI / 180;
+  const Eigen::Vector3d up(0, 0, 1), lid_normal(0, -std::sin(a), std::cos(a));
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const auto points = oac::grasp::object_surface_points(laptop, 2000, seed);
+    oac::grasp::DecompositionParams params;
+    params.gain_threshold = 0.94;
+    params.mvbb.seed = seed;
+    const auto tree = oac::grasp::decompose(points, params);
+    const auto leaves = tree.leaves();
+    EXPECT_GE(leaves.size(), 2u) << "seed " << seed;
+    int base = 0, lid = 0;
+    for (const int leaf : leaves) {
+      const OrientedBox& box = tree.nodes[static_cast<std::size_t>(leaf)].box;
+      Eigen::Index thin = 0;
+      box.half_extents.minCoeff(&thin);
+      Eigen::Vector3d extents = 2.0 * box.half_extents;
+      std::sort(extents.data(), extents.data() + 3);
+      const Eigen::Vector3d axis = box.rotation.col(thin);
+      const bool full = std::abs(extents[2] - width) < 0.02 * width && std::abs(extents[1] - depth) < 0.05 * depth;
+      if (full && angle_between_axes(axis, up) < 3 * M_PI / 180 && std::abs(extents[0] - base_t) < 0.003) ++base;
+      if (full && angle_between_axes(axis, lid_normal) < 3 * M_PI / 180 && std::abs(extents[0] - lid_t) < 0.003) ++lid;
+    }
+    EXPECT_EQ(base, 1) << "seed " << seed;
+    EXPECT_EQ(lid, 1) << "seed " << seed;
+  }
+}
+
 TEST(PointCloud, PublishedModelsLoad) {
   ASSERT_FALSE(models().empty());
   for (const auto& m : models()) {
@@ -392,7 +462,7 @@ TEST(PointCloud, PublishedModelsLoad) {
 TEST(Mvbb, PublishedMeshesAreInstalled) {
   EXPECT_FALSE(oac::grasp::cgal_data_tarball().empty()) << "CGAL's data.tar.gz is missing: install libcgal-dev (tools/setup.sh)";
   EXPECT_TRUE(std::filesystem::exists(kDuck)) << kDuck << " is missing: install assimp-testmodels (tools/setup.sh)";
-  EXPECT_GE(models().size(), 12u);
+  EXPECT_GE(models().size(), 14u);
 }
 
 #ifndef OACBENCH_HAVE_CGAL

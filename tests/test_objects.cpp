@@ -474,3 +474,40 @@ TEST(Objects, BrimCirclesLieOnTheWallsTop) {
   }
   EXPECT_TRUE(find_object_type("box")->circles(make_instance(*find_object_type("box"), "b")).empty());
 }
+
+// The open laptop: the lid leans back by its opening about the base's back
+// edge, so its top edge stands depth x sin(angle) above the hinge and lies
+// depth x cos(angle) behind the base (for angles over 90 deg); the base is
+// the footprint. A lid turned the wrong way, or about the wrong axis, moves
+// both numbers by centimetres.
+TEST(Objects, LaptopLidStandsOpenAtItsAngleBehindTheBase) {
+  const ObjectType* type = find_object_type("laptop");
+  ASSERT_NE(type, nullptr);
+  for (const double angle_deg : {90.0, 105.0, 130.0}) {
+    SCOPED_TRACE(angle_deg);
+    ObjectInstance inst = make_instance(*type, "laptop");
+    inst.size["lid_angle_deg"] = angle_deg;
+    inst.fixed = true;
+    std::string error;
+    ModelPtr m = compile(floor_scene(*type, inst), &error);
+    ASSERT_TRUE(m) << error;
+    DataPtr d(mj_makeData(m.get()));
+    mj_forward(m.get(), d.get());
+    const auto geom_extent = [&](const std::string& name, int axis, double sign) {
+      const int g = mj_name2id(m.get(), mjOBJ_GEOM, name.c_str());
+      EXPECT_GE(g, 0) << name;
+      if (g < 0) return 0.0;
+      double reach = 0;
+      for (int j = 0; j < 3; ++j) reach += std::abs(d->geom_xmat[9 * g + 3 * axis + j]) * m->geom_size[3 * g + j];
+      return d->geom_xpos[3 * g + axis] + sign * reach;
+    };
+    const double depth = inst.size["depth"], base_t = inst.size["base_thickness"], lid_t = inst.size["lid_thickness"];
+    const double a = angle_deg * M_PI / 180;
+    const double hinge_z = std::max(base_t - lid_t / 2, base_t / 2 - std::cos(a) * lid_t);
+    EXPECT_NEAR(geom_extent("obj_laptop_lid", 2, +1), hinge_z + depth * std::sin(a) + std::max(0.0, std::cos(a)) * lid_t, 1e-6);
+    EXPECT_NEAR(geom_extent("obj_laptop_lid", 1, -1), -depth / 2 + std::min(0.0, depth * std::cos(a)), 1e-6);
+    EXPECT_GE(geom_extent("obj_laptop_lid", 2, -1), base_t / 2 - 1e-9);  // the lid's foot stays above the floor
+    EXPECT_NEAR(geom_extent("obj_laptop_base", 2, +1), base_t, 1e-9);
+    EXPECT_NEAR(geom_extent("obj_laptop_base", 1, +1), depth / 2, 1e-9);
+  }
+}

@@ -229,7 +229,7 @@ harness::Experiment box_grasp_quality_experiment() {
   e.description = "The Karlsruhe hand's ε and V on box-face grasps against spherical grasps around the model ([C] Fig. 6).";
   e.source = "[C] Huebner et al. 2008, §IV-B, Fig. 6; §V task semantics";
   e.params.push_back({"model", ParamKind::String, std::string("bunny00"),
-                      "CGAL sample mesh, assimp's duck, or our mug / can / box", std::nullopt, std::nullopt,
+                      "CGAL sample mesh, assimp's duck, or our mug / can / box / phone / laptop", std::nullopt, std::nullopt,
                       grasp::reference_model_names()});
   e.params.push_back({"model_size", ParamKind::Number, 0.15,
                       "m: the published meshes are scaled to this largest extent (ours keep their size; [C] gives none)", 0.02, 1.0, {}});
@@ -259,7 +259,7 @@ harness::Experiment box_grasp_quality_experiment() {
   e.params.push_back({"min_points", ParamKind::Integer, 10.0, "decomposition: smaller children are noise", 1.0, 100000.0, {}});
   e.params.push_back({"mvbb_grid", ParamKind::Integer, 3.0, "MVBB grid parameter ([C] §IV-A)", 1.0, 10.0, {}});
   e.params.push_back({"mvbb_sample", ParamKind::Integer, 200.0, "MVBB sample size ([C] §IV-A)", 10.0, 100000.0, {}});
-  e.params.push_back({"object_samples", ParamKind::Integer, 2000.0, "surface samples of our mug, can, box for the boxes", 100.0, 1000000.0, {}});
+  e.params.push_back({"object_samples", ParamKind::Integer, 2000.0, "surface samples of our mug, can, box, phone, laptop for the boxes", 100.0, 1000000.0, {}});
   e.metrics = {"best_epsilon_box", "best_epsilon_sphere", "force_closure_share_box", "force_closure_share_sphere", "grasps_box",
                "grasps_sphere", "grasps_sphere_total", "best_volume_box", "best_volume_sphere", "force_closure_sphere",
                "grasps_root", "best_epsilon_root", "force_closure_share_root", "wall_box_seconds", "wall_sphere_ms_per_grasp",

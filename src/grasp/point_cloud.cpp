@@ -378,7 +378,8 @@ TriangleMesh reference_mesh(const std::string& name) {
 
 const std::vector<std::string>& reference_model_names() {
   static const std::vector<std::string> names = {"bunny00", "homer", "duck", "elephant", "cow", "mushroom",
-                                                 "camel",   "hand",  "pig",  "mug",      "can", "box"};
+                                                 "camel",   "hand",  "pig",  "mug",      "can", "box",
+                                                 "phone",   "laptop"};
   return names;
 }
 

@@ -82,7 +82,8 @@ TriangleMesh object_surface_mesh(const sim::ObjectInstance& instance);
 // The models of the box-decomposition measurements ([C] Table I and the CGAL
 // comparison, docs/boxes.md): the vertices of CGAL's sample meshes bunny00,
 // homer, duck (assimp's Collada duck), elephant, cow, mushroom, camel, hand,
-// pig, then `object_samples` surface samples of our mug, can and box. A model
+// pig, then `object_samples` surface samples of our mug, can, box, phone and
+// laptop. A model
 // whose package is not installed is left out (tests check they are there).
 struct NamedCloud {
   std::string name;

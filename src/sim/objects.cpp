@@ -538,6 +538,72 @@ std::vector<Part> build_spoon(const Sizes& s) {
                     {-total / 2 + handle_l / 2, 0, handle_t / 2})};
 }
 
+// A phone lying screen down (the camera bump up, so it rests flat): a slab
+// with rounded corners (two crossed boxes and four corner cylinders, the
+// outline of a rounded rectangle) and a low camera block near one end.
+std::vector<Part> build_phone(const Sizes& s) {
+  const double l = s("length"), w = s("width"), t = s("thickness");
+  const double r = std::min(s("corner_radius"), 0.45 * std::min(l, w));
+  const double bump_h = s("bump_height");
+  std::vector<Part> parts;
+  parts.push_back(make_part("body", Shape::box, {l / 2 - r, w / 2, t / 2}, {0, 0, t / 2}));
+  // The two ends beyond the corner centres, between the cylinders (no overlap with the body).
+  for (int side = 0; side < 2; ++side) {
+    const double x = (side == 0 ? -1 : 1) * (l / 2 - r / 2);
+    parts.push_back(make_part("end" + std::to_string(side), Shape::box, {r / 2, w / 2 - r, t / 2}, {x, 0, t / 2}));
+  }
+  for (int k = 0; k < 4; ++k) {
+    const double x = (k % 2 ? 1 : -1) * (l / 2 - r), y = (k / 2 ? 1 : -1) * (w / 2 - r);
+    Part c = make_part("corner" + std::to_string(k), Shape::cylinder, {r, t / 2, 0}, {x, y, t / 2});
+    c.mass_weight /= 4;  // three quarters lie inside the body or an end
+    parts.push_back(c);
+  }
+  // The camera block: a square of 0.35 of the width in the corner of the +X end.
+  const double side_len = 0.35 * w, margin = 0.1 * w;
+  parts.push_back(make_part("camera", Shape::box, {side_len / 2, side_len / 2, bump_h / 2},
+                            {l / 2 - margin - side_len / 2, w / 2 - margin - side_len / 2, t + bump_h / 2}));
+  return parts;
+}
+
+// The lid's geometry, shared by build_laptop and its tests' reasoning: the
+// lid turns by `lid_angle_deg` about the hinge line (along X) at the base's
+// back edge; 0 is closed, 90 upright, more leans it back.
+struct LaptopLid {
+  Vec3 hinge;      // the lid's screen face meets the base here (body frame)
+  Vec3 along;      // unit, from the hinge up the lid
+  Vec3 through;    // unit, from the screen face to the lid's back
+};
+LaptopLid laptop_lid(const Sizes& s) {
+  const double d = s("depth"), base_t = s("base_thickness"), lid_t = s("lid_thickness");
+  const double a = s("lid_angle_deg") * kPi / 180;
+  LaptopLid lid;
+  lid.along = {0, std::cos(a), std::sin(a)};
+  lid.through = {0, -std::sin(a), std::cos(a)};
+  // The lid's foot sits in the base's back edge, its back face flush with the
+  // base's back face, and its lowest edge at least half the base's thickness
+  // above the floor (a lid leaning far back must not reach under the base).
+  const double z = std::max(base_t - lid_t / 2, base_t / 2 - std::cos(a) * lid_t);
+  lid.hinge = {0, -d / 2 + std::sin(a) * lid_t, z};
+  return lid;
+}
+
+// A laptop standing open: base slab and lid slab, hinged at the base's back
+// edge. The hinge is rigid here (a real laptop's friction hinge holds the lid
+// where it is put); the opening is a parameter.
+std::vector<Part> build_laptop(const Sizes& s) {
+  const double w = s("width"), d = s("depth"), base_t = s("base_thickness"), lid_t = s("lid_thickness");
+  const LaptopLid lid = laptop_lid(s);
+  std::vector<Part> parts;
+  parts.push_back(make_part("base", Shape::box, {w / 2, d / 2, base_t / 2}, {0, 0, base_t / 2}));
+  const double len = d;  // the lid covers the base when closed
+  const Vec3 centre{0, lid.hinge[1] + lid.along[1] * len / 2 + lid.through[1] * lid_t / 2,
+                    lid.hinge[2] + lid.along[2] * len / 2 + lid.through[2] * lid_t / 2};
+  // A box's local Y along the lid, local Z through it: a turn about X by the opening.
+  parts.push_back(make_part("lid", Shape::box, {w / 2, len / 2, lid_t / 2}, centre,
+                            axis_angle({1, 0, 0}, s("lid_angle_deg") * kPi / 180)));
+  return parts;
+}
+
 // ---------------------------------------------------------------------------
 // MJCF text
 
@@ -906,6 +972,24 @@ std::vector<TypeSpec> type_specs() {
         param("stiffness_top", 600, 50, 20000, "N/m: a piece's radial spring in the top row (estimate)"),
         param("stiffness_bottom", 3000, 50, 50000, "N/m: a piece's radial spring in the bottom row (estimate)")},
       0.02, 0.8, {0.92, 0.92, 0.95, 0.85}, build_elastic_cup_base));
+  specs.push_back(type(
+      "phone", "smartphone lying screen down: a slab with rounded corners and a camera bump",
+      "issue 6 ([C] decomposition inputs: a phone-like object; sizes of a common 6 inch phone)",
+      P{param("length", 0.115, 0.090, 0.170, "extent along X"),
+        param("width", 0.060, 0.045, 0.085, "extent along Y"),
+        param("thickness", 0.010, 0.006, 0.015, "slab thickness (without the camera bump)"),
+        param("corner_radius", 0.008, 0.002, 0.015, "radius of the rounded corners (seen from above)"),
+        param("bump_height", 0.0015, 0.0005, 0.004, "how far the camera block stands out of the back")},
+      0.17, 0.6, {0.12, 0.12, 0.14, 1}, build_phone));
+  specs.push_back(type(
+      "laptop", "open laptop: base and lid slabs hinged at the base's back edge (rigid hinge)",
+      "issue 6 ([C] decomposition inputs: a laptop-like object; sizes of a 14-15 inch laptop)",
+      P{param("width", 0.330, 0.250, 0.400, "extent along X (base and lid)"),
+        param("depth", 0.230, 0.170, 0.280, "base extent along Y (the lid is as long); the hinge at -Y"),
+        param("base_thickness", 0.020, 0.012, 0.030, "base thickness"),
+        param("lid_thickness", 0.006, 0.004, 0.010, "lid thickness"),
+        param("lid_angle_deg", 105, 90, 130, "opening of the lid in degrees (90: upright; more leans it back)")},
+      1.5, 0.6, {0.62, 0.63, 0.66, 1}, build_laptop));
   return specs;
 }
 
