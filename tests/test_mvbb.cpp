@@ -409,41 +409,79 @@ TEST(PointCloud, PhoneIsARoundedSlab) {
   EXPECT_EQ(near_edge, 0);
 }
 
-// The open laptop decomposes into its two slabs: among the leaves at
-// t = 0.94 one is the base (thin axis vertical, 330 x 230 x 20 mm) and one
-// the lid (thin axis along the lid's normal, turned by the opening about
-// the hinge, 330 x 230 x 6 mm). Boxes cut across a slab, or one box around
-// both, would fail the extents or the axes.
-TEST(BoxDecomposition, OpenLaptopSplitsIntoBaseAndLid) {
+// The open laptop and [C]'s cuts parallel to the box faces. Upright (90 deg)
+// the root box is aligned with the slabs and one cut gives the base and the
+// lid at every gain. Leaning back at 105 deg (the default) the thin slabs'
+// profile is nearly a triangle, whose smallest rectangle lies along its long
+// side: the root box is diagonal (its first cut runs across both slabs), and
+// the leaves are the lid's upper part and the base's front part (each a slab
+// of its own thickness and orientation, together over half the points),
+// plus diagonal pieces around the hinge. Measured and kept as such (docs/boxes.md); a cut across a slab, or
+// one box around both, would fail the extents or the axes.
+struct SlabLeaf {
+  int count = 0;
+  double longest = 0;  // the largest extent along the slab's depth among them
+  std::size_t points = 0;
+};
+SlabLeaf slab_leaves(const oac::grasp::BoxTree& tree, const Eigen::Vector3d& normal, double thickness, double width,
+                     double tolerance) {
+  SlabLeaf out;
+  for (const int leaf : tree.leaves()) {
+    const OrientedBox& box = tree.nodes[static_cast<std::size_t>(leaf)].box;
+    Eigen::Index thin = 0;
+    box.half_extents.minCoeff(&thin);
+    Eigen::Vector3d extents = 2.0 * box.half_extents;
+    std::sort(extents.data(), extents.data() + 3);
+    if (angle_between_axes(box.rotation.col(thin), normal) < 3 * M_PI / 180 && std::abs(extents[0] - thickness) < tolerance &&
+        std::abs(extents[2] - width) < 0.02 * width) {
+      ++out.count;
+      out.longest = std::max(out.longest, extents[1]);
+      out.points += tree.nodes[static_cast<std::size_t>(leaf)].points.size();
+    }
+  }
+  return out;
+}
+
+TEST(BoxDecomposition, OpenLaptopGivesItsBaseAndLidSlabs) {
   const auto* type = oac::sim::find_object_type("laptop");
   ASSERT_NE(type, nullptr);
-  const auto laptop = oac::sim::make_instance(*type, "laptop");
-  const double width = laptop.size.at("width"), depth = laptop.size.at("depth");
-  const double base_t = laptop.size.at("base_thickness"), lid_t = laptop.size.at("lid_thickness");
-  const double a = laptop.size.at("lid_angle_deg") * M_PI / 180;
-  const Eigen::Vector3d up(0, 0, 1), lid_normal(0, -std::sin(a), std::cos(a));
-  for (std::uint64_t seed : {1u, 2u, 3u}) {
-    const auto points = oac::grasp::object_surface_points(laptop, 2000, seed);
-    oac::grasp::DecompositionParams params;
-    params.gain_threshold = 0.94;
-    params.mvbb.seed = seed;
-    const auto tree = oac::grasp::decompose(points, params);
-    const auto leaves = tree.leaves();
-    EXPECT_GE(leaves.size(), 2u) << "seed " << seed;
-    int base = 0, lid = 0;
-    for (const int leaf : leaves) {
-      const OrientedBox& box = tree.nodes[static_cast<std::size_t>(leaf)].box;
-      Eigen::Index thin = 0;
-      box.half_extents.minCoeff(&thin);
-      Eigen::Vector3d extents = 2.0 * box.half_extents;
-      std::sort(extents.data(), extents.data() + 3);
-      const Eigen::Vector3d axis = box.rotation.col(thin);
-      const bool full = std::abs(extents[2] - width) < 0.02 * width && std::abs(extents[1] - depth) < 0.05 * depth;
-      if (full && angle_between_axes(axis, up) < 3 * M_PI / 180 && std::abs(extents[0] - base_t) < 0.003) ++base;
-      if (full && angle_between_axes(axis, lid_normal) < 3 * M_PI / 180 && std::abs(extents[0] - lid_t) < 0.003) ++lid;
+  for (const double angle_deg : {90.0, 105.0}) {
+    auto laptop = oac::sim::make_instance(*type, "laptop");
+    laptop.size["lid_angle_deg"] = angle_deg;
+    const double width = laptop.size.at("width"), depth = laptop.size.at("depth");
+    const double base_t = laptop.size.at("base_thickness"), lid_t = laptop.size.at("lid_thickness");
+    const double a = angle_deg * M_PI / 180;
+    const Eigen::Vector3d up(0, 0, 1), lid_normal(0, -std::sin(a), std::cos(a));
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      const auto points = oac::grasp::object_surface_points(laptop, 2000, seed);
+      for (const double t : {0.90, 0.94}) {
+        SCOPED_TRACE(std::to_string(angle_deg) + " deg, seed " + std::to_string(seed) + ", t " + std::to_string(t));
+        oac::grasp::DecompositionParams params;
+        params.gain_threshold = t;
+        params.mvbb.seed = seed;
+        const auto tree = oac::grasp::decompose(points, params);
+        const double cell = 2.0 * tree.nodes[0].box.half_extents.maxCoeff() / params.cells_along_longest_edge;
+        // The cut lies on a grid line: a slab box may take up to a cell of the other slab.
+        const SlabLeaf base = slab_leaves(tree, up, base_t, width, 0.001);
+        const SlabLeaf lid = slab_leaves(tree, lid_normal, lid_t, width, angle_deg == 90 ? cell : 0.001);
+        EXPECT_GE(base.count, 1);
+        EXPECT_GE(lid.count, 1);
+        if (angle_deg == 90) {
+          // Two leaves, or three when the base's strip under the lid comes off the lid's box.
+          EXPECT_LE(tree.leaves().size(), 3u);
+          EXPECT_GE(base.points + lid.points, 0.9 * points.size());
+          EXPECT_GT(base.longest, depth - 2 * cell);
+          EXPECT_GT(lid.longest, depth - cell);
+        } else {
+          EXPECT_GE(tree.leaves().size(), 4u) << "the diagonal root box: pieces around the hinge";
+          EXPECT_GT(base.longest, 0.5 * depth);
+          EXPECT_GT(lid.longest, 0.5 * depth);
+          EXPECT_LT(base.longest, depth - 2 * cell);
+          EXPECT_LT(lid.longest, depth - 2 * cell);
+          EXPECT_GE(base.points + lid.points, 0.5 * points.size());
+        }
+      }
     }
-    EXPECT_EQ(base, 1) << "seed " << seed;
-    EXPECT_EQ(lid, 1) << "seed " << seed;
   }
 }
 

@@ -9,4 +9,4 @@ trials: 1
 seed: 1
 expect:
   points_outside: {max: 0}
-  boxes: {min: 1}
+  boxes: {min: 1, max: 2}
