@@ -19,6 +19,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "experiments/camera_objects.hpp"
 #include "experiments/experiments.hpp"
 #include "grasp/box_decomposition.hpp"
 #include "grasp/hand_grasp.hpp"
@@ -182,7 +183,10 @@ harness::TrialResult run_box_grasp_quality(harness::TrialContext& ctx) {
         r.metrics["faces_occluded_" + tag] = sel.occluded;
         r.metrics["faces_on_table_" + tag] = sel.on_table;
       }
-      levels.push_back({{"level", tag}, {"boxes", boxes.size()}, {"faces", faces.size()}, {"task_box", task_box},
+      // The boxes themselves, so a grasp's box index says which part of the model it held.
+      nlohmann::json box_list = nlohmann::json::array();
+      for (const auto& b : boxes) box_list.push_back(box_json(b));
+      levels.push_back({{"level", tag}, {"boxes", boxes.size()}, {"box_list", box_list}, {"faces", faces.size()}, {"task_box", task_box},
                         {"best_epsilon", level.best_epsilon}, {"best_volume", level.best_volume},
                         {"grasps", grasps}});
     }
