@@ -111,7 +111,13 @@ nlohmann::json AttemptResult::to_json() const {
           {"detector_max_force_n", detector_max_force},
           {"detector_max_torque_nm", detector_max_torque},
           {"lifted_truth", lifted_truth},
-          {"sim_seconds", sim_seconds}};
+          {"sim_seconds", sim_seconds},
+          {"tcp_m", tcp},
+          {"closing_axis", closing_axis}};
+  if (!nearest_object_truth.empty()) {
+    j["nearest_object_truth"] = nearest_object_truth;
+    j["tcp_from_nearest_object_m"] = tcp_from_nearest_object;
+  }
   // The reflex's hypotheses are EGAs: name the type where other tools look for it.
   if (label.rfind("EGA", 0) == 0) j["ega"] = label;
   if (side_contact) {
@@ -231,6 +237,17 @@ AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const gr
   };
   const auto before = object_heights(wc, d);
   const bool closing = g.type == grasp::GraspType::closing;
+  for (int k = 0; k < 3; ++k) r.tcp[k] = g.tcp.translation()[k], r.closing_axis[k] = g.tcp.linear()(k, 0);
+  double nearest = 1e300;
+  for (std::size_t i = 0; i < wc.objects.size(); ++i) {
+    const mjtNum* p = d->xpos + 3 * wc.object_body[i];
+    const double dist = std::hypot(r.tcp[0] - p[0], r.tcp[1] - p[1], r.tcp[2] - p[2]);
+    if (dist < nearest) {
+      nearest = dist;
+      r.nearest_object_truth = wc.objects[i].name;
+      for (int k = 0; k < 3; ++k) r.tcp_from_nearest_object[k] = r.tcp[k] - p[k];
+    }
+  }
 
   // Fingers to the initial distance before leaving home.
   robot.gripper().force_limit = s.grip_force;

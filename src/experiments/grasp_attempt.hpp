@@ -7,6 +7,7 @@
 // box. The outcome comes from the finger distance and the F/T sensor only.
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <utility>
@@ -86,6 +87,13 @@ struct AttemptResult {
   bool stopped_at_touch = false;
   double touch_short_of_grasp = 0;  // m
   std::vector<std::string> lifted_truth;  // objects that truly left the floor (scoring only)
+  // Where the grasp was meant to be: the hypothesis's TCP and closing axis
+  // (base frame), and the object whose origin was nearest the TCP when the
+  // attempt began, with the TCP's offset from that origin (truth, scoring only:
+  // for an upright round object, the offset from its axis).
+  std::array<double, 3> tcp{0, 0, 0}, closing_axis{0, 0, 0};
+  std::string nearest_object_truth;
+  std::array<double, 3> tcp_from_nearest_object{0, 0, 0};
   double sim_seconds = 0;
   double planning_seconds = 0;
   // Measurements of the simulation itself, not of the robot, so not in the
