@@ -143,6 +143,15 @@ TEST(BoxGrasp, TeaBoxOnTheFloorIsGraspedFromDenseStereo) {
   bool lifted = false;
   for (const auto& o : attempts[0]["lifted_truth"]) lifted |= o == "tea_box";
   EXPECT_TRUE(lifted);
+  // The attempt's record says where it grasped: over the tea box (its origin is the
+  // bottom centre; a top grasp across a 10 x 5 x 6 cm box is within its footprint), the
+  // TCP above the box's floor and the closing axis a unit vector.
+  EXPECT_EQ(attempts[0]["nearest_object_truth"], "tea_box");
+  const auto& off = attempts[0]["tcp_from_nearest_object_m"];
+  EXPECT_LT(std::hypot(off[0].get<double>(), off[1].get<double>()), 0.05) << off.dump();
+  EXPECT_GT(off[2].get<double>(), 0.0) << off.dump();
+  const auto& ax = attempts[0]["closing_axis"];
+  EXPECT_NEAR(std::hypot(ax[0].get<double>(), ax[1].get<double>(), ax[2].get<double>()), 1.0, 1e-9);
   EXPECT_GE(m["successful"].get<double>(), 1.0);
   EXPECT_EQ(m["objects_in_storage_truth"], 1.0);
   EXPECT_GT(m["success_rate"].get<double>(), 0.0);
