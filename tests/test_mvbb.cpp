@@ -377,6 +377,114 @@ TEST(PointCloud, ObjectSurfacePointsLieOnTheGeoms) {
   }
 }
 
+// The phone: its root box is the slab with the camera block (115 x 60 x
+// 11.5 mm), and it is not a box: the rounded corners leave the root box's
+// four short edges (along the thickness) without a single surface point
+// near them. A square-cornered slab would put hundreds there.
+TEST(PointCloud, PhoneIsARoundedSlab) {
+  const auto* type = oac::sim::find_object_type("phone");
+  ASSERT_NE(type, nullptr);
+  const auto phone = oac::sim::make_instance(*type, "phone");
+  const double l = phone.size.at("length"), w = phone.size.at("width");
+  const double t = phone.size.at("thickness") + phone.size.at("bump_height"), r = phone.size.at("corner_radius");
+  const auto points = oac::grasp::object_surface_points(phone, 4000, 3);
+  const OrientedBox box = oac::grasp::approximate_mvbb(points);
+  Eigen::Vector3d extents = 2.0 * box.half_extents;
+  std::sort(extents.data(), extents.data() + 3);
+  EXPECT_NEAR(extents[0], t, 0.0005);
+  EXPECT_NEAR(extents[1], w, 0.0005);
+  EXPECT_NEAR(extents[2], l, 0.0005);
+  Eigen::Index thin = 0;
+  box.half_extents.minCoeff(&thin);
+  // A rounded corner's surface is r (sqrt 2 - 1) from the square corner, in
+  // the plane of the slab (3.3 mm for r = 8 mm): nothing closer.
+  const double gap = 0.9 * r * (std::sqrt(2.0) - 1);
+  int near_edge = 0;
+  for (const auto& p : points) {
+    const Eigen::Vector3d local = box.to_local(p);
+    const int a = static_cast<int>((thin + 1) % 3), b = static_cast<int>((thin + 2) % 3);
+    const double da = box.half_extents[a] - std::abs(local[a]), db = box.half_extents[b] - std::abs(local[b]);
+    if (std::hypot(da, db) < gap) ++near_edge;
+  }
+  EXPECT_EQ(near_edge, 0);
+}
+
+// The open laptop and [C]'s cuts parallel to the box faces. Upright (90 deg)
+// the root box is aligned with the slabs and one cut gives the base and the
+// lid at every gain. Leaning back at 105 deg (the default) the thin slabs'
+// profile is nearly a triangle, whose smallest rectangle lies along its long
+// side: the root box is diagonal (its first cut runs across both slabs), and
+// the leaves are the lid's upper part and the base's front part (each a slab
+// of its own thickness and orientation, together over half the points),
+// plus diagonal pieces around the hinge. Measured and kept as such (docs/boxes.md); a cut across a slab, or
+// one box around both, would fail the extents or the axes.
+struct SlabLeaf {
+  int count = 0;
+  double longest = 0;  // the largest extent along the slab's depth among them
+  std::size_t points = 0;
+};
+SlabLeaf slab_leaves(const oac::grasp::BoxTree& tree, const Eigen::Vector3d& normal, double thickness, double width,
+                     double tolerance) {
+  SlabLeaf out;
+  for (const int leaf : tree.leaves()) {
+    const OrientedBox& box = tree.nodes[static_cast<std::size_t>(leaf)].box;
+    Eigen::Index thin = 0;
+    box.half_extents.minCoeff(&thin);
+    Eigen::Vector3d extents = 2.0 * box.half_extents;
+    std::sort(extents.data(), extents.data() + 3);
+    if (angle_between_axes(box.rotation.col(thin), normal) < 3 * M_PI / 180 && std::abs(extents[0] - thickness) < tolerance &&
+        std::abs(extents[2] - width) < 0.02 * width) {
+      ++out.count;
+      out.longest = std::max(out.longest, extents[1]);
+      out.points += tree.nodes[static_cast<std::size_t>(leaf)].points.size();
+    }
+  }
+  return out;
+}
+
+TEST(BoxDecomposition, OpenLaptopGivesItsBaseAndLidSlabs) {
+  const auto* type = oac::sim::find_object_type("laptop");
+  ASSERT_NE(type, nullptr);
+  for (const double angle_deg : {90.0, 105.0}) {
+    auto laptop = oac::sim::make_instance(*type, "laptop");
+    laptop.size["lid_angle_deg"] = angle_deg;
+    const double width = laptop.size.at("width"), depth = laptop.size.at("depth");
+    const double base_t = laptop.size.at("base_thickness"), lid_t = laptop.size.at("lid_thickness");
+    const double a = angle_deg * M_PI / 180;
+    const Eigen::Vector3d up(0, 0, 1), lid_normal(0, -std::sin(a), std::cos(a));
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      const auto points = oac::grasp::object_surface_points(laptop, 2000, seed);
+      for (const double t : {0.90, 0.94}) {
+        SCOPED_TRACE(std::to_string(angle_deg) + " deg, seed " + std::to_string(seed) + ", t " + std::to_string(t));
+        oac::grasp::DecompositionParams params;
+        params.gain_threshold = t;
+        params.mvbb.seed = seed;
+        const auto tree = oac::grasp::decompose(points, params);
+        const double cell = 2.0 * tree.nodes[0].box.half_extents.maxCoeff() / params.cells_along_longest_edge;
+        // The cut lies on a grid line: a slab box may take up to a cell of the other slab.
+        const SlabLeaf base = slab_leaves(tree, up, base_t, width, 0.001);
+        const SlabLeaf lid = slab_leaves(tree, lid_normal, lid_t, width, angle_deg == 90 ? cell : 0.001);
+        EXPECT_GE(base.count, 1);
+        EXPECT_GE(lid.count, 1);
+        if (angle_deg == 90) {
+          // Two leaves, or three when the base's strip under the lid comes off the lid's box.
+          EXPECT_LE(tree.leaves().size(), 3u);
+          EXPECT_GE(base.points + lid.points, 0.9 * points.size());
+          EXPECT_GT(base.longest, depth - 2 * cell);
+          EXPECT_GT(lid.longest, depth - cell);
+        } else {
+          EXPECT_GE(tree.leaves().size(), 4u) << "the diagonal root box: pieces around the hinge";
+          EXPECT_GT(base.longest, 0.5 * depth);
+          EXPECT_GT(lid.longest, 0.5 * depth);
+          EXPECT_LT(base.longest, depth - 2 * cell);
+          EXPECT_LT(lid.longest, depth - 2 * cell);
+          EXPECT_GE(base.points + lid.points, 0.5 * points.size());
+        }
+      }
+    }
+  }
+}
+
 TEST(PointCloud, PublishedModelsLoad) {
   ASSERT_FALSE(models().empty());
   for (const auto& m : models()) {
@@ -392,7 +500,7 @@ TEST(PointCloud, PublishedModelsLoad) {
 TEST(Mvbb, PublishedMeshesAreInstalled) {
   EXPECT_FALSE(oac::grasp::cgal_data_tarball().empty()) << "CGAL's data.tar.gz is missing: install libcgal-dev (tools/setup.sh)";
   EXPECT_TRUE(std::filesystem::exists(kDuck)) << kDuck << " is missing: install assimp-testmodels (tools/setup.sh)";
-  EXPECT_GE(models().size(), 12u);
+  EXPECT_GE(models().size(), 14u);
 }
 
 #ifndef OACBENCH_HAVE_CGAL
