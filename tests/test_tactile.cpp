@@ -1,8 +1,11 @@
 // The MicroNav sensor model ([D] §II) and the tactile elements in MuJoCo.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
+#include "sim/collision_filter.hpp"
 #include "sim/workcell.hpp"
 #include "sim/world.hpp"
 #include "tactile/elements.hpp"
@@ -358,6 +361,79 @@ TEST(TactileElements, FiveSidedFingersCarryFiveArraysOfFourAndReadTheGrip) {
     EXPECT_NEAR(actual, 4.0, 0.6) << array;
     EXPECT_NEAR(array_force(r, sensors.array(array)), actual, 0.3 * actual) << array;
   }
+}
+
+
+// The closing on an object between the five-sided fingers, from the same
+// start, stepped with MuJoCo's own contact filter and with
+// sim::contact_filter: the contacts and the motion must be the same to the
+// bit, since the filter only rejects sphere pairs that are apart.
+void expect_filter_changes_nothing(const std::string& object) {
+  sim::WorkcellSpec spec;
+  spec.robot = "cartesian_pg70_tactile";
+  spec.scene.floor = "hard";
+  spec.scene.storage_box = false;
+  auto inst = sim::make_instance(*sim::find_object_type(object), "target");
+  if (object == "box") inst.size = {{"length", 0.04}, {"width", 0.05}, {"height", 0.08}};
+  if (object == "mug") inst.size["radius"] = 0.030;
+  inst.pose.pos = {0.45, 0, sim::CellLayout::floor_z};
+  spec.scene.objects.push_back(inst);
+  const sim::Workcell cell = sim::make_workcell(spec, 1);
+  const mjModel* m = cell.model.get();
+  auto start = [&] {
+    sim::DataPtr data = sim::make_data(m);
+    mjData* d = data.get();
+    const int mocap = m->body_mocapid[mj_name2id(m, mjOBJ_BODY, "mount_target")];
+    const int q = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "mount_free")];
+    const double z = sim::CellLayout::floor_z + 0.05 + 0.135;
+    d->mocap_pos[3 * mocap] = d->qpos[q] = 0.45;
+    d->mocap_pos[3 * mocap + 2] = d->qpos[q + 2] = z;
+    d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "pg70_finger_pos")]] = 0.034;
+    d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "pg70_finger_neg")]] = 0.034;
+    mj_forward(m, d);
+    d->ctrl[mj_name2id(m, mjOBJ_ACTUATOR, "pg70_drive")] = -20.0;
+    return data;
+  };
+  sim::DataPtr own = start(), ours = start();
+  const mjfConFilt installed = mjcb_contactfilter;
+  int max_contacts = 0;
+  for (int step = 0; step < 600; ++step) {
+    mjcb_contactfilter = nullptr;
+    mj_step(m, own.get());
+    mjcb_contactfilter = sim::contact_filter;
+    mj_step(m, ours.get());
+    ASSERT_EQ(own->ncon, ours->ncon) << object << " step " << step;
+    for (int c = 0; c < own->ncon; ++c) {
+      const mjContact &a = own->contact[c], &b = ours->contact[c];
+      ASSERT_TRUE(a.geom1 == b.geom1 && a.geom2 == b.geom2 && a.dist == b.dist &&
+                  std::memcmp(a.pos, b.pos, sizeof a.pos) == 0 && std::memcmp(a.frame, b.frame, sizeof a.frame) == 0)
+          << object << " step " << step << " contact " << c;
+    }
+    ASSERT_EQ(std::memcmp(own->efc_force, ours->efc_force, sizeof(mjtNum) * own->nefc), 0) << object << " step " << step;
+    ASSERT_EQ(std::memcmp(own->qpos, ours->qpos, sizeof(mjtNum) * m->nq), 0) << object << " step " << step;
+    ASSERT_EQ(std::memcmp(own->qvel, ours->qvel, sizeof(mjtNum) * m->nv), 0) << object << " step " << step;
+    max_contacts = std::max(max_contacts, own->ncon);
+  }
+  mjcb_contactfilter = installed;
+  EXPECT_GT(max_contacts, 4) << object;  // the fingers did close on it
+  // And it does reject: most tips near the object pass MuJoCo's filter, and
+  // this one drops them before MuJoCo's bounding-sphere and narrow tests.
+  TactileSensors sensors(m, MicronavParams{}, 1);
+  const int body = mj_name2id(m, mjOBJ_BODY, "obj_target");
+  int passed = 0, dropped = 0;
+  for (const auto& e : sensors.elements())
+    for (int g = m->body_geomadr[body]; g < m->body_geomadr[body] + m->body_geomnum[body]; ++g) {
+      if (sim::builtin_filter_rejects(m, e.tip_geom, g)) continue;
+      ++passed;
+      dropped += sim::contact_filter(m, ours.get(), e.tip_geom, g);
+    }
+  EXPECT_GT(passed, 0) << object;
+  EXPECT_GT(dropped, passed / 2) << object;
+}
+
+TEST(TactileElements, SpherePairFilterLeavesEveryContactAsMuJoCoMakesIt) {
+  expect_filter_changes_nothing("box");
+  expect_filter_changes_nothing("mug");
 }
 
 }  // namespace

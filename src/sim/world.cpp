@@ -4,6 +4,8 @@
 #include <cstring>
 #include <mutex>
 
+#include "sim/collision_filter.hpp"
+
 namespace oac::sim {
 
 namespace {
@@ -43,6 +45,7 @@ void install_mujoco_handlers() {
     mju_user_warning = on_warning;
     mju_user_error = on_error;
   });
+  install_contact_filter();
 }
 
 ModelPtr compile_mjcf(const std::string& xml) {

@@ -1,0 +1,30 @@
+#pragma once
+// MuJoCo 2.2.2's contact filter with an exact early-out for sphere pairs
+// (docs/tactile.md, "Where the time goes"). MuJoCo tests every geom pair of
+// two overlapping bodies: after its filter it works out the pair's margin,
+// gap and condim, then a bounding-sphere test, then the narrow phase. A
+// finger's 20 sphere tips near an object each go that whole way, and most
+// of them end with no contact: the bounding sphere of a box is its
+// half-diagonal, so every tip near the box reaches the sphere-box test.
+//
+// This filter does what MuJoCo's built-in one does (contype/conaffinity,
+// same weld body, weld parent) and, for a sphere against a plane, a sphere,
+// a capsule or a box, rejects the pair when the two are apart by more than
+// the pair's margin plus 1 µm. Such a pair gives no contact in MuJoCo's
+// own test either, so the contacts, and with them every trajectory, are the
+// same to the bit; only the work to find that out is less.
+#include <mujoco/mujoco.h>
+
+namespace oac::sim {
+
+// 1: the pair is rejected (no contact possible), 0: MuJoCo goes on.
+int contact_filter(const mjModel* m, mjData* d, int geom1, int geom2);
+
+// MuJoCo 2.2.2's built-in filter alone, which a callback replaces.
+bool builtin_filter_rejects(const mjModel* m, int geom1, int geom2);
+
+// Sets mjcb_contactfilter to contact_filter (once; the callback is global
+// in MuJoCo and the filter is pure, so every model and thread may use it).
+void install_contact_filter();
+
+}  // namespace oac::sim
