@@ -293,6 +293,29 @@ TEST(TactileElements, ProbeReadsTheFloorsPushAndNothingInTheAir) {
   EXPECT_LT(r.contact_vector().norm(), 0.1);
 }
 
+
+// An element frame kept as a numeric is placed as MuJoCo places a site: the
+// probe's site, given to an element as body, pos and quat instead, lands on
+// the same bits.
+TEST(TactileElements, NumericFramePlacedAsMuJoCoPlacesTheSite) {
+  ProbeWorld w;
+  const mjModel* m = w.cell.model.get();
+  TactileSensors sensors(m, MicronavParams{}, 7);
+  Element e = sensors.elements()[0];
+  const int site = e.site;
+  ASSERT_GE(site, 0);
+  e.site = -1;
+  e.body = m->site_bodyid[site];
+  std::copy(m->site_pos + 3 * site, m->site_pos + 3 * site + 3, e.pos.begin());
+  std::copy(m->site_quat + 4 * site, m->site_quat + 4 * site + 4, e.quat.begin());
+  w.d->mocap_pos[3 * w.mocap + 0] += 0.01;
+  for (int i = 0; i < 50; ++i) mj_step(m, w.d);
+  mj_forward(m, w.d);
+  mjtNum origin[3], rotation[9];
+  element_frame(w.d, e, origin, rotation);
+  EXPECT_EQ(std::memcmp(origin, w.d->site_xpos + 3 * site, sizeof origin), 0);
+  EXPECT_EQ(std::memcmp(rotation, w.d->site_xmat + 9 * site, sizeof rotation), 0);
+}
 }  // namespace
 }  // namespace oac::tactile
 
@@ -341,7 +364,7 @@ TEST(TactileElements, FiveSidedFingersCarryFiveArraysOfFourAndReadTheGrip) {
   for (const char* array : {"fpos_inner", "fpos_outer", "fpos_flank_yp", "fpos_flank_yn", "fpos_tip", "fneg_inner",
                             "fneg_outer", "fneg_flank_yp", "fneg_flank_yn", "fneg_tip"})
     EXPECT_EQ(sensors.array(array).size(), 4u) << array;
-  // The packages are drawn by the sites, but their mass stays in the finger:
+  // The packages are not drawn, but their mass stays in the finger:
   // the core (50 g), 20 tips (0.5 g) and 20 packages (0.3 g).
   for (const char* finger : {"pg70_finger_pos", "pg70_finger_neg"})
     EXPECT_NEAR(m->body_mass[mj_name2id(m, mjOBJ_BODY, finger)], 0.050 + 20 * 0.0005 + 20 * 0.0003, 1e-12) << finger;

@@ -67,6 +67,43 @@ def cross(a, b):
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
+# The element frames of the finger elements, (name, sensing-plane centre in
+# the finger body, quaternion w x y z), in the order element() made them.
+FINGER_FRAMES = []
+
+
+def axes_quat(x, y, z):
+    """The unit quaternion (w, x, y, z) of the rotation whose columns are the
+    orthonormal axes x, y, z."""
+    m = [[x[i], y[i], z[i]] for i in range(3)]
+    t = m[0][0] + m[1][1] + m[2][2]
+    if t > 0:
+        w = 0.5 * math.sqrt(1 + t)
+        q = (w, (m[2][1] - m[1][2]) / (4 * w), (m[0][2] - m[2][0]) / (4 * w), (m[1][0] - m[0][1]) / (4 * w))
+    elif m[0][0] >= m[1][1] and m[0][0] >= m[2][2]:
+        a = 0.5 * math.sqrt(1 + m[0][0] - m[1][1] - m[2][2])
+        q = ((m[2][1] - m[1][2]) / (4 * a), a, (m[0][1] + m[1][0]) / (4 * a), (m[0][2] + m[2][0]) / (4 * a))
+    elif m[1][1] >= m[2][2]:
+        b = 0.5 * math.sqrt(1 - m[0][0] + m[1][1] - m[2][2])
+        q = ((m[0][2] - m[2][0]) / (4 * b), (m[0][1] + m[1][0]) / (4 * b), b, (m[1][2] + m[2][1]) / (4 * b))
+    else:
+        c = 0.5 * math.sqrt(1 - m[0][0] - m[1][1] + m[2][2])
+        q = ((m[1][0] - m[0][1]) / (4 * c), (m[0][2] + m[2][0]) / (4 * c), (m[1][2] + m[2][1]) / (4 * c), c)
+    if q[0] < 0:
+        q = tuple(-v for v in q)
+    n = math.sqrt(sum(v * v for v in q))
+    return tuple(v / n for v in q)
+
+
+def finger_frames():
+    """The finger elements' frames as MJCF numerics: 3 numbers for the
+    centre of the sensing plane in the finger body, 4 for the orientation
+    (x toward N, y toward W, z out), as a site's pos and quat would be."""
+    return "".join(
+        f'    <numeric name="{name}" size="7" data="{" ".join(repr(v + 0.0) for v in pos + quat)}"/>\n'
+        for name, pos, quat in FINGER_FRAMES)
+
+
 def element(name, centre, out, north, indent, tip="dome"):
     """One element: the package (drawn only), its tip (collides; on the
     fingers the module's pad instead) and the site that is the element frame
@@ -77,17 +114,17 @@ def element(name, centre, out, north, indent, tip="dome"):
     axes = " ".join(f(v) for v in north + west)
     p = " " * indent
     if tip != "dome":
-        # On the fingers the package is drawn by the element's site, which
-        # MuJoCo places every step anyway, rather than by a geom of its own:
-        # 40 more geoms cost a third of the fingers' added step time
-        # (docs/tactile.md, "Performance"). Its mass is in the finger's
-        # <inertial> (FINGER_INERTIA).
+        # On the fingers the element is its tip geom alone. Its frame is a
+        # <numeric> of the model (finger_frames), which TactileSensors places
+        # when it reads: a site would be placed by MuJoCo in every step, and
+        # 40 sites cost 9 k instructions a step (docs/tactile.md, "Where the
+        # time goes"). The package is not drawn (the cameras hid the sites
+        # that drew it); its mass is in the finger's <inertial> (FINGER_INERTIA).
         centre_s = tuple(c + (TIP_TOP - FINGER_TIP_R) * o for c, o in zip(sensing, out))
+        FINGER_FRAMES.append((name, tuple(float(f(v)) for v in sensing), axes_quat(north, west, out)))
         return (
             f'{p}<geom name="{name}_tip" class="tactile_tip" type="sphere" size="{f(FINGER_TIP_R)}" '
             f'pos="{" ".join(f(v) for v in centre_s)}"/>\n'
-            f'{p}<site name="{name}" type="box" size="{f(HALF)} {f(HALF)} {f(PACKAGE / 2)}" '
-            f'pos="{" ".join(f(v) for v in sensing)}" xyaxes="{axes}" material="fsr_package" group="1"/>\n'
         )
     if tip == "dome":
         tip_geom = (f'{p}<geom name="{name}_tip" class="tactile_tip" mesh="micronav_tip" '
@@ -177,7 +214,8 @@ def main():
         f'    <mesh name="micronav_tip" vertex="{tip_mesh()}"/>\n'
         "  </asset>\n"
     )
-    write(ROOT / "grippers/pg70_tactile.top.xml", top.replace("<mujocoinclude>\n", "<mujocoinclude>\n" + assets, 1))
+    frames = "  <custom>\n" + finger_frames() + "  </custom>\n"
+    write(ROOT / "grippers/pg70_tactile.top.xml", top.replace("<mujocoinclude>\n", "<mujocoinclude>\n" + assets + frames, 1))
 
     # [D] §II calibration and §III-A/B: one element at the end of a 10 x 10 mm
     # rod along the mount's z (the tool axis, pointing down at home).

@@ -88,11 +88,14 @@ bool builtin_filter_rejects(const mjModel* m, int g1, int g2) {
 }
 
 int contact_filter(const mjModel* m, mjData* d, int g1, int g2) {
-  if (builtin_filter_rejects(m, g1, g2)) return 1;
+  // The distance test first: most sphere pairs end there, and a pair it
+  // rejects gives no contact whatever the built-in filter would say.
   const bool sphere1 = m->geom_type[g1] == mjGEOM_SPHERE, sphere2 = m->geom_type[g2] == mjGEOM_SPHERE;
-  if (!sphere1 && !sphere2) return 0;
-  const mjtNum limit = pair_margin(m, g1, g2) + kSlack;
-  return sphere1 ? sphere_apart(m, d, g1, g2, limit) : sphere_apart(m, d, g2, g1, limit);
+  if (sphere1 || sphere2) {
+    const mjtNum limit = pair_margin(m, g1, g2) + kSlack;
+    if (sphere1 ? sphere_apart(m, d, g1, g2, limit) : sphere_apart(m, d, g2, g1, limit)) return 1;
+  }
+  return builtin_filter_rejects(m, g1, g2);
 }
 
 void install_contact_filter() {

@@ -9,12 +9,6 @@ namespace {
 
 constexpr const char* kPrefix = "tac_";
 
-Eigen::Matrix3d site_rotation(const mjData* d, int site) {
-  Eigen::Matrix3d r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r(i, j) = d->site_xmat[9 * site + 3 * i + j];
-  return r;
-}
 
 // The force the contact exerts on `geom` (world frame): MuJoCo's contact
 // frame has its normal (first row) pointing from geom1 to geom2, and
@@ -29,10 +23,32 @@ Eigen::Vector3d force_on(const mjModel* m, const mjData* d, int contact, int geo
   return c.geom2 == geom ? w : Eigen::Vector3d(-w);
 }
 
-TipContact in_element_frame(const mjData* d, int site, const Eigen::Vector3d& pos, const Eigen::Vector3d& force) {
-  const Eigen::Matrix3d r = site_rotation(d, site);
-  const Eigen::Vector3d origin(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
-  return {r.transpose() * (pos - origin), r.transpose() * force};
+// A contact in an element's frame, given as origin and row-major rotation.
+TipContact in_element_frame(const mjtNum* origin, const mjtNum* rotation, const Eigen::Vector3d& pos,
+                            const Eigen::Vector3d& force) {
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r(i, j) = rotation[3 * i + j];
+  const Eigen::Vector3d o(origin[0], origin[1], origin[2]);
+  return {r.transpose() * (pos - o), r.transpose() * force};
+}
+
+TipContact in_element_frame(const mjData* d, const Element& e, const Eigen::Vector3d& pos, const Eigen::Vector3d& force) {
+  mjtNum origin[3], rotation[9];
+  element_frame(d, e, origin, rotation);
+  return in_element_frame(origin, rotation, pos, force);
+}
+
+Element named_element(const mjModel* m, const MicronavParams& p, std::uint64_t sensor_seed, const char* name) {
+  Element e;
+  e.name = name;
+  const auto last = e.name.rfind('_');
+  e.array = e.name.substr(4, last == std::string::npos || last < 4 ? std::string::npos : last - 4);
+  e.tip_geom = mj_name2id(m, mjOBJ_GEOM, (e.name + "_tip").c_str());
+  if (e.tip_geom < 0) throw std::runtime_error("tactile element " + e.name + " has no geom " + e.name + "_tip");
+  e.body = m->geom_bodyid[e.tip_geom];
+  e.part = draw_element(p, stream_seed(sensor_seed, label_hash(name)));
+  return e;
 }
 
 }  // namespace
@@ -42,17 +58,36 @@ std::vector<Element> find_elements(const mjModel* m, const MicronavParams& p, st
   for (int s = 0; s < m->nsite; ++s) {
     const char* name = mj_id2name(m, mjOBJ_SITE, s);
     if (!name || std::string(name).rfind(kPrefix, 0) != 0) continue;
-    Element e;
-    e.name = name;
-    const auto last = e.name.rfind('_');
-    e.array = e.name.substr(4, last == std::string::npos || last < 4 ? std::string::npos : last - 4);
+    Element e = named_element(m, p, sensor_seed, name);
     e.site = s;
-    e.tip_geom = mj_name2id(m, mjOBJ_GEOM, (e.name + "_tip").c_str());
-    if (e.tip_geom < 0) throw std::runtime_error("tactile element " + e.name + " has no geom " + e.name + "_tip");
-    e.part = draw_element(p, stream_seed(sensor_seed, label_hash(name)));
+    out.push_back(std::move(e));
+  }
+  for (int n = 0; n < m->nnumeric; ++n) {
+    const char* name = mj_id2name(m, mjOBJ_NUMERIC, n);
+    if (!name || std::string(name).rfind(kPrefix, 0) != 0) continue;
+    if (m->numeric_size[n] != 7)
+      throw std::runtime_error("tactile element frame " + std::string(name) + " needs 7 numbers (pos, quat)");
+    Element e = named_element(m, p, sensor_seed, name);
+    const mjtNum* v = m->numeric_data + m->numeric_adr[n];
+    std::copy(v, v + 3, e.pos.begin());
+    std::copy(v + 3, v + 7, e.quat.begin());
     out.push_back(std::move(e));
   }
   return out;
+}
+
+void element_frame(const mjData* d, const Element& e, mjtNum origin[3], mjtNum rotation[9]) {
+  if (e.site >= 0) {
+    std::copy(d->site_xpos + 3 * e.site, d->site_xpos + 3 * e.site + 3, origin);
+    std::copy(d->site_xmat + 9 * e.site, d->site_xmat + 9 * e.site + 9, rotation);
+    return;
+  }
+  // What mj_kinematics does for a site (mj_local2Global, not the body's frame).
+  mju_rotVecMat(origin, e.pos.data(), d->xmat + 9 * e.body);
+  mju_addTo3(origin, d->xpos + 3 * e.body);
+  mjtNum q[4];
+  mju_mulQuat(q, d->xquat + 4 * e.body, e.quat.data());
+  mju_quat2Mat(rotation, q);
 }
 
 std::vector<TipContact> tip_contacts(const mjModel* m, const mjData* d, const Element& e) {
@@ -61,7 +96,7 @@ std::vector<TipContact> tip_contacts(const mjModel* m, const mjData* d, const El
     const mjContact& c = d->contact[i];
     if (c.geom1 != e.tip_geom && c.geom2 != e.tip_geom) continue;
     if (c.exclude) continue;  // in the margin but not active: no force
-    out.push_back(in_element_frame(d, e.site, Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]), force_on(m, d, i, e.tip_geom)));
+    out.push_back(in_element_frame(d, e, Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]), force_on(m, d, i, e.tip_geom)));
   }
   return out;
 }
@@ -108,7 +143,7 @@ std::vector<std::vector<TipContact>> TactileSensors::contacts(const mjData* d) c
     for (int geom : {c.geom1, c.geom2}) {
       const int k = element_of_geom_[geom];
       if (k < 0) continue;
-      out[k].push_back(in_element_frame(d, elements_[k].site, Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]),
+      out[k].push_back(in_element_frame(d, elements_[k], Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]),
                                         force_on(model_, d, i, geom)));
     }
   }

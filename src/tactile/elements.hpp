@@ -1,8 +1,12 @@
 #pragma once
 // The tactile elements a model carries, found by name, and their readings
-// from the contact list. An element is a site `tac_<array>_<k>` (the element
-// frame of micronav.hpp: origin at the sensing plane's centre, x toward N,
-// y toward W, z out of the finger) and its rubber tip geom `tac_<array>_<k>_tip`.
+// from the contact list. An element is its rubber tip geom
+// `tac_<array>_<k>_tip` and its element frame (micronav.hpp: origin at the
+// sensing plane's centre, x toward N, y toward W, z out of the finger): a
+// site `tac_<array>_<k>` (the probe), or a numeric `tac_<array>_<k>` of 7
+// numbers, the frame's position and quaternion in the tip's body as a site's
+// would be (the fingers: MuJoCo places every site in every step, and
+// TactileSensors places these only when it reads; docs/tactile.md).
 #include <mujoco/mujoco.h>
 
 #include <string>
@@ -15,15 +19,23 @@ namespace oac::tactile {
 struct Element {
   std::string name;                 // "tac_<array>_<k>"
   std::string array;                // "<array>", e.g. "fpos_inner" or "probe"
-  int site = -1;
+  int site = -1;                    // the frame's site, or -1: the frame is `body`, `pos`, `quat`
   int tip_geom = -1;
+  int body = -1;                    // the tip's body
+  std::array<mjtNum, 3> pos{};      // the frame in the body (without a site)
+  std::array<mjtNum, 4> quat{};
   ElementCalibration part;          // this element's own gains
 };
 
-// Every element of the model, in site order; part-to-part spreads are drawn
+// Every element of the model (those with sites, then those with numeric
+// frames, each in model order); part-to-part spreads are drawn
 // from `sensor_seed` and the element's name, so adding an element elsewhere
 // does not change another's.
 std::vector<Element> find_elements(const mjModel* m, const MicronavParams& p, std::uint64_t sensor_seed);
+
+// The element frame now (world): origin and rotation (row-major, columns the
+// frame's axes), as MuJoCo places a site.
+void element_frame(const mjData* d, const Element& e, mjtNum origin[3], mjtNum rotation[9]);
 
 // The contacts on one element's tip now, in its frame (mj_contactForce).
 std::vector<TipContact> tip_contacts(const mjModel* m, const mjData* d, const Element& e);
