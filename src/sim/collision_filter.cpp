@@ -19,18 +19,21 @@ mjtNum pair_margin(const mjModel* m, int g1, int g2) {
   return own;
 }
 
-// The distance from a point (world) to a box geom's surface, 0 inside.
-mjtNum point_box_distance(const mjData* d, const mjModel* m, int box, const mjtNum* p) {
+// 1 when a point (world) is farther than `reach` from a box geom. Any one
+// axis of the box that puts it that far out decides it; otherwise the
+// distance over the three.
+int point_beyond_box(const mjData* d, const mjModel* m, int box, const mjtNum* p, mjtNum reach) {
   const mjtNum* c = d->geom_xpos + 3 * box;
   const mjtNum* r = d->geom_xmat + 9 * box;  // row-major: world = r * local
+  const mjtNum* size = m->geom_size + 3 * box;
   const mjtNum v[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
   mjtNum out2 = 0;
   for (int j = 0; j < 3; ++j) {
-    const mjtNum local = r[j] * v[0] + r[3 + j] * v[1] + r[6 + j] * v[2];
-    const mjtNum excess = std::fabs(local) - m->geom_size[3 * box + j];
+    const mjtNum excess = std::fabs(r[j] * v[0] + r[3 + j] * v[1] + r[6 + j] * v[2]) - size[j];
+    if (excess > reach) return 1;
     if (excess > 0) out2 += excess * excess;
   }
-  return std::sqrt(out2);
+  return out2 > reach * reach;
 }
 
 // The distance from a point to a capsule's axis segment.
@@ -66,7 +69,7 @@ int sphere_apart(const mjModel* m, const mjData* d, int g_sphere, int g_other, m
     case mjGEOM_CAPSULE:
       return point_segment_distance(d, m, g_other, s) - m->geom_size[3 * g_other] - radius > limit;
     case mjGEOM_BOX:
-      return point_box_distance(d, m, g_other, s) - radius > limit;
+      return point_beyond_box(d, m, g_other, s, radius + limit);
     default:
       return 0;
   }
