@@ -105,9 +105,10 @@ def finger_frames():
 
 
 def element(name, centre, out, north, indent, tip="dome"):
-    """One element: the package (drawn only), its tip (collides; on the
-    fingers the module's pad instead) and the site that is the element frame
-    (x toward N, y toward W, z out)."""
+    """One element: its tip (collides) and its element frame (x toward N,
+    y toward W, z out). The probe's element also has the package (drawn
+    only) and a site for the frame; a finger element has only its sphere tip,
+    and its frame goes into FINGER_FRAMES."""
     west = cross(out, north)
     sensing = tuple(c + PACKAGE * o for c, o in zip(centre, out))
     package = tuple(c + 0.5 * PACKAGE * o for c, o in zip(centre, out))
