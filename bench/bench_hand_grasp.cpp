@@ -1,13 +1,17 @@
 // The Karlsruhe hand's grasp evaluation (src/grasp/hand_grasp.hpp, issue 6:
 // "the spherical evaluation of one model (22,104 grasps) in at most 2 minutes
 // with --jobs 2", i.e. about 10 ms per grasp and core). Prints, per model, the
-// time per spherical grasp, how much of it is qhull (grasp_quality on the
-// merged contacts, timed again separately), the collision calls and the
-// merged contacts per grasp, and the model's compile time.
+// time per spherical grasp, how much of it is the quality (force_closure_quality
+// on the merged contacts, timed again separately), the share of grasps whose
+// hull was built, the collision queries and the merged contacts per grasp, and
+// the model's compile time.
 //
-//   build/bench_hand_grasp [step_deg=30] [models=duck,bunny00,homer,mug,can] [pads]
+//   build/bench_hand_grasp [step_deg=30] [models=duck,bunny00,homer,mug,can] [options]
 //
-// "pads": the fingertip pads' rubber tips collide too (HandGraspParams::pads_collide).
+// options (comma-separated): "pads" (the fingertip pads' rubber tips collide
+// too, HandGraspParams::pads_collide); "reference" (the path before the
+// speed-up: mj_collision on every step, the hull on every grasp that spans
+// 6D, qhull's Qx option set first), to measure both on the same machine.
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -44,8 +48,16 @@ int main(int argc, char** argv) {
     for (std::string m; std::getline(in, m, ',');) models.push_back(m);
   }
   HandGraspParams params;
-  params.pads_collide = argc > 3 && std::string(argv[3]) == "pads";
-  std::printf("| model | patches | compile s | grasps | wall ms / grasp | CPU ms / grasp | qhull CPU ms / grasp (all, unskipped) | hulls skipped | collision calls | merged contacts | force closure |\n");
+  const std::string options = argc > 3 ? argv[3] : "";
+  params.pads_collide = options.find("pads") != std::string::npos;
+  const bool reference = options.find("reference") != std::string::npos;
+  if (reference) {
+    params.direct_collision = false;
+    params.skip_hull_without_closure = false;
+    params.quality.qhull_attempts = {"Pp Qx FA", "Pp Qx C-0.0001 FA"};
+  }
+  std::printf("%s\n", reference ? "reference path (mj_collision, every hull, Qx)" : "fast path (direct collision, separation test, Q0)");
+  std::printf("| model | patches | compile s | grasps | wall ms / grasp | CPU ms / grasp | of it quality CPU ms / grasp | hulls built | collision queries | merged contacts | force closure |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& name : models) {
     TriangleMesh mesh = reference_mesh(name);
@@ -57,28 +69,28 @@ int main(int argc, char** argv) {
     int patches = 0;
     for (int g = 0; g < hand.model()->ngeom; ++g) patches += hand.model()->geom_type[g] == mjGEOM_MESH;
     const auto poses = spherical_grasps(target.centre_of_mass, step);
-    double calls = 0, contacts = 0, qhull = 0;
-    int closure = 0;
+    double calls = 0, contacts = 0, quality = 0;
+    int closure = 0, hulls = 0;
     t0 = std::chrono::steady_clock::now();
     const double cpu0 = thread_cpu_seconds();
     std::vector<HandGraspResult> results;
     for (const auto& p : poses) results.push_back(hand.evaluate(p));
     const double total = seconds_since(t0), cpu = thread_cpu_seconds() - cpu0;
-    int skipped = 0;
     for (const auto& r : results) {
       calls += r.collision_calls;
       contacts += static_cast<double>(r.contacts.size());
       closure += r.quality.force_closure;
-      skipped += r.hull_skipped;
+      hulls += r.quality.qhull_runs > 0;
       if (r.contacts.empty()) continue;
       const double tq = thread_cpu_seconds();
-      const auto q = grasp_quality(r.contacts, target.centre_of_mass, target.r_max);
-      qhull += thread_cpu_seconds() - tq;
+      const auto q = reference ? grasp_quality(r.contacts, target.centre_of_mass, target.r_max, params.quality)
+                               : force_closure_quality(r.contacts, target.centre_of_mass, target.r_max, params.quality);
+      quality += thread_cpu_seconds() - tq;
       if (q.force_closure != r.quality.force_closure) std::fprintf(stderr, "force closure differs on re-evaluation\n");
     }
     const double n = static_cast<double>(poses.size());
     std::printf("| %s | %d | %.2f | %zu | %.1f | %.1f | %.1f | %.2f | %.1f | %.2f | %.3f |\n", name.c_str(), patches, compile,
-                poses.size(), 1000 * total / n, 1000 * cpu / n, 1000 * qhull / n, skipped / n, calls / n, contacts / n, closure / n);
+                poses.size(), 1000 * total / n, 1000 * cpu / n, 1000 * quality / n, hulls / n, calls / n, contacts / n, closure / n);
     std::fflush(stdout);
   }
   return 0;

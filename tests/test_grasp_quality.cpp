@@ -15,6 +15,7 @@
 namespace {
 
 using oac::grasp::Contact;
+using oac::grasp::force_closure_quality;
 using oac::grasp::grasp_quality;
 using oac::grasp::GraspQuality;
 using oac::grasp::Wrench;
@@ -379,7 +380,15 @@ TEST(GraspQuality, CrossPolytopeAndHypercube) {
   EXPECT_TRUE(qh.force_closure);
   EXPECT_NEAR(qh.volume, 64.0, 1e-9);
   EXPECT_NEAR(qh.epsilon, 1.0, 1e-12);
-  EXPECT_EQ(qh.facets, 12);
+  // The default's first option set (Q0) does not merge: the 12 facets come
+  // as simplices on the same 12 hyperplanes. With merging (Qx) they are 12.
+  EXPECT_GT(qh.facets, 12);
+  oac::grasp::QualityParams merged;
+  merged.qhull_attempts = {"Pp Qx FA"};
+  const auto qx = wrench_space_quality(cube, merged);
+  EXPECT_EQ(qx.facets, 12);
+  EXPECT_NEAR(qx.volume, 64.0, 1e-9);
+  EXPECT_NEAR(qx.epsilon, 1.0, 1e-12);
 
   // Shifted so the origin is outside, then onto a facet: not force closure,
   // same volume (GraspIt reports the volume either way).
@@ -418,6 +427,157 @@ TEST(GraspQuality, EdgeWrenchesHaveUnitNormalForce) {
     mean += f;
   }
   EXPECT_NEAR((mean / 8 - c.normal).norm(), 0.0, 1e-12);
+}
+
+// --- Force closure before the hull (nearest_hull_point, origin_separated) ---
+
+TEST(NearestHullPoint, KnownNearestPoint) {
+  // Every point p has u·p >= 1 and u itself is one of them: conv lies in the
+  // half-space u·x >= 1, whose point nearest to the origin is u.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> gauss;
+  for (int trial = 0; trial < 50; ++trial) {
+    Wrench u;
+    for (int d = 0; d < 6; ++d) u(d) = gauss(rng);
+    u.normalize();
+    std::vector<Wrench> points;
+    const int n = 8 + trial % 40;
+    for (int i = 0; i < n; ++i) {
+      Wrench p;
+      for (int d = 0; d < 6; ++d) p(d) = gauss(rng);
+      p += (1.0 + std::abs(gauss(rng)) - u.dot(p)) * u;  // u·p = 1 + |g|
+      points.push_back(p);
+    }
+    points.insert(points.begin() + trial % n, u);
+    const auto nearest = oac::grasp::nearest_hull_point(points);
+    EXPECT_TRUE(nearest.converged) << trial;
+    EXPECT_LT((nearest.point - u).norm(), 1e-9) << trial;
+    Wrench direction;
+    ASSERT_TRUE(oac::grasp::origin_separated(points, 1e-9, &direction)) << trial;
+    EXPECT_LT((direction + u).norm(), 1e-9) << trial;
+  }
+}
+
+TEST(NearestHullPoint, OptimalOnRandomSetsAndZeroInside) {
+  // Wolfe's optimality condition x·p >= x·x for every p, checked outright; and
+  // point sets symmetric about the origin (origin inside) give x = 0.
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> gauss;
+  int outside = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Wrench> points;
+    Wrench shift;
+    for (int d = 0; d < 6; ++d) shift(d) = 0.6 * gauss(rng);
+    for (int i = 0; i < 10 + trial % 50; ++i) {
+      Wrench p;
+      for (int d = 0; d < 6; ++d) p(d) = gauss(rng);
+      points.push_back(p + shift);
+    }
+    const auto nearest = oac::grasp::nearest_hull_point(points);
+    ASSERT_TRUE(nearest.converged) << trial;
+    const Wrench x = nearest.point;
+    for (const auto& p : points) EXPECT_GE(x.dot(p), x.squaredNorm() - 1e-10) << trial;
+    // The verdict agrees with the hull's (the origin well away from the boundary).
+    const auto hull = wrench_space_quality(points);
+    if (x.norm() > 1e-6) {
+      ++outside;
+      EXPECT_FALSE(hull.force_closure) << trial;
+      EXPECT_TRUE(oac::grasp::origin_separated(points, 1e-9)) << trial;
+    } else {
+      EXPECT_TRUE(hull.force_closure || hull.epsilon == 0.0) << trial;
+    }
+  }
+  EXPECT_GT(outside, 50);
+  EXPECT_LT(outside, 190);
+  // Symmetric sets: the cross-polytope and ± random pairs.
+  std::vector<Wrench> cross;
+  for (int i = 0; i < 6; ++i) {
+    cross.push_back(Wrench::Unit(i));
+    cross.push_back(-Wrench::Unit(i));
+  }
+  EXPECT_LT(oac::grasp::nearest_hull_point(cross).point.norm(), 1e-12);
+  EXPECT_FALSE(oac::grasp::origin_separated(cross, 0.0));
+  // The origin on the boundary (a facet of the shifted cross-polytope through
+  // it) is not "separated" either: no plane has every point strictly beyond.
+  auto touching = cross;
+  for (auto& w : touching) w(0) += 1.0;
+  EXPECT_FALSE(oac::grasp::origin_separated(touching, 1e-9));
+}
+
+// Random grasps as the hand makes them: 2-7 contacts spread over a sphere,
+// normals roughly inward, μ 0.2-1.0.
+std::vector<std::vector<Contact>> random_grasps(int count, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> gauss;
+  std::uniform_real_distribution<double> mu(0.2, 1.0);
+  std::vector<std::vector<Contact>> out;
+  for (int g = 0; g < count; ++g) {
+    std::vector<Contact> contacts(static_cast<std::size_t>(2 + g % 6));
+    for (auto& c : contacts) {
+      const Eigen::Vector3d p = Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)).normalized();
+      c.position = p;
+      c.normal = (-p + 0.4 * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng))).normalized();
+      c.friction = mu(rng);
+    }
+    out.push_back(contacts);
+  }
+  return out;
+}
+
+TEST(GraspQuality, FastPathAgreesWithTheFullHull) {
+  // force_closure_quality may skip the hull only for grasps the hull calls
+  // "not force closure"; where force closure holds its ε and V are the hull's.
+  int closures = 0, skipped = 0, not_closure = 0;
+  auto grasps = random_grasps(150, 17);
+  grasps.push_back(cube_grasp(0.5));
+  grasps.push_back(cube_grasp(0.0));
+  grasps.push_back(cube_grasp(0.3, Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix(),
+                              Eigen::Vector3d(0.2, -0.1, 0.3)));
+  for (std::size_t g = 0; g < grasps.size(); ++g) {
+    const auto full = grasp_quality(grasps[g], Eigen::Vector3d::Zero(), 1.0);
+    const auto fast = force_closure_quality(grasps[g], Eigen::Vector3d::Zero(), 1.0);
+    ASSERT_EQ(fast.force_closure, full.force_closure) << "grasp " << g;
+    EXPECT_EQ(fast.epsilon, full.epsilon) << "grasp " << g;
+    if (full.force_closure) {
+      EXPECT_FALSE(fast.hull_skipped) << "grasp " << g;
+      EXPECT_EQ(fast.volume, full.volume) << "grasp " << g;
+      ++closures;
+    } else {
+      ++not_closure;
+      if (fast.hull_skipped) {
+        ++skipped;
+        EXPECT_EQ(fast.volume, 0.0);
+        EXPECT_EQ(fast.qhull_runs, 0);
+      } else {
+        EXPECT_EQ(fast.volume, full.volume) << "grasp " << g;
+      }
+    }
+  }
+  EXPECT_GT(closures, 15);
+  EXPECT_GT(skipped, 0.8 * not_closure);  // the skip is what makes it fast
+}
+
+TEST(GraspQuality, UnmergedHullMatchesMergedHull) {
+  // The default's first option set "Pp Q0 FA" against qhull's own 6-d default
+  // "Pp Qx FA" (grasp_quality.hpp): same verdict, ε within 1e-12, V within
+  // 1e-9 relative, on random grasps and the symmetric cube grasps.
+  oac::grasp::QualityParams unmerged, merged;
+  unmerged.qhull_attempts = {"Pp Q0 FA"};
+  merged.qhull_attempts = {"Pp Qx FA"};
+  auto grasps = random_grasps(80, 23);
+  for (double mu : {0.2, 0.5, 1.0}) grasps.push_back(cube_grasp(mu));
+  grasps.push_back(cube_grasp(0.5, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), true, 0.3));
+  int compared = 0;
+  for (std::size_t g = 0; g < grasps.size(); ++g) {
+    const auto a = grasp_quality(grasps[g], Eigen::Vector3d::Zero(), 1.0, unmerged);
+    const auto b = grasp_quality(grasps[g], Eigen::Vector3d::Zero(), 1.0, merged);
+    if (a.qhull_runs == 0 || a.facets == 0 || b.facets == 0) continue;  // flat: no hull either way
+    ++compared;
+    EXPECT_EQ(a.force_closure, b.force_closure) << "grasp " << g;
+    EXPECT_NEAR(a.epsilon, b.epsilon, 1e-12) << "grasp " << g;
+    EXPECT_NEAR(a.volume, b.volume, 1e-9 * b.volume) << "grasp " << g;
+  }
+  EXPECT_GT(compared, 60);
 }
 
 }  // namespace

@@ -179,6 +179,53 @@ TEST(HandGrasp, ProjectionTestNeverRejectsAForceClosureGrasp) {
   EXPECT_GT(rejected, 10);
 }
 
+// The speed-ups of the spherical sweep (direct collision, the separation test
+// before the hull, qhull's Q0) against the path they replaced (mj_collision on
+// every step, every hull, Qx), whole grasps on a published mesh: the same
+// approach, closing, contacts (bit for bit) and verdict; ε and V equal where
+// force closure holds (V is not computed for separated grasps).
+TEST(HandGrasp, FastPathGivesTheReferenceGrasps) {
+  TriangleMesh mesh = scaled_to_size(reference_mesh("duck"), 0.15);
+  const GraspTarget target = make_grasp_target(mesh);
+  HandGraspParams fast_params, reference_params;
+  reference_params.direct_collision = false;
+  reference_params.skip_hull_without_closure = false;
+  reference_params.quality.qhull_attempts = {"Pp Qx FA", "Pp Qx C-0.0001 FA"};
+  HandGraspEvaluator fast(target, fast_params);
+  HandGraspEvaluator reference(target, reference_params, std::shared_ptr<const mjModel>(fast.model(), [](const mjModel*) {}));
+  int closures = 0, skipped = 0, touched = 0;
+  const auto poses = spherical_grasps(target.centre_of_mass, 45);
+  for (std::size_t i = 0; i < poses.size(); i += 2) {
+    const HandGraspResult a = fast.evaluate(poses[i]), b = reference.evaluate(poses[i]);
+    ASSERT_EQ(a.start_free, b.start_free) << i;
+    ASSERT_EQ(a.touched, b.touched) << i;
+    EXPECT_EQ(a.travel, b.travel) << i;
+    EXPECT_EQ(a.joints, b.joints) << i;
+    EXPECT_EQ(a.collision_calls, b.collision_calls) << i;
+    EXPECT_EQ(a.raw_contacts, b.raw_contacts) << i;
+    ASSERT_EQ(a.contacts.size(), b.contacts.size()) << i;
+    EXPECT_EQ(a.contact_links, b.contact_links) << i;
+    for (std::size_t k = 0; k < a.contacts.size(); ++k) {
+      EXPECT_EQ(a.contacts[k].position, b.contacts[k].position) << i << " contact " << k;
+      EXPECT_EQ(a.contacts[k].normal, b.contacts[k].normal) << i << " contact " << k;
+      EXPECT_EQ(a.contacts[k].friction, b.contacts[k].friction) << i << " contact " << k;
+    }
+    ASSERT_EQ(a.quality.force_closure, b.quality.force_closure) << i;
+    touched += a.touched;
+    if (a.quality.force_closure) {
+      ++closures;
+      EXPECT_NEAR(a.quality.epsilon, b.quality.epsilon, 1e-12) << i;
+      EXPECT_NEAR(a.quality.volume, b.quality.volume, 1e-9 * b.quality.volume) << i;
+    } else {
+      EXPECT_EQ(a.quality.epsilon, 0.0) << i;
+      skipped += a.hull_skipped;
+    }
+  }
+  EXPECT_GT(touched, 80);
+  EXPECT_GT(closures, 5);
+  EXPECT_GT(skipped, 40);
+}
+
 TEST(BoxGrasps, RootBoxGivesTwentyFourHypotheses) {
   OrientedBox box;
   box.half_extents = {0.03, 0.02, 0.05};

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include <Eigen/Geometry>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 
 extern "C" {
@@ -150,6 +151,143 @@ GraspQuality grasp_quality(const std::vector<Contact>& contacts, const Eigen::Ve
   for (const auto& c : contacts) {
     const auto w = contact_wrenches(c, centre_of_mass, r_max, params.friction_edges);
     wrenches.insert(wrenches.end(), w.begin(), w.end());
+  }
+  return wrench_space_quality(wrenches, params);
+}
+
+namespace {
+
+// The affine minimum of the corral: argmin |sum a_i p_i| with sum a_i = 1,
+// as p_0 + B b (B's columns p_i - p_0) by least squares. false if the corral
+// is affinely dependent to working precision (Wolfe keeps it independent in
+// exact arithmetic; rounding may not).
+bool affine_minimum(const std::vector<Wrench>& points, const std::vector<int>& corral, std::vector<double>& alpha) {
+  const int k = static_cast<int>(corral.size());
+  alpha.assign(static_cast<std::size_t>(k), 0.0);
+  if (k == 1) {
+    alpha[0] = 1.0;
+    return true;
+  }
+  const Wrench& p0 = points[static_cast<std::size_t>(corral[0])];
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> B(6, k - 1);
+  for (int i = 1; i < k; ++i) B.col(i - 1) = points[static_cast<std::size_t>(corral[static_cast<std::size_t>(i)])] - p0;
+  const Eigen::ColPivHouseholderQR<decltype(B)> qr(B);
+  if (qr.rank() < k - 1) return false;
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> beta = qr.solve(-p0);
+  double rest = 1.0;
+  for (int i = 1; i < k; ++i) {
+    alpha[static_cast<std::size_t>(i)] = beta(i - 1);
+    rest -= beta(i - 1);
+  }
+  alpha[0] = rest;
+  return true;
+}
+
+}  // namespace
+
+NearestHullPoint nearest_hull_point(const std::vector<Wrench>& points) {
+  NearestHullPoint out;
+  if (points.empty()) return out;
+  double scale = 0;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    scale = std::max(scale, points[i].squaredNorm());
+    if (points[i].squaredNorm() < points[start].squaredNorm()) start = i;
+  }
+  // Wolfe's tolerances, relative to the squared size of the set.
+  const double optimality = 1e-12 * scale;  // x·x - x·p_j below this: x is the nearest point
+  const double positive = 1e-12;            // an affine weight above this is inside the simplex
+  std::vector<int> corral = {static_cast<int>(start)};
+  std::vector<double> weight = {1.0}, alpha;
+  Wrench x = points[start];
+  for (int major = 0; major < 100; ++major) {
+    out.iterations = major + 1;
+    // The point most opposed to x; if none beats x, x is the nearest point.
+    std::size_t j = 0;
+    double lowest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const double d = x.dot(points[i]);
+      if (d < lowest) {
+        lowest = d;
+        j = i;
+      }
+    }
+    if (x.squaredNorm() - lowest <= optimality) {
+      out.converged = true;
+      break;
+    }
+    if (corral.size() >= 7 || std::find(corral.begin(), corral.end(), static_cast<int>(j)) != corral.end()) break;  // rounding
+    corral.push_back(static_cast<int>(j));
+    weight.push_back(0.0);
+    bool stalled = false;
+    for (int minor = 0; minor < 20; ++minor) {
+      if (!affine_minimum(points, corral, alpha)) {
+        stalled = true;
+        break;
+      }
+      if (*std::min_element(alpha.begin(), alpha.end()) > positive) {
+        weight = alpha;
+        break;
+      }
+      // Move from the current weights toward alpha until a weight reaches 0,
+      // and drop the points whose weight did.
+      double theta = 1.0;
+      for (std::size_t i = 0; i < alpha.size(); ++i)
+        if (alpha[i] <= positive && weight[i] > alpha[i]) theta = std::min(theta, weight[i] / (weight[i] - alpha[i]));
+      std::vector<int> kept_corral;
+      std::vector<double> kept_weight;
+      for (std::size_t i = 0; i < alpha.size(); ++i) {
+        const double w = theta * alpha[i] + (1.0 - theta) * weight[i];
+        if (w > positive) {
+          kept_corral.push_back(corral[i]);
+          kept_weight.push_back(w);
+        }
+      }
+      if (kept_corral.empty()) {
+        stalled = true;
+        break;
+      }
+      double sum = 0;
+      for (double w : kept_weight) sum += w;
+      for (double& w : kept_weight) w /= sum;
+      corral = kept_corral;
+      weight = kept_weight;
+    }
+    if (stalled) break;
+    x.setZero();
+    for (std::size_t i = 0; i < corral.size(); ++i) x += weight[i] * points[static_cast<std::size_t>(corral[i])];
+  }
+  out.point = x;
+  out.corral = static_cast<int>(corral.size());
+  return out;
+}
+
+bool origin_separated(const std::vector<Wrench>& wrenches, double margin, Wrench* direction) {
+  if (wrenches.empty()) return false;
+  const Wrench nearest = nearest_hull_point(wrenches).point;
+  const double norm = nearest.norm();
+  if (!(norm > 0.0) || !std::isfinite(norm)) return false;
+  const Wrench u = -nearest / norm;
+  // The check that makes "separated" exact: every wrench beyond the plane.
+  for (const auto& w : wrenches)
+    if (!(u.dot(w) <= -margin)) return false;
+  if (direction) *direction = u;
+  return true;
+}
+
+GraspQuality force_closure_quality(const std::vector<Contact>& contacts, const Eigen::Vector3d& centre_of_mass, double r_max,
+                                   const QualityParams& params) {
+  std::vector<Wrench> wrenches;
+  wrenches.reserve(contacts.size() * static_cast<std::size_t>(std::max(0, params.friction_edges)));
+  for (const auto& c : contacts) {
+    const auto w = contact_wrenches(c, centre_of_mass, r_max, params.friction_edges);
+    wrenches.insert(wrenches.end(), w.begin(), w.end());
+  }
+  if (origin_separated(wrenches, params.closure_tolerance)) {
+    GraspQuality quality;
+    quality.wrenches = static_cast<int>(wrenches.size());
+    quality.hull_skipped = true;
+    return quality;
   }
   return wrench_space_quality(wrenches, params);
 }

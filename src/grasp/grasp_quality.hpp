@@ -59,23 +59,36 @@ struct QualityParams {
   // qhull option sets after "qhull ", tried in order until one succeeds
   // (a set that fails with a precision or topology error is retried with
   // the next; all failing counts as degenerate):
-  //  1. "Pp Qx FA": qhull's own default from 5-d on, said explicitly:
+  //  1. "Pp Q0 FA": no pre-merging, so every facet is a simplex (coplanar
+  //     points give several simplicial facets on one hyperplane, which have
+  //     the same offset and add up to the same volume). 2-3x faster than
+  //     set 2 on the merged contacts of real hand grasps (docs/performance.md).
+  //     Pp no precision warnings, FA area and volume (totvol) inside qhull's
+  //     error trap. Without merging qhull cannot repair a facet that
+  //     roundoff made non-convex; it checks flipped facets and convexity at
+  //     the end whenever it met a precision event, and an error there hands
+  //     over to set 2. Checked against set 2 (tests/test_grasp_quality.cpp,
+  //     bench_sphere_speed): ε within 1e-12, V within 1e-9 relative, the
+  //     same verdict, on the hand grasps of five models, random grasps and
+  //     the coplanar cube, cross-polytope and hypercube sets; measured
+  //     differences are ~1e-16 in ε and ~1e-14 relative in V. Only the facet
+  //     count differs (simplices instead of merged facets).
+  //  2. "Pp Qx FA": qhull's own default from 5-d on, said explicitly:
   //     Qx exact pre-merges (coplanar facets merged only when roundoff
   //     makes them non-convex; the symmetric wrench sets of real grasps are
-  //     full of coplanar points), Pp no precision warnings, FA compute area
-  //     and volume (totvol) inside qhull's own error trap.
-  //  2. GraspIt's GWS::buildHyperplanesFromWrenches "Pp n Qx C-0.0001" (less
+  //     full of coplanar points).
+  //  3. GraspIt's GWS::buildHyperplanesFromWrenches "Pp n Qx C-0.0001" (less
   //     its print flag 'n', plus FA): also pre-merges facets whose centrums
-  //     are within 1e-4. Not first because that moves V by ~1e-5 relative,
+  //     are within 1e-4. Not earlier because that moves V by ~1e-5 relative,
   //     is slower here, and on 2 of 30 random 16-contact grasps it failed
   //     with a qhull error (GraspIt would call those not force closure)
-  //     where set 1 succeeds; ε agreed to 1e-9 wherever both ran.
+  //     where set 2 succeeds; ε agreed to 1e-9 wherever both ran.
   // Not 'QJ': joggling would turn a flat (degenerate) wrench set into a thin
   // full-dimensional hull with tiny ε > 0 and V > 0, i.e. report force
-  // closure for grasps that have none. Not 'Qt': triangulating merged facets
-  // changes neither offsets nor volume, only costs time. Not 'Q0' (no
-  // merging): 2x faster but may give wrong facets on coplanar input.
-  std::vector<std::string> qhull_attempts = {"Pp Qx FA", "Pp Qx C-0.0001 FA"};
+  // closure for grasps that have none (and it moves ε by ~1e-10, V by ~1e-9
+  // relative, slower than Q0). Not 'Qt': triangulating merged facets
+  // changes neither offsets nor volume, only costs time.
+  std::vector<std::string> qhull_attempts = {"Pp Q0 FA", "Pp Qx FA", "Pp Qx C-0.0001 FA"};
 };
 
 using Wrench = Eigen::Matrix<double, 6, 1>;
@@ -86,7 +99,11 @@ struct GraspQuality {
   double volume = 0.0;   // 0 for degenerate (flat) wrench spaces
   int wrenches = 0;      // edge wrenches that went into the hull
   int facets = 0;        // hull facets (0 when degenerate)
-  int qhull_runs = 0;    // option sets tried (0: rejected as flat before qhull)
+  int qhull_runs = 0;    // option sets tried (0: rejected as flat, or separated, before qhull)
+  // The hull was not built because a hyperplane through the origin has every
+  // wrench strictly on one side (origin_separated): not force closure for
+  // certain; volume 0 means "not computed" then.
+  bool hull_skipped = false;
   // Outward unit normal of the nearest facet: the direction of the smallest
   // wrench that breaks the grasp (GraspIt's "min wrench"); zero if degenerate.
   Wrench weakest_direction = Wrench::Zero();
@@ -107,5 +124,44 @@ GraspQuality wrench_space_quality(const std::vector<Wrench>& wrenches, const Qua
 // GraspIt's ε and V of a grasp; r_max > 0 (see max_radius).
 GraspQuality grasp_quality(const std::vector<Contact>& contacts, const Eigen::Vector3d& centre_of_mass, double r_max,
                            const QualityParams& params = {});
+
+// --- Force closure before the hull ------------------------------------------
+//
+// Most grasps of a spherical sweep are not force closure, and their 6D hull is
+// most of their cost. The origin lies outside conv(W) exactly when some
+// hyperplane through the origin has every wrench strictly on one side; the
+// point of conv(W) nearest to the origin gives that hyperplane (its normal is
+// the point itself). So: the nearest point by Wolfe's minimum-norm-point
+// algorithm, then the hyperplane CHECKED on every wrench. The check is what
+// makes the answer exact where it says "separated": Wolfe's rounding can only
+// make it say "not separated" (then the hull decides, as before).
+
+// The point of the convex hull of `points` nearest to the origin (Wolfe,
+// "Finding the nearest point in a polytope", Math. Programming 11, 1976):
+// a corral of at most 7 affinely independent points, the affine minimum of
+// the corral, and steps back into the simplex when it leaves it.
+struct NearestHullPoint {
+  Wrench point = Wrench::Zero();
+  int corral = 0;       // points holding it at the end (7: the origin is inside)
+  int iterations = 0;   // major cycles
+  bool converged = false;  // Wolfe's optimality test passed (x·x <= x·p + tol for all p)
+};
+NearestHullPoint nearest_hull_point(const std::vector<Wrench>& points);
+
+// True when a hyperplane through the origin has every wrench at least
+// `margin` (wrench units) on its far side, checked on every wrench: the origin
+// lies outside their hull, so there is no force closure (ε would be <= -margin).
+// `direction`, if given, receives that hyperplane's unit normal u (u·w <= -margin
+// for all w).
+bool origin_separated(const std::vector<Wrench>& wrenches, double margin, Wrench* direction = nullptr);
+
+// grasp_quality with the hull skipped for grasps whose wrenches are separated
+// from the origin by more than `params.closure_tolerance` (then
+// force_closure = false, ε = 0, V = 0 not computed, hull_skipped = true).
+// Everywhere else it is grasp_quality itself, so the verdict is always
+// grasp_quality's, and ε and V are bit-identical where force closure holds
+// (tests/test_grasp_quality.cpp: FastPathAgreesWithTheFullHull).
+GraspQuality force_closure_quality(const std::vector<Contact>& contacts, const Eigen::Vector3d& centre_of_mass, double r_max,
+                                   const QualityParams& params = {});
 
 }  // namespace oac::grasp

@@ -229,6 +229,41 @@ HandGraspEvaluator::HandGraspEvaluator(const GraspTarget& target, const HandGras
     const Eigen::Vector3d c(data_->geom_xpos[3 * g], data_->geom_xpos[3 * g + 1], data_->geom_xpos[3 * g + 2]);
     hand_reach_ = std::max(hand_reach_, (c - p).norm() + m->geom_rbound[g]);
   }
+
+  // direct_collision: what mj_collision would pair. The object is welded to
+  // the world (its geoms' poses, set by the mj_kinematics above, never
+  // change); hand geoms join if their contype/conaffinity meet the object's
+  // and MuJoCo has a collision function for the pair.
+  if (m->opt.enableflags & mjENBL_OVERRIDE) throw std::runtime_error("hand grasp model: contact override is not supported");
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (!object_geom_[static_cast<std::size_t>(g)]) continue;
+    if (m->body_weldid[m->geom_bodyid[g]] != 0) throw std::runtime_error("hand grasp model: the object must be static");
+    object_geoms_.push_back(g);
+    for (int k = 0; k < 3; ++k) object_centres_.push_back(data_->geom_xpos[3 * g + k]);
+    object_rbound_.push_back(m->geom_rbound[g]);
+  }
+  const auto pairs_with_object = [&](int g) {
+    for (int o : object_geoms_) {
+      const bool compatible = (m->geom_contype[g] & m->geom_conaffinity[o]) || (m->geom_contype[o] & m->geom_conaffinity[g]);
+      const int t1 = std::min(m->geom_type[g], m->geom_type[o]), t2 = std::max(m->geom_type[g], m->geom_type[o]);
+      if (compatible && mjCOLLISIONFUNC[t1][t2]) return true;
+    }
+    return false;
+  };
+  for (int b = 0; b < m->nbody; ++b) {
+    const int link = link_of_body_[static_cast<std::size_t>(b)];
+    if (link < 0) continue;
+    HandBody body;
+    body.link = link;
+    for (int g = m->body_geomadr[b]; g < m->body_geomadr[b] + m->body_geomnum[b]; ++g) {
+      if (!pairs_with_object(g)) continue;
+      body.geoms.push_back(g);
+      max_margin_ = std::max(max_margin_, static_cast<double>(m->geom_margin[g]));
+    }
+    if (!body.geoms.empty()) hand_bodies_.push_back(std::move(body));
+  }
+  for (int o : object_geoms_) max_margin_ = std::max(max_margin_, static_cast<double>(m->geom_margin[o]));
+  if (m->npair > 0 || m->nexclude > 0) throw std::runtime_error("hand grasp model: explicit contact pairs are not supported");
 }
 
 HandGraspEvaluator::~HandGraspEvaluator() {
@@ -252,21 +287,100 @@ void HandGraspEvaluator::place(const Eigen::Vector3d& gcp, const Eigen::Matrix3d
   mj_kinematics(model_.get(), data_);
 }
 
-std::array<double, kHandLinks> HandGraspEvaluator::link_distances() {
+int HandGraspEvaluator::collide_pair(int hand_geom, int object_geom, mjContact* con) const {
+  // mj_collideGeoms of MuJoCo 2.2.2 for a dynamic (non-<pair>) geom pair:
+  // order by type, margin the larger of the two, the bounding-sphere test,
+  // the type pair's collision function, then geoms, friction (priority or
+  // the larger, at least mjMINMU) and the normal as mju_makeFrame leaves it.
   const mjModel* m = model_.get();
-  mj_collision(m, data_);
+  int g1 = hand_geom, g2 = object_geom;
+  if (m->geom_type[g1] > m->geom_type[g2]) std::swap(g1, g2);
+  const mjfCollision collide = mjCOLLISIONFUNC[m->geom_type[g1]][m->geom_type[g2]];
+  if (!collide) return 0;
+  const mjtNum margin = std::max(m->geom_margin[g1], m->geom_margin[g2]);
+  if (m->geom_rbound[g1] > 0 && m->geom_rbound[g2] > 0 &&
+      mju_dist3(data_->geom_xpos + 3 * g1, data_->geom_xpos + 3 * g2) > m->geom_rbound[g1] + m->geom_rbound[g2] + margin)
+    return 0;
+  const int n = collide(m, data_, con, g1, g2, margin);
+  mjtNum friction = 0;
+  if (m->geom_priority[g1] != m->geom_priority[g2])
+    friction = m->geom_friction[3 * (m->geom_priority[g1] > m->geom_priority[g2] ? g1 : g2)];
+  else
+    friction = std::max(m->geom_friction[3 * g1], m->geom_friction[3 * g2]);
+  friction = std::max(static_cast<mjtNum>(mjMINMU), friction);
+  for (int i = 0; i < n; ++i) {
+    con[i].geom1 = g1;
+    con[i].geom2 = g2;
+    con[i].friction[0] = friction;
+    mju_normalize3(con[i].frame);
+  }
+  return n;
+}
+
+std::array<double, kHandLinks> HandGraspEvaluator::link_distances(unsigned links) {
+  const mjModel* m = model_.get();
   std::array<double, kHandLinks> dist;
   dist.fill(1e9);
-  for (int i = 0; i < data_->ncon; ++i) {
-    const mjContact& c = data_->contact[i];
-    const bool o1 = object_geom_[static_cast<std::size_t>(c.geom1)], o2 = object_geom_[static_cast<std::size_t>(c.geom2)];
-    if (o1 == o2) continue;
-    const int hand_geom = o1 ? c.geom2 : c.geom1;
-    const int link = link_of_body_[static_cast<std::size_t>(m->geom_bodyid[hand_geom])];
-    if (link < 0) continue;
-    dist[static_cast<std::size_t>(link)] = std::min(dist[static_cast<std::size_t>(link)], static_cast<double>(c.dist));
+  if (!params_.direct_collision) {
+    mj_collision(m, data_);
+    for (int i = 0; i < data_->ncon; ++i) {
+      const mjContact& c = data_->contact[i];
+      const bool o1 = object_geom_[static_cast<std::size_t>(c.geom1)], o2 = object_geom_[static_cast<std::size_t>(c.geom2)];
+      if (o1 == o2) continue;
+      const int hand_geom = o1 ? c.geom2 : c.geom1;
+      const int link = link_of_body_[static_cast<std::size_t>(m->geom_bodyid[hand_geom])];
+      if (link < 0) continue;
+      dist[static_cast<std::size_t>(link)] = std::min(dist[static_cast<std::size_t>(link)], static_cast<double>(c.dist));
+    }
+    return dist;
+  }
+  mjContact con[mjMAXCONPAIR];
+  const std::size_t objects = object_geoms_.size();
+  for (const auto& body : hand_bodies_) {
+    if (!(links >> body.link & 1u)) continue;
+    double& d = dist[static_cast<std::size_t>(body.link)];
+    for (int g : body.geoms) {
+      // A cheap squared-distance test with some slack first; collide_pair
+      // then applies MuJoCo's own bounding-sphere test exactly.
+      const double* c = data_->geom_xpos + 3 * g;
+      const double reach = m->geom_rbound[g] + max_margin_ + 1e-9;
+      for (std::size_t k = 0; k < objects; ++k) {
+        const double dx = object_centres_[3 * k] - c[0], dy = object_centres_[3 * k + 1] - c[1], dz = object_centres_[3 * k + 2] - c[2];
+        const double r = reach + object_rbound_[k];
+        if (dx * dx + dy * dy + dz * dz > r * r) continue;
+        const int n = collide_pair(g, object_geoms_[k], con);
+        for (int i = 0; i < n; ++i) d = std::min(d, static_cast<double>(con[i].dist));
+      }
+    }
   }
   return dist;
+}
+
+const std::vector<mjContact>& HandGraspEvaluator::hand_object_contacts() {
+  contacts_.clear();
+  if (!params_.direct_collision) {
+    mj_collision(model_.get(), data_);
+    contacts_.assign(data_->contact, data_->contact + data_->ncon);
+    return contacts_;
+  }
+  // mj_collision's order: body pairs by (object body, hand body) id, so the
+  // hand bodies in id order; within a pair the object's geoms outside, the
+  // hand body's inside.
+  const mjModel* m = model_.get();
+  mjContact con[mjMAXCONPAIR];
+  for (const auto& body : hand_bodies_) {
+    for (std::size_t k = 0; k < object_geoms_.size(); ++k) {
+      for (int g : body.geoms) {
+        const double* c = data_->geom_xpos + 3 * g;
+        const double dx = object_centres_[3 * k] - c[0], dy = object_centres_[3 * k + 1] - c[1], dz = object_centres_[3 * k + 2] - c[2];
+        const double r = m->geom_rbound[g] + max_margin_ + 1e-9 + object_rbound_[k];
+        if (dx * dx + dy * dy + dz * dz > r * r) continue;
+        const int n = collide_pair(g, object_geoms_[k], con);
+        contacts_.insert(contacts_.end(), con, con + n);
+      }
+    }
+  }
+  return contacts_;
 }
 
 HandGraspResult HandGraspEvaluator::evaluate(const GraspPose& pose) {
@@ -355,7 +469,10 @@ HandGraspResult HandGraspEvaluator::evaluate(const GraspPose& pose) {
     if (!moving) break;
     place(gcp, rot, trial);
     ++r.collision_calls;
-    const auto d = link_distances();
+    unsigned moving_links = 0;
+    for (std::size_t f = 0; f < 5; ++f)
+      if (phase[f] != 2) moving_links |= 3u << (2 + 2 * f);
+    const auto d = link_distances(moving_links);
     for (std::size_t f = 0; f < 5; ++f) {
       if (phase[f] == 2) continue;
       const std::size_t j0 = 2 * f, j1 = j0 + 1;
@@ -391,7 +508,7 @@ HandGraspResult HandGraspEvaluator::evaluate(const GraspPose& pose) {
 
   // The closed hand's contacts, merged per link.
   place(gcp, rot, joints);
-  mj_collision(m, data_);
+  const std::vector<mjContact>& contacts = hand_object_contacts();
   ++r.collision_calls;
   struct Acc {
     Eigen::Vector3d pos = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
@@ -399,8 +516,7 @@ HandGraspResult HandGraspEvaluator::evaluate(const GraspPose& pose) {
     int n = 0;
   };
   std::array<Acc, kHandLinks> acc;
-  for (int i = 0; i < data_->ncon; ++i) {
-    const mjContact& c = data_->contact[i];
+  for (const mjContact& c : contacts) {
     const bool o1 = object_geom_[static_cast<std::size_t>(c.geom1)], o2 = object_geom_[static_cast<std::size_t>(c.geom2)];
     if (o1 == o2 || c.dist >= params_.contact_margin) continue;
     const int hand_geom = o1 ? c.geom2 : c.geom1;
@@ -427,12 +543,12 @@ HandGraspResult HandGraspEvaluator::evaluate(const GraspPose& pose) {
     r.contact_links.push_back(link);
   }
   if (r.contacts.empty()) return r;
-  if (params_.skip_hull_without_closure &&
-      !may_be_force_closure(r.contacts, com, target_.r_max, params_.quality.friction_edges)) {
-    r.hull_skipped = true;  // not force closure for certain; V not computed
-    return r;
+  if (params_.skip_hull_without_closure) {
+    r.quality = force_closure_quality(r.contacts, com, target_.r_max, params_.quality);
+    r.hull_skipped = r.quality.hull_skipped;  // not force closure for certain; V not computed
+  } else {
+    r.quality = grasp_quality(r.contacts, com, target_.r_max, params_.quality);
   }
-  r.quality = grasp_quality(r.contacts, com, target_.r_max, params_.quality);
   return r;
 }
 

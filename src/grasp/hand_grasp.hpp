@@ -89,6 +89,16 @@ struct HandGraspParams {
   // (qhull, most of a grasp's cost) is skipped and V left at 0. [C] Fig. 6
   // draws only force-closure grasps.
   bool skip_hull_without_closure = true;
+  // How the hand's contacts with the object are found. true: each hand geom
+  // against the object's patches directly through MuJoCo's own narrow-phase
+  // functions (mjCOLLISIONFUNC, the pair's margin and bounding-sphere test as
+  // mj_collideGeoms has them), and only the links a step needs (a closing
+  // step: the fingers still moving); the final contacts in mj_collision's
+  // order. false: mj_collision over the whole model on every step (~5x the
+  // time with 200-500 patches: it builds every body's box and tests every
+  // geom pair). Same contacts either way (test_hand_grasp checks it, bit for
+  // bit, over whole grasps).
+  bool direct_collision = true;
   QualityParams quality;
 };
 
@@ -116,8 +126,8 @@ struct HandGraspResult {
   std::vector<Contact> contacts;  // merged, one per touching link
   std::vector<int> contact_links; // index into hand_link_names() per merged contact
   GraspQuality quality;
-  bool hull_skipped = false;    // not force closure by may_be_force_closure; V not computed
-  int collision_calls = 0;      // mj_collision calls (cost)
+  bool hull_skipped = false;    // not force closure for certain (origin_separated); V not computed
+  int collision_calls = 0;      // collision queries (each an mj_collision call when !direct_collision)
 };
 
 class HandGraspEvaluator {
@@ -142,8 +152,15 @@ class HandGraspEvaluator {
   void place(const Eigen::Vector3d& gcp, const Eigen::Matrix3d& gcp_rotation, const std::array<double, 10>& joints);
 
  private:
-  // mj_collision now; per hand link the smallest hand-object distance.
-  std::array<double, kHandLinks> link_distances();
+  // Per hand link the smallest hand-object distance now (1e9: no contact
+  // within the margin), for the links in `links` (bit k: link k; the others
+  // stay 1e9 when direct_collision).
+  std::array<double, kHandLinks> link_distances(unsigned links = ~0u);
+  // The hand-object contacts now, in mj_collision's order (hand bodies in
+  // id order; per body the patches in id order, then the body's geoms).
+  const std::vector<mjContact>& hand_object_contacts();
+  // One geom pair as mj_collideGeoms collides it; returns the contacts in con.
+  int collide_pair(int hand_geom, int object_geom, mjContact* con) const;
 
   GraspTarget target_;
   HandGraspParams params_;
@@ -154,6 +171,18 @@ class HandGraspEvaluator {
   std::array<double, 10> joint_max_{};
   std::vector<int> link_of_body_;  // body id -> hand link or -1
   std::vector<bool> object_geom_;  // geom id -> belongs to the object
+  // direct_collision: the object's geoms (static; their world poses are set
+  // once), and the hand bodies whose geoms can touch them.
+  struct HandBody {
+    int link = -1;
+    std::vector<int> geoms;
+  };
+  std::vector<HandBody> hand_bodies_;  // in body id order
+  std::vector<int> object_geoms_;      // in geom id order
+  std::vector<double> object_centres_; // 3 per object geom, world
+  std::vector<double> object_rbound_;
+  double max_margin_ = 0;
+  std::vector<mjContact> contacts_;    // scratch of hand_object_contacts
   Eigen::Isometry3d root_from_gcp_ = Eigen::Isometry3d::Identity();
   double hand_reach_ = 0.10;       // farthest hand geom from the GCP, open hand (m)
 };
