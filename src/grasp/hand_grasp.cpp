@@ -263,6 +263,42 @@ HandGraspEvaluator::HandGraspEvaluator(const GraspTarget& target, const HandGras
     if (!body.geoms.empty()) hand_bodies_.push_back(std::move(body));
   }
   for (int o : object_geoms_) max_margin_ = std::max(max_margin_, static_cast<double>(m->geom_margin[o]));
+  // The boxes of the pre-test (boxes_apart): an object mesh geom's box from
+  // its vertices (MuJoCo collides its convex hull), in the geom frame.
+  const double grow = max_margin_ + 1e-4;
+  for (int o : object_geoms_) {
+    Eigen::Matrix3d axes;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) axes(i, j) = data_->geom_xmat[9 * o + 3 * i + j];
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(-m->geom_rbound[o]), hi = -lo;
+    if (m->geom_type[o] == mjGEOM_MESH && m->geom_dataid[o] >= 0) {
+      const int mesh = m->geom_dataid[o];
+      lo = Eigen::Vector3d::Constant(1e300);
+      hi = -lo;
+      for (int v = m->mesh_vertadr[mesh]; v < m->mesh_vertadr[mesh] + m->mesh_vertnum[mesh]; ++v) {
+        const Eigen::Vector3d p(m->mesh_vert[3 * v], m->mesh_vert[3 * v + 1], m->mesh_vert[3 * v + 2]);
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+    }
+    const Eigen::Vector3d centre(data_->geom_xpos[3 * o], data_->geom_xpos[3 * o + 1], data_->geom_xpos[3 * o + 2]);
+    object_axes_.push_back(axes);
+    object_box_centre_.push_back(centre + axes * (0.5 * (lo + hi)));
+    object_box_half_.push_back(0.5 * (hi - lo) + Eigen::Vector3d::Constant(grow));
+  }
+  hand_half_.assign(static_cast<std::size_t>(m->ngeom), Eigen::Vector3d::Zero());
+  for (int g = 0; g < m->ngeom; ++g) {
+    const mjtNum* size = m->geom_size + 3 * g;
+    Eigen::Vector3d& h = hand_half_[static_cast<std::size_t>(g)];
+    switch (m->geom_type[g]) {
+      case mjGEOM_BOX:
+      case mjGEOM_ELLIPSOID: h = Eigen::Vector3d(size[0], size[1], size[2]); break;
+      case mjGEOM_SPHERE: h = Eigen::Vector3d::Constant(size[0]); break;
+      case mjGEOM_CAPSULE: h = Eigen::Vector3d(size[0], size[0], size[0] + size[1]); break;
+      case mjGEOM_CYLINDER: h = Eigen::Vector3d(size[0], size[0], size[1]); break;
+      default: h = Eigen::Vector3d::Constant(m->geom_rbound[g]); break;  // a cube around the bounding sphere
+    }
+  }
   if (m->npair > 0 || m->nexclude > 0) throw std::runtime_error("hand grasp model: explicit contact pairs are not supported");
 }
 
@@ -317,6 +353,35 @@ int HandGraspEvaluator::collide_pair(int hand_geom, int object_geom, mjContact* 
   return n;
 }
 
+bool HandGraspEvaluator::boxes_apart(int hand_geom, std::size_t k) const {
+  // Separating-axis test of two oriented boxes (the 15 axes: each box's 3
+  // face normals and the 9 edge cross products; Gottschalk et al. 1996).
+  Eigen::Matrix3d a;  // the hand geom's axes as columns (geom_xmat is row-major)
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) a(i, j) = data_->geom_xmat[9 * hand_geom + 3 * i + j];
+  const Eigen::Vector3d& ha = hand_half_[static_cast<std::size_t>(hand_geom)];
+  const Eigen::Vector3d& hb = object_box_half_[k];
+  const Eigen::Matrix3d r = a.transpose() * object_axes_[k];
+  const Eigen::Matrix3d ar = r.cwiseAbs().array() + 1e-12;
+  const Eigen::Vector3d ca(data_->geom_xpos[3 * hand_geom], data_->geom_xpos[3 * hand_geom + 1], data_->geom_xpos[3 * hand_geom + 2]);
+  const Eigen::Vector3d t = a.transpose() * (object_box_centre_[k] - ca);
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(t(i)) > ha(i) + ar.row(i).dot(hb)) return true;
+  for (int j = 0; j < 3; ++j)
+    if (std::abs(r.col(j).dot(t)) > ar.col(j).dot(ha) + hb(j)) return true;
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double dist = std::abs(t(i2) * r(i1, j) - t(i1) * r(i2, j));
+      const double ra = ha(i1) * ar(i2, j) + ha(i2) * ar(i1, j);
+      const double rb = hb(j1) * ar(i, j2) + hb(j2) * ar(i, j1);
+      if (dist > ra + rb) return true;
+    }
+  }
+  return false;
+}
+
 std::array<double, kHandLinks> HandGraspEvaluator::link_distances(unsigned links) {
   const mjModel* m = model_.get();
   std::array<double, kHandLinks> dist;
@@ -347,7 +412,7 @@ std::array<double, kHandLinks> HandGraspEvaluator::link_distances(unsigned links
       for (std::size_t k = 0; k < objects; ++k) {
         const double dx = object_centres_[3 * k] - c[0], dy = object_centres_[3 * k + 1] - c[1], dz = object_centres_[3 * k + 2] - c[2];
         const double r = reach + object_rbound_[k];
-        if (dx * dx + dy * dy + dz * dz > r * r) continue;
+        if (dx * dx + dy * dy + dz * dz > r * r || boxes_apart(g, k)) continue;
         const int n = collide_pair(g, object_geoms_[k], con);
         for (int i = 0; i < n; ++i) d = std::min(d, static_cast<double>(con[i].dist));
       }
@@ -374,7 +439,7 @@ const std::vector<mjContact>& HandGraspEvaluator::hand_object_contacts() {
         const double* c = data_->geom_xpos + 3 * g;
         const double dx = object_centres_[3 * k] - c[0], dy = object_centres_[3 * k + 1] - c[1], dz = object_centres_[3 * k + 2] - c[2];
         const double r = m->geom_rbound[g] + max_margin_ + 1e-9 + object_rbound_[k];
-        if (dx * dx + dy * dy + dz * dz > r * r) continue;
+        if (dx * dx + dy * dy + dz * dz > r * r || boxes_apart(g, k)) continue;
         const int n = collide_pair(g, object_geoms_[k], con);
         contacts_.insert(contacts_.end(), con, con + n);
       }

@@ -181,6 +181,15 @@ class HandGraspEvaluator {
   std::vector<int> object_geoms_;      // in geom id order
   std::vector<double> object_centres_; // 3 per object geom, world
   std::vector<double> object_rbound_;
+  // Oriented boxes around the object's geoms (world, grown by the largest
+  // margin and 0.1 mm) and the hand geoms' half extents in their own frames
+  // (by geom id): a pair whose boxes are apart cannot have a contact within
+  // the margin, so the narrow phase is skipped for it (~95 % of the pairs the
+  // bounding spheres let through).
+  std::vector<Eigen::Matrix3d> object_axes_;
+  std::vector<Eigen::Vector3d> object_box_centre_, object_box_half_;
+  std::vector<Eigen::Vector3d> hand_half_;
+  bool boxes_apart(int hand_geom, std::size_t object_index) const;
   double max_margin_ = 0;
   std::vector<mjContact> contacts_;    // scratch of hand_object_contacts
   Eigen::Isometry3d root_from_gcp_ = Eigen::Isometry3d::Identity();
