@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -113,8 +114,58 @@ std::vector<std::vector<Eigen::Vector3d>> surface_patches(const TriangleMesh& me
 
 // --- The evaluator --------------------------------------------------------------
 
-std::string HandGraspEvaluator::mjcf(const GraspTarget& target, const HandGraspParams& params) {
+namespace {
+
+// The evaluation model: the object's patch meshes (assets, geoms; empty for
+// the hand-only kinematics model) in a static body, then the hand on a free
+// joint. The hand's part of the text is the same with or without the object,
+// so both models compute the same hand poses.
+std::string evaluation_mjcf(const std::string& assets, const std::string& geoms, const HandGraspParams& params) {
   const auto root = mjcf_dir();
+  // The hand fragment inline; unless `pads_collide`, the pads' rubber tips
+  // are left out of the collisions (the distal links' boxes touch instead,
+  // 3 mm further in): 20 geoms fewer per collision call.
+  std::string hand = oac::read_text_file(root / "hands/karlsruhe_hand.xml");
+  for (const char* tag : {"<mujocoinclude>", "</mujocoinclude>"}) hand.erase(hand.find(tag), std::string(tag).size());
+  if (!params.pads_collide) {
+    const std::string from = "class=\"tactile_tip\" contype=\"2\" conaffinity=\"1\"", to = "class=\"tactile_tip\" contype=\"0\" conaffinity=\"0\"";
+    for (auto at = hand.find(from); at != std::string::npos; at = hand.find(from, at)) hand.replace(at, from.size(), to);
+  }
+  std::ostringstream o;
+  o << "<mujoco model=\"hand_grasp\">\n"
+    << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
+    << "  <option timestep=\"0.001\" gravity=\"0 0 0\" cone=\"elliptic\"/>\n"
+    << "  <size nconmax=\"2000\" njmax=\"4000\"/>\n"
+    << "  <include file=\"" << (root / "scenes/defaults.xml").string() << "\"/>\n"
+    << "  <include file=\"" << (root / "scenes/assets.xml").string() << "\"/>\n";
+  if (!assets.empty()) o << "  <asset>\n" << assets << "  </asset>\n";
+  o << "  <worldbody>\n";
+  if (!geoms.empty()) o << "    <body name=\"grasp_object\">\n" << geoms << "    </body>\n";
+  o << "    <body name=\"hand_root\">\n"
+    << "      <freejoint name=\"hand_root\"/>\n"
+    << hand << "\n"
+    << "    </body>\n"
+    << "  </worldbody>\n"
+    << "  <include file=\"" << (root / "hands/karlsruhe_hand.top.xml").string() << "\"/>\n"
+    << "</mujoco>\n";
+  return o.str();
+}
+
+// The hand alone, for the kinematics of direct_collision (mj_kinematics of
+// the full model would also place every patch geom on every step). One per
+// process and pads setting; read-only, shared.
+std::shared_ptr<const mjModel> hand_kinematics_model(const HandGraspParams& params) {
+  static std::mutex mutex;
+  static std::map<bool, std::shared_ptr<const mjModel>> models;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& model = models[params.pads_collide];
+  if (!model) model = sim::compile_mjcf(evaluation_mjcf("", "", params));
+  return model;
+}
+
+}  // namespace
+
+std::string HandGraspEvaluator::mjcf(const GraspTarget& target, const HandGraspParams& params) {
   // Each patch is thickened inward (against its triangles' normals) by a
   // fraction of the cell, so that flat patches still have a volume MuJoCo
   // can compile and collide; the outer surface stays where it is.
@@ -147,33 +198,7 @@ std::string HandGraspEvaluator::mjcf(const GraspTarget& target, const HandGraspP
           << num(params.object_friction) << " 0.005 0.0001\" rgba=\"0.7 0.6 0.4 1\" group=\"2\"/>\n";
     ++n;
   }
-  // The hand fragment inline; unless `pads_collide`, the pads' rubber tips
-  // are left out of the collisions (the distal links' boxes touch instead,
-  // 3 mm further in): 20 geoms fewer per collision call.
-  std::string hand = oac::read_text_file(root / "hands/karlsruhe_hand.xml");
-  for (const char* tag : {"<mujocoinclude>", "</mujocoinclude>"}) hand.erase(hand.find(tag), std::string(tag).size());
-  if (!params.pads_collide) {
-    const std::string from = "class=\"tactile_tip\" contype=\"2\" conaffinity=\"1\"", to = "class=\"tactile_tip\" contype=\"0\" conaffinity=\"0\"";
-    for (auto at = hand.find(from); at != std::string::npos; at = hand.find(from, at)) hand.replace(at, from.size(), to);
-  }
-  std::ostringstream o;
-  o << "<mujoco model=\"hand_grasp\">\n"
-    << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
-    << "  <option timestep=\"0.001\" gravity=\"0 0 0\" cone=\"elliptic\"/>\n"
-    << "  <size nconmax=\"2000\" njmax=\"4000\"/>\n"
-    << "  <include file=\"" << (root / "scenes/defaults.xml").string() << "\"/>\n"
-    << "  <include file=\"" << (root / "scenes/assets.xml").string() << "\"/>\n"
-    << "  <asset>\n" << assets.str() << "  </asset>\n"
-    << "  <worldbody>\n"
-    << "    <body name=\"grasp_object\">\n" << geoms.str() << "    </body>\n"
-    << "    <body name=\"hand_root\">\n"
-    << "      <freejoint name=\"hand_root\"/>\n"
-    << hand << "\n"
-    << "    </body>\n"
-    << "  </worldbody>\n"
-    << "  <include file=\"" << (root / "hands/karlsruhe_hand.top.xml").string() << "\"/>\n"
-    << "</mujoco>\n";
-  return o.str();
+  return evaluation_mjcf(assets.str(), geoms.str(), params);
 }
 
 HandGraspEvaluator::HandGraspEvaluator(const GraspTarget& target, const HandGraspParams& params)
@@ -300,10 +325,29 @@ HandGraspEvaluator::HandGraspEvaluator(const GraspTarget& target, const HandGras
     }
   }
   if (m->npair > 0 || m->nexclude > 0) throw std::runtime_error("hand grasp model: explicit contact pairs are not supported");
+
+  if (params_.direct_collision) {
+    kin_model_ = hand_kinematics_model(params_);
+    const mjModel* k = kin_model_.get();
+    kin_data_ = mj_makeData(k);
+    kin_free_qpos_ = k->jnt_qposadr[mj_name2id(k, mjOBJ_JOINT, "hand_root")];
+    for (std::size_t j = 0; j < joint_qpos_.size(); ++j) {
+      const std::string name = std::string("karlsruhe_") + kFingers[j / 2] + "_j" + std::to_string(j % 2);
+      kin_joint_qpos_[j] = k->jnt_qposadr[mj_name2id(k, mjOBJ_JOINT, name.c_str())];
+    }
+    for (const auto& body : hand_bodies_)
+      for (int g : body.geoms) {
+        const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+        const int kg = name ? mj_name2id(k, mjOBJ_GEOM, name) : -1;
+        if (kg < 0) throw std::runtime_error("hand grasp model: the kinematics model has no geom like " + std::to_string(g));
+        kin_geoms_.emplace_back(g, kg);
+      }
+  }
 }
 
 HandGraspEvaluator::~HandGraspEvaluator() {
   if (data_) mj_deleteData(data_);
+  if (kin_data_) mj_deleteData(kin_data_);
 }
 
 void HandGraspEvaluator::place(const Eigen::Vector3d& gcp, const Eigen::Matrix3d& gcp_rotation,
@@ -313,14 +357,26 @@ void HandGraspEvaluator::place(const Eigen::Vector3d& gcp, const Eigen::Matrix3d
   world_from_gcp.translation() = gcp;
   const Eigen::Isometry3d world_from_root = world_from_gcp * root_from_gcp_.inverse();
   const Eigen::Quaterniond q(world_from_root.linear());
-  double* qpos = data_->qpos + free_qpos_;
-  for (int i = 0; i < 3; ++i) qpos[i] = world_from_root.translation()(i);
-  qpos[3] = q.w();
-  qpos[4] = q.x();
-  qpos[5] = q.y();
-  qpos[6] = q.z();
-  for (std::size_t j = 0; j < joints.size(); ++j) data_->qpos[joint_qpos_[j]] = joints[j];
-  mj_kinematics(model_.get(), data_);
+  const auto set = [&](mjData* d, int free_qpos, const std::array<int, 10>& joint_qpos) {
+    double* qpos = d->qpos + free_qpos;
+    for (int i = 0; i < 3; ++i) qpos[i] = world_from_root.translation()(i);
+    qpos[3] = q.w();
+    qpos[4] = q.x();
+    qpos[5] = q.y();
+    qpos[6] = q.z();
+    for (std::size_t j = 0; j < joints.size(); ++j) d->qpos[joint_qpos[j]] = joints[j];
+  };
+  set(data_, free_qpos_, joint_qpos_);
+  if (!kin_data_) {
+    mj_kinematics(model_.get(), data_);
+    return;
+  }
+  set(kin_data_, kin_free_qpos_, kin_joint_qpos_);
+  mj_kinematics(kin_model_.get(), kin_data_);
+  for (const auto& [g, kg] : kin_geoms_) {
+    std::copy_n(kin_data_->geom_xpos + 3 * kg, 3, data_->geom_xpos + 3 * g);
+    std::copy_n(kin_data_->geom_xmat + 9 * kg, 9, data_->geom_xmat + 9 * g);
+  }
 }
 
 int HandGraspEvaluator::collide_pair(int hand_geom, int object_geom, mjContact* con) const {

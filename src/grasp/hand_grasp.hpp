@@ -148,7 +148,9 @@ class HandGraspEvaluator {
   // The model's MJCF (hand on a free joint, object patches in the world).
   static std::string mjcf(const GraspTarget& target, const HandGraspParams& params);
   // Puts the hand (joints as given) with its GCP at `gcp` in the GCP frame
-  // `gcp_rotation` (columns x, y, z; z the approach) and runs mj_kinematics.
+  // `gcp_rotation` (columns x, y, z; z the approach) and runs mj_kinematics
+  // (with direct_collision on the hand-only model: then only the poses of
+  // the hand geoms that can touch the object are set in data()).
   void place(const Eigen::Vector3d& gcp, const Eigen::Matrix3d& gcp_rotation, const std::array<double, 10>& joints);
 
  private:
@@ -192,6 +194,14 @@ class HandGraspEvaluator {
   bool boxes_apart(int hand_geom, std::size_t object_index) const;
   double max_margin_ = 0;
   std::vector<mjContact> contacts_;    // scratch of hand_object_contacts
+  // direct_collision: the hand's poses come from a hand-only model (the same
+  // hand text, so the same numbers), copied into data_ for the hand geoms
+  // that touch the object; data_'s bodies and other geoms are not updated.
+  std::shared_ptr<const mjModel> kin_model_;
+  mjData* kin_data_ = nullptr;
+  int kin_free_qpos_ = 0;
+  std::array<int, 10> kin_joint_qpos_{};
+  std::vector<std::pair<int, int>> kin_geoms_;  // (geom in model_, geom in kin_model_)
   Eigen::Isometry3d root_from_gcp_ = Eigen::Isometry3d::Identity();
   double hand_reach_ = 0.10;       // farthest hand geom from the GCP, open hand (m)
 };
