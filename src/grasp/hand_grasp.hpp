@@ -14,7 +14,8 @@
 //  4. ε and V (grasp_quality.hpp) of the contacts of the closed hand.
 //
 // Kinematic, not dynamic, as GraspIt's auto-grasp is: joint angles are
-// stepped with mj_kinematics + mj_collision, a link "touches" when MuJoCo
+// stepped with mj_kinematics + MuJoCo's collision functions (direct_collision:
+// pair by pair, the same contacts mj_collision gives), a link "touches" when MuJoCo
 // reports a contact within `contact_margin` and the step is bisected so no
 // link penetrates the object. The contacts are MuJoCo's contact list of the
 // closed hand (positions, normals from the contact frames, μ from the
