@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -113,8 +114,58 @@ std::vector<std::vector<Eigen::Vector3d>> surface_patches(const TriangleMesh& me
 
 // --- The evaluator --------------------------------------------------------------
 
-std::string HandGraspEvaluator::mjcf(const GraspTarget& target, const HandGraspParams& params) {
+namespace {
+
+// The evaluation model: the object's patch meshes (assets, geoms; empty for
+// the hand-only kinematics model) in a static body, then the hand on a free
+// joint. The hand's part of the text is the same with or without the object,
+// so both models compute the same hand poses.
+std::string evaluation_mjcf(const std::string& assets, const std::string& geoms, const HandGraspParams& params) {
   const auto root = mjcf_dir();
+  // The hand fragment inline; unless `pads_collide`, the pads' rubber tips
+  // are left out of the collisions (the distal links' boxes touch instead,
+  // 3 mm further in): 20 geoms fewer per collision call.
+  std::string hand = oac::read_text_file(root / "hands/karlsruhe_hand.xml");
+  for (const char* tag : {"<mujocoinclude>", "</mujocoinclude>"}) hand.erase(hand.find(tag), std::string(tag).size());
+  if (!params.pads_collide) {
+    const std::string from = "class=\"tactile_tip\" contype=\"2\" conaffinity=\"1\"", to = "class=\"tactile_tip\" contype=\"0\" conaffinity=\"0\"";
+    for (auto at = hand.find(from); at != std::string::npos; at = hand.find(from, at)) hand.replace(at, from.size(), to);
+  }
+  std::ostringstream o;
+  o << "<mujoco model=\"hand_grasp\">\n"
+    << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
+    << "  <option timestep=\"0.001\" gravity=\"0 0 0\" cone=\"elliptic\"/>\n"
+    << "  <size nconmax=\"2000\" njmax=\"4000\"/>\n"
+    << "  <include file=\"" << (root / "scenes/defaults.xml").string() << "\"/>\n"
+    << "  <include file=\"" << (root / "scenes/assets.xml").string() << "\"/>\n";
+  if (!assets.empty()) o << "  <asset>\n" << assets << "  </asset>\n";
+  o << "  <worldbody>\n";
+  if (!geoms.empty()) o << "    <body name=\"grasp_object\">\n" << geoms << "    </body>\n";
+  o << "    <body name=\"hand_root\">\n"
+    << "      <freejoint name=\"hand_root\"/>\n"
+    << hand << "\n"
+    << "    </body>\n"
+    << "  </worldbody>\n"
+    << "  <include file=\"" << (root / "hands/karlsruhe_hand.top.xml").string() << "\"/>\n"
+    << "</mujoco>\n";
+  return o.str();
+}
+
+// The hand alone, for the kinematics of direct_collision (mj_kinematics of
+// the full model would also place every patch geom on every step). One per
+// process and pads setting; read-only, shared.
+std::shared_ptr<const mjModel> hand_kinematics_model(const HandGraspParams& params) {
+  static std::mutex mutex;
+  static std::map<bool, std::shared_ptr<const mjModel>> models;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& model = models[params.pads_collide];
+  if (!model) model = sim::compile_mjcf(evaluation_mjcf("", "", params));
+  return model;
+}
+
+}  // namespace
+
+std::string HandGraspEvaluator::mjcf(const GraspTarget& target, const HandGraspParams& params) {
   // Each patch is thickened inward (against its triangles' normals) by a
   // fraction of the cell, so that flat patches still have a volume MuJoCo
   // can compile and collide; the outer surface stays where it is.
@@ -147,33 +198,7 @@ std::string HandGraspEvaluator::mjcf(const GraspTarget& target, const HandGraspP
           << num(params.object_friction) << " 0.005 0.0001\" rgba=\"0.7 0.6 0.4 1\" group=\"2\"/>\n";
     ++n;
   }
-  // The hand fragment inline; unless `pads_collide`, the pads' rubber tips
-  // are left out of the collisions (the distal links' boxes touch instead,
-  // 3 mm further in): 20 geoms fewer per collision call.
-  std::string hand = oac::read_text_file(root / "hands/karlsruhe_hand.xml");
-  for (const char* tag : {"<mujocoinclude>", "</mujocoinclude>"}) hand.erase(hand.find(tag), std::string(tag).size());
-  if (!params.pads_collide) {
-    const std::string from = "class=\"tactile_tip\" contype=\"2\" conaffinity=\"1\"", to = "class=\"tactile_tip\" contype=\"0\" conaffinity=\"0\"";
-    for (auto at = hand.find(from); at != std::string::npos; at = hand.find(from, at)) hand.replace(at, from.size(), to);
-  }
-  std::ostringstream o;
-  o << "<mujoco model=\"hand_grasp\">\n"
-    << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
-    << "  <option timestep=\"0.001\" gravity=\"0 0 0\" cone=\"elliptic\"/>\n"
-    << "  <size nconmax=\"2000\" njmax=\"4000\"/>\n"
-    << "  <include file=\"" << (root / "scenes/defaults.xml").string() << "\"/>\n"
-    << "  <include file=\"" << (root / "scenes/assets.xml").string() << "\"/>\n"
-    << "  <asset>\n" << assets.str() << "  </asset>\n"
-    << "  <worldbody>\n"
-    << "    <body name=\"grasp_object\">\n" << geoms.str() << "    </body>\n"
-    << "    <body name=\"hand_root\">\n"
-    << "      <freejoint name=\"hand_root\"/>\n"
-    << hand << "\n"
-    << "    </body>\n"
-    << "  </worldbody>\n"
-    << "  <include file=\"" << (root / "hands/karlsruhe_hand.top.xml").string() << "\"/>\n"
-    << "</mujoco>\n";
-  return o.str();
+  return evaluation_mjcf(assets.str(), geoms.str(), params);
 }
 
 HandGraspEvaluator::HandGraspEvaluator(const GraspTarget& target, const HandGraspParams& params)
@@ -229,10 +254,100 @@ HandGraspEvaluator::HandGraspEvaluator(const GraspTarget& target, const HandGras
     const Eigen::Vector3d c(data_->geom_xpos[3 * g], data_->geom_xpos[3 * g + 1], data_->geom_xpos[3 * g + 2]);
     hand_reach_ = std::max(hand_reach_, (c - p).norm() + m->geom_rbound[g]);
   }
+
+  // direct_collision: what mj_collision would pair. The object is welded to
+  // the world (its geoms' poses, set by the mj_kinematics above, never
+  // change); hand geoms join if their contype/conaffinity meet the object's
+  // and MuJoCo has a collision function for the pair.
+  if (m->opt.enableflags & mjENBL_OVERRIDE) throw std::runtime_error("hand grasp model: contact override is not supported");
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (!object_geom_[static_cast<std::size_t>(g)]) continue;
+    if (m->body_weldid[m->geom_bodyid[g]] != 0) throw std::runtime_error("hand grasp model: the object must be static");
+    object_geoms_.push_back(g);
+    for (int k = 0; k < 3; ++k) object_centres_.push_back(data_->geom_xpos[3 * g + k]);
+    object_rbound_.push_back(m->geom_rbound[g]);
+  }
+  const auto pairs_with_object = [&](int g) {
+    for (int o : object_geoms_) {
+      const bool compatible = (m->geom_contype[g] & m->geom_conaffinity[o]) || (m->geom_contype[o] & m->geom_conaffinity[g]);
+      const int t1 = std::min(m->geom_type[g], m->geom_type[o]), t2 = std::max(m->geom_type[g], m->geom_type[o]);
+      if (compatible && mjCOLLISIONFUNC[t1][t2]) return true;
+    }
+    return false;
+  };
+  for (int b = 0; b < m->nbody; ++b) {
+    const int link = link_of_body_[static_cast<std::size_t>(b)];
+    if (link < 0) continue;
+    HandBody body;
+    body.link = link;
+    for (int g = m->body_geomadr[b]; g < m->body_geomadr[b] + m->body_geomnum[b]; ++g) {
+      if (!pairs_with_object(g)) continue;
+      body.geoms.push_back(g);
+      max_margin_ = std::max(max_margin_, static_cast<double>(m->geom_margin[g]));
+    }
+    if (!body.geoms.empty()) hand_bodies_.push_back(std::move(body));
+  }
+  for (int o : object_geoms_) max_margin_ = std::max(max_margin_, static_cast<double>(m->geom_margin[o]));
+  // The boxes of the pre-test (boxes_apart): an object mesh geom's box from
+  // its vertices (MuJoCo collides its convex hull), in the geom frame.
+  const double grow = max_margin_ + 1e-4;
+  for (int o : object_geoms_) {
+    Eigen::Matrix3d axes;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) axes(i, j) = data_->geom_xmat[9 * o + 3 * i + j];
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(-m->geom_rbound[o]), hi = -lo;
+    if (m->geom_type[o] == mjGEOM_MESH && m->geom_dataid[o] >= 0) {
+      const int mesh = m->geom_dataid[o];
+      lo = Eigen::Vector3d::Constant(1e300);
+      hi = -lo;
+      for (int v = m->mesh_vertadr[mesh]; v < m->mesh_vertadr[mesh] + m->mesh_vertnum[mesh]; ++v) {
+        const Eigen::Vector3d p(m->mesh_vert[3 * v], m->mesh_vert[3 * v + 1], m->mesh_vert[3 * v + 2]);
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+    }
+    const Eigen::Vector3d centre(data_->geom_xpos[3 * o], data_->geom_xpos[3 * o + 1], data_->geom_xpos[3 * o + 2]);
+    object_axes_.push_back(axes);
+    object_box_centre_.push_back(centre + axes * (0.5 * (lo + hi)));
+    object_box_half_.push_back(0.5 * (hi - lo) + Eigen::Vector3d::Constant(grow));
+  }
+  hand_half_.assign(static_cast<std::size_t>(m->ngeom), Eigen::Vector3d::Zero());
+  for (int g = 0; g < m->ngeom; ++g) {
+    const mjtNum* size = m->geom_size + 3 * g;
+    Eigen::Vector3d& h = hand_half_[static_cast<std::size_t>(g)];
+    switch (m->geom_type[g]) {
+      case mjGEOM_BOX:
+      case mjGEOM_ELLIPSOID: h = Eigen::Vector3d(size[0], size[1], size[2]); break;
+      case mjGEOM_SPHERE: h = Eigen::Vector3d::Constant(size[0]); break;
+      case mjGEOM_CAPSULE: h = Eigen::Vector3d(size[0], size[0], size[0] + size[1]); break;
+      case mjGEOM_CYLINDER: h = Eigen::Vector3d(size[0], size[0], size[1]); break;
+      default: h = Eigen::Vector3d::Constant(m->geom_rbound[g]); break;  // a cube around the bounding sphere
+    }
+  }
+  if (m->npair > 0 || m->nexclude > 0) throw std::runtime_error("hand grasp model: explicit contact pairs are not supported");
+
+  if (params_.direct_collision) {
+    kin_model_ = hand_kinematics_model(params_);
+    const mjModel* k = kin_model_.get();
+    kin_data_ = mj_makeData(k);
+    kin_free_qpos_ = k->jnt_qposadr[mj_name2id(k, mjOBJ_JOINT, "hand_root")];
+    for (std::size_t j = 0; j < joint_qpos_.size(); ++j) {
+      const std::string name = std::string("karlsruhe_") + kFingers[j / 2] + "_j" + std::to_string(j % 2);
+      kin_joint_qpos_[j] = k->jnt_qposadr[mj_name2id(k, mjOBJ_JOINT, name.c_str())];
+    }
+    for (const auto& body : hand_bodies_)
+      for (int g : body.geoms) {
+        const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+        const int kg = name ? mj_name2id(k, mjOBJ_GEOM, name) : -1;
+        if (kg < 0) throw std::runtime_error("hand grasp model: the kinematics model has no geom like " + std::to_string(g));
+        kin_geoms_.emplace_back(g, kg);
+      }
+  }
 }
 
 HandGraspEvaluator::~HandGraspEvaluator() {
   if (data_) mj_deleteData(data_);
+  if (kin_data_) mj_deleteData(kin_data_);
 }
 
 void HandGraspEvaluator::place(const Eigen::Vector3d& gcp, const Eigen::Matrix3d& gcp_rotation,
@@ -242,31 +357,151 @@ void HandGraspEvaluator::place(const Eigen::Vector3d& gcp, const Eigen::Matrix3d
   world_from_gcp.translation() = gcp;
   const Eigen::Isometry3d world_from_root = world_from_gcp * root_from_gcp_.inverse();
   const Eigen::Quaterniond q(world_from_root.linear());
-  double* qpos = data_->qpos + free_qpos_;
-  for (int i = 0; i < 3; ++i) qpos[i] = world_from_root.translation()(i);
-  qpos[3] = q.w();
-  qpos[4] = q.x();
-  qpos[5] = q.y();
-  qpos[6] = q.z();
-  for (std::size_t j = 0; j < joints.size(); ++j) data_->qpos[joint_qpos_[j]] = joints[j];
-  mj_kinematics(model_.get(), data_);
+  const auto set = [&](mjData* d, int free_qpos, const std::array<int, 10>& joint_qpos) {
+    double* qpos = d->qpos + free_qpos;
+    for (int i = 0; i < 3; ++i) qpos[i] = world_from_root.translation()(i);
+    qpos[3] = q.w();
+    qpos[4] = q.x();
+    qpos[5] = q.y();
+    qpos[6] = q.z();
+    for (std::size_t j = 0; j < joints.size(); ++j) d->qpos[joint_qpos[j]] = joints[j];
+  };
+  set(data_, free_qpos_, joint_qpos_);
+  if (!kin_data_) {
+    mj_kinematics(model_.get(), data_);
+    return;
+  }
+  set(kin_data_, kin_free_qpos_, kin_joint_qpos_);
+  mj_kinematics(kin_model_.get(), kin_data_);
+  for (const auto& [g, kg] : kin_geoms_) {
+    std::copy_n(kin_data_->geom_xpos + 3 * kg, 3, data_->geom_xpos + 3 * g);
+    std::copy_n(kin_data_->geom_xmat + 9 * kg, 9, data_->geom_xmat + 9 * g);
+  }
 }
 
-std::array<double, kHandLinks> HandGraspEvaluator::link_distances() {
+int HandGraspEvaluator::collide_pair(int hand_geom, int object_geom, mjContact* con) const {
+  // mj_collideGeoms of MuJoCo 2.2.2 for a dynamic (non-<pair>) geom pair:
+  // order by type, margin the larger of the two, the bounding-sphere test,
+  // the type pair's collision function, then geoms, friction (priority or
+  // the larger, at least mjMINMU) and the normal as mju_makeFrame leaves it.
   const mjModel* m = model_.get();
-  mj_collision(m, data_);
+  int g1 = hand_geom, g2 = object_geom;
+  if (m->geom_type[g1] > m->geom_type[g2]) std::swap(g1, g2);
+  const mjfCollision collide = mjCOLLISIONFUNC[m->geom_type[g1]][m->geom_type[g2]];
+  if (!collide) return 0;
+  const mjtNum margin = std::max(m->geom_margin[g1], m->geom_margin[g2]);
+  if (m->geom_rbound[g1] > 0 && m->geom_rbound[g2] > 0 &&
+      mju_dist3(data_->geom_xpos + 3 * g1, data_->geom_xpos + 3 * g2) > m->geom_rbound[g1] + m->geom_rbound[g2] + margin)
+    return 0;
+  const int n = collide(m, data_, con, g1, g2, margin);
+  mjtNum friction = 0;
+  if (m->geom_priority[g1] != m->geom_priority[g2])
+    friction = m->geom_friction[3 * (m->geom_priority[g1] > m->geom_priority[g2] ? g1 : g2)];
+  else
+    friction = std::max(m->geom_friction[3 * g1], m->geom_friction[3 * g2]);
+  friction = std::max(static_cast<mjtNum>(mjMINMU), friction);
+  for (int i = 0; i < n; ++i) {
+    con[i].geom1 = g1;
+    con[i].geom2 = g2;
+    con[i].friction[0] = friction;
+    mju_normalize3(con[i].frame);
+  }
+  return n;
+}
+
+bool HandGraspEvaluator::boxes_apart(int hand_geom, std::size_t k) const {
+  // Separating-axis test of two oriented boxes (the 15 axes: each box's 3
+  // face normals and the 9 edge cross products; Gottschalk et al. 1996).
+  Eigen::Matrix3d a;  // the hand geom's axes as columns (geom_xmat is row-major)
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) a(i, j) = data_->geom_xmat[9 * hand_geom + 3 * i + j];
+  const Eigen::Vector3d& ha = hand_half_[static_cast<std::size_t>(hand_geom)];
+  const Eigen::Vector3d& hb = object_box_half_[k];
+  const Eigen::Matrix3d r = a.transpose() * object_axes_[k];
+  const Eigen::Matrix3d ar = r.cwiseAbs().array() + 1e-12;
+  const Eigen::Vector3d ca(data_->geom_xpos[3 * hand_geom], data_->geom_xpos[3 * hand_geom + 1], data_->geom_xpos[3 * hand_geom + 2]);
+  const Eigen::Vector3d t = a.transpose() * (object_box_centre_[k] - ca);
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(t(i)) > ha(i) + ar.row(i).dot(hb)) return true;
+  for (int j = 0; j < 3; ++j)
+    if (std::abs(r.col(j).dot(t)) > ar.col(j).dot(ha) + hb(j)) return true;
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double dist = std::abs(t(i2) * r(i1, j) - t(i1) * r(i2, j));
+      const double ra = ha(i1) * ar(i2, j) + ha(i2) * ar(i1, j);
+      const double rb = hb(j1) * ar(i, j2) + hb(j2) * ar(i, j1);
+      if (dist > ra + rb) return true;
+    }
+  }
+  return false;
+}
+
+std::array<double, kHandLinks> HandGraspEvaluator::link_distances(unsigned links) {
+  const mjModel* m = model_.get();
   std::array<double, kHandLinks> dist;
   dist.fill(1e9);
-  for (int i = 0; i < data_->ncon; ++i) {
-    const mjContact& c = data_->contact[i];
-    const bool o1 = object_geom_[static_cast<std::size_t>(c.geom1)], o2 = object_geom_[static_cast<std::size_t>(c.geom2)];
-    if (o1 == o2) continue;
-    const int hand_geom = o1 ? c.geom2 : c.geom1;
-    const int link = link_of_body_[static_cast<std::size_t>(m->geom_bodyid[hand_geom])];
-    if (link < 0) continue;
-    dist[static_cast<std::size_t>(link)] = std::min(dist[static_cast<std::size_t>(link)], static_cast<double>(c.dist));
+  if (!params_.direct_collision) {
+    mj_collision(m, data_);
+    for (int i = 0; i < data_->ncon; ++i) {
+      const mjContact& c = data_->contact[i];
+      const bool o1 = object_geom_[static_cast<std::size_t>(c.geom1)], o2 = object_geom_[static_cast<std::size_t>(c.geom2)];
+      if (o1 == o2) continue;
+      const int hand_geom = o1 ? c.geom2 : c.geom1;
+      const int link = link_of_body_[static_cast<std::size_t>(m->geom_bodyid[hand_geom])];
+      if (link < 0) continue;
+      dist[static_cast<std::size_t>(link)] = std::min(dist[static_cast<std::size_t>(link)], static_cast<double>(c.dist));
+    }
+    return dist;
+  }
+  mjContact con[mjMAXCONPAIR];
+  const std::size_t objects = object_geoms_.size();
+  for (const auto& body : hand_bodies_) {
+    if (!(links >> body.link & 1u)) continue;
+    double& d = dist[static_cast<std::size_t>(body.link)];
+    for (int g : body.geoms) {
+      // A cheap squared-distance test with some slack first; collide_pair
+      // then applies MuJoCo's own bounding-sphere test exactly.
+      const double* c = data_->geom_xpos + 3 * g;
+      const double reach = m->geom_rbound[g] + max_margin_ + 1e-9;
+      for (std::size_t k = 0; k < objects; ++k) {
+        const double dx = object_centres_[3 * k] - c[0], dy = object_centres_[3 * k + 1] - c[1], dz = object_centres_[3 * k + 2] - c[2];
+        const double r = reach + object_rbound_[k];
+        if (dx * dx + dy * dy + dz * dz > r * r || boxes_apart(g, k)) continue;
+        const int n = collide_pair(g, object_geoms_[k], con);
+        for (int i = 0; i < n; ++i) d = std::min(d, static_cast<double>(con[i].dist));
+      }
+    }
   }
   return dist;
+}
+
+const std::vector<mjContact>& HandGraspEvaluator::hand_object_contacts() {
+  contacts_.clear();
+  if (!params_.direct_collision) {
+    mj_collision(model_.get(), data_);
+    contacts_.assign(data_->contact, data_->contact + data_->ncon);
+    return contacts_;
+  }
+  // mj_collision's order: body pairs by (object body, hand body) id, so the
+  // hand bodies in id order; within a pair the object's geoms outside, the
+  // hand body's inside.
+  const mjModel* m = model_.get();
+  mjContact con[mjMAXCONPAIR];
+  for (const auto& body : hand_bodies_) {
+    for (std::size_t k = 0; k < object_geoms_.size(); ++k) {
+      for (int g : body.geoms) {
+        const double* c = data_->geom_xpos + 3 * g;
+        const double dx = object_centres_[3 * k] - c[0], dy = object_centres_[3 * k + 1] - c[1], dz = object_centres_[3 * k + 2] - c[2];
+        const double r = m->geom_rbound[g] + max_margin_ + 1e-9 + object_rbound_[k];
+        if (dx * dx + dy * dy + dz * dz > r * r || boxes_apart(g, k)) continue;
+        const int n = collide_pair(g, object_geoms_[k], con);
+        contacts_.insert(contacts_.end(), con, con + n);
+      }
+    }
+  }
+  return contacts_;
 }
 
 HandGraspResult HandGraspEvaluator::evaluate(const GraspPose& pose) {
@@ -355,7 +590,10 @@ HandGraspResult HandGraspEvaluator::evaluate(const GraspPose& pose) {
     if (!moving) break;
     place(gcp, rot, trial);
     ++r.collision_calls;
-    const auto d = link_distances();
+    unsigned moving_links = 0;
+    for (std::size_t f = 0; f < 5; ++f)
+      if (phase[f] != 2) moving_links |= 3u << (2 + 2 * f);
+    const auto d = link_distances(moving_links);
     for (std::size_t f = 0; f < 5; ++f) {
       if (phase[f] == 2) continue;
       const std::size_t j0 = 2 * f, j1 = j0 + 1;
@@ -391,7 +629,7 @@ HandGraspResult HandGraspEvaluator::evaluate(const GraspPose& pose) {
 
   // The closed hand's contacts, merged per link.
   place(gcp, rot, joints);
-  mj_collision(m, data_);
+  const std::vector<mjContact>& contacts = hand_object_contacts();
   ++r.collision_calls;
   struct Acc {
     Eigen::Vector3d pos = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
@@ -399,8 +637,7 @@ HandGraspResult HandGraspEvaluator::evaluate(const GraspPose& pose) {
     int n = 0;
   };
   std::array<Acc, kHandLinks> acc;
-  for (int i = 0; i < data_->ncon; ++i) {
-    const mjContact& c = data_->contact[i];
+  for (const mjContact& c : contacts) {
     const bool o1 = object_geom_[static_cast<std::size_t>(c.geom1)], o2 = object_geom_[static_cast<std::size_t>(c.geom2)];
     if (o1 == o2 || c.dist >= params_.contact_margin) continue;
     const int hand_geom = o1 ? c.geom2 : c.geom1;
@@ -427,12 +664,12 @@ HandGraspResult HandGraspEvaluator::evaluate(const GraspPose& pose) {
     r.contact_links.push_back(link);
   }
   if (r.contacts.empty()) return r;
-  if (params_.skip_hull_without_closure &&
-      !may_be_force_closure(r.contacts, com, target_.r_max, params_.quality.friction_edges)) {
-    r.hull_skipped = true;  // not force closure for certain; V not computed
-    return r;
+  if (params_.skip_hull_without_closure) {
+    r.quality = force_closure_quality(r.contacts, com, target_.r_max, params_.quality);
+    r.hull_skipped = r.quality.hull_skipped;  // not force closure for certain; V not computed
+  } else {
+    r.quality = grasp_quality(r.contacts, com, target_.r_max, params_.quality);
   }
-  r.quality = grasp_quality(r.contacts, com, target_.r_max, params_.quality);
   return r;
 }
 
