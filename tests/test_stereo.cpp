@@ -372,6 +372,25 @@ TEST(Links3D, LinkedWhenBothImagesLinkOrByTheProximityCheck) {
   EXPECT_EQ(link_primitives_3d(prims, left, {}), (Links{{1}, {0, 2}, {1}, {}}));
 }
 
+TEST(Links3D, RightPrimitivesTwoLinksApartStillLink) {
+  // Left 0-1 linked; their right partners 0 and 2 are joined through right 1
+  // (the correspondence points of an edge near the epipolar line skip a
+  // right sample).
+  std::vector<Primitive3D> prims(2);
+  prims[0].left_index = 0;
+  prims[1].left_index = 1;
+  prims[0].right_index = 0;
+  prims[1].right_index = 2;
+  const Links left{{1}, {0}};
+  const Links right{{1}, {0, 2}, {1, 3}, {2}};
+  EXPECT_EQ(link_primitives_3d(prims, left, right), (Links{{1}, {0}}));
+  Link3DParams thesis_literal;
+  thesis_literal.right_link_hops = 1;
+  EXPECT_EQ(link_primitives_3d(prims, left, right, thesis_literal), (Links{{}, {}}));
+  prims[1].right_index = 3;  // three links apart: no longer one place on the right contour
+  EXPECT_EQ(link_primitives_3d(prims, left, right), (Links{{}, {}}));
+}
+
 TEST(Contours3D, ComponentsOfAtLeastThreeInOrder) {
   // 2D positions along two lines: primitives 0,3,5,1 on one (x = 10, 20, 30,
   // 40 in that order), 2,4 on another.
@@ -454,15 +473,20 @@ struct BoxPose {
   const char* name;
   std::array<double, 3> half;
   double x, y, yaw_deg;
-  bool epipolar_friendly;  // no long edge within ~10 deg of the image rows
   cv::Vec3d centre() const { return {x, y, half[2]}; }
 };
 
-// Boxes about 1.0-1.1 m from the left camera of the rig at kRigPosition.
-const std::array<BoxPose, 3> kBoxPoses = {{
-    {"yaw25", {0.06, 0.04, 0.035}, 0.45, 0.05, 25, true},
-    {"yaw70_tall", {0.05, 0.035, 0.06}, 0.50, -0.05, 70, false},    // front and back edges along the rows
-    {"yaw-40_flat", {0.08, 0.05, 0.025}, 0.42, 0.12, -40, false},  // long edges 6-8 deg from the rows
+// Boxes about 1.0-1.1 m from the left camera of the rig at kRigPosition. The
+// rig's image rows (its epipolar lines) run along yaw 63 deg on the floor, so
+// horizontal box edges near that yaw (mod 90) lie near the epipolar lines.
+const std::array<BoxPose, 7> kBoxPoses = {{
+    {"yaw25", {0.06, 0.04, 0.035}, 0.45, 0.05, 25},
+    {"yaw70_tall", {0.05, 0.035, 0.06}, 0.50, -0.05, 70},    // front and back edges along the rows (under 1 deg)
+    {"yaw-40_flat", {0.08, 0.05, 0.025}, 0.42, 0.12, -40},  // long edges 6-8 deg from the rows
+    {"yaw85", {0.06, 0.04, 0.04}, 0.48, 0.00, 85},              // edges at 175 deg: 13-14 deg from the rows
+    {"yaw-5_wide", {0.05, 0.07, 0.03}, 0.40, -0.02, -5},       // its long edges 10-11 deg from the rows
+    {"yaw55_long_thin", {0.10, 0.02, 0.02}, 0.46, 0.02, 55},   // long edges 6-7 deg from the rows
+    {"yaw60", {0.07, 0.05, 0.03}, 0.44, -0.08, 60},             // long edges a few deg from the rows
 }};
 
 std::string box_scene_xml(const cv::Vec3d& rig, const BoxPose& box) {
@@ -551,6 +575,9 @@ const RenderedBox& rendered_box(std::size_t pose) {
 struct ErrorStats {
   std::size_t count = 0;
   double median_mm = 0, p90_mm = 0, median_deg = 0, p90_deg = 0;
+  // Share of the primitives whose angle error is within the orientation
+  // uncertainty they carry (is the uncertainty honest?).
+  double covered_share = 0;
 };
 
 double quantile(std::vector<double> v, double q) {
@@ -566,17 +593,20 @@ double quantile(std::vector<double> v, double q) {
 // parallel rig): stereo cannot place an edge along the epipolar line
 // (thesis Fig. 7.8, 7.13), so its errors are reported apart.
 ErrorStats box_errors(const SceneRepresentation& scene, const StereoCalibration& calib, const BoxPose& box,
-                      const std::string& mode, double min_epipolar_angle = 0) {
+                      const std::string& mode, double min_epipolar_angle = 0, double max_epipolar_angle = kPi) {
   std::string label_text = mode + " " + box.name;
   if (min_epipolar_angle > 0)
     label_text += " edges >= " + std::to_string(static_cast<int>(std::lround(min_epipolar_angle * 180 / kPi))) +
+                  " deg from epipolar";
+  if (max_epipolar_angle < kPi)
+    label_text += " edges < " + std::to_string(static_cast<int>(std::lround(max_epipolar_angle * 180 / kPi))) +
                   " deg from epipolar";
   const char* label = label_text.c_str();
   const auto edges = box_edges(box);
   std::vector<std::pair<cv::Point2d, cv::Point2d>> projected;
   for (const auto& [a, b] : edges) projected.push_back({render::project(calib.left, a), render::project(calib.left, b)});
   std::vector<double> distances, angles;
-  std::size_t off_box = 0;
+  std::size_t off_box = 0, covered = 0;
   for (const Primitive3D& p : scene.primitives) {
     const cv::Point2d px = scene.left.at(p.left_index).position;
     double nearest_px = 1e9, edge_epipolar_angle = 0;
@@ -591,7 +621,7 @@ ErrorStats box_errors(const SceneRepresentation& scene, const StereoCalibration&
       ++off_box;
       continue;
     }
-    if (edge_epipolar_angle < min_epipolar_angle) continue;
+    if (edge_epipolar_angle < min_epipolar_angle || edge_epipolar_angle >= max_epipolar_angle) continue;
     double best = 1e9, angle = 0;
     for (const auto& [a, b] : edges) {
       const double d = distance_to_segment(p.position, a, b);
@@ -602,6 +632,7 @@ ErrorStats box_errors(const SceneRepresentation& scene, const StereoCalibration&
     }
     distances.push_back(best * 1e3);
     angles.push_back(angle * 180 / kPi);
+    covered += angle <= p.orientation_uncertainty;
   }
   ErrorStats s;
   s.count = distances.size();
@@ -610,12 +641,14 @@ ErrorStats box_errors(const SceneRepresentation& scene, const StereoCalibration&
   s.p90_mm = quantile(distances, 0.9);
   s.median_deg = quantile(angles, 0.5);
   s.p90_deg = quantile(angles, 0.9);
+  s.covered_share = static_cast<double>(covered) / static_cast<double>(s.count);
   std::printf("[%s] 2D primitives left %zu right %zu, 3D %zu (%zu scored, %zu off the box), contours %zu\n", label,
               scene.left.size(), scene.right.size(), scene.primitives.size(), s.count, off_box, scene.contours.size());
   std::printf("[%s] distance to the nearest box edge (mm): median %.2f  p90 %.2f  max %.2f\n", label, s.median_mm,
               s.p90_mm, quantile(distances, 1.0));
   std::printf("[%s] angle to that edge (deg):              median %.2f  p90 %.2f  max %.2f\n", label, s.median_deg,
               s.p90_deg, quantile(angles, 1.0));
+  std::printf("[%s] angle error within the orientation uncertainty: %.0f%%\n", label, 100 * s.covered_share);
   return s;
 }
 
@@ -632,15 +665,26 @@ TEST_P(StereoAcceptance, RenderedBoxAtOneMetre) {
               timings.reconstruct_ms, timings.link_3d_ms, timings.smooth_ms, timings.contours_ms, timings.total_ms);
   const ErrorStats s = box_errors(scene, box.calib, box.pose, "stereo");
   const ErrorStats away = box_errors(scene, box.calib, box.pose, "stereo", 15 * kPi / 180);
+  // Reported, not asserted: the primitives on edges within 15 deg of the
+  // epipolar lines (their share of the box's primitives is what makes a pose
+  // hard).
+  const ErrorStats near = box_errors(scene, box.calib, box.pose, "stereo", 0, 15 * kPi / 180);
   ASSERT_GE(s.count, 30u);
-  ASSERT_GE(away.count, 20u);
-  // Every pose: the edges stereo can see. Poses without long edges near the
-  // epipolar direction: all of them.
-  EXPECT_LE(away.median_mm, 5.0);
-  EXPECT_LE(away.median_deg, 5.0);
-  if (box.pose.epipolar_friendly) {
-    EXPECT_LE(s.median_mm, 5.0);
-    EXPECT_LE(s.median_deg, 5.0);
+  // Every pose: all primitives on the box (the acceptance).
+  EXPECT_LE(s.median_mm, 5.0);
+  EXPECT_LE(s.median_deg, 5.0);
+  // And the edges away from the epipolar direction, where there are enough
+  // of them for a median (the long thin box has 14, on the 4 cm edges of its
+  // ends, too short for the 5-hop fit: 1.4 mm / 5.5 deg, reported only).
+  if (away.count >= 20) {
+    EXPECT_LE(away.median_mm, 5.0);
+    EXPECT_LE(away.median_deg, 5.0);
+  }
+  // The near-epipolar primitives' orientation uncertainty is honest: about
+  // two in three errors (1 sigma) or more lie within it (0.73-1.0 on these
+  // poses).
+  if (near.count >= 20) {
+    EXPECT_GE(near.covered_share, 0.65);
   }
   EXPECT_GE(scene.contours.size(), 3u);
   RecordProperty("median_mm", std::to_string(s.median_mm));

@@ -443,6 +443,29 @@ Links link_primitives_3d(const std::vector<Primitive3D>& primitives, const Links
     if (a < 0 || b < 0 || a >= static_cast<int>(links.size())) return false;
     return std::binary_search(links[a].begin(), links[a].end(), b);
   };
+  // Right primitives joined by a chain of at most right_link_hops links
+  // (a small breadth-first walk: each primitive has at most two links).
+  std::vector<int> ring, next_ring, seen;
+  auto linked_within = [&](int a, int b) {
+    if (a == b) return true;
+    if (a < 0 || b < 0 || a >= static_cast<int>(right_links.size())) return false;
+    ring.assign(1, a);
+    seen.assign(1, a);
+    for (int hop = 1; hop <= params.right_link_hops && !ring.empty(); ++hop) {
+      next_ring.clear();
+      for (int k : ring) {
+        if (k >= static_cast<int>(right_links.size())) continue;
+        for (int j : right_links[k]) {
+          if (j == b) return true;
+          if (std::find(seen.begin(), seen.end(), j) != seen.end()) continue;
+          seen.push_back(j);
+          next_ring.push_back(j);
+        }
+      }
+      ring.swap(next_ring);
+    }
+    return false;
+  };
 
   Links out(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
@@ -457,7 +480,9 @@ Links link_primitives_3d(const std::vector<Primitive3D>& primitives, const Links
       if (a.right_index >= 0 && b.right_index >= 0) {
         // thesis §4.4; two left primitives of one edge may share a right
         // primitive (match_stereo), which links them on the right trivially.
-        keep = a.right_index == b.right_index || linked(right_links, a.right_index, b.right_index);
+        keep = params.right_link_hops <= 1
+                   ? a.right_index == b.right_index || linked(right_links, a.right_index, b.right_index)
+                   : linked_within(a.right_index, b.right_index);
       } else {
         keep = (a.position - b.position).norm() <= params.max_distance &&
                line_angle_3d(a.orientation, b.orientation) <= params.max_angle;
@@ -475,13 +500,181 @@ Links link_primitives_3d(const std::vector<Primitive3D>& primitives, const Links
   return out;
 }
 
+namespace {
+
+// The angle (rad, in [0, pi/2]) between the left image line of `prim` and the
+// left epipolar line through its position: the image of the left ray's point
+// at unit depth moved along the baseline.
+double epipolar_angle_left(const Camera& cam, const Eigen::Matrix3d& K, const Eigen::Vector3d& baseline,
+                           const Primitive2D& prim) {
+  const Eigen::Vector2d p = eigen(prim.position);
+  const Eigen::Vector3d x = cam.ray(p), moved = x + 1e-3 * baseline.normalized();
+  const Eigen::Vector3d q = K * (cam.R_base_cam.transpose() * moved);
+  const Eigen::Vector2d e = (Eigen::Vector2d(q.x() / q.z(), q.y() / q.z()) - p).normalized();
+  const double c = std::abs(e.dot(direction(prim.orientation)));
+  return std::acos(std::min(1.0, c));
+}
+
+// The near-epipolar refinement of SmoothingParams for primitive `i`: grows
+// the neighbourhood along the links over a straight stretch of the left
+// image, fits 1/z = a + b s (s: pixels along the fitted 2D line from the
+// primitive) by weighted least squares, and writes Θ, Λ and the
+// uncertainties. False (nothing written) when the fit has too few points.
+bool refine_near_epipolar(int i, std::vector<Primitive3D>& primitives, const std::vector<Eigen::Vector3d>& original,
+                          const std::vector<Eigen::Matrix3d>& original_covariance, const Links& links_3d,
+                          const std::vector<Primitive2D>& left, const Camera& cam, const SmoothingParams& params) {
+  const int n = static_cast<int>(primitives.size());
+  auto left_of = [&](int k) -> const Primitive2D* {
+    const int l = primitives[k].left_index;
+    return l >= 0 && l < static_cast<int>(left.size()) ? &left[l] : nullptr;
+  };
+  const Primitive2D* start = left_of(i);
+  if (!start || primitives[i].right_index < 0) return false;
+  const Eigen::Vector2d p0 = eigen(start->position);
+
+  // The 2D line of the stretch: through the centroid of its left positions
+  // along their principal axis (the start primitive's own line until there
+  // are enough points).
+  std::vector<int> members{i};
+  Eigen::Vector2d centroid = p0, axis = direction(start->orientation);
+  auto refit_2d = [&]() {
+    if (members.size() < 3) return;
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (int k : members) c += eigen(left_of(k)->position);
+    c /= static_cast<double>(members.size());
+    Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+    for (int k : members) {
+      const Eigen::Vector2d d = eigen(left_of(k)->position) - c;
+      scatter += d * d.transpose();
+    }
+    centroid = c;
+    axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvectors().col(1);
+  };
+  auto off_line_px = [&](const Eigen::Vector2d& q) {
+    const Eigen::Vector2d d = q - centroid;
+    return std::abs(d.x() * axis.y() - d.y() * axis.x());
+  };
+  std::vector<char> in(static_cast<std::size_t>(n), 0);
+  in[i] = 1;
+  std::vector<int> frontier{i}, next;
+  for (int depth = 1; depth <= params.epipolar_hops && !frontier.empty(); ++depth) {
+    next.clear();
+    for (int k : frontier)
+      for (int j : links_3d[k]) {
+        if (j < 0 || j >= n || in[j]) continue;
+        const Primitive2D* other = left_of(j);
+        if (!other || primitives[j].right_index < 0) continue;
+        double turn = std::abs(other->orientation - start->orientation);
+        turn = std::min(turn, kPi - turn);
+        if (turn > params.max_turn || off_line_px(eigen(other->position)) > params.straightness_px) continue;
+        in[j] = 1;
+        next.push_back(j);
+      }
+    members.insert(members.end(), next.begin(), next.end());
+    refit_2d();
+    frontier.swap(next);
+  }
+  if (static_cast<int>(members.size()) < params.epipolar_min_points) return false;
+  refit_2d();
+
+  // Inverse depth along the image of a 3D line is affine in the image
+  // position (the line lies in a plane not through the centre, and 1/z is
+  // affine in (u, v) on a plane).
+  const Eigen::Vector3d optical_axis = cam.R_base_cam.col(2);
+  struct Sample {
+    double s, w, weight;
+    int right;
+  };
+  std::vector<Sample> samples;
+  for (int k : members) {
+    const double z = optical_axis.dot(original[k] - cam.centre);
+    if (z <= 0) continue;
+    const double var_z = std::max(optical_axis.dot(original_covariance[k] * optical_axis), 1e-10);
+    const double sigma_w = std::sqrt(var_z) / (z * z);
+    samples.push_back({(eigen(left_of(k)->position) - p0).dot(axis), 1 / z, 1 / (sigma_w * sigma_w),
+                       primitives[k].right_index});
+  }
+  double a = 0, b = 0, chi2 = 0;
+  Eigen::Matrix2d normal_inverse;
+  auto fit = [&]() {
+    Eigen::Matrix2d N = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d r = Eigen::Vector2d::Zero();
+    for (const Sample& x : samples) {
+      N += x.weight * Eigen::Matrix2d{{1, x.s}, {x.s, x.s * x.s}};
+      r += x.weight * Eigen::Vector2d(x.w, x.s * x.w);
+    }
+    if (std::abs(N.determinant()) < 1e-12 * N(0, 0) * N(1, 1)) return false;
+    normal_inverse = N.inverse();
+    const Eigen::Vector2d ab = normal_inverse * r;
+    a = ab.x();
+    b = ab.y();
+    chi2 = 0;
+    for (const Sample& x : samples) chi2 += x.weight * std::pow(x.w - a - b * x.s, 2);
+    return true;
+  };
+  if (static_cast<int>(samples.size()) < params.epipolar_min_points || !fit()) return false;
+  // Mismatches: normalised residuals far beyond a robust scale.
+  std::vector<double> normalised;
+  for (const Sample& x : samples) normalised.push_back(std::abs(x.w - a - b * x.s) * std::sqrt(x.weight));
+  std::vector<double> sorted = normalised;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double limit = params.epipolar_outlier_sigmas * std::max(1.0, 1.4826 * sorted[sorted.size() / 2]);
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < samples.size(); ++k)
+    if (normalised[k] <= limit) samples[kept++] = samples[k];
+  samples.resize(kept);
+  if (static_cast<int>(samples.size()) < params.epipolar_min_points || !fit() || a <= 0) return false;
+
+  // Honest uncertainty: the fit's covariance, inflated when the residuals
+  // exceed what the carried uncertainties predict, and by the left
+  // primitives per distinct right primitive (their errors are shared).
+  std::vector<int> rights;
+  for (const Sample& x : samples) rights.push_back(x.right);
+  std::sort(rights.begin(), rights.end());
+  const double distinct = static_cast<double>(std::unique(rights.begin(), rights.end()) - rights.begin());
+  const double count = static_cast<double>(samples.size());
+  const double inflation = std::max(1.0, chi2 / std::max(1.0, count - 2)) * count / std::max(1.0, distinct);
+  const Eigen::Matrix2d covariance = normal_inverse * inflation;
+
+  const Eigen::Vector3d r0 = cam.ray(p0), dr = cam.ray(p0 + axis) - r0;  // ray(p0 + s axis) = r0 + s dr
+  auto theta_of = [&](double a_, double b_) { return (dr / a_ - r0 * (b_ / (a_ * a_))).normalized(); };
+  const Eigen::Vector3d theta = theta_of(a, b);
+  Eigen::Matrix<double, 3, 2> J;
+  const double ha = 1e-3 * std::sqrt(covariance(0, 0)), hb = 1e-3 * std::sqrt(covariance(1, 1));
+  Eigen::Vector3d da = theta_of(a + ha, b), db = theta_of(a, b + hb);
+  if (da.dot(theta) < 0) da = -da;
+  if (db.dot(theta) < 0) db = -db;
+  J.col(0) = ha > 0 ? Eigen::Vector3d((da - theta) / ha) : Eigen::Vector3d::Zero();
+  J.col(1) = hb > 0 ? Eigen::Vector3d((db - theta) / hb) : Eigen::Vector3d::Zero();
+  const double angle_variance = (J * covariance * J.transpose()).trace();
+
+  const double z = 1 / a;
+  const double sigma_z = std::sqrt(covariance(0, 0)) * z * z;
+  const Eigen::Vector3d unit_ray = r0.normalized();
+  const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - unit_ray * unit_ray.transpose();
+  Primitive3D& out = primitives[i];
+  out.position = cam.centre + z * r0;
+  out.orientation = theta;
+  out.orientation_uncertainty = std::min(kPi / 2, std::sqrt(angle_variance));
+  out.position_covariance = sigma_z * sigma_z * r0 * r0.transpose() + across * original_covariance[i] * across;
+  return true;
+}
+
+}  // namespace
+
 void smooth_along_links(std::vector<Primitive3D>& primitives, const Links& links_3d,
                         const std::vector<Primitive2D>& left, const render::StereoCalibration& calib,
                         const SmoothingParams& params) {
   const Camera cam(calib.left);
+  const Eigen::Matrix3d K = eigen(calib.left.K);
+  const Eigen::Vector3d baseline = eigen(calib.right.t_base_cam) - eigen(calib.left.t_base_cam);
   const int n = static_cast<int>(primitives.size());
   std::vector<Eigen::Vector3d> original(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) original[i] = primitives[i].position;
+  std::vector<Eigen::Matrix3d> original_covariance(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    original[i] = primitives[i].position;
+    original_covariance[i] = primitives[i].position_covariance;
+  }
   auto left_of = [&](int i) -> const Primitive2D* {
     const int l = primitives[i].left_index;
     return l >= 0 && l < static_cast<int>(left.size()) ? &left[l] : nullptr;
@@ -492,6 +685,10 @@ void smooth_along_links(std::vector<Primitive3D>& primitives, const Links& links
   for (int i = 0; i < n; ++i) {
     const Primitive2D* start = left_of(i);
     if (!start || i >= static_cast<int>(links_3d.size())) continue;
+    if (params.epipolar_max_angle > 0 && baseline.norm() > 0 &&
+        epipolar_angle_left(cam, K, baseline, *start) < params.epipolar_max_angle &&
+        refine_near_epipolar(i, primitives, original, original_covariance, links_3d, left, cam, params))
+      continue;
     // Breadth-first over the links, `hops` deep, not past a corner.
     visited.assign(1, i);
     hop[i] = 0;

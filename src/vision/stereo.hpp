@@ -132,11 +132,22 @@ struct Link3DParams {
   // two surfaces. Stereo matches use the thesis's rule alone.
   double max_distance = 0.03;                 // m
   double max_angle = 30.0 * CV_PI / 180.0;    // rad
+  // Stereo matches: the right primitives of two left-linked primitives count
+  // as linked when a chain of at most this many right links joins them. The
+  // two images sample an edge at different points about 5 px apart, so two
+  // left neighbours' correspondence points can fall on right primitives one
+  // sample apart (a shared right primitive is 0, neighbours 1) or, where the
+  // edge runs near the epipolar line and several right samples lie in the
+  // band, two apart: the left neighbours 5 px apart then still correspond to
+  // right points about 5 px apart on one right contour. 1 is the thesis's
+  // rule as written (thesis §4.4).
+  int right_link_hops = 2;
 };
 
 // Two 3D primitives are linked when their left 2D primitives are linked and
 // their right 2D primitives are linked or the same one (thesis §4.4; see
-// match_stereo for shared right primitives). When either has no right
+// match_stereo for shared right primitives), "linked" on the right read as
+// joined by at most Link3DParams::right_link_hops right links. When either has no right
 // match the left link and the Link3DParams check decide.
 Links link_primitives_3d(const std::vector<Primitive3D>& primitives, const Links& left_links,
                          const Links& right_links, const Link3DParams& params = {});
@@ -156,14 +167,40 @@ struct SmoothingParams {
   // Points farther than this from the first line fit (mismatches) are dropped
   // before the second.
   double outlier_distance = 0.005;           // m
+
+  // Edges near the epipolar line (thesis Fig. 7.8, 7.13). Their depth is
+  // σ / sin(angle) uncertain per primitive (1-2 cm at 7 deg and 1 m), so a
+  // 5-hop neighbourhood (about 6 cm of edge) leaves Θ's depth slope tens of
+  // degrees off. For a primitive whose left 2D line is within
+  // `epipolar_max_angle` of its epipolar line (0: off), the neighbourhood
+  // grows along the links while the left-image positions stay on one straight
+  // 2D line (within `straightness_px`), up to `epipolar_hops`, and the line is
+  // fitted in the plane through the left camera centre and that 2D line (which
+  // the left image fixes well) by weighted least squares on the inverse depths
+  // (affine along the image of a 3D line), each weighted by the depth variance
+  // the primitive carries (Primitive3D::position_covariance). Θ, Λ (on the
+  // primitive's own left ray) and both uncertainties come from that fit.
+  double epipolar_max_angle = 20.0 * CV_PI / 180.0;
+  int epipolar_hops = 40;
+  double straightness_px = 1.0;
+  int epipolar_min_points = 6;
+  // Normalised residuals over this (after a robust rescale) are mismatches,
+  // dropped before the second fit.
+  double epipolar_outlier_sigmas = 3.0;
 };
 
 // For each primitive with enough neighbours: Θ := the direction of the line
 // fitted (principal axis) to the neighbourhood's positions; Λ := that line's
 // point nearest the left camera ray through its left 2D primitive (the image
 // position is the precise part); orientation_uncertainty := the fit's slope
-// error. The fits use the unsmoothed positions. Primitives without a left 2D
-// primitive are left as they are.
+// error. Near-epipolar primitives with a right match (see SmoothingParams)
+// take the longer in-plane fit instead, when it has enough points; their
+// position_covariance and orientation_uncertainty are then the fit's,
+// inflated by the reduced chi-square when the residuals exceed the carried
+// uncertainty and by the number of left primitives per distinct right
+// primitive (neighbours sharing a right primitive share its error). The fits
+// use the unsmoothed positions. Primitives without a left 2D primitive are
+// left as they are.
 void smooth_along_links(std::vector<Primitive3D>& primitives, const Links& links_3d,
                         const std::vector<Primitive2D>& left, const render::StereoCalibration& calib,
                         const SmoothingParams& params = {});
