@@ -387,6 +387,9 @@ TEST(Links3D, RightPrimitivesTwoLinksApartStillLink) {
   Link3DParams thesis_literal;
   thesis_literal.right_link_hops = 1;
   EXPECT_EQ(link_primitives_3d(prims, left, right, thesis_literal), (Links{{}, {}}));
+  // The longer reach only between primitives both flagged near-epipolar.
+  EXPECT_EQ(link_primitives_3d(prims, left, right, {}, {1, 1}), (Links{{1}, {0}}));
+  EXPECT_EQ(link_primitives_3d(prims, left, right, {}, {1, 0}), (Links{{}, {}}));
   prims[1].right_index = 3;  // three links apart: no longer one place on the right contour
   EXPECT_EQ(link_primitives_3d(prims, left, right), (Links{{}, {}}));
 }

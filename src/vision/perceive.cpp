@@ -45,7 +45,13 @@ SceneRepresentation perceive(const render::StereoFrame& frame, const render::Ste
   t.reconstruct_ms = ms_since(stage);
 
   stage = Clock::now();
-  scene.links_3d = link_primitives_3d(scene.primitives, scene.left_links, scene.right_links, params.links_3d);
+  // The longer right reach of Link3DParams only where an edge runs near the
+  // epipolar line (the near-epipolar angle of the smoothing).
+  const std::vector<char> near_epipolar =
+      stereo ? near_epipolar_flags(scene.primitives, scene.left, calib, params.smoothing.epipolar_max_angle)
+             : std::vector<char>(scene.primitives.size(), 0);
+  scene.links_3d =
+      link_primitives_3d(scene.primitives, scene.left_links, scene.right_links, params.links_3d, near_epipolar);
   cut_sharp_turns(scene.links_3d, scene.primitives, scene.left, params.max_contour_turn);
   t.link_3d_ms = ms_since(stage);
 

@@ -431,7 +431,10 @@ std::vector<Primitive3D> reconstruct_with_depth(const std::vector<Primitive2D>& 
 }
 
 Links link_primitives_3d(const std::vector<Primitive3D>& primitives, const Links& left_links, const Links& right_links,
-                         const Link3DParams& params) {
+                         const Link3DParams& params, const std::vector<char>& near_epipolar) {
+  auto flagged = [&](int k) {
+    return near_epipolar.empty() || (k < static_cast<int>(near_epipolar.size()) && near_epipolar[k]);
+  };
   const int n = static_cast<int>(primitives.size());
   int max_left = -1;
   for (const auto& p : primitives) max_left = std::max(max_left, p.left_index);
@@ -480,7 +483,7 @@ Links link_primitives_3d(const std::vector<Primitive3D>& primitives, const Links
       if (a.right_index >= 0 && b.right_index >= 0) {
         // thesis §4.4; two left primitives of one edge may share a right
         // primitive (match_stereo), which links them on the right trivially.
-        keep = params.right_link_hops <= 1
+        keep = params.right_link_hops <= 1 || !flagged(i) || !flagged(j)
                    ? a.right_index == b.right_index || linked(right_links, a.right_index, b.right_index)
                    : linked_within(a.right_index, b.right_index);
       } else {
@@ -747,6 +750,21 @@ void smooth_along_links(std::vector<Primitive3D>& primitives, const Links& links
     primitives[i].position = centroid + s * axis;
     primitives[i].orientation_uncertainty = std::atan(std::sqrt(residual2 / dof) / std::sqrt(std::max(spread2, 1e-12)));
   }
+}
+
+std::vector<char> near_epipolar_flags(const std::vector<Primitive3D>& primitives, const std::vector<Primitive2D>& left,
+                                      const render::StereoCalibration& calib, double max_angle) {
+  const Camera cam(calib.left);
+  const Eigen::Matrix3d K = eigen(calib.left.K);
+  const Eigen::Vector3d baseline = eigen(calib.right.t_base_cam) - eigen(calib.left.t_base_cam);
+  std::vector<char> flags(primitives.size(), 0);
+  if (baseline.norm() <= 0) return flags;
+  for (std::size_t i = 0; i < primitives.size(); ++i) {
+    const int l = primitives[i].left_index;
+    if (l >= 0 && l < static_cast<int>(left.size()))
+      flags[i] = epipolar_angle_left(cam, K, baseline, left[l]) < max_angle;
+  }
+  return flags;
 }
 
 std::vector<int> order_contour(const std::vector<int>& members, const std::vector<cv::Point2d>& centres) {

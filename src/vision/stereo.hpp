@@ -140,17 +140,27 @@ struct Link3DParams {
   // edge runs near the epipolar line and several right samples lie in the
   // band, two apart: the left neighbours 5 px apart then still correspond to
   // right points about 5 px apart on one right contour. 1 is the thesis's
-  // rule as written (thesis §4.4).
+  // rule as written (thesis §4.4). Only for pairs that are both flagged
+  // near-epipolar (link_primitives_3d's last argument); elsewhere the
+  // thesis's rule (on the complex scenes the longer reach everywhere merged
+  // contours and halved the reflex's successes).
   int right_link_hops = 2;
 };
+
+// Per 3D primitive: 1 when its left 2D line lies within `max_angle` (rad) of
+// the left epipolar line through its position (0 without a left primitive).
+std::vector<char> near_epipolar_flags(const std::vector<Primitive3D>& primitives, const std::vector<Primitive2D>& left,
+                                      const render::StereoCalibration& calib, double max_angle);
 
 // Two 3D primitives are linked when their left 2D primitives are linked and
 // their right 2D primitives are linked or the same one (thesis §4.4; see
 // match_stereo for shared right primitives), "linked" on the right read as
-// joined by at most Link3DParams::right_link_hops right links. When either has no right
+// joined by at most Link3DParams::right_link_hops right links when both are
+// flagged in `near_epipolar` (empty: every pair counts as flagged). When either has no right
 // match the left link and the Link3DParams check decide.
 Links link_primitives_3d(const std::vector<Primitive3D>& primitives, const Links& left_links,
-                         const Links& right_links, const Link3DParams& params = {});
+                         const Links& right_links, const Link3DParams& params = {},
+                         const std::vector<char>& near_epipolar = {});
 
 // Smoothing of the 3D primitives along their contours (thesis §5.2: "position
 // and orientation of the 3D primitives is smoothed [PWK06]"). With a 0.12 m
