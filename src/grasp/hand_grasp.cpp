@@ -12,19 +12,13 @@
 
 #include "core/paths.hpp"
 #include "sim/world.hpp"
+#include "sim/mjcf_text.hpp"
 
 namespace oac::grasp {
 
 namespace {
 
 constexpr std::array<const char*, 5> kFingers = {"thumb", "index", "middle", "ring", "pinky"};
-
-std::string num(double v) {
-  std::ostringstream o;
-  o.precision(9);
-  o << v;
-  return o.str();
-}
 
 }  // namespace
 
@@ -188,14 +182,15 @@ std::string HandGraspEvaluator::mjcf(const GraspTarget& target, const HandGraspP
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov / static_cast<double>(pts.size()));
     if (!(eig.eigenvalues()(0) > 1e-12)) continue;  // (1 µm)^2 spread in the thinnest direction
     assets << "    <mesh name=\"patch_" << n << "\" vertex=\"";
-    for (const auto& p : pts) assets << num(p.x()) << ' ' << num(p.y()) << ' ' << num(p.z()) << ' ';
+    for (const auto& p : pts)
+      assets << sim::mjcf_number(p.x()) << ' ' << sim::mjcf_number(p.y()) << ' ' << sim::mjcf_number(p.z()) << ' ';
     assets << "\"/>\n";
     // All patches in one static body. (One body per patch was slower,
     // 2.2.2's broadphase sorts the bodies on every call, and its body boxes
     // ignore the margin, so contacts within the margin went missing.)
     geoms << "      <geom name=\"patch_" << n << "\" type=\"mesh\" mesh=\"patch_" << n
-          << "\" contype=\"1\" conaffinity=\"1\" condim=\"3\" margin=\"" << num(params.contact_margin) << "\" friction=\""
-          << num(params.object_friction) << " 0.005 0.0001\" rgba=\"0.7 0.6 0.4 1\" group=\"2\"/>\n";
+          << "\" contype=\"1\" conaffinity=\"1\" condim=\"3\" margin=\"" << sim::mjcf_number(params.contact_margin) << "\" friction=\""
+          << sim::mjcf_number(params.object_friction) << " 0.005 0.0001\" rgba=\"0.7 0.6 0.4 1\" group=\"2\"/>\n";
     ++n;
   }
   return evaluation_mjcf(assets.str(), geoms.str(), params);
