@@ -143,8 +143,11 @@ struct Link3DParams {
   // rule as written (thesis §4.4). Only for pairs that are both flagged
   // near-epipolar (link_primitives_3d's last argument); elsewhere the
   // thesis's rule (on the complex scenes the longer reach everywhere merged
-  // contours and halved the reflex's successes).
-  int right_link_hops = 2;
+  // contours and halved the reflex's successes). Default 1: with 2 near the
+  // epipolar line the rendered boxes' medians met 5 mm / 5 deg on every pose,
+  // but the quick suite's reflex successes fell from 41 to 27 and its brim
+  // grasps from 29 to 26 (docs/vision.md), so the longer reach stays an option.
+  int right_link_hops = 1;
 };
 
 // Per 3D primitive: 1 when its left 2D line lies within `max_angle` (rad) of
