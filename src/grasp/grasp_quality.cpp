@@ -129,6 +129,22 @@ std::vector<Wrench> contact_wrenches(const Contact& contact, const Eigen::Vector
   return out;
 }
 
+namespace {
+
+// The edge wrenches of every contact, in contact order: the points of the grasp wrench space.
+std::vector<Wrench> all_contact_wrenches(const std::vector<Contact>& contacts, const Eigen::Vector3d& centre_of_mass,
+                                         double r_max, int friction_edges) {
+  std::vector<Wrench> wrenches;
+  wrenches.reserve(contacts.size() * static_cast<std::size_t>(std::max(0, friction_edges)));
+  for (const auto& c : contacts) {
+    const auto w = contact_wrenches(c, centre_of_mass, r_max, friction_edges);
+    wrenches.insert(wrenches.end(), w.begin(), w.end());
+  }
+  return wrenches;
+}
+
+}  // namespace
+
 GraspQuality wrench_space_quality(const std::vector<Wrench>& wrenches, const QualityParams& params) {
   GraspQuality quality;
   quality.wrenches = static_cast<int>(wrenches.size());
@@ -146,12 +162,7 @@ GraspQuality wrench_space_quality(const std::vector<Wrench>& wrenches, const Qua
 
 GraspQuality grasp_quality(const std::vector<Contact>& contacts, const Eigen::Vector3d& centre_of_mass, double r_max,
                            const QualityParams& params) {
-  std::vector<Wrench> wrenches;
-  wrenches.reserve(contacts.size() * static_cast<std::size_t>(std::max(0, params.friction_edges)));
-  for (const auto& c : contacts) {
-    const auto w = contact_wrenches(c, centre_of_mass, r_max, params.friction_edges);
-    wrenches.insert(wrenches.end(), w.begin(), w.end());
-  }
+  const std::vector<Wrench> wrenches = all_contact_wrenches(contacts, centre_of_mass, r_max, params.friction_edges);
   return wrench_space_quality(wrenches, params);
 }
 
@@ -277,12 +288,7 @@ bool origin_separated(const std::vector<Wrench>& wrenches, double margin, Wrench
 
 GraspQuality force_closure_quality(const std::vector<Contact>& contacts, const Eigen::Vector3d& centre_of_mass, double r_max,
                                    const QualityParams& params) {
-  std::vector<Wrench> wrenches;
-  wrenches.reserve(contacts.size() * static_cast<std::size_t>(std::max(0, params.friction_edges)));
-  for (const auto& c : contacts) {
-    const auto w = contact_wrenches(c, centre_of_mass, r_max, params.friction_edges);
-    wrenches.insert(wrenches.end(), w.begin(), w.end());
-  }
+  const std::vector<Wrench> wrenches = all_contact_wrenches(contacts, centre_of_mass, r_max, params.friction_edges);
   if (origin_separated(wrenches, params.closure_tolerance)) {
     GraspQuality quality;
     quality.wrenches = static_cast<int>(wrenches.size());
