@@ -477,11 +477,6 @@ struct BoxPose {
   const char* name;
   std::array<double, 3> half;
   double x, y, yaw_deg;
-  // Long edges 6-7 deg from the rows: under the thesis's 3D-link rule
-  // (right_link_hops 1, the default) their all-primitive median angle is
-  // over 5 deg (6.6 and 29.9); with two-hop links near the epipolar line
-  // it is within (3.1 and 1.3), which the default leaves off (stereo.hpp).
-  bool short_with_thesis_links = false;
   cv::Vec3d centre() const { return {x, y, half[2]}; }
 };
 
@@ -491,10 +486,10 @@ struct BoxPose {
 const std::array<BoxPose, 7> kBoxPoses = {{
     {"yaw25", {0.06, 0.04, 0.035}, 0.45, 0.05, 25},
     {"yaw70_tall", {0.05, 0.035, 0.06}, 0.50, -0.05, 70},    // front and back edges along the rows (under 1 deg)
-    {"yaw-40_flat", {0.08, 0.05, 0.025}, 0.42, 0.12, -40, true},  // long edges 6-8 deg from the rows
+    {"yaw-40_flat", {0.08, 0.05, 0.025}, 0.42, 0.12, -40},  // long edges 6-8 deg from the rows
     {"yaw85", {0.06, 0.04, 0.04}, 0.48, 0.00, 85},              // edges at 175 deg: 13-14 deg from the rows
     {"yaw-5_wide", {0.05, 0.07, 0.03}, 0.40, -0.02, -5},       // its long edges 10-11 deg from the rows
-    {"yaw55_long_thin", {0.10, 0.02, 0.02}, 0.46, 0.02, 55, true},   // long edges 6-7 deg from the rows
+    {"yaw55_long_thin", {0.10, 0.02, 0.02}, 0.46, 0.02, 55},   // long edges 6-7 deg from the rows
     {"yaw60", {0.07, 0.05, 0.03}, 0.44, -0.08, 60},             // long edges a few deg from the rows
 }};
 
@@ -679,13 +674,12 @@ TEST_P(StereoAcceptance, RenderedBoxAtOneMetre) {
   // hard).
   const ErrorStats near = box_errors(scene, box.calib, box.pose, "stereo", 0, 15 * kPi / 180);
   ASSERT_GE(s.count, 30u);
-  // All primitives on the box (the issue's acceptance): every pose but the
-  // two whose long edges run 6-7 deg from the rows, which the default
-  // perception does not meet (issue 4, open; their numbers are printed).
+  // All primitives on the box (the issue's acceptance). The two poses whose
+  // long edges run 6-7 deg from the rows need the near-epipolar fit to grow
+  // along two-hop right links (SmoothingParams::epipolar_right_link_hops):
+  // with the 3D links' one hop they were 6.6 and 29.9 deg.
   EXPECT_LE(s.median_mm, 5.0);
-  if (!box.pose.short_with_thesis_links) {
-    EXPECT_LE(s.median_deg, 5.0);
-  }
+  EXPECT_LE(s.median_deg, 5.0);
   // And the edges away from the epipolar direction, where there are enough
   // of them for a median (the long thin box has 14, on the 4 cm edges of its
   // ends, too short for the 5-hop fit: 1.4 mm / 5.5 deg, reported only).
@@ -715,6 +709,29 @@ TEST_P(StereoAcceptance, RenderedBoxAtOneMetreWithTwoHopLinks) {
   ASSERT_GE(s.count, 30u);
   EXPECT_LE(s.median_mm, 5.0);
   EXPECT_LE(s.median_deg, 5.0);
+}
+
+// The near-epipolar fit's longer reach moves only the near-epipolar
+// primitives: the 3D links and the contours (what the EGA rules and the
+// circle detector read) are those of the thesis's one-hop rule.
+TEST(StereoNearEpipolarFit, LongerReachLeavesLinksAndContoursAlone) {
+  const RenderedBox& box = rendered_box(5);  // yaw55_long_thin
+  ASSERT_STREQ(box.pose.name, "yaw55_long_thin");
+  PerceptionParams one_hop;
+  one_hop.smoothing.epipolar_right_link_hops = 1;
+  const SceneRepresentation reach_two = perceive(box.frame, box.calib);
+  const SceneRepresentation reach_one = perceive(box.frame, box.calib, one_hop);
+  ASSERT_EQ(reach_two.primitives.size(), reach_one.primitives.size());
+  EXPECT_EQ(reach_two.links_3d, reach_one.links_3d);
+  ASSERT_EQ(reach_two.contours.size(), reach_one.contours.size());
+  for (std::size_t c = 0; c < reach_two.contours.size(); ++c)
+    EXPECT_EQ(reach_two.contours[c].primitives, reach_one.contours[c].primitives);
+  // With one hop the edges 6-7 deg from the rows stay in 1-4 primitive
+  // pieces, too short for the fit: 29.9 deg against 1.3.
+  const ErrorStats two = box_errors(reach_two, box.calib, box.pose, "reach 2");
+  const ErrorStats one = box_errors(reach_one, box.calib, box.pose, "reach 1");
+  EXPECT_LE(two.median_deg, 5.0);
+  EXPECT_GT(one.median_deg, 10.0);
 }
 
 TEST_P(StereoAcceptance, RenderedBoxAtOneMetreOracleDepth) {
@@ -760,6 +777,66 @@ TEST(CutSharpTurns, CutsOnlyTheCornerLink) {
   EXPECT_TRUE(links[2].empty());
   EXPECT_EQ(links[3], (std::vector<int>{0}));
   EXPECT_EQ(links[4], (std::vector<int>{0}));
+}
+
+}  // namespace
+
+namespace {
+
+// Poses the acceptance list above was not tuned on: two box shapes turned in
+// 15 deg steps through a half turn, each shape at its own place on the floor,
+// so that every edge direction relative to the rows (yaw 63 deg) comes by.
+std::vector<BoxPose> yaw_sweep_poses() {
+  static std::vector<std::string> names;
+  std::vector<BoxPose> poses;
+  names.clear();
+  for (int shape = 0; shape < 2; ++shape)
+    for (int yaw = -90; yaw < 90; yaw += 15) names.push_back((shape ? "thin_yaw" : "block_yaw") + std::to_string(yaw));
+  std::size_t k = 0;
+  for (int shape = 0; shape < 2; ++shape)
+    for (int yaw = -90; yaw < 90; yaw += 15) {
+      BoxPose pose{names[k++].c_str(), {0.06, 0.045, 0.03}, 0.46, -0.04, static_cast<double>(yaw)};
+      if (shape) pose = {names[k - 1].c_str(), {0.09, 0.025, 0.02}, 0.42, 0.09, static_cast<double>(yaw) + 7};
+      poses.push_back(pose);
+    }
+  return poses;
+}
+
+// The angle (deg) between the image rows of the left camera (the epipolar
+// lines of this parallel rig) and the box's long edges as the left image
+// shows them (the top edge along the box's x axis).
+double long_edges_from_rows_deg(const RenderedBox& box) {
+  const auto edge = box_edges(box.pose).at(3);  // corner(-1, -1, 1) to corner(1, -1, 1)
+  const cv::Point2d a = render::project(box.calib.left, edge.first), b = render::project(box.calib.left, edge.second);
+  const double angle = std::atan2(std::abs(b.y - a.y), std::abs(b.x - a.x)) * 180 / kPi;
+  return std::min(angle, 180 - angle);
+}
+
+// 5 mm / 5 deg on every pose but those whose long edges lie within 5 deg of
+// the rows: there most primitives sit on edges the stereo pair cannot place
+// (thesis Fig. 7.8, 7.13). The sweep has two, printed and not asserted:
+// block_yaw75 (4.0 deg) meets it (2.9 mm / 4.2 deg), thin_yaw60 (3.4 deg)
+// does not (8.8 mm / 13.2 deg; 76 % of its orientation errors within the
+// uncertainty its primitives carry).
+TEST(StereoAcceptanceSweep, BoxTurnedThroughAHalfTurn) {
+  int along_rows = 0;
+  for (const BoxPose& pose : yaw_sweep_poses()) {
+    const RenderedBox box(pose);
+    const SceneRepresentation scene = perceive(box.frame, box.calib);
+    const ErrorStats s = box_errors(scene, box.calib, box.pose, "sweep");
+    const double from_rows = long_edges_from_rows_deg(box);
+    std::printf("SWEEP %-16s long edges %4.1f deg from the rows  count %3zu  median %.2f mm %.2f deg  within "
+                "uncertainty %.0f%%\n",
+                pose.name, from_rows, s.count, s.median_mm, s.median_deg, 100 * s.covered_share);
+    EXPECT_GE(s.count, 30u) << pose.name;
+    if (from_rows < 5) {
+      ++along_rows;
+      continue;
+    }
+    EXPECT_LE(s.median_mm, 5.0) << pose.name;
+    EXPECT_LE(s.median_deg, 5.0) << pose.name;
+  }
+  EXPECT_LE(along_rows, 2);
 }
 
 }  // namespace

@@ -57,7 +57,21 @@ SceneRepresentation perceive(const render::StereoFrame& frame, const render::Ste
 
   if (stereo && params.smooth) {
     stage = Clock::now();
-    smooth_along_links(scene.primitives, scene.links_3d, scene.left, calib, params.smoothing);
+    // The near-epipolar fit's stretch grows along links of a longer right
+    // reach (SmoothingParams::epipolar_right_link_hops); the contours keep
+    // the 3D links above, since longer links there merged contours and cost
+    // the reflex grasps (docs/vision.md).
+    Links fit_links;
+    const bool longer_reach = params.smoothing.epipolar_max_angle > 0 &&
+                              params.smoothing.epipolar_right_link_hops > params.links_3d.right_link_hops;
+    if (longer_reach) {
+      Link3DParams reach = params.links_3d;
+      reach.right_link_hops = params.smoothing.epipolar_right_link_hops;
+      fit_links = link_primitives_3d(scene.primitives, scene.left_links, scene.right_links, reach, near_epipolar);
+      cut_sharp_turns(fit_links, scene.primitives, scene.left, params.max_contour_turn);
+    }
+    smooth_along_links(scene.primitives, scene.links_3d, scene.left, calib, params.smoothing,
+                       longer_reach ? &fit_links : nullptr);
     t.smooth_ms = ms_since(stage);
   }
 

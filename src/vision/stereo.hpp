@@ -197,6 +197,13 @@ struct SmoothingParams {
   int epipolar_hops = 40;
   double straightness_px = 1.0;
   int epipolar_min_points = 6;
+  // The right reach (Link3DParams::right_link_hops) of the links along which
+  // that stretch grows. Two: where an edge runs near the epipolar line its
+  // left neighbours often match right samples one apart, and the thesis's
+  // one-link rule breaks the edge into 1-4 primitive pieces, too short for
+  // the fit. Only the fit walks these links; the contours keep the 3D links
+  // (perceive passes both).
+  int epipolar_right_link_hops = 2;
   // Normalised residuals over this (after a robust rescale) are mismatches,
   // dropped before the second fit.
   double epipolar_outlier_sigmas = 3.0;
@@ -213,10 +220,11 @@ struct SmoothingParams {
 // uncertainty and by the number of left primitives per distinct right
 // primitive (neighbours sharing a right primitive share its error). The fits
 // use the unsmoothed positions. Primitives without a left 2D primitive are
-// left as they are.
+// left as they are. `near_epipolar_links` (null: links_3d) are the links the
+// near-epipolar fit grows along.
 void smooth_along_links(std::vector<Primitive3D>& primitives, const Links& links_3d,
                         const std::vector<Primitive2D>& left, const render::StereoCalibration& calib,
-                        const SmoothingParams& params = {});
+                        const SmoothingParams& params = {}, const Links* near_epipolar_links = nullptr);
 
 // Removes the 3D links whose left-image primitives turn by more than
 // `max_turn` (rad, undirected orientations): a contour is a smooth edge, and a
