@@ -486,7 +486,7 @@ struct BoxPose {
 const std::array<BoxPose, 7> kBoxPoses = {{
     {"yaw25", {0.06, 0.04, 0.035}, 0.45, 0.05, 25},
     {"yaw70_tall", {0.05, 0.035, 0.06}, 0.50, -0.05, 70},    // front and back edges along the rows (under 1 deg)
-    {"yaw-40_flat", {0.08, 0.05, 0.025}, 0.42, 0.12, -40},  // long edges 6-8 deg from the rows
+    {"yaw-40_flat", {0.08, 0.05, 0.025}, 0.42, 0.12, -40},  // long edges 6-7 deg from the rows
     {"yaw85", {0.06, 0.04, 0.04}, 0.48, 0.00, 85},              // edges at 175 deg: 13-14 deg from the rows
     {"yaw-5_wide", {0.05, 0.07, 0.03}, 0.40, -0.02, -5},       // its long edges 10-11 deg from the rows
     {"yaw55_long_thin", {0.10, 0.02, 0.02}, 0.46, 0.02, 55},   // long edges 6-7 deg from the rows
@@ -698,8 +698,9 @@ TEST_P(StereoAcceptance, RenderedBoxAtOneMetre) {
   RecordProperty("median_deg", std::to_string(s.median_deg));
 }
 
-// With two-hop 3D links near the epipolar line (the option the default
-// leaves off), every pose, the two above included, meets 5 mm and 5 deg.
+// With two-hop 3D links near the epipolar line for the contours too (the
+// option Link3DParams::right_link_hops leaves off), every pose meets 5 mm and
+// 5 deg as well.
 TEST_P(StereoAcceptance, RenderedBoxAtOneMetreWithTwoHopLinks) {
   const RenderedBox& box = rendered_box(GetParam());
   PerceptionParams params;
@@ -726,6 +727,20 @@ TEST(StereoNearEpipolarFit, LongerReachLeavesLinksAndContoursAlone) {
   ASSERT_EQ(reach_two.contours.size(), reach_one.contours.size());
   for (std::size_t c = 0; c < reach_two.contours.size(); ++c)
     EXPECT_EQ(reach_two.contours[c].primitives, reach_one.contours[c].primitives);
+  // Only near-epipolar primitives move, and some of them do.
+  const std::vector<char> flagged = near_epipolar_flags(reach_one.primitives, reach_one.left, box.calib,
+                                                        PerceptionParams{}.smoothing.epipolar_max_angle);
+  std::size_t moved = 0;
+  for (std::size_t k = 0; k < reach_two.primitives.size(); ++k) {
+    const bool same = reach_two.primitives[k].position == reach_one.primitives[k].position &&
+                      reach_two.primitives[k].orientation == reach_one.primitives[k].orientation;
+    if (!flagged[k]) {
+      EXPECT_TRUE(same) << "primitive " << k << " is not near-epipolar";
+    } else {
+      moved += !same;
+    }
+  }
+  EXPECT_GE(moved, 10u);
   // With one hop the edges 6-7 deg from the rows stay in 1-4 primitive
   // pieces, too short for the fit: 29.9 deg against 1.3.
   const ErrorStats two = box_errors(reach_two, box.calib, box.pose, "reach 2");
@@ -783,60 +798,66 @@ TEST(CutSharpTurns, CutsOnlyTheCornerLink) {
 
 namespace {
 
-// Poses the acceptance list above was not tuned on: two box shapes turned in
-// 15 deg steps through a half turn, each shape at its own place on the floor,
-// so that every edge direction relative to the rows (yaw 63 deg) comes by.
-std::vector<BoxPose> yaw_sweep_poses() {
-  static std::vector<std::string> names;
-  std::vector<BoxPose> poses;
-  names.clear();
-  for (int shape = 0; shape < 2; ++shape)
-    for (int yaw = -90; yaw < 90; yaw += 15) names.push_back((shape ? "thin_yaw" : "block_yaw") + std::to_string(yaw));
-  std::size_t k = 0;
-  for (int shape = 0; shape < 2; ++shape)
-    for (int yaw = -90; yaw < 90; yaw += 15) {
-      BoxPose pose{names[k++].c_str(), {0.06, 0.045, 0.03}, 0.46, -0.04, static_cast<double>(yaw)};
-      if (shape) pose = {names[k - 1].c_str(), {0.09, 0.025, 0.02}, 0.42, 0.09, static_cast<double>(yaw) + 7};
-      poses.push_back(pose);
-    }
+// Poses the acceptance list above was not tuned on: a block turned in 15 deg
+// steps through a half turn, and a bar turned the same way 7 deg further, each
+// at its own place on the floor, so that every edge direction relative to the
+// rows comes by. Named by their actual yaw.
+struct SweepPose {
+  std::string name;
+  BoxPose pose;
+};
+
+const std::vector<SweepPose>& yaw_sweep_poses() {
+  static const std::vector<SweepPose> poses = [] {
+    std::vector<SweepPose> out;
+    for (int yaw = -90; yaw < 90; yaw += 15)
+      out.push_back({"block_yaw" + std::to_string(yaw), {nullptr, {0.06, 0.045, 0.03}, 0.46, -0.04, double(yaw)}});
+    for (int yaw = -90; yaw < 90; yaw += 15)
+      out.push_back({"bar_yaw" + std::to_string(yaw + 7), {nullptr, {0.09, 0.025, 0.02}, 0.42, 0.09, double(yaw + 7)}});
+    for (auto& p : out) p.pose.name = p.name.c_str();  // the vector is final: the strings stay put
+    return out;
+  }();
   return poses;
 }
 
-// The angle (deg) between the image rows of the left camera (the epipolar
-// lines of this parallel rig) and the box's long edges as the left image
-// shows them (the top edge along the box's x axis).
+// The angle (deg, in [0, 90]) between the image rows of the left camera (the
+// epipolar lines of this parallel rig) and the box's long edges as the left
+// image shows them (the top edge along the box's x axis).
 double long_edges_from_rows_deg(const RenderedBox& box) {
   const auto edge = box_edges(box.pose).at(3);  // corner(-1, -1, 1) to corner(1, -1, 1)
   const cv::Point2d a = render::project(box.calib.left, edge.first), b = render::project(box.calib.left, edge.second);
-  const double angle = std::atan2(std::abs(b.y - a.y), std::abs(b.x - a.x)) * 180 / kPi;
-  return std::min(angle, 180 - angle);
+  return std::atan2(std::abs(b.y - a.y), std::abs(b.x - a.x)) * 180 / kPi;
 }
 
-// 5 mm / 5 deg on every pose but those whose long edges lie within 5 deg of
-// the rows: there most primitives sit on edges the stereo pair cannot place
-// (thesis Fig. 7.8, 7.13). The sweep has two, printed and not asserted:
-// block_yaw75 (4.0 deg) meets it (2.9 mm / 4.2 deg), thin_yaw60 (3.4 deg)
-// does not (8.8 mm / 13.2 deg; 76 % of its orientation errors within the
-// uncertainty its primitives carry).
+// 5 mm / 5 deg on every pose but those whose long edges lie within 3.5 deg
+// of the rows, where most primitives sit on edges the stereo pair cannot
+// place (thesis Fig. 7.8, 7.13). The sweep has one, bar_yaw67 (3.4 deg):
+// 8.82 mm / 13.2 deg (7.01 / 9.97 when the near-epipolar fit walked the
+// one-hop links), 76 % of its orientation errors within the uncertainty its
+// primitives carry. It is held to a ceiling so that it cannot get worse
+// unseen. block_yaw75 (4.0 deg) meets 5 mm / 5 deg (2.89 / 4.18).
 TEST(StereoAcceptanceSweep, BoxTurnedThroughAHalfTurn) {
   int along_rows = 0;
-  for (const BoxPose& pose : yaw_sweep_poses()) {
-    const RenderedBox box(pose);
+  for (const SweepPose& sweep : yaw_sweep_poses()) {
+    const RenderedBox box(sweep.pose);
     const SceneRepresentation scene = perceive(box.frame, box.calib);
     const ErrorStats s = box_errors(scene, box.calib, box.pose, "sweep");
     const double from_rows = long_edges_from_rows_deg(box);
     std::printf("SWEEP %-16s long edges %4.1f deg from the rows  count %3zu  median %.2f mm %.2f deg  within "
                 "uncertainty %.0f%%\n",
-                pose.name, from_rows, s.count, s.median_mm, s.median_deg, 100 * s.covered_share);
-    EXPECT_GE(s.count, 30u) << pose.name;
-    if (from_rows < 5) {
+                sweep.name.c_str(), from_rows, s.count, s.median_mm, s.median_deg, 100 * s.covered_share);
+    EXPECT_GE(s.count, 30u) << sweep.name;
+    if (from_rows < 3.5) {
       ++along_rows;
+      EXPECT_LE(s.median_mm, 10.0) << sweep.name;
+      EXPECT_LE(s.median_deg, 15.0) << sweep.name;
+      EXPECT_GE(s.covered_share, 0.65) << sweep.name;
       continue;
     }
-    EXPECT_LE(s.median_mm, 5.0) << pose.name;
-    EXPECT_LE(s.median_deg, 5.0) << pose.name;
+    EXPECT_LE(s.median_mm, 5.0) << sweep.name;
+    EXPECT_LE(s.median_deg, 5.0) << sweep.name;
   }
-  EXPECT_LE(along_rows, 2);
+  EXPECT_EQ(along_rows, 1);  // the sweep's geometry: bar_yaw67 only
 }
 
 }  // namespace

@@ -57,13 +57,13 @@ SceneRepresentation perceive(const render::StereoFrame& frame, const render::Ste
 
   if (stereo && params.smooth) {
     stage = Clock::now();
-    // The near-epipolar fit's stretch grows along links of a longer right
+    // The near-epipolar fit's stretch grows along links of its own right
     // reach (SmoothingParams::epipolar_right_link_hops); the contours keep
     // the 3D links above, since longer links there merged contours and cost
     // the reflex grasps (docs/vision.md).
     Links fit_links;
     const bool longer_reach = params.smoothing.epipolar_max_angle > 0 &&
-                              params.smoothing.epipolar_right_link_hops > params.links_3d.right_link_hops;
+                              params.smoothing.epipolar_right_link_hops != params.links_3d.right_link_hops;
     if (longer_reach) {
       Link3DParams reach = params.links_3d;
       reach.right_link_hops = params.smoothing.epipolar_right_link_hops;

@@ -668,7 +668,8 @@ bool refine_near_epipolar(int i, std::vector<Primitive3D>& primitives, const std
 void smooth_along_links(std::vector<Primitive3D>& primitives, const Links& links_3d,
                         const std::vector<Primitive2D>& left, const render::StereoCalibration& calib,
                         const SmoothingParams& params, const Links* near_epipolar_links) {
-  const Links& fit_links = near_epipolar_links ? *near_epipolar_links : links_3d;
+  const Links& fit_links =
+      near_epipolar_links && near_epipolar_links->size() == primitives.size() ? *near_epipolar_links : links_3d;
   const Camera cam(calib.left);
   const Eigen::Matrix3d K = eigen(calib.left.K);
   const Eigen::Vector3d baseline = eigen(calib.right.t_base_cam) - eigen(calib.left.t_base_cam);
@@ -691,7 +692,6 @@ void smooth_along_links(std::vector<Primitive3D>& primitives, const Links& links
     if (!start || i >= static_cast<int>(links_3d.size())) continue;
     if (params.epipolar_max_angle > 0 && baseline.norm() > 0 &&
         epipolar_angle_left(cam, K, baseline, *start) < params.epipolar_max_angle &&
-        i < static_cast<int>(fit_links.size()) &&
         refine_near_epipolar(i, primitives, original, original_covariance, fit_links, left, cam, params))
       continue;
     // Breadth-first over the links, `hops` deep, not past a corner.

@@ -143,10 +143,11 @@ struct Link3DParams {
   // rule as written (thesis §4.4). Only for pairs that are both flagged
   // near-epipolar (link_primitives_3d's last argument); elsewhere the
   // thesis's rule (on the complex scenes the longer reach everywhere merged
-  // contours and halved the reflex's successes). Default 1: with 2 near the
-  // epipolar line the rendered boxes' medians met 5 mm / 5 deg on every pose,
-  // but the quick suite's reflex successes fell from 41 to 27 and its brim
-  // grasps from 29 to 26 (docs/vision.md), so the longer reach stays an option.
+  // contours and halved the reflex's successes). Default 1 for the contours:
+  // with 2 their reflex successes in the quick suite fell from 41 to 27 and
+  // the brim grasps from 29 to 26 (docs/vision.md). The near-epipolar fit
+  // walks two-hop links all the same (SmoothingParams::epipolar_right_link_hops),
+  // which is what brings the rendered boxes' medians within 5 mm / 5 deg.
   int right_link_hops = 1;
 };
 
@@ -221,7 +222,7 @@ struct SmoothingParams {
 // primitive (neighbours sharing a right primitive share its error). The fits
 // use the unsmoothed positions. Primitives without a left 2D primitive are
 // left as they are. `near_epipolar_links` (null: links_3d) are the links the
-// near-epipolar fit grows along.
+// near-epipolar fit grows along (one list per primitive, else links_3d).
 void smooth_along_links(std::vector<Primitive3D>& primitives, const Links& links_3d,
                         const std::vector<Primitive2D>& left, const render::StereoCalibration& calib,
                         const SmoothingParams& params = {}, const Links* near_epipolar_links = nullptr);
