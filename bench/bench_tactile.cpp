@@ -1,7 +1,7 @@
 // Issue 7, performance: "two five-sided fingers in contact add at most 10 %
 // to the step time". The PG70 on the Cartesian mount squeezes a box (and,
-// second case, the mug of the weight experiment), once with the plain
-// fingers and once with the tactile ones; the step time is measured after the
+// second case, a mug's wall at the weight experiment's height), once with the
+// plain fingers and once with the tactile ones; the step time is measured after the
 // grasp has settled, and the tactile readings of all 40 elements separately.
 //
 // CPU time on a shared machine varies by tens of per cent from run to run;
@@ -18,6 +18,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include "sim/workcell.hpp"
@@ -43,7 +44,7 @@ struct Grasp {
 };
 
 // The gripper 13.5 cm above the TCP, tool down, closed on `object` with a
-// constant drive force, settled.
+// constant drive force, settled: the box at 50 mm, the mug at 65 mm.
 Grasp squeeze(const std::string& robot, const std::string& object) {
   sim::WorkcellSpec spec;
   spec.robot = robot;
@@ -53,6 +54,11 @@ Grasp squeeze(const std::string& robot, const std::string& object) {
   if (object == "box") inst.size = {{"length", 0.04}, {"width", 0.05}, {"height", 0.08}};
   if (object == "mug") inst.size["radius"] = 0.030;
   inst.pose.pos = {0.45, 0, sim::CellLayout::floor_z};
+  // The mug's handle (on its +x side) turned away from the closing axis, and
+  // the grasp at the weight experiment's 65 mm, where the housing clears the
+  // 95 mm brim: until 2026-12-18 the housing sat in the mug and a finger on
+  // its handle, so that case measured their 100-odd contacts.
+  if (object == "mug") inst.pose.quat = {std::sqrt(0.5), 0, 0, std::sqrt(0.5)};
   inst.fixed = true;
   spec.scene.objects.push_back(inst);
   Grasp g{sim::make_workcell(spec, 1), nullptr};
@@ -61,7 +67,7 @@ Grasp squeeze(const std::string& robot, const std::string& object) {
   mjData* d = g.data.get();
   const int mocap = m->body_mocapid[mj_name2id(m, mjOBJ_BODY, "mount_target")];
   const int q = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "mount_free")];
-  const double z = sim::CellLayout::floor_z + 0.05 + 0.135;
+  const double z = sim::CellLayout::floor_z + (object == "mug" ? 0.065 : 0.05) + 0.135;
   d->mocap_pos[3 * mocap + 0] = 0.45;
   d->mocap_pos[3 * mocap + 2] = z;
   d->qpos[q] = 0.45;

@@ -10,6 +10,7 @@
 #include "sim/world.hpp"
 #include "tactile/elements.hpp"
 #include "tactile/micronav.hpp"
+#include "tactile/pad.hpp"
 
 namespace oac::tactile {
 namespace {
@@ -325,6 +326,143 @@ namespace {
 // The PG70 with the five-sided fingers on the mount, closed with a constant
 // drive force on a box standing between the fingers (free, so that it takes
 // the same force from both: on a fixed box the split is indeterminate).
+// ---- The module pad (pad.hpp) ----
+
+const std::vector<Eigen::Vector2d> kModule = {{-0.005, -0.005}, {0.005, -0.005}, {-0.005, 0.005}, {0.005, 0.005}};
+
+// The four corners of the 20 x 20 mm pad, as MuJoCo's box-box test reports
+// a flat press, each with its own normal force.
+std::vector<TipContact> corner_press(double f00, double f10, double f01, double f11, double tx = 0, double ty = 0) {
+  const double h = 0.010;
+  return {press(f00, -h, -h, tx / 4, ty / 4), press(f10, h, -h, tx / 4, ty / 4), press(f01, -h, h, tx / 4, ty / 4),
+          press(f11, h, h, tx / 4, ty / 4)};
+}
+
+// The shares must be statically equivalent to the contacts: the same normal
+// and tangential resultant, the same moment about the pad's plane.
+void expect_equivalent(const std::vector<TipContact>& pad, const std::vector<std::vector<TipContact>>& shares) {
+  double fn = 0, fn_shared = 0;
+  Eigen::Vector2d moment = Eigen::Vector2d::Zero(), moment_shared = Eigen::Vector2d::Zero();
+  Eigen::Vector2d t = Eigen::Vector2d::Zero(), t_shared = Eigen::Vector2d::Zero();
+  for (const auto& c : pad) fn += -c.force.z(), moment += -c.force.z() * c.position.head<2>(), t += c.force.head<2>();
+  ASSERT_EQ(shares.size(), kModule.size());
+  for (std::size_t k = 0; k < shares.size(); ++k)
+    for (const auto& c : shares[k]) {
+      EXPECT_GE(-c.force.z(), 0.0);
+      fn_shared += -c.force.z();
+      moment_shared += -c.force.z() * (c.position.head<2>() + kModule[k]);
+      t_shared += c.force.head<2>();
+      // Each share acts on its own element's square.
+      EXPECT_LE(std::abs(c.position.x()), 0.005 + 1e-12);
+      EXPECT_LE(std::abs(c.position.y()), 0.005 + 1e-12);
+    }
+  EXPECT_NEAR(fn_shared, fn, 1e-9 * fn);
+  EXPECT_NEAR((moment_shared - moment).norm(), 0.0, 1e-9 * fn);
+  EXPECT_NEAR((t_shared - t).norm(), 0.0, 1e-9 * fn);
+}
+
+TEST(TactilePad, AreaMomentsOfARectangle) {
+  const Polygon r = convex_hull({{0.0, 0.0}, {2.0, 0.0}, {2.0, 1.0}, {0.0, 1.0}, {1.0, 0.5}, {2.0, 0.5}});
+  ASSERT_EQ(r.size(), 4u);  // the inner and the collinear point dropped
+  const AreaMoments m = area_moments(r);
+  EXPECT_NEAR(m.a, 2.0, 1e-12);
+  EXPECT_NEAR(m.u, 2.0, 1e-12);         // ∫x = A x̄ = 2 * 1
+  EXPECT_NEAR(m.v, 1.0, 1e-12);         // 2 * 0.5
+  EXPECT_NEAR(m.uu, 8.0 / 3.0, 1e-12);  // ∫x² over [0,2]x[0,1]
+  EXPECT_NEAR(m.vv, 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(m.uv, 1.0, 1e-12);
+  const AreaMoments half = area_moments(clip_half_plane(r, {1.0, 0.0}, 1.5));
+  EXPECT_NEAR(half.a, 0.5, 1e-12);
+}
+
+TEST(TactilePad, FlatPressOnTheCornersLoadsEveryElementAtItsCentre) {
+  // Corner contacts said which element "felt" the load when each was a point
+  // load (the pads of 2026-12-13): here a flat press is a uniform pressure,
+  // so every element carries a quarter at its own centre and reads no tilt.
+  const auto pad = corner_press(2.0, 2.0, 2.0, 2.0);
+  const auto shares = share_pad_load(pad, kModule);
+  expect_equivalent(pad, shares);
+  MicronavParams p;
+  for (std::size_t k = 0; k < shares.size(); ++k) {
+    ASSERT_EQ(shares[k].size(), 1u);
+    EXPECT_NEAR(-shares[k][0].force.z(), 2.0, 1e-9);
+    EXPECT_NEAR(shares[k][0].position.head<2>().norm(), 0.0, 1e-9);
+    EXPECT_NEAR(read(p, shares[k]).contact_vector().norm(), 0.0, 1e-9) << k;
+  }
+}
+
+TEST(TactilePad, PressTiltedTowardNorthShiftsEveryElementNorth) {
+  // More force on the +x (N) corners: a pressure rising toward N.
+  const auto pad = corner_press(1.0, 3.0, 1.0, 3.0);
+  const auto shares = share_pad_load(pad, kModule);
+  expect_equivalent(pad, shares);
+  MicronavParams p;
+  const double south = -shares[0][0].force.z(), north = -shares[1][0].force.z();
+  EXPECT_GT(north, south);
+  for (const auto& s : shares) {
+    ASSERT_EQ(s.size(), 1u);
+    EXPECT_GT(s[0].position.x(), 0.0);                 // the centre of pressure moved toward N
+    EXPECT_NEAR(s[0].position.y(), 0.0, 1e-12);        // and not sideways
+    EXPECT_GT(read(p, s).contact_vector().x(), 0.0);   // P_1 > 0, as a tilt toward N gives
+  }
+}
+
+TEST(TactilePad, PressAtOneEdgeLeavesTheFarElementsWithoutLoad) {
+  // The centre of pressure 2 mm from the +x edge: a pad does not pull, so the
+  // pressure ends before the -x elements.
+  const auto pad = corner_press(0.05, 3.0, 0.05, 3.0);
+  const auto shares = share_pad_load(pad, kModule);
+  expect_equivalent(pad, shares);
+  EXPECT_TRUE(shares[0].empty());
+  EXPECT_TRUE(shares[2].empty());
+  EXPECT_EQ(shares[1].size(), 1u);
+  EXPECT_EQ(shares[3].size(), 1u);
+  const PadPressure field = statically_equivalent_pressure(
+      {{-0.01, -0.01}, {0.01, -0.01}, {-0.01, 0.01}, {0.01, 0.01}}, 6.1, {(6.0 * 0.01 - 0.1 * 0.01) / 6.1, 0.0});
+  ASSERT_TRUE(field.ok);
+  for (const auto& x : field.patch) EXPECT_GE(field.pressure.at(x), -1e-6) << x.transpose();
+}
+
+TEST(TactilePad, EdgeContactIsALineLoadAlongIt) {
+  // An object's edge across the pad along y at x = 4 mm: two contacts where
+  // the edge leaves the pad, the nearer (y < 0) carrying more.
+  const std::vector<TipContact> pad = {press(3.0, 0.004, -0.01, 0.2, 0.0), press(1.0, 0.004, 0.01, 0.0, 0.0)};
+  const auto shares = share_pad_load(pad, kModule);
+  expect_equivalent(pad, shares);
+  EXPECT_TRUE(shares[0].empty());  // the -x elements do not touch the edge
+  EXPECT_TRUE(shares[2].empty());
+  EXPECT_GT(-shares[1][0].force.z(), -shares[3][0].force.z());
+  EXPECT_NEAR(shares[1][0].position.x(), -0.001, 1e-12);  // the edge at x = 4 mm is 1 mm inside the element's centre
+  // An edge along a centre line (a flat pad on a cylinder, or on the ridge
+  // between two of the mug's wall pieces) loads the squares on both sides,
+  // half each.
+  const std::vector<TipContact> ridge = {press(2.0, -0.008, 0.0), press(2.0, 0.008, 0.0)};
+  const auto on_ridge = share_pad_load(ridge, kModule);
+  expect_equivalent(ridge, on_ridge);
+  for (const auto& share : on_ridge) {
+    ASSERT_EQ(share.size(), 1u);
+    EXPECT_NEAR(-share[0].force.z(), 1.0, 1e-12);
+  }
+  // A single contact stays where MuJoCo puts it.
+  const auto one = share_pad_load({press(2.0, 0.007, -0.002)}, kModule);
+  ASSERT_EQ(one[1].size(), 1u);
+  EXPECT_NEAR(one[1][0].position.x(), 0.002, 1e-12);
+  EXPECT_NEAR(one[1][0].position.y(), 0.003, 1e-12);
+  EXPECT_TRUE(one[0].empty() && one[2].empty() && one[3].empty());
+}
+
+TEST(TactilePad, TangentialLoadIsSharedWithTheNormal) {
+  const auto pad = corner_press(1.0, 3.0, 1.0, 3.0, 0.8, -0.4);
+  const auto shares = share_pad_load(pad, kModule);
+  expect_equivalent(pad, shares);
+  for (const auto& s : shares) {
+    ASSERT_EQ(s.size(), 1u);
+    EXPECT_NEAR(s[0].force.x() / -s[0].force.z(), 0.8 / 8.0, 1e-12);
+    EXPECT_NEAR(s[0].force.y() / -s[0].force.z(), -0.4 / 8.0, 1e-12);
+    EXPECT_NEAR(s[0].position.z(), 0.002, 1e-12);  // at the pad's contact height, for the tip's torque
+  }
+}
+
 struct SqueezedBox {
   sim::Workcell cell;
   sim::DataPtr data;
@@ -364,8 +502,9 @@ TEST(TactileElements, FiveSidedFingersCarryFiveArraysOfFourAndReadTheGrip) {
   for (const char* array : {"fpos_inner", "fpos_outer", "fpos_flank_yp", "fpos_flank_yn", "fpos_tip", "fneg_inner",
                             "fneg_outer", "fneg_flank_yp", "fneg_flank_yn", "fneg_tip"})
     EXPECT_EQ(sensors.array(array).size(), 4u) << array;
-  // The packages are not drawn, but their mass stays in the finger:
-  // the core (50 g), 20 tips (0.5 g) and 20 packages (0.3 g).
+  // The packages are not drawn, but their mass stays in the finger, as it
+  // was compiled with a tip of its own (0.5 g) and a package (0.3 g) per
+  // element on the core (50 g): FINGER_INERTIA in tools/gen_tactile_mjcf.py.
   for (const char* finger : {"pg70_finger_pos", "pg70_finger_neg"})
     EXPECT_NEAR(m->body_mass[mj_name2id(m, mjOBJ_BODY, finger)], 0.050 + 20 * 0.0005 + 20 * 0.0003, 1e-12) << finger;
   const auto r = sensors.read(g.data.get(), nullptr);
@@ -383,6 +522,15 @@ TEST(TactileElements, FiveSidedFingersCarryFiveArraysOfFourAndReadTheGrip) {
       for (const auto& c : contacts[k]) actual -= c.force.z();
     EXPECT_NEAR(actual, 4.0, 0.6) << array;
     EXPECT_NEAR(array_force(r, sensors.array(array)), actual, 0.3 * actual) << array;
+    // The box's face lies flat on the pad: MuJoCo reports its four corners,
+    // and the pad's pressure gives each element a quarter at its centre, so
+    // no element reads a tilt (as it did when the corners were point loads).
+    for (int k : sensors.array(array)) {
+      ASSERT_EQ(contacts[k].size(), 1u) << sensors.elements()[k].name;
+      EXPECT_NEAR(-contacts[k][0].force.z(), actual / 4, 0.05 * actual) << sensors.elements()[k].name;
+      EXPECT_LT(contacts[k][0].position.head<2>().norm(), 0.5e-3) << sensors.elements()[k].name;
+      EXPECT_LT(r[k].contact_vector().norm(), 0.1) << sensors.elements()[k].name;
+    }
   }
 }
 
@@ -390,7 +538,9 @@ TEST(TactileElements, FiveSidedFingersCarryFiveArraysOfFourAndReadTheGrip) {
 // The closing on an object between the five-sided fingers, from the same
 // start, stepped with MuJoCo's own contact filter and with
 // sim::contact_filter: the contacts and the motion must be the same to the
-// bit, since the filter only rejects sphere pairs that are apart.
+// bit, since the filter only rejects sphere and box pairs that are apart.
+// The pads are boxes: against a box, the mug's wall pieces (boxes) and
+// handle (capsules), a ball (a sphere), and the floor (a plane).
 void expect_filter_changes_nothing(const std::string& object) {
   sim::WorkcellSpec spec;
   spec.robot = "cartesian_pg70_tactile";
@@ -399,6 +549,7 @@ void expect_filter_changes_nothing(const std::string& object) {
   auto inst = sim::make_instance(*sim::find_object_type(object), "target");
   if (object == "box") inst.size = {{"length", 0.04}, {"width", 0.05}, {"height", 0.08}};
   if (object == "mug") inst.size["radius"] = 0.030;
+  if (object == "ball") inst.size["radius"] = 0.025;
   inst.pose.pos = {0.45, 0, sim::CellLayout::floor_z};
   spec.scene.objects.push_back(inst);
   const sim::Workcell cell = sim::make_workcell(spec, 1);
@@ -419,7 +570,21 @@ void expect_filter_changes_nothing(const std::string& object) {
   };
   sim::DataPtr own = start(), ours = start();
   const mjfConFilt installed = mjcb_contactfilter;
-  int max_contacts = 0;
+  const int body = mj_name2id(m, mjOBJ_BODY, "obj_target");
+  // Which pads touch the object: the box between the inner pads, the ball
+  // (lower than the pads) on the tip pads, the mug (the housing sits on its
+  // rim) with its handle (capsules) on a pad of one finger.
+  auto pad_touches = [&](const mjData* d) {
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& k = d->contact[c];
+      for (auto [pad, other] : {std::pair{k.geom1, k.geom2}, std::pair{k.geom2, k.geom1}}) {
+        const char* name = mj_id2name(m, mjOBJ_GEOM, pad);
+        if (name && std::string(name).find("_pad") != std::string::npos && m->geom_bodyid[other] == body) return true;
+      }
+    }
+    return false;
+  };
+  int gripped_steps = 0;
   for (int step = 0; step < 600; ++step) {
     mjcb_contactfilter = nullptr;
     mj_step(m, own.get());
@@ -435,28 +600,30 @@ void expect_filter_changes_nothing(const std::string& object) {
     ASSERT_EQ(std::memcmp(own->efc_force, ours->efc_force, sizeof(mjtNum) * own->nefc), 0) << object << " step " << step;
     ASSERT_EQ(std::memcmp(own->qpos, ours->qpos, sizeof(mjtNum) * m->nq), 0) << object << " step " << step;
     ASSERT_EQ(std::memcmp(own->qvel, ours->qvel, sizeof(mjtNum) * m->nv), 0) << object << " step " << step;
-    max_contacts = std::max(max_contacts, own->ncon);
+    gripped_steps += pad_touches(own.get());
   }
   mjcb_contactfilter = installed;
-  EXPECT_GT(max_contacts, 4) << object;  // the fingers did close on it
-  // And it does reject: most tips near the object pass MuJoCo's filter, and
+  EXPECT_GT(gripped_steps, 100) << object;  // the pads did close on it
+  // And it does reject: most pads near the object pass MuJoCo's filter, and
   // this one drops them before MuJoCo's bounding-sphere and narrow tests.
   TactileSensors sensors(m, MicronavParams{}, 1);
-  const int body = mj_name2id(m, mjOBJ_BODY, "obj_target");
-  int passed = 0, dropped = 0;
+  std::vector<int> pads;
   for (const auto& e : sensors.elements())
+    if (std::find(pads.begin(), pads.end(), e.tip_geom) == pads.end()) pads.push_back(e.tip_geom);
+  EXPECT_EQ(pads.size(), 10u);
+  int passed = 0, dropped = 0;
+  for (int pad : pads)
     for (int g = m->body_geomadr[body]; g < m->body_geomadr[body] + m->body_geomnum[body]; ++g) {
-      if (sim::builtin_filter_rejects(m, e.tip_geom, g)) continue;
+      if (sim::builtin_filter_rejects(m, pad, g)) continue;
       ++passed;
-      dropped += sim::contact_filter(m, ours.get(), e.tip_geom, g);
+      dropped += sim::contact_filter(m, ours.get(), pad, g);
     }
   EXPECT_GT(passed, 0) << object;
   EXPECT_GT(dropped, passed / 2) << object;
 }
 
-TEST(TactileElements, SpherePairFilterLeavesEveryContactAsMuJoCoMakesIt) {
-  expect_filter_changes_nothing("box");
-  expect_filter_changes_nothing("mug");
+TEST(TactileElements, ContactFilterLeavesEveryContactAsMuJoCoMakesIt) {
+  for (const char* object : {"box", "mug", "ball"}) expect_filter_changes_nothing(object);
 }
 
 }  // namespace

@@ -25,11 +25,12 @@ DOME_R = HALF / math.sin(RIM_SLOPE)
 DOME_H = DOME_R - math.sqrt(DOME_R**2 - HALF**2)
 THICK = PACKAGE + SLAB + DOME_H  # how far the apex stands off the finger face
 SEGMENTS, RINGS = 32, 10
-# The probe's element has the dome (a mesh). On the fingers each element's
-# tip is a sphere cap standing as high (2 mm) over a smaller circle: MuJoCo
-# 2.2.2 collides a mesh or an ellipsoid by its general convex test at about
-# 1 us a pair, and 40 of them near a grasped object tripled the step time; a
-# sphere collides analytically (docs/tactile.md).
+# The probe's element has the dome (a mesh). On the five-sided fingers a
+# module's four elements share one rubber pad, a box standing as high (2 mm)
+# over the module (module()): MuJoCo 2.2.2 collides a mesh or an ellipsoid by
+# its general convex test at about 1 us a pair, and each element's own geom
+# cost about 1,100 instructions a step (docs/tactile.md, "The module pad").
+# The Karlsruhe hand's fingertip elements keep a sphere cap each, as high.
 FINGER_TIP_R = 0.006
 TIP_TOP = SLAB + DOME_H  # apex above the sensing plane
 # The tactile finger's inertia as MuJoCo 2.2.2 compiled it from its geoms when
@@ -105,28 +106,15 @@ def finger_frames():
 
 
 def element(name, centre, out, north, indent, tip="dome"):
-    """One element: its tip (collides) and its element frame (x toward N,
-    y toward W, z out). The probe's element also has the package (drawn
-    only) and a site for the frame; a finger element has only its sphere tip,
-    and its frame goes into FINGER_FRAMES."""
+    """One element with a tip of its own: the tip (collides; the dome mesh
+    on the probe, a sphere cap on the Karlsruhe hand's fingertips), the
+    package (drawn only) and a site for the element frame (x toward N, y
+    toward W, z out)."""
     west = cross(out, north)
     sensing = tuple(c + PACKAGE * o for c, o in zip(centre, out))
     package = tuple(c + 0.5 * PACKAGE * o for c, o in zip(centre, out))
     axes = " ".join(f(v) for v in north + west)
     p = " " * indent
-    if tip != "dome":
-        # On the fingers the element is its tip geom alone. Its frame is a
-        # <numeric> of the model (finger_frames), which TactileSensors places
-        # when it reads: a site would be placed by MuJoCo in every step, and
-        # 40 sites cost 9 k instructions a step (docs/tactile.md, "Where the
-        # time goes"). The package is not drawn (the cameras hid the sites
-        # that drew it); its mass is in the finger's <inertial> (FINGER_INERTIA).
-        centre_s = tuple(c + (TIP_TOP - FINGER_TIP_R) * o for c, o in zip(sensing, out))
-        FINGER_FRAMES.append((name, tuple(float(f(v)) for v in sensing), axes_quat(north, west, out)))
-        return (
-            f'{p}<geom name="{name}_tip" class="tactile_tip" type="sphere" size="{f(FINGER_TIP_R)}" '
-            f'pos="{" ".join(f(v) for v in centre_s)}"/>\n'
-        )
     if tip == "dome":
         tip_geom = (f'{p}<geom name="{name}_tip" class="tactile_tip" mesh="micronav_tip" '
                     f'pos="{" ".join(f(v) for v in sensing)}" xyaxes="{axes}"/>\n')
@@ -143,9 +131,25 @@ def element(name, centre, out, north, indent, tip="dome"):
     )
 
 
-def module(array, centres, out, north, indent):
-    """A 2 x 2 array module ([D] Fig. 1(b)), 16 sensing points."""
+def sphere_module(array, centres, out, north, indent):
+    """A 2 x 2 module whose elements have sphere tips of their own (the
+    Karlsruhe hand's fingertips, tools/gen_hand_mjcf.py)."""
     return "".join(element(f"tac_{array}_{k}", c, out, north, indent, tip="sphere") for k, c in enumerate(centres))
+
+
+def module(array, centres, out, north, indent):
+    """A 2 x 2 array module ([D] Fig. 1(b)), 16 sensing points, under one
+    rubber pad: a box over the four elements, standing TIP_TOP above their
+    sensing plane. Its contacts are shared out to the elements by the
+    reading (elements.cpp, docs/tactile.md)."""
+    west = cross(out, north)
+    sensing = [tuple(c + PACKAGE * o for c, o in zip(cc, out)) for cc in centres]
+    for k, sc in enumerate(sensing):
+        FINGER_FRAMES.append((f"tac_{array}_{k}", tuple(float(f(v)) for v in sc), axes_quat(north, west, out)))
+    mid = tuple(sum(sc[i] for sc in sensing) / len(sensing) + 0.5 * TIP_TOP * out[i] for i in range(3))
+    axes = " ".join(f(v) for v in north + west)
+    return (f'{" " * indent}<geom name="tac_{array}_pad" class="tactile_tip" type="box" '
+            f'size="{f(2 * HALF)} {f(2 * HALF)} {f(0.5 * TIP_TOP)}" pos="{" ".join(f(v) for v in mid)}" xyaxes="{axes}"/>\n')
 
 
 def tactile_finger(side):

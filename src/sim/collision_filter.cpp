@@ -75,6 +75,93 @@ int sphere_apart(const mjModel* m, const mjData* d, int g_sphere, int g_other, m
   }
 }
 
+// Half the extent of a box geom along a world direction `a`.
+mjtNum box_reach(const mjModel* m, const mjData* d, int box, const mjtNum* a) {
+  const mjtNum* r = d->geom_xmat + 9 * box;
+  const mjtNum* size = m->geom_size + 3 * box;
+  mjtNum reach = 0;
+  for (int j = 0; j < 3; ++j) reach += size[j] * std::fabs(r[j] * a[0] + r[3 + j] * a[1] + r[6 + j] * a[2]);
+  return reach;
+}
+
+// Half the extent of a capsule or cylinder along a world direction `a`.
+mjtNum other_reach(const mjModel* m, const mjData* d, int g, const mjtNum* a) {
+  const mjtNum* r = d->geom_xmat + 9 * g;
+  const mjtNum* size = m->geom_size + 3 * g;
+  const mjtNum along = std::fabs(r[2] * a[0] + r[5] * a[1] + r[8] * a[2]);  // |a . the geom's z axis|
+  switch (m->geom_type[g]) {
+    case mjGEOM_CAPSULE:
+      return size[1] * along + size[0];
+    case mjGEOM_CYLINDER:
+      return size[1] * along + size[0] * std::sqrt(std::fmax(0.0, 1.0 - along * along));
+    default:
+      return 0;
+  }
+}
+
+// Two boxes' face axes as separating axes (v: from box a's centre to box
+// b's, world). Each axis is tested as soon as its rotations are known: most
+// pairs that are apart end at the first or second.
+int boxes_apart(const mjModel* m, const mjData* d, int ga, int gb, const mjtNum* v, mjtNum limit) {
+  const mjtNum* ra = d->geom_xmat + 9 * ga;  // row-major: column j is the j-th axis
+  const mjtNum* rb = d->geom_xmat + 9 * gb;
+  const mjtNum* ha = m->geom_size + 3 * ga;
+  const mjtNum* hb = m->geom_size + 3 * gb;
+  mjtNum c[3][3];  // |a_i . b_j|
+  for (int i = 0; i < 3; ++i) {
+    mjtNum reach = ha[i];
+    for (int j = 0; j < 3; ++j) {
+      c[i][j] = std::fabs(ra[i] * rb[j] + ra[3 + i] * rb[3 + j] + ra[6 + i] * rb[6 + j]);
+      reach += hb[j] * c[i][j];
+    }
+    if (std::fabs(ra[i] * v[0] + ra[3 + i] * v[1] + ra[6 + i] * v[2]) - reach > limit) return 1;
+  }
+  for (int j = 0; j < 3; ++j) {
+    const mjtNum tb = rb[j] * v[0] + rb[3 + j] * v[1] + rb[6 + j] * v[2];
+    if (std::fabs(tb) - hb[j] - (ha[0] * c[0][j] + ha[1] * c[1][j] + ha[2] * c[2][j]) > limit) return 1;
+  }
+  return 0;
+}
+
+// 1 when a box and the other geom are certainly apart by more than `limit`:
+// a plane, or a box, capsule or cylinder that one of the box's face axes (or,
+// for two boxes, either's) separates from it by more; 0 otherwise. Only
+// separating axes are tested, so a 0 may still be apart: MuJoCo decides.
+int box_apart(const mjModel* m, const mjData* d, int box, int other, mjtNum limit) {
+  const mjtNum* cb = d->geom_xpos + 3 * box;
+  const mjtNum* co = d->geom_xpos + 3 * other;
+  const mjtNum v[3] = {co[0] - cb[0], co[1] - cb[1], co[2] - cb[2]};
+  if (m->geom_type[other] == mjGEOM_PLANE) {
+    const mjtNum* r = d->geom_xmat + 9 * other;
+    const mjtNum normal[3] = {r[2], r[5], r[8]};
+    const mjtNum height = -(v[0] * normal[0] + v[1] * normal[1] + v[2] * normal[2]);
+    return height - box_reach(m, d, box, normal) > limit;
+  }
+  if (m->geom_type[other] != mjGEOM_BOX && m->geom_type[other] != mjGEOM_CAPSULE &&
+      m->geom_type[other] != mjGEOM_CYLINDER)
+    return 0;
+  if (m->geom_type[other] == mjGEOM_BOX) {
+    // The smaller box's bounding sphere against the other box first: most
+    // of a pad's pairs with a mug's wall pieces end there, at a third of the
+    // face-axis test's work.
+    const bool box_smaller = m->geom_rbound[box] <= m->geom_rbound[other];
+    const int small = box_smaller ? box : other, large = box_smaller ? other : box;
+    if (point_beyond_box(d, m, large, d->geom_xpos + 3 * small, m->geom_rbound[small] + limit)) return 1;
+    return boxes_apart(m, d, box, other, v, limit);
+  }
+  // The box's bounding sphere against the capsule (or the capsule around the
+  // cylinder) first.
+  if (point_segment_distance(d, m, other, cb) - m->geom_size[3 * other] - m->geom_rbound[box] > limit) return 1;
+  const mjtNum* r = d->geom_xmat + 9 * box;
+  for (int j = 0; j < 3; ++j) {
+    const mjtNum a[3] = {r[j], r[3 + j], r[6 + j]};
+    const mjtNum gap = std::fabs(a[0] * v[0] + a[1] * v[1] + a[2] * v[2]) - m->geom_size[3 * box + j] -
+                       other_reach(m, d, other, a);
+    if (gap > limit) return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 bool builtin_filter_rejects(const mjModel* m, int g1, int g2) {
@@ -91,12 +178,17 @@ bool builtin_filter_rejects(const mjModel* m, int g1, int g2) {
 }
 
 int contact_filter(const mjModel* m, mjData* d, int g1, int g2) {
-  // The distance test first: most sphere pairs end there, and a pair it
-  // rejects gives no contact whatever the built-in filter would say.
-  const bool sphere1 = m->geom_type[g1] == mjGEOM_SPHERE, sphere2 = m->geom_type[g2] == mjGEOM_SPHERE;
-  if (sphere1 || sphere2) {
+  // The distance test first: most sphere and box pairs end there (a pad
+  // near a mug meets every one of its wall pieces), and a pair it rejects
+  // gives no contact whatever the built-in rules would say.
+  const int t1 = m->geom_type[g1], t2 = m->geom_type[g2];
+  if (t1 == mjGEOM_SPHERE || t2 == mjGEOM_SPHERE || t1 == mjGEOM_BOX || t2 == mjGEOM_BOX) {
     const mjtNum limit = pair_margin(m, g1, g2) + kSlack;
-    if (sphere1 ? sphere_apart(m, d, g1, g2, limit) : sphere_apart(m, d, g2, g1, limit)) return 1;
+    const bool apart = t1 == mjGEOM_SPHERE   ? sphere_apart(m, d, g1, g2, limit)
+                       : t2 == mjGEOM_SPHERE ? sphere_apart(m, d, g2, g1, limit)
+                       : t1 == mjGEOM_BOX    ? box_apart(m, d, g1, g2, limit)
+                                             : box_apart(m, d, g2, g1, limit);
+    if (apart) return 1;
   }
   return builtin_filter_rejects(m, g1, g2);
 }

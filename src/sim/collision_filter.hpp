@@ -1,18 +1,21 @@
 #pragma once
-// MuJoCo 2.2.2's contact filter with an exact early-out for sphere pairs
-// (docs/tactile.md, "Where the time goes"). MuJoCo tests every geom pair of
-// two overlapping bodies: after its filter it works out the pair's margin,
-// gap and condim, then a bounding-sphere test, then the narrow phase. A
-// finger's 20 sphere tips near an object each go that whole way, and most
-// of them end with no contact: the bounding sphere of a box is its
-// half-diagonal, so every tip near the box reaches the sphere-box test.
+// MuJoCo 2.2.2's contact filter with an exact early-out for sphere and box
+// pairs (docs/tactile.md, "Where the time goes", "The module pad"). MuJoCo
+// tests every geom pair of two overlapping bodies: after its filter it works
+// out the pair's margin, gap and condim, then a bounding-sphere test, then
+// the narrow phase. A finger's five pads near an object each go that whole
+// way with every geom of it, and most of them end with no contact: the
+// bounding sphere of a box is its half-diagonal, so every pad near a box
+// reaches the box-box test.
 //
 // This filter does what MuJoCo's built-in one does (contype/conaffinity,
-// same weld body, weld parent) and, for a sphere against a plane, a sphere,
-// a capsule or a box, rejects the pair when the two are apart by more than
-// the pair's margin plus 1 µm. Such a pair gives no contact in MuJoCo's
-// own test either, so the contacts, and with them every trajectory, are the
-// same to the bit; only the work to find that out is less.
+// same weld body, weld parent) and rejects the pair when the two are apart by
+// more than the pair's margin plus 1 µm: a sphere against a plane, a sphere, a
+// capsule or a box; a box against a plane, or against a box, a capsule or a
+// cylinder that a bounding sphere or one of the boxes' face axes separates.
+// Such a pair gives no contact in MuJoCo's own test either, so the contacts,
+// and with them every trajectory, are the same to the bit; only the work to
+// find that out is less.
 #include <mujoco/mujoco.h>
 
 namespace oac::sim {

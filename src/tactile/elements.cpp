@@ -1,7 +1,10 @@
 #include "tactile/elements.hpp"
 
 #include <algorithm>
+#include <map>
 #include <stdexcept>
+
+#include "tactile/pad.hpp"
 
 namespace oac::tactile {
 
@@ -45,7 +48,13 @@ Element named_element(const mjModel* m, const MicronavParams& p, std::uint64_t s
   const auto last = e.name.rfind('_');
   e.array = e.name.substr(4, last == std::string::npos || last < 4 ? std::string::npos : last - 4);
   e.tip_geom = mj_name2id(m, mjOBJ_GEOM, (e.name + "_tip").c_str());
-  if (e.tip_geom < 0) throw std::runtime_error("tactile element " + e.name + " has no geom " + e.name + "_tip");
+  if (e.tip_geom < 0) {
+    e.tip_geom = mj_name2id(m, mjOBJ_GEOM, ("tac_" + e.array + "_pad").c_str());
+    e.shares_pad = e.tip_geom >= 0;
+  }
+  if (e.tip_geom < 0)
+    throw std::runtime_error("tactile element " + e.name + " has neither a geom " + e.name + "_tip nor a pad tac_" +
+                             e.array + "_pad");
   e.body = m->geom_bodyid[e.tip_geom];
   e.part = draw_element(p, stream_seed(sensor_seed, label_hash(name)));
   return e;
@@ -91,6 +100,8 @@ void element_frame(const mjData* d, const Element& e, mjtNum origin[3], mjtNum r
 }
 
 std::vector<TipContact> tip_contacts(const mjModel* m, const mjData* d, const Element& e) {
+  if (e.shares_pad)
+    throw std::logic_error("tactile element " + e.name + " shares its module's pad: read it through TactileSensors");
   std::vector<TipContact> out;
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
@@ -118,8 +129,43 @@ double tip_lowest_z(const mjModel* m, const mjData* d, const Element& e) {
 TactileSensors::TactileSensors(const mjModel* m, const MicronavParams& p, std::uint64_t sensor_seed,
                                CommonCalibration calibration)
     : model_(m), params_(p), calibration_(calibration), elements_(find_elements(m, p, sensor_seed)),
-      element_of_geom_(m->ngeom, -1) {
-  for (std::size_t k = 0; k < elements_.size(); ++k) element_of_geom_[elements_[k].tip_geom] = static_cast<int>(k);
+      element_of_geom_(m->ngeom, -1), pad_of_geom_(m->ngeom, -1) {
+  std::map<int, std::vector<int>> by_pad;
+  for (std::size_t k = 0; k < elements_.size(); ++k) {
+    if (elements_[k].shares_pad)
+      by_pad[elements_[k].tip_geom].push_back(static_cast<int>(k));
+    else
+      element_of_geom_[elements_[k].tip_geom] = static_cast<int>(k);
+  }
+  for (const auto& [geom, members] : by_pad) {
+    Pad pad;
+    pad.elements = members;
+    const Element& first = elements_[members.front()];
+    pad.frame.name = "tac_" + first.array + "_pad";
+    pad.frame.body = first.body;
+    pad.frame.quat = first.quat;
+    // Elements of one module lie in one plane with one orientation; a
+    // numeric frame (no site) is what the generator writes for them.
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int k : members) {
+      const Element& e = elements_[k];
+      if (e.site >= 0 || e.body != first.body || e.quat != first.quat)
+        throw std::runtime_error("tactile pad " + pad.frame.name + ": its elements need numeric frames of one orientation");
+      mean += Eigen::Vector3d(e.pos[0], e.pos[1], e.pos[2]);
+    }
+    mean /= static_cast<double>(members.size());
+    for (int i = 0; i < 3; ++i) pad.frame.pos[i] = mean[i];
+    mjtNum r[9];
+    mju_quat2Mat(r, first.quat.data());
+    for (int k : members) {
+      const Element& e = elements_[k];
+      const Eigen::Vector3d off = Eigen::Vector3d(e.pos[0], e.pos[1], e.pos[2]) - mean;
+      // The frame's axes are the columns of r: coordinates are r^T off.
+      pad.centres.emplace_back(r[0] * off[0] + r[3] * off[1] + r[6] * off[2], r[1] * off[0] + r[4] * off[1] + r[7] * off[2]);
+    }
+    pad_of_geom_[geom] = static_cast<int>(pads_.size());
+    pads_.push_back(std::move(pad));
+  }
 }
 
 int TactileSensors::find(const std::string& name) const {
@@ -137,15 +183,22 @@ std::vector<int> TactileSensors::array(const std::string& array_name) const {
 
 std::vector<std::vector<TipContact>> TactileSensors::contacts(const mjData* d) const {
   std::vector<std::vector<TipContact>> out(elements_.size());
+  std::vector<std::vector<TipContact>> on_pad(pads_.size());
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
     if (c.exclude) continue;
     for (int geom : {c.geom1, c.geom2}) {
-      const int k = element_of_geom_[geom];
-      if (k < 0) continue;
-      out[k].push_back(in_element_frame(d, elements_[k], Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]),
-                                        force_on(model_, d, i, geom)));
+      const Eigen::Vector3d pos(c.pos[0], c.pos[1], c.pos[2]);
+      if (const int k = element_of_geom_[geom]; k >= 0)
+        out[k].push_back(in_element_frame(d, elements_[k], pos, force_on(model_, d, i, geom)));
+      else if (const int p = pad_of_geom_[geom]; p >= 0)
+        on_pad[p].push_back(in_element_frame(d, pads_[p].frame, pos, force_on(model_, d, i, geom)));
     }
+  }
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    if (on_pad[p].empty()) continue;
+    auto shares = share_pad_load(on_pad[p], pads_[p].centres);
+    for (std::size_t j = 0; j < shares.size(); ++j) out[pads_[p].elements[j]] = std::move(shares[j]);
   }
   return out;
 }

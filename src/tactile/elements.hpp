@@ -20,7 +20,8 @@ struct Element {
   std::string name;                 // "tac_<array>_<k>"
   std::string array;                // "<array>", e.g. "fpos_inner" or "probe"
   int site = -1;                    // the frame's site, or -1: the frame is `body`, `pos`, `quat`
-  int tip_geom = -1;
+  int tip_geom = -1;                // its own tip, or its module's pad
+  bool shares_pad = false;          // tip_geom is the pad of the whole array module
   int body = -1;                    // the tip's body
   std::array<mjtNum, 3> pos{};      // the frame in the body (without a site)
   std::array<mjtNum, 4> quat{};
@@ -38,6 +39,8 @@ std::vector<Element> find_elements(const mjModel* m, const MicronavParams& p, st
 void element_frame(const mjData* d, const Element& e, mjtNum origin[3], mjtNum rotation[9]);
 
 // The contacts on one element's tip now, in its frame (mj_contactForce).
+// An element under a shared pad has no contacts of its own: its share of the
+// pad's comes from TactileSensors::contacts (std::logic_error here).
 std::vector<TipContact> tip_contacts(const mjModel* m, const mjData* d, const Element& e);
 
 // The lowest world z of an element's tip now (its mesh's vertices): where
@@ -70,7 +73,16 @@ class TactileSensors {
   MicronavParams params_;
   CommonCalibration calibration_;
   std::vector<Element> elements_;
-  std::vector<int> element_of_geom_;  // geom id -> element index or -1
+  // A module's shared pad: its frame (origin at the centre of its elements'
+  // sensing planes, their axes) in `frame`, and its elements' centres there.
+  struct Pad {
+    Element frame;
+    std::vector<int> elements;
+    std::vector<Eigen::Vector2d> centres;
+  };
+  std::vector<int> element_of_geom_;  // geom id -> element index or -1 (own tips)
+  std::vector<int> pad_of_geom_;      // geom id -> pad index or -1
+  std::vector<Pad> pads_;
 };
 
 // The sum of an array's element forces f_m (N).

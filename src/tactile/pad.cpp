@@ -1,0 +1,243 @@
+#include "tactile/pad.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+namespace oac::tactile {
+
+namespace {
+
+double cross2(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// A patch thinner than this (its smallest radius of gyration) is a line: the
+// contact of an edge, where a plane's tilt across it is not determined.
+constexpr double kThinnestPatch = 0.2e-3;  // m
+// Points closer than this are one point.
+constexpr double kOnePoint = 0.5e-3;  // m
+
+// The quadrant of the module an element's square is: its side of both centre
+// lines.
+bool in_square(const Eigen::Vector2d& x, const Eigen::Vector2d& centre) {
+  return x.x() * centre.x() >= 0 && x.y() * centre.y() >= 0;
+}
+
+Polygon square_part(const Polygon& patch, const Eigen::Vector2d& centre) {
+  const Eigen::Vector2d su(centre.x() >= 0 ? 1.0 : -1.0, 0.0), sv(0.0, centre.y() >= 0 ? 1.0 : -1.0);
+  return clip_half_plane(clip_half_plane(patch, su, 0.0), sv, 0.0);
+}
+
+struct Share {
+  double load = 0;
+  Eigen::Vector2d moment = Eigen::Vector2d::Zero();  // ∫ p x
+};
+
+// An area patch with its linear pressure, element by element.
+std::vector<Share> shares_of_patch(const PadPressure& pad, const std::vector<Eigen::Vector2d>& centres) {
+  std::vector<Share> out(centres.size());
+  const auto& p = pad.pressure;
+  for (std::size_t k = 0; k < centres.size(); ++k) {
+    const AreaMoments m = area_moments(square_part(pad.patch, centres[k]));
+    out[k].load = p.c0 * m.a + p.cu * m.u + p.cv * m.v;
+    out[k].moment = {p.c0 * m.u + p.cu * m.uu + p.cv * m.uv, p.c0 * m.v + p.cu * m.uv + p.cv * m.vv};
+  }
+  return out;
+}
+
+// The parameters s in [lo, hi] of a + s (b - a) that lie on an element's
+// square (its side of both centre lines); empty if lo > hi.
+void square_interval(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& centre, double& lo,
+                     double& hi) {
+  for (int axis = 0; axis < 2; ++axis) {
+    const double side = centre[axis] >= 0 ? 1.0 : -1.0;
+    const double start = side * a[axis], rate = side * (b[axis] - a[axis]);  // side * x(s) = start + rate s >= 0
+    if (rate == 0) {
+      if (start < 0) lo = 1, hi = 0;
+    } else if (rate > 0) {
+      lo = std::max(lo, -start / rate);
+    } else {
+      hi = std::min(hi, -start / rate);
+    }
+  }
+}
+
+// A line contact from `a` to `b` with its centre of pressure at the fraction
+// `s_c` along it: the linear line load with that resultant and moment, or
+// the triangle that does not pull if the centre is within a third of an end,
+// integrated exactly over each element's part of the line.
+std::vector<Share> shares_of_line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double s_c,
+                                  const std::vector<Eigen::Vector2d>& centres) {
+  s_c = std::clamp(s_c, 0.0, 1.0);
+  // The load per unit s (total 1) is w0 + w1 s on [start, stop].
+  double start = 0, stop = 1, w0 = 4.0 - 6.0 * s_c, w1 = 12.0 * s_c - 6.0;
+  if (s_c < 1.0 / 3.0) {
+    stop = 3.0 * s_c;
+    w0 = 2.0 / stop, w1 = -2.0 / (stop * stop);
+  } else if (s_c > 2.0 / 3.0) {
+    start = 1.0 - 3.0 * (1.0 - s_c);
+    const double length = 1.0 - start;
+    w1 = 2.0 / (length * length), w0 = -w1 * start;
+  }
+  std::vector<Share> out(centres.size());
+  for (std::size_t k = 0; k < centres.size(); ++k) {
+    double lo = start, hi = stop;
+    square_interval(a, b, centres[k], lo, hi);
+    if (hi <= lo) continue;
+    // ∫ w and ∫ s w over [lo, hi].
+    const double load = w0 * (hi - lo) + w1 * (hi * hi - lo * lo) / 2.0;
+    const double first = w0 * (hi * hi - lo * lo) / 2.0 + w1 * (hi * hi * hi - lo * lo * lo) / 3.0;
+    out[k].load = load;
+    out[k].moment = load * a + first * (b - a);
+  }
+  // A line on a centre line lies in the squares on both sides: each takes half.
+  double total = 0;
+  for (const auto& sh : out) total += sh.load;
+  if (total > 0)
+    for (auto& sh : out) sh.load /= total, sh.moment /= total;
+  return out;
+}
+
+}  // namespace
+
+Polygon convex_hull(std::vector<Eigen::Vector2d> points) {
+  std::sort(points.begin(), points.end(),
+            [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() < 3) return points;
+  Polygon hull(2 * points.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    while (k >= 2 && cross2(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i > 0; --i) {
+    while (k >= lower && cross2(hull[k - 2], hull[k - 1], points[i - 1]) <= 0) --k;
+    hull[k++] = points[i - 1];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+Polygon clip_half_plane(const Polygon& polygon, const Eigen::Vector2d& n, double offset) {
+  Polygon out;
+  const std::size_t count = polygon.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[(i + 1) % count];
+    const double da = n.dot(a) - offset, db = n.dot(b) - offset;
+    if (da >= 0) out.push_back(a);
+    if ((da >= 0) != (db >= 0)) out.push_back(a + (da / (da - db)) * (b - a));
+  }
+  return out;
+}
+
+AreaMoments area_moments(const Polygon& polygon) {
+  AreaMoments m;
+  const std::size_t count = polygon.size();
+  if (count < 3) return m;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double x0 = polygon[i].x(), y0 = polygon[i].y();
+    const double x1 = polygon[(i + 1) % count].x(), y1 = polygon[(i + 1) % count].y();
+    const double c = x0 * y1 - x1 * y0;
+    m.a += c / 2.0;
+    m.u += (x0 + x1) * c / 6.0;
+    m.v += (y0 + y1) * c / 6.0;
+    m.uu += (x0 * x0 + x0 * x1 + x1 * x1) * c / 12.0;
+    m.vv += (y0 * y0 + y0 * y1 + y1 * y1) * c / 12.0;
+    m.uv += (x0 * y1 + 2.0 * x0 * y0 + 2.0 * x1 * y1 + x1 * y0) * c / 24.0;
+  }
+  return m;
+}
+
+PadPressure statically_equivalent_pressure(const std::vector<Eigen::Vector2d>& points, double force,
+                                           const Eigen::Vector2d& centre, int max_cuts) {
+  PadPressure out;
+  out.patch = convex_hull(points);
+  for (int cut = 0;; ++cut) {
+    const AreaMoments m = area_moments(out.patch);
+    if (m.a <= 0) return PadPressure{};
+    // About the patch's centroid the resultant fixes the mean pressure and
+    // the moment fixes the slope: p = F/A + g·(x - x̄), J g = F (c - x̄).
+    const Eigen::Vector2d mean(m.u / m.a, m.v / m.a);
+    Eigen::Matrix2d j;
+    j << m.uu - m.a * mean.x() * mean.x(), m.uv - m.a * mean.x() * mean.y(), m.uv - m.a * mean.x() * mean.y(),
+        m.vv - m.a * mean.y() * mean.y();
+    const double thinnest = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(j).eigenvalues()[0]) / m.a);
+    if (thinnest < kThinnestPatch) return PadPressure{};
+    const Eigen::Vector2d g = j.ldlt().solve(force * (centre - mean));
+    out.pressure = {force / m.a - g.dot(mean), g.x(), g.y()};
+    out.ok = true;
+    double lowest = 0;
+    for (const auto& x : out.patch) lowest = std::min(lowest, out.pressure.at(x));
+    // A pad does not pull: where the field is negative the patch ends. The
+    // field's zero line converges slowly toward the patch's end, so the cut
+    // goes at least to where the pressure would start if it fell linearly to
+    // zero across a patch of constant width (exact for a rectangle), which
+    // keeps the centre of pressure inside.
+    if (lowest >= -1e-9 * force / m.a || cut >= max_cuts) return out;
+    const double slope = g.norm();
+    const Eigen::Vector2d n = g / slope;
+    double far = -1e300;
+    for (const auto& x : out.patch) far = std::max(far, n.dot(x));
+    const double zero = -out.pressure.c0 / slope, triangle = far - 3.0 * (far - n.dot(centre));
+    out.patch = clip_half_plane(out.patch, n, std::max(zero, triangle));
+  }
+}
+
+std::vector<std::vector<TipContact>> share_pad_load(const std::vector<TipContact>& pad_contacts,
+                                                    const std::vector<Eigen::Vector2d>& element_centres) {
+  std::vector<std::vector<TipContact>> out(element_centres.size());
+  std::vector<Eigen::Vector2d> points;
+  double normal = 0, height = 0;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero(), tangential = Eigen::Vector2d::Zero();
+  for (const auto& c : pad_contacts) {
+    const double fn = -c.force.z();
+    if (fn <= 0) continue;  // a pulling contact does not load the FSRs (as on a tip of its own)
+    points.emplace_back(c.position.x(), c.position.y());
+    normal += fn;
+    centre += fn * points.back();
+    height += fn * c.position.z();
+    tangential += c.force.head<2>();
+  }
+  if (normal <= 0) return out;
+  centre /= normal;
+  height /= normal;
+
+  std::vector<Share> shares;
+  const PadPressure patch = statically_equivalent_pressure(points, normal, centre);
+  if (patch.ok) {
+    shares = shares_of_patch(patch, element_centres);
+    for (auto& s : shares) s.load /= normal, s.moment /= normal;
+  } else {
+    // An edge or a point: along the two points farthest apart.
+    std::size_t ia = 0, ib = 0;
+    double longest = 0;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      for (std::size_t j = i + 1; j < points.size(); ++j)
+        if ((points[i] - points[j]).norm() > longest) longest = (points[i] - points[j]).norm(), ia = i, ib = j;
+    if (longest >= kOnePoint) {
+      const Eigen::Vector2d d = points[ib] - points[ia];
+      shares = shares_of_line(points[ia], points[ib], (centre - points[ia]).dot(d) / d.squaredNorm(), element_centres);
+    } else {
+      shares.assign(element_centres.size(), Share{});
+      for (std::size_t k = 0; k < element_centres.size(); ++k)
+        if (in_square(centre, element_centres[k])) {
+          shares[k] = {1.0, centre};
+          break;
+        }
+    }
+  }
+  for (std::size_t k = 0; k < element_centres.size(); ++k) {
+    const double fraction = shares[k].load;
+    if (fraction <= 1e-12) continue;
+    const Eigen::Vector2d at = shares[k].moment / fraction - element_centres[k];
+    out[k].push_back({Eigen::Vector3d(at.x(), at.y(), height),
+                      Eigen::Vector3d(fraction * tangential.x(), fraction * tangential.y(), -fraction * normal)});
+  }
+  return out;
+}
+
+}  // namespace oac::tactile
