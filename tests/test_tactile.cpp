@@ -451,6 +451,70 @@ TEST(TactilePad, EdgeContactIsALineLoadAlongIt) {
   EXPECT_TRUE(one[0].empty() && one[2].empty() && one[3].empty());
 }
 
+TEST(TactilePad, AreaMomentsOfATurnedTriangle) {
+  // A triangle off the axes, against the moments integrated on a fine grid.
+  const Polygon t = convex_hull({{0.001, -0.002}, {0.009, 0.001}, {-0.003, 0.007}});
+  const AreaMoments m = area_moments(t);
+  AreaMoments grid;
+  const int n = 2000;
+  const double lo = -0.004, hi = 0.010, h = (hi - lo) / n;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const Eigen::Vector2d x(lo + (i + 0.5) * h, lo + (j + 0.5) * h);
+      bool inside = true;
+      for (std::size_t k = 0; k < t.size(); ++k) {
+        const Eigen::Vector2d e = t[(k + 1) % t.size()] - t[k], r = x - t[k];
+        inside &= e.x() * r.y() - e.y() * r.x() >= 0;
+      }
+      if (!inside) continue;
+      const double da = h * h;
+      grid.a += da, grid.u += da * x.x(), grid.v += da * x.y();
+      grid.uu += da * x.x() * x.x(), grid.uv += da * x.x() * x.y(), grid.vv += da * x.y() * x.y();
+    }
+  EXPECT_NEAR(m.a, grid.a, 1e-3 * grid.a);
+  EXPECT_NEAR(m.u, grid.u, 1e-3 * std::abs(grid.u));
+  EXPECT_NEAR(m.v, grid.v, 1e-3 * std::abs(grid.v));
+  EXPECT_NEAR(m.uu, grid.uu, 1e-3 * grid.uu);
+  EXPECT_NEAR(m.uv, grid.uv, 1e-3 * std::abs(grid.uv));
+  EXPECT_NEAR(m.vv, grid.vv, 1e-3 * grid.vv);
+}
+
+TEST(TactilePad, EverySharingIsStaticallyEquivalent) {
+  // Random presses: 1-8 points anywhere on the pad, forces over six orders
+  // of magnitude (a corner that barely touches), on lines, near the edges and
+  // corners, and on the centre lines.
+  Rng rng(7, "pad_sweep");
+  int patches = 0, lines = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::vector<TipContact> pad;
+    const int kind = trial % 4;
+    const int count = 1 + static_cast<int>(rng.uniform(0.0, 8.0));
+    const Eigen::Vector2d a(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01));
+    const Eigen::Vector2d b(rng.uniform(-0.01, 0.01), kind == 3 ? 0.0 : rng.uniform(-0.01, 0.01));
+    for (int i = 0; i < count; ++i) {
+      Eigen::Vector2d x = Eigen::Vector2d::Zero();
+      if (kind == 0) x = {rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01)};
+      if (kind == 1) x = {rng.uniform(0, 1) < 0.5 ? -0.01 : 0.01, rng.uniform(0, 1) < 0.5 ? -0.01 : 0.01};
+      if (kind >= 2) x = a + rng.uniform(0.0, 1.0) * (b - a);  // on a line (kind 3: ending on y = 0)
+      const double f = std::pow(10.0, rng.uniform(-6.0, 1.0));
+      pad.push_back(press(f, x.x(), x.y(), rng.uniform(-0.3, 0.3) * f, rng.uniform(-0.3, 0.3) * f));
+    }
+    const auto shares = share_pad_load(pad, kModule);
+    SCOPED_TRACE(trial);
+    expect_equivalent(pad, shares);
+    std::vector<Eigen::Vector2d> points;
+    for (const auto& c : pad) points.emplace_back(c.position.head<2>());
+    (convex_hull(points).size() >= 3 ? patches : lines)++;
+    if (HasFailure()) {
+      for (const auto& c : pad)
+        std::printf("  press(%.17g, %.17g, %.17g)\n", -c.force.z(), c.position.x(), c.position.y());
+      break;
+    }
+  }
+  EXPECT_GT(patches, 500);
+  EXPECT_GT(lines, 500);
+}
+
 TEST(TactilePad, TangentialLoadIsSharedWithTheNormal) {
   const auto pad = corner_press(1.0, 3.0, 1.0, 3.0, 0.8, -0.4);
   const auto shares = share_pad_load(pad, kModule);
@@ -522,18 +586,40 @@ TEST(TactileElements, FiveSidedFingersCarryFiveArraysOfFourAndReadTheGrip) {
       for (const auto& c : contacts[k]) actual -= c.force.z();
     EXPECT_NEAR(actual, 4.0, 0.6) << array;
     EXPECT_NEAR(array_force(r, sensors.array(array)), actual, 0.3 * actual) << array;
-    // The box's face lies flat on the pad: MuJoCo reports its four corners,
-    // and the pad's pressure gives each element a quarter at its centre, so
-    // no element reads a tilt (as it did when the corners were point loads).
-    for (int k : sensors.array(array)) {
-      ASSERT_EQ(contacts[k].size(), 1u) << sensors.elements()[k].name;
-      EXPECT_NEAR(-contacts[k][0].force.z(), actual / 4, 0.05 * actual) << sensors.elements()[k].name;
-      EXPECT_LT(contacts[k][0].position.head<2>().norm(), 0.5e-3) << sensors.elements()[k].name;
-      EXPECT_LT(r[k].contact_vector().norm(), 0.1) << sensors.elements()[k].name;
-    }
   }
 }
 
+
+TEST(TactileElements, PadsOverTheOuterFlankAndTipModulesKnowWhereTheirElementsAre) {
+  SqueezedBox g(8.0);
+  const mjModel* m = g.cell.model.get();
+  const mjData* d = g.data.get();
+  TactileSensors sensors(m, MicronavParams{}, 3);
+  // The inner faces keep a tip per element; the other eight modules share a pad.
+  ASSERT_EQ(sensors.pads().size(), 8u);
+  for (const auto& e : sensors.elements())
+    EXPECT_EQ(e.shares_pad, e.array.find("inner") == std::string::npos) << e.name;
+  for (const auto& pad : sensors.pads()) {
+    ASSERT_EQ(pad.elements.size(), 4u);
+    mjtNum origin[3], rotation[9];
+    element_frame(d, pad.frame, origin, rotation);
+    // Each element's centre in the pad's frame, back in the world, is the
+    // element's own frame origin; and the pad's axes are the element's.
+    for (std::size_t j = 0; j < pad.elements.size(); ++j) {
+      const Element& e = sensors.elements()[pad.elements[j]];
+      mjtNum eo[3], er[9];
+      element_frame(d, e, eo, er);
+      for (int i = 0; i < 3; ++i) {
+        const double world = origin[i] + rotation[3 * i] * pad.centres[j].x() + rotation[3 * i + 1] * pad.centres[j].y();
+        EXPECT_NEAR(world, eo[i], 1e-12) << e.name;
+      }
+      for (int i = 0; i < 9; ++i) EXPECT_NEAR(rotation[i], er[i], 1e-12) << e.name;
+      // 5 mm from the centre lines, to the generator's 6 printed digits.
+      EXPECT_NEAR(std::abs(pad.centres[j].x()), 0.005, 1e-7) << e.name;
+      EXPECT_NEAR(std::abs(pad.centres[j].y()), 0.005, 1e-7) << e.name;
+    }
+  }
+}
 
 // The closing on an object between the five-sided fingers, from the same
 // start, stepped with MuJoCo's own contact filter and with
@@ -571,15 +657,15 @@ void expect_filter_changes_nothing(const std::string& object) {
   sim::DataPtr own = start(), ours = start();
   const mjfConFilt installed = mjcb_contactfilter;
   const int body = mj_name2id(m, mjOBJ_BODY, "obj_target");
-  // Which pads touch the object: the box between the inner pads, the ball
-  // (lower than the pads) on the tip pads, the mug (the housing sits on its
-  // rim) with its handle (capsules) on a pad of one finger.
+  // Which tactile geoms touch the object: the box between the inner tips, the
+  // ball (lower than the inner modules) on the tip pads, the mug (the housing
+  // sits on its rim) with its handle (capsules) on one finger.
   auto pad_touches = [&](const mjData* d) {
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& k = d->contact[c];
       for (auto [pad, other] : {std::pair{k.geom1, k.geom2}, std::pair{k.geom2, k.geom1}}) {
         const char* name = mj_id2name(m, mjOBJ_GEOM, pad);
-        if (name && std::string(name).find("_pad") != std::string::npos && m->geom_bodyid[other] == body) return true;
+        if (name && std::string(name).rfind("tac_", 0) == 0 && m->geom_bodyid[other] == body) return true;
       }
     }
     return false;
@@ -607,10 +693,10 @@ void expect_filter_changes_nothing(const std::string& object) {
   // And it does reject: most pads near the object pass MuJoCo's filter, and
   // this one drops them before MuJoCo's bounding-sphere and narrow tests.
   TactileSensors sensors(m, MicronavParams{}, 1);
-  std::vector<int> pads;
+  std::vector<int> pads;  // every tactile geom: the inner tips and the pads
   for (const auto& e : sensors.elements())
     if (std::find(pads.begin(), pads.end(), e.tip_geom) == pads.end()) pads.push_back(e.tip_geom);
-  EXPECT_EQ(pads.size(), 10u);
+  EXPECT_EQ(pads.size(), 16u);  // 8 inner tips and 8 pads
   int passed = 0, dropped = 0;
   for (int pad : pads)
     for (int g = m->body_geomadr[body]; g < m->body_geomadr[body] + m->body_geomnum[body]; ++g) {
@@ -619,7 +705,7 @@ void expect_filter_changes_nothing(const std::string& object) {
       dropped += sim::contact_filter(m, ours.get(), pad, g);
     }
   EXPECT_GT(passed, 0) << object;
-  EXPECT_GT(dropped, passed / 2) << object;
+  EXPECT_GE(dropped, passed / 2) << object;  // the box: its 8 inner tips touch, the 8 pads are apart
 }
 
 TEST(TactileElements, ContactFilterLeavesEveryContactAsMuJoCoMakesIt) {

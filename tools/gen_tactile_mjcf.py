@@ -25,12 +25,14 @@ DOME_R = HALF / math.sin(RIM_SLOPE)
 DOME_H = DOME_R - math.sqrt(DOME_R**2 - HALF**2)
 THICK = PACKAGE + SLAB + DOME_H  # how far the apex stands off the finger face
 SEGMENTS, RINGS = 32, 10
-# The probe's element has the dome (a mesh). On the five-sided fingers a
-# module's four elements share one rubber pad, a box standing as high (2 mm)
-# over the module (module()): MuJoCo 2.2.2 collides a mesh or an ellipsoid by
-# its general convex test at about 1 us a pair, and each element's own geom
-# cost about 1,100 instructions a step (docs/tactile.md, "The module pad").
-# The Karlsruhe hand's fingertip elements keep a sphere cap each, as high.
+# The probe's element has the dome (a mesh): MuJoCo 2.2.2 collides a mesh or
+# an ellipsoid by its general convex test at about 1 us a pair. On the
+# five-sided fingers the inner face's elements have a sphere cap each,
+# standing as high (2 mm), which hold a grasped cup as four contacts
+# (numeric_sphere_module); the other modules' four elements share one rubber
+# pad, a box as high (module()), since each element's own geom cost about
+# 1,100 instructions a step (docs/tactile.md, "The module pad"). The
+# Karlsruhe hand's fingertip elements keep a sphere cap each (sphere_module).
 FINGER_TIP_R = 0.006
 TIP_TOP = SLAB + DOME_H  # apex above the sensing plane
 # The tactile finger's inertia as MuJoCo 2.2.2 compiled it from its geoms when
@@ -131,6 +133,21 @@ def element(name, centre, out, north, indent, tip="dome"):
     )
 
 
+def numeric_sphere_module(array, centres, out, north, indent):
+    """A 2 x 2 module whose elements have sphere tips of their own and
+    numeric frames (no package geom, no site)."""
+    west = cross(out, north)
+    text = ""
+    for k, c in enumerate(centres):
+        name = f"tac_{array}_{k}"
+        sensing = tuple(cc + PACKAGE * o for cc, o in zip(c, out))
+        centre_s = tuple(cc + (TIP_TOP - FINGER_TIP_R) * o for cc, o in zip(sensing, out))
+        FINGER_FRAMES.append((name, tuple(float(f(v)) for v in sensing), axes_quat(north, west, out)))
+        text += (f'{" " * indent}<geom name="{name}_tip" class="tactile_tip" type="sphere" size="{f(FINGER_TIP_R)}" '
+                 f'pos="{" ".join(f(v) for v in centre_s)}"/>\n')
+    return text
+
+
 def sphere_module(array, centres, out, north, indent):
     """A 2 x 2 module whose elements have sphere tips of their own (the
     Karlsruhe hand's fingertips, tools/gen_hand_mjcf.py)."""
@@ -174,7 +191,7 @@ def tactile_finger(side):
     o.append(f'      <geom name="pg70_finger_{side}" class="pg70_finger" size="0.010 0.015 {f(z_tip / 2)}" '
              f'pos="{f(mid_x)} 0 {f(z_tip / 2)}" mass="0.05"/>\n')
     grid_yz = [(y, z) for z in (zc - 0.005, zc + 0.005) for y in (-0.005, 0.005)]
-    o.append(module(f"{tag}_inner", [(x_in, y, z) for y, z in grid_yz], (-s, 0.0, 0.0), up, 6))
+    o.append(numeric_sphere_module(f"{tag}_inner", [(x_in, y, z) for y, z in grid_yz], (-s, 0.0, 0.0), up, 6))
     o.append(module(f"{tag}_outer", [(x_out, y, z) for y, z in grid_yz], (s, 0.0, 0.0), up, 6))
     grid_xz = [(mid_x + dx, z) for z in (zc - 0.005, zc + 0.005) for dx in (-0.005, 0.005)]
     o.append(module(f"{tag}_flank_yp", [(x, 0.015, z) for x, z in grid_xz], (0.0, 1.0, 0.0), up, 6))

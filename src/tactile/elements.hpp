@@ -63,6 +63,15 @@ class TactileSensors {
   // Indices of an array's elements.
   std::vector<int> array(const std::string& array_name) const;
 
+  // A module's shared pad: its frame (origin at the centre of its elements'
+  // sensing planes, their axes) in `frame`, and its elements' centres there.
+  struct Pad {
+    Element frame;
+    std::vector<int> elements;
+    std::vector<Eigen::Vector2d> centres;
+  };
+  const std::vector<Pad>& pads() const { return pads_; }
+
   // Contacts per element now (element order).
   std::vector<std::vector<TipContact>> contacts(const mjData* d) const;
   // Readings of every element now; `noise` may be null.
@@ -73,13 +82,6 @@ class TactileSensors {
   MicronavParams params_;
   CommonCalibration calibration_;
   std::vector<Element> elements_;
-  // A module's shared pad: its frame (origin at the centre of its elements'
-  // sensing planes, their axes) in `frame`, and its elements' centres there.
-  struct Pad {
-    Element frame;
-    std::vector<int> elements;
-    std::vector<Eigen::Vector2d> centres;
-  };
   std::vector<int> element_of_geom_;  // geom id -> element index or -1 (own tips)
   std::vector<int> pad_of_geom_;      // geom id -> pad index or -1
   std::vector<Pad> pads_;

@@ -71,26 +71,37 @@ void square_interval(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const E
 std::vector<Share> shares_of_line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double s_c,
                                   const std::vector<Eigen::Vector2d>& centres) {
   s_c = std::clamp(s_c, 0.0, 1.0);
-  // The load per unit s (total 1) is w0 + w1 s on [start, stop].
-  double start = 0, stop = 1, w0 = 4.0 - 6.0 * s_c, w1 = 12.0 * s_c - 6.0;
-  if (s_c < 1.0 / 3.0) {
-    stop = 3.0 * s_c;
-    w0 = 2.0 / stop, w1 = -2.0 / (stop * stop);
-  } else if (s_c > 2.0 / 3.0) {
-    start = 1.0 - 3.0 * (1.0 - s_c);
-    const double length = 1.0 - start;
-    w1 = 2.0 / (length * length), w0 = -w1 * start;
-  }
   std::vector<Share> out(centres.size());
+  // The load per unit s (total 1) is w0 + w1 (s - origin) on [start, stop];
+  // a triangle is written from its peak, so that a short one stays exact.
+  double start = 0, stop = 1, origin = 0, w0 = 4.0 - 6.0 * s_c, w1 = 12.0 * s_c - 6.0;
+  if (s_c < 1.0 / 3.0 || s_c > 2.0 / 3.0) {
+    const bool low = s_c < 1.0 / 3.0;
+    const double length = 3.0 * (low ? s_c : 1.0 - s_c);
+    origin = low ? 0.0 : 1.0;
+    if (length < 1e-9) {  // all of it at the end
+      for (std::size_t k = 0; k < centres.size(); ++k)
+        if (in_square(low ? a : b, centres[k])) {
+          out[k] = {1.0, low ? a : b};
+          break;
+        }
+      return out;
+    }
+    start = low ? 0.0 : 1.0 - length;
+    stop = low ? length : 1.0;
+    w0 = 2.0 / length;
+    w1 = (low ? -2.0 : 2.0) / (length * length);
+  }
   for (std::size_t k = 0; k < centres.size(); ++k) {
     double lo = start, hi = stop;
     square_interval(a, b, centres[k], lo, hi);
     if (hi <= lo) continue;
-    // ∫ w and ∫ s w over [lo, hi].
-    const double load = w0 * (hi - lo) + w1 * (hi * hi - lo * lo) / 2.0;
-    const double first = w0 * (hi * hi - lo * lo) / 2.0 + w1 * (hi * hi * hi - lo * lo * lo) / 3.0;
+    // ∫ w and ∫ t w over [lo, hi], t = s - origin.
+    const double t0 = lo - origin, t1 = hi - origin;
+    const double load = w0 * (t1 - t0) + w1 * (t1 * t1 - t0 * t0) / 2.0;
+    const double first = w0 * (t1 * t1 - t0 * t0) / 2.0 + w1 * (t1 * t1 * t1 - t0 * t0 * t0) / 3.0;
     out[k].load = load;
-    out[k].moment = load * a + first * (b - a);
+    out[k].moment = load * a + (first + origin * load) * (b - a);
   }
   // A line on a centre line lies in the squares on both sides: each takes half.
   double total = 0;
@@ -98,6 +109,20 @@ std::vector<Share> shares_of_line(const Eigen::Vector2d& a, const Eigen::Vector2
   if (total > 0)
     for (auto& sh : out) sh.load /= total, sh.moment /= total;
   return out;
+}
+
+// The principal axis of a polygon's area (its largest second moment about
+// the centroid), or zero if it has no area.
+Eigen::Vector2d long_axis(const Polygon& polygon) {
+  if (polygon.size() < 3) return Eigen::Vector2d::Zero();
+  Polygon local = polygon;
+  for (auto& x : local) x -= polygon.front();
+  const AreaMoments m = area_moments(local);
+  if (m.a <= 0) return Eigen::Vector2d::Zero();
+  const double cx = m.u / m.a, cy = m.v / m.a;
+  Eigen::Matrix2d j;
+  j << m.uu - m.a * cx * cx, m.uv - m.a * cx * cy, m.uv - m.a * cx * cy, m.vv - m.a * cy * cy;
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(j).eigenvectors().col(1);
 }
 
 }  // namespace
@@ -157,16 +182,33 @@ PadPressure statically_equivalent_pressure(const std::vector<Eigen::Vector2d>& p
   PadPressure out;
   out.patch = convex_hull(points);
   for (int cut = 0;; ++cut) {
-    const AreaMoments m = area_moments(out.patch);
-    if (m.a <= 0) return PadPressure{};
+    // Moments about the patch's first corner, not the pad's centre: a
+    // sliver's second moments would otherwise cancel to noise.
+    const Eigen::Vector2d base = out.patch.empty() ? Eigen::Vector2d::Zero() : out.patch.front();
+    Polygon local = out.patch;
+    double diameter = 0;
+    for (auto& x : local) {
+      x -= base;
+      diameter = std::max(diameter, x.norm());
+    }
+    const AreaMoments m = area_moments(local);
+    // A strip: its mean width under the thinnest patch taken as an area.
+    if (m.a <= 0 || m.a < kThinnestPatch * diameter) {
+      out.ok = false;  // a line: the caller lays it through the centre of pressure
+      return out;
+    }
     // About the patch's centroid the resultant fixes the mean pressure and
     // the moment fixes the slope: p = F/A + g·(x - x̄), J g = F (c - x̄).
-    const Eigen::Vector2d mean(m.u / m.a, m.v / m.a);
+    const Eigen::Vector2d mean = base + Eigen::Vector2d(m.u / m.a, m.v / m.a);
+    const Eigen::Vector2d mean_local = mean - base;
     Eigen::Matrix2d j;
-    j << m.uu - m.a * mean.x() * mean.x(), m.uv - m.a * mean.x() * mean.y(), m.uv - m.a * mean.x() * mean.y(),
-        m.vv - m.a * mean.y() * mean.y();
+    j << m.uu - m.a * mean_local.x() * mean_local.x(), m.uv - m.a * mean_local.x() * mean_local.y(),
+        m.uv - m.a * mean_local.x() * mean_local.y(), m.vv - m.a * mean_local.y() * mean_local.y();
     const double thinnest = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(j).eigenvalues()[0]) / m.a);
-    if (thinnest < kThinnestPatch) return PadPressure{};
+    if (thinnest < kThinnestPatch) {
+      out.ok = false;
+      return out;
+    }
     const Eigen::Vector2d g = j.ldlt().solve(force * (centre - mean));
     out.pressure = {force / m.a - g.dot(mean), g.x(), g.y()};
     out.ok = true;
@@ -175,7 +217,8 @@ PadPressure statically_equivalent_pressure(const std::vector<Eigen::Vector2d>& p
     // A pad does not pull: where the field is negative the patch ends. The
     // field's zero line converges slowly toward the patch's end, so the cut
     // goes at least to where the pressure would start if it fell linearly to
-    // zero across a patch of constant width (exact for a rectangle), which
+    // zero across a patch of constant width (exact for a rectangle pressed
+    // along a side), which
     // keeps the centre of pressure inside.
     if (lowest >= -1e-9 * force / m.a || cut >= max_cuts) return out;
     const double slope = g.norm();
@@ -212,15 +255,37 @@ std::vector<std::vector<TipContact>> share_pad_load(const std::vector<TipContact
     shares = shares_of_patch(patch, element_centres);
     for (auto& s : shares) s.load /= normal, s.moment /= normal;
   } else {
-    // An edge or a point: along the two points farthest apart.
-    std::size_t ia = 0, ib = 0;
+    // An edge, a patch cut down to a strip, or a point: a line through the
+    // centre of pressure along the longest extent of what is left (the cut
+    // patch if there is one, else the contacts), so the moment is kept.
+    const std::vector<Eigen::Vector2d>& along = patch.patch.size() >= 2 ? patch.patch : points;
+    Eigen::Vector2d direction = Eigen::Vector2d::Zero();
     double longest = 0;
-    for (std::size_t i = 0; i < points.size(); ++i)
-      for (std::size_t j = i + 1; j < points.size(); ++j)
-        if ((points[i] - points[j]).norm() > longest) longest = (points[i] - points[j]).norm(), ia = i, ib = j;
+    for (std::size_t i = 0; i < along.size(); ++i)
+      for (std::size_t j = i + 1; j < along.size(); ++j)
+        if ((along[i] - along[j]).norm() > longest) longest = (along[i] - along[j]).norm(), direction = along[j] - along[i];
     if (longest >= kOnePoint) {
-      const Eigen::Vector2d d = points[ib] - points[ia];
-      shares = shares_of_line(points[ia], points[ib], (centre - points[ia]).dot(d) / d.squaredNorm(), element_centres);
+      direction /= longest;
+      // A strip with an area runs along its principal axis, not its diagonal.
+      if (const Eigen::Vector2d axis = long_axis(along); axis.squaredNorm() > 0) direction = axis;
+      double t_min = 0, t_max = 0;
+      for (const auto& x : along) {
+        const double t = direction.dot(x - centre);
+        t_min = std::min(t_min, t), t_max = std::max(t_max, t);
+      }
+      // Within the patch, if it has an area: the line through the centre
+      // of pressure ends where it leaves the patch.
+      if (along.size() >= 3 && area_moments(along).a > 0)
+        for (std::size_t i = 0; i < along.size(); ++i) {
+          const Eigen::Vector2d e = along[(i + 1) % along.size()] - along[i];
+          const Eigen::Vector2d inward(-e.y(), e.x());  // counter-clockwise polygon
+          const double at_centre = inward.dot(centre - along[i]), rate = inward.dot(direction);
+          if (rate > 0) t_min = std::max(t_min, -at_centre / rate);
+          if (rate < 0) t_max = std::min(t_max, -at_centre / rate);
+        }
+      t_min = std::min(t_min, 0.0), t_max = std::max(t_max, 0.0);
+      shares = shares_of_line(centre + t_min * direction, centre + t_max * direction,
+                              t_max > t_min ? -t_min / (t_max - t_min) : 0.5, element_centres);
     } else {
       shares.assign(element_centres.size(), Share{});
       for (std::size_t k = 0; k < element_centres.size(); ++k)
@@ -230,6 +295,15 @@ std::vector<std::vector<TipContact>> share_pad_load(const std::vector<TipContact
         }
     }
   }
+  // Tension the cuts did not remove (at most `max_cuts`) is dropped, and the
+  // rest scaled to the resultant.
+  double carried = 0;
+  for (auto& sh : shares) {
+    if (sh.load <= 0) sh = Share{};
+    carried += sh.load;
+  }
+  if (carried > 0)
+    for (auto& sh : shares) sh.load /= carried, sh.moment /= carried;
   for (std::size_t k = 0; k < element_centres.size(); ++k) {
     const double fraction = shares[k].load;
     if (fraction <= 1e-12) continue;

@@ -37,8 +37,9 @@ struct LinearPressure {
 };
 
 // The pad's pressure: the patch it acts on, and the field. `ok` is false if
-// there is no patch with an area (fewer than three pressing points not on one
-// line); the load then stays where MuJoCo puts it.
+// the patch is a strip or less (points on one line, or a patch the cuts left
+// thinner than 0.2 mm); `patch` is then what is left of it, and the load is
+// laid along it as a line (share_pad_load).
 struct PadPressure {
   bool ok = false;
   Polygon patch;
@@ -52,7 +53,11 @@ PadPressure statically_equivalent_pressure(const std::vector<Eigen::Vector2d>& p
                                            const Eigen::Vector2d& centre, int max_cuts = 16);
 
 // The pad's contacts (in the module frame: origin at the centre of the four
-// elements' sensing plane, the elements' axes) shared out to its elements,
+// elements' sensing plane, the elements' axes) shared out to its elements
+// with the same normal and tangential resultant and the same moment (an edge
+// or strip as a line load through the centre of pressure along it, a point
+// where MuJoCo puts it; tension that 16 cuts leave is dropped, the rest
+// scaled to the resultant),
 // whose centres (u, v) in that frame are `element_centres`: for each element
 // one contact in its own frame, at its centre of pressure and the pad's mean
 // contact height, carrying its share of the normal load and the same share of
