@@ -35,6 +35,46 @@ struct Share {
   Eigen::Vector2d moment = Eigen::Vector2d::Zero();  // ∫ p x
 };
 
+// The whole load on the square that holds `x` (the first, if x is on a centre
+// line).
+std::vector<Share> point_share(const Eigen::Vector2d& x, const std::vector<Eigen::Vector2d>& centres) {
+  std::vector<Share> out(centres.size());
+  for (std::size_t k = 0; k < centres.size(); ++k)
+    if (in_square(x, centres[k])) {
+      out[k] = {1.0, x};
+      break;
+    }
+  return out;
+}
+
+// A patch's area, centroid, second moment J about the centroid, and its
+// largest distance from its first corner. The moments are taken about that
+// corner, not the pad's centre: a sliver's second moments would otherwise
+// cancel to noise.
+struct CentroidMoments {
+  double area = 0, diameter = 0;
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d j = Eigen::Matrix2d::Zero();
+};
+
+CentroidMoments centroid_moments(const Polygon& polygon) {
+  CentroidMoments out;
+  if (polygon.empty()) return out;
+  const Eigen::Vector2d base = polygon.front();
+  Polygon local = polygon;
+  for (auto& x : local) {
+    x -= base;
+    out.diameter = std::max(out.diameter, x.norm());
+  }
+  const AreaMoments m = area_moments(local);
+  out.area = m.a;
+  if (m.a <= 0) return out;
+  const double cx = m.u / m.a, cy = m.v / m.a;
+  out.centroid = base + Eigen::Vector2d(cx, cy);
+  out.j << m.uu - m.a * cx * cx, m.uv - m.a * cx * cy, m.uv - m.a * cx * cy, m.vv - m.a * cy * cy;
+  return out;
+}
+
 // An area patch with its linear pressure, element by element.
 std::vector<Share> shares_of_patch(const PadPressure& pad, const std::vector<Eigen::Vector2d>& centres) {
   std::vector<Share> out(centres.size());
@@ -79,14 +119,7 @@ std::vector<Share> shares_of_line(const Eigen::Vector2d& a, const Eigen::Vector2
     const bool low = s_c < 1.0 / 3.0;
     const double length = 3.0 * (low ? s_c : 1.0 - s_c);
     origin = low ? 0.0 : 1.0;
-    if (length < 1e-9) {  // all of it at the end
-      for (std::size_t k = 0; k < centres.size(); ++k)
-        if (in_square(low ? a : b, centres[k])) {
-          out[k] = {1.0, low ? a : b};
-          break;
-        }
-      return out;
-    }
+    if (length < 1e-9) return point_share(low ? a : b, centres);  // all of it at the end
     start = low ? 0.0 : 1.0 - length;
     stop = low ? length : 1.0;
     w0 = 2.0 / length;
@@ -103,11 +136,8 @@ std::vector<Share> shares_of_line(const Eigen::Vector2d& a, const Eigen::Vector2
     out[k].load = load;
     out[k].moment = load * a + (first + origin * load) * (b - a);
   }
-  // A line on a centre line lies in the squares on both sides: each takes half.
-  double total = 0;
-  for (const auto& sh : out) total += sh.load;
-  if (total > 0)
-    for (auto& sh : out) sh.load /= total, sh.moment /= total;
+  // A line on a centre line lies in the squares on both sides, so the loads
+  // may sum to 2: share_pad_load scales them to the resultant (half each).
   return out;
 }
 
@@ -115,14 +145,9 @@ std::vector<Share> shares_of_line(const Eigen::Vector2d& a, const Eigen::Vector2
 // the centroid), or zero if it has no area.
 Eigen::Vector2d long_axis(const Polygon& polygon) {
   if (polygon.size() < 3) return Eigen::Vector2d::Zero();
-  Polygon local = polygon;
-  for (auto& x : local) x -= polygon.front();
-  const AreaMoments m = area_moments(local);
-  if (m.a <= 0) return Eigen::Vector2d::Zero();
-  const double cx = m.u / m.a, cy = m.v / m.a;
-  Eigen::Matrix2d j;
-  j << m.uu - m.a * cx * cx, m.uv - m.a * cx * cy, m.uv - m.a * cx * cy, m.vv - m.a * cy * cy;
-  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(j).eigenvectors().col(1);
+  const CentroidMoments m = centroid_moments(polygon);
+  if (m.area <= 0) return Eigen::Vector2d::Zero();
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(m.j).eigenvectors().col(1);
 }
 
 }  // namespace
@@ -182,35 +207,22 @@ PadPressure statically_equivalent_pressure(const std::vector<Eigen::Vector2d>& p
   PadPressure out;
   out.patch = convex_hull(points);
   for (int cut = 0;; ++cut) {
-    // Moments about the patch's first corner, not the pad's centre: a
-    // sliver's second moments would otherwise cancel to noise.
-    const Eigen::Vector2d base = out.patch.empty() ? Eigen::Vector2d::Zero() : out.patch.front();
-    Polygon local = out.patch;
-    double diameter = 0;
-    for (auto& x : local) {
-      x -= base;
-      diameter = std::max(diameter, x.norm());
-    }
-    const AreaMoments m = area_moments(local);
+    const CentroidMoments m = centroid_moments(out.patch);
     // A strip: its mean width under the thinnest patch taken as an area.
-    if (m.a <= 0 || m.a < kThinnestPatch * diameter) {
+    if (m.area <= 0 || m.area < kThinnestPatch * m.diameter) {
       out.ok = false;  // a line: the caller lays it through the centre of pressure
       return out;
     }
     // About the patch's centroid the resultant fixes the mean pressure and
     // the moment fixes the slope: p = F/A + g·(x - x̄), J g = F (c - x̄).
-    const Eigen::Vector2d mean = base + Eigen::Vector2d(m.u / m.a, m.v / m.a);
-    const Eigen::Vector2d mean_local = mean - base;
-    Eigen::Matrix2d j;
-    j << m.uu - m.a * mean_local.x() * mean_local.x(), m.uv - m.a * mean_local.x() * mean_local.y(),
-        m.uv - m.a * mean_local.x() * mean_local.y(), m.vv - m.a * mean_local.y() * mean_local.y();
-    const double thinnest = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(j).eigenvalues()[0]) / m.a);
+    const Eigen::Vector2d& mean = m.centroid;
+    const double thinnest = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(m.j).eigenvalues()[0]) / m.area);
     if (thinnest < kThinnestPatch) {
       out.ok = false;
       return out;
     }
-    const Eigen::Vector2d g = j.ldlt().solve(force * (centre - mean));
-    out.pressure = {force / m.a - g.dot(mean), g.x(), g.y()};
+    const Eigen::Vector2d g = m.j.ldlt().solve(force * (centre - mean));
+    out.pressure = {force / m.area - g.dot(mean), g.x(), g.y()};
     out.ok = true;
     double lowest = 0;
     for (const auto& x : out.patch) lowest = std::min(lowest, out.pressure.at(x));
@@ -218,9 +230,8 @@ PadPressure statically_equivalent_pressure(const std::vector<Eigen::Vector2d>& p
     // field's zero line converges slowly toward the patch's end, so the cut
     // goes at least to where the pressure would start if it fell linearly to
     // zero across a patch of constant width (exact for a rectangle pressed
-    // along a side), which
-    // keeps the centre of pressure inside.
-    if (lowest >= -1e-9 * force / m.a || cut >= max_cuts) return out;
+    // along a side), which keeps the centre of pressure inside.
+    if (lowest >= -1e-9 * force / m.area || cut >= max_cuts) return out;
     const double slope = g.norm();
     const Eigen::Vector2d n = g / slope;
     double far = -1e300;
@@ -252,8 +263,7 @@ std::vector<std::vector<TipContact>> share_pad_load(const std::vector<TipContact
   std::vector<Share> shares;
   const PadPressure patch = statically_equivalent_pressure(points, normal, centre);
   if (patch.ok) {
-    shares = shares_of_patch(patch, element_centres);
-    for (auto& s : shares) s.load /= normal, s.moment /= normal;
+    shares = shares_of_patch(patch, element_centres);  // in newtons: scaled below
   } else {
     // An edge, a patch cut down to a strip, or a point: a line through the
     // centre of pressure along the longest extent of what is left (the cut
@@ -287,16 +297,12 @@ std::vector<std::vector<TipContact>> share_pad_load(const std::vector<TipContact
       shares = shares_of_line(centre + t_min * direction, centre + t_max * direction,
                               t_max > t_min ? -t_min / (t_max - t_min) : 0.5, element_centres);
     } else {
-      shares.assign(element_centres.size(), Share{});
-      for (std::size_t k = 0; k < element_centres.size(); ++k)
-        if (in_square(centre, element_centres[k])) {
-          shares[k] = {1.0, centre};
-          break;
-        }
+      shares = point_share(centre, element_centres);
     }
   }
-  // Tension the cuts did not remove (at most `max_cuts`) is dropped, and the
-  // rest scaled to the resultant.
+  // Shares as fractions of the resultant: tension the cuts did not remove (at
+  // most `max_cuts`) is dropped, and a line on a centre line split half and
+  // half.
   double carried = 0;
   for (auto& sh : shares) {
     if (sh.load <= 0) sh = Share{};
