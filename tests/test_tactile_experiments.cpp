@@ -57,28 +57,53 @@ TEST(TactileExperiments, CalibrationFindsTheBreakForceAndALineThatBendsAbove4N) 
   EXPECT_NEAR(m["w_slope_ratio"].get<double>(), 1.0, 0.1);
 }
 
-// [D] §II footnote: a tangential component on the tip makes W part from the
-// others "through a torque applied to the sensing area". The drag is real
-// (MuJoCo's friction on the tip); the imbalance comes only from its moment.
-TEST(TactileExperiments, CalibrationWithATangentialPushUnbalancesWThroughTheTipsTorque) {
+// [D] §II footnote: a tangential component on the tip makes W "grow clearly
+// faster" than the other three, "through a torque applied to the sensing
+// area". The press runs 5.7 degrees off the plate's normal; the push is real
+// (MuJoCo's friction on the stuck tip, held by noslip), and the imbalance
+// comes only from its moment.
+TEST(TactileExperiments, CalibrationPressedObliquelySteepensTheWLineThroughTheTipsTorque) {
   auto run = [](const std::string& name, const std::string& params) {
     const auto dir = test::fresh_dir("tactile", name);
     EXPECT_EQ(test::run_cli({"run", variant(dir, "calibration.yaml", params).string(), "--out", (dir / "out").string(),
                              "--trials", "1"}), 0);
-    return only_trial(dir / "out")["metrics"];
+    return only_trial(dir / "out");
   };
-  const auto straight = run("cal_straight", "  tip_drag_mm_s: 0.0\n");
-  const auto dragged = run("cal_dragged", "  tip_drag_mm_s: 0.02\n");
-  const auto no_moment = run("cal_no_moment", "  tip_drag_mm_s: 0.02\n  moment_coupling: 0.0\n");
-  // The perpendicular press: no push, W and E alike.
+  const std::string oblique = "  tip_drag_mm_s: 0.002\n  noslip_iterations: 20\n";
+  const auto straight = run("cal_straight", "  tip_drag_mm_s: 0.0\n  noslip_iterations: 20\n")["metrics"];
+  const auto dragged = run("cal_dragged", oblique);
+  const auto no_moment = run("cal_no_moment", oblique + "  moment_coupling: 0.0\n")["metrics"];
+  const auto creeping_trial = run("cal_creeping", "  tip_drag_mm_s: 0.002\n");
+  const auto& creeping = creeping_trial["metrics"];
+  const auto& m = dragged["metrics"];
+  // The perpendicular press: no push, W and E alike, W's line like the others.
   EXPECT_LT(std::abs(straight["tangential_ratio"].get<double>()), 0.01);
   EXPECT_LT(std::abs(straight["we_imbalance"].get<double>()), 0.03);
-  // Dragged toward E: the plate pushes the tip toward W, and W reads more than E.
-  EXPECT_GT(dragged["tangential_ratio"].get<double>(), 0.05);
-  EXPECT_GT(dragged["we_imbalance"].get<double>(), 0.05);
-  // The same push with a tip that passes no moment: no imbalance.
-  EXPECT_NEAR(no_moment["tangential_ratio"].get<double>(), dragged["tangential_ratio"].get<double>(), 0.02);
+  EXPECT_NEAR(straight["w_slope_ratio"].get<double>(), 1.0, 0.05);
+  // Pressed obliquely toward E: the plate pushes the tip toward W in
+  // proportion to the press, W reads more than E, and W's line is steeper.
+  EXPECT_GT(m["tangential_ratio"].get<double>(), 0.1);
+  EXPECT_GT(m["we_imbalance"].get<double>(), 0.05);
+  EXPECT_GT(m["w_slope_ratio"].get<double>(), 1.15);
+  // The push toward W at the first sample of at least `force` newtons.
+  auto push_at = [](const nlohmann::json& trial, double force) {
+    const auto& fig3 = trial["details"]["fig3"];
+    for (std::size_t i = 0; i < fig3["force_n"].size(); ++i)
+      if (fig3["force_n"][i].get<double>() >= force) return fig3["tangential_w_n"][i].get<double>();
+    ADD_FAILURE() << "the press never reached " << force << " N";
+    return 0.0;
+  };
+  // Twice the press, (nearly) twice the push.
+  EXPECT_GT(push_at(dragged, 4.0), 1.8 * push_at(dragged, 2.0));
+  // The same push with a tip that passes no moment: W like the others.
+  EXPECT_NEAR(no_moment["tangential_ratio"].get<double>(), m["tangential_ratio"].get<double>(), 0.02);
   EXPECT_LT(std::abs(no_moment["we_imbalance"].get<double>()), 0.03);
+  EXPECT_NEAR(no_moment["w_slope_ratio"].get<double>(), 1.0, 0.05);
+  // Without noslip the stuck tip creeps: the push is small and set by the
+  // sideways speed, not by the press, and W's line hardly steepens.
+  EXPECT_LT(creeping["tangential_ratio"].get<double>(), 0.5 * m["tangential_ratio"].get<double>());
+  EXPECT_LT(push_at(creeping_trial, 4.0), 1.2 * push_at(creeping_trial, 2.0));
+  EXPECT_LT(creeping["w_slope_ratio"].get<double>(), 1.05);
 }
 
 TEST(TactileExperiments, SurfaceNormalsFollowTiltAndRollAndTurnAmbiguousNear04Rad) {

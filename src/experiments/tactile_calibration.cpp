@@ -169,6 +169,10 @@ harness::Experiment tactile_calibration_experiment() {
   e.params.push_back({"tip_drag_mm_s", ParamKind::Number, 0.0, "mm/s: the tool's sideways speed toward E while it presses, so that the plate's friction pulls the tip toward W ([D] §II footnote; 0: [D]'s perpendicular press)", 0.0, 50.0, {}});
   e.params.push_back({"sample_every_s", ParamKind::Number, 0.001, "s between samples of force and conductance", 0.001, 1.0, {}});
   e.metrics = {"slope", "offset", "residual", "break_force_n", "line_zero_force_n", "w_slope_ratio", "we_imbalance", "tangential_ratio", "bend_at_max_force", "max_force_n"};
+  e.params.push_back({"noslip_iterations", ParamKind::Integer, 0.0, "MuJoCo's noslip iterations: with them a stuck tip holds on the plate and the dragged mount's weld shears it, so the push grows with the press; without them stuck friction creeps and the push is set by the drag speed (docs/tactile.md)", 0.0, 100.0, {}});
+  e.prepare_workcell = [](sim::WorkcellSpec& spec, const harness::Params& params) {
+    spec.noslip_iterations = params.integer("noslip_iterations");
+  };
   e.run_trial = run_tactile_calibration;
   return e;
 }

@@ -192,7 +192,9 @@ std::string build_mjcf(const WorkcellSpec& spec) {
     // Sparse constraint Jacobians: "auto" picks dense below 60 dofs, and the
     // cell with 6-10 objects has 50-70; a contact touches at most two bodies'
     // dofs, and sparse halves the solver's time here (docs/performance.md).
-    << "  <option timestep=\"" << num(spec.timestep) << "\" cone=\"elliptic\" impratio=\"2\" jacobian=\"sparse\">\n"
+    << "  <option timestep=\"" << num(spec.timestep) << "\" cone=\"elliptic\" impratio=\"2\" jacobian=\"sparse\"";
+  if (spec.noslip_iterations > 0) o << " noslip_iterations=\"" << spec.noslip_iterations << "\"";
+  o << ">\n"
     << "    <flag energy=\"enable\"/>\n"
     << "  </option>\n"
     << "  <size nconmax=\"300\" njmax=\"1200\"/>\n"

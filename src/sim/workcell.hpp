@@ -55,6 +55,10 @@ struct WorkcellSpec {
   // A rigid payload held at the TCP (kg, 0: none), for tracking tests; it does
   // not collide.
   double tool_payload_kg = 0;
+  // MuJoCo's noslip iterations (0: off). Stuck friction in MuJoCo's soft
+  // contacts creeps at a speed set by the tangential load; noslip holds a stuck
+  // contact where it is (docs/tactile.md, the footnote's push).
+  int noslip_iterations = 0;
 };
 
 // Geometry of the cell that several modules need (estimates, docs/models.md).
