@@ -1,9 +1,13 @@
 // The MicroNav sensor model ([D] §II) and the tactile elements in MuJoCo.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <string>
 
 #include "sim/collision_filter.hpp"
 #include "sim/workcell.hpp"
@@ -451,6 +455,40 @@ TEST(TactilePad, EdgeContactIsALineLoadAlongIt) {
   EXPECT_TRUE(one[0].empty() && one[2].empty() && one[3].empty());
 }
 
+// A module on a face of the finger's shell: the face reaches past the
+// module, and what the pressure puts beyond the module's edge is the
+// housing's, not its elements'.
+TEST(TactilePad, AFaceWiderThanTheModuleLeavesTheRestToTheHousing) {
+  // A flat press over 40 x 20 mm, centred: the 20 x 20 mm module takes half.
+  const double h = 0.010;
+  const std::vector<TipContact> wide = {press(1.0, -2 * h, -h), press(1.0, 2 * h, -h), press(1.0, -2 * h, h),
+                                        press(1.0, 2 * h, h)};
+  const auto bounded = share_pad_load(wide, kModule, h);
+  for (const auto& share : bounded) {
+    ASSERT_EQ(share.size(), 1u);
+    EXPECT_NEAR(-share[0].force.z(), 0.5, 1e-9);
+    EXPECT_NEAR(share[0].position.x(), 0.0, 1e-9);  // at the element's centre: uniform pressure
+    EXPECT_NEAR(share[0].position.y(), 0.0, 1e-9);
+  }
+  // Unbounded (a pad of its own), the four elements take all of it.
+  const auto whole = share_pad_load(wide, kModule);
+  expect_equivalent(wide, whole);
+  // A line along x from -30 to +10 mm at y = 3 mm, uniform: the module
+  // holds 20 of its 40 mm.
+  const std::vector<TipContact> line = {press(1.0, -3 * h, 0.003), press(1.0, h, 0.003)};
+  const auto on_line = share_pad_load(line, kModule, h);
+  double carried = 0;
+  for (const auto& share : on_line)
+    for (const auto& c : share) carried -= c.force.z();
+  EXPECT_NEAR(carried, 1.0, 1e-9);
+  EXPECT_TRUE(on_line[0].empty() && on_line[1].empty());  // y = 3 mm: the +v elements
+  EXPECT_NEAR(-on_line[2][0].force.z(), 0.5, 1e-9);
+  EXPECT_NEAR(-on_line[3][0].force.z(), 0.5, 1e-9);
+  // A point beyond the module loads nothing.
+  const auto beyond = share_pad_load({press(2.0, 0.015, 0.002)}, kModule, h);
+  for (const auto& share : beyond) EXPECT_TRUE(share.empty());
+}
+
 TEST(TactilePad, AreaMomentsOfATurnedTriangle) {
   // A triangle off the axes, against the moments integrated on a fine grid.
   const Polygon t = convex_hull({{0.001, -0.002}, {0.009, 0.001}, {-0.003, 0.007}});
@@ -590,13 +628,19 @@ TEST(TactileElements, FiveSidedFingersCarryFiveArraysOfFourAndReadTheGrip) {
 }
 
 
-TEST(TactileElements, PadsOverTheOuterFlankAndTipModulesKnowWhereTheirElementsAre) {
+TEST(TactileElements, ShellModulesOverTheOuterFlankAndTipFacesKnowWhereTheirElementsAre) {
   SqueezedBox g(8.0);
   const mjModel* m = g.cell.model.get();
   const mjData* d = g.data.get();
   TactileSensors sensors(m, MicronavParams{}, 3);
-  // The inner faces keep a tip per element; the other eight modules share a pad.
+  // The inner faces keep a tip per element; the other eight modules are faces
+  // of the two shells, four on each.
   ASSERT_EQ(sensors.pads().size(), 8u);
+  for (const auto& pad : sensors.pads()) {
+    EXPECT_FALSE(pad.geom_is_pad);
+    EXPECT_NEAR(pad.half_size, 0.010, 2e-7);
+    EXPECT_STREQ(mj_id2name(m, mjOBJ_GEOM, pad.geom), pad.frame.name.rfind("tac_fpos", 0) == 0 ? "pg70_finger_pos" : "pg70_finger_neg");
+  }
   for (const auto& e : sensors.elements())
     EXPECT_EQ(e.shares_pad, e.array.find("inner") == std::string::npos) << e.name;
   for (const auto& pad : sensors.pads()) {
@@ -618,6 +662,79 @@ TEST(TactileElements, PadsOverTheOuterFlankAndTipModulesKnowWhereTheirElementsAr
       EXPECT_NEAR(std::abs(pad.centres[j].x()), 0.005, 1e-7) << e.name;
       EXPECT_NEAR(std::abs(pad.centres[j].y()), 0.005, 1e-7) << e.name;
     }
+  }
+}
+
+// The shell carries the outer, flank and tip modules on its faces: a
+// contact there loads the module of the face its normal leaves, and nothing
+// where the face has no module (the inner face behind the caps, the base).
+TEST(TactileElements, AContactOnTheShellLoadsTheModuleOfItsFace) {
+  SqueezedBox g(8.0);
+  const mjModel* m = g.cell.model.get();
+  sim::DataPtr copy = sim::make_data(m);
+  mj_copyData(copy.get(), m, g.data.get());
+  mjData* d = copy.get();
+  TactileSensors sensors(m, MicronavParams{}, 3);
+  const int shell = mj_name2id(m, mjOBJ_GEOM, "pg70_finger_pos");
+  const int tip = mj_name2id(m, mjOBJ_GEOM, "tac_fpos_inner_0_tip");
+  int contact = -1;
+  for (int c = 0; c < d->ncon && contact < 0; ++c)
+    if (d->contact[c].geom1 == tip || d->contact[c].geom2 == tip) contact = c;
+  ASSERT_GE(contact, 0);
+  const mjContact original = d->contact[contact];
+  const int object = original.geom1 == tip ? original.geom2 : original.geom1;
+  const double load = [&] {
+    mjtNum f[6];
+    mj_contactForce(m, d, contact, f);
+    return f[0];
+  }();
+  ASSERT_GT(load, 0.5);
+  // Moves that contact onto the shell at `local` (the shell's frame) with the
+  // shell's outward normal `out` there, and returns each array's load.
+  auto arrays_loaded = [&](const Eigen::Vector3d& local, const Eigen::Vector3d& out) {
+    mjContact& k = d->contact[contact];
+    k = original;
+    k.geom1 = shell, k.geom2 = object;  // the normal points from geom1 to geom2: out of the shell
+    const mjtNum* r = d->geom_xmat + 9 * shell;
+    Eigen::Vector3d n, pos;
+    for (int i = 0; i < 3; ++i) {
+      n[i] = r[3 * i] * out[0] + r[3 * i + 1] * out[1] + r[3 * i + 2] * out[2];
+      pos[i] = d->geom_xpos[3 * shell + i] + r[3 * i] * local[0] + r[3 * i + 1] * local[1] + r[3 * i + 2] * local[2];
+    }
+    const Eigen::Vector3d t1 = n.cross(std::abs(n.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX()).normalized();
+    const Eigen::Vector3d t2 = n.cross(t1);
+    for (int i = 0; i < 3; ++i) k.pos[i] = pos[i], k.frame[i] = n[i], k.frame[3 + i] = t1[i], k.frame[6 + i] = t2[i];
+    std::map<std::string, double> by_array;
+    const auto contacts = sensors.contacts(d);
+    for (std::size_t e = 0; e < contacts.size(); ++e)
+      for (const auto& c : contacts[e]) by_array[sensors.elements()[e].array] -= c.force.z();
+    return by_array;
+  };
+  const mjtNum* size = m->geom_size + 3 * shell;
+  // The modules' centre height in the shell's frame (the body's z = 42 mm).
+  const double zc = 0.042 - m->geom_pos[3 * shell + 2];
+  struct Case {
+    const char* array;  // nullptr: no module
+    Eigen::Vector3d local, out;
+  };
+  const std::vector<Case> cases = {
+      {"fpos_outer", {size[0], 0.003, zc + 0.003}, Eigen::Vector3d::UnitX()},
+      {"fpos_flank_yp", {0.002, size[1], zc - 0.004}, Eigen::Vector3d::UnitY()},
+      {"fpos_flank_yn", {-0.002, -size[1], zc + 0.004}, -Eigen::Vector3d::UnitY()},
+      {"fpos_tip", {0.003, 0.004, size[2]}, Eigen::Vector3d::UnitZ()},
+      {nullptr, {-size[0], 0.0, zc}, -Eigen::Vector3d::UnitX()},          // the inner face
+      {nullptr, {size[0], 0.0, zc - 0.025}, Eigen::Vector3d::UnitX()},    // the outer face, below its module
+      {nullptr, {0.0, 0.0, -size[2]}, -Eigen::Vector3d::UnitZ()},         // the base
+  };
+  const auto before = arrays_loaded(Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ());
+  for (const auto& c : cases) {
+    const auto now = arrays_loaded(c.local, c.out);
+    for (const char* array : {"fpos_outer", "fpos_flank_yp", "fpos_flank_yn", "fpos_tip"}) {
+      const double expected = c.array && std::string(c.array) == array ? load : 0.0;
+      EXPECT_NEAR(now.count(array) ? now.at(array) : 0.0, expected, 1e-9) << (c.array ? c.array : "none") << " " << array;
+    }
+    // The contact left the inner tip: its array lost that load, whatever the face.
+    EXPECT_NEAR(now.at("fpos_inner"), before.at("fpos_inner"), 1e-9);
   }
 }
 
@@ -658,15 +775,20 @@ void expect_filter_changes_nothing(const std::string& object) {
   const mjfConFilt installed = mjcb_contactfilter;
   const int body = mj_name2id(m, mjOBJ_BODY, "obj_target");
   // Which tactile geoms touch the object: the box between the inner tips, the
-  // ball (lower than the inner modules) on the tip pads, the mug (the housing
-  // sits on its rim) with its handle (capsules) on one finger.
+  // ball (lower than the inner modules) on the shells' tip faces, the mug
+  // (the housing sits on its rim) with its handle (capsules) on one finger.
+  TactileSensors sensors(m, MicronavParams{}, 1);
+  std::vector<int> tactile_geoms;  // the inner tips and the shells
+  for (const auto& e : sensors.elements())
+    if (std::find(tactile_geoms.begin(), tactile_geoms.end(), e.tip_geom) == tactile_geoms.end())
+      tactile_geoms.push_back(e.tip_geom);
+  EXPECT_EQ(tactile_geoms.size(), 10u);  // 8 inner tips and 2 shells
+  auto is_tactile = [&](int g) { return std::find(tactile_geoms.begin(), tactile_geoms.end(), g) != tactile_geoms.end(); };
   auto pad_touches = [&](const mjData* d) {
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& k = d->contact[c];
-      for (auto [pad, other] : {std::pair{k.geom1, k.geom2}, std::pair{k.geom2, k.geom1}}) {
-        const char* name = mj_id2name(m, mjOBJ_GEOM, pad);
-        if (name && std::string(name).rfind("tac_", 0) == 0 && m->geom_bodyid[other] == body) return true;
-      }
+      if ((is_tactile(k.geom1) && m->geom_bodyid[k.geom2] == body) || (is_tactile(k.geom2) && m->geom_bodyid[k.geom1] == body))
+        return true;
     }
     return false;
   };
@@ -690,22 +812,19 @@ void expect_filter_changes_nothing(const std::string& object) {
   }
   mjcb_contactfilter = installed;
   EXPECT_GT(gripped_steps, 100) << object;  // the pads did close on it
-  // And it does reject: most pads near the object pass MuJoCo's filter, and
-  // this one drops them before MuJoCo's bounding-sphere and narrow tests.
-  TactileSensors sensors(m, MicronavParams{}, 1);
-  std::vector<int> pads;  // every tactile geom: the inner tips and the pads
-  for (const auto& e : sensors.elements())
-    if (std::find(pads.begin(), pads.end(), e.tip_geom) == pads.end()) pads.push_back(e.tip_geom);
-  EXPECT_EQ(pads.size(), 16u);  // 8 inner tips and 8 pads
+  // And it does reject: tactile geoms near the object pass MuJoCo's filter,
+  // and this one drops those that are apart before MuJoCo's bounding-sphere
+  // and narrow tests (on the box both shells, while the inner tips touch; on
+  // the mug and the ball most).
   int passed = 0, dropped = 0;
-  for (int pad : pads)
+  for (int g1 : tactile_geoms)
     for (int g = m->body_geomadr[body]; g < m->body_geomadr[body] + m->body_geomnum[body]; ++g) {
-      if (sim::builtin_filter_rejects(m, pad, g)) continue;
+      if (sim::builtin_filter_rejects(m, g1, g)) continue;
       ++passed;
-      dropped += sim::contact_filter(m, ours.get(), pad, g);
+      dropped += sim::contact_filter(m, ours.get(), g1, g);
     }
   EXPECT_GT(passed, 0) << object;
-  EXPECT_GE(dropped, passed / 2) << object;  // the box: its 8 inner tips touch, the 8 pads are apart
+  EXPECT_GE(dropped, object == "box" ? 2 : passed / 2) << object;
 }
 
 TEST(TactileElements, ContactFilterLeavesEveryContactAsMuJoCoMakesIt) {

@@ -29,10 +29,11 @@ SEGMENTS, RINGS = 32, 10
 # an ellipsoid by its general convex test at about 1 us a pair. On the
 # five-sided fingers the inner face's elements have a sphere cap each,
 # standing as high (2 mm), which hold a grasped cup as four contacts
-# (numeric_sphere_module); the other modules' four elements share one rubber
-# pad, a box as high (module()), since each element's own geom cost about
-# 1,100 instructions a step (docs/tactile.md, "The module pad"). The
-# Karlsruhe hand's fingertip elements keep a sphere cap each (sphere_module).
+# (numeric_sphere_module); the other modules are faces of the finger's shell,
+# one box whose rubber stands as high over their sensing planes (module()),
+# since every geom cost about 1,000 instructions a step (docs/tactile.md,
+# "The module pad"). The Karlsruhe hand's fingertip elements keep a sphere
+# cap each (sphere_module).
 FINGER_TIP_R = 0.006
 TIP_TOP = SLAB + DOME_H  # apex above the sensing plane
 # The tactile finger's inertia as MuJoCo 2.2.2 compiled it from its geoms when
@@ -73,6 +74,8 @@ def cross(a, b):
 # The element frames of the finger elements, (name, sensing-plane centre in
 # the finger body, quaternion w x y z), in the order element() made them.
 FINGER_FRAMES = []
+# Which geom carries each shared module (name of the text, the geom), filled by module().
+FINGER_PADS = []
 
 
 def axes_quat(x, y, z):
@@ -104,7 +107,8 @@ def finger_frames():
     (x toward N, y toward W, z out), as a site's pos and quat would be."""
     return "".join(
         f'    <numeric name="{name}" size="7" data="{" ".join(repr(v + 0.0) for v in pos + quat)}"/>\n'
-        for name, pos, quat in FINGER_FRAMES)
+        for name, pos, quat in FINGER_FRAMES) + "".join(
+        f'    <text name="{name}" data="{geom}"/>\n' for name, geom in FINGER_PADS)
 
 
 def element(name, centre, out, north, indent, tip="dome"):
@@ -154,19 +158,19 @@ def sphere_module(array, centres, out, north, indent):
     return "".join(element(f"tac_{array}_{k}", c, out, north, indent, tip="sphere") for k, c in enumerate(centres))
 
 
-def module(array, centres, out, north, indent):
-    """A 2 x 2 array module ([D] Fig. 1(b)), 16 sensing points, under one
-    rubber pad: a box over the four elements, standing TIP_TOP above their
-    sensing plane. Its contacts are shared out to the elements by the
-    reading (elements.cpp, docs/tactile.md)."""
+def module(array, centres, out, north, geom):
+    """A 2 x 2 array module ([D] Fig. 1(b)), 16 sensing points, under rubber
+    that stands TIP_TOP above their sensing plane: a face of the finger's
+    shell, the box `geom`. Its elements get numeric frames, and a text
+    tac_<array>_pad names the geom whose face carries them; the reading shares
+    that face's contacts out to the elements (elements.cpp, docs/tactile.md,
+    "The module pad")."""
     west = cross(out, north)
-    sensing = [tuple(c + PACKAGE * o for c, o in zip(cc, out)) for cc in centres]
-    for k, sc in enumerate(sensing):
-        FINGER_FRAMES.append((f"tac_{array}_{k}", tuple(float(f(v)) for v in sc), axes_quat(north, west, out)))
-    mid = tuple(sum(sc[i] for sc in sensing) / len(sensing) + 0.5 * TIP_TOP * out[i] for i in range(3))
-    axes = " ".join(f(v) for v in north + west)
-    return (f'{" " * indent}<geom name="tac_{array}_pad" class="tactile_tip" type="box" '
-            f'size="{f(2 * HALF)} {f(2 * HALF)} {f(0.5 * TIP_TOP)}" pos="{" ".join(f(v) for v in mid)}" xyaxes="{axes}"/>\n')
+    for k, c in enumerate(centres):
+        sensing = tuple(cc + PACKAGE * o for cc, o in zip(c, out))
+        FINGER_FRAMES.append((f"tac_{array}_{k}", tuple(float(f(v)) for v in sensing), axes_quat(north, west, out)))
+    FINGER_PADS.append((f"tac_{array}_pad", geom))
+    return ""
 
 
 def tactile_finger(side):
@@ -188,16 +192,24 @@ def tactile_finger(side):
     mass, ipos, diag = FINGER_INERTIA
     o.append(f'      <inertial pos="{s * ipos[0]!r} {ipos[1]!r} {ipos[2]!r}" quat="1 0 0 0" mass="{mass!r}" '
              f'diaginertia="{diag[0]!r} {diag[1]!r} {diag[2]!r}"/>\n')
-    o.append(f'      <geom name="pg70_finger_{side}" class="pg70_finger" size="0.010 0.015 {f(z_tip / 2)}" '
-             f'pos="{f(mid_x)} 0 {f(z_tip / 2)}" mass="0.05"/>\n')
+    # The shell: the core with the rubber of the outer, flank and tip modules
+    # over its whole faces, one box (its inner face is the core's, behind the
+    # inner caps). One geom instead of the core and four pads saves about
+    # 1,000 instructions a step each (docs/tactile.md, "The module pad").
+    rubber = PACKAGE + TIP_TOP
+    shell = f"pg70_finger_{side}"
+    x_far = s * (THICK + 0.020 + rubber)
+    o.append(f'      <geom name="{shell}" class="tactile_tip" type="box" '
+             f'size="{f((0.020 + rubber) / 2)} {f(0.015 + rubber)} {f((z_tip + rubber) / 2)}" '
+             f'pos="{f((x_in + x_far) / 2)} 0 {f((z_tip + rubber) / 2)}" mass="0.05"/>\n')
     grid_yz = [(y, z) for z in (zc - 0.005, zc + 0.005) for y in (-0.005, 0.005)]
     o.append(numeric_sphere_module(f"{tag}_inner", [(x_in, y, z) for y, z in grid_yz], (-s, 0.0, 0.0), up, 6))
-    o.append(module(f"{tag}_outer", [(x_out, y, z) for y, z in grid_yz], (s, 0.0, 0.0), up, 6))
+    o.append(module(f"{tag}_outer", [(x_out, y, z) for y, z in grid_yz], (s, 0.0, 0.0), up, shell))
     grid_xz = [(mid_x + dx, z) for z in (zc - 0.005, zc + 0.005) for dx in (-0.005, 0.005)]
-    o.append(module(f"{tag}_flank_yp", [(x, 0.015, z) for x, z in grid_xz], (0.0, 1.0, 0.0), up, 6))
-    o.append(module(f"{tag}_flank_yn", [(x, -0.015, z) for x, z in grid_xz], (0.0, -1.0, 0.0), up, 6))
+    o.append(module(f"{tag}_flank_yp", [(x, 0.015, z) for x, z in grid_xz], (0.0, 1.0, 0.0), up, shell))
+    o.append(module(f"{tag}_flank_yn", [(x, -0.015, z) for x, z in grid_xz], (0.0, -1.0, 0.0), up, shell))
     grid_xy = [(mid_x + dx, y) for y in (-0.005, 0.005) for dx in (-0.005, 0.005)]
-    o.append(module(f"{tag}_tip", [(x, y, z_tip) for x, y in grid_xy], (0.0, 0.0, 1.0), (s, 0.0, 0.0), 6))
+    o.append(module(f"{tag}_tip", [(x, y, z_tip) for x, y in grid_xy], (0.0, 0.0, 1.0), (s, 0.0, 0.0), shell))
     return "".join(o)
 
 

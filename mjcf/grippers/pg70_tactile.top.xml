@@ -46,6 +46,14 @@
     <numeric name="tac_fneg_tip_1" size="7" data="-0.00841355 -0.005 0.0579864 0.0 0.0 0.0 1.0"/>
     <numeric name="tac_fneg_tip_2" size="7" data="-0.0184136 0.005 0.0579864 0.0 0.0 0.0 1.0"/>
     <numeric name="tac_fneg_tip_3" size="7" data="-0.00841355 0.005 0.0579864 0.0 0.0 0.0 1.0"/>
+    <text name="tac_fpos_outer_pad" data="pg70_finger_pos"/>
+    <text name="tac_fpos_flank_yp_pad" data="pg70_finger_pos"/>
+    <text name="tac_fpos_flank_yn_pad" data="pg70_finger_pos"/>
+    <text name="tac_fpos_tip_pad" data="pg70_finger_pos"/>
+    <text name="tac_fneg_outer_pad" data="pg70_finger_neg"/>
+    <text name="tac_fneg_flank_yp_pad" data="pg70_finger_neg"/>
+    <text name="tac_fneg_flank_yn_pad" data="pg70_finger_neg"/>
+    <text name="tac_fneg_tip_pad" data="pg70_finger_neg"/>
   </custom>
   <!-- One drive moves both jaws symmetrically, as in the PG70: the negative
        finger follows the positive one through an equality constraint. The

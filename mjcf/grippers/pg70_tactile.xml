@@ -13,28 +13,20 @@
     <body name="pg70_finger_pos" pos="0 0 0.093">
       <joint name="pg70_finger_pos" class="pg70_finger" axis="1 0 0" damping="420"/>
       <inertial pos="0.013413592424242426 1.9250748801234095e-20 0.032257631515151534" quat="1 0 0 0" mass="0.06600000000000002" diaginertia="2.2772226688617088e-05 1.997555007387497e-05 7.804039104937882e-06"/>
-      <geom name="pg70_finger_pos" class="pg70_finger" size="0.010 0.015 0.0282932" pos="0.0134136 0 0.0282932" mass="0.05"/>
+      <geom name="pg70_finger_pos" class="tactile_tip" type="box" size="0.0117068 0.0184136 0.03" pos="0.0151203 0 0.03" mass="0.05"/>
       <geom name="tac_fpos_inner_0_tip" class="tactile_tip" type="sphere" size="0.006" pos="0.006 -0.005 0.037"/>
       <geom name="tac_fpos_inner_1_tip" class="tactile_tip" type="sphere" size="0.006" pos="0.006 0.005 0.037"/>
       <geom name="tac_fpos_inner_2_tip" class="tactile_tip" type="sphere" size="0.006" pos="0.006 -0.005 0.047"/>
       <geom name="tac_fpos_inner_3_tip" class="tactile_tip" type="sphere" size="0.006" pos="0.006 0.005 0.047"/>
-      <geom name="tac_fpos_outer_pad" class="tactile_tip" type="box" size="0.01 0.01 0.00100678" pos="0.0258203 0 0.042" xyaxes="0 0 -1 -0 1 0"/>
-      <geom name="tac_fpos_flank_yp_pad" class="tactile_tip" type="box" size="0.01 0.01 0.00100678" pos="0.0134136 0.0174068 0.042" xyaxes="0 0 -1 -1 0 0"/>
-      <geom name="tac_fpos_flank_yn_pad" class="tactile_tip" type="box" size="0.01 0.01 0.00100678" pos="0.0134136 -0.0174068 0.042" xyaxes="0 0 -1 1 0 0"/>
-      <geom name="tac_fpos_tip_pad" class="tactile_tip" type="box" size="0.01 0.01 0.00100678" pos="0.0134136 0 0.0589932" xyaxes="1 0 0 0 1 0"/>
     </body>
     <body name="pg70_finger_neg" pos="0 0 0.093">
       <joint name="pg70_finger_neg" class="pg70_finger" axis="-1 0 0"/>
       <inertial pos="-0.013413592424242426 1.9250748801234095e-20 0.032257631515151534" quat="1 0 0 0" mass="0.06600000000000002" diaginertia="2.2772226688617088e-05 1.997555007387497e-05 7.804039104937882e-06"/>
-      <geom name="pg70_finger_neg" class="pg70_finger" size="0.010 0.015 0.0282932" pos="-0.0134136 0 0.0282932" mass="0.05"/>
+      <geom name="pg70_finger_neg" class="tactile_tip" type="box" size="0.0117068 0.0184136 0.03" pos="-0.0151203 0 0.03" mass="0.05"/>
       <geom name="tac_fneg_inner_0_tip" class="tactile_tip" type="sphere" size="0.006" pos="-0.006 -0.005 0.037"/>
       <geom name="tac_fneg_inner_1_tip" class="tactile_tip" type="sphere" size="0.006" pos="-0.006 0.005 0.037"/>
       <geom name="tac_fneg_inner_2_tip" class="tactile_tip" type="sphere" size="0.006" pos="-0.006 -0.005 0.047"/>
       <geom name="tac_fneg_inner_3_tip" class="tactile_tip" type="sphere" size="0.006" pos="-0.006 0.005 0.047"/>
-      <geom name="tac_fneg_outer_pad" class="tactile_tip" type="box" size="0.01 0.01 0.00100678" pos="-0.0258203 0 0.042" xyaxes="0 0 -1 -0 -1 -0"/>
-      <geom name="tac_fneg_flank_yp_pad" class="tactile_tip" type="box" size="0.01 0.01 0.00100678" pos="-0.0134136 0.0174068 0.042" xyaxes="0 0 -1 -1 0 0"/>
-      <geom name="tac_fneg_flank_yn_pad" class="tactile_tip" type="box" size="0.01 0.01 0.00100678" pos="-0.0134136 -0.0174068 0.042" xyaxes="0 0 -1 1 0 0"/>
-      <geom name="tac_fneg_tip_pad" class="tactile_tip" type="box" size="0.01 0.01 0.00100678" pos="-0.0134136 0 0.0589932" xyaxes="-1 0 0 0 -1 0"/>
     </body>
   </body>
 </mujocoinclude>

@@ -1,6 +1,8 @@
 #include "tactile/elements.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -48,13 +50,21 @@ Element named_element(const mjModel* m, const MicronavParams& p, std::uint64_t s
   const auto last = e.name.rfind('_');
   e.array = e.name.substr(4, last == std::string::npos || last < 4 ? std::string::npos : last - 4);
   e.tip_geom = mj_name2id(m, mjOBJ_GEOM, (e.name + "_tip").c_str());
+  const std::string pad = "tac_" + e.array + "_pad";
   if (e.tip_geom < 0) {
-    e.tip_geom = mj_name2id(m, mjOBJ_GEOM, ("tac_" + e.array + "_pad").c_str());
+    e.tip_geom = mj_name2id(m, mjOBJ_GEOM, pad.c_str());
+    // Or a face of a larger geom: a text of the pad's name names it.
+    if (const int text = mj_name2id(m, mjOBJ_TEXT, pad.c_str()); e.tip_geom < 0 && text >= 0) {
+      const char* geom = m->text_data + m->text_adr[text];
+      e.tip_geom = mj_name2id(m, mjOBJ_GEOM, geom);
+      if (e.tip_geom < 0)
+        throw std::runtime_error("tactile module " + pad + " names a geom '" + geom + "' the model does not have");
+    }
     e.shares_pad = e.tip_geom >= 0;
   }
   if (e.tip_geom < 0)
-    throw std::runtime_error("tactile element " + e.name + " has neither a geom " + e.name + "_tip nor a pad tac_" +
-                             e.array + "_pad");
+    throw std::runtime_error("tactile element " + e.name + " has neither a geom " + e.name + "_tip nor a pad " + pad +
+                             " (a geom, or a text naming the geom that carries it)");
   e.body = m->geom_bodyid[e.tip_geom];
   e.part = draw_element(p, stream_seed(sensor_seed, label_hash(name)));
   return e;
@@ -129,17 +139,18 @@ double tip_lowest_z(const mjModel* m, const mjData* d, const Element& e) {
 TactileSensors::TactileSensors(const mjModel* m, const MicronavParams& p, std::uint64_t sensor_seed,
                                CommonCalibration calibration)
     : model_(m), params_(p), calibration_(calibration), elements_(find_elements(m, p, sensor_seed)),
-      element_of_geom_(m->ngeom, -1), pad_of_geom_(m->ngeom, -1) {
-  std::map<int, std::vector<int>> by_pad;
+      element_of_geom_(m->ngeom, -1), pads_of_geom_(m->ngeom) {
+  std::map<std::string, std::vector<int>> by_pad;  // module (array) -> its elements
   for (std::size_t k = 0; k < elements_.size(); ++k) {
     if (elements_[k].shares_pad)
-      by_pad[elements_[k].tip_geom].push_back(static_cast<int>(k));
+      by_pad[elements_[k].array].push_back(static_cast<int>(k));
     else
       element_of_geom_[elements_[k].tip_geom] = static_cast<int>(k);
   }
-  for (const auto& [geom, members] : by_pad) {
+  for (const auto& [array, members] : by_pad) {
     Pad pad;
     pad.elements = members;
+    pad.geom = elements_[members.front()].tip_geom;
     const Element& first = elements_[members.front()];
     pad.frame.name = "tac_" + first.array + "_pad";
     pad.frame.body = first.body;
@@ -149,7 +160,7 @@ TactileSensors::TactileSensors(const mjModel* m, const MicronavParams& p, std::u
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (int k : members) {
       const Element& e = elements_[k];
-      if (e.site >= 0 || e.body != first.body || e.quat != first.quat)
+      if (e.site >= 0 || e.body != first.body || e.quat != first.quat || e.tip_geom != pad.geom)
         throw std::runtime_error("tactile pad " + pad.frame.name + ": its elements need numeric frames of one orientation");
       mean += Eigen::Vector3d(e.pos[0], e.pos[1], e.pos[2]);
     }
@@ -163,9 +174,35 @@ TactileSensors::TactileSensors(const mjModel* m, const MicronavParams& p, std::u
       // The frame's axes are the columns of r: coordinates are r^T off.
       pad.centres.emplace_back(r[0] * off[0] + r[3] * off[1] + r[6] * off[2], r[1] * off[0] + r[4] * off[1] + r[7] * off[2]);
     }
-    pad_of_geom_[geom] = static_cast<int>(pads_.size());
+    // 2 x 2 elements: the module reaches as far past a centre as the centre
+    // lies from its centre lines.
+    for (const auto& c : pad.centres) pad.half_size = std::max({pad.half_size, 2 * std::abs(c.x()), 2 * std::abs(c.y())});
+    const char* geom_name = mj_id2name(m, mjOBJ_GEOM, pad.geom);
+    pad.geom_is_pad = geom_name && pad.frame.name == geom_name;
+    pads_of_geom_[pad.geom].push_back(static_cast<int>(pads_.size()));
     pads_.push_back(std::move(pad));
   }
+}
+
+int TactileSensors::pad_of_contact(const mjData* d, int contact, int geom) const {
+  const auto& candidates = pads_of_geom_[geom];
+  if (candidates.empty()) return -1;
+  if (candidates.size() == 1 && pads_[candidates.front()].geom_is_pad) return candidates.front();
+  // A face of a larger geom: the module whose outward axis is nearest the
+  // geom's outward normal at the contact (MuJoCo's normal points from geom1
+  // to geom2), if it is within 45 degrees; otherwise the contact is on a
+  // face without a module (the inner face behind the caps, the base).
+  const mjContact& c = d->contact[contact];
+  const double sign = c.geom1 == geom ? 1.0 : -1.0;
+  int best = -1;
+  double best_cos = std::sqrt(0.5);
+  for (int p : candidates) {
+    mjtNum origin[3], rotation[9];
+    element_frame(d, pads_[p].frame, origin, rotation);
+    const double cos = sign * (c.frame[0] * rotation[2] + c.frame[1] * rotation[5] + c.frame[2] * rotation[8]);
+    if (cos > best_cos) best_cos = cos, best = p;
+  }
+  return best;
 }
 
 int TactileSensors::find(const std::string& name) const {
@@ -191,13 +228,16 @@ std::vector<std::vector<TipContact>> TactileSensors::contacts(const mjData* d) c
       const Eigen::Vector3d pos(c.pos[0], c.pos[1], c.pos[2]);
       if (const int k = element_of_geom_[geom]; k >= 0)
         out[k].push_back(in_element_frame(d, elements_[k], pos, force_on(model_, d, i, geom)));
-      else if (const int p = pad_of_geom_[geom]; p >= 0)
+      else if (const int p = pad_of_contact(d, i, geom); p >= 0)
         on_pad[p].push_back(in_element_frame(d, pads_[p].frame, pos, force_on(model_, d, i, geom)));
     }
   }
   for (std::size_t p = 0; p < pads_.size(); ++p) {
     if (on_pad[p].empty()) continue;
-    auto shares = share_pad_load(on_pad[p], pads_[p].centres);
+    // A pad of its own is the module; a face of the shell reaches past it.
+    const Pad& pad = pads_[p];
+    auto shares = share_pad_load(on_pad[p], pad.centres,
+                                 pad.geom_is_pad ? std::numeric_limits<double>::infinity() : pad.half_size);
     for (std::size_t j = 0; j < shares.size(); ++j) out[pads_[p].elements[j]] = std::move(shares[j]);
   }
   return out;

@@ -20,8 +20,8 @@ struct Element {
   std::string name;                 // "tac_<array>_<k>"
   std::string array;                // "<array>", e.g. "fpos_inner" or "probe"
   int site = -1;                    // the frame's site, or -1: the frame is `body`, `pos`, `quat`
-  int tip_geom = -1;                // its own tip, or its module's pad
-  bool shares_pad = false;          // tip_geom is the pad of the whole array module
+  int tip_geom = -1;                // its own tip, or the geom of its module's pad
+  bool shares_pad = false;          // tip_geom is (or has the face that is) the module's pad
   int body = -1;                    // the tip's body
   std::array<mjtNum, 3> pos{};      // the frame in the body (without a site)
   std::array<mjtNum, 4> quat{};
@@ -65,8 +65,15 @@ class TactileSensors {
 
   // A module's shared pad: its frame (origin at the centre of its elements'
   // sensing planes, their axes) in `frame`, and its elements' centres there.
+  // The pad is a geom of its own (`tac_<array>_pad`), or one face of a
+  // larger geom that carries several modules (a text `tac_<array>_pad`
+  // naming it: the five-sided finger's shell); a contact on such a geom
+  // belongs to the module whose outward axis its normal is nearest.
   struct Pad {
     Element frame;
+    int geom = -1;
+    bool geom_is_pad = false;       // the geom is this module's pad alone
+    double half_size = 0;           // the module's half extent (m): loads beyond it are the housing's
     std::vector<int> elements;
     std::vector<Eigen::Vector2d> centres;
   };
@@ -83,8 +90,10 @@ class TactileSensors {
   CommonCalibration calibration_;
   std::vector<Element> elements_;
   std::vector<int> element_of_geom_;  // geom id -> element index or -1 (own tips)
-  std::vector<int> pad_of_geom_;      // geom id -> pad index or -1
+  std::vector<std::vector<int>> pads_of_geom_;  // geom id -> the pads on it
   std::vector<Pad> pads_;
+  // The pad a contact on `geom` loads, or -1 (a face without a module).
+  int pad_of_contact(const mjData* d, int contact, int geom) const;
 };
 
 // The sum of an array's element forces f_m (N).

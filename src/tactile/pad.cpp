@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace oac::tactile {
 
@@ -19,15 +20,17 @@ constexpr double kThinnestPatch = 0.2e-3;  // m
 // Points closer than this are one point.
 constexpr double kOnePoint = 0.5e-3;  // m
 
-// The quadrant of the module an element's square is: its side of both centre
-// lines.
-bool in_square(const Eigen::Vector2d& x, const Eigen::Vector2d& centre) {
-  return x.x() * centre.x() >= 0 && x.y() * centre.y() >= 0;
+// An element's square is its quadrant of the module: its side of both centre
+// lines, within `half` of them (the module's edge; infinite: the whole quadrant).
+bool in_square(const Eigen::Vector2d& x, const Eigen::Vector2d& centre, double half) {
+  return x.x() * centre.x() >= 0 && x.y() * centre.y() >= 0 && std::abs(x.x()) <= half && std::abs(x.y()) <= half;
 }
 
-Polygon square_part(const Polygon& patch, const Eigen::Vector2d& centre) {
+Polygon square_part(const Polygon& patch, const Eigen::Vector2d& centre, double half) {
   const Eigen::Vector2d su(centre.x() >= 0 ? 1.0 : -1.0, 0.0), sv(0.0, centre.y() >= 0 ? 1.0 : -1.0);
-  return clip_half_plane(clip_half_plane(patch, su, 0.0), sv, 0.0);
+  Polygon part = clip_half_plane(clip_half_plane(patch, su, 0.0), sv, 0.0);
+  if (std::isfinite(half)) part = clip_half_plane(clip_half_plane(part, -su, -half), -sv, -half);
+  return part;
 }
 
 struct Share {
@@ -37,10 +40,10 @@ struct Share {
 
 // The whole load on the square that holds `x` (the first, if x is on a centre
 // line).
-std::vector<Share> point_share(const Eigen::Vector2d& x, const std::vector<Eigen::Vector2d>& centres) {
+std::vector<Share> point_share(const Eigen::Vector2d& x, const std::vector<Eigen::Vector2d>& centres, double half) {
   std::vector<Share> out(centres.size());
   for (std::size_t k = 0; k < centres.size(); ++k)
-    if (in_square(x, centres[k])) {
+    if (in_square(x, centres[k], half)) {
       out[k] = {1.0, x};
       break;
     }
@@ -76,11 +79,11 @@ CentroidMoments centroid_moments(const Polygon& polygon) {
 }
 
 // An area patch with its linear pressure, element by element.
-std::vector<Share> shares_of_patch(const PadPressure& pad, const std::vector<Eigen::Vector2d>& centres) {
+std::vector<Share> shares_of_patch(const PadPressure& pad, const std::vector<Eigen::Vector2d>& centres, double half) {
   std::vector<Share> out(centres.size());
   const auto& p = pad.pressure;
   for (std::size_t k = 0; k < centres.size(); ++k) {
-    const AreaMoments m = area_moments(square_part(pad.patch, centres[k]));
+    const AreaMoments m = area_moments(square_part(pad.patch, centres[k], half));
     out[k].load = p.c0 * m.a + p.cu * m.u + p.cv * m.v;
     out[k].moment = {p.c0 * m.u + p.cu * m.uu + p.cv * m.uv, p.c0 * m.v + p.cu * m.uv + p.cv * m.vv};
   }
@@ -88,18 +91,21 @@ std::vector<Share> shares_of_patch(const PadPressure& pad, const std::vector<Eig
 }
 
 // The parameters s in [lo, hi] of a + s (b - a) that lie on an element's
-// square (its side of both centre lines); empty if lo > hi.
-void square_interval(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& centre, double& lo,
-                     double& hi) {
+// square (its side of both centre lines, within `half` of them); empty if
+// lo > hi.
+void square_interval(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& centre, double half,
+                     double& lo, double& hi) {
   for (int axis = 0; axis < 2; ++axis) {
     const double side = centre[axis] >= 0 ? 1.0 : -1.0;
-    const double start = side * a[axis], rate = side * (b[axis] - a[axis]);  // side * x(s) = start + rate s >= 0
+    const double start = side * a[axis], rate = side * (b[axis] - a[axis]);  // side * x(s) = start + rate s in [0, half]
     if (rate == 0) {
-      if (start < 0) lo = 1, hi = 0;
+      if (start < 0 || start > half) lo = 1, hi = 0;
     } else if (rate > 0) {
       lo = std::max(lo, -start / rate);
+      if (std::isfinite(half)) hi = std::min(hi, (half - start) / rate);
     } else {
       hi = std::min(hi, -start / rate);
+      if (std::isfinite(half)) lo = std::max(lo, (half - start) / rate);
     }
   }
 }
@@ -109,7 +115,7 @@ void square_interval(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const E
 // the triangle that does not pull if the centre is within a third of an end,
 // integrated exactly over each element's part of the line.
 std::vector<Share> shares_of_line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double s_c,
-                                  const std::vector<Eigen::Vector2d>& centres) {
+                                  const std::vector<Eigen::Vector2d>& centres, double half) {
   s_c = std::clamp(s_c, 0.0, 1.0);
   std::vector<Share> out(centres.size());
   // The load per unit s (total 1) is w0 + w1 (s - origin) on [start, stop];
@@ -119,7 +125,7 @@ std::vector<Share> shares_of_line(const Eigen::Vector2d& a, const Eigen::Vector2
     const bool low = s_c < 1.0 / 3.0;
     const double length = 3.0 * (low ? s_c : 1.0 - s_c);
     origin = low ? 0.0 : 1.0;
-    if (length < 1e-9) return point_share(low ? a : b, centres);  // all of it at the end
+    if (length < 1e-9) return point_share(low ? a : b, centres, half);  // all of it at the end
     start = low ? 0.0 : 1.0 - length;
     stop = low ? length : 1.0;
     w0 = 2.0 / length;
@@ -127,7 +133,7 @@ std::vector<Share> shares_of_line(const Eigen::Vector2d& a, const Eigen::Vector2
   }
   for (std::size_t k = 0; k < centres.size(); ++k) {
     double lo = start, hi = stop;
-    square_interval(a, b, centres[k], lo, hi);
+    square_interval(a, b, centres[k], half, lo, hi);
     if (hi <= lo) continue;
     // ∫ w and ∫ t w over [lo, hi], t = s - origin.
     const double t0 = lo - origin, t1 = hi - origin;
@@ -242,7 +248,8 @@ PadPressure statically_equivalent_pressure(const std::vector<Eigen::Vector2d>& p
 }
 
 std::vector<std::vector<TipContact>> share_pad_load(const std::vector<TipContact>& pad_contacts,
-                                                    const std::vector<Eigen::Vector2d>& element_centres) {
+                                                    const std::vector<Eigen::Vector2d>& element_centres,
+                                                    double module_half) {
   std::vector<std::vector<TipContact>> out(element_centres.size());
   std::vector<Eigen::Vector2d> points;
   double normal = 0, height = 0;
@@ -260,11 +267,13 @@ std::vector<std::vector<TipContact>> share_pad_load(const std::vector<TipContact
   centre /= normal;
   height /= normal;
 
-  std::vector<Share> shares;
+  // The shares over the module's squares out to `half` (infinite: the
+  // whole plane, so that they add up to the resultant).
   const PadPressure patch = statically_equivalent_pressure(points, normal, centre);
-  if (patch.ok) {
-    shares = shares_of_patch(patch, element_centres);  // in newtons: scaled below
-  } else {
+  Eigen::Vector2d line_a = centre, line_b = centre;
+  double line_centre = 0.5;
+  bool is_line = false;
+  if (!patch.ok) {
     // An edge, a patch cut down to a strip, or a point: a line through the
     // centre of pressure along the longest extent of what is left (the cut
     // patch if there is one, else the contacts), so the moment is kept.
@@ -294,20 +303,26 @@ std::vector<std::vector<TipContact>> share_pad_load(const std::vector<TipContact
           if (rate < 0) t_max = std::min(t_max, -at_centre / rate);
         }
       t_min = std::min(t_min, 0.0), t_max = std::max(t_max, 0.0);
-      shares = shares_of_line(centre + t_min * direction, centre + t_max * direction,
-                              t_max > t_min ? -t_min / (t_max - t_min) : 0.5, element_centres);
-    } else {
-      shares = point_share(centre, element_centres);
+      is_line = true;
+      line_a = centre + t_min * direction, line_b = centre + t_max * direction;
+      line_centre = t_max > t_min ? -t_min / (t_max - t_min) : 0.5;
     }
   }
+  auto shares_within = [&](double half) {
+    std::vector<Share> shares = patch.ok  ? shares_of_patch(patch, element_centres, half)  // in newtons: scaled below
+                                : is_line ? shares_of_line(line_a, line_b, line_centre, element_centres, half)
+                                          : point_share(centre, element_centres, half);
+    for (auto& sh : shares)
+      if (sh.load <= 0) sh = Share{};
+    return shares;
+  };
   // Shares as fractions of the resultant: tension the cuts did not remove (at
   // most `max_cuts`) is dropped, and a line on a centre line split half and
-  // half.
+  // half. What lies beyond the module's edge is the housing's.
+  const std::vector<Share> whole = shares_within(std::numeric_limits<double>::infinity());
+  std::vector<Share> shares = std::isfinite(module_half) ? shares_within(module_half) : whole;
   double carried = 0;
-  for (auto& sh : shares) {
-    if (sh.load <= 0) sh = Share{};
-    carried += sh.load;
-  }
+  for (const auto& sh : whole) carried += sh.load;
   if (carried > 0)
     for (auto& sh : shares) sh.load /= carried, sh.moment /= carried;
   for (std::size_t k = 0; k < element_centres.size(); ++k) {

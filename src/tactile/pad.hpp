@@ -9,6 +9,7 @@
 // (a pad does not pull), integrated over each element's square.
 #include <Eigen/Core>
 
+#include <limits>
 #include <vector>
 
 #include "tactile/micronav.hpp"
@@ -62,8 +63,12 @@ PadPressure statically_equivalent_pressure(const std::vector<Eigen::Vector2d>& p
 // one contact in its own frame, at its centre of pressure and the pad's mean
 // contact height, carrying its share of the normal load and the same share of
 // the tangential (or none if it carries nothing). An element's square is the
-// quadrant of the module on its side of the centre lines.
+// quadrant of the module on its side of the centre lines, out to
+// `module_half` from them: a pad that is one face of a larger geom (the
+// finger's shell) may take loads beyond its module, and those go to the
+// housing (infinite: the pad is the module, and every load is its elements').
 std::vector<std::vector<TipContact>> share_pad_load(const std::vector<TipContact>& pad_contacts,
-                                                    const std::vector<Eigen::Vector2d>& element_centres);
+                                                    const std::vector<Eigen::Vector2d>& element_centres,
+                                                    double module_half = std::numeric_limits<double>::infinity());
 
 }  // namespace oac::tactile
