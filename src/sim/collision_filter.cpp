@@ -178,12 +178,23 @@ bool builtin_filter_rejects(const mjModel* m, int g1, int g2) {
 }
 
 int contact_filter(const mjModel* m, mjData* d, int g1, int g2) {
-  // The distance test first: most sphere and box pairs end there (a pad
-  // near a mug meets every one of its wall pieces), and a pair it rejects
-  // gives no contact whatever the built-in rules would say.
+  // The distance tests first: most pairs end there (each tactile geom near a
+  // mug meets all 30 of its geoms every step), and a pair they reject gives
+  // no contact whatever the built-in rules would say.
   const int t1 = m->geom_type[g1], t2 = m->geom_type[g2];
+  const mjtNum limit = pair_margin(m, g1, g2) + kSlack;
+  // The bounding spheres (MuJoCo's own test, which comes after this filter;
+  // a plane has none). Even before a sphere and a box it saves: most such
+  // pairs near a mug end here, more cheaply than by the box's axes.
+  const mjtNum r1 = m->geom_rbound[g1], r2 = m->geom_rbound[g2];
+  if (r1 > 0 && r2 > 0) {
+    const mjtNum* p1 = d->geom_xpos + 3 * g1;
+    const mjtNum* p2 = d->geom_xpos + 3 * g2;
+    const mjtNum v[3] = {p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]};
+    const mjtNum reach = r1 + r2 + limit;
+    if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > reach * reach) return 1;
+  }
   if (t1 == mjGEOM_SPHERE || t2 == mjGEOM_SPHERE || t1 == mjGEOM_BOX || t2 == mjGEOM_BOX) {
-    const mjtNum limit = pair_margin(m, g1, g2) + kSlack;
     const bool apart = t1 == mjGEOM_SPHERE   ? sphere_apart(m, d, g1, g2, limit)
                        : t2 == mjGEOM_SPHERE ? sphere_apart(m, d, g2, g1, limit)
                        : t1 == mjGEOM_BOX    ? box_apart(m, d, g1, g2, limit)

@@ -10,9 +10,11 @@
 //
 // This filter does what MuJoCo's built-in one does (contype/conaffinity,
 // same weld body, weld parent) and rejects the pair when the two are apart by
-// more than the pair's margin plus 1 µm: a sphere against a plane, a sphere, a
-// capsule or a box; a box against a plane, or against a box, a capsule or a
-// cylinder that a bounding sphere or one of the boxes' face axes separates.
+// more than the pair's margin plus 1 µm: any two whose bounding spheres are
+// (MuJoCo's own test, made here before the rest); a sphere against a plane, a
+// sphere, a capsule or a box; a box against a plane, or against a box, a
+// capsule or a cylinder that a bounding sphere or one of the boxes' face axes
+// separates.
 // Such a pair gives no contact in MuJoCo's own test either, so the contacts,
 // and with them every trajectory, are the same to the bit; only the work to
 // find that out is less.
