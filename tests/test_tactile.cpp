@@ -675,66 +675,90 @@ TEST(TactileElements, AContactOnTheShellLoadsTheModuleOfItsFace) {
   mj_copyData(copy.get(), m, g.data.get());
   mjData* d = copy.get();
   TactileSensors sensors(m, MicronavParams{}, 3);
-  const int shell = mj_name2id(m, mjOBJ_GEOM, "pg70_finger_pos");
-  const int tip = mj_name2id(m, mjOBJ_GEOM, "tac_fpos_inner_0_tip");
-  int contact = -1;
-  for (int c = 0; c < d->ncon && contact < 0; ++c)
-    if (d->contact[c].geom1 == tip || d->contact[c].geom2 == tip) contact = c;
-  ASSERT_GE(contact, 0);
-  const mjContact original = d->contact[contact];
-  const int object = original.geom1 == tip ? original.geom2 : original.geom1;
-  const double load = [&] {
+  for (const std::string finger : {"fpos", "fneg"}) {
+    const int shell = mj_name2id(m, mjOBJ_GEOM, finger == "fpos" ? "pg70_finger_pos" : "pg70_finger_neg");
+    const int tip = mj_name2id(m, mjOBJ_GEOM, ("tac_" + finger + "_inner_0_tip").c_str());
+    int contact = -1;
+    for (int c = 0; c < d->ncon && contact < 0; ++c)
+      if (d->contact[c].geom1 == tip || d->contact[c].geom2 == tip) contact = c;
+    ASSERT_GE(contact, 0) << finger;
+    const mjContact original = d->contact[contact];
+    const int object = original.geom1 == tip ? original.geom2 : original.geom1;
     mjtNum f[6];
     mj_contactForce(m, d, contact, f);
-    return f[0];
-  }();
-  ASSERT_GT(load, 0.5);
-  // Moves that contact onto the shell at `local` (the shell's frame) with the
-  // shell's outward normal `out` there, and returns each array's load.
-  auto arrays_loaded = [&](const Eigen::Vector3d& local, const Eigen::Vector3d& out) {
-    mjContact& k = d->contact[contact];
-    k = original;
-    k.geom1 = shell, k.geom2 = object;  // the normal points from geom1 to geom2: out of the shell
-    const mjtNum* r = d->geom_xmat + 9 * shell;
-    Eigen::Vector3d n, pos;
-    for (int i = 0; i < 3; ++i) {
-      n[i] = r[3 * i] * out[0] + r[3 * i + 1] * out[1] + r[3 * i + 2] * out[2];
-      pos[i] = d->geom_xpos[3 * shell + i] + r[3 * i] * local[0] + r[3 * i + 1] * local[1] + r[3 * i + 2] * local[2];
-    }
-    const Eigen::Vector3d t1 = n.cross(std::abs(n.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX()).normalized();
-    const Eigen::Vector3d t2 = n.cross(t1);
-    for (int i = 0; i < 3; ++i) k.pos[i] = pos[i], k.frame[i] = n[i], k.frame[3 + i] = t1[i], k.frame[6 + i] = t2[i];
-    std::map<std::string, double> by_array;
-    const auto contacts = sensors.contacts(d);
-    for (std::size_t e = 0; e < contacts.size(); ++e)
-      for (const auto& c : contacts[e]) by_array[sensors.elements()[e].array] -= c.force.z();
-    return by_array;
-  };
-  const mjtNum* size = m->geom_size + 3 * shell;
-  // The modules' centre height in the shell's frame (the body's z = 42 mm).
-  const double zc = 0.042 - m->geom_pos[3 * shell + 2];
-  struct Case {
-    const char* array;  // nullptr: no module
-    Eigen::Vector3d local, out;
-  };
-  const std::vector<Case> cases = {
-      {"fpos_outer", {size[0], 0.003, zc + 0.003}, Eigen::Vector3d::UnitX()},
-      {"fpos_flank_yp", {0.002, size[1], zc - 0.004}, Eigen::Vector3d::UnitY()},
-      {"fpos_flank_yn", {-0.002, -size[1], zc + 0.004}, -Eigen::Vector3d::UnitY()},
-      {"fpos_tip", {0.003, 0.004, size[2]}, Eigen::Vector3d::UnitZ()},
-      {nullptr, {-size[0], 0.0, zc}, -Eigen::Vector3d::UnitX()},          // the inner face
-      {nullptr, {size[0], 0.0, zc - 0.025}, Eigen::Vector3d::UnitX()},    // the outer face, below its module
-      {nullptr, {0.0, 0.0, -size[2]}, -Eigen::Vector3d::UnitZ()},         // the base
-  };
-  const auto before = arrays_loaded(Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ());
-  for (const auto& c : cases) {
-    const auto now = arrays_loaded(c.local, c.out);
-    for (const char* array : {"fpos_outer", "fpos_flank_yp", "fpos_flank_yn", "fpos_tip"}) {
-      const double expected = c.array && std::string(c.array) == array ? load : 0.0;
-      EXPECT_NEAR(now.count(array) ? now.at(array) : 0.0, expected, 1e-9) << (c.array ? c.array : "none") << " " << array;
-    }
-    // The contact left the inner tip: its array lost that load, whatever the face.
-    EXPECT_NEAR(now.at("fpos_inner"), before.at("fpos_inner"), 1e-9);
+    const double load = f[0];
+    ASSERT_GT(load, 0.5);
+    // Moves that contact onto the shell at `local` (the shell's frame), with
+    // the normal `normal` (the shell's frame, out of the shell), the shell as
+    // geom1 or as geom2 (MuJoCo's normal points from geom1 to geom2), and
+    // returns each array's load.
+    auto arrays_loaded = [&](const Eigen::Vector3d& local, const Eigen::Vector3d& normal, bool shell_first) {
+      mjContact& k = d->contact[contact];
+      k = original;
+      k.geom1 = shell_first ? shell : object, k.geom2 = shell_first ? object : shell;
+      const mjtNum* r = d->geom_xmat + 9 * shell;
+      Eigen::Vector3d n, pos;
+      for (int i = 0; i < 3; ++i) {
+        n[i] = r[3 * i] * normal[0] + r[3 * i + 1] * normal[1] + r[3 * i + 2] * normal[2];
+        pos[i] = d->geom_xpos[3 * shell + i] + r[3 * i] * local[0] + r[3 * i + 1] * local[1] + r[3 * i + 2] * local[2];
+      }
+      n = (shell_first ? 1.0 : -1.0) * n.normalized();
+      const Eigen::Vector3d t1 = n.cross(std::abs(n.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX()).normalized();
+      const Eigen::Vector3d t2 = n.cross(t1);
+      for (int i = 0; i < 3; ++i) k.pos[i] = pos[i], k.frame[i] = n[i], k.frame[3 + i] = t1[i], k.frame[6 + i] = t2[i];
+      std::map<std::string, double> by_array;
+      const auto contacts = sensors.contacts(d);
+      for (std::size_t e = 0; e < contacts.size(); ++e)
+        for (const auto& c : contacts[e]) by_array[sensors.elements()[e].array] -= c.force.z();
+      return by_array;
+    };
+    const mjtNum* size = m->geom_size + 3 * shell;
+    // The modules' centre height in the shell's frame (the body's z = 42 mm);
+    // the outer face is the shell's +x face on fpos and its -x face on fneg.
+    const double zc = 0.042 - m->geom_pos[3 * shell + 2];
+    const double outward = finger == "fpos" ? 1.0 : -1.0;
+    const Eigen::Vector3d x = outward * Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(), z = Eigen::Vector3d::UnitZ();
+    struct Case {
+      std::string array;  // empty: no module
+      Eigen::Vector3d local, normal;
+      Eigen::Vector3d axis = Eigen::Vector3d::Zero();  // the module's outward axis (shell frame)
+    };
+    const std::vector<Case> cases = {
+        {finger + "_outer", {outward * size[0], 0.003, zc + 0.003}, x, x},
+        {finger + "_flank_yp", {0.002, size[1], zc - 0.004}, y, y},
+        {finger + "_flank_yn", {-0.002, -size[1], zc + 0.004}, -y, -y},
+        {finger + "_tip", {0.003, 0.004, size[2]}, z, z},
+        // A normal leaning toward a flank, less than 45 degrees: the outer
+        // module reads the normal part of the push.
+        {finger + "_outer", {outward * size[0], 0.006, zc}, x + 0.8 * y, x},
+        // The edge between the outer face and a flank, its normal nearer the
+        // outer axis: the outer face's, but beyond its module (which is 20 mm
+        // of the face's 36.8), so the housing's.
+        {"", {outward * size[0], size[1], zc}, x + 0.5 * y},
+        {"", {-outward * size[0], 0.0, zc}, -x},                            // the inner face
+        // The inner face with a normal leaning more than 45 degrees toward a
+        // flank or the tip, 0.2 mm deep (MuJoCo puts a contact midway into
+        // the overlap): not in their face planes, so no module.
+        {"", {-outward * (size[0] - 0.0002), 0.002, zc + 0.004}, -x + 1.2 * y},
+        {"", {-outward * (size[0] - 0.0002), 0.0, zc + 0.006}, -x + 1.2 * z},
+        {"", {outward * size[0], 0.0, zc - 0.025}, x},                      // the outer face, below its module
+        {"", {0.0, 0.0, -size[2]}, -z},                                     // the base
+    };
+    const auto before = arrays_loaded(Eigen::Vector3d::Zero(), -z, true);
+    for (const auto& c : cases)
+      for (bool shell_first : {true, false}) {
+        const auto now = arrays_loaded(c.local, c.normal, shell_first);
+        for (const std::string side : {"_outer", "_flank_yp", "_flank_yn", "_tip"}) {
+          const std::string array = finger + side;
+          const double expected = c.array == array ? load * c.normal.normalized().dot(c.axis) : 0.0;
+          // (1e-7: the module frames are printed to 6 digits, the shell's axes are exact)
+          EXPECT_NEAR(now.count(array) ? now.at(array) : 0.0, expected, 1e-7)
+              << (c.array.empty() ? "no module" : c.array) << " " << array << (shell_first ? " geom1" : " geom2");
+        }
+        // The contact left the inner tip: its array lost that load, whatever the face.
+        EXPECT_NEAR(now.at(finger + "_inner"), before.at(finger + "_inner"), 1e-9);
+      }
+    d->contact[contact] = original;
   }
 }
 

@@ -174,11 +174,11 @@ def module(array, centres, out, north, geom):
 
 
 def tactile_finger(side):
-    """The five-sided finger of deliverable Fig. 1(a) on the PG70 jaw: a
-    20 x 30 x 60 mm envelope like the plain finger, its core recessed on the
-    inner face and the tip by the elements' thickness so the grasp geometry
-    (jaw opening, TCP 18 mm from the finger ends) stays that of the plain
-    finger. A 2 x 2 module (16 sensing points, [D] Fig. 1(b)) on each of the
+    """The five-sided finger of deliverable Fig. 1(a) on the PG70 jaw: the
+    plain finger's 20 x 30 x 60 mm with its core recessed on the inner face
+    and the tip by the elements' thickness, so the grasp geometry (jaw
+    opening, TCP 18 mm from the finger ends) stays that of the plain finger;
+    the shell stands that thickness beyond the core's outer face and flanks. A 2 x 2 module (16 sensing points, [D] Fig. 1(b)) on each of the
     inner face, outer face, both flanks and the tip, around the grasp zone at
     the TCP's height (z = 42 mm)."""
     s = 1 if side == "pos" else -1
@@ -193,9 +193,9 @@ def tactile_finger(side):
     o.append(f'      <inertial pos="{s * ipos[0]!r} {ipos[1]!r} {ipos[2]!r}" quat="1 0 0 0" mass="{mass!r}" '
              f'diaginertia="{diag[0]!r} {diag[1]!r} {diag[2]!r}"/>\n')
     # The shell: the core with the rubber of the outer, flank and tip modules
-    # over its whole faces, one box (its inner face is the core's, behind the
-    # inner caps). One geom instead of the core and four pads saves about
-    # 1,000 instructions a step each (docs/tactile.md, "The module pad").
+    # over its whole faces, one box (its inner face is where the core's was,
+    # behind the inner caps). One geom instead of the core and four pads
+    # saves about 1,000 instructions a step each (docs/tactile.md, "The module pad").
     rubber = PACKAGE + TIP_TOP
     shell = f"pg70_finger_{side}"
     x_far = s * (THICK + 0.020 + rubber)

@@ -12,9 +12,12 @@ namespace {
 constexpr mjtNum kSlack = 1e-6;  // m
 
 // At least the margin MuJoCo gives the pair (the larger of the two in 2.2.2,
-// the sum in later versions; the override's when that is on).
+// the sum in later versions, whichever is more if one is negative; the
+// override's when that is on).
 mjtNum pair_margin(const mjModel* m, int g1, int g2) {
-  const mjtNum own = m->geom_margin[g1] + m->geom_margin[g2];
+  const mjtNum m1 = m->geom_margin[g1], m2 = m->geom_margin[g2];
+  const mjtNum larger = m1 > m2 ? m1 : m2;
+  const mjtNum own = m1 + m2 > larger ? m1 + m2 : larger;
   if (m->opt.enableflags & mjENBL_OVERRIDE) return std::fmax(own, m->opt.o_margin);
   return own;
 }

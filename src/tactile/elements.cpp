@@ -190,17 +190,34 @@ int TactileSensors::pad_of_contact(const mjData* d, int contact, int geom) const
   if (candidates.size() == 1 && pads_[candidates.front()].geom_is_pad) return candidates.front();
   // A face of a larger geom: the module whose outward axis is nearest the
   // geom's outward normal at the contact (MuJoCo's normal points from geom1
-  // to geom2), if it is within 45 degrees; otherwise the contact is on a
-  // face without a module (the inner face behind the caps, the base).
+  // to geom2), if it is within 45 degrees; otherwise the contact is on a face
+  // without a module (the inner face behind the caps, the base). On a box the
+  // contact must also lie in the module's face plane (within 1 mm): an
+  // edge's normal may lean 45 degrees or more toward a flank from anywhere
+  // on the inner face, and the flank's module ends at that face's edge.
   const mjContact& c = d->contact[contact];
   const double sign = c.geom1 == geom ? 1.0 : -1.0;
+  const bool box = model_->geom_type[geom] == mjGEOM_BOX;
+  const mjtNum* r = d->geom_xmat + 9 * geom;  // row-major: column j is the box's j-th axis
+  const mjtNum* centre = d->geom_xpos + 3 * geom;
+  constexpr double kOffFace = 1e-3;  // m
   int best = -1;
   double best_cos = std::sqrt(0.5);
   for (int p : candidates) {
     mjtNum origin[3], rotation[9];
     element_frame(d, pads_[p].frame, origin, rotation);
-    const double cos = sign * (c.frame[0] * rotation[2] + c.frame[1] * rotation[5] + c.frame[2] * rotation[8]);
-    if (cos > best_cos) best_cos = cos, best = p;
+    const double axis[3] = {rotation[2], rotation[5], rotation[8]};
+    const double cos = sign * (c.frame[0] * axis[0] + c.frame[1] * axis[1] + c.frame[2] * axis[2]);
+    if (cos <= best_cos) continue;
+    if (box) {
+      // The face plane's height along the module's axis, and the contact's.
+      double reach = 0, face = 0, height = 0;
+      for (int j = 0; j < 3; ++j)
+        reach += model_->geom_size[3 * geom + j] * std::abs(r[j] * axis[0] + r[3 + j] * axis[1] + r[6 + j] * axis[2]);
+      for (int i = 0; i < 3; ++i) face += axis[i] * (centre[i] - origin[i]), height += axis[i] * (c.pos[i] - origin[i]);
+      if (std::abs(height - (face + reach)) > kOffFace) continue;
+    }
+    best_cos = cos, best = p;
   }
   return best;
 }

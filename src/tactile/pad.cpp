@@ -321,8 +321,12 @@ std::vector<std::vector<TipContact>> share_pad_load(const std::vector<TipContact
   // half. What lies beyond the module's edge is the housing's.
   const std::vector<Share> whole = shares_within(std::numeric_limits<double>::infinity());
   std::vector<Share> shares = std::isfinite(module_half) ? shares_within(module_half) : whole;
-  double carried = 0;
+  // (Never less than what the bounded squares hold: tension left in a
+  // quadrant can make its bounded part the larger.)
+  double carried = 0, bounded = 0;
   for (const auto& sh : whole) carried += sh.load;
+  for (const auto& sh : shares) bounded += sh.load;
+  carried = std::max(carried, bounded);
   if (carried > 0)
     for (auto& sh : shares) sh.load /= carried, sh.moment /= carried;
   for (std::size_t k = 0; k < element_centres.size(); ++k) {

@@ -58,7 +58,8 @@ PadPressure statically_equivalent_pressure(const std::vector<Eigen::Vector2d>& p
 // with the same normal and tangential resultant and the same moment (an edge
 // or strip as a line load through the centre of pressure along it, a point
 // where MuJoCo puts it; tension that 16 cuts leave is dropped, the rest
-// scaled to the resultant),
+// scaled to the resultant, of which the housing takes what lies beyond
+// `module_half`),
 // whose centres (u, v) in that frame are `element_centres`: for each element
 // one contact in its own frame, at its centre of pressure and the pad's mean
 // contact height, carrying its share of the normal load and the same share of
