@@ -639,6 +639,9 @@ TEST(TactileElements, ShellModulesOverTheOuterFlankAndTipFacesKnowWhereTheirElem
   for (const auto& pad : sensors.pads()) {
     EXPECT_FALSE(pad.geom_is_pad);
     EXPECT_NEAR(pad.half_size, 0.010, 2e-7);
+    // The shell's face stands where the pads' tops did: the rubber's 2.0 mm
+    // (slab and dome, tools/gen_tactile_mjcf.py TIP_TOP) above the sensing plane.
+    EXPECT_NEAR(pad.face_height, 0.0020136, 2e-6) << pad.frame.name;
     EXPECT_STREQ(mj_id2name(m, mjOBJ_GEOM, pad.geom), pad.frame.name.rfind("tac_fpos", 0) == 0 ? "pg70_finger_pos" : "pg70_finger_neg");
   }
   for (const auto& e : sensors.elements())

@@ -52,7 +52,8 @@ mjtNum point_segment_distance(const mjData* d, const mjModel* m, int capsule, co
 }
 
 // 1 when a sphere (g_sphere) and the other geom are certainly apart by more
-// than `limit`; 0 when they may be closer, or the other type has no test here.
+// than `limit`; 0 when they may be closer, or the other type has no test here
+// (another sphere: the bounding-sphere test in contact_filter is exact).
 int sphere_apart(const mjModel* m, const mjData* d, int g_sphere, int g_other, mjtNum limit) {
   const mjtNum* s = d->geom_xpos + 3 * g_sphere;
   const mjtNum radius = m->geom_size[3 * g_sphere];
@@ -62,12 +63,6 @@ int sphere_apart(const mjModel* m, const mjData* d, int g_sphere, int g_other, m
       const mjtNum* r = d->geom_xmat + 9 * g_other;
       const mjtNum height = (s[0] - c[0]) * r[2] + (s[1] - c[1]) * r[5] + (s[2] - c[2]) * r[8];
       return height - radius > limit;
-    }
-    case mjGEOM_SPHERE: {
-      const mjtNum* c = d->geom_xpos + 3 * g_other;
-      const mjtNum v[3] = {s[0] - c[0], s[1] - c[1], s[2] - c[2]};
-      const mjtNum reach = radius + m->geom_size[3 * g_other] + limit;
-      return v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > reach * reach;
     }
     case mjGEOM_CAPSULE:
       return point_segment_distance(d, m, g_other, s) - m->geom_size[3 * g_other] - radius > limit;

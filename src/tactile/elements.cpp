@@ -150,8 +150,8 @@ TactileSensors::TactileSensors(const mjModel* m, const MicronavParams& p, std::u
   for (const auto& [array, members] : by_pad) {
     Pad pad;
     pad.elements = members;
-    pad.geom = elements_[members.front()].tip_geom;
     const Element& first = elements_[members.front()];
+    pad.geom = first.tip_geom;
     pad.frame.name = "tac_" + first.array + "_pad";
     pad.frame.body = first.body;
     pad.frame.quat = first.quat;
@@ -179,6 +179,18 @@ TactileSensors::TactileSensors(const mjModel* m, const MicronavParams& p, std::u
     for (const auto& c : pad.centres) pad.half_size = std::max({pad.half_size, 2 * std::abs(c.x()), 2 * std::abs(c.y())});
     const char* geom_name = mj_id2name(m, mjOBJ_GEOM, pad.geom);
     pad.geom_is_pad = geom_name && pad.frame.name == geom_name;
+    if (!pad.geom_is_pad && m->geom_type[pad.geom] == mjGEOM_BOX) {
+      // The box's face along the module's axis (r's third column), in the
+      // body: the box's reach along it from its centre, and where its centre
+      // lies along it from the module's origin.
+      mjtNum g[9];
+      mju_quat2Mat(g, m->geom_quat + 4 * pad.geom);
+      const mjtNum* size = m->geom_size + 3 * pad.geom;
+      const mjtNum* centre = m->geom_pos + 3 * pad.geom;
+      for (int j = 0; j < 3; ++j)
+        pad.face_height += size[j] * std::abs(g[j] * r[2] + g[3 + j] * r[5] + g[6 + j] * r[8]) +
+                           r[3 * j + 2] * (centre[j] - mean[j]);
+    }
     pads_of_geom_[pad.geom].push_back(static_cast<int>(pads_.size()));
     pads_.push_back(std::move(pad));
   }
@@ -198,8 +210,6 @@ int TactileSensors::pad_of_contact(const mjData* d, int contact, int geom) const
   const mjContact& c = d->contact[contact];
   const double sign = c.geom1 == geom ? 1.0 : -1.0;
   const bool box = model_->geom_type[geom] == mjGEOM_BOX;
-  const mjtNum* r = d->geom_xmat + 9 * geom;  // row-major: column j is the box's j-th axis
-  const mjtNum* centre = d->geom_xpos + 3 * geom;
   constexpr double kOffFace = 1e-3;  // m
   int best = -1;
   double best_cos = std::sqrt(0.5);
@@ -210,12 +220,10 @@ int TactileSensors::pad_of_contact(const mjData* d, int contact, int geom) const
     const double cos = sign * (c.frame[0] * axis[0] + c.frame[1] * axis[1] + c.frame[2] * axis[2]);
     if (cos <= best_cos) continue;
     if (box) {
-      // The face plane's height along the module's axis, and the contact's.
-      double reach = 0, face = 0, height = 0;
-      for (int j = 0; j < 3; ++j)
-        reach += model_->geom_size[3 * geom + j] * std::abs(r[j] * axis[0] + r[3 + j] * axis[1] + r[6 + j] * axis[2]);
-      for (int i = 0; i < 3; ++i) face += axis[i] * (centre[i] - origin[i]), height += axis[i] * (c.pos[i] - origin[i]);
-      if (std::abs(height - (face + reach)) > kOffFace) continue;
+      // The contact's height along the module's axis, against its face's.
+      double height = 0;
+      for (int i = 0; i < 3; ++i) height += axis[i] * (c.pos[i] - origin[i]);
+      if (std::abs(height - pads_[p].face_height) > kOffFace) continue;
     }
     best_cos = cos, best = p;
   }

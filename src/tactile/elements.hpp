@@ -74,6 +74,9 @@ class TactileSensors {
     int geom = -1;
     bool geom_is_pad = false;       // the geom is this module's pad alone
     double half_size = 0;           // the module's half extent (m): loads beyond it are the housing's
+    // On a box geom carrying several modules: how far the module's face lies
+    // above its frame's origin, along its axis (m; fixed in the body).
+    double face_height = 0;
     std::vector<int> elements;
     std::vector<Eigen::Vector2d> centres;
   };
