@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <map>
 #include <string>
 
@@ -771,7 +772,9 @@ TEST(TactileElements, AContactOnTheShellLoadsTheModuleOfItsFace) {
 // bit, since the filter only rejects sphere and box pairs that are apart.
 // The pads are boxes: against a box, the mug's wall pieces (boxes) and
 // handle (capsules), a ball (a sphere), and the floor (a plane).
-void expect_filter_changes_nothing(const std::string& object) {
+// `override_margin` > 0 turns on MuJoCo's contact override with that margin
+// (the filter's other path).
+void expect_filter_changes_nothing(const std::string& object, double override_margin = 0) {
   sim::WorkcellSpec spec;
   spec.robot = "cartesian_pg70_tactile";
   spec.scene.floor = "hard";
@@ -783,7 +786,17 @@ void expect_filter_changes_nothing(const std::string& object) {
   inst.pose.pos = {0.45, 0, sim::CellLayout::floor_z};
   spec.scene.objects.push_back(inst);
   const sim::Workcell cell = sim::make_workcell(spec, 1);
+  std::unique_ptr<mjModel, decltype(&mj_deleteModel)> overridden(nullptr, mj_deleteModel);
   const mjModel* m = cell.model.get();
+  if (override_margin > 0) {
+    overridden.reset(mj_copyModel(nullptr, m));
+    overridden->opt.enableflags |= mjENBL_OVERRIDE;
+    overridden->opt.o_margin = override_margin;
+    overridden->opt.o_solref[0] = 0.004;  // the tips' stiff contact, so that the grip holds
+    overridden->opt.o_solimp[0] = 0.99;
+    overridden->opt.o_solimp[1] = 0.995;
+    m = overridden.get();
+  }
   auto start = [&] {
     sim::DataPtr data = sim::make_data(m);
     mjData* d = data.get();
@@ -851,11 +864,17 @@ void expect_filter_changes_nothing(const std::string& object) {
       dropped += sim::contact_filter(m, ours.get(), g1, g);
     }
   EXPECT_GT(passed, 0) << object;
-  EXPECT_GE(dropped, object == "box" ? 2 : passed / 2) << object;
+  EXPECT_GE(dropped, override_margin > 0 ? 1 : object == "box" ? 2 : passed / 2) << object;
 }
 
 TEST(TactileElements, ContactFilterLeavesEveryContactAsMuJoCoMakesIt) {
   for (const char* object : {"box", "mug", "ball"}) expect_filter_changes_nothing(object);
+}
+
+TEST(TactileElements, ContactFilterWithMuJoCosMarginOverrideLeavesEveryContactToo) {
+  // A 3 mm margin: pairs within it are contacts (in the margin, not yet
+  // active) that the filter must not drop.
+  for (const char* object : {"mug", "ball"}) expect_filter_changes_nothing(object, 0.003);
 }
 
 }  // namespace

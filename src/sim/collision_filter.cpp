@@ -11,13 +11,18 @@ namespace {
 // rounding in the test below can drop a contact MuJoCo would make.
 constexpr mjtNum kSlack = 1e-6;  // m
 
-// At least the margin MuJoCo gives the pair (the larger of the two in 2.2.2,
-// the sum in later versions, whichever is more if one is negative; the
-// override's when that is on).
-mjtNum pair_margin(const mjModel* m, int g1, int g2) {
+// At least the margin MuJoCo gives the pair from its geoms' (the larger of
+// the two in 2.2.2, the sum in later versions, whichever is more if one is
+// negative).
+inline mjtNum geoms_margin(const mjModel* m, int g1, int g2) {
   const mjtNum m1 = m->geom_margin[g1], m2 = m->geom_margin[g2];
   const mjtNum larger = m1 > m2 ? m1 : m2;
-  const mjtNum own = m1 + m2 > larger ? m1 + m2 : larger;
+  return m1 + m2 > larger ? m1 + m2 : larger;
+}
+
+// The same, or the override's when that is on.
+mjtNum pair_margin(const mjModel* m, int g1, int g2) {
+  const mjtNum own = geoms_margin(m, g1, g2);
   if (m->opt.enableflags & mjENBL_OVERRIDE) return std::fmax(own, m->opt.o_margin);
   return own;
 }
@@ -25,7 +30,8 @@ mjtNum pair_margin(const mjModel* m, int g1, int g2) {
 // 1 when a point (world) is farther than `reach` from a box geom. Any one
 // axis of the box that puts it that far out decides it; otherwise the
 // distance over the three.
-int point_beyond_box(const mjData* d, const mjModel* m, int box, const mjtNum* p, mjtNum reach) {
+[[gnu::always_inline]] inline int point_beyond_box(const mjData* d, const mjModel* m, int box, const mjtNum* p,
+                                                  mjtNum reach) {
   const mjtNum* c = d->geom_xpos + 3 * box;
   const mjtNum* r = d->geom_xmat + 9 * box;  // row-major: world = r * local
   const mjtNum* size = m->geom_size + 3 * box;
@@ -54,7 +60,8 @@ mjtNum point_segment_distance(const mjData* d, const mjModel* m, int capsule, co
 // 1 when a sphere (g_sphere) and the other geom are certainly apart by more
 // than `limit`; 0 when they may be closer, or the other type has no test here
 // (another sphere: the bounding-sphere test in contact_filter is exact).
-int sphere_apart(const mjModel* m, const mjData* d, int g_sphere, int g_other, mjtNum limit) {
+[[gnu::always_inline]] inline int sphere_apart(const mjModel* m, const mjData* d, int g_sphere, int g_other,
+                                              mjtNum limit) {
   const mjtNum* s = d->geom_xpos + 3 * g_sphere;
   const mjtNum radius = m->geom_size[3 * g_sphere];
   switch (m->geom_type[g_other]) {
@@ -175,23 +182,25 @@ bool builtin_filter_rejects(const mjModel* m, int g1, int g2) {
   return filterparent && (weld1 == parent2 || weld2 == parent1);
 }
 
-int contact_filter(const mjModel* m, mjData* d, int g1, int g2) {
-  // The distance tests first: most pairs end there (each tactile geom near a
-  // mug meets all 30 of its geoms every step), and a pair they reject gives
-  // no contact whatever the built-in rules would say.
-  const int t1 = m->geom_type[g1], t2 = m->geom_type[g2];
-  const mjtNum limit = pair_margin(m, g1, g2) + kSlack;
-  // The bounding spheres (MuJoCo's own test, which comes after this filter;
-  // a plane has none). Even before a sphere and a box it saves: most such
-  // pairs near a mug end here, more cheaply than by the box's axes.
+namespace {
+
+// The bounding spheres (MuJoCo's own test, which MuJoCo 2.2.2 makes only
+// after this filter; a plane has none).
+inline bool bounding_spheres_apart(const mjModel* m, const mjData* d, int g1, int g2, mjtNum limit) {
   const mjtNum r1 = m->geom_rbound[g1], r2 = m->geom_rbound[g2];
-  if (r1 > 0 && r2 > 0) {
-    const mjtNum* p1 = d->geom_xpos + 3 * g1;
-    const mjtNum* p2 = d->geom_xpos + 3 * g2;
-    const mjtNum v[3] = {p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]};
-    const mjtNum reach = r1 + r2 + limit;
-    if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > reach * reach) return 1;
-  }
+  if (!(r1 > 0 && r2 > 0)) return false;
+  const mjtNum* p1 = d->geom_xpos + 3 * g1;
+  const mjtNum* p2 = d->geom_xpos + 3 * g2;
+  const mjtNum v[3] = {p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]};
+  const mjtNum reach = r1 + r2 + limit;
+  return v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > reach * reach;
+}
+
+// Everything after the bounding spheres: the type tests, then the built-in
+// rules. Out of line, so that contact_filter's path for a pair whose
+// spheres are apart saves and restores no registers.
+[[gnu::noinline]] int filter_near_pair(const mjModel* m, const mjData* d, int g1, int g2, mjtNum limit) {
+  const int t1 = m->geom_type[g1], t2 = m->geom_type[g2];
   if (t1 == mjGEOM_SPHERE || t2 == mjGEOM_SPHERE || t1 == mjGEOM_BOX || t2 == mjGEOM_BOX) {
     const bool apart = t1 == mjGEOM_SPHERE   ? sphere_apart(m, d, g1, g2, limit)
                        : t2 == mjGEOM_SPHERE ? sphere_apart(m, d, g2, g1, limit)
@@ -200,6 +209,37 @@ int contact_filter(const mjModel* m, mjData* d, int g1, int g2) {
     if (apart) return 1;
   }
   return builtin_filter_rejects(m, g1, g2);
+}
+
+// The same with MuJoCo's margin override on (rare): out of line for its
+// fmax call.
+[[gnu::noinline]] int filter_with_override(const mjModel* m, const mjData* d, int g1, int g2) {
+  const mjtNum limit = pair_margin(m, g1, g2) + kSlack;
+  return bounding_spheres_apart(m, d, g1, g2, limit) ? 1 : filter_near_pair(m, d, g1, g2, limit);
+}
+
+}  // namespace
+
+int contact_filter(const mjModel* m, mjData* d, int g1, int g2) {
+  // The distance tests first: most pairs end there (each tactile geom near a
+  // mug meets all 24 of its geoms every step, and a pair costs MuJoCo about
+  // 100 instructions besides), and a pair they reject gives no contact
+  // whatever the built-in rules would say. Even before a sphere and a box
+  // the spheres save: most such pairs near a mug end there, more cheaply
+  // than by the box's axes.
+  if (m->opt.enableflags & mjENBL_OVERRIDE) return filter_with_override(m, d, g1, g2);
+  const mjtNum limit = geoms_margin(m, g1, g2) + kSlack;
+  if (bounding_spheres_apart(m, d, g1, g2, limit)) return 1;
+  // A sphere near a box (a tip near a wall piece) is the commonest near
+  // pair; its test here spares the call.
+  const int t1 = m->geom_type[g1], t2 = m->geom_type[g2];
+  if (t1 == mjGEOM_SPHERE && t2 == mjGEOM_BOX)
+    return point_beyond_box(d, m, g2, d->geom_xpos + 3 * g1, m->geom_size[3 * g1] + limit)
+               ? 1 : filter_near_pair(m, d, g1, g2, limit);
+  if (t2 == mjGEOM_SPHERE && t1 == mjGEOM_BOX)
+    return point_beyond_box(d, m, g1, d->geom_xpos + 3 * g2, m->geom_size[3 * g2] + limit)
+               ? 1 : filter_near_pair(m, d, g1, g2, limit);
+  return filter_near_pair(m, d, g1, g2, limit);
 }
 
 void install_contact_filter() {
