@@ -1,7 +1,8 @@
 // Issue 7, performance: "two five-sided fingers in contact add at most 10 %
-// to the step time". The PG70 on the Cartesian mount squeezes a box (and,
-// second case, a mug's wall at the weight experiment's height), once with the
-// plain fingers and once with the tactile ones; the step time is measured after the
+// to the step time". The PG70 on the Cartesian mount squeezes a box (and a
+// mug's wall at the weight experiment's height, and a bottle's cap: 24 and
+// 64 geoms in one body, each of which the inner caps meet every step), once
+// with the plain fingers and once with the tactile ones; the step time is measured after the
 // grasp has settled, and the tactile readings of all 40 elements separately.
 //
 // CPU time on a shared machine varies by tens of per cent from run to run;
@@ -9,10 +10,10 @@
 // are counted by callgrind, over the settled steps only:
 //
 //   valgrind --tool=callgrind --toggle-collect='*settled_steps*'
-//     build/bench_tactile --benchmark_filter=tactile_box --benchmark_min_time=0.01
+//     build/bench_tactile --benchmark_filter=/tactile_box/
 //
 // (instructions per step = the Ir total / the calls to settled_steps,
-// which callgrind_annotate --inclusive=yes lists).
+// which callgrind_annotate --inclusive=yes lists: kSettledSteps).
 //
 // Usage: bench_tactile [Google Benchmark flags]
 #include <benchmark/benchmark.h>
@@ -33,6 +34,12 @@ mjtNum now_us() {
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// A fixed number of timed steps, the same in every run, so that callgrind's
+// count of instructions per step is the same from run to run (with a
+// minimum time, Google Benchmark picks the count, and the grasp still
+// settles a little over the steps it happens to take: about 0.5 %).
+constexpr int kSettledSteps = 3000;
+
 // The timed steps, in a function of their own that callgrind can count.
 [[gnu::noinline]] void settled_steps(const mjModel* m, mjData* d, int n) {
   for (int i = 0; i < n; ++i) mj_step(m, d);
@@ -44,7 +51,8 @@ struct Grasp {
 };
 
 // The gripper 13.5 cm above the TCP, tool down, closed on `object` with a
-// constant drive force, settled: the box at 50 mm, the mug at 65 mm.
+// constant drive force, settled: the box at 50 mm, the mug at 65 mm, the
+// bottle at 185 mm (its neck; the jaws stop on its wider cap).
 Grasp squeeze(const std::string& robot, const std::string& object) {
   sim::WorkcellSpec spec;
   spec.robot = robot;
@@ -67,7 +75,8 @@ Grasp squeeze(const std::string& robot, const std::string& object) {
   mjData* d = g.data.get();
   const int mocap = m->body_mocapid[mj_name2id(m, mjOBJ_BODY, "mount_target")];
   const int q = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "mount_free")];
-  const double z = sim::CellLayout::floor_z + (object == "mug" ? 0.065 : 0.05) + 0.135;
+  const double grasp_height = object == "mug" ? 0.065 : object == "bottle" ? 0.185 : 0.05;
+  const double z = sim::CellLayout::floor_z + grasp_height + 0.135;
   d->mocap_pos[3 * mocap + 0] = 0.45;
   d->mocap_pos[3 * mocap + 2] = z;
   d->qpos[q] = 0.45;
@@ -117,10 +126,12 @@ void BM_ReadAllElements(benchmark::State& state) {
   state.counters["elements"] = static_cast<double>(sensors.elements().size());
 }
 
-BENCHMARK_CAPTURE(BM_StepSqueezing, plain_box, std::string("cartesian_pg70"), std::string("box"))->MinTime(1.0);
-BENCHMARK_CAPTURE(BM_StepSqueezing, tactile_box, std::string("cartesian_pg70_tactile"), std::string("box"))->MinTime(1.0);
-BENCHMARK_CAPTURE(BM_StepSqueezing, plain_mug, std::string("cartesian_pg70"), std::string("mug"))->MinTime(1.0);
-BENCHMARK_CAPTURE(BM_StepSqueezing, tactile_mug, std::string("cartesian_pg70_tactile"), std::string("mug"))->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_StepSqueezing, plain_box, std::string("cartesian_pg70"), std::string("box"))->Iterations(kSettledSteps);
+BENCHMARK_CAPTURE(BM_StepSqueezing, tactile_box, std::string("cartesian_pg70_tactile"), std::string("box"))->Iterations(kSettledSteps);
+BENCHMARK_CAPTURE(BM_StepSqueezing, plain_mug, std::string("cartesian_pg70"), std::string("mug"))->Iterations(kSettledSteps);
+BENCHMARK_CAPTURE(BM_StepSqueezing, tactile_mug, std::string("cartesian_pg70_tactile"), std::string("mug"))->Iterations(kSettledSteps);
+BENCHMARK_CAPTURE(BM_StepSqueezing, plain_bottle, std::string("cartesian_pg70"), std::string("bottle"))->Iterations(kSettledSteps);
+BENCHMARK_CAPTURE(BM_StepSqueezing, tactile_bottle, std::string("cartesian_pg70_tactile"), std::string("bottle"))->Iterations(kSettledSteps);
 BENCHMARK(BM_ReadAllElements)->MinTime(0.5);
 
 }  // namespace
