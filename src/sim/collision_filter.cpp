@@ -231,7 +231,10 @@ int contact_filter(const mjModel* m, mjData* d, int g1, int g2) {
   const mjtNum limit = geoms_margin(m, g1, g2) + kSlack;
   if (bounding_spheres_apart(m, d, g1, g2, limit)) return 1;
   // A sphere near a box (a tip near a wall piece) is the commonest near
-  // pair; its test here spares the call.
+  // pair; its test here spares the call. The few it keeps (those touching)
+  // are tested again in filter_near_pair: sending them to the built-in rules
+  // directly made this path 4 instructions longer for every pair (measured
+  // on the mug squeeze, 0.2 k a step more in all).
   const int t1 = m->geom_type[g1], t2 = m->geom_type[g2];
   if (t1 == mjGEOM_SPHERE && t2 == mjGEOM_BOX)
     return point_beyond_box(d, m, g2, d->geom_xpos + 3 * g1, m->geom_size[3 * g1] + limit)
