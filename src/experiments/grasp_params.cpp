@@ -65,7 +65,7 @@ ExplorationSettings exploration_settings(const harness::Params& p) {
   return s;
 }
 
-std::vector<std::string> exploration_metric_names() {
+std::vector<harness::MetricDecl> exploration_metric_names() {
   return {"attempts", "successful", "unstable", "collisions", "unsuccessful", "unreachable", "in_collision", "no_path",
           "cycles", "hypotheses_generated", "hypotheses_processed", "accepted", "detector_force_margin_n",
           "detector_torque_margin_nm", "objects_in_storage_truth", "objects_lifted_truth", "early_failure_R_fe",

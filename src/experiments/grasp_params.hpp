@@ -20,7 +20,7 @@ AttemptSettings attempt_settings(const harness::Params& p);
 ExplorationSettings exploration_settings(const harness::Params& p);
 
 // Metric names of a scene (exploration) run.
-std::vector<std::string> exploration_metric_names();
+std::vector<harness::MetricDecl> exploration_metric_names();
 
 // The robot and the static cell as the planner models them (floor lowered by
 // the `floor_lowering` parameter), without object knowledge.

@@ -88,6 +88,20 @@ struct TrialResult {
   double sim_time = 0;                      // simulated seconds
 };
 
+// A metric an experiment reports: its name in trials.jsonl and summary.json,
+// its unit ("" for a count or a pure number) and what it means, for
+// `oacbench list EXPERIMENT` and the tables of docs/scenarios.md. Converts from
+// a bare name, so a list of names still declares metrics.
+struct MetricDecl {
+  MetricDecl(const char* metric_name) : name(metric_name) {}
+  MetricDecl(std::string metric_name, std::string metric_unit = "", std::string metric_meaning = "")
+      : name(std::move(metric_name)), unit(std::move(metric_unit)), meaning(std::move(metric_meaning)) {}
+  bool operator==(const std::string& other) const { return name == other; }
+  std::string name;
+  std::string unit;
+  std::string meaning;
+};
+
 // The robot bundles with the RX60 arm, which most experiments drive.
 inline const std::vector<std::string> kArmRobots = {"rx60_pg70", "rx60_pg70_tactile"};
 
@@ -96,7 +110,7 @@ struct Experiment {
   std::string description;
   std::string source;                       // where in the seed it comes from
   std::vector<ParamDecl> params;
-  std::vector<std::string> metrics;         // names it reports (expectations must use these)
+  std::vector<MetricDecl> metrics;          // what it reports (expectations must use these names)
   // The robot bundles it can run on (`robot:` of the scenario); empty: the
   // RX60 cells (kArmRobots).
   std::vector<std::string> robots;

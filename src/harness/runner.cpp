@@ -160,7 +160,7 @@ json summarise(const Scenario& s, const Experiment& e, const Params& params, std
     for (const auto& [name, v] : t["metrics"].items())
       if (v.is_number()) values[name].push_back(v.get<double>());
   }
-  for (const auto& name : e.metrics) values.try_emplace(name);
+  for (const auto& m : e.metrics) values.try_emplace(m.name);
   json metrics = json::object();
   for (const auto& [name, v] : values) metrics[name] = metric_stats(v);
 

@@ -182,11 +182,13 @@ Params validate_against(const Scenario& s, const Experiment& e) {
                      "experiment '" + e.name + "' runs on " + join(robots) + ", not '" + s.workcell.robot + "'" +
                          (s.robot_line ? "" : " (the default; name the robot with `robot:`)"));
 
+  std::vector<std::string> metric_names;
+  for (const auto& m : e.metrics) metric_names.push_back(m.name);
   for (const auto& x : s.expect)
-    if (std::find(e.metrics.begin(), e.metrics.end(), x.metric) == e.metrics.end())
+    if (std::find(metric_names.begin(), metric_names.end(), x.metric) == metric_names.end())
       throw InputError(file, x.line, (s.is_quick_variant && s.quick_expect ? "quick_expect." : "expect.") + x.metric,
                        "experiment '" + e.name + "' reports no metric '" + x.metric + "'; its metrics: " +
-                           (e.metrics.empty() ? "(none)" : join(e.metrics)));
+                           (metric_names.empty() ? "(none)" : join(metric_names)));
   return p;
 }
 
