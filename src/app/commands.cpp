@@ -93,19 +93,41 @@ int run_report(const fs::path& dir, const std::string& options = "") {
   return 0;
 }
 
+// One line per run, then its failed expectations (with their cause, when a
+// warning explains them) and the warnings no failure quoted.
 void print_summary_line(const nlohmann::json& summary) {
   int failed = 0;
   for (const auto& x : summary["expect"]) failed += !x["pass"].get<bool>();
-  std::printf("%-40s %-16s trials %3d ok %3d sim_error %2d  expectations %zu, failed %d\n",
+  // The experiment's totals, e.g. "attempts 3, successful 1" of a grasping run.
+  std::string totals;
+  if (summary.contains("totals"))
+    for (const auto& [name, value] : summary["totals"].items()) {
+      char number[32];
+      std::snprintf(number, sizeof number, "%g", value.get<double>());
+      totals += (totals.empty() ? "" : ", ") + name + " " + number;
+    }
+  if (!totals.empty()) totals += "  ";
+  std::printf("%-40s %-16s trials %3d ok %3d sim_error %2d  %sexpectations %zu, failed %d\n",
               summary["scenario"].get<std::string>().c_str(), summary["experiment"].get<std::string>().c_str(),
               summary["trials"].get<int>(), summary["trials_ok"].get<int>(), summary["trials_sim_error"].get<int>(),
-              summary["expect"].size(), failed);
+              totals.c_str(), summary["expect"].size(), failed);
+  std::vector<std::string> quoted;
   for (const auto& x : summary["expect"])
-    if (!x["pass"].get<bool>())
-      std::printf("    FAILED %s %s = %s (bound %s..%s)\n", x["metric"].get<std::string>().c_str(),
+    if (!x["pass"].get<bool>()) {
+      const std::string cause = x.value("cause", "");
+      std::printf("    FAILED %s %s = %s (bound %s..%s)%s\n", x["metric"].get<std::string>().c_str(),
                   x["stat"].get<std::string>().c_str(), x["value"].dump().c_str(),
                   x.contains("min") ? x["min"].dump().c_str() : "-inf",
-                  x.contains("max") ? x["max"].dump().c_str() : "inf");
+                  x.contains("max") ? x["max"].dump().c_str() : "inf", cause.empty() ? "" : (": " + cause).c_str());
+      if (!cause.empty()) quoted.push_back(cause);
+    }
+  if (summary.contains("warnings"))
+    for (const auto& w : summary["warnings"]) {
+      const std::string text = w.get<std::string>();
+      const bool already = std::any_of(quoted.begin(), quoted.end(),
+                                       [&](const std::string& c) { return c.find(text) != std::string::npos; });
+      if (!already) std::printf("    warning: %s\n", text.c_str());
+    }
 }
 
 std::string joined_command(int argc, char** argv) {
@@ -436,11 +458,11 @@ int main_entry(int argc, char** argv) {
       const fs::path frames = fs::path(render_out) / "trial0000";
       // The calibration of the rig as it stands in the cell.
       {
-        sim::Workcell wc = sim::make_workcell(l.scenario.workcell, 0);
+        const sim::WorkcellSpec spec = harness::workcell_spec(l.scenario, *l.experiment, l.params);
+        sim::Workcell wc = sim::make_workcell(spec, 0);
         sim::DataPtr d = sim::make_data(wc.model.get());
         mj_forward(wc.model.get(), d.get());
-        render::StereoRenderer r(wc.model.get(), l.scenario.workcell.camera.name, l.scenario.workcell.camera.width,
-                                 l.scenario.workcell.camera.height);
+        render::StereoRenderer r(wc.model.get(), spec.camera.name, spec.camera.width, spec.camera.height);
         render::save_calibration(r.calibration(d.get()), frames / "calibration.yaml");
       }
       if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {

@@ -181,6 +181,8 @@ harness::Experiment box_grasp_experiment() {
                         "wall_boxes_ms", "objects_truth", "objects_found", "cluster_count_error", "centre_error_mm"})
     e.metrics.push_back(m);
   e.run_trial = run_box_grasp;
+  e.default_camera = grasping_camera_rig();
+  e.diagnose = diagnose_exploration_run;
   return e;
 }
 

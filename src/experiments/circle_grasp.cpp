@@ -267,6 +267,8 @@ harness::Experiment circle_grasp_experiment() {
                         "objects_in_storage_truth", "objects_lifted_truth"})
     if (std::find(e.metrics.begin(), e.metrics.end(), m) == e.metrics.end()) e.metrics.push_back(m);
   e.run_trial = run_circle_grasp;
+  e.default_camera = grasping_camera_rig();
+  e.diagnose = diagnose_exploration_run;
   return e;
 }
 

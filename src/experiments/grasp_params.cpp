@@ -1,6 +1,7 @@
 #include "experiments/grasp_params.hpp"
 
 #include <cmath>
+#include <map>
 
 #include "render/calibration.hpp"
 #include "vision/draw.hpp"
@@ -70,6 +71,117 @@ std::vector<harness::MetricDecl> exploration_metric_names() {
           "cycles", "hypotheses_generated", "hypotheses_processed", "accepted", "detector_force_margin_n",
           "detector_torque_margin_nm", "objects_in_storage_truth", "objects_lifted_truth", "early_failure_R_fe",
           "early_failure_R_fl", "early_failure_R_ft", "early_failure_R_fh", "early_failure_R_fc"};
+}
+
+sim::StereoCameraSpec grasping_camera_rig() {
+  sim::StereoCameraSpec rig;
+  rig.lens = "43deg";
+  rig.position = {1.05, -0.30, 0.45};
+  rig.look_at = {0.45, 0.0, -0.22};
+  return rig;
+}
+
+namespace {
+
+// The metrics that count executed attempts or follow from them: an
+// expectation on one of them fails for the same reason as `attempts`.
+const std::vector<std::string> kAttemptMetrics = {"attempts", "successful", "unstable", "collisions", "unsuccessful",
+                                                  "accepted", "success_rate", "objects_in_storage_truth",
+                                                  "objects_lifted_truth", "object_lifted_truth"};
+
+double metric_of(const nlohmann::json& trial, const char* name) {
+  if (!trial.contains("metrics") || !trial["metrics"].contains(name)) return 0.0;
+  const auto& v = trial["metrics"][name];
+  return v.is_number() ? v.get<double>() : 0.0;
+}
+
+std::string count_of(int n, const std::string& one, const std::string& many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+// "the trial made no grasp attempt", "all 3 trials ...", "2 of 3 trials ...".
+std::string trials_that(int matching, int ok, const std::string& what) {
+  if (matching == ok) return (ok == 1 ? "the trial " : "all " + std::to_string(ok) + " trials ") + what;
+  return std::to_string(matching) + " of " + std::to_string(ok) + " trials " + what;
+}
+
+// Why cycles ended with nothing to execute, from their counts.
+std::string rejection_cause(const CycleCounts& c, int cycles) {
+  if (cycles == 0) return "no exploration cycle ran";
+  if (c.generated == 0)
+    return "the strategy generated no grasp hypothesis (" + count_of(cycles, "cycle", "cycles") + ")";
+  std::vector<std::string> parts;
+  if (c.unreachable) parts.push_back(std::to_string(c.unreachable) + " unreachable");
+  if (c.in_collision) parts.push_back(std::to_string(c.in_collision) + " in collision");
+  if (c.no_path) parts.push_back(std::to_string(c.no_path) + " without a collision-free path");
+  if (parts.empty()) return count_of(c.generated, "hypothesis", "hypotheses") + " generated, none accepted";
+  std::string list;
+  for (std::size_t i = 0; i < parts.size(); ++i) list += (i ? ", " : "") + parts[i];
+  const std::string checked = c.processed == c.generated
+                                  ? "all " + count_of(c.generated, "hypothesis", "hypotheses")
+                                  : std::to_string(c.processed) + " of " + count_of(c.generated, "hypothesis", "hypotheses") +
+                                        " checked";
+  return checked + " rejected (" + list + ")";
+}
+
+}  // namespace
+
+harness::RunDiagnosis diagnose_exploration_run(const std::vector<nlohmann::json>& trials) {
+  harness::RunDiagnosis d;
+  d.totals = {{"attempts", 0.0}, {"successful", 0.0}};
+  int ok = 0, idle = 0, cycles = 0;
+  CycleCounts idle_counts;  // summed over the trials without an attempt
+  for (const auto& t : trials) {
+    if (t.value("status", "") != "ok") continue;
+    ++ok;
+    d.totals["attempts"] += metric_of(t, "attempts");
+    d.totals["successful"] += metric_of(t, "successful");
+    if (metric_of(t, "attempts") > 0) continue;
+    ++idle;
+    if (!t.contains("details") || !t["details"].contains("cycles")) continue;
+    for (const auto& c : t["details"]["cycles"]) {
+      ++cycles;
+      idle_counts.generated += c.value("generated", 0);
+      idle_counts.processed += c.value("processed", 0);
+      idle_counts.unreachable += c.value("unreachable", 0);
+      idle_counts.in_collision += c.value("in_collision", 0);
+      idle_counts.no_path += c.value("no_path", 0);
+    }
+  }
+  if (idle > 0)
+    d.warnings.push_back({trials_that(idle, ok, "made no grasp attempt") + ": " + rejection_cause(idle_counts, cycles),
+                          kAttemptMetrics});
+  return d;
+}
+
+harness::RunDiagnosis diagnose_scripted_run(const std::vector<nlohmann::json>& trials) {
+  harness::RunDiagnosis d;
+  d.totals = {{"attempts", 0.0}, {"successful", 0.0}};
+  int ok = 0, idle = 0;
+  std::map<std::string, int> plan_failures;  // plan status -> trials
+  for (const auto& t : trials) {
+    if (t.value("status", "") != "ok") continue;
+    ++ok;
+    d.totals["successful"] += metric_of(t, "successful");
+    const std::string status = t.contains("details") ? t["details"].value("plan_status", "") : "";
+    if (status == "ok") {
+      d.totals["attempts"] += 1;
+      continue;
+    }
+    ++idle;
+    ++plan_failures[status];
+  }
+  if (idle > 0) {
+    std::string list;
+    for (const auto& [status, n] : plan_failures)
+      list += (list.empty() ? "" : ", ") + std::string(status == "in_collision" ? "in collision" : status == "no_path"
+                                                                                     ? "without a collision-free path"
+                                                                                     : status) +
+              " in " + count_of(n, "trial", "trials");
+    d.warnings.push_back({trials_that(idle, ok, "did not execute the scripted grasp") + ": its plan failed (" + list + ")",
+                          kAttemptMetrics});
+  }
+  return d;
 }
 
 robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, const harness::Params& p) {

@@ -22,6 +22,20 @@ ExplorationSettings exploration_settings(const harness::Params& p);
 // Metric names of a scene (exploration) run.
 std::vector<harness::MetricDecl> exploration_metric_names();
 
+// The camera rig of the grasping experiments when a scenario gives no
+// `cameras:`: the Bumblebee2 with the 43 deg lens about 1 m from the objects,
+// as every shipped grasping scene places it (the thesis gives no pose).
+sim::StereoCameraSpec grasping_camera_rig();
+
+// What a run of an exploration experiment did (Experiment::diagnose): the
+// totals of `attempts` and `successful`, and a warning naming the cause when
+// trials made no grasp attempt, from their cycle counts (CycleCounts).
+harness::RunDiagnosis diagnose_exploration_run(const std::vector<nlohmann::json>& trials);
+
+// The same for scripted_grasp, whose trial makes one attempt when its grasp
+// plans (details.plan_status "ok").
+harness::RunDiagnosis diagnose_scripted_run(const std::vector<nlohmann::json>& trials);
+
 // The robot and the static cell as the planner models them (floor lowered by
 // the `floor_lowering` parameter), without object knowledge.
 robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, const harness::Params& p);

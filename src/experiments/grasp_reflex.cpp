@@ -243,6 +243,8 @@ harness::Experiment grasp_reflex_experiment() {
     e.metrics.push_back(m);
   for (const auto& column : aarno_count_columns()) e.metrics.push_back(column.first);
   e.run_trial = run_grasp_reflex;
+  e.default_camera = grasping_camera_rig();
+  e.diagnose = diagnose_exploration_run;
   return e;
 }
 

@@ -49,6 +49,8 @@ harness::Experiment random_grasp_experiment() {
   e.params.push_back({"batch_size", ParamKind::Integer, 200.0, "random hypotheses drawn at a time", 1.0, 100000.0, {}});
   e.metrics = exploration_metric_names();
   e.run_trial = run_random_grasp;
+  e.default_camera = grasping_camera_rig();
+  e.diagnose = diagnose_exploration_run;
   return e;
 }
 

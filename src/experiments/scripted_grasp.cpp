@@ -116,6 +116,8 @@ harness::Experiment scripted_grasp_experiment() {
                "detector_max_force_n", "finger_home_mm", "object_lifted_truth", "final_tcp_height_m",
                "side_contact", "side_force_n", "early_failure_R_fc", "stopped_at_touch", "touch_short_of_grasp_mm"};
   e.run_trial = run_scripted_grasp;
+  e.default_camera = grasping_camera_rig();
+  e.diagnose = diagnose_scripted_run;
   return e;
 }
 

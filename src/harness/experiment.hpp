@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,19 @@ struct MetricDecl {
   std::string meaning;
 };
 
+// What a run did, in its experiment's terms, read from the trial records
+// (the trials.jsonl lines) by Experiment::diagnose.
+struct RunWarning {
+  std::string text;                         // what did not happen and why, from the trials' own records
+  std::vector<std::string> metrics;         // the metrics it explains: a failed expectation on one quotes it
+};
+struct RunDiagnosis {
+  // Counts summed over the trials that ended ok, for the summary line and
+  // summary.json "totals" (e.g. attempts and successful of a grasping run).
+  std::map<std::string, double> totals;
+  std::vector<RunWarning> warnings;         // the work the run was for did not happen
+};
+
 // The robot bundles with the RX60 arm, which most experiments drive.
 inline const std::vector<std::string> kArmRobots = {"rx60_pg70", "rx60_pg70_tactile"};
 
@@ -117,6 +131,11 @@ struct Experiment {
   // Changes to the workcell the experiment needs (e.g. which objects), before compile.
   std::function<void(sim::WorkcellSpec&, const Params&)> prepare_workcell;
   std::function<TrialResult(TrialContext&)> run_trial;
+  // Optional: the camera rig of a scenario whose file has no `cameras:` key
+  // (empty: sim::StereoCameraSpec's defaults).
+  std::optional<sim::StereoCameraSpec> default_camera;
+  // Optional: totals and warnings from a run's trial records (summarise()).
+  std::function<RunDiagnosis(const std::vector<nlohmann::json>& trials)> diagnose;
 };
 
 class Registry {

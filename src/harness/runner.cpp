@@ -140,6 +140,38 @@ int effective_trials(const Scenario& s, const RunOptions& o) {
   return s.trials;
 }
 
+sim::WorkcellSpec workcell_spec(const Scenario& s, const Experiment& e, const Params& params) {
+  sim::WorkcellSpec spec = s.workcell;
+  if (s.cameras_line == 0 && e.default_camera) spec.camera = *e.default_camera;
+  if (e.prepare_workcell) e.prepare_workcell(spec, params);
+  return spec;
+}
+
+namespace {
+
+// Trials that did not end ok: their metrics are missing from the summary, so
+// the run did less than it was asked to.
+std::optional<RunWarning> unfinished_trials_warning(const Experiment& e, const std::vector<json>& trials) {
+  int unfinished = 0;
+  std::string first;
+  for (const auto& t : trials) {
+    const std::string status = t.value("status", "");
+    if (status == "ok") continue;
+    if (unfinished++ == 0)
+      first = "trial " + std::to_string(t.value("trial", -1)) + ": " + status +
+              (t.contains("message") ? ": " + t["message"].get<std::string>() : std::string());
+  }
+  if (unfinished == 0) return std::nullopt;
+  RunWarning w{std::to_string(unfinished) + " of " + std::to_string(trials.size()) + " trials did not end ok (" + first + ")",
+               {}};
+  // With no trial left, every expectation fails for this reason.
+  if (unfinished == static_cast<int>(trials.size()))
+    for (const auto& m : e.metrics) w.metrics.push_back(m.name);
+  return w;
+}
+
+}  // namespace
+
 json summarise(const Scenario& s, const Experiment& e, const Params& params, std::uint64_t seed,
                const std::vector<json>& trials, double wall_seconds) {
   std::map<std::string, std::vector<double>> values;
@@ -164,6 +196,11 @@ json summarise(const Scenario& s, const Experiment& e, const Params& params, std
   json metrics = json::object();
   for (const auto& [name, v] : values) metrics[name] = metric_stats(v);
 
+  RunDiagnosis diagnosis = e.diagnose ? e.diagnose(trials) : RunDiagnosis{};
+  if (auto w = unfinished_trials_warning(e, trials)) diagnosis.warnings.insert(diagnosis.warnings.begin(), std::move(*w));
+  json warnings = json::array();
+  for (const auto& w : diagnosis.warnings) warnings.push_back(w.text);
+
   json expect = json::array();
   bool all_pass = true;
   for (const auto& x : s.expect) {
@@ -180,6 +217,12 @@ json summarise(const Scenario& s, const Experiment& e, const Params& params, std
       row["value"] = nullptr;
     }
     row["pass"] = pass;
+    // A failed expectation names the cause when a warning explains its metric.
+    std::string cause;
+    for (const auto& w : diagnosis.warnings)
+      if (!pass && std::find(w.metrics.begin(), w.metrics.end(), x.metric) != w.metrics.end())
+        cause += (cause.empty() ? "" : "; ") + w.text;
+    if (!cause.empty()) row["cause"] = cause;
     all_pass = all_pass && pass;
     expect.push_back(row);
   }
@@ -198,6 +241,8 @@ json summarise(const Scenario& s, const Experiment& e, const Params& params, std
               {"metrics", metrics},
               {"expect", expect},
               {"all_expectations_pass", all_pass},
+              {"totals", diagnosis.totals},
+              {"warnings", warnings},
               {"images", images},
               {"timing",
                {{"wall_seconds", wall_seconds},
@@ -225,8 +270,7 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
   std::set<int> done;
   for (const auto& t : finished) done.insert(t["trial"].get<int>());
 
-  sim::WorkcellSpec spec = s.workcell;
-  if (e.prepare_workcell) e.prepare_workcell(spec, params);
+  const sim::WorkcellSpec spec = workcell_spec(s, e, params);
   const sim::Workcell workcell = sim::make_workcell(spec, stream_seed(seed, label_hash("model")));
   write_file_atomic(o.out / "workcell.xml", workcell.xml);
 

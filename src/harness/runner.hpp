@@ -51,7 +51,13 @@ int effective_trials(const Scenario& s, const RunOptions& o);
 // anything is written (e.g. --resume of a different run).
 RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& params, const RunOptions& o);
 
-// Aggregates trial records into a summary (exposed for merge and tests).
+// The workcell a run builds: the scenario's, with the experiment's default
+// rig when the file has no `cameras:` key, changed by the experiment's
+// prepare_workcell.
+sim::WorkcellSpec workcell_spec(const Scenario& s, const Experiment& e, const Params& params);
+
+// Aggregates trial records into a summary (exposed for merge and tests),
+// with the experiment's totals and the run's warnings (RunDiagnosis).
 nlohmann::json summarise(const Scenario& s, const Experiment& e, const Params& params, std::uint64_t seed,
                          const std::vector<nlohmann::json>& trials, double wall_seconds);
 

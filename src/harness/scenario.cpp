@@ -681,6 +681,7 @@ Scenario load_scenario_at_depth(const std::filesystem::path& file, int depth) {
     s.robot_line = rb->line;
   }
   if (const auto c = top.get("cameras")) {
+    s.cameras_line = c->key_line > 0 ? c->key_line : c->line;
     const Fields cams = r.map(*c, {"stereo"});
     if (const auto st = cams.get("stereo")) s.workcell.camera = read_stereo(r, *st);
   }

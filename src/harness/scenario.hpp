@@ -45,6 +45,7 @@ struct Scenario {
   int experiment_line = 0;           // line of `experiment:`, for the unknown-experiment error
   sim::WorkcellSpec workcell;        // robot, cameras, scene
   int robot_line = 0;                // line of `robot:`, 0 when the file leaves the default
+  int cameras_line = 0;              // line of `cameras:`, 0 when the file leaves the rig to the experiment
   std::filesystem::path scene_from;  // the scenario file the scene came from (`scene_from:`), else empty
   std::map<std::string, ParamValue> params;     // as written (declared-key check by the experiment)
   std::map<std::string, int> param_lines;       // for error messages
