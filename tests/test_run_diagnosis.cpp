@@ -1,0 +1,206 @@
+// A run says what it did: the summary line of a grasping run shows its
+// attempts and successes, a run whose trials made no attempt warns with the
+// cause read from the trials' own cycle counts (summary.json "warnings"), a
+// failed expectation quotes that cause, and a grasping scenario without
+// `cameras:` gets the grasping experiments' rig.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli_run.hpp"
+#include "core/paths.hpp"
+#include "experiments/experiments.hpp"
+#include "experiments/grasp_params.hpp"
+#include "harness/runner.hpp"
+#include "harness/scenario.hpp"
+#include "results_cli.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string data(const std::string& dir, const std::string& name) {
+  return (fs::path(OACBENCH_TEST_DATA) / dir / name).string();
+}
+
+const oac::harness::Experiment& experiment(const std::string& name) {
+  const auto* e = oac::experiments::builtin_registry().find(name);
+  if (!e) throw std::runtime_error("no experiment " + name);
+  return *e;
+}
+
+// The cause as the trial's own records give it: its cycle counts, summed.
+std::string expected_cause(const std::vector<json>& trials) {
+  int generated = 0, unreachable = 0, in_collision = 0;
+  for (const auto& t : trials)
+    for (const auto& c : t["details"]["cycles"]) {
+      generated += c["generated"].get<int>();
+      unreachable += c["unreachable"].get<int>();
+      in_collision += c["in_collision"].get<int>();
+    }
+  return "all " + std::to_string(generated) + " hypotheses rejected (" + std::to_string(unreachable) + " unreachable, " +
+         std::to_string(in_collision) + " in collision)";
+}
+
+// A trial record of an exploration run, as exploration_trial_result writes it.
+json exploration_trial(int index, double attempts, double successful, const json& cycles, std::string status = "ok") {
+  return json{{"trial", index}, {"status", status},
+              {"metrics", {{"attempts", attempts}, {"successful", successful}}},
+              {"details", {{"attempts", json::array()}, {"cycles", cycles}}}};
+}
+
+json cycle(int generated, int processed, int accepted, int unreachable, int in_collision, int no_path) {
+  return json{{"generated", generated}, {"processed", processed}, {"accepted", accepted},
+              {"unreachable", unreachable}, {"in_collision", in_collision}, {"no_path", no_path}};
+}
+
+}  // namespace
+
+// The case: a reflex run whose every hypothesis was rejected exits 0,
+// but says so on its summary line and in summary.json.
+TEST(RunDiagnosis, ZeroAttemptRunWarnsWithTheCauseFromItsCycleCounts) {
+  const auto dir = oac::test::fresh_dir("diagnosis", "zero");
+  const auto r = oac::test::run_cli_captured({"run", data("reflex", "no_attempt_wide_rig.yaml"), "--out", dir.string(), "-j", "1"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto trials = oac::test::records(dir / "trials.jsonl", true);
+  ASSERT_EQ(trials.size(), 1u);
+  ASSERT_EQ(trials[0]["metrics"]["attempts"].get<double>(), 0.0) << "the scene no longer makes a zero-attempt run";
+  const std::string cause = expected_cause(trials);
+  EXPECT_NE(r.output.find("attempts 0, successful 0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("warning: the trial made no grasp attempt: " + cause), std::string::npos) << r.output;
+
+  const json summary = json::parse(oac::read_text_file(dir / "summary.json"));
+  ASSERT_EQ(summary["warnings"].size(), 1u) << summary["warnings"].dump();
+  EXPECT_EQ(summary["warnings"][0], "the trial made no grasp attempt: " + cause);
+  EXPECT_EQ(summary["totals"]["attempts"].get<double>(), 0.0);
+  // The existing fields stay.
+  for (const char* key : {"scenario", "experiment", "trials", "trials_ok", "metrics", "expect", "all_expectations_pass"})
+    EXPECT_TRUE(summary.contains(key)) << key;
+  fs::remove_all(dir);
+}
+
+TEST(RunDiagnosis, FailedAttemptsExpectationNamesTheCause) {
+  const auto dir = oac::test::fresh_dir("diagnosis", "expected");
+  const auto r = oac::test::run_cli_captured({"run", data("reflex", "no_attempt_expected.yaml"), "--out", dir.string(), "-j", "1"});
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  const std::string cause = "the trial made no grasp attempt: " + expected_cause(oac::test::records(dir / "trials.jsonl", true));
+  EXPECT_NE(r.output.find("FAILED attempts mean = 0.0 (bound 1.0..inf): " + cause), std::string::npos) << r.output;
+  const json summary = json::parse(oac::read_text_file(dir / "summary.json"));
+  ASSERT_EQ(summary["expect"].size(), 1u);
+  EXPECT_EQ(summary["expect"][0]["cause"], cause);
+  fs::remove_all(dir);
+}
+
+// Without `cameras:` the reflex gets the grasping rig, sees the same scene
+// and attempts; the summary line adds up the trials' attempts and successes.
+TEST(RunDiagnosis, SummaryLineShowsAttemptsAndSuccessesOfTheTrials) {
+  const auto dir = oac::test::fresh_dir("diagnosis", "default_rig");
+  const auto r = oac::test::run_cli_captured({"run", data("reflex", "default_rig.yaml"), "--out", dir.string(), "-j", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  double attempts = 0, successful = 0;
+  const auto trials = oac::test::records(dir / "trials.jsonl", true);
+  ASSERT_EQ(trials.size(), 2u);
+  for (const auto& t : trials) {
+    attempts += t["metrics"]["attempts"].get<double>();
+    successful += t["metrics"]["successful"].get<double>();
+  }
+  EXPECT_GT(attempts, 0.0);
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "attempts %g, successful %g", attempts, successful);
+  EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("warning:"), std::string::npos) << r.output;
+  const json summary = json::parse(oac::read_text_file(dir / "summary.json"));
+  EXPECT_EQ(summary["totals"]["attempts"].get<double>(), attempts);
+  EXPECT_EQ(summary["totals"]["successful"].get<double>(), successful);
+  EXPECT_TRUE(summary["warnings"].empty());
+  fs::remove_all(dir);
+}
+
+TEST(RunDiagnosis, GraspingExperimentsDefaultToTheGraspingRig) {
+  const auto rig = oac::experiments::grasping_camera_rig();
+  EXPECT_EQ(rig.lens, "43deg");
+  const oac::harness::Params none;
+  // No `cameras:`: every grasping experiment's rig.
+  const auto bare = oac::harness::load_scenario(data("reflex", "default_rig.yaml"));
+  for (const char* name : {"grasp_reflex", "random_grasp", "circle_grasp", "box_grasp", "scripted_grasp"}) {
+    const auto spec = oac::harness::workcell_spec(bare, experiment(name), none);
+    EXPECT_EQ(spec.camera.lens, rig.lens) << name;
+    EXPECT_EQ(spec.camera.position, rig.position) << name;
+    EXPECT_EQ(spec.camera.look_at, rig.look_at) << name;
+  }
+  // The file's `cameras:` wins.
+  const auto given = oac::harness::load_scenario(data("reflex", "no_attempt_wide_rig.yaml"));
+  const auto spec = oac::harness::workcell_spec(given, experiment("grasp_reflex"), none);
+  EXPECT_EQ(spec.camera.lens, "65deg");
+  EXPECT_EQ(spec.camera.position, (std::array<double, 3>{1.30, -0.45, 0.85}));
+  // Other experiments keep the general default.
+  const auto settle = oac::harness::load_scenario(data("harness", "settle_small.yaml"));
+  ASSERT_EQ(settle.cameras_line, 0);
+  EXPECT_EQ(oac::harness::workcell_spec(settle, experiment("settle"), none).camera.position,
+            oac::sim::StereoCameraSpec{}.position);
+}
+
+TEST(RunDiagnosis, SomeTrialsWithoutAnAttemptAreCountedWithTheirCause) {
+  const std::vector<json> trials = {
+      exploration_trial(0, 2, 1, json::array({cycle(30, 8, 5, 2, 1, 0)})),
+      exploration_trial(1, 0, 0, json::array({cycle(12, 12, 0, 3, 4, 5)})),
+      exploration_trial(2, 0, 0, json::array({cycle(0, 0, 0, 0, 0, 0)})),
+      exploration_trial(3, 0, 0, json::array(), "sim_error"),  // not ok: counted by the runner, not here
+  };
+  const auto d = oac::experiments::diagnose_exploration_run(trials);
+  EXPECT_EQ(d.totals.at("attempts"), 2.0);
+  EXPECT_EQ(d.totals.at("successful"), 1.0);
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_EQ(d.warnings[0].text,
+            "2 of 3 trials made no grasp attempt: all 12 hypotheses rejected (3 unreachable, 4 in collision, 5 without a "
+            "collision-free path)");
+  EXPECT_NE(std::find(d.warnings[0].metrics.begin(), d.warnings[0].metrics.end(), "attempts"), d.warnings[0].metrics.end());
+
+  const auto dry = oac::experiments::diagnose_exploration_run({exploration_trial(0, 0, 0, json::array({cycle(0, 0, 0, 0, 0, 0)}))});
+  ASSERT_EQ(dry.warnings.size(), 1u);
+  EXPECT_EQ(dry.warnings[0].text, "the trial made no grasp attempt: the strategy generated no grasp hypothesis (1 cycle)");
+
+  const auto fine = oac::experiments::diagnose_exploration_run({exploration_trial(0, 1, 0, json::array({cycle(5, 1, 1, 0, 0, 0)}))});
+  EXPECT_TRUE(fine.warnings.empty());
+}
+
+TEST(RunDiagnosis, ScriptedGraspCountsExecutedPlans) {
+  auto trial = [](int index, const char* plan_status, double successful) {
+    return json{{"trial", index}, {"status", "ok"}, {"metrics", {{"successful", successful}}},
+                {"details", {{"plan_status", plan_status}}}};
+  };
+  const auto d = oac::experiments::diagnose_scripted_run({trial(0, "ok", 1), trial(1, "in_collision", 0), trial(2, "ok", 0)});
+  EXPECT_EQ(d.totals.at("attempts"), 2.0);
+  EXPECT_EQ(d.totals.at("successful"), 1.0);
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_EQ(d.warnings[0].text, "1 of 3 trials did not execute the scripted grasp: its plan failed (in collision in 1 trial)");
+  EXPECT_TRUE(oac::experiments::diagnose_scripted_run({trial(0, "ok", 1)}).warnings.empty());
+}
+
+// Any experiment: trials that did not end ok are a warning, and when none
+// did, every failed expectation names them as its cause.
+TEST(RunDiagnosis, UnfinishedTrialsAreAWarningForAnyExperiment) {
+  oac::harness::Scenario s = oac::harness::load_scenario(data("harness", "settle_small.yaml"));
+  s.expect = {{"steps", "mean", 1.0, std::nullopt, 0}};
+  oac::harness::Experiment e;
+  e.name = "test_experiment";
+  e.metrics = {"steps"};
+  const oac::harness::Params none;
+  const std::vector<json> failed = {json{{"trial", 0}, {"status", "error"}, {"message", "boom"}, {"metrics", json::object()}},
+                                    json{{"trial", 1}, {"status", "sim_error"}, {"message", "bad qacc"}, {"metrics", json::object()}}};
+  const json summary = oac::harness::summarise(s, e, none, 1, failed, 0.0);
+  ASSERT_EQ(summary["warnings"].size(), 1u);
+  const std::string text = "2 of 2 trials did not end ok (trial 0: error: boom)";
+  EXPECT_EQ(summary["warnings"][0], text);
+  EXPECT_EQ(summary["expect"][0]["cause"], text);
+  EXPECT_TRUE(summary["totals"].empty());
+
+  const std::vector<json> fine = {json{{"trial", 0}, {"status", "ok"}, {"metrics", {{"steps", 3.0}}}}};
+  const json ok = oac::harness::summarise(s, e, none, 1, fine, 0.0);
+  EXPECT_TRUE(ok["warnings"].empty());
+  EXPECT_FALSE(ok["expect"][0].contains("cause"));
+}
