@@ -103,7 +103,7 @@ void print_summary_line(const nlohmann::json& summary) {
   if (summary.contains("totals"))
     for (const auto& [name, value] : summary["totals"].items()) {
       char number[32];
-      std::snprintf(number, sizeof number, "%g", value.get<double>());
+      std::snprintf(number, sizeof number, "%.15g", value.get<double>());
       totals += (totals.empty() ? "" : ", ") + name + " " + number;
     }
   if (!totals.empty()) totals += "  ";
