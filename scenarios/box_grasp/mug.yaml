@@ -23,5 +23,7 @@ save_images: true
 expect:
   objects_found: {min: 1, stat: min}
   clusters: {min: 1, stat: min}
+  attempts: {min: 1}
 quick_expect:
   objects_found: {min: 1}
+  attempts: {min: 1}

@@ -15,5 +15,7 @@ seed: 1
 save_images: true
 expect:
   primitives_3d: {min: 30}
+  attempts: {min: 1}
 quick_expect:
   primitives_3d: {min: 30}
+  attempts: {min: 1}

@@ -17,3 +17,4 @@ expect:
   primitives_3d: {min: 30}
 quick_expect:
   primitives_3d: {min: 30}
+  attempts: {min: 1}

@@ -24,3 +24,4 @@ expect:
   true_brims: {min: 1}
 quick_expect:
   true_brims: {min: 1}
+  attempts: {min: 1}

@@ -16,5 +16,7 @@ seed: 1
 save_images: true
 expect:
   true_brims: {min: 1}
+  attempts: {min: 1}
 quick_expect:
   true_brims: {min: 1}
+  attempts: {min: 1}

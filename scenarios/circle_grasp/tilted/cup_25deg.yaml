@@ -19,5 +19,7 @@ seed: 1
 save_images: true
 expect:
   max_brim_tilt_deg: {min: 20, max: 30}
+  attempts: {min: 1}
 quick_expect:
   max_brim_tilt_deg: {min: 20, max: 30}
+  attempts: {min: 1}

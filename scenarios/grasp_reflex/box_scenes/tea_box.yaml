@@ -13,3 +13,5 @@ trials: 5
 quick_trials: 1
 seed: 1
 save_images: true
+expect:
+  attempts: {min: 1}

@@ -21,5 +21,7 @@ seed: 2
 save_images: true
 expect:
   primitives_3d: {min: 30}
+  attempts: {min: 1}
 quick_expect:
   primitives_3d: {min: 30}
+  attempts: {min: 1}
