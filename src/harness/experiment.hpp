@@ -103,6 +103,9 @@ struct MetricDecl {
   std::string meaning;
 };
 
+// The robot bundles with the RX60 arm, which most experiments drive.
+inline const std::vector<std::string> kArmRobots = {"rx60_pg70", "rx60_pg70_tactile"};
+
 // What a run did, in its experiment's terms, read from the trial records
 // (the trials.jsonl lines) by Experiment::diagnose.
 struct RunWarning {
@@ -115,9 +118,6 @@ struct RunDiagnosis {
   std::map<std::string, double> totals;
   std::vector<RunWarning> warnings;         // the work the run was for did not happen
 };
-
-// The robot bundles with the RX60 arm, which most experiments drive.
-inline const std::vector<std::string> kArmRobots = {"rx60_pg70", "rx60_pg70_tactile"};
 
 struct Experiment {
   std::string name;
