@@ -102,6 +102,12 @@ struct MetricDecl {
   std::string meaning;
 };
 
+// The unit strings a MetricDecl may carry, one list so that a metric in mm is
+// never also declared in "millimetres" (a test holds every registered
+// experiment to it): "" for a count, a flag (1 yes, 0 no), a share and any
+// other pure number; otherwise SI and the units the sources report in.
+const std::vector<std::string>& known_metric_units();
+
 // The robot bundles with the RX60 arm, which most experiments drive.
 inline const std::vector<std::string> kArmRobots = {"rx60_pg70", "rx60_pg70_tactile"};
 
