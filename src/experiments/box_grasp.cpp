@@ -176,9 +176,25 @@ harness::Experiment box_grasp_experiment() {
   e.params.push_back({"max_tip_depth", ParamKind::Number, 0.045, "m: at most this deep", 0.005, 0.06, {}});
   e.params.push_back({"knowledge_voxel", ParamKind::Number, 0.01, "m: the planner gets one cluster point per voxel of this edge", 0.002, 0.1, {}});
   e.metrics = exploration_metric_names();
-  for (const char* m : {"success_rate", "cloud_points", "clusters", "boxes", "hypotheses_first_cycle", "faces", "faces_on_table",
-                        "faces_touching_box", "closings_too_wide", "fingers_below_table", "fingers_in_object", "wall_cloud_ms", "wall_segment_ms",
-                        "wall_boxes_ms", "objects_truth", "objects_found", "cluster_count_error", "centre_error_mm"})
+  for (const harness::MetricDecl& m : std::vector<harness::MetricDecl>{
+           {"success_rate", "", "share of the executed attempts that were successful (0 without attempts)"},
+           {"cloud_points", "", "points of the first cycle's dense cloud (before the support plane is removed)"},
+           {"clusters", "", "object clusters the first cycle found above the support plane"},
+           {"boxes", "", "leaf boxes of the first cycle's decompositions, all clusters ([C] §III)"},
+           {"hypotheses_first_cycle", "", "box-face grasps offered in the first cycle ([C] §IV-B, for the PG70)"},
+           {"faces", "", "box faces considered in the first cycle (6 per leaf box, and the root's when it was split)"},
+           {"faces_on_table", "", "of those, faces facing into or lying on the fitted table: ungraspable ([C] §IV-B)"},
+           {"faces_touching_box", "", "of those, faces against another leaf box: occluded ([C] §IV-B)"},
+           {"closings_too_wide", "", "closing directions of the remaining faces whose box width plus `opening_margin` exceeds the 68 mm opening"},
+           {"fingers_below_table", "", "closings left out because a finger would end below the table's clearance"},
+           {"fingers_in_object", "", "closings left out because the open fingers would start inside the object's cloud"},
+           {"wall_cloud_ms", "ms", "wall time of the first cycle's dense cloud (machine-dependent)"},
+           {"wall_segment_ms", "ms", "wall time of the first cycle's plane fit and clustering (machine-dependent)"},
+           {"wall_boxes_ms", "ms", "wall time of the first cycle's decompositions and grasps (machine-dependent)"},
+           {"objects_truth", "", "true objects with their centre in the workspace (truth, scoring only)"},
+           {"objects_found", "", "true objects that got at least one cluster (scoring only)"},
+           {"cluster_count_error", "", "clusters minus objects_truth: positive for split or spurious clusters"},
+           {"centre_error_mm", "mm", "mean distance of a matched cluster's root box centre from its object's centre (scoring only)"}})
     e.metrics.push_back(m);
   e.run_trial = run_box_grasp;
   return e;

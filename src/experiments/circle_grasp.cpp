@@ -261,11 +261,24 @@ harness::Experiment circle_grasp_experiment() {
                       "m the fingers back off from where the touch stopped them (ours)", 0.0, 0.01, {}});
   e.params.push_back({"brim_samples", ParamKind::Integer, 16.0, "t sampled around each circle (the manifold of eq. 6)", 1.0, 72.0, {}});
   e.metrics = exploration_metric_names();
-  for (const char* m : {"true_brims", "brims_detected", "circle_recall", "false_circles", "duplicate_circles",
-                        "circles_detected", "center_error_mm", "radius_error_mm", "normal_error_deg", "max_brim_tilt_deg",
-                        "primitives_2d", "primitives_3d", "wall_perception_ms", "wall_circles_ms", "brim_success_rate", "brim_touch_stops",
-                        "objects_in_storage_truth", "objects_lifted_truth"})
-    if (std::find(e.metrics.begin(), e.metrics.end(), m) == e.metrics.end()) e.metrics.push_back(m);
+  for (const harness::MetricDecl& m : std::vector<harness::MetricDecl>{
+           {"true_brims", "", "brims the left camera sees at least 80 % of in the first cycle (truth, scoring only)"},
+           {"brims_detected", "", "of those, brims a detected circle matched (within 20 mm, 12 mm of radius, 20 deg)"},
+           {"circle_recall", "", "brims_detected over true_brims: the share of visible brims found; none without a visible brim"},
+           {"false_circles", "", "first-cycle detections matching no true circle of any kind"},
+           {"duplicate_circles", "", "first-cycle detections of a true circle another detection already matched (e.g. a rim's inner face)"},
+           {"circles_detected", "", "3D circles detected in the first cycle ([B] §2)"},
+           {"center_error_mm", "mm", "median centre error of the matched brims"},
+           {"radius_error_mm", "mm", "median radius error of the matched brims, to the nearer of the rim's outer and inner face"},
+           {"normal_error_deg", "deg", "median angle between a matched brim's detected and true normal (a normal and its opposite alike)"},
+           {"max_brim_tilt_deg", "deg", "largest tilt of a true brim's normal from the vertical in the first cycle"},
+           {"primitives_2d", "", "2D primitives in the first cycle's left image"},
+           {"primitives_3d", "", "3D primitives reconstructed from the first cycle's stereo pair"},
+           {"wall_perception_ms", "ms", "wall time of the first cycle's rendering and perception (machine-dependent)"},
+           {"wall_circles_ms", "ms", "wall time of the first cycle's circle detection (machine-dependent)"},
+           {"brim_success_rate", "", "share of the brim grasp attempts ([B] §3.2) that were successful; none without one"},
+           {"brim_touch_stops", "", "brim grasp attempts whose approach a touch at the F/T sensor stopped (`brim_touch`)"}})
+    e.metrics.push_back(m);
   e.run_trial = run_circle_grasp;
   return e;
 }

@@ -66,10 +66,29 @@ ExplorationSettings exploration_settings(const harness::Params& p) {
 }
 
 std::vector<harness::MetricDecl> exploration_metric_names() {
-  return {"attempts", "successful", "unstable", "collisions", "unsuccessful", "unreachable", "in_collision", "no_path",
-          "cycles", "hypotheses_generated", "hypotheses_processed", "accepted", "detector_force_margin_n",
-          "detector_torque_margin_nm", "objects_in_storage_truth", "objects_lifted_truth", "early_failure_R_fe",
-          "early_failure_R_fl", "early_failure_R_ft", "early_failure_R_fh", "early_failure_R_fc"};
+  return {
+      {"attempts", "", "grasp attempts executed in physics, at most the `attempts` parameter (thesis Tables 7.4-7.21: number of grasping attempts)"},
+      {"successful", "", "attempts still holding at home: fingers not closed (EGA2: not fully open) after the lift (thesis §5.2: successful)"},
+      {"unstable", "", "attempts that held after closing but lost the object on the way home (thesis §5.2: unstable)"},
+      {"collisions", "", "attempts stopped by the F/T collision detector on home -> approach -> grasp (thesis §5.2, ch. 6: collision detected)"},
+      {"unsuccessful", "", "attempts whose fingers closed (EGA2: opened) fully on nothing (thesis §5.2: unsuccessful)"},
+      {"unreachable", "", "hypotheses processed without an IK solution for the approach and grasp poses (thesis Table 7.1: unreachable GHs)"},
+      {"in_collision", "", "hypotheses processed whose approach, grasp or tool line collides in the planner's world (thesis Table 7.1: GHs in collision)"},
+      {"no_path", "", "hypotheses processed for which RRT-Connect found no path home -> approach (thesis Table 7.1: no path found)"},
+      {"cycles", "", "exploration cycles: perceive, generate, rank, try (thesis §3.3; Tables 7.4-7.16: number of exploration cycles)"},
+      {"hypotheses_generated", "", "grasp hypotheses generated, summed over the cycles (thesis Table 7.1: number of GHs)"},
+      {"hypotheses_processed", "", "hypotheses checked for reachability, collision and path, summed over the cycles (thesis Table 7.1: processed GHs)"},
+      {"accepted", "", "hypotheses found executable, summed over the cycles (thesis Table 7.1: accepted GHs)"},
+      {"detector_force_margin_n", "N", "L_force minus the largest |F_d| the armed detector saw on an attempt without a collision, the smallest over those attempts (thesis eq. 6.3); none when every attempt collided"},
+      {"detector_torque_margin_nm", "N m", "L_torque minus the largest |T_d| on an attempt without a collision, the smallest over those attempts (thesis eq. 6.3)"},
+      {"objects_in_storage_truth", "", "objects lying in the storage box at the end (truth, scoring only)"},
+      {"objects_lifted_truth", "", "objects whose centre of mass ends more than 3 cm above where it was before the first attempt (truth, scoring only)"},
+      {"early_failure_R_fe", "", "attempts with [A] §5's reinforcement R_fe: an early failure, a contact before the target pose (here every collision)"},
+      {"early_failure_R_fl", "", "attempts with R_fl ([A] §5): a closing grasp whose gripper closed completely"},
+      {"early_failure_R_ft", "", "attempts with R_ft ([A] §5): a pinch grasp that stopped wider than Delta_min (`pinch_delta_min`)"},
+      {"early_failure_R_fh", "", "attempts with R_fh ([A] §5): an opening grasp (EGA2) whose gripper opened fully"},
+      {"early_failure_R_fc", "", "attempts with R_fc ([A] §5): a grasp that expects side contact with no reading on the side tactile arrays (robots with them only)"},
+  };
 }
 
 robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, const harness::Params& p) {

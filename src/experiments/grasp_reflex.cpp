@@ -62,6 +62,20 @@ const std::vector<std::pair<std::string, std::pair<bool, grasp::RelationCombinat
   return columns;
 }
 
+// What a column of aarno_count_columns() counts, as its metric's meaning.
+std::string aarno_count_meaning(bool grouped, grasp::RelationCombination relations) {
+  std::string column = grouped ? "gr" : "(no gr)";
+  if (relations.coplanarity) column += "+pl";
+  if (relations.cocolority) column += "+col";
+  const char* pairs = relations.coplanarity && relations.cocolority ? "co-planar and co-colour pairs only"
+                      : relations.coplanarity                      ? "co-planar pairs only"
+                      : relations.cocolority                       ? "co-colour pairs only"
+                                                                   : "no relation required";
+  return "[A] Table 2, column " + column + ": hypotheses of [A]'s EGAs (8 per pair) from the first cycle's primitives, " +
+         (grouped ? "one relating pair per pair of [A] §8's large groups" : "every primitive pair (no grouping)") + ", " +
+         pairs + "; counted under either ega_definition";
+}
+
 // The cycle's picture, as the thesis's WandererX figures: the left image with
 // the primitives, the 3D contours (projected) and the chosen grasps.
 cv::Mat cycle_picture(const cv::Mat& left_bgr, const vision::SceneRepresentation& scene,
@@ -237,11 +251,23 @@ harness::Experiment grasp_reflex_experiment() {
                       "as [A] Figs. 8-9 do",
                       std::nullopt, std::nullopt, {"all", "EGA1", "EGA2", "EGA3", "EGA4", "EGA5"}});
   e.metrics = exploration_metric_names();
-  for (const char* m : {"primitives_2d", "primitives_3d", "contours", "similar_contour_pairs", "hypotheses_first_cycle",
-                        "hypotheses_no_grouping", "wall_perception_ms", "wall_hypotheses_ms", "successful_ega1", "successful_ega2",
-                        "successful_ega3", "successful_ega4", "successful_ega5"})
+  for (const harness::MetricDecl& m : std::vector<harness::MetricDecl>{
+           {"primitives_2d", "", "2D primitives in the first cycle's left image, before the robot touched the scene (thesis §4.1)"},
+           {"primitives_3d", "", "3D primitives reconstructed from the first cycle's stereo pair"},
+           {"contours", "", "3D contours (three or more primitives) of the first cycle (thesis Table 7.3: number of contours)"},
+           {"similar_contour_pairs", "", "pairs of similar contours of the first cycle, popovic2008 only (thesis §4.4; Table 7.3: similar contours pairs)"},
+           {"hypotheses_first_cycle", "", "EGA hypotheses of every type generated in the first cycle (thesis Table 7.1: number of GHs)"},
+           {"hypotheses_no_grouping", "", "aarno2007: the first cycle's hypotheses without [A] §8's grouping for the same relations; popovic2008: hypotheses_first_cycle"},
+           {"wall_perception_ms", "ms", "wall time of the first cycle's rendering and perception (machine-dependent)"},
+           {"wall_hypotheses_ms", "ms", "wall time of the first cycle's hypothesis generation (machine-dependent)"},
+           {"successful_ega1", "", "successful attempts with an EGA1 hypothesis (thesis Table 7.22)"},
+           {"successful_ega2", "", "successful attempts with an EGA2 hypothesis (thesis Table 7.22)"},
+           {"successful_ega3", "", "successful attempts with an EGA3 hypothesis (thesis Table 7.22)"},
+           {"successful_ega4", "", "successful attempts with an EGA4 hypothesis (thesis Table 7.22)"},
+           {"successful_ega5", "", "successful attempts with an EGA5 hypothesis (aarno2007 only: [A] §5)"}})
     e.metrics.push_back(m);
-  for (const auto& column : aarno_count_columns()) e.metrics.push_back(column.first);
+  for (const auto& [name, column] : aarno_count_columns())
+    e.metrics.push_back({name, "", aarno_count_meaning(column.first, column.second)});
   e.run_trial = run_grasp_reflex;
   return e;
 }

@@ -112,9 +112,24 @@ harness::Experiment scripted_grasp_experiment() {
                       "the straight approach stops at the first touch the F/T sensor feels and the grasp is made "
                       "there, backed off (the brim grasp's depth by touch, docs/circles.md)",
                       std::nullopt, std::nullopt, {}});
-  e.metrics = {"successful", "unstable", "collisions", "unsuccessful", "unreachable", "in_collision", "no_path",
-               "detector_max_force_n", "finger_home_mm", "object_lifted_truth", "final_tcp_height_m",
-               "side_contact", "side_force_n", "early_failure_R_fc", "stopped_at_touch", "touch_short_of_grasp_mm"};
+  e.metrics = {
+      {"successful", "", "1 when the grasp still held at home after the lift (thesis §5.2: successful), else 0"},
+      {"unstable", "", "1 when it held after closing but lost the object on the way home (thesis §5.2: unstable)"},
+      {"collisions", "", "1 when the F/T collision detector stopped the arm on home -> approach -> grasp (thesis §5.2, ch. 6)"},
+      {"unsuccessful", "", "1 when the fingers closed (an opening grasp: opened) fully on nothing (thesis §5.2: unsuccessful)"},
+      {"unreachable", "", "1 when no IK solution pair for approach and grasp exists (thesis Table 7.1: unreachable)"},
+      {"in_collision", "", "1 when every approach, grasp and tool line collides in the planner's world (thesis Table 7.1: in collision)"},
+      {"no_path", "", "1 when RRT-Connect found no path home -> approach (thesis Table 7.1: no path found)"},
+      {"detector_max_force_n", "N", "largest |F_d| the armed collision detector saw (thesis eq. 6.3; L_force is the limit)"},
+      {"finger_home_mm", "mm", "finger distance back at home: above 0 for a closing grasp that held"},
+      {"object_lifted_truth", "", "1 when the named object's centre of mass rose more than 3 cm (truth, scoring only)"},
+      {"final_tcp_height_m", "m", "TCP height above the floor at the end: the arm backed off home"},
+      {"side_contact", "", "1 when a side tactile array read a force after opening ([A] §5, EGA4); only for `side_contact_expected` on rx60_pg70_tactile"},
+      {"side_force_n", "N", "summed force of the side tactile arrays after opening (with side_contact)"},
+      {"early_failure_R_fc", "", "1 when the grasp ended in [A] §5's R_fc: side contact expected and none read"},
+      {"stopped_at_touch", "", "1 when the approach-until-touch tool line was stopped by a touch felt at the F/T sensor (`approach_until_touch`)"},
+      {"touch_short_of_grasp_mm", "mm", "how far short of the planned grasp (along Z_TCP) the touch stopped the tool, the back-off included"},
+  };
   e.run_trial = run_scripted_grasp;
   return e;
 }
