@@ -117,7 +117,13 @@ harness::Experiment arm_tracking_experiment() {
       {"speed_fraction", ParamKind::Number, 1.0, "fraction of the nominal joint speeds", 0.01, 1.0, {}},
       {"max_acceleration", ParamKind::Number, 20.0, "rad/s^2 on every joint (estimate)", 0.1, 200.0, {}},
   };
-  e.metrics = {"max_tcp_error_mm", "rms_tcp_error_mm", "peak_speed_fraction", "trajectory_s", "ft_overloads"};
+  e.metrics = {
+      {"max_tcp_error_mm", "mm", "largest distance of the TCP from the commanded trajectory's TCP over the motion (the real RX60 repeats to 0.02 mm)"},
+      {"rms_tcp_error_mm", "mm", "root mean square of that distance over the physics steps of the motion"},
+      {"peak_speed_fraction", "", "largest commanded joint speed as a share of that joint's nominal speed (Stäubli RX60 data)"},
+      {"trajectory_s", "s", "duration of the commanded trajectory through the random waypoints and back home"},
+      {"ft_overloads", "", "F/T sensor overload events (an axis beyond the FTACL 50-80 limits, thesis Table 6.1) during the run"},
+  };
   e.prepare_workcell = [](sim::WorkcellSpec& spec, const harness::Params& params) {
     spec.tool_payload_kg = params.num("payload_kg");
   };

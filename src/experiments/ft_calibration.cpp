@@ -75,7 +75,14 @@ harness::Experiment ft_calibration_experiment() {
       {"torque_noise_std_nm", ParamKind::Number, 0.004, "N m: sensor torque noise per sample (estimate)", 0.0, 1.0, {}},
       {"speed_fraction", ParamKind::Number, 0.5, "fraction of the nominal joint speeds for the moves", 0.01, 1.0, {}},
   };
-  e.metrics = {"weight_n", "weight_true_n", "weight_error_n", "com_error_mm", "residual_force_n", "residual_torque_nm"};
+  e.metrics = {
+      {"weight_n", "N", "weight of the dead load (gripper below the sensor) estimated from the three orientations (thesis eq. 6.9)"},
+      {"weight_true_n", "N", "the model's true weight below the F/T sensor (truth, scoring only)"},
+      {"weight_error_n", "N", "|weight_n - weight_true_n|"},
+      {"com_error_mm", "mm", "distance of the least-squares centre of mass (thesis eq. 6.10) from the model's true one"},
+      {"residual_force_n", "N", "|measured - predicted gravity force| at a fourth orientation not used in the fit: what the collision detector of thesis eq. 6.3 sees at rest"},
+      {"residual_torque_nm", "N m", "|measured - predicted gravity torque| at that orientation"},
+  };
   e.run_trial = run_ft_calibration;
   return e;
 }

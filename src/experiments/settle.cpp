@@ -135,7 +135,14 @@ harness::Experiment settle_experiment() {
       {"energy_window_s", ParamKind::Number, 1.0, "s: window after rest over which energy drift and penetration are measured", 0.0, 10.0, {}},
       {"upright_probability", ParamKind::Number, 0.7, "probability that a randomised object is dropped upright", 0.0, 1.0, {}},
   };
-  e.metrics = {"objects", "settled", "at_rest_fraction", "time_to_rest_s", "max_penetration_mm", "energy_drift"};
+  e.metrics = {
+      {"objects", "", "free objects dropped into the workspace"},
+      {"settled", "", "1 when every object stayed below both rest speeds for `rest_hold_s` within `max_settle_s`, else 0"},
+      {"at_rest_fraction", "", "share of the objects below both rest speeds at the end of the energy window"},
+      {"time_to_rest_s", "s", "simulated time from the drop until the objects came to rest for good (`max_settle_s` when they did not)"},
+      {"max_penetration_mm", "mm", "deepest contact penetration involving an object, from rest to the end of the energy window"},
+      {"energy_drift", "", "change of the objects' potential plus kinetic energy over the window after rest, over the energy released while settling (0: a resting scene keeps its energy)"},
+  };
   e.run_trial = run_settle;
   return e;
 }
