@@ -13,11 +13,14 @@
 // trial the sphere metrics are its shard's (the shards are interleaved and of
 // equal size at 10 deg and 36 shards, so the mean over trials of the share is
 // the model's share and the max of the best ε is the model's best).
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <sstream>
+#include <variant>
 
 #include "experiments/camera_objects.hpp"
 #include "experiments/experiments.hpp"
@@ -264,10 +267,41 @@ harness::Experiment box_grasp_quality_experiment() {
   e.params.push_back({"mvbb_grid", ParamKind::Integer, 3.0, "MVBB grid parameter ([C] §IV-A)", 1.0, 10.0, {}});
   e.params.push_back({"mvbb_sample", ParamKind::Integer, 200.0, "MVBB sample size ([C] §IV-A)", 10.0, 100000.0, {}});
   e.params.push_back({"object_samples", ParamKind::Integer, 2000.0, "surface samples of our mug, can, box, phone, laptop for the boxes", 100.0, 1000000.0, {}});
-  e.metrics = {"best_epsilon_box", "best_epsilon_sphere", "force_closure_share_box", "force_closure_share_sphere", "grasps_box",
-               "grasps_sphere", "grasps_sphere_total", "best_volume_box", "best_volume_sphere", "force_closure_sphere",
-               "grasps_root", "best_epsilon_root", "force_closure_share_root", "wall_box_seconds", "wall_sphere_ms_per_grasp",
-               "collision_calls_per_grasp", "r_max"};
+  e.metrics = {
+      {"best_epsilon_box", "", "best ε (GraspIt's worst-case force-closure measure) over every box-face grasp, root and all gains; 0 without force closure ([C] §IV-B, Fig. 6)"},
+      {"best_epsilon_sphere", "", "best ε of this trial's shard of the spherical grasps (the maximum over the trials is the model's best)"},
+      {"force_closure_share_box", "", "share of the box-face grasps in force closure (ε > 0)"},
+      {"force_closure_share_sphere", "", "share of this shard's spherical grasps in force closure (the mean over the trials is the model's share)"},
+      {"grasps_box", "", "box-face grasps evaluated, root and all gains (trial 0)"},
+      {"grasps_sphere", "", "spherical grasps evaluated in this trial's shard"},
+      {"grasps_sphere_total", "", "spherical grasps around the model at `sphere_step_deg`, all shards ([C] §IV-B: 22,104 at 10 deg)"},
+      {"best_volume_box", "", "V (GraspIt's average-case volume measure) of the box-face grasp with the best ε"},
+      {"best_volume_sphere", "", "V of this shard's spherical grasp with the best ε"},
+      {"force_closure_sphere", "", "spherical grasps in force closure in this trial's shard"},
+      {"grasps_root", "", "grasps on the root MVBB's faces: 6 faces x 4 hand rotations ([C] §IV-B; trial 0)"},
+      {"best_epsilon_root", "", "best ε of the root MVBB's face grasps (trial 0)"},
+      {"force_closure_share_root", "", "share of the root MVBB's face grasps in force closure (trial 0)"},
+      {"wall_box_seconds", "s", "wall time of trial 0's decompositions and box-face grasps (machine-dependent)"},
+      {"wall_sphere_ms_per_grasp", "ms", "wall time per spherical grasp (machine-dependent)"},
+      {"collision_calls_per_grasp", "", "collision queries per spherical grasp: the cost of approach and closing"},
+      {"r_max", "m", "largest distance from the centre of mass to a vertex: the torque scale of ε and V (GraspIt's max radius)"},
+  };
+  // Trial 0's metrics per decomposition level, named by gain_tag: declared
+  // for the default `gains`, [C] §IV-B's 0.90, 0.94 and 0.98; other gains
+  // report under their own tags, undeclared.
+  const auto gains = std::find_if(e.params.begin(), e.params.end(), [](const harness::ParamDecl& d) { return d.name == "gains"; });
+  for (double g : parse_gains(std::get<std::string>(gains->default_value))) {
+    const std::string tag = gain_tag(g);
+    char at[64];
+    std::snprintf(at, sizeof at, "the t = %.2f decomposition", g);
+    const std::string task = " (of the `task` box only, when one is set)";
+    e.metrics.push_back({"grasps_" + tag, "", std::string("grasps on the graspable leaf faces of ") + at + ", 4 hand rotations each" + task});
+    e.metrics.push_back({"best_epsilon_" + tag, "", std::string("best ε of the leaf-face grasps of ") + at});
+    e.metrics.push_back({"force_closure_share_" + tag, "", std::string("share of the leaf-face grasps of ") + at + " in force closure"});
+    e.metrics.push_back({"boxes_" + tag, "", std::string("leaf boxes of ") + at + " ([C] Table I: #boxes)"});
+    e.metrics.push_back({"faces_occluded_" + tag, "", std::string("leaf faces of ") + at + " occluded by another box: not grasped ([C] §IV-B)"});
+    e.metrics.push_back({"faces_on_table_" + tag, "", std::string("leaf faces of ") + at + " on the table (`table`): not grasped ([C] §IV-B)"});
+  }
   e.run_trial = run_box_grasp_quality;
   return e;
 }

@@ -174,11 +174,32 @@ harness::Experiment mvbb_decomposition_experiment() {
                       std::nullopt, std::nullopt, {"model", "camera", "camera_oracle"}});
   for (auto& d : camera_path_param_decls()) e.params.push_back(d);
   e.params.push_back({"object_samples", ParamKind::Integer, 2000.0, "surface samples of the mug, can, box, phone and laptop models", 100.0, 1000000.0, {}});
-  e.metrics = {"points", "boxes", "decompose_ms", "volume_ratio", "points_outside", "noise_points", "root_volume",
-               // camera input only
-               "cloud_points", "valid_pixels", "plane_rms_mm", "plane_height_error_mm", "plane_tilt_deg", "clusters",
-               "objects_truth", "objects_found", "cluster_count_error", "split_objects", "merged_clusters",
-               "spurious_clusters", "centre_error_mm", "surface_distance_mm", "cloud_ms", "segment_ms"};
+  e.metrics = {
+      {"points", "", "points decomposed: the model's (input model), or all clusters' (camera) ([C] Table I: #points)"},
+      {"boxes", "", "leaf boxes of the decomposition, summed over the clusters with camera input ([C] Table I: #boxes)"},
+      {"decompose_ms", "ms", "wall time of the decomposition, machine-dependent ([C] Table I: sec)"},
+      {"volume_ratio", "", "the leaf boxes' summed volume over the root MVBB's (camera: both summed over the clusters): how much tighter the split fits"},
+      {"points_outside", "", "points outside their node's box, summed over the tree: 0 by construction, a check"},
+      {"noise_points", "", "points of child boxes dropped as noise (fewer than `min_points`)"},
+      {"root_volume", "m^3", "volume of the root MVBB ([C] §III-A), summed over the clusters with camera input; a published mesh's in its own units cubed"},
+      // camera input only
+      {"cloud_points", "", "points of the dense cloud (camera input)"},
+      {"valid_pixels", "", "share of the pixels that gave a 3D point: a disparity, or a depth sample under camera_oracle (camera input)"},
+      {"plane_rms_mm", "mm", "RMS distance of the support plane's inliers from the refined plane (camera input)"},
+      {"plane_height_error_mm", "mm", "signed distance of the true floor under the workspace centre from the fitted plane (camera input, scoring)"},
+      {"plane_tilt_deg", "deg", "angle of the fitted plane's normal from the vertical (camera input)"},
+      {"clusters", "", "object clusters found above the support plane (camera input)"},
+      {"objects_truth", "", "true objects with their centre in the workspace (camera input, truth)"},
+      {"objects_found", "", "true objects that got at least one cluster (camera input, scoring)"},
+      {"cluster_count_error", "", "clusters minus objects_truth: positive for split or spurious clusters (camera input)"},
+      {"split_objects", "", "true objects with more than one cluster (camera input, scoring)"},
+      {"merged_clusters", "", "clusters holding points of two or more objects, more than 10 % each (camera input, scoring)"},
+      {"spurious_clusters", "", "clusters with fewer than half their points within 2 cm of an object (camera input, scoring)"},
+      {"centre_error_mm", "mm", "mean distance of a matched cluster's root box centre from its object's centre (camera input, scoring)"},
+      {"surface_distance_mm", "mm", "mean over the matched clusters of their points' median distance to the object's true surface (camera input, scoring)"},
+      {"cloud_ms", "ms", "wall time of the dense cloud, machine-dependent (camera input)"},
+      {"segment_ms", "ms", "wall time of the plane fit and clustering, machine-dependent (camera input)"},
+  };
   e.run_trial = run_mvbb_decomposition;
   return e;
 }
