@@ -167,7 +167,16 @@ harness::Experiment elasticity_experiment() {
   e.params.push_back({"grasp_jitter_mm", ParamKind::Number, 0.05, "mm: std of the grasp position from repeat to repeat (the RX60 repeats to 0.02 mm; the cup stays put)", 0.0, 10.0, {}});
   e.params.push_back({"fit_from_fraction", ParamKind::Number, 0.2, "Hooke's line fitted from this fraction of the threshold force up", 0.0, 0.9, {}});
   e.params.push_back({"sample_every_s", ParamKind::Number, 0.01, "s between samples of force and finger distance", 0.001, 1.0, {}});
-  e.metrics = {"stiffness_top", "stiffness_bottom", "hooke_residual_fraction", "stiffness_slope_per_m", "distance_top_mm", "distance_bottom_mm", "separation", "missed"};
+  e.metrics = {
+      {"stiffness_top", "N/mm", "slope of Hooke's line, grip force over the finger distance's decrement, at the highest grasp ([D] §III-D, Fig. 10)"},
+      {"stiffness_bottom", "N/mm", "the same at the lowest grasp"},
+      {"hooke_residual_fraction", "", "largest RMS residual of Hooke's line over the threshold force, across the heights: small where Hooke's law holds"},
+      {"stiffness_slope_per_m", "N/mm/m", "slope of the stiffness over the grasp height: negative when the bottom is stiffer"},
+      {"distance_top_mm", "mm", "mean decrement of the finger distance that reached the threshold force at the top, over the repeats ([D] Fig. 11)"},
+      {"distance_bottom_mm", "mm", "the same at the bottom"},
+      {"separation", "", "gap between the top and bottom clusters of [D] Fig. 11 over the sum of their standard deviations ([D]: clearly apart)"},
+      {"missed", "", "squeezes, profile and repeats, that never reached the threshold force"},
+  };
   e.run_trial = run_elasticity;
   return e;
 }

@@ -343,7 +343,14 @@ harness::Experiment ft_haptics_experiment() {
                       "the top the centre's touch is compared with: rim_probe (a first touch on the rim, F/T only) or "
                       "oracle (the true top height from the scene)",
                       std::nullopt, std::nullopt, {"rim_probe", "oracle"}});
-  e.metrics = {"weight_error_g", "weighed", "not_weighed", "open_closed_accuracy", "probed", "dead_load_weight_n"};
+  e.metrics = {
+      {"weight_error_g", "g", "mean |estimated - true mass| of the objects weighed, F_d = F_m - F_g along gravity (thesis eqs. 6.1-6.2)"},
+      {"weighed", "", "objects grasped, held and weighed"},
+      {"not_weighed", "", "objects not weighed: no plan, a collision, or not held"},
+      {"open_closed_accuracy", "", "share of the probed containers whose open or closed top was told right (deliverable §2)"},
+      {"probed", "", "containers probed"},
+      {"dead_load_weight_n", "N", "weight of the calibrated dead load (thesis §6.2, eq. 6.9)"},
+  };
   e.run_trial = run_ft_haptics;
   return e;
 }

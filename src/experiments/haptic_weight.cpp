@@ -189,7 +189,15 @@ harness::Experiment haptic_weight_experiment() {
   e.params.push_back({"fill_steps", ParamKind::Integer, 6.0, "discs added one by one (each a measurement)", 0.0, 50.0, {}});
   e.params.push_back({"repeats_full", ParamKind::Integer, 20.0, "repeats at the full weight ([D]: 20 at 400 g)", 0.0, 200.0, {}});
   e.params.push_back({"samples", ParamKind::Integer, 50.0, "readings (1 kHz) averaged before and after lifting", 1.0, 10000.0, {}});
-  e.metrics = {"slope", "offset_n", "residual", "std_at_full_n", "mean_at_full_n", "full_weight_g", "dropped"};
+  e.metrics = {
+      {"slope", "", "d = s - n (N, after minus before the lift) per newton of weight: the least-squares line over the held fill steps ([D] §III-C, Fig. 9)"},
+      {"offset_n", "N", "that line's d at zero weight"},
+      {"residual", "N", "RMS residual of d about the line"},
+      {"std_at_full_n", "N", "standard deviation of d over the repeats at the full weight ([D]: 20 repeats at 400 g)"},
+      {"mean_at_full_n", "N", "mean d over the repeats at the full weight"},
+      {"full_weight_g", "g", "true mass of the cup with every disc in it (truth)"},
+      {"dropped", "", "lifts, fill steps and repeats, in which the cup did not rise with the gripper"},
+  };
   e.run_trial = run_haptic_weight;
   return e;
 }

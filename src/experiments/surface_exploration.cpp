@@ -452,8 +452,17 @@ harness::Experiment surface_exploration_experiment() {
   add("start_y", ParamKind::Number, 0.0, "m: the given start point", -2.0, 2.0);
   add("start_z", ParamKind::Number, -0.18, "m: the given start point (above the surface: phase 1 finds it)", -0.25, 1.0);
   add("start_tilt_deg", ParamKind::Number, 0.0, "deg: the start orientation's tilt from tool-down (toward N)", -80.0, 80.0);
-  e.metrics = {"point_error_mm", "normal_error_deg", "point_error_p90_mm", "normal_error_p90_deg", "points",
-               "failed_alignments", "failed_approaches", "align_s", "true_force_n"};
+  e.metrics = {
+      {"point_error_mm", "mm", "median distance of the stored surface points from the object's true surface ([D] §III-B, Fig. 7)"},
+      {"normal_error_deg", "deg", "median angle between a stored normal and the true surface's normal there"},
+      {"point_error_p90_mm", "mm", "90th percentile of the point errors"},
+      {"normal_error_p90_deg", "deg", "90th percentile of the normal errors"},
+      {"points", "", "surface points stored: phase 2's force and alignment loops settled"},
+      {"failed_alignments", "", "phase 2 runs that did not settle within `max_align_s`"},
+      {"failed_approaches", "", "phase 1 runs that met no surface within `approach_max_mm`, each ending its line"},
+      {"align_s", "s", "mean simulated time phase 2 took per stored point"},
+      {"true_force_n", "N", "median true normal contact force at the stored points (the loop holds f_d on the sensor's reading)"},
+  };
   e.run_trial = run_surface_exploration;
   return e;
 }

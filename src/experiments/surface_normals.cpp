@@ -198,7 +198,13 @@ harness::Experiment surface_normals_experiment() {
   e.params.push_back({"press_speed_mm_s", ParamKind::Number, 0.05, "mm/s: from the touch until the touch force", 0.001, 10.0, {}});
   e.params.push_back({"pose_jitter_deg", ParamKind::Number, 0.3, "deg: the robot's orientation repeatability per touch (estimate)", 0.0, 10.0, {}});
   e.params.push_back({"samples", ParamKind::Integer, 20.0, "readings (1 kHz) averaged per touch", 1.0, 10000.0, {}});
-  e.metrics = {"tilt_error_deg", "roll_error_deg", "tilt_unambiguous_rad", "touches", "failed_touches"};
+  e.metrics = {
+      {"tilt_error_deg", "deg", "median |estimated - held tilt| of the held-out touches, up to the unambiguous tilt ([D] §III-A, Fig. 5)"},
+      {"roll_error_deg", "deg", "median |estimated - held roll| of the held-out touches with a tilt (without one roll means nothing)"},
+      {"tilt_unambiguous_rad", "rad", "largest tilt whose next step still raises |P| by more than twice the touches' spread, the smallest over the rolls ([D] Fig. 5)"},
+      {"touches", "", "touches that reached the touch force and were recorded"},
+      {"failed_touches", "", "touches whose approach never reached the touch force"},
+  };
   e.run_trial = run_surface_normals;
   return e;
 }

@@ -168,7 +168,18 @@ harness::Experiment tactile_calibration_experiment() {
   e.params.push_back({"press_speed_mm_s", ParamKind::Number, 0.02, "mm/s: the press from the first touch (the force rises about 700 N per mm)", 0.001, 50.0, {}});
   e.params.push_back({"tip_drag_mm_s", ParamKind::Number, 0.0, "mm/s: the tool's sideways speed toward E while it presses, so that the plate's friction pulls the tip toward W ([D] §II footnote; 0: [D]'s perpendicular press)", 0.0, 50.0, {}});
   e.params.push_back({"sample_every_s", ParamKind::Number, 0.001, "s between samples of force and conductance", 0.001, 1.0, {}});
-  e.metrics = {"slope", "offset", "residual", "break_force_n", "line_zero_force_n", "w_slope_ratio", "we_imbalance", "tangential_ratio", "bend_at_max_force", "max_force_n"};
+  e.metrics = {
+      {"slope", "µS/N", "conductance per newton of the least-squares line below `fit_max_force_n`, mean of the four quadrants ([D] §II, Fig. 3)"},
+      {"offset", "µS", "that line's conductance at 0 N, mean of the four quadrants"},
+      {"residual", "µS", "largest RMS residual of the four quadrants' lines"},
+      {"break_force_n", "N", "plate force at which the element first read anything, midway from the last silent sample ([D] §II: break force, about 0.2 N)"},
+      {"line_zero_force_n", "N", "force at which the mean line crosses zero conductance (-offset / slope)"},
+      {"w_slope_ratio", "", "W's slope over the mean slope of N, S and E: above 1 is [D] §II's footnote, W growing faster"},
+      {"we_imbalance", "", "median (w - e) / (w + e) of the conductances over the fitted samples: the footnote's effect"},
+      {"tangential_ratio", "", "median tangential push on the tip toward W per newton of normal force over the fitted samples: the footnote's cause"},
+      {"bend_at_max_force", "", "the last sample's conductance over the line's extension there, mean of the quadrants: below 1 where the response bends"},
+      {"max_force_n", "N", "plate force at the last sample (the press stops at `max_force_n`)"},
+  };
   e.params.push_back({"noslip_iterations", ParamKind::Integer, 0.0, "MuJoCo's noslip iterations: with them a stuck tip holds on the plate and the dragged mount's weld shears it, so the push grows with the press; without them stuck friction creeps and the push is set by the drag speed (docs/tactile.md)", 0.0, 100.0, {}});
   e.prepare_workcell = [](sim::WorkcellSpec& spec, const harness::Params& params) {
     spec.noslip_iterations = params.integer("noslip_iterations");
