@@ -233,9 +233,23 @@ harness::Experiment discovery_by_doing_experiment() {
   integer("boredom_repeats", 10, "B large: boredom after this many performances in a row (line 4)", 1, 1000);
   integer("retry_below_n", 3, "N small: a failed OAC is retried while N is below this (line 8)", 0, 1000);
   integer("forgetting_window", 8, "successful outcomes the inner model averages (forgetting, [G] §5)", 1, 1000);
-  e.metrics = {"teacher_requests", "teacher_requests_first_half", "teacher_requests_second_half", "failures",
-               "episodes_reaching_goal", "episodes_stuck", "oacs", "rules_learned", "plan_success", "plans_found", "plan_steps_mean",
-               "pfr_model_error_first", "pfr_model_error_last", "pfr_phi_s_final", "pfr_performed"};
+  e.metrics = {
+      {"teacher_requests", "", "questions to the teacher when no OAC was performable, over the training episodes ([G] §5.1 box, line 15)"},
+      {"teacher_requests_first_half", "", "teacher requests in the first half of the episodes"},
+      {"teacher_requests_second_half", "", "teacher requests in the second half: fewer than in the first is the learning"},
+      {"failures", "", "performances whose unpredictability P was not below Φ_S: surprises ([G] box, line 28)"},
+      {"episodes_reaching_goal", "", "training episodes in which the robot reached the goal row"},
+      {"episodes_stuck", "", "training episodes given up: the teacher named an OAC that had already failed twice there"},
+      {"oacs", "", "OACs in memory at the end ([G] §5)"},
+      {"rules_learned", "", "STRIPS-like rules induced from the successful cause-effect pairs (deliverable §4.2)"},
+      {"plan_success", "", "share of the unseen test arrangements the rule-based plan cleared, checked against the true boxes"},
+      {"plans_found", "", "test arrangements for which the search over the rules found a plan"},
+      {"plan_steps_mean", "", "mean number of actions of the plans found"},
+      {"pfr_model_error_first", "", "push-from-right's unpredictability P = |ΔO - <ΔO>|, mean of its first three performances ([G] Table 1; Fig. 5B analogue)"},
+      {"pfr_model_error_last", "", "push-from-right's P, mean of its last three performances"},
+      {"pfr_phi_s_final", "", "push-from-right's success threshold Φ_S at the end (lowered after each success, box line 25)"},
+      {"pfr_performed", "", "push-from-right's performances in life, N ([G] Table 1)"},
+  };
   e.run_trial = run_discovery;
   return e;
 }

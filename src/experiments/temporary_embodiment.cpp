@@ -970,11 +970,26 @@ harness::Experiment temporary_embodiment_experiment() {
   integer("novel_min_primitives", 10, "primitives a new group needs to count as a new object (process G)", 1, 1000);
   num("body_threshold", 0.6, "confidence from which a body-image point is body", 0.05, 1.0);
   num("gripper_reach", 0.06, "m from the TCP's axis beyond which a new body point at finger height is the tool's, not the gripper's", 0.0, 0.5);
-  e.metrics = {"body_points_learned", "gripper_body_fraction", "false_body_fraction", "drifting_body_fraction",
-               "drifting_primitives", "tool_held", "first_grasp_success", "pushed_after_failed_grasp",
-               "tool_integrated_fraction_final", "tool_integrated_fraction_mean", "tool_integration_time_s",
-               "tool_push_success", "deintegration_time_s", "released_by_boredom", "bored_after_moves",
-               "moves_after_push_to_boredom", "holding_time_s", "tool_pushes"};
+  e.metrics = {
+      {"body_points_learned", "", "body-image points at `body_threshold` confidence or more at the end of the learning phase ([G] §4.1, processes D and C)"},
+      {"gripper_body_fraction", "", "share of the gripper's and wrist's primitives (truth: robot within 12 cm of the TCP) labelled body, last three learning frames"},
+      {"false_body_fraction", "", "share of the primitives on the floor and the objects other than a held tool (truth) labelled body, all frames"},
+      {"drifting_body_fraction", "", "share of `drifting_object`'s primitives labelled body while learning (a test device: moved beside the gripper every frame)"},
+      {"drifting_primitives", "", "`drifting_object`'s primitives seen while learning"},
+      {"tool_held", "", "1 when the grasp of the tool held (finger distance), else 0 (process F)"},
+      {"first_grasp_success", "", "1 when the reflex grasped the first newcomer ([G] Fig. 4B)"},
+      {"pushed_after_failed_grasp", "", "1 when the reflex grasp of the first newcomer failed and the push moved it more than 1 cm (processes F, E)"},
+      {"tool_integrated_fraction_final", "", "share of the held tool's primitives labelled body in the last holding frame ([G] Fig. 4)"},
+      {"tool_integrated_fraction_mean", "", "share of the held tool's primitives labelled body, mean over the holding frames"},
+      {"tool_integration_time_s", "s", "simulated time from the grasp until half of the tool's primitives in a frame were body (-1: never)"},
+      {"tool_push_success", "", "1 when the push with the held tool moved the newcomer more than 1 cm, the tool touched it and the gripper did not"},
+      {"deintegration_time_s", "s", "simulated time from putting the tool down until no tool point was left in the body image (-1: never)"},
+      {"released_by_boredom", "", "1 when boredom fired and the tool was put down"},
+      {"bored_after_moves", "", "held moves until boredom fired (-1: never)"},
+      {"moves_after_push_to_boredom", "", "held moves from the push until boredom fired (-1: never, or no push)"},
+      {"holding_time_s", "s", "simulated time from the grasp until boredom fired (-1: never)"},
+      {"tool_pushes", "", "pushes with the held tool"},
+  };
   e.run_trial = run_temporary_embodiment;
   return e;
 }
