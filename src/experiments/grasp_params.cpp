@@ -73,7 +73,7 @@ std::vector<harness::MetricDecl> exploration_metric_names() {
       {"collisions", "", "attempts stopped by the F/T collision detector on home -> approach -> grasp (thesis §5.2, ch. 6: collision detected)"},
       {"unsuccessful", "", "attempts whose fingers closed (EGA2: opened) fully on nothing (thesis §5.2: unsuccessful)"},
       {"unreachable", "", "hypotheses processed without an IK solution for the approach and grasp poses (thesis Table 7.1: unreachable GHs)"},
-      {"in_collision", "", "hypotheses processed whose approach, grasp or tool line collides in the planner's world (thesis Table 7.1: GHs in collision)"},
+      {"in_collision", "", "hypotheses processed for which every IK pair's approach, grasp or tool line collides in the planner's world (thesis Table 7.1: GHs in collision)"},
       {"no_path", "", "hypotheses processed for which RRT-Connect found no path home -> approach (thesis Table 7.1: no path found)"},
       {"cycles", "", "exploration cycles: perceive, generate, rank, try (thesis §3.3; Tables 7.4-7.16: number of exploration cycles)"},
       {"hypotheses_generated", "", "grasp hypotheses generated, summed over the cycles (thesis Table 7.1: number of GHs)"},

@@ -118,7 +118,7 @@ harness::Experiment scripted_grasp_experiment() {
       {"collisions", "", "1 when the F/T collision detector stopped the arm on home -> approach -> grasp (thesis §5.2, ch. 6)"},
       {"unsuccessful", "", "1 when the fingers closed (an opening grasp: opened) fully on nothing (thesis §5.2: unsuccessful)"},
       {"unreachable", "", "1 when no IK solution pair for approach and grasp exists (thesis Table 7.1: unreachable)"},
-      {"in_collision", "", "1 when every approach, grasp and tool line collides in the planner's world (thesis Table 7.1: in collision)"},
+      {"in_collision", "", "1 when every IK pair's approach, grasp or tool line collides in the planner's world (thesis Table 7.1: in collision)"},
       {"no_path", "", "1 when RRT-Connect found no path home -> approach (thesis Table 7.1: no path found)"},
       {"detector_max_force_n", "N", "largest |F_d| the armed collision detector saw (thesis eq. 6.3; L_force is the limit)"},
       {"finger_home_mm", "mm", "finger distance back at home: above 0 for a closing grasp that held"},

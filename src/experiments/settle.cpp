@@ -139,7 +139,7 @@ harness::Experiment settle_experiment() {
       {"objects", "", "free objects dropped into the workspace"},
       {"settled", "", "1 when every object stayed below both rest speeds for `rest_hold_s` within `max_settle_s`, else 0"},
       {"at_rest_fraction", "", "share of the objects below both rest speeds at the end of the energy window"},
-      {"time_to_rest_s", "s", "simulated time from the drop until the objects came to rest for good (`max_settle_s` when they did not)"},
+      {"time_to_rest_s", "s", "simulated time at which every object came to rest and then stayed so for `rest_hold_s` (`max_settle_s` when they did not)"},
       {"max_penetration_mm", "mm", "deepest contact penetration involving an object, from rest to the end of the energy window"},
       {"energy_drift", "", "change of the objects' potential plus kinetic energy over the window after rest, over the energy released while settling (0: a resting scene keeps its energy)"},
   };
