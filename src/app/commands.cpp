@@ -276,10 +276,15 @@ int main_entry(int argc, char** argv) {
 
   std::string check_dir, check_against;
   results::CheckRule check_rule;
-  auto* check = app.add_subcommand("check", "Fail (exit 1) when a metric moved beyond its noise from a baseline");
+  auto* check = app.add_subcommand("check", "Fail (exit 1) when a metric moved beyond its noise from a baseline, a scenario of it "
+                                             "is missing, or nothing was compared");
   check->add_option("dir", check_dir, "results folder of run or suite")->required()->check(CLI::ExistingDirectory);
   check->add_option("--against", check_against, "baseline file (baseline save)")->required()->check(CLI::ExistingFile);
   check->add_option("--z", check_rule.z, "z of the interval (default 3.29, two-sided 99.9 %)")->check(CLI::PositiveNumber);
+  check->add_flag("--allow-missing", check_rule.allow_missing_scenarios,
+                  "scenarios of the baseline that are not in DIR are reported, not failures (checking part of a suite)");
+  check->add_flag("--allow-nothing-compared", check_rule.allow_nothing_compared,
+                  "pass even when no metric of the baseline was found in DIR");
 
   std::string render_file, render_out;
   int render_frames = 50;
@@ -536,10 +541,10 @@ int main_entry(int argc, char** argv) {
       return 0;
     }
     if (check->parsed()) {
-      const nlohmann::json b = nlohmann::json::parse(read_text_file(check_against));
+      const nlohmann::json b = results::load_baseline(check_against);
       const results::CheckReport r = results::check_against(check_dir, b, check_rule);
       std::fputs(results::format_check_report(r).c_str(), stdout);
-      return r.failures() > 0 ? 1 : 0;
+      return r.passed() ? 0 : 1;
     }
   } catch (const harness::InputError& err) {
     print_input_error(err);
