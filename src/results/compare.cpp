@@ -136,11 +136,21 @@ json paired_test(const std::string& a, const std::string& b, const std::map<std:
     else if (sb) ++b_only;
     else ++neither;
   }
+  const long long pairs = both + a_only + b_only + neither;
   const double p = mcnemar_exact_p(a_only, b_only);
+  // The best case, every pair discordant and all one way: 2 * 0.5^pairs.
+  const double smallest_p = mcnemar_exact_p(0, pairs);
   std::string verdict = "no difference shown (p >= 0.05)";
   if (p < 0.05) verdict = (a_only > b_only ? a : b) + " succeeds more often (p < 0.05)";
-  return json{{"a", a}, {"b", b}, {"pairs", both + a_only + b_only + neither}, {"both", both}, {"a_only", a_only},
-              {"b_only", b_only}, {"neither", neither}, {"p_value", p}, {"verdict", verdict}};
+  if (smallest_p >= 0.05) {
+    char text[160];
+    std::snprintf(text, sizeof text, "no verdict possible: %lld paired trial%s, smallest possible p %.3g", pairs,
+                  pairs == 1 ? "" : "s", smallest_p);
+    verdict = text;
+  }
+  return json{{"a", a}, {"b", b}, {"pairs", pairs}, {"both", both}, {"a_only", a_only},
+              {"b_only", b_only}, {"neither", neither}, {"p_value", p}, {"smallest_possible_p", smallest_p},
+              {"verdict_possible", smallest_p < 0.05}, {"verdict", verdict}};
 }
 
 }  // namespace
@@ -196,57 +206,140 @@ std::string fmt(const json& v, const char* f = "%.2f") {
   return buf;
 }
 
-void strategy_rows(std::string& out, int width, const std::string& scene, const json& strategies) {
-  char line[512];
-  for (const auto& [name, s] : strategies.items()) {
+// "successes/total rate [low, high]": the form of every success column.
+std::string rate_cell(const json& successes, const json& total, const json& rate, const json& interval) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%lld/%lld %.2f [%.2f, %.2f]", successes.get<long long>(), total.get<long long>(),
+                rate.get<double>(), interval[0].get<double>(), interval[1].get<double>());
+  return buf;
+}
+
+// A plain-text table: headers of one or two lines, columns as wide as their
+// widest entry, text left-aligned and numbers right-aligned.
+struct TextTable {
+  struct Column {
+    std::string head, subhead;
+    bool right = false;
+  };
+  std::vector<Column> columns;
+  std::vector<std::vector<std::string>> rows;
+
+  std::string str() const {
+    std::vector<std::size_t> width(columns.size());
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      width[c] = std::max(columns[c].head.size(), columns[c].subhead.size());
+      for (const auto& row : rows) width[c] = std::max(width[c], row[c].size());
+    }
+    auto line = [&](auto cell_of) {
+      std::string out;
+      for (std::size_t c = 0; c < columns.size(); ++c) {
+        const std::string cell = cell_of(c);
+        const std::string pad(width[c] - cell.size(), ' ');
+        out += (c ? "  " : "") + (columns[c].right ? pad + cell : cell + pad);
+      }
+      out.erase(out.find_last_not_of(' ') + 1);
+      return out + "\n";
+    };
+    std::string out = line([&](std::size_t c) { return columns[c].head; });
+    if (std::any_of(columns.begin(), columns.end(), [](const Column& c) { return !c.subhead.empty(); }))
+      out += line([&](std::size_t c) { return columns[c].subhead; });
+    for (const auto& row : rows) out += line([&](std::size_t c) { return row[c]; });
+    return out;
+  }
+};
+
+// The strategies in the order the user gave them (the JSON objects are keyed by name).
+std::vector<std::string> strategy_order(const json& compare) {
+  std::vector<std::string> out;
+  for (const auto& s : compare["strategies"]) out.push_back(s.get<std::string>());
+  return out;
+}
+
+void strategy_rows(TextTable& table, const std::string& scene, const std::vector<std::string>& order, const json& strategies) {
+  for (const auto& name : order) {
+    if (!strategies.contains(name)) continue;
+    const json& s = strategies[name];
     const json& o = s["outcomes"];
-    auto count = [&](const char* k) { return o.contains(k) ? o[k].get<long long>() : 0LL; };
-    std::snprintf(line, sizeof line,
-                  "%-*s %-12s %4lld  %3lld %4.2f [%4.2f,%4.2f]  %5lld %4.2f [%4.2f,%4.2f]  %6s  %4lld/%4lld/%4lld/%4lld  %8s  %7s %7s\n",
-                  width, scene.c_str(), name.c_str(), s["trials"].get<long long>(), s["trial_successes"].get<long long>(),
-                  s["trial_success_rate"].get<double>(), s["trial_success_ci95"][0].get<double>(),
-                  s["trial_success_ci95"][1].get<double>(), s["attempts"].get<long long>(),
-                  s["attempt_success_rate"].get<double>(), s["attempt_success_ci95"][0].get<double>(),
-                  s["attempt_success_ci95"][1].get<double>(), fmt(s["attempts_to_first_success"], "%.1f").c_str(),
-                  count("success"), count("unsuccessful"), count("unstable"), count("collision"),
-                  fmt(s["hypotheses_generated_mean"], "%.0f").c_str(), fmt(s["sim_seconds_per_attempt"], "%.1f").c_str(),
-                  fmt(s["wall_seconds_per_attempt"], "%.2f").c_str());
-    out += line;
+    auto count = [&](const char* k) { return std::to_string(o.contains(k) ? o[k].get<long long>() : 0LL); };
+    table.rows.push_back({scene, name,
+                          rate_cell(s["trial_successes"], s["trials"], s["trial_success_rate"], s["trial_success_ci95"]),
+                          rate_cell(s["successful"], s["attempts"], s["attempt_success_rate"], s["attempt_success_ci95"]),
+                          fmt(s["attempts_to_first_success"], "%.1f"), count("success"), count("unsuccessful"),
+                          count("unstable"), count("collision"), fmt(s["hypotheses_generated_mean"], "%.0f"),
+                          fmt(s["sim_seconds_per_attempt"], "%.1f"), fmt(s["wall_seconds_per_attempt"], "%.2f")});
   }
 }
 
-void pair_rows(std::string& out, int width, const std::string& scene, const json& pairs) {
-  char line[512];
-  for (const auto& p : pairs) {
-    std::snprintf(line, sizeof line, "%-*s %-26s %5lld %6lld %6lld %7lld  %7.4f  %s\n", width, scene.c_str(),
-                  (p["a"].get<std::string>() + " vs " + p["b"].get<std::string>()).c_str(), p["both"].get<long long>(),
-                  p["a_only"].get<long long>(), p["b_only"].get<long long>(), p["neither"].get<long long>(),
-                  p["p_value"].get<double>(), p["verdict"].get<std::string>().c_str());
-    out += line;
-  }
+void pair_rows(TextTable& table, const std::string& scene, const json& pairs) {
+  for (const auto& p : pairs)
+    table.rows.push_back({scene, p["a"].get<std::string>(), p["b"].get<std::string>(), std::to_string(p["pairs"].get<long long>()),
+                          std::to_string(p["both"].get<long long>()), std::to_string(p["a_only"].get<long long>()),
+                          std::to_string(p["b_only"].get<long long>()), std::to_string(p["neither"].get<long long>()),
+                          fmt(p["p_value"], "%.4f"), p["verdict"].get<std::string>()});
+}
+
+// The fewest paired trials with which the exact McNemar test can reach p < 0.05.
+long long pairs_needed_for_a_verdict() {
+  long long n = 1;
+  while (mcnemar_exact_p(0, n) >= 0.05) ++n;
+  return n;
 }
 
 }  // namespace
 
 std::string format_compare_table(const json& compare) {
-  std::string out;
-  char line[512];
-  int width = 12;
-  for (const auto& scene : compare["scenes"]) width = std::max(width, static_cast<int>(scene["scene"].get<std::string>().size()));
-  std::snprintf(line, sizeof line, "%-*s %-12s %4s  %-21s  %-23s  %6s  %-19s  %8s  %7s %7s\n", width, "scene", "strategy",
-                "n", "trial success (95% CI)", "attempt success (95% CI)", "first@", "succ/unsu/unst/coll", "hyp.gen",
-                "sim s/a", "wall s/a");
-  out += line;
-  for (const auto& scene : compare["scenes"])
-    strategy_rows(out, width, scene["scene"].get<std::string>(), scene["strategies"]);
-  if (compare["scenes"].size() > 1) strategy_rows(out, width, "(all scenes)", compare["overall"]["strategies"]);
-  std::snprintf(line, sizeof line, "\npaired per-trial success (%s), exact McNemar:\n%-*s %-26s %5s %6s %6s %7s  %7s  %s\n",
-                compare["paired_success"].get<std::string>() == "any" ? "a trial succeeds when it grasped an object"
-                                                                      : "a trial succeeds when its first attempt did",
-                width, "scene", "pair", "both", "a only", "b only", "neither", "p", "verdict");
-  out += line;
-  for (const auto& scene : compare["scenes"]) pair_rows(out, width, scene["scene"].get<std::string>(), scene["pairs"]);
-  if (compare["scenes"].size() > 1) pair_rows(out, width, "(all scenes)", compare["overall"]["pairs"]);
+  const std::vector<std::string> order = strategy_order(compare);
+  const bool pooled = compare["scenes"].size() > 1;
+  TextTable stats;
+  stats.columns = {{"scene", ""},
+                   {"strategy", ""},
+                   {"trials with a success", "successes/trials rate [95% CI]"},
+                   {"attempt successes", "successes/attempts rate [95% CI]"},
+                   {"attempts to", "first success", true},
+                   {"outcome", "success", true},
+                   {"outcome", "unsuccessful", true},
+                   {"outcome", "unstable", true},
+                   {"outcome", "collision", true},
+                   {"hypotheses", "generated", true},
+                   {"sim s per", "attempt", true},
+                   {"wall s per", "attempt", true}};
+  for (const auto& scene : compare["scenes"]) strategy_rows(stats, scene["scene"].get<std::string>(), order, scene["strategies"]);
+  if (pooled) strategy_rows(stats, "(all scenes)", order, compare["overall"]["strategies"]);
+
+  TextTable pairs;
+  pairs.columns = {{"scene", ""},
+                   {"strategy A", ""},
+                   {"strategy B", ""},
+                   {"paired", "trials", true},
+                   {"both", "succeeded", true},
+                   {"only A", "succeeded", true},
+                   {"only B", "succeeded", true},
+                   {"neither", "succeeded", true},
+                   {"p", "", true},
+                   {"verdict", ""}};
+  bool any_without_verdict = false;
+  auto pairs_of = [&](const std::string& scene, const json& list) {
+    pair_rows(pairs, scene, list);
+    for (const auto& p : list) any_without_verdict = any_without_verdict || !p.value("verdict_possible", true);
+  };
+  for (const auto& scene : compare["scenes"]) pairs_of(scene["scene"].get<std::string>(), scene["pairs"]);
+  if (pooled) pairs_of("(all scenes)", compare["overall"]["pairs"]);
+
+  std::string out = stats.str();
+  out += std::string("\npaired per-trial success (") +
+         (compare["paired_success"].get<std::string>() == "any" ? "a trial succeeds when it grasped an object"
+                                                                : "a trial succeeds when its first attempt did") +
+         "), exact McNemar test:\n";
+  out += pairs.str();
+  if (any_without_verdict) {
+    char note[400];
+    std::snprintf(note, sizeof note,
+                  "note: with n discordant pairs the smallest two-sided p is 2 * 0.5^n, so p < 0.05 needs at least %lld "
+                  "paired trials (e.g. --trials %lld); with one trial p is always 1.0. Rows marked \"no verdict possible\" "
+                  "have fewer.\n",
+                  pairs_needed_for_a_verdict(), pairs_needed_for_a_verdict());
+    out += note;
+  }
   return out;
 }
 
