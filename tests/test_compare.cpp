@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 
 #include "cli_run.hpp"
 #include "core/paths.hpp"
@@ -80,6 +81,139 @@ TEST(CompareStats, PairsTrialsByIndex) {
   EXPECT_NEAR(p["p_value"].get<double>(), 0.0625, 1e-12);
   EXPECT_EQ(c["scenes"][0]["strategies"]["a"]["attempts"], 12);
   EXPECT_EQ(c["scenes"][0]["strategies"]["b"]["successful"], 1);
+}
+
+namespace {
+
+// A hand-made trial record: `attempts` attempts of which the first
+// `successes` succeeded, the rest "unsuccessful".
+json trial_record(int trial, int attempts, int successes) {
+  json list = json::array();
+  for (int k = 0; k < attempts; ++k)
+    list.push_back(json{{"outcome", k < successes ? "success" : "unsuccessful"}, {"sim_seconds", 2.0}});
+  return json{{"trial", trial},
+              {"status", "ok"},
+              {"wall_seconds", 1.0},
+              {"metrics", {{"successful", successes}, {"attempts", attempts}, {"hypotheses_generated", 10}}},
+              {"details", {{"attempts", list}}}};
+}
+
+// The rows of `text` that start with `prefix`, cut into their cells (a table's
+// cells are apart by two spaces or more; a cell has single spaces at most).
+std::vector<std::vector<std::string>> rows_starting(const std::string& text, const std::string& prefix) {
+  std::vector<std::vector<std::string>> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(prefix, 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::size_t at = 0;
+    while (at < line.size()) {
+      const std::size_t gap = line.find("  ", at);
+      cells.push_back(line.substr(at, gap == std::string::npos ? std::string::npos : gap - at));
+      if (gap == std::string::npos) break;
+      at = line.find_first_not_of(' ', gap);
+    }
+    out.push_back(cells);
+  }
+  return out;
+}
+
+// Two scenes, the strategies given as zeta, alpha (not alphabetical):
+// zeta succeeds on every trial with 1 of 3 attempts, alpha on none.
+json two_strategy_compare(int trials) {
+  std::vector<oac::results::SceneRecords> scenes;
+  for (const char* name : {"scene_one", "scene_two"}) {
+    oac::results::SceneRecords scene{name, std::string(name) + ".yaml", {}};
+    std::vector<json> zeta, alpha;
+    for (int i = 0; i < trials; ++i) {
+      zeta.push_back(trial_record(i, 3, 1));
+      alpha.push_back(trial_record(i, 2, 0));
+    }
+    scene.by_strategy = {zeta, alpha};
+    scenes.push_back(scene);
+  }
+  return oac::results::compare_statistics({"zeta", "alpha"}, scenes, oac::results::TrialSuccess::any);
+}
+
+}  // namespace
+
+// Every success column reads "successes/total rate [interval]", the headers
+// are words, and the strategies come in the order given.
+TEST(CompareTable, SuccessColumnsHaveOneFormAndStrategiesTheGivenOrder) {
+  const json c = two_strategy_compare(4);
+  EXPECT_EQ(c["strategies"], json::array({"zeta", "alpha"}));
+  const std::string table = oac::results::format_compare_table(c);
+  const std::string stats = table.substr(0, table.find("\n\n"));
+  const auto one = rows_starting(stats, "scene_one ");
+  ASSERT_EQ(one.size(), 2u) << table;
+  ASSERT_EQ(one[0].size(), 12u) << table;
+  // zeta: 4 of 4 trials with a success, 4 of 12 attempts, with their Wilson intervals.
+  const auto trial_ci = wilson_interval(4, 4), attempt_ci = wilson_interval(4, 12);
+  char expected[160];
+  EXPECT_EQ(one[0][1], "zeta") << "the first strategy given comes first:\n" << table;
+  std::snprintf(expected, sizeof expected, "4/4 1.00 [%.2f, %.2f]", trial_ci.low, trial_ci.high);
+  EXPECT_EQ(one[0][2], expected) << table;
+  std::snprintf(expected, sizeof expected, "4/12 0.33 [%.2f, %.2f]", attempt_ci.low, attempt_ci.high);
+  EXPECT_EQ(one[0][3], expected) << table;
+  EXPECT_EQ(one[0][5], "4") << "outcome success";
+  EXPECT_EQ(one[0][6], "8") << "outcome unsuccessful";
+  EXPECT_EQ(one[1][1], "alpha") << table;
+  EXPECT_EQ(one[1][2], "0/4 0.00 [0.00, 0.49]") << table;
+  EXPECT_EQ(one[1][3], "0/8 0.00 [0.00, 0.32]") << table;
+  const auto pooled = rows_starting(stats, "(all scenes) ");
+  ASSERT_EQ(pooled.size(), 2u) << table;
+  EXPECT_EQ(pooled[0][1], "zeta") << table;
+  EXPECT_EQ(pooled[0][2].substr(0, 9), "8/8 1.00 ") << table;
+  EXPECT_EQ(pooled[0][3].substr(0, 10), "8/24 0.33 ") << table;
+  EXPECT_EQ(pooled[1][1], "alpha") << table;
+  for (const char* header : {"trials with a success", "successes/trials rate [95% CI]", "attempt successes",
+                             "successes/attempts rate [95% CI]", "attempts to", "first success", "hypotheses",
+                             "generated", "sim s per", "wall s per"})
+    EXPECT_NE(table.find(header), std::string::npos) << header << "\n" << table;
+  for (const char* abbreviation : {"first@", "hyp.gen", "succ/unsu", "sim s/a", "wall s/a"})
+    EXPECT_EQ(table.find(abbreviation), std::string::npos) << abbreviation << "\n" << table;
+}
+
+// The paired test names its strategies A and B; with too few trials for
+// p < 0.05 it says no verdict is possible, and a note says why.
+TEST(CompareTable, NamesThePairedStrategiesAndSaysWhenNoVerdictIsPossible) {
+  const json few = two_strategy_compare(1);
+  const json& pair = few["scenes"][0]["pairs"][0];
+  EXPECT_EQ(pair["a"], "zeta");
+  EXPECT_EQ(pair["a_only"], 1);
+  EXPECT_DOUBLE_EQ(pair["p_value"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(pair["smallest_possible_p"].get<double>(), 1.0);
+  EXPECT_FALSE(pair["verdict_possible"].get<bool>());
+  EXPECT_EQ(pair["verdict"], "no verdict possible: 1 paired trial, smallest possible p 1");
+  // Pooled over both scenes: 2 pairs, 2 * 0.5^2 = 0.5.
+  EXPECT_DOUBLE_EQ(few["overall"]["pairs"][0]["smallest_possible_p"].get<double>(), 0.5);
+  const std::string table = oac::results::format_compare_table(few);
+  const std::string tests = table.substr(table.find("\n\n"));
+  EXPECT_NE(tests.find("strategy A  strategy B"), std::string::npos) << table;
+  EXPECT_NE(tests.find("only A"), std::string::npos) << table;
+  EXPECT_NE(tests.find("only B"), std::string::npos) << table;
+  const auto rows = rows_starting(tests, "scene_one ");
+  ASSERT_EQ(rows.size(), 1u) << table;
+  ASSERT_EQ(rows[0].size(), 10u) << table;
+  EXPECT_EQ(rows[0][1], "zeta") << "strategy A: " << table;
+  EXPECT_EQ(rows[0][2], "alpha") << "strategy B: " << table;
+  EXPECT_EQ(rows[0][5], "1") << "only A succeeded";
+  EXPECT_EQ(rows[0][6], "0") << "only B succeeded";
+  EXPECT_EQ(rows[0][9], "no verdict possible: 1 paired trial, smallest possible p 1") << table;
+  EXPECT_NE(table.find("note: with n discordant pairs the smallest two-sided p is 2 * 0.5^n, so p < 0.05 needs at least 6 "
+                       "paired trials"),
+            std::string::npos)
+      << table;
+
+  // Six trials per scene, all discordant for zeta: p = 2 / 64, a verdict, no note.
+  const json enough = two_strategy_compare(6);
+  const json& six = enough["scenes"][0]["pairs"][0];
+  EXPECT_TRUE(six["verdict_possible"].get<bool>());
+  EXPECT_NEAR(six["p_value"].get<double>(), 2.0 / 64.0, 1e-12);
+  EXPECT_EQ(six["verdict"], "zeta succeeds more often (p < 0.05)");
+  EXPECT_EQ(oac::results::format_compare_table(enough).find("note:"), std::string::npos);
+  // Five give at best p = 2 / 32 = 0.0625: still no verdict possible.
+  EXPECT_FALSE(two_strategy_compare(5)["scenes"][0]["pairs"][0]["verdict_possible"].get<bool>());
 }
 
 TEST(Compare, DropsParametersTheStrategyDoesNotDeclare) {
