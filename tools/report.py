@@ -77,10 +77,16 @@ class Run:
     summary_problem: str | None  # why summary.json could not be used, if so
     trials: TrialsFile
     anchor: str = ""
+    strategy: str = ""  # the compare strategy that made this run, if any
 
     @property
     def has_summary(self) -> bool:
         return self.summary_problem is None
+
+    @property
+    def title(self) -> str:
+        """The name the page shows: a compare run's scenario name alone is the same for every strategy."""
+        return f"{self.name}, strategy {self.strategy}" if self.strategy else self.name
 
 
 def is_run_folder(folder: Path) -> bool:
@@ -492,7 +498,7 @@ def overview_html(runs: list[Run]) -> str:
         timing = run.summary.get("timing") if isinstance(run.summary.get("timing"), dict) else {}
         rows.append(
             "<tr>"
-            f'<td><a href="#{esc(run.anchor)}">{esc(run.name)}</a></td>'
+            f'<td><a href="#{esc(run.anchor)}">{esc(run.title)}</a></td>'
             f"<td>{esc(run.summary.get('experiment', '—'))}</td>"
             f'<td class="{trials_class}">{esc(trials_text)}</td>'
             f'<td class="num">{passed} / {len(checks)}</td>'
@@ -959,7 +965,7 @@ def run_section_html(run: Run, index: int, plots: dict, page_folder: Path, embed
     description = run.summary.get("description")
     parts = [
         f'<section id="{esc(run.anchor)}">',
-        f'<h2>{esc(run.name)} <span class="badge {verdict}">{esc(VERDICT_LABEL[verdict])}</span></h2>',
+        f'<h2>{esc(run.title)} <span class="badge {verdict}">{esc(VERDICT_LABEL[verdict])}</span></h2>',
         f'<p class="desc">{esc(description)}</p>' if description else "",
         run_notices_html(run),
         run_meta_html(run),
@@ -1028,6 +1034,22 @@ def read_compare(root: Path) -> dict | None:
     return data if isinstance(data, dict) and isinstance(data.get("scenes"), list) else None
 
 
+def assign_strategies(runs: list[Run], compare: dict) -> None:
+    """Marks each run folder DIR/<scene>-<strategy> of a compare with its strategy."""
+    strategies = [str(s) for s in compare.get("strategies", [])]
+    folders = {f"{scene.get('scene')}-{strategy}": strategy
+               for scene in compare["scenes"] if isinstance(scene, dict) for strategy in strategies}
+    for run in runs:
+        run.strategy = folders.get(run.folder.name, "")
+
+
+def in_given_order(compare: dict, stats: dict) -> list[tuple[str, dict]]:
+    """(strategy, stats) in the order the user gave (compare.json's objects are keyed by name)."""
+    order = [str(s) for s in compare.get("strategies", []) if str(s) in stats]
+    order += [name for name in stats if name not in order]
+    return [(name, stats[name]) for name in order]
+
+
 def compare_groups(compare: dict) -> list[tuple[str, dict]]:
     """(label, {strategy: stats}) per scene, plus all scenes pooled when there are several."""
     groups = [(str(s.get("scene", "?")), s.get("strategies", {})) for s in compare["scenes"]]
@@ -1087,13 +1109,14 @@ def compare_html(root: Path, compare: dict, pyplot, embed: bool, plot_note: str 
     """The compare page: the statistics table, the paired tests and the bar charts."""
     rows = []
     for label, stats in compare_groups(compare):
-        for strategy, st in stats.items():
+        for strategy, st in in_given_order(compare, stats):
             outcomes = st.get("outcomes") or {}
             outcome_text = ", ".join(f"{k} {v}" for k, v in sorted(outcomes.items())) or "–"
             rows.append("<tr>" + "".join([
                 f"<td>{esc(label)}</td>", f"<td>{esc(strategy)}</td>",
                 f'<td class="num">{esc(st.get("trials"))}</td>',
-                f'<td class="num">{esc(st.get("trial_successes"))} ({fmt_number(st.get("trial_success_rate"), 3)})</td>',
+                f'<td class="num">{esc(st.get("trial_successes"))}/{esc(st.get("trials"))} '
+                f'({fmt_number(st.get("trial_success_rate"), 3)})</td>',
                 f'<td class="num">{fmt_interval(st.get("trial_success_ci95"))}</td>',
                 f'<td class="num">{esc(st.get("successful"))}/{esc(st.get("attempts"))} '
                 f'({fmt_number(st.get("attempt_success_rate"), 3)})</td>',
@@ -1104,19 +1127,22 @@ def compare_html(root: Path, compare: dict, pyplot, embed: bool, plot_note: str 
                 f'<td class="num">{fmt_number(st.get("sim_seconds_per_attempt"), 3)}</td>',
                 f'<td class="num">{fmt_number(st.get("wall_seconds_per_attempt"), 3)}</td>',
             ]) + "</tr>")
-    stats_table = table(["scene", "strategy", "trials", "trials with success", "95 % Wilson",
-                         "attempt successes", "95 % Wilson", "attempts to 1st success", "outcomes",
+    stats_table = table(["scene", "strategy", "trials", "trials with a success: successes/trials (rate)", "95 % Wilson",
+                         "attempt successes: successes/attempts (rate)", "95 % Wilson",
+                         "attempts to first success", "attempt outcomes",
                          "hypotheses generated", "sim s / attempt", "wall s / attempt"], rows)
     pair_rows = []
     scenes = [(str(s.get("scene", "?")), s.get("pairs", [])) for s in compare["scenes"]]
     if len(scenes) > 1 and isinstance(compare.get("overall"), dict):
         scenes.append(("all scenes", compare["overall"].get("pairs", [])))
+    without_verdict = False
     for label, pairs in scenes:
         for p in pairs:
             p_value = as_number(p.get("p_value"))
             css = "pass" if p_value is not None and p_value < 0.05 else "none"
+            without_verdict = without_verdict or p.get("verdict_possible") is False
             pair_rows.append("<tr>" + "".join([
-                f"<td>{esc(label)}</td>", f"<td>{esc(p.get('a'))} vs {esc(p.get('b'))}</td>",
+                f"<td>{esc(label)}</td>", f"<td>{esc(p.get('a'))}</td>", f"<td>{esc(p.get('b'))}</td>",
                 f'<td class="num">{esc(p.get("pairs"))}</td>', f'<td class="num">{esc(p.get("both"))}</td>',
                 f'<td class="num">{esc(p.get("a_only"))}</td>', f'<td class="num">{esc(p.get("b_only"))}</td>',
                 f'<td class="num">{esc(p.get("neither"))}</td>', f'<td class="num">{fmt_number(p_value, 4)}</td>',
@@ -1124,8 +1150,13 @@ def compare_html(root: Path, compare: dict, pyplot, embed: bool, plot_note: str 
             ]) + "</tr>")
     rule = ("a trial succeeds when it grasped at least one object" if compare.get("paired_success") != "first"
             else "a trial succeeds when its first attempt succeeded")
-    pairs_table = table(["scene", "pair", "paired trials", "both", "a only", "b only", "neither",
+    pairs_table = table(["scene", "strategy A", "strategy B", "paired trials", "both succeeded",
+                         "only A succeeded", "only B succeeded", "neither succeeded",
                          "p (exact McNemar)", "verdict"], pair_rows)
+    no_verdict_note = (
+        '<p class="notice">With n discordant pairs the smallest two-sided p is 2 &times; 0.5<sup>n</sup>: '
+        "p &lt; 0.05 needs at least 6 paired trials (e.g. <code>--trials 6</code>), and with one trial p is "
+        "always 1.0. Rows marked &ldquo;no verdict possible&rdquo; have fewer.</p>" if without_verdict else "")
     charts = ""
     if plot_note:
         charts = f'<p class="notice">{esc(plot_note)}</p>'
@@ -1154,7 +1185,7 @@ def compare_html(root: Path, compare: dict, pyplot, embed: bool, plot_note: str 
         charts, stats_table,
         f"<h3>Paired tests</h3><p>Paired by trial index; {esc(rule)}. Exact McNemar: two-sided binomial "
         "test on the discordant pairs; p &lt; 0.05 counts as a difference.</p>",
-        pairs_table,
+        pairs_table, no_verdict_note,
         "</section>",
     ])
 
@@ -1217,11 +1248,14 @@ def main(argv: list[str]) -> int:
         for run in runs:
             print(f"report:   {run.folder}: {run.summary_problem}", file=sys.stderr)
         return EXIT_NO_RESULTS
+    compare = read_compare(root)
+    if compare:
+        assign_strategies(runs, compare)
     used_anchors: set[str] = set()
     for run in runs:
-        anchor, n = "s-" + slug(run.name), 2
+        anchor, n = "s-" + slug(run.title), 2
         while anchor in used_anchors:
-            anchor, n = f"s-{slug(run.name)}-{n}", n + 1
+            anchor, n = f"s-{slug(run.title)}-{n}", n + 1
         used_anchors.add(anchor)
         run.anchor = anchor
 
@@ -1245,7 +1279,6 @@ def main(argv: list[str]) -> int:
             for failure in plot_failures:
                 print(f"report: warning: plot failed: {failure}", file=sys.stderr)
 
-    compare = read_compare(root)
     compare_section = compare_html(root, compare, pyplot, args.embed, plot_note) if compare else ""
     page = page_html(root, runs, plots, args.embed, plot_note, plot_failures, max(args.max_images, 0),
                      compare_section)
