@@ -231,4 +231,61 @@ TEST(Report, WithoutMatplotlibWritesThePageAndSaysSo) {
   fs::remove_all(results);
 }
 
+// A compare folder (oacbench compare --out DIR): DIR/<scene>-<strategy> run
+// folders whose summaries carry the same scenario name, and DIR/compare.json
+// with the strategies in the order given, reflex before random (compare.json's
+// objects are keyed by name, so alphabetically random comes first).
+TEST(Report, ShowsTheStrategyOfEachCompareRunInTheGivenOrder) {
+  const fs::path results = fresh_temp_folder("compare");
+  for (const char* strategy : {"reflex", "random"})
+    fs::copy(kFixture / "reflex_plate", results / (std::string("plate-") + strategy), fs::copy_options::recursive);
+  const std::string stats_random =
+      R"({"trials": 1, "trial_successes": 0, "trial_success_rate": 0.0, "trial_success_ci95": [0.0, 0.79],
+          "attempts": 4, "successful": 0, "attempt_success_rate": 0.0, "attempt_success_ci95": [0.0, 0.49],
+          "outcomes": {"unsuccessful": 4}})";
+  const std::string stats_reflex =
+      R"({"trials": 1, "trial_successes": 1, "trial_success_rate": 1.0, "trial_success_ci95": [0.21, 1.0],
+          "attempts": 3, "successful": 1, "attempt_success_rate": 0.333, "attempt_success_ci95": [0.06, 0.79],
+          "outcomes": {"success": 1, "unsuccessful": 2}})";
+  std::ofstream(results / "compare.json")
+      << R"({"strategies": ["reflex", "random"], "paired_success": "any",
+             "scenes": [{"scene": "plate", "file": "plate.yaml",
+                         "strategies": {"random": )" << stats_random << R"(, "reflex": )" << stats_reflex << R"(},
+                         "pairs": [{"a": "reflex", "b": "random", "pairs": 1, "both": 0, "a_only": 1, "b_only": 0,
+                                    "neither": 0, "p_value": 1.0, "smallest_possible_p": 1.0, "verdict_possible": false,
+                                    "verdict": "no verdict possible: 1 paired trial, smallest possible p 1"}]}],
+             "overall": {"strategies": {}, "pairs": []}})";
+  const ReportRun run = run_report(results, "--no-plots");
+  ASSERT_EQ(run.exit_code, 0) << run.log;
+  const std::string page = read_file(results / "report.html");
+
+  // The overview and the section titles name the strategy, not only the shared scenario name.
+  for (const char* strategy : {"reflex", "random"}) {
+    const std::string title = std::string("reflex_plate, strategy ") + strategy;
+    const std::string anchor = std::string("s-reflex_plate-strategy-") + strategy;
+    EXPECT_NE(table_row_with(page, "href=\"#" + anchor + "\"").find(title), std::string::npos) << strategy;
+    EXPECT_NE(page.find("<section id=\"" + anchor + "\">\n<h2>" + title + " <span"), std::string::npos) << strategy;
+  }
+
+  // The compare table in the given order, both success columns as successes/total (rate).
+  const auto compare_at = page.find("<section id=\"compare\">");
+  ASSERT_NE(compare_at, std::string::npos);
+  const std::string compare = page.substr(compare_at, page.find("</section>", compare_at) - compare_at);
+  const auto reflex_row = compare.find("<td>reflex</td>"), random_row = compare.find("<td>random</td>");
+  ASSERT_NE(reflex_row, std::string::npos) << compare;
+  ASSERT_NE(random_row, std::string::npos) << compare;
+  EXPECT_LT(reflex_row, random_row) << "reflex was given first";
+  const std::string reflex = compare.substr(reflex_row, compare.find("</tr>", reflex_row) - reflex_row);
+  EXPECT_NE(reflex.find(">1/1 (1)</td>"), std::string::npos) << reflex;
+  EXPECT_NE(reflex.find(">1/3 (0.333)</td>"), std::string::npos) << reflex;
+  EXPECT_NE(compare.find("<th>trials with a success: successes/trials (rate)</th>"), std::string::npos) << compare;
+
+  // The paired test names A and B, and says why no verdict is possible.
+  EXPECT_NE(compare.find("<th>strategy A</th><th>strategy B</th>"), std::string::npos) << compare;
+  EXPECT_NE(compare.find("<th>only A succeeded</th><th>only B succeeded</th>"), std::string::npos) << compare;
+  EXPECT_NE(compare.find("<td>plate</td><td>reflex</td><td>random</td>"), std::string::npos) << compare;
+  EXPECT_NE(compare.find("p &lt; 0.05 needs at least 6 paired trials"), std::string::npos) << compare;
+  fs::remove_all(results);
+}
+
 }  // namespace
