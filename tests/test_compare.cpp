@@ -166,7 +166,7 @@ TEST(CompareTable, SuccessColumnsHaveOneFormAndStrategiesTheGivenOrder) {
   EXPECT_EQ(pooled[0][2].substr(0, 9), "8/8 1.00 ") << table;
   EXPECT_EQ(pooled[0][3].substr(0, 10), "8/24 0.33 ") << table;
   EXPECT_EQ(pooled[1][1], "alpha") << table;
-  for (const char* header : {"trials with a success", "successes/trials rate [95% CI]", "attempt successes",
+  for (const char* header : {"successful trials", "successes/trials rate [95% CI]", "attempt successes",
                              "successes/attempts rate [95% CI]", "attempts to", "first success", "hypotheses",
                              "generated", "sim s per", "wall s per"})
     EXPECT_NE(table.find(header), std::string::npos) << header << "\n" << table;

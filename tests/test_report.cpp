@@ -278,7 +278,7 @@ TEST(Report, ShowsTheStrategyOfEachCompareRunInTheGivenOrder) {
   const std::string reflex = compare.substr(reflex_row, compare.find("</tr>", reflex_row) - reflex_row);
   EXPECT_NE(reflex.find(">1/1 (1)</td>"), std::string::npos) << reflex;
   EXPECT_NE(reflex.find(">1/3 (0.333)</td>"), std::string::npos) << reflex;
-  EXPECT_NE(compare.find("<th>trials with a success: successes/trials (rate)</th>"), std::string::npos) << compare;
+  EXPECT_NE(compare.find("<th>successful trials: successes/trials (rate)</th>"), std::string::npos) << compare;
 
   // The paired test names A and B, and says why no verdict is possible.
   EXPECT_NE(compare.find("<th>strategy A</th><th>strategy B</th>"), std::string::npos) << compare;

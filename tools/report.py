@@ -1127,7 +1127,7 @@ def compare_html(root: Path, compare: dict, pyplot, embed: bool, plot_note: str 
                 f'<td class="num">{fmt_number(st.get("sim_seconds_per_attempt"), 3)}</td>',
                 f'<td class="num">{fmt_number(st.get("wall_seconds_per_attempt"), 3)}</td>',
             ]) + "</tr>")
-    stats_table = table(["scene", "strategy", "trials", "trials with a success: successes/trials (rate)", "95 % Wilson",
+    stats_table = table(["scene", "strategy", "trials", "successful trials: successes/trials (rate)", "95 % Wilson",
                          "attempt successes: successes/attempts (rate)", "95 % Wilson",
                          "attempts to first success", "attempt outcomes",
                          "hypotheses generated", "sim s / attempt", "wall s / attempt"], rows)

@@ -293,7 +293,7 @@ std::string format_compare_table(const json& compare) {
   TextTable stats;
   stats.columns = {{"scene", ""},
                    {"strategy", ""},
-                   {"trials with a success", "successes/trials rate [95% CI]"},
+                   {"successful trials", "successes/trials rate [95% CI]"},
                    {"attempt successes", "successes/attempts rate [95% CI]"},
                    {"attempts to", "first success", true},
                    {"outcome", "success", true},
