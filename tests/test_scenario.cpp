@@ -2,15 +2,19 @@
 // malformed file fails with the exact line and field of its problem.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string>
 
+#include "cli_run.hpp"
+#include "core/paths.hpp"
 #include "harness/experiment.hpp"
 #include "harness/scenario.hpp"
 #include "core/rng.hpp"
+#include "results_cli.hpp"
 #include "sim/objects.hpp"
 #include "sim/world.hpp"
 
@@ -235,7 +239,10 @@ INSTANTIATE_TEST_SUITE_P(
     MalformedFiles, ScenarioRejects,
     ::testing::Values(
         // A '}' closing a '[': yaml-cpp reports the line of the '}'.
-        BadFile{"syntax_error.yaml", 5, "", "YAML syntax error"},
+        // The key on the error line names it; or, when it has none, the last key above.
+        BadFile{"syntax_error.yaml", 5, "scene.objects[0].pose", "YAML syntax error"},
+        BadFile{"indentation_error.yaml", 5, "scene.objects.pose", "YAML syntax error"},
+        BadFile{"syntax_error_no_key.yaml", 7, "scene.objects[0].pose.position", "YAML syntax error"},
         BadFile{"unknown_top_key.yaml", 3, "trails", "did you mean 'trials'"},
         BadFile{"unknown_nested_key.yaml", 8, "scene.objects[1].colour", "unknown key 'colour'"},
         BadFile{"nan_pose.yaml", 6, "scene.objects[0].pose.position[1]", "finite"},
@@ -376,6 +383,121 @@ TEST(CheckExperimentKnown, ThrowsAtTheExperimentLine) {
     EXPECT_EQ(e.line, 2);
     EXPECT_EQ(e.field, "experiment");
     EXPECT_NE(e.reason.find("hand_made"), std::string::npos) << e.reason;
+  }
+}
+
+
+// ---------------------------------------------------------------------------
+// Every problem of a file in one go
+
+// three_mistakes.yaml: an undeclared parameter (line 3, the experiment's
+// check), an unknown top-level key (line 4) and a negative mass (line 7).
+TEST(ScenarioErrors, EveryMistakeOfAFileInOneGoInFileOrder) {
+  std::vector<InputError> errors;
+  const Scenario s = read_scenario(data("three_mistakes.yaml"), errors);
+  ASSERT_EQ(errors.size(), 2u);  // the schema's two
+  EXPECT_EQ(s.experiment, "settle");
+  validate_against(s, hand_made_experiment(), errors);
+  // load_checked checks the `suite --quick` variant too: one problem, once.
+  validate_against(quick_variant(s), hand_made_experiment(), errors);
+  ASSERT_EQ(errors.size(), 4u);
+  const InputErrors all(std::move(errors));
+  ASSERT_EQ(all.problems.size(), 3u) << all.what();
+  EXPECT_EQ(all.total, 3u);
+  const std::vector<std::pair<int, std::string>> expected = {
+      {3, "params.max_settle"}, {4, "trails"}, {7, "scene.objects[0].mass"}};
+  std::string text;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(all.problems[i].line, expected[i].first) << all.what();
+    EXPECT_EQ(all.problems[i].field, expected[i].second) << all.what();
+    EXPECT_EQ(std::filesystem::path(all.problems[i].file), data("three_mistakes.yaml"));
+    text += std::string(i ? "\n" : "") + all.problems[i].what();
+  }
+  // The first problem in the fields an InputError catch reads; all in what().
+  EXPECT_EQ(all.line, 3);
+  EXPECT_EQ(all.field, "params.max_settle");
+  EXPECT_EQ(std::string(all.what()), text);
+}
+
+TEST(ScenarioErrors, LoadScenarioThrowsEverySchemaProblem) {
+  try {
+    load_scenario(data("three_mistakes.yaml"));
+    ADD_FAILURE() << "three_mistakes.yaml loaded";
+  } catch (const InputErrors& e) {
+    ASSERT_EQ(e.problems.size(), 2u) << e.what();
+    EXPECT_EQ(e.problems[0].field, "trails");
+    EXPECT_EQ(e.problems[1].field, "scene.objects[0].mass");
+    EXPECT_EQ(e.line, 4);
+  }
+}
+
+// A value at fault does not hide the next one in the same object, and a
+// check of two values is not made on a default that stands in for a bad one.
+TEST(ScenarioErrors, ProblemsInOneObjectAreReportedEach) {
+  const auto file = oac::test::fresh_dir("scenario", "one_object").replace_extension(".yaml");
+  {
+    std::ofstream out(file);
+    out << "experiment: settle\n"
+           "scene:\n"
+           "  objects:\n"
+           "    - type: mug\n"
+           "      mass: -1\n"
+           "      friction: 9\n"
+           "      pose: {position: [.nan, 0.0, -0.25]}\n"
+           "cameras:\n"
+           "  stereo: {position: [1, 0, .inf], look_at: [0.4, 0, -0.2]}\n";
+  }
+  try {
+    load_scenario(file);
+    ADD_FAILURE() << "loaded";
+  } catch (const InputErrors& e) {
+    std::vector<std::string> fields;
+    for (const auto& p : e.problems) fields.push_back(p.field);
+    EXPECT_EQ(fields, (std::vector<std::string>{"scene.objects[0].mass", "scene.objects[0].friction",
+                                                "scene.objects[0].pose.position[0]", "cameras.stereo.position[2]"}))
+        << e.what();
+  }
+  std::filesystem::remove(file);
+}
+
+TEST(ScenarioErrors, AtMostTwentyAreListedThenHowManyMore) {
+  const auto file = oac::test::fresh_dir("scenario", "many").replace_extension(".yaml");
+  {
+    std::ofstream out(file);
+    out << "experiment: settle\n";
+    for (int i = 0; i < 25; ++i) out << "bad_key_" << i << ": 1\n";
+  }
+  try {
+    load_scenario(file);
+    ADD_FAILURE() << "loaded";
+  } catch (const InputErrors& e) {
+    EXPECT_EQ(e.total, 25u);
+    ASSERT_EQ(e.problems.size(), InputErrors::kMaxReported);
+    EXPECT_EQ(InputErrors::kMaxReported, 20u);
+    for (std::size_t i = 0; i < e.problems.size(); ++i) EXPECT_EQ(e.problems[i].line, static_cast<int>(i) + 2);
+    const std::string text = e.what();
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 20);
+    const std::string last = text.substr(text.rfind('\n') + 1);
+    EXPECT_EQ(last, file.string() + ": ... and 5 more errors (the first 20 are listed)");
+  }
+  std::filesystem::remove(file);
+}
+
+// Through the command line: validate and run print every problem, in file
+// order, and exit 2; run writes nothing.
+TEST(ScenarioErrors, CliPrintsThemAllAndExitsTwo) {
+  const std::string file = data("three_mistakes.yaml").string();
+  const auto out = oac::test::fresh_dir("scenario", "three_mistakes_out");
+  for (const auto& args : {std::vector<std::string>{"validate", file}, {"run", file, "--out", out.string()}}) {
+    const auto r = oac::test::run_cli_captured(args);
+    EXPECT_EQ(r.exit_code, 2) << args[0];
+    std::size_t at = 0;
+    for (const char* where : {":3: params.max_settle: ", ":4: trails: ", ":7: scene.objects[0].mass: "}) {
+      const std::size_t found = r.output.find(file + where, at);
+      EXPECT_NE(found, std::string::npos) << args[0] << ": " << where << " in order in\n" << r.output;
+      if (found != std::string::npos) at = found + 1;
+    }
+    EXPECT_FALSE(std::filesystem::exists(out)) << args[0];
   }
 }
 

@@ -39,19 +39,36 @@ struct Loaded {
 
 // Loads and checks a scenario; `quick` gives the variant `suite --quick` runs.
 // Both variants are always checked, so a bad quick_params fails validation too.
+// Every problem of the file, the schema's and the experiment's, comes in one
+// InputErrors.
 Loaded load_checked(const fs::path& file, bool quick = false) {
-  harness::Scenario s = harness::load_scenario(file);
-  harness::check_experiment_known(s, experiments::builtin_registry());
-  const harness::Experiment* e = experiments::builtin_registry().find(s.experiment);
-  harness::Params params = harness::validate_against(s, *e);
+  std::vector<harness::InputError> errors;
+  harness::Scenario s = harness::read_scenario(file, errors);
+  const harness::Experiment* e = nullptr;
+  if (!s.experiment.empty()) {
+    try {
+      harness::check_experiment_known(s, experiments::builtin_registry());
+      e = experiments::builtin_registry().find(s.experiment);
+    } catch (const harness::InputError& err) {
+      errors.push_back(err);
+    }
+  }
+  if (!e) {
+    if (errors.empty()) throw std::logic_error("a scenario without an experiment passed the schema");
+    throw harness::InputErrors(std::move(errors));
+  }
+  harness::Params params = harness::validate_against(s, *e, errors);
   harness::Scenario q = harness::quick_variant(s);
-  harness::Params quick_params = harness::validate_against(q, *e);
+  harness::Params quick_params = harness::validate_against(q, *e, errors);
+  if (!errors.empty()) throw harness::InputErrors(std::move(errors));
   if (quick) return {std::move(q), e, std::move(quick_params)};
   return {std::move(s), e, std::move(params)};
 }
 
+// FILE:LINE: field: reason, one line per problem (all of a file's, for InputErrors).
 void print_input_error(const harness::InputError& err) {
-  std::fprintf(stderr, "%s:%d: %s: %s\n", err.file.c_str(), err.line, err.field.c_str(), err.reason.c_str());
+  std::fflush(stdout);
+  std::fprintf(stderr, "%s\n", err.what());
 }
 
 std::vector<fs::path> shipped_scenarios() {

@@ -130,8 +130,11 @@ class Registry {
 
 // Checks a loaded scenario against its experiment: the experiment exists, every
 // param is declared with the right type and range, every expectation names a
-// metric the experiment reports. Returns the effective parameters.
+// metric the experiment reports. Returns the effective parameters; throws
+// InputErrors with every problem found.
 Params validate_against(const Scenario& s, const Experiment& e);
+// The same with the problems added to `errors` (a param at fault keeps its default).
+Params validate_against(const Scenario& s, const Experiment& e, std::vector<InputError>& errors);
 
 // Throws InputError at the `experiment:` line when the registry has no
 // experiment of the scenario's name (listing the known ones).

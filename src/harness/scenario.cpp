@@ -10,11 +10,13 @@
 #include <charconv>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string_view>
@@ -27,9 +29,10 @@ namespace {
 
 std::string format_input_error(const std::string& file, int line, const std::string& field,
                                const std::string& reason) {
+  // A command-line option (--shard) has no file to name.
   std::string out = file;
   if (line > 0) out += ":" + std::to_string(line);
-  out += ": ";
+  if (!out.empty()) out += ": ";
   if (!field.empty()) out += field + ": ";
   return out + reason;
 }
@@ -42,6 +45,35 @@ InputError::InputError(std::string file_, int line_, std::string field_, std::st
       line(line_),
       field(std::move(field_)),
       reason(std::move(reason_)) {}
+
+namespace {
+
+const InputError& first_of(const std::vector<InputError>& found) {
+  if (found.empty()) throw std::logic_error("InputErrors needs at least one problem");
+  return found.front();
+}
+
+}  // namespace
+
+InputErrors::InputErrors(std::vector<InputError> found) : InputError(first_of(found)) {
+  std::stable_sort(found.begin(), found.end(),
+                   [](const InputError& a, const InputError& b) { return a.line < b.line; });
+  // Both variants of a file (its own and the `suite --quick` one) are checked,
+  // and a problem shared by both is one problem.
+  for (auto& e : found) {
+    const bool seen = std::any_of(problems.begin(), problems.end(), [&](const InputError& p) {
+      return p.file == e.file && p.line == e.line && p.field == e.field && p.reason == e.reason;
+    });
+    if (!seen) problems.push_back(std::move(e));
+  }
+  total = problems.size();
+  if (problems.size() > kMaxReported) problems.erase(problems.begin() + kMaxReported, problems.end());
+  static_cast<InputError&>(*this) = problems.front();
+  for (const auto& p : problems) text_ += std::string(text_.empty() ? "" : "\n") + p.what();
+  if (total > problems.size())
+    text_ += "\n" + file + ": ... and " + std::to_string(total - problems.size()) + " more errors (the first " +
+             std::to_string(kMaxReported) + " are listed)";
+}
 
 namespace {
 
@@ -192,14 +224,40 @@ class Fields {
   std::vector<std::pair<std::string, Item>> entries_;
 };
 
+// Thrown when a value's problems are already recorded, to leave the reading
+// of what holds it (an object whose mass is wrong is not added to the scene).
+struct Reported {};
+
+// Every read goes through fail(), which throws at the value at fault; collect()
+// records that problem and lets the reading go on with the next value, so one
+// pass finds every problem of a file. A check that needs two values (look_at
+// against position) is made only when both were read.
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  Reader(std::string file, std::vector<InputError>& errors) : file_(std::move(file)), errors_(&errors) {}
 
   [[noreturn]] void fail(int line, const std::string& field, const std::string& reason) const {
     throw InputError(file_, line, field, reason);
   }
   [[noreturn]] void fail(const Item& item, const std::string& reason) const { fail(item.line, item.field, reason); }
+
+  // Records a problem and goes on.
+  void note(int line, const std::string& field, const std::string& reason) const {
+    errors_->push_back(InputError(file_, line, field, reason));
+  }
+
+  // Runs `read`; false when it found a problem (recorded).
+  template <typename Read>
+  bool collect(Read&& read) const {
+    try {
+      read();
+      return true;
+    } catch (const InputError& e) {
+      errors_->push_back(e);
+    } catch (const Reported&) {
+    }
+    return false;
+  }
 
   // A map whose keys must be among `allowed` (empty: any key, e.g. params).
   // `what` names the map in the unknown-key message ("an object", "a mug's size").
@@ -209,20 +267,28 @@ class Reader {
     f.reader_ = this;
     f.self_ = item;
     std::set<std::string> seen;
+    // A key that is not allowed is reported and left out; the others are read.
     // yaml-cpp's iterator yields key/value pairs by value: keep copies, never
     // references into it->first (a temporary).
     for (const auto& pair : item.node) {
       const YAML::Node key_node = pair.first;
       const int key_line = line_of(key_node, item.line);
-      if (!key_node.IsScalar()) fail(key_line, item.field, "keys must be plain names, got " + describe(key_node));
+      if (!key_node.IsScalar()) {
+        note(key_line, item.field, "keys must be plain names, got " + describe(key_node));
+        continue;
+      }
       const std::string key = key_node.Scalar();
       const std::string field = child_path(item.field, key);
       if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
         std::string where = what.empty() ? (item.field.empty() ? "the top level" : item.field) : what;
-        fail(key_line, field,
+        note(key_line, field,
              "unknown key " + in_quotes(key) + suggestion(key, allowed) + "; allowed in " + where + ": " + join(allowed));
+        continue;
       }
-      if (!seen.insert(key).second) fail(key_line, field, "duplicate key " + in_quotes(key));
+      if (!seen.insert(key).second) {
+        note(key_line, field, "duplicate key " + in_quotes(key));
+        continue;
+      }
       // A key with no value has no mark of its own (yaml-cpp points at the next token).
       const YAML::Node value = pair.second;
       const int value_line = value.IsNull() ? key_line : line_of(value, key_line);
@@ -315,7 +381,9 @@ class Reader {
   std::array<double, N> vec(const Item& item) const {
     const auto items = list(item, N);
     std::array<double, N> out{};
-    for (std::size_t i = 0; i < N; ++i) out[i] = number(items[i]);
+    bool ok = true;
+    for (std::size_t i = 0; i < N; ++i) ok &= collect([&] { out[i] = number(items[i]); });
+    if (!ok) throw Reported{};
     return out;
   }
 
@@ -323,6 +391,7 @@ class Reader {
 
  private:
   std::string file_;
+  std::vector<InputError>* errors_;
 };
 
 Item Fields::require(const std::string& key) const {
@@ -351,7 +420,9 @@ std::array<double, 4> read_colour(const Reader& r, const Item& item) {
     if (items.size() != 3 && items.size() != 4)
       r.fail(item, "expected [r, g, b] or [r, g, b, a], got a list of " + std::to_string(items.size()) + " values");
     std::array<double, 4> rgba{0, 0, 0, 1};
-    for (std::size_t i = 0; i < items.size(); ++i) rgba[i] = r.number_in(items[i], 0.0, 1.0);
+    bool ok = true;
+    for (std::size_t i = 0; i < items.size(); ++i) ok &= r.collect([&] { rgba[i] = r.number_in(items[i], 0.0, 1.0); });
+    if (!ok) throw Reported{};
     return rgba;
   }
   if (item.node.IsScalar() && (is_quoted(item.node) || !parse_number(item.node.Scalar()))) {
@@ -383,36 +454,47 @@ std::array<double, 4> quat_from_rpy_deg(const std::array<double, 3>& rpy_deg) {
 void check_in_workspace(const Reader& r, const std::vector<Item>& coords, const std::array<double, 3>& p) {
   using L = sim::CellLayout;
   static const char* axis[3] = {"x", "y", "z"};
+  bool ok = true;
   for (int i = 0; i < 2; ++i)
-    if (p[i] < L::workspace_min[i] || p[i] > L::workspace_max[i])
-      r.fail(coords[i], std::string(axis[i]) + " = " + num_text(p[i]) + " m is outside the workspace [" +
-                            num_text(L::workspace_min[i]) + ", " + num_text(L::workspace_max[i]) + "] m");
-  const double z_min = std::min(L::workspace_min[2], L::floor_z - 0.01);
-  if (p[2] < z_min)
-    r.fail(coords[2], "z = " + num_text(p[2]) + " m is below the floor (floor_z = " + num_text(L::floor_z) +
-                          " m, tolerance 0.01 m)");
-  if (p[2] > L::workspace_max[2])
-    r.fail(coords[2], "z = " + num_text(p[2]) + " m is above the workspace (max " + num_text(L::workspace_max[2]) +
-                          " m)");
+    ok &= r.collect([&] {
+      if (p[i] < L::workspace_min[i] || p[i] > L::workspace_max[i])
+        r.fail(coords[i], std::string(axis[i]) + " = " + num_text(p[i]) + " m is outside the workspace [" +
+                              num_text(L::workspace_min[i]) + ", " + num_text(L::workspace_max[i]) + "] m");
+    });
+  ok &= r.collect([&] {
+    const double z_min = std::min(L::workspace_min[2], L::floor_z - 0.01);
+    if (p[2] < z_min)
+      r.fail(coords[2], "z = " + num_text(p[2]) + " m is below the floor (floor_z = " + num_text(L::floor_z) +
+                            " m, tolerance 0.01 m)");
+    if (p[2] > L::workspace_max[2])
+      r.fail(coords[2], "z = " + num_text(p[2]) + " m is above the workspace (max " + num_text(L::workspace_max[2]) +
+                            " m)");
+  });
+  if (!ok) throw Reported{};
 }
 
 sim::Pose read_pose(const Reader& r, const Item& item) {
   const Fields f = r.map(item, {"position", "rpy_deg", "quat"}, "a pose");
   sim::Pose pose;
-  const Item pos_item = f.require("position");
-  pose.pos = r.vec<3>(pos_item);
-  check_in_workspace(r, r.list(pos_item, 3), pose.pos);
-  const auto rpy = f.get("rpy_deg");
-  const auto quat = f.get("quat");
-  if (rpy && quat) r.fail(*quat, "give either rpy_deg or quat, not both");
-  if (rpy) pose.quat = quat_from_rpy_deg(r.vec<3>(*rpy));
-  if (quat) {
-    auto q = r.vec<4>(*quat);
-    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    if (n < 1e-9) r.fail(*quat, "quaternion must be nonzero");
-    for (auto& c : q) c /= n;
-    pose.quat = q;
-  }
+  bool ok = r.collect([&] {
+    const Item pos_item = f.require("position");
+    pose.pos = r.vec<3>(pos_item);
+    check_in_workspace(r, r.list(pos_item, 3), pose.pos);
+  });
+  ok &= r.collect([&] {
+    const auto rpy = f.get("rpy_deg");
+    const auto quat = f.get("quat");
+    if (rpy && quat) r.fail(*quat, "give either rpy_deg or quat, not both");
+    if (rpy) pose.quat = quat_from_rpy_deg(r.vec<3>(*rpy));
+    if (quat) {
+      auto q = r.vec<4>(*quat);
+      const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      if (n < 1e-9) r.fail(*quat, "quaternion must be nonzero");
+      for (auto& c : q) c /= n;
+      pose.quat = q;
+    }
+  });
+  if (!ok) throw Reported{};
   return pose;
 }
 
@@ -448,40 +530,50 @@ struct ReadObject {
 ReadObject read_object(const Reader& r, const Item& item, std::size_t index) {
   const Fields f =
       r.map(item, {"type", "name", "size", "color", "mass", "friction", "fixed", "pose"}, "an object");
-  const sim::ObjectType& type = read_object_type(r, f.require("type"));
+  const sim::ObjectType* type = nullptr;
+  // Without a type there are no sizes to check, but every other key is.
+  bool ok = r.collect([&] { type = &read_object_type(r, f.require("type")); });
 
-  std::string name = type.name + std::to_string(index);
+  std::string name = (type ? type->name : std::string("object")) + std::to_string(index);
   Item name_at = item;
-  if (const auto n = f.get("name")) {
-    name_at = *n;
-    name = r.text(*n);
-    if (!is_plain_name(name)) r.fail(*n, "object names may use only letters, digits, '_', '-' and '.', got " + in_quotes(name));
-    if (is_reserved_object_name(name)) r.fail(*n, "names rand<N>_... are reserved for randomiser objects");
-  }
-  sim::ObjectInstance inst = sim::make_instance(type, name);
+  if (const auto n = f.get("name"))
+    ok &= r.collect([&] {
+      name_at = *n;
+      name = r.text(*n);
+      if (!is_plain_name(name))
+        r.fail(*n, "object names may use only letters, digits, '_', '-' and '.', got " + in_quotes(name));
+      if (is_reserved_object_name(name)) r.fail(*n, "names rand<N>_... are reserved for randomiser objects");
+    });
+  sim::ObjectInstance inst = type ? sim::make_instance(*type, name) : sim::ObjectInstance{};
 
-  if (const auto s = f.get("size")) {
-    std::vector<std::string> param_names;
-    for (const auto& p : type.params) param_names.push_back(p.name);
-    const Fields size = r.map(*s, param_names, "the size of a " + type.name);
-    for (const auto& [key, value] : size.entries()) {
-      const auto& param = *std::find_if(type.params.begin(), type.params.end(),
-                                        [&](const sim::ObjectParam& p) { return p.name == key; });
-      const double v = r.positive(value, " m");
-      if (v < param.min_value || v > param.max_value)
-        r.fail(value, "must be within [" + num_text(param.min_value) + ", " + num_text(param.max_value) + "] m for a " +
-                          type.name + ", got " + num_text(v));
-      inst.size[key] = v;
-    }
-  }
-  if (const auto c = f.get("color")) inst.rgba = read_colour(r, *c);
-  if (const auto m = f.get("mass")) inst.mass = r.positive(*m, " kg");
-  if (const auto fr = f.get("friction")) {
-    inst.friction = r.positive(*fr);
-    if (inst.friction > 5) r.fail(*fr, "must be <= 5, got " + num_text(inst.friction));
-  }
-  if (const auto fx = f.get("fixed")) inst.fixed = r.boolean(*fx);
-  inst.pose = read_pose(r, f.require("pose"));
+  if (const auto s = f.get("size"); s && type)
+    ok &= r.collect([&] {
+      std::vector<std::string> param_names;
+      for (const auto& p : type->params) param_names.push_back(p.name);
+      const Fields size = r.map(*s, param_names, "the size of a " + type->name);
+      bool sizes_ok = true;
+      for (const auto& [key, value] : size.entries())
+        sizes_ok &= r.collect([&] {
+          const auto& param = *std::find_if(type->params.begin(), type->params.end(),
+                                            [&](const sim::ObjectParam& p) { return p.name == key; });
+          const double v = r.positive(value, " m");
+          if (v < param.min_value || v > param.max_value)
+            r.fail(value, "must be within [" + num_text(param.min_value) + ", " + num_text(param.max_value) +
+                              "] m for a " + type->name + ", got " + num_text(v));
+          inst.size[key] = v;
+        });
+      if (!sizes_ok) throw Reported{};
+    });
+  if (const auto c = f.get("color")) ok &= r.collect([&] { inst.rgba = read_colour(r, *c); });
+  if (const auto m = f.get("mass")) ok &= r.collect([&] { inst.mass = r.positive(*m, " kg"); });
+  if (const auto fr = f.get("friction"))
+    ok &= r.collect([&] {
+      inst.friction = r.positive(*fr);
+      if (inst.friction > 5) r.fail(*fr, "must be <= 5, got " + num_text(inst.friction));
+    });
+  if (const auto fx = f.get("fixed")) ok &= r.collect([&] { inst.fixed = r.boolean(*fx); });
+  ok &= r.collect([&] { inst.pose = read_pose(r, f.require("pose")); });
+  if (!ok) throw Reported{};
   return {std::move(inst), name_at};
 }
 
@@ -490,60 +582,82 @@ std::array<double, 2> read_region_corner(const Reader& r, const Item& item) {
   const auto coords = r.list(item, 2);
   std::array<double, 2> p{};
   static const char* axis[2] = {"x", "y"};
-  for (int i = 0; i < 2; ++i) {
-    p[i] = r.number(coords[i]);
-    if (p[i] < L::workspace_min[i] || p[i] > L::workspace_max[i])
-      r.fail(coords[i], std::string(axis[i]) + " = " + num_text(p[i]) + " m is outside the workspace [" +
-                            num_text(L::workspace_min[i]) + ", " + num_text(L::workspace_max[i]) + "] m");
-  }
+  bool ok = true;
+  for (int i = 0; i < 2; ++i)
+    ok &= r.collect([&] {
+      p[i] = r.number(coords[i]);
+      if (p[i] < L::workspace_min[i] || p[i] > L::workspace_max[i])
+        r.fail(coords[i], std::string(axis[i]) + " = " + num_text(p[i]) + " m is outside the workspace [" +
+                              num_text(L::workspace_min[i]) + ", " + num_text(L::workspace_max[i]) + "] m");
+    });
+  if (!ok) throw Reported{};
   return p;
 }
 
 sim::RandomiserSpec read_randomiser(const Reader& r, const Item& item) {
   const Fields f = r.map(item, {"count", "pool", "region", "drop_height", "upright_probability", "seed"});
   sim::RandomiserSpec spec;
-  spec.count = static_cast<int>(r.integer(f.require("count"), 1, 30));
-  const Item pool = f.require("pool");
-  const auto types = r.list(pool);
-  if (types.empty()) r.fail(pool, "must name at least one object type");
-  for (const auto& t : types) spec.pool.push_back(read_object_type(r, t).name);
-  if (const auto region = f.get("region")) {
-    const Fields rf = r.map(*region, {"min", "max"});
-    const Item min_item = rf.require("min"), max_item = rf.require("max");
-    spec.region_min = read_region_corner(r, min_item);
-    spec.region_max = read_region_corner(r, max_item);
-    const auto max_coords = r.list(max_item, 2);
-    for (int i = 0; i < 2; ++i)
-      if (!(spec.region_min[i] < spec.region_max[i]))
-        r.fail(max_coords[i], "max must be greater than min (" + num_text(spec.region_max[i]) +
-                                  " <= " + num_text(spec.region_min[i]) + ")");
-  }
-  if (const auto h = f.get("drop_height")) {
-    spec.drop_height = r.positive(*h, " m");
-    if (spec.drop_height > 0.5) r.fail(*h, "must be <= 0.5 m, got " + num_text(spec.drop_height));
-  }
-  if (const auto u = f.get("upright_probability")) spec.upright_probability = r.number_in(*u, 0.0, 1.0);
-  if (const auto s = f.get("seed")) spec.seed = r.seed(*s);
+  bool ok = r.collect([&] { spec.count = static_cast<int>(r.integer(f.require("count"), 1, 30)); });
+  ok &= r.collect([&] {
+    const Item pool = f.require("pool");
+    const auto types = r.list(pool);
+    if (types.empty()) r.fail(pool, "must name at least one object type");
+    bool types_ok = true;
+    for (const auto& t : types) types_ok &= r.collect([&] { spec.pool.push_back(read_object_type(r, t).name); });
+    if (!types_ok) throw Reported{};
+  });
+  if (const auto region = f.get("region"))
+    ok &= r.collect([&] {
+      const Fields rf = r.map(*region, {"min", "max"});
+      std::optional<Item> max_item;
+      bool corners_ok = r.collect([&] { spec.region_min = read_region_corner(r, rf.require("min")); });
+      corners_ok &= r.collect([&] {
+        max_item = rf.require("max");
+        spec.region_max = read_region_corner(r, *max_item);
+      });
+      if (!corners_ok) throw Reported{};
+      const auto max_coords = r.list(*max_item, 2);
+      for (int i = 0; i < 2; ++i)
+        if (!(spec.region_min[i] < spec.region_max[i]))
+          r.fail(max_coords[i], "max must be greater than min (" + num_text(spec.region_max[i]) +
+                                    " <= " + num_text(spec.region_min[i]) + ")");
+    });
+  if (const auto h = f.get("drop_height"))
+    ok &= r.collect([&] {
+      spec.drop_height = r.positive(*h, " m");
+      if (spec.drop_height > 0.5) r.fail(*h, "must be <= 0.5 m, got " + num_text(spec.drop_height));
+    });
+  if (const auto u = f.get("upright_probability"))
+    ok &= r.collect([&] { spec.upright_probability = r.number_in(*u, 0.0, 1.0); });
+  if (const auto s = f.get("seed")) ok &= r.collect([&] { spec.seed = r.seed(*s); });
+  if (!ok) throw Reported{};
   return spec;
 }
 
 sim::SceneSpec read_scene(const Reader& r, const Item& item) {
   const Fields f = r.map(item, {"floor", "storage_box", "objects", "randomiser"});
   sim::SceneSpec scene;
-  if (const auto fl = f.get("floor")) scene.floor = r.choice(*fl, {"foam", "hard"});
-  if (const auto sb = f.get("storage_box")) scene.storage_box = r.boolean(*sb);
-  if (const auto objs = f.get("objects")) {
-    std::map<std::string, std::string> first_use;  // name -> field of the object that took it
-    const auto items = r.list(*objs);
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      ReadObject obj = read_object(r, items[i], i);
-      const auto [it, fresh] = first_use.emplace(obj.instance.name, items[i].field);
-      if (!fresh)
-        r.fail(obj.name_at, "duplicate object name " + in_quotes(obj.instance.name) + " (already used by " + it->second + ")");
-      scene.objects.push_back(std::move(obj.instance));
-    }
-  }
-  if (const auto rnd = f.get("randomiser")) scene.randomiser = read_randomiser(r, *rnd);
+  bool ok = true;
+  if (const auto fl = f.get("floor")) ok &= r.collect([&] { scene.floor = r.choice(*fl, {"foam", "hard"}); });
+  if (const auto sb = f.get("storage_box")) ok &= r.collect([&] { scene.storage_box = r.boolean(*sb); });
+  if (const auto objs = f.get("objects"))
+    ok &= r.collect([&] {
+      std::map<std::string, std::string> first_use;  // name -> field of the object that took it
+      const auto items = r.list(*objs);
+      bool objects_ok = true;
+      for (std::size_t i = 0; i < items.size(); ++i)
+        objects_ok &= r.collect([&] {
+          ReadObject obj = read_object(r, items[i], i);
+          const auto [it, fresh] = first_use.emplace(obj.instance.name, items[i].field);
+          if (!fresh)
+            r.fail(obj.name_at,
+                   "duplicate object name " + in_quotes(obj.instance.name) + " (already used by " + it->second + ")");
+          scene.objects.push_back(std::move(obj.instance));
+        });
+      if (!objects_ok) throw Reported{};
+    });
+  if (const auto rnd = f.get("randomiser")) ok &= r.collect([&] { scene.randomiser = read_randomiser(r, *rnd); });
+  if (!ok) throw Reported{};
   return scene;
 }
 
@@ -551,34 +665,48 @@ sim::StereoCameraSpec read_stereo(const Reader& r, const Item& item) {
   const Fields f =
       r.map(item, {"model", "lens", "resolution", "baseline", "position", "look_at", "znear", "zfar"}, "cameras.stereo");
   sim::StereoCameraSpec cam;
-  if (const auto m = f.get("model")) cam.name = r.choice(*m, {"bumblebee2"});
-  if (const auto l = f.get("lens")) cam.lens = r.choice(*l, {"65deg", "43deg"});
-  if (const auto res = f.get("resolution")) {
-    const auto wh = r.list(*res, 2);
-    cam.width = static_cast<int>(r.integer(wh[0], 1, 4096));
-    cam.height = static_cast<int>(r.integer(wh[1], 1, 4096));
-  }
-  if (const auto b = f.get("baseline")) {
-    cam.baseline = r.positive(*b, " m");
-    if (!(cam.baseline < 1)) r.fail(*b, "must be < 1 m, got " + num_text(cam.baseline));
-  }
-  if (const auto p = f.get("position")) cam.position = r.vec<3>(*p);
-  if (const auto la = f.get("look_at")) cam.look_at = r.vec<3>(*la);
-  const Item at = f.has("look_at") ? f.require("look_at") : f.has("position") ? f.require("position") : item;
-  const double dx = cam.look_at[0] - cam.position[0], dy = cam.look_at[1] - cam.position[1],
-               dz = cam.look_at[2] - cam.position[2];
-  if (std::sqrt(dx * dx + dy * dy + dz * dz) < 1e-6) r.fail(at, "look_at must differ from position");
-  // The rig keeps its image X axis horizontal, which a vertical view leaves undefined.
-  if (std::hypot(dx, dy) < 1e-3 * std::abs(dz)) r.fail(at, "the viewing direction must not be vertical");
-  if (const auto zn = f.get("znear")) cam.znear = r.positive(*zn, " m");
-  if (const auto zf = f.get("zfar")) {
-    cam.zfar = r.positive(*zf, " m");
-    if (cam.zfar > 100) r.fail(*zf, "must be <= 100 m, got " + num_text(cam.zfar));
-  }
-  if (!(cam.znear < cam.zfar)) {
-    const Item z = f.has("zfar") ? f.require("zfar") : f.require("znear");
-    r.fail(z, "znear (" + num_text(cam.znear) + " m) must be below zfar (" + num_text(cam.zfar) + " m)");
-  }
+  bool ok = true;
+  if (const auto m = f.get("model")) ok &= r.collect([&] { cam.name = r.choice(*m, {"bumblebee2"}); });
+  if (const auto l = f.get("lens")) ok &= r.collect([&] { cam.lens = r.choice(*l, {"65deg", "43deg"}); });
+  if (const auto res = f.get("resolution"))
+    ok &= r.collect([&] {
+      const auto wh = r.list(*res, 2);
+      const bool width_ok = r.collect([&] { cam.width = static_cast<int>(r.integer(wh[0], 1, 4096)); });
+      const bool height_ok = r.collect([&] { cam.height = static_cast<int>(r.integer(wh[1], 1, 4096)); });
+      if (!width_ok || !height_ok) throw Reported{};
+    });
+  if (const auto b = f.get("baseline"))
+    ok &= r.collect([&] {
+      cam.baseline = r.positive(*b, " m");
+      if (!(cam.baseline < 1)) r.fail(*b, "must be < 1 m, got " + num_text(cam.baseline));
+    });
+  bool view_ok = true;
+  if (const auto p = f.get("position")) view_ok &= r.collect([&] { cam.position = r.vec<3>(*p); });
+  if (const auto la = f.get("look_at")) view_ok &= r.collect([&] { cam.look_at = r.vec<3>(*la); });
+  if (view_ok)
+    ok &= r.collect([&] {
+      const Item at = f.has("look_at") ? f.require("look_at") : f.has("position") ? f.require("position") : item;
+      const double dx = cam.look_at[0] - cam.position[0], dy = cam.look_at[1] - cam.position[1],
+                   dz = cam.look_at[2] - cam.position[2];
+      if (std::sqrt(dx * dx + dy * dy + dz * dz) < 1e-6) r.fail(at, "look_at must differ from position");
+      // The rig keeps its image X axis horizontal, which a vertical view leaves undefined.
+      if (std::hypot(dx, dy) < 1e-3 * std::abs(dz)) r.fail(at, "the viewing direction must not be vertical");
+    });
+  bool depth_ok = true;
+  if (const auto zn = f.get("znear")) depth_ok &= r.collect([&] { cam.znear = r.positive(*zn, " m"); });
+  if (const auto zf = f.get("zfar"))
+    depth_ok &= r.collect([&] {
+      cam.zfar = r.positive(*zf, " m");
+      if (cam.zfar > 100) r.fail(*zf, "must be <= 100 m, got " + num_text(cam.zfar));
+    });
+  if (depth_ok)
+    ok &= r.collect([&] {
+      if (!(cam.znear < cam.zfar)) {
+        const Item z = f.has("zfar") ? f.require("zfar") : f.require("znear");
+        r.fail(z, "znear (" + num_text(cam.znear) + " m) must be below zfar (" + num_text(cam.zfar) + " m)");
+      }
+    });
+  if (!ok || !view_ok || !depth_ok) throw Reported{};
   return cam;
 }
 
@@ -632,109 +760,236 @@ std::string read_file_text(const std::filesystem::path& file) {
   return text.str();
 }
 
-Scenario load_scenario_at_depth(const std::filesystem::path& file, int depth);
+// A line without its comment ('#' at its start or after a blank, outside quotes).
+std::string without_comment(const std::string& line) {
+  char quote = 0;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quote) {
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) {
+      return line.substr(0, i);
+    }
+  }
+  return line;
+}
+
+// The dotted path (with list indices) of the key on `line` (1-based) or, when
+// that line has none, of the last key above it, read from the text by its
+// indentation: at a syntax error yaml-cpp gives a line but no nodes to name.
+// Empty when no key comes before.
+std::string key_path_at(const std::string& text, int line) {
+  struct Level {
+    std::size_t column;
+    bool item;        // a "- " list element, else a key
+    std::string key;
+    int index = 0;    // the element's index in its list
+  };
+  std::vector<Level> levels;
+  // Column of a `key: |` whose text lines follow (npos: none).
+  std::size_t block_scalar_key = std::string::npos;
+  // Follows one line's "- " items and key into `levels`; false when it has no key.
+  auto follow = [&](const std::string& content, std::size_t col) {
+    while (col < content.size() && content[col] == '-' && (col + 1 == content.size() || content[col + 1] == ' ')) {
+      while (!levels.empty() && levels.back().column > col) levels.pop_back();
+      if (!levels.empty() && levels.back().item && levels.back().column == col)
+        ++levels.back().index;
+      else
+        levels.push_back({col, true, "", 0});
+      col = content.find_first_not_of(' ', col + 1);
+    }
+    if (col == std::string::npos || std::string_view("{[\"'&*!|>%@`").find(content[col]) != std::string_view::npos)
+      return false;
+    // A plain key: the text up to the first ": " (or a ':' ending the line).
+    std::size_t colon = col;
+    while ((colon = content.find(':', colon)) != std::string::npos && colon + 1 < content.size() &&
+           content[colon + 1] != ' ')
+      ++colon;
+    if (colon == std::string::npos) return false;
+    std::string key = content.substr(col, colon - col);
+    while (!key.empty() && key.back() == ' ') key.pop_back();
+    if (key.empty()) return false;
+    while (!levels.empty() && levels.back().column >= col) levels.pop_back();
+    levels.push_back({col, false, key, 0});
+    const std::size_t value = content.find_first_not_of(' ', colon + 1);
+    if (value != std::string::npos && (content[value] == '|' || content[value] == '>')) block_scalar_key = col;
+    return true;
+  };
+  std::istringstream in(text);
+  std::string raw;
+  for (int n = 1; n <= line && std::getline(in, raw); ++n) {
+    const std::string content = without_comment(raw);
+    const std::size_t col = content.find_first_not_of(' ');
+    if (col == std::string::npos) continue;
+    if (block_scalar_key != std::string::npos && col > block_scalar_key) continue;
+    block_scalar_key = std::string::npos;
+    const auto before = levels;
+    if (!follow(content, col) && n == line) {
+      // No key on the error line: the last key above it.
+      levels = before;
+      while (!levels.empty() && levels.back().item) levels.pop_back();
+    }
+  }
+  std::string path;
+  for (const auto& l : levels) path = l.item ? path + "[" + std::to_string(l.index) + "]" : child_path(path, l.key);
+  return path;
+}
+
+Scenario read_scenario_at_depth(const std::filesystem::path& file, int depth, std::vector<InputError>& errors);
 
 }  // namespace
 
-Scenario load_scenario(const std::filesystem::path& file) { return load_scenario_at_depth(file, 0); }
+Scenario read_scenario(const std::filesystem::path& file, std::vector<InputError>& errors) {
+  return read_scenario_at_depth(file, 0, errors);
+}
+
+Scenario load_scenario(const std::filesystem::path& file) {
+  std::vector<InputError> errors;
+  Scenario s = read_scenario(file, errors);
+  if (!errors.empty()) throw InputErrors(std::move(errors));
+  return s;
+}
 
 namespace {
 
-Scenario load_scenario_at_depth(const std::filesystem::path& file, int depth) {
+Scenario read_scenario_at_depth(const std::filesystem::path& file, int depth, std::vector<InputError>& errors) {
   const std::string file_name = file.string();
-  const std::string text = read_file_text(file);
+  Scenario s;
+  s.file = file;
+  s.name = file.stem().string();
 
+  // Problems that leave nothing to read end the reading here.
+  std::string text;
+  try {
+    text = read_file_text(file);
+  } catch (const InputError& e) {
+    errors.push_back(e);
+    return s;
+  }
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(file_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "YAML syntax error: " + e.msg);
+    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
+    errors.push_back(InputError(file_name, line, line > 0 ? key_path_at(text, line) : "", "YAML syntax error: " + e.msg));
+    return s;
   }
-  if (documents.empty() || documents[0].IsNull())
-    throw InputError(file_name, 0, "", "empty file: a scenario needs at least an `experiment:` key");
-  if (documents.size() > 1)
-    throw InputError(file_name, line_of(documents[1], 0), "", "a scenario file holds one YAML document, found " +
-                                                                  std::to_string(documents.size()));
+  if (documents.empty() || documents[0].IsNull()) {
+    errors.push_back(InputError(file_name, 0, "", "empty file: a scenario needs at least an `experiment:` key"));
+    return s;
+  }
+  if (documents.size() > 1) {
+    errors.push_back(InputError(file_name, line_of(documents[1], 0), "",
+                                "a scenario file holds one YAML document, found " + std::to_string(documents.size())));
+    return s;
+  }
 
-  const Reader r(file_name);
+  const Reader r(file_name, errors);
   const Item root{documents[0], "", line_of(documents[0], 1)};
-  if (!root.node.IsMap()) r.fail(root, "the top level must be a map of keys, got " + describe(root.node));
+  if (!root.node.IsMap()) {
+    r.note(root.line, root.field, "the top level must be a map of keys, got " + describe(root.node));
+    return s;
+  }
   const Fields top = r.map(root, {"experiment", "name", "description", "robot", "cameras", "scene", "scene_from", "params",
                                   "trials", "quick_trials", "quick_params", "seed", "save_images", "expect",
                                   "quick_expect"});
 
-  Scenario s;
-  s.file = file;
-  const Item experiment = top.require("experiment");
-  s.experiment = r.text(experiment);
-  if (s.experiment.empty()) r.fail(experiment, "must not be empty");
-  s.experiment_line = experiment.line;
+  // Each key is read on its own: a problem in one is recorded and the next is read.
+  r.collect([&] {
+    const Item experiment = top.require("experiment");
+    s.experiment_line = experiment.line;
+    const std::string name = r.text(experiment);
+    if (name.empty()) r.fail(experiment, "must not be empty");
+    s.experiment = name;
+  });
 
-  s.name = file.stem().string();
-  if (const auto n = top.get("name")) {
-    s.name = r.text(*n);
-    if (!is_plain_name(s.name)) r.fail(*n, "may use only letters, digits, '_', '-' and '.', got " + in_quotes(s.name));
-  }
-  if (const auto d = top.get("description")) s.description = r.text(*d);
+  if (const auto n = top.get("name"))
+    r.collect([&] {
+      const std::string name = r.text(*n);
+      if (!is_plain_name(name)) r.fail(*n, "may use only letters, digits, '_', '-' and '.', got " + in_quotes(name));
+      s.name = name;
+    });
+  if (const auto d = top.get("description")) r.collect([&] { s.description = r.text(*d); });
   if (const auto rb = top.get("robot")) {
-    s.workcell.robot = read_robot(r, *rb);
     s.robot_line = rb->line;
+    // Empty when unreadable, so that the experiment's robot check stays quiet about it.
+    if (!r.collect([&] { s.workcell.robot = read_robot(r, *rb); })) s.workcell.robot.clear();
   }
-  if (const auto c = top.get("cameras")) {
-    const Fields cams = r.map(*c, {"stereo"});
-    if (const auto st = cams.get("stereo")) s.workcell.camera = read_stereo(r, *st);
-  }
-  if (const auto sc = top.get("scene")) s.workcell.scene = read_scene(r, *sc);
-  if (const auto from = top.get("scene_from")) {
-    // Another scenario's scene, so that several experiments (random grasping,
-    // the reflex) run on one scene definition.
-    if (top.has("scene")) r.fail(*from, "give either `scene` or `scene_from`, not both");
-    const std::string ref = r.text(*from);
-    if (ref.empty()) r.fail(*from, "must name a scenario file");
-    const std::filesystem::path other = file.parent_path() / ref;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(other, ec))
-      r.fail(*from, "no scenario file " + in_quotes(other.lexically_normal().string()));
-    if (depth >= 4) r.fail(*from, "scene_from chains deeper than 4 files (a cycle?)");
-    try {
-      s.workcell.scene = load_scenario_at_depth(other, depth + 1).workcell.scene;
-    } catch (const InputError& e) {
-      // Name this file's line first (where the user looks), then the problem in the other.
-      r.fail(*from, std::string("in ") + e.what());
-    }
-    s.scene_from = other.lexically_normal();
-  }
+  if (const auto c = top.get("cameras"))
+    r.collect([&] {
+      const Fields cams = r.map(*c, {"stereo"});
+      if (const auto st = cams.get("stereo")) s.workcell.camera = read_stereo(r, *st);
+    });
+  if (const auto sc = top.get("scene")) r.collect([&] { s.workcell.scene = read_scene(r, *sc); });
+  if (const auto from = top.get("scene_from"))
+    r.collect([&] {
+      // Another scenario's scene, so that several experiments (random grasping,
+      // the reflex) run on one scene definition.
+      if (top.has("scene")) r.fail(*from, "give either `scene` or `scene_from`, not both");
+      const std::string ref = r.text(*from);
+      if (ref.empty()) r.fail(*from, "must name a scenario file");
+      const std::filesystem::path other = (file.parent_path() / ref).lexically_normal();
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(other, ec))
+        r.fail(*from, "no scenario file " + in_quotes(other.string()));
+      if (depth >= 4) r.fail(*from, "scene_from chains deeper than 4 files (a cycle?)");
+      std::vector<InputError> inner;
+      const Scenario other_scenario = read_scenario_at_depth(other, depth + 1, inner);
+      if (!inner.empty()) {
+        // Name this file's line first (where the user looks), then each problem in the other.
+        std::stable_sort(inner.begin(), inner.end(),
+                         [](const InputError& a, const InputError& b) { return a.line < b.line; });
+        for (const auto& e : inner) r.note(from->line, from->field, std::string("in ") + e.what());
+        throw Reported{};
+      }
+      s.workcell.scene = other_scenario.workcell.scene;
+      s.scene_from = other;
+    });
 
-  if (const auto p = top.get("params")) {
-    const Fields params = r.map(*p, {});
-    for (const auto& [key, value] : params.entries()) {
-      s.params[key] = read_param_value(r, value);
-      s.param_lines[key] = value.key_line;
-    }
-  }
+  if (const auto p = top.get("params"))
+    r.collect([&] {
+      const Fields params = r.map(*p, {});
+      for (const auto& [key, value] : params.entries())
+        r.collect([&] {
+          s.params[key] = read_param_value(r, value);
+          s.param_lines[key] = value.key_line;
+        });
+    });
 
-  if (const auto p = top.get("quick_params")) {
-    const Fields params = r.map(*p, {});
-    for (const auto& [key, value] : params.entries()) {
-      s.quick_params[key] = read_param_value(r, value);
-      s.quick_param_lines[key] = value.key_line;
-    }
-  }
+  if (const auto p = top.get("quick_params"))
+    r.collect([&] {
+      const Fields params = r.map(*p, {});
+      for (const auto& [key, value] : params.entries())
+        r.collect([&] {
+          s.quick_params[key] = read_param_value(r, value);
+          s.quick_param_lines[key] = value.key_line;
+        });
+    });
 
-  if (const auto t = top.get("trials")) s.trials = static_cast<int>(r.integer(*t, 1, 100000));
-  if (const auto q = top.get("quick_trials")) s.quick_trials = static_cast<int>(r.integer(*q, 1, s.trials));
-  if (const auto sd = top.get("seed")) s.seed = r.seed(*sd);
-  if (const auto si = top.get("save_images")) s.save_images = r.boolean(*si);
+  bool trials_ok = true;
+  if (const auto t = top.get("trials"))
+    trials_ok = r.collect([&] { s.trials = static_cast<int>(r.integer(*t, 1, 100000)); });
+  // quick_trials is bounded by trials only when trials could be read.
+  if (const auto q = top.get("quick_trials"))
+    r.collect([&] { s.quick_trials = static_cast<int>(r.integer(*q, 1, trials_ok ? s.trials : 100000)); });
+  if (const auto sd = top.get("seed")) r.collect([&] { s.seed = r.seed(*sd); });
+  if (const auto si = top.get("save_images")) r.collect([&] { s.save_images = r.boolean(*si); });
 
-  if (const auto e = top.get("expect")) {
-    const Fields expect = r.map(*e, {});
-    for (const auto& [metric, value] : expect.entries()) s.expect.push_back(read_expectation(r, metric, value));
-  }
-  if (const auto e = top.get("quick_expect")) {
-    const Fields expect = r.map(*e, {});
-    s.quick_expect.emplace();
-    for (const auto& [metric, value] : expect.entries()) s.quick_expect->push_back(read_expectation(r, metric, value));
-  }
+  if (const auto e = top.get("expect"))
+    r.collect([&] {
+      const Fields expect = r.map(*e, {});
+      for (const auto& [metric, value] : expect.entries())
+        r.collect([&] { s.expect.push_back(read_expectation(r, metric, value)); });
+    });
+  if (const auto e = top.get("quick_expect"))
+    r.collect([&] {
+      const Fields expect = r.map(*e, {});
+      s.quick_expect.emplace();
+      for (const auto& [metric, value] : expect.entries())
+        r.collect([&] { s.quick_expect->push_back(read_expectation(r, metric, value)); });
+    });
   return s;
 }
 

@@ -25,6 +25,23 @@ struct InputError : std::runtime_error {
   std::string reason;
 };
 
+// Every problem found in one file, so that one round of fixing mends them
+// all. The InputError fields are the first problem's (code that catches
+// InputError sees that one); what() lists them all, one a line, in file order
+// (by line, whole-file problems first), the first kMaxReported of them and
+// then "FILE: ... and N more errors".
+struct InputErrors : InputError {
+  // `problems` must not be empty; exact duplicates are dropped.
+  explicit InputErrors(std::vector<InputError> problems);
+  static constexpr std::size_t kMaxReported = 20;
+  std::vector<InputError> problems;  // in file order, at most kMaxReported
+  std::size_t total = 0;             // how many were found (>= problems.size())
+  const char* what() const noexcept override { return text_.c_str(); }
+
+ private:
+  std::string text_;
+};
+
 // A parameter value: number, integer-valued number, bool or string. Integers are
 // stored as doubles; the parameter's declaration says whether it must be whole.
 using ParamValue = std::variant<double, bool, std::string>;
@@ -63,9 +80,17 @@ struct Scenario {
 
 // Parses and checks a scenario file against the schema: types, ranges, finite
 // numbers, known object types and robot bundles, objects inside the workspace.
-// Throws InputError on the first problem. Experiment-specific checks (known
-// experiment, declared params, known metrics) are done by validate_against().
+// Throws InputErrors with every problem of the file (a problem that leaves the
+// rest unreadable, such as a YAML syntax error, ends the reading there).
+// Experiment-specific checks (known experiment, declared params, known
+// metrics) are done by validate_against().
 Scenario load_scenario(const std::filesystem::path& file);
+
+// As load_scenario, but the problems go to `errors` (in the order found) and
+// the scenario comes back as far as it could be read, so that the
+// experiment's checks can add theirs. A value with a problem keeps its
+// default; `experiment` is empty when it could not be read.
+Scenario read_scenario(const std::filesystem::path& file, std::vector<InputError>& errors);
 
 // The scenario as `suite --quick` runs it: quick_params merged over params,
 // quick_expect (when given) instead of expect, quick_trials as the trial count.

@@ -149,6 +149,13 @@ void check_experiment_known(const Scenario& s, const Registry& registry) {
 }
 
 Params validate_against(const Scenario& s, const Experiment& e) {
+  std::vector<InputError> errors;
+  Params p = validate_against(s, e, errors);
+  if (!errors.empty()) throw InputErrors(std::move(errors));
+  return p;
+}
+
+Params validate_against(const Scenario& s, const Experiment& e, std::vector<InputError>& errors) {
   const std::string file = s.file.string();
   auto line_of = [&](const std::string& key) {
     const auto it = s.param_lines.find(key);
@@ -167,28 +174,34 @@ Params validate_against(const Scenario& s, const Experiment& e) {
     if (decl == e.params.end()) {
       std::vector<std::string> declared;
       for (const auto& d : e.params) declared.push_back(d.name);
-      throw InputError(file, line_of(key), field_of(key),
-                       "experiment '" + e.name + "' has no parameter '" + key + "'; declared: " +
-                           (declared.empty() ? "(none)" : join(declared)));
+      errors.push_back(InputError(file, line_of(key), field_of(key),
+                                  "experiment '" + e.name + "' has no parameter '" + key + "'; declared: " +
+                                      (declared.empty() ? "(none)" : join(declared))));
+      continue;
     }
-    if (const std::string problem = param_problem(*decl, value); !problem.empty())
-      throw InputError(file, line_of(key), field_of(key), problem);
+    if (const std::string problem = param_problem(*decl, value); !problem.empty()) {
+      errors.push_back(InputError(file, line_of(key), field_of(key), problem));
+      continue;
+    }
     p.values[key] = value;
   }
 
+  // An empty robot is one the file names but load_scenario could not read (it
+  // reported that).
   const auto& robots = e.robots.empty() ? kArmRobots : e.robots;
-  if (std::find(robots.begin(), robots.end(), s.workcell.robot) == robots.end())
-    throw InputError(file, s.robot_line ? s.robot_line : s.experiment_line, "robot",
-                     "experiment '" + e.name + "' runs on " + join(robots) + ", not '" + s.workcell.robot + "'" +
-                         (s.robot_line ? "" : " (the default; name the robot with `robot:`)"));
+  if (!s.workcell.robot.empty() && std::find(robots.begin(), robots.end(), s.workcell.robot) == robots.end())
+    errors.push_back(InputError(file, s.robot_line ? s.robot_line : s.experiment_line, "robot",
+                                "experiment '" + e.name + "' runs on " + join(robots) + ", not '" + s.workcell.robot +
+                                    "'" + (s.robot_line ? "" : " (the default; name the robot with `robot:`)")));
 
   std::vector<std::string> metric_names;
   for (const auto& m : e.metrics) metric_names.push_back(m.name);
   for (const auto& x : s.expect)
     if (std::find(metric_names.begin(), metric_names.end(), x.metric) == metric_names.end())
-      throw InputError(file, x.line, (s.is_quick_variant && s.quick_expect ? "quick_expect." : "expect.") + x.metric,
-                       "experiment '" + e.name + "' reports no metric '" + x.metric + "'; its metrics: " +
-                           (metric_names.empty() ? "(none)" : join(metric_names)));
+      errors.push_back(InputError(file, x.line,
+                                  (s.is_quick_variant && s.quick_expect ? "quick_expect." : "expect.") + x.metric,
+                                  "experiment '" + e.name + "' reports no metric '" + x.metric + "'; its metrics: " +
+                                      (metric_names.empty() ? "(none)" : join(metric_names))));
   return p;
 }
 
