@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "cli_run.hpp"
@@ -388,7 +389,7 @@ TEST(CheckExperimentKnown, ThrowsAtTheExperimentLine) {
 
 
 // ---------------------------------------------------------------------------
-// Every problem of a file in one go
+// Every problem of a file in one go, and warnings
 
 // three_mistakes.yaml: an undeclared parameter (line 3, the experiment's
 // check), an unknown top-level key (line 4) and a negative mass (line 7).
@@ -499,6 +500,60 @@ TEST(ScenarioErrors, CliPrintsThemAllAndExitsTwo) {
     }
     EXPECT_FALSE(std::filesystem::exists(out)) << args[0];
   }
+}
+
+TEST(ScenarioWarnings, ObjectsAtOnePositionAreNamedWithTheirLines) {
+  const Scenario s = load_scenario(data("minimal_overlapping_objects.yaml"));
+  ASSERT_EQ(s.warnings.size(), 1u);  // the two boxes only touch
+  const InputWarning& w = s.warnings[0];
+  EXPECT_EQ(std::filesystem::path(w.file), data("minimal_overlapping_objects.yaml"));
+  EXPECT_EQ(w.line, 7);
+  EXPECT_EQ(w.field, "scene.objects[1]");
+  EXPECT_NE(w.reason.find("'red_mug' (line 6)"), std::string::npos) << w.reason;
+  EXPECT_NE(w.reason.find("'blue_mug' (line 7)"), std::string::npos) << w.reason;
+  EXPECT_EQ(w.text().rfind(w.file + ":7: warning: scene.objects[1]: objects 'red_mug'", 0), 0u) << w.text();
+
+  // A warning, not an error: validate prints it and exits 0.
+  const auto r = oac::test::run_cli_captured({"validate", w.file});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(w.text()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(w.file + ": ok"), std::string::npos) << r.output;
+}
+
+// A cup standing in a bowl is apart, though their bounding spheres overlap:
+// the test is on the objects' geoms.
+TEST(ScenarioWarnings, NestedVesselsDoNotOverlap) {
+  const Scenario s = load_scenario(oac::scenarios_dir() / "circle_grasp/nested/cup_in_bowl.yaml");
+  const auto& objects = s.workcell.scene.objects;
+  ASSERT_EQ(objects.size(), 2u);
+  const double distance = std::hypot(objects[0].pose.pos[0] - objects[1].pose.pos[0],
+                                     objects[0].pose.pos[1] - objects[1].pose.pos[1],
+                                     objects[0].pose.pos[2] - objects[1].pose.pos[2]);
+  EXPECT_LT(distance, sim::find_object_type(objects[0].type)->bounding_radius(objects[0]) +
+                          sim::find_object_type(objects[1].type)->bounding_radius(objects[1]));
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings.front().text();
+}
+
+// The shipped scenes whose objects really overlap at their start poses (the
+// complex random-grasp scenes 2-4 and the reflex scenes taking their scene);
+// every other shipped scene gives no warning.
+TEST(ScenarioWarnings, ShippedScenesWarnOnlyWhereObjectsReallyOverlap) {
+  const std::set<std::string> overlapping = {"random_grasp/complex_scene_2.yaml", "random_grasp/complex_scene_3.yaml",
+                                             "random_grasp/complex_scene_4.yaml"};
+  const auto root = oac::scenarios_dir();
+  int files = 0, warned = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
+    if (!entry.is_regular_file() || entry.path().extension() != ".yaml") continue;
+    ++files;
+    const Scenario s = load_scenario(entry.path());
+    const std::string scene_file =
+        std::filesystem::relative(s.scene_from.empty() ? entry.path() : s.scene_from, root).string();
+    const bool expected = overlapping.count(scene_file) > 0;
+    EXPECT_EQ(!s.warnings.empty(), expected) << entry.path() << (s.warnings.empty() ? "" : ": " + s.warnings[0].text());
+    warned += !s.warnings.empty();
+  }
+  EXPECT_GT(files, 100);
+  EXPECT_GE(warned, 3);
 }
 
 }  // namespace

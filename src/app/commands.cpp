@@ -37,6 +37,12 @@ struct Loaded {
   harness::Params params;
 };
 
+// Warnings about a file (objects overlapping at their start poses): the run goes on.
+void print_input_warnings(const harness::Scenario& s) {
+  std::fflush(stdout);  // after the lines before it, when both go to one file
+  for (const auto& w : s.warnings) std::fprintf(stderr, "%s\n", w.text().c_str());
+}
+
 // Loads and checks a scenario; `quick` gives the variant `suite --quick` runs.
 // Both variants are always checked, so a bad quick_params fails validation too.
 // Every problem of the file, the schema's and the experiment's, comes in one
@@ -44,6 +50,7 @@ struct Loaded {
 Loaded load_checked(const fs::path& file, bool quick = false) {
   std::vector<harness::InputError> errors;
   harness::Scenario s = harness::read_scenario(file, errors);
+  print_input_warnings(s);
   const harness::Experiment* e = nullptr;
   if (!s.experiment.empty()) {
     try {
@@ -494,6 +501,7 @@ int main_entry(int argc, char** argv) {
       std::vector<Planned> plan;
       for (const auto& f : compare_files) {
         harness::Scenario s = harness::load_scenario(f);
+        print_input_warnings(s);
         if (compare_quick) s = harness::quick_variant(s);
         Planned p{scene_name(f), f, {}};
         for (std::size_t k = 0; k < strategies.size(); ++k) {

@@ -22,6 +22,7 @@
 #include <string_view>
 
 #include "sim/objects.hpp"
+#include "sim/overlap.hpp"
 
 namespace oac::harness {
 
@@ -73,6 +74,10 @@ InputErrors::InputErrors(std::vector<InputError> found) : InputError(first_of(fo
   if (total > problems.size())
     text_ += "\n" + file + ": ... and " + std::to_string(total - problems.size()) + " more errors (the first " +
              std::to_string(kMaxReported) + " are listed)";
+}
+
+std::string InputWarning::text() const {
+  return format_input_error(file, line, "warning", field.empty() ? reason : field + ": " + reason);
 }
 
 namespace {
@@ -634,7 +639,33 @@ sim::RandomiserSpec read_randomiser(const Reader& r, const Item& item) {
   return spec;
 }
 
-sim::SceneSpec read_scene(const Reader& r, const Item& item) {
+// Objects that interpenetrate by less than this at their start poses are
+// taken as touching (hand-written poses are rounded to millimetres); deeper
+// ones get a warning.
+constexpr double kOverlapTolerance = 0.001;  // m
+
+// A warning for each pair of objects that overlap where the file puts them:
+// the run goes on, but physics pushes them apart in its first steps, so the
+// scene does not start as written.
+void warn_about_overlaps(const Reader& r, const sim::SceneSpec& scene, const std::vector<Item>& items,
+                         std::vector<InputWarning>& warnings) {
+  auto overlaps = sim::overlapping_objects(scene.objects, kOverlapTolerance);
+  // In file order of the line each is reported at (the later object's).
+  std::stable_sort(overlaps.begin(), overlaps.end(),
+                   [](const sim::ObjectOverlap& a, const sim::ObjectOverlap& b) { return a.second < b.second; });
+  for (const auto& o : overlaps) {
+    const auto& a = scene.objects[o.first];
+    const auto& b = scene.objects[o.second];
+    char depth[32];
+    std::snprintf(depth, sizeof depth, "%.1f", o.depth * 1000);
+    warnings.push_back({r.file(), items[o.second].line, items[o.second].field,
+                        "objects " + in_quotes(a.name) + " (line " + std::to_string(items[o.first].line) + ") and " +
+                            in_quotes(b.name) + " (line " + std::to_string(items[o.second].line) + ") overlap by " +
+                            depth + " mm at their start poses; physics pushes them apart at the first step"});
+  }
+}
+
+sim::SceneSpec read_scene(const Reader& r, const Item& item, std::vector<InputWarning>& warnings) {
   const Fields f = r.map(item, {"floor", "storage_box", "objects", "randomiser"});
   sim::SceneSpec scene;
   bool ok = true;
@@ -655,6 +686,7 @@ sim::SceneSpec read_scene(const Reader& r, const Item& item) {
           scene.objects.push_back(std::move(obj.instance));
         });
       if (!objects_ok) throw Reported{};
+      warn_about_overlaps(r, scene, items, warnings);
     });
   if (const auto rnd = f.get("randomiser")) ok &= r.collect([&] { scene.randomiser = read_randomiser(r, *rnd); });
   if (!ok) throw Reported{};
@@ -922,7 +954,7 @@ Scenario read_scenario_at_depth(const std::filesystem::path& file, int depth, st
       const Fields cams = r.map(*c, {"stereo"});
       if (const auto st = cams.get("stereo")) s.workcell.camera = read_stereo(r, *st);
     });
-  if (const auto sc = top.get("scene")) r.collect([&] { s.workcell.scene = read_scene(r, *sc); });
+  if (const auto sc = top.get("scene")) r.collect([&] { s.workcell.scene = read_scene(r, *sc, s.warnings); });
   if (const auto from = top.get("scene_from"))
     r.collect([&] {
       // Another scenario's scene, so that several experiments (random grasping,
@@ -945,6 +977,7 @@ Scenario read_scenario_at_depth(const std::filesystem::path& file, int depth, st
         throw Reported{};
       }
       s.workcell.scene = other_scenario.workcell.scene;
+      s.warnings.insert(s.warnings.end(), other_scenario.warnings.begin(), other_scenario.warnings.end());
       s.scene_from = other;
     });
 

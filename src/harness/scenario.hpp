@@ -42,6 +42,17 @@ struct InputErrors : InputError {
   std::string text_;
 };
 
+// Something a file may say but its author probably did not mean: objects
+// that overlap at their start poses. The CLI prints
+// "FILE:LINE: warning: field: reason" and goes on; the exit code is unchanged.
+struct InputWarning {
+  std::string file;
+  int line = 0;
+  std::string field;
+  std::string reason;
+  std::string text() const;
+};
+
 // A parameter value: number, integer-valued number, bool or string. Integers are
 // stored as doubles; the parameter's declaration says whether it must be whole.
 using ParamValue = std::variant<double, bool, std::string>;
@@ -76,12 +87,14 @@ struct Scenario {
   std::optional<std::vector<Expectation>> quick_expect;
   bool is_quick_variant = false;     // made by quick_variant()
   bool save_images = false;          // save the stereo pair of each trial (first trials only, see docs)
+  std::vector<InputWarning> warnings;  // found while loading (a scene_from file's too)
 };
 
 // Parses and checks a scenario file against the schema: types, ranges, finite
 // numbers, known object types and robot bundles, objects inside the workspace.
 // Throws InputErrors with every problem of the file (a problem that leaves the
-// rest unreadable, such as a YAML syntax error, ends the reading there).
+// rest unreadable, such as a YAML syntax error, ends the reading there); warns
+// (Scenario::warnings) about objects that overlap at their start poses.
 // Experiment-specific checks (known experiment, declared params, known
 // metrics) are done by validate_against().
 Scenario load_scenario(const std::filesystem::path& file);
