@@ -645,8 +645,8 @@ sim::RandomiserSpec read_randomiser(const Reader& r, const Item& item) {
 constexpr double kOverlapTolerance = 0.001;  // m
 
 // A warning for each pair of objects that overlap where the file puts them:
-// the run goes on, but physics pushes them apart in its first steps, so the
-// scene does not start as written.
+// the run goes on, but physics pushes free objects apart in its first steps,
+// so the scene does not start as written.
 void warn_about_overlaps(const Reader& r, const sim::SceneSpec& scene, const std::vector<Item>& items,
                          std::vector<InputWarning>& warnings) {
   auto overlaps = sim::overlapping_objects(scene.objects, kOverlapTolerance);
@@ -661,7 +661,7 @@ void warn_about_overlaps(const Reader& r, const sim::SceneSpec& scene, const std
     warnings.push_back({r.file(), items[o.second].line, items[o.second].field,
                         "objects " + in_quotes(a.name) + " (line " + std::to_string(items[o.first].line) + ") and " +
                             in_quotes(b.name) + " (line " + std::to_string(items[o.second].line) + ") overlap by " +
-                            depth + " mm at their start poses; physics pushes them apart at the first step"});
+                            depth + " mm at their start poses, so the scene does not start as written"});
   }
 }
 
