@@ -37,21 +37,45 @@ struct Loaded {
   harness::Params params;
 };
 
+// Warnings about a file (objects overlapping at their start poses): the run goes on.
+void print_input_warnings(const harness::Scenario& s) {
+  std::fflush(stdout);  // after the lines before it, when both go to one file
+  for (const auto& w : s.warnings) std::fprintf(stderr, "%s\n", w.text().c_str());
+}
+
 // Loads and checks a scenario; `quick` gives the variant `suite --quick` runs.
 // Both variants are always checked, so a bad quick_params fails validation too.
+// Every problem of the file, the schema's and the experiment's, comes in one
+// InputErrors.
 Loaded load_checked(const fs::path& file, bool quick = false) {
-  harness::Scenario s = harness::load_scenario(file);
-  harness::check_experiment_known(s, experiments::builtin_registry());
-  const harness::Experiment* e = experiments::builtin_registry().find(s.experiment);
-  harness::Params params = harness::validate_against(s, *e);
+  std::vector<harness::InputError> errors;
+  harness::Scenario s = harness::read_scenario(file, errors);
+  print_input_warnings(s);
+  const harness::Experiment* e = nullptr;
+  if (!s.experiment.empty()) {
+    try {
+      harness::check_experiment_known(s, experiments::builtin_registry());
+      e = experiments::builtin_registry().find(s.experiment);
+    } catch (const harness::InputError& err) {
+      errors.push_back(err);
+    }
+  }
+  if (!e) {
+    if (errors.empty()) throw std::logic_error("a scenario without an experiment passed the schema");
+    throw harness::InputErrors(std::move(errors));
+  }
+  harness::Params params = harness::validate_against(s, *e, errors);
   harness::Scenario q = harness::quick_variant(s);
-  harness::Params quick_params = harness::validate_against(q, *e);
+  harness::Params quick_params = harness::validate_against(q, *e, errors);
+  if (!errors.empty()) throw harness::InputErrors(std::move(errors));
   if (quick) return {std::move(q), e, std::move(quick_params)};
   return {std::move(s), e, std::move(params)};
 }
 
+// FILE:LINE: field: reason, one line per problem (all of a file's, for InputErrors).
 void print_input_error(const harness::InputError& err) {
-  std::fprintf(stderr, "%s:%d: %s: %s\n", err.file.c_str(), err.line, err.field.c_str(), err.reason.c_str());
+  std::fflush(stdout);
+  std::fprintf(stderr, "%s\n", err.what());
 }
 
 std::vector<fs::path> shipped_scenarios() {
@@ -298,10 +322,15 @@ int main_entry(int argc, char** argv) {
 
   std::string check_dir, check_against;
   results::CheckRule check_rule;
-  auto* check = app.add_subcommand("check", "Fail (exit 1) when a metric moved beyond its noise from a baseline");
+  auto* check = app.add_subcommand("check", "Fail (exit 1) when a metric moved beyond its noise from a baseline, a scenario of it "
+                                             "is missing, or nothing was compared");
   check->add_option("dir", check_dir, "results folder of run or suite")->required()->check(CLI::ExistingDirectory);
   check->add_option("--against", check_against, "baseline file (baseline save)")->required()->check(CLI::ExistingFile);
   check->add_option("--z", check_rule.z, "z of the interval (default 3.29, two-sided 99.9 %)")->check(CLI::PositiveNumber);
+  check->add_flag("--allow-missing", check_rule.allow_missing_scenarios,
+                  "scenarios of the baseline that are not in DIR are reported, not failures (checking part of a suite)");
+  check->add_flag("--allow-nothing-compared", check_rule.allow_nothing_compared,
+                  "pass even when no metric of the baseline was found in DIR");
 
   std::string render_file, render_out;
   int render_frames = 50;
@@ -499,6 +528,7 @@ int main_entry(int argc, char** argv) {
       std::vector<Planned> plan;
       for (const auto& f : compare_files) {
         harness::Scenario s = harness::load_scenario(f);
+        print_input_warnings(s);
         if (compare_quick) s = harness::quick_variant(s);
         Planned p{scene_name(f), f, {}};
         for (std::size_t k = 0; k < strategies.size(); ++k) {
@@ -558,10 +588,10 @@ int main_entry(int argc, char** argv) {
       return 0;
     }
     if (check->parsed()) {
-      const nlohmann::json b = nlohmann::json::parse(read_text_file(check_against));
+      const nlohmann::json b = results::load_baseline(check_against);
       const results::CheckReport r = results::check_against(check_dir, b, check_rule);
       std::fputs(results::format_check_report(r).c_str(), stdout);
-      return r.failures() > 0 ? 1 : 0;
+      return r.passed() ? 0 : 1;
     }
   } catch (const harness::InputError& err) {
     print_input_error(err);

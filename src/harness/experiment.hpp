@@ -103,6 +103,12 @@ struct MetricDecl {
   std::string meaning;
 };
 
+// The unit strings a MetricDecl may carry, one list so that a metric in mm is
+// never also declared in "millimetres" (a test holds every registered
+// experiment to it): "" for a count, a flag (1 yes, 0 no), a share and any
+// other pure number; otherwise SI and the units the sources report in.
+const std::vector<std::string>& known_metric_units();
+
 // The robot bundles with the RX60 arm, which most experiments drive.
 inline const std::vector<std::string> kArmRobots = {"rx60_pg70", "rx60_pg70_tactile"};
 
@@ -149,8 +155,11 @@ class Registry {
 
 // Checks a loaded scenario against its experiment: the experiment exists, every
 // param is declared with the right type and range, every expectation names a
-// metric the experiment reports. Returns the effective parameters.
+// metric the experiment reports. Returns the effective parameters; throws
+// InputErrors with every problem found.
 Params validate_against(const Scenario& s, const Experiment& e);
+// The same with the problems added to `errors` (a param at fault keeps its default).
+Params validate_against(const Scenario& s, const Experiment& e, std::vector<InputError>& errors);
 
 // Throws InputError at the `experiment:` line when the registry has no
 // experiment of the scenario's name (listing the known ones).
