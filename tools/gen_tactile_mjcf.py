@@ -122,7 +122,7 @@ def element(name, centre, out, north, indent, tip="dome"):
     axes = " ".join(f(v) for v in north + west)
     p = " " * indent
     if tip == "dome":
-        tip_geom = (f'{p}<geom name="{name}_tip" class="tactile_tip" mesh="micronav_tip" '
+        tip_geom = (f'{p}<geom name="{name}_tip" class="tactile_tip" type="mesh" mesh="micronav_tip" '
                     f'pos="{" ".join(f(v) for v in sensing)}" xyaxes="{axes}"/>\n')
     else:
         centre_s = tuple(c + (TIP_TOP - FINGER_TIP_R) * o for c, o in zip(sensing, out))

@@ -25,9 +25,12 @@
          and its contact parameters dominate the mix with whatever it touches.
          Its compliance is not modelled: a soft MuJoCo contact is soft in the
          friction directions too (a lifted cup crept down at 1 mm/s with
-         solimp 0.9-0.95); this is the fingers' and objects' stiff contact. -->
+         solimp 0.9-0.95); this is the fingers' and objects' stiff contact.
+         No geom type here: each tip names its own (a mesh, a sphere or a box),
+         and a default of type "mesh" without a mesh is a geom MuJoCo's XML
+         writer cannot save, so mujoco-testxml aborted on every model. -->
     <default class="tactile_tip">
-      <geom type="mesh" material="tactile_rubber" contype="1" conaffinity="1" condim="3" friction="1.0 0.005 0.0001" solref="0.004 1" solimp="0.99 0.995 0.001" solmix="1000" mass="0.0005" group="1"/>
+      <geom material="tactile_rubber" contype="1" conaffinity="1" condim="3" friction="1.0 0.005 0.0001" solref="0.004 1" solimp="0.99 0.995 0.001" solmix="1000" mass="0.0005" group="1"/>
     </default>
     <default class="object">
       <geom condim="4" friction="0.8 0.01 0.0005" solref="0.004 1" solimp="0.95 0.99 0.001" group="2"/>
