@@ -10,12 +10,12 @@ shift || true
 
 PACKAGES=(
   build-essential cmake pkg-config git
-  libmujoco-dev libosmesa6-dev
+  libmujoco-dev libmujoco-samples libosmesa6-dev
   libopencv-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libfcl-dev libompl-dev libnlopt-cxx-dev libqhull-dev libassimp-dev libsqlite3-dev
   libcgal-dev libcgal-demo assimp-testmodels
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-matplotlib python3-pandas
+  python3 python3-matplotlib python3-pandas python3-opencv
   slurm-wlm munge
 )
 
