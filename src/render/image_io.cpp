@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include <opencv2/core/persistence.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 namespace oac::render {
@@ -51,6 +52,32 @@ cv::Mat load_depth_png(const std::filesystem::path& file) {
   if (mm.empty()) throw std::runtime_error("cannot read depth image " + file.string());
   if (mm.type() != CV_16UC1) throw std::runtime_error(file.string() + ": not a 16-bit single-channel depth PNG");
   return depth_from_millimetres(mm);
+}
+
+void save_depth_metric(const cv::Mat& depth_m, const std::filesystem::path& file) {
+  if (depth_m.type() != CV_32FC1) throw std::invalid_argument("save_depth_metric: expected a CV_32FC1 depth map");
+  try {
+    cv::FileStorage fs(file.string(), cv::FileStorage::WRITE_BASE64);
+    if (!fs.isOpened()) throw std::runtime_error("cannot write depth file " + file.string());
+    fs << "depth" << depth_m;
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error("cannot write depth file " + file.string() + ": " + e.what());
+  }
+}
+
+cv::Mat load_depth_metric(const std::filesystem::path& file) {
+  cv::Mat depth;
+  try {
+    cv::FileStorage fs(file.string(), cv::FileStorage::READ);
+    if (!fs.isOpened()) throw std::runtime_error("cannot read depth file " + file.string());
+    const cv::FileNode node = fs["depth"];
+    if (node.empty()) throw std::runtime_error(file.string() + ": no key 'depth'");
+    node >> depth;
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(file.string() + ": not an OpenCV FileStorage depth file: " + e.what());
+  }
+  if (depth.type() != CV_32FC1) throw std::runtime_error(file.string() + ": 'depth' is not a CV_32FC1 matrix");
+  return depth;
 }
 
 void save_stereo_frame(const StereoFrame& frame, const std::filesystem::path& dir, const std::string& stem) {

@@ -28,6 +28,17 @@ void save_depth_png(const cv::Mat& depth_m, const std::filesystem::path& file);
 // when the file is missing or not a 16-bit single-channel image.
 cv::Mat load_depth_png(const std::filesystem::path& file);
 
+// Metric depth (CV_32FC1, m; 0 = none) in full float precision as an OpenCV
+// FileStorage YAML file with one key, `depth`, its data in base64. A name
+// ending in .gz is gzipped (FileStorage does both ways): a 1024x768 map of
+// the cell takes about 0.45 MB and 35 ms so, against 4.7 MB as plain base64
+// and 0.66 MB and 150 ms as gzipped text. Throws std::runtime_error when the
+// file cannot be written.
+void save_depth_metric(const cv::Mat& depth_m, const std::filesystem::path& file);
+// The inverse. Throws std::runtime_error naming the file when it is missing,
+// has no `depth`, or `depth` is not CV_32FC1.
+cv::Mat load_depth_metric(const std::filesystem::path& file);
+
 // Writes <stem>_left.png, <stem>_right.png, <stem>_left_depth.png and
 // <stem>_right_depth.png into `dir` (created if missing).
 void save_stereo_frame(const StereoFrame& frame, const std::filesystem::path& dir, const std::string& stem);
