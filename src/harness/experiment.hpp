@@ -45,10 +45,17 @@ class Params {
 };
 
 // Records a stereo image sequence while a trial runs (`--frames`, `render`).
+// Frame k is drawn right after the first physics step (TrialContext::step) at
+// which the simulated time reaches k * every: frame 0 after the trial's first
+// step, at t = one timestep. Into `dir` go frameNNNNN_left/right.png, with
+// `depth` also each camera's depth (_depth.png, 16-bit mm; _depth.yml.gz,
+// metres), the rig's calibration.yaml with frame 0, and frames.csv, the
+// simulated time of each frame.
 struct FrameRecorder {
   std::filesystem::path dir;                // empty: no recording
   double every = 0.1;                       // s of simulated time between frames
   int max_frames = 1000000;
+  bool depth = false;                       // also write both cameras' depth maps
   int frames = 0;
   double next_time = 0;
 };

@@ -274,6 +274,7 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
           ctx.frames.dir = o.frames / name;
           ctx.frames.every = o.frame_every;
           ctx.frames.max_frames = o.max_frames;
+          ctx.frames.depth = o.frame_depth;
           fs::create_directories(ctx.frames.dir);
         }
         if (!ctx.image_dir.empty()) fs::create_directories(ctx.image_dir);

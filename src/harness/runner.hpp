@@ -24,6 +24,7 @@ struct RunOptions {
   std::filesystem::path frames;             // --frames DIR: image sequences per trial
   double frame_every = 0.1;                 // s of simulated time between frames
   int max_frames = 1000000;                 // per trial
+  bool frame_depth = false;                 // frames also hold both cameras' depth maps
   bool resume = false;
   bool quick = false;                       // suite --quick: the scenario's quick trial count
   bool progress = true;                     // a progress line when stderr is a terminal
