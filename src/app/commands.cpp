@@ -284,11 +284,21 @@ int main_entry(int argc, char** argv) {
   std::string render_file, render_out;
   int render_frames = 50;
   double render_every = 0.1;
-  auto* render_cmd = app.add_subcommand("render", "Render a scenario's first trial as a stereo PNG sequence with its calibration");
+  bool render_depth = false;
+  auto* render_cmd = app.add_subcommand(
+      "render", "Render trial 0 of a scenario (the trial `run` makes first, same seed) as a stereo PNG sequence with its "
+                "calibration, into OUT/trial0000 (docs/rendering.md)");
   render_cmd->add_option("file", render_file, "scenario file")->required();
-  render_cmd->add_option("--out", render_out, "output folder")->required();
-  render_cmd->add_option("--frames", render_frames, "number of frames")->check(CLI::Range(1, 100000));
-  render_cmd->add_option("--every", render_every, "seconds of simulated time between frames")->check(CLI::PositiveNumber);
+  render_cmd->add_option("--out", render_out, "output folder: trial0000/ holds the frames, run/ the trial's results")
+      ->required();
+  render_cmd->add_option("--frames", render_frames, "number of frames at most (fewer when the trial ends first)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  render_cmd->add_option("--every", render_every, "seconds of simulated time between frames")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  render_cmd->add_flag("--depth", render_depth,
+                       "also write both cameras' depth: _depth.png (16-bit, mm) and _depth.yml.gz (float, m)");
 
   std::string report_dir;
   auto* report = app.add_subcommand("report", "Write report.html (tables, plots, images) for a results folder");
@@ -431,17 +441,17 @@ int main_entry(int argc, char** argv) {
       o.frames = render_out;
       o.frame_every = render_every;
       o.max_frames = render_frames;
+      o.frame_depth = render_depth;
       harness::install_interrupt_handlers();
       harness::run_scenario(l.scenario, *l.experiment, l.params, o);
+      // The frame recorder wrote calibration.yaml and frames.csv with the first frame.
       const fs::path frames = fs::path(render_out) / "trial0000";
-      // The calibration of the rig as it stands in the cell.
-      {
-        sim::Workcell wc = sim::make_workcell(l.scenario.workcell, 0);
-        sim::DataPtr d = sim::make_data(wc.model.get());
-        mj_forward(wc.model.get(), d.get());
-        render::StereoRenderer r(wc.model.get(), l.scenario.workcell.camera.name, l.scenario.workcell.camera.width,
-                                 l.scenario.workcell.camera.height);
-        render::save_calibration(r.calibration(d.get()), frames / "calibration.yaml");
+      if (!fs::exists(frames / "frames.csv")) {
+        std::fprintf(stderr,
+                     "render: trial 0 drew no frame: experiment %s does not step the cell's physics through the "
+                     "trial (it simulates in a model of its own, or not at all)\n",
+                     l.scenario.experiment.c_str());
+        return 1;
       }
       if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
         const double fps = std::clamp(1.0 / render_every, 1.0, 60.0);

@@ -1,0 +1,221 @@
+// `oacbench render` as docs/rendering.md describes it: the defaults in
+// --help, --depth's files (the 16-bit PNG is the metric depth in mm, and both
+// put the floor where the calibration says it is), the time of each frame,
+// the rendered trial being trial 0 of `run`, and the Python block of the docs
+// run as written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "cli_run.hpp"
+#include "core/paths.hpp"
+#include "render/calibration.hpp"
+#include "render/image_io.hpp"
+#include "sim/workcell.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kScenario = fs::path(OACBENCH_TEST_DATA) / "harness" / "settle_small.yaml";
+const fs::path kRenderingDoc = fs::path(OACBENCH_SOURCE_DIR) / "docs" / "rendering.md";
+
+struct Output {
+  int exit_code = -1;
+  std::string text;  // stdout and stderr
+};
+
+Output output_of(const std::string& command) {
+  const fs::path log = fs::temp_directory_path() / ("oacbench_test_render_cli_" + std::to_string(::getpid()) + ".log");
+  const int status = std::system((command + " >'" + log.string() + "' 2>&1").c_str());
+  Output out;
+  out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  out.text = oac::read_text_file(log);
+  fs::remove(log);
+  return out;
+}
+
+std::string cli(const std::vector<std::string>& args) {
+  std::string command = OACBENCH_BINARY;
+  for (const auto& a : args) command += " '" + a + "'";
+  return command;
+}
+
+// The fenced block of `language` that follows the first line containing `after` in `text`.
+std::string fenced_block(const std::string& text, const std::string& after, const std::string& language) {
+  const auto start = text.find(after);
+  if (start == std::string::npos) return "";
+  const std::string fence = "```" + language + "\n";
+  const auto open = text.find(fence, start);
+  if (open == std::string::npos) return "";
+  const auto body = open + fence.size();
+  const auto close = text.find("```", body);
+  return close == std::string::npos ? "" : text.substr(body, close - body);
+}
+
+// One render with --depth of a small settle scene, shared by the tests.
+class RenderCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    out_ = new fs::path(oac::test::fresh_dir("render_cli", "depth"));
+    render_ = new Output(output_of(cli({"render", kScenario.string(), "--out", out_->string(), "--frames", "3",
+                                        "--every", "0.05", "--depth"})));
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*out_);
+    delete out_;
+    delete render_;
+  }
+  static fs::path frames() { return *out_ / "trial0000"; }
+  static fs::path* out_;
+  static Output* render_;
+};
+fs::path* RenderCli::out_ = nullptr;
+Output* RenderCli::render_ = nullptr;
+
+std::string frame_file(int k, const std::string& suffix) {
+  char name[64];
+  std::snprintf(name, sizeof name, "frame%05d_%s", k, suffix.c_str());
+  return name;
+}
+
+// Depth along the optical axis of the floor plane seen through pixel (u, v), 0 when the ray misses it.
+double floor_depth(const oac::render::CameraModel& cam, int u, int v) {
+  const cv::Vec3d ray_cam((u - cam.K(0, 2)) / cam.K(0, 0), (v - cam.K(1, 2)) / cam.K(1, 1), 1.0);
+  const cv::Vec3d ray_base = cam.R_base_cam * ray_cam;
+  if (ray_base[2] >= 0) return 0;
+  return (oac::sim::CellLayout::floor_z - cam.t_base_cam[2]) / ray_base[2];
+}
+
+}  // namespace
+
+TEST(RenderCliHelp, ShowsTheDefaultsAndDepth) {
+  const Output help = output_of(cli({"render", "--help"}));
+  ASSERT_EQ(help.exit_code, 0) << help.text;
+  EXPECT_TRUE(std::regex_search(help.text, std::regex(R"(--frames[^\n]*=50\b)"))) << help.text;
+  EXPECT_TRUE(std::regex_search(help.text, std::regex(R"(--every[^\n]*=0\.1\b)"))) << help.text;
+  EXPECT_NE(help.text.find("--depth"), std::string::npos) << help.text;
+}
+
+TEST_F(RenderCli, DepthFilesMatchTheMetricDepthAndTheFloor) {
+  ASSERT_EQ(render_->exit_code, 0) << render_->text;
+  const oac::render::StereoCalibration calib = oac::render::load_calibration(frames() / "calibration.yaml");
+  for (int k = 0; k < 3; ++k) {
+    for (const std::string side : {"left", "right"}) {
+      SCOPED_TRACE(frame_file(k, side));
+      ASSERT_TRUE(fs::exists(frames() / frame_file(k, side + ".png")));
+      const cv::Mat png = cv::imread((frames() / frame_file(k, side + "_depth.png")).string(), cv::IMREAD_ANYDEPTH);
+      ASSERT_FALSE(png.empty());
+      ASSERT_EQ(png.type(), CV_16UC1);
+      const cv::Mat metric = oac::render::load_depth_metric(frames() / frame_file(k, side + "_depth.yml.gz"));
+      ASSERT_EQ(metric.size(), calib.image_size);
+      ASSERT_EQ(png.size(), metric.size());
+      // The PNG is the metric depth rounded to millimetres, pixel for pixel.
+      cv::Mat differs;
+      cv::compare(png, oac::render::depth_to_millimetres(metric), differs, cv::CMP_NE);
+      EXPECT_EQ(cv::countNonZero(differs), 0);
+      // Where the floor is in view, both give its distance along the optical
+      // axis from the calibration (measured within 3 um: docs/rendering.md).
+      const auto& cam = side == "left" ? calib.left : calib.right;
+      int floor_pixels = 0, png_off = 0;
+      for (int v = 0; v < metric.rows; ++v)
+        for (int u = 0; u < metric.cols; ++u) {
+          const double expected = floor_depth(cam, u, v);
+          if (expected <= 0 || std::abs(metric.at<float>(v, u) - expected) > 1e-4) continue;
+          ++floor_pixels;
+          png_off += std::abs(png.at<std::uint16_t>(v, u) - expected * 1000.0) > 0.6;  // rounding + 0.1 mm
+        }
+      EXPECT_GT(floor_pixels, metric.total() / 5) << "of " << metric.total();
+      EXPECT_EQ(png_off, 0);
+    }
+  }
+  EXPECT_FALSE(fs::exists(frames() / frame_file(3, "left_depth.png")));
+}
+
+TEST_F(RenderCli, FirstFrameIsOneTimestepInAndTheTrialIsRunsTrialZero) {
+  ASSERT_EQ(render_->exit_code, 0) << render_->text;
+  // frames.csv: frame 0 after the first physics step, then every 0.05 s.
+  std::smatch timestep;
+  const std::string model = oac::read_text_file(*out_ / "run" / "workcell.xml");
+  ASSERT_TRUE(std::regex_search(model, timestep, std::regex(R"re(<option timestep="([0-9.e-]+)")re")));
+  const double dt = std::stod(timestep[1]);
+  EXPECT_EQ(dt, 0.001);
+  std::istringstream csv(oac::read_text_file(frames() / "frames.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "frame,time_s");
+  const std::vector<double> expected = {dt, 0.05, 0.1};
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_TRUE(std::getline(csv, line));
+    int frame = -1;
+    double time = -1;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%d,%lf", &frame, &time), 2) << line;
+    EXPECT_EQ(frame, k);
+    EXPECT_NEAR(time, expected[k], 1e-9) << line;
+  }
+  EXPECT_FALSE(std::getline(csv, line));
+  // The rendered trial is trial 0 of `run` with the scenario's seed: the same record.
+  const fs::path run = oac::test::fresh_dir("render_cli", "run");
+  ASSERT_EQ(oac::test::run_cli({"run", kScenario.string(), "--out", run.string(), "--trials", "1", "--jobs", "1"}), 0);
+  const auto rendered = oac::test::records(*out_ / "run" / "trials.jsonl", true);
+  ASSERT_EQ(rendered.size(), 1u);
+  EXPECT_EQ(rendered, oac::test::records(run / "trials.jsonl", true));
+  fs::remove_all(run);
+}
+
+TEST_F(RenderCli, PythonBlockOfTheDocsRunsAndPrintsWhatTheDocsSay) {
+  ASSERT_EQ(render_->exit_code, 0) << render_->text;
+  // Debian's interpreter, where python3-opencv installs cv2 (tools/setup.sh).
+  if (output_of("/usr/bin/python3 -c 'import cv2, numpy'").exit_code != 0)
+    GTEST_SKIP() << "/usr/bin/python3 has no cv2 (Debian's python3-opencv)";
+  const std::string doc = oac::read_text_file(kRenderingDoc);
+  const std::string code = fenced_block(doc, "### Reading the files in Python", "python");
+  ASSERT_FALSE(code.empty()) << "no python block under 'Reading the files in Python' in " << kRenderingDoc;
+  const std::string printed = fenced_block(doc, "It prints, for `tests/data/harness/settle_small.yaml`", "");
+  ASSERT_FALSE(printed.empty());
+  const fs::path script = *out_ / "read_frames.py";
+  std::ofstream(script) << code;
+  const Output run = output_of("cd '" + frames().string() + "' && /usr/bin/python3 '" + script.string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.text;
+  EXPECT_EQ(run.text, printed);
+}
+
+TEST(DepthMetricFile, KeepsEveryFloatAndNamesTheFileWhenItCannotBeRead) {
+  const fs::path dir = oac::test::fresh_dir("render_cli", "metric_file");
+  fs::create_directories(dir);
+  cv::Mat depth(4, 5, CV_32FC1);
+  for (int i = 0; i < 20; ++i) depth.at<float>(i / 5, i % 5) = i == 7 ? 0.0f : 0.9f + 0.0123457f * static_cast<float>(i);
+  oac::render::save_depth_metric(depth, dir / "d.yml.gz");
+  const cv::Mat back = oac::render::load_depth_metric(dir / "d.yml.gz");
+  ASSERT_EQ(back.type(), CV_32FC1);
+  ASSERT_EQ(back.size(), depth.size());
+  EXPECT_EQ(std::memcmp(back.data, depth.data, depth.total() * sizeof(float)), 0);
+  const auto message_of = [](const fs::path& file) {
+    try {
+      oac::render::load_depth_metric(file);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message_of(dir / "missing.yml.gz").find("missing.yml.gz"), std::string::npos);
+  std::ofstream(dir / "other.yml") << "%YAML:1.0\n---\nsomething: 1\n";
+  const std::string no_key = message_of(dir / "other.yml");
+  EXPECT_NE(no_key.find("other.yml"), std::string::npos) << no_key;
+  EXPECT_NE(no_key.find("depth"), std::string::npos) << no_key;
+  EXPECT_THROW(oac::render::save_depth_metric(cv::Mat(2, 2, CV_16UC1), dir / "x.yml.gz"), std::invalid_argument);
+  fs::remove_all(dir);
+}
