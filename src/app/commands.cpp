@@ -301,8 +301,18 @@ int main_entry(int argc, char** argv) {
                        "also write both cameras' depth: _depth.png (16-bit, mm) and _depth.yml.gz (float, m)");
 
   std::string report_dir;
-  auto* report = app.add_subcommand("report", "Write report.html (tables, plots, images) for a results folder");
+  bool report_embed = false, report_no_plots = false, report_source_figures_only = false;
+  int report_max_images = 0;
+  auto* report = app.add_subcommand("report", "Write report.html (tables, plots, images) for a results folder (docs/report.md)");
   report->add_option("dir", report_dir, "results folder of run or suite")->required()->check(CLI::ExistingDirectory);
+  // Passed on to tools/report.py, which owns their defaults.
+  report->add_flag("--embed", report_embed, "put plots and images into the page as base64 (one self-contained file)");
+  report->add_flag("--no-plots", report_no_plots, "skip matplotlib: no plots, for speed");
+  report->add_flag("--source-figures-only", report_source_figures_only,
+                   "draw the source papers' figures but not one plot per metric");
+  auto* report_max_images_option =
+      report->add_option("--max-images", report_max_images, "stereo images shown per scenario (default 24)")
+          ->check(CLI::Range(0, 1000000));
 
   try {
     app.parse(argc, argv);
@@ -466,7 +476,14 @@ int main_entry(int argc, char** argv) {
       std::printf("frames: %s\n", frames.c_str());
       return 0;
     }
-    if (report->parsed()) return run_report(report_dir);
+    if (report->parsed()) {
+      std::string options;
+      if (report_embed) options += " --embed";
+      if (report_no_plots) options += " --no-plots";
+      if (report_source_figures_only) options += " --source-figures-only";
+      if (report_max_images_option->count() > 0) options += " --max-images " + std::to_string(report_max_images);
+      return run_report(report_dir, options.empty() ? options : options.substr(1));
+    }
     if (compare->parsed()) {
       std::vector<std::string> strategies = split_list(compare_strategies);
       std::vector<std::string> experiments;
