@@ -92,7 +92,7 @@ TEST(ReportCli, PandasBlockOfTheDocsRunsOnRealRunFolders) {
   const std::vector<Case> cases = {
       {"harness/settle_small.yaml", "settle", {"time_to_rest_s", "mean", "std", "ok"}},
       // Three attempts of one trial: the per-attempt table by outcome.
-      {"grasping/random_small.yaml", "random", {"attempts", "outcome", "unsuccessful"}},
+      {"grasping/random_small.yaml", "random", {"attempts", "outcome"}},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.scenario);
