@@ -313,15 +313,35 @@ int main_entry(int argc, char** argv) {
   std::string render_file, render_out;
   int render_frames = 50;
   double render_every = 0.1;
-  auto* render_cmd = app.add_subcommand("render", "Render a scenario's first trial as a stereo PNG sequence with its calibration");
+  bool render_depth = false;
+  auto* render_cmd = app.add_subcommand(
+      "render", "Render trial 0 of a scenario (the trial `run` makes first, same seed) as a stereo PNG sequence with its "
+                "calibration, into OUT/trial0000 (docs/rendering.md)");
   render_cmd->add_option("file", render_file, "scenario file")->required();
-  render_cmd->add_option("--out", render_out, "output folder")->required();
-  render_cmd->add_option("--frames", render_frames, "number of frames")->check(CLI::Range(1, 100000));
-  render_cmd->add_option("--every", render_every, "seconds of simulated time between frames")->check(CLI::PositiveNumber);
+  render_cmd->add_option("--out", render_out, "output folder: trial0000/ holds the frames, run/ the trial's results")
+      ->required();
+  render_cmd->add_option("--frames", render_frames, "number of frames at most (fewer when the trial ends first)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  render_cmd->add_option("--every", render_every, "seconds of simulated time between frames")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  render_cmd->add_flag("--depth", render_depth,
+                       "also write both cameras' depth: _depth.png (16-bit, mm) and _depth.yml.gz (float, m)");
 
   std::string report_dir;
-  auto* report = app.add_subcommand("report", "Write report.html (tables, plots, images) for a results folder");
+  bool report_embed = false, report_no_plots = false, report_source_figures_only = false;
+  int report_max_images = 0;
+  auto* report = app.add_subcommand("report", "Write report.html (tables, plots, images) for a results folder (docs/report.md)");
   report->add_option("dir", report_dir, "results folder of run or suite")->required()->check(CLI::ExistingDirectory);
+  // Passed on to tools/report.py, which owns their defaults.
+  report->add_flag("--embed", report_embed, "put plots and images into the page as base64 (one self-contained file)");
+  report->add_flag("--no-plots", report_no_plots, "skip matplotlib: no plots, for speed");
+  report->add_flag("--source-figures-only", report_source_figures_only,
+                   "draw the source papers' figures but not one plot per metric");
+  auto* report_max_images_option =
+      report->add_option("--max-images", report_max_images, "stereo images shown per scenario (default 24)")
+          ->check(CLI::Range(0, 1000000));
 
   try {
     app.parse(argc, argv);
@@ -460,17 +480,17 @@ int main_entry(int argc, char** argv) {
       o.frames = render_out;
       o.frame_every = render_every;
       o.max_frames = render_frames;
+      o.frame_depth = render_depth;
       harness::install_interrupt_handlers();
       harness::run_scenario(l.scenario, *l.experiment, l.params, o);
+      // The frame recorder wrote calibration.yaml and frames.csv with the first frame.
       const fs::path frames = fs::path(render_out) / "trial0000";
-      // The calibration of the rig as it stands in the cell.
-      {
-        sim::Workcell wc = sim::make_workcell(l.scenario.workcell, 0);
-        sim::DataPtr d = sim::make_data(wc.model.get());
-        mj_forward(wc.model.get(), d.get());
-        render::StereoRenderer r(wc.model.get(), l.scenario.workcell.camera.name, l.scenario.workcell.camera.width,
-                                 l.scenario.workcell.camera.height);
-        render::save_calibration(r.calibration(d.get()), frames / "calibration.yaml");
+      if (!fs::exists(frames / "frames.csv")) {
+        std::fprintf(stderr,
+                     "render: trial 0 drew no frame: experiment %s does not step the cell's physics through the "
+                     "trial (it simulates in a model of its own, or not at all)\n",
+                     l.scenario.experiment.c_str());
+        return 1;
       }
       if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
         const double fps = std::clamp(1.0 / render_every, 1.0, 60.0);
@@ -485,7 +505,14 @@ int main_entry(int argc, char** argv) {
       std::printf("frames: %s\n", frames.c_str());
       return 0;
     }
-    if (report->parsed()) return run_report(report_dir);
+    if (report->parsed()) {
+      std::string options;
+      if (report_embed) options += " --embed";
+      if (report_no_plots) options += " --no-plots";
+      if (report_source_figures_only) options += " --source-figures-only";
+      if (report_max_images_option->count() > 0) options += " --max-images " + std::to_string(report_max_images);
+      return run_report(report_dir, options.empty() ? options : options.substr(1));
+    }
     if (compare->parsed()) {
       std::vector<std::string> strategies = split_list(compare_strategies);
       std::vector<std::string> experiments;
