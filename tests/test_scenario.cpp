@@ -280,10 +280,10 @@ Experiment hand_made_experiment() {
   Experiment e;
   e.name = "hand_made";
   e.params = {
-      {"alpha", ParamKind::Number, 0.5, "a fraction", 0.0, 1.0, {}},
-      {"n_hypotheses", ParamKind::Integer, 10.0, "a count", 1.0, 100.0, {}},
-      {"use_foam", ParamKind::Bool, true, "a switch", std::nullopt, std::nullopt, {}},
-      {"strategy", ParamKind::String, std::string("ega"), "a choice", std::nullopt, std::nullopt, {"ega", "random"}},
+      {"alpha", ParamKind::Number, 0.5, "", "a fraction", "ours", 0.0, 1.0, {}},
+      {"n_hypotheses", ParamKind::Integer, 10.0, "", "a count", "ours", 1.0, 100.0, {}},
+      {"use_foam", ParamKind::Bool, true, "", "a switch", "ours", std::nullopt, std::nullopt, {}},
+      {"strategy", ParamKind::String, std::string("ega"), "", "a choice", "ours", std::nullopt, std::nullopt, {"ega", "random"}},
   };
   e.metrics = {"success_rate", "attempts"};
   return e;

@@ -112,10 +112,12 @@ harness::Experiment arm_tracking_experiment() {
   e.description = "TCP tracking error of the RX60 on random joint trajectories at nominal speed with a payload.";
   e.source = "issue 2; Staubli RX60 data (repeatability +-0.02 mm, nominal joint speeds)";
   e.params = {
-      {"payload_kg", ParamKind::Number, 1.0, "kg held rigidly at the TCP", 0.0, 10.0, {}},
-      {"waypoints", ParamKind::Integer, 6.0, "random waypoints per trajectory", 1.0, 100.0, {}},
-      {"speed_fraction", ParamKind::Number, 1.0, "fraction of the nominal joint speeds", 0.01, 1.0, {}},
-      {"max_acceleration", ParamKind::Number, 20.0, "rad/s^2 on every joint (estimate)", 0.1, 200.0, {}},
+      {"payload_kg", ParamKind::Number, 1.0, "kg", "mass held rigidly at the TCP", "ours", 0.0, 10.0, {}},
+      {"waypoints", ParamKind::Integer, 6.0, "", "random waypoints per trajectory", "ours", 1.0, 100.0, {}},
+      {"speed_fraction", ParamKind::Number, 1.0, "", "fraction of the nominal joint speeds", "ours", 0.01, 1.0, {}},
+      {"max_acceleration", ParamKind::Number, 20.0,
+       "rad/s^2", "acceleration limit of every joint",
+       "estimate", 0.1, 200.0, {}},
   };
   e.metrics = {"max_tcp_error_mm", "rms_tcp_error_mm", "peak_speed_fraction", "trajectory_s", "ft_overloads"};
   e.prepare_workcell = [](sim::WorkcellSpec& spec, const harness::Params& params) {

@@ -166,15 +166,28 @@ harness::Experiment box_grasp_experiment() {
   for (auto& d : e.params)
     if (d.name == "scene_knowledge") d.default_value = std::string("perceived");
   e.params.push_back({"input", ParamKind::String, std::string("camera"),
-                      "camera (dense stereo on the rendered pair) or camera_oracle (the true depth buffer)", std::nullopt,
+                      "", "camera (dense stereo on the rendered pair) or camera_oracle (the true depth buffer)",
+                      "ours", std::nullopt,
                       std::nullopt, {"camera", "camera_oracle"}});
   for (auto& d : camera_path_param_decls()) e.params.push_back(d);
-  e.params.push_back({"gain", ParamKind::Number, 0.94, "t of [C] eq. 2 for the decomposition (Table I's middle value)", 0.0, 1.0, {}});
-  e.params.push_back({"min_points", ParamKind::Integer, 10.0, "a child box with fewer points is dropped as noise", 1.0, 100000.0, {}});
-  e.params.push_back({"opening_margin", ParamKind::Number, 0.005, "m: box width + this must fit the 68 mm opening", 0.0, 0.06, {}});
-  e.params.push_back({"tip_depth_share", ParamKind::Number, 0.6, "finger ends this share of the box depth past the face", 0.05, 1.0, {}});
-  e.params.push_back({"max_tip_depth", ParamKind::Number, 0.045, "m: at most this deep", 0.005, 0.06, {}});
-  e.params.push_back({"knowledge_voxel", ParamKind::Number, 0.01, "m: the planner gets one cluster point per voxel of this edge", 0.002, 0.1, {}});
+  e.params.push_back({"gain", ParamKind::Number, 0.94,
+                      "", "t of [C] eq. 2 for the decomposition",
+                      "[C] Table I (its middle value)", 0.0, 1.0, {}});
+  e.params.push_back({"min_points", ParamKind::Integer, 10.0,
+                      "", "a child box with fewer points is dropped as noise",
+                      "ours", 1.0, 100000.0, {}});
+  e.params.push_back({"opening_margin", ParamKind::Number, 0.005,
+                      "m", "box width + this must fit the 68 mm opening",
+                      "ours", 0.0, 0.06, {}});
+  e.params.push_back({"tip_depth_share", ParamKind::Number, 0.6,
+                      "", "finger ends this share of the box depth past the face",
+                      "ours", 0.05, 1.0, {}});
+  e.params.push_back({"max_tip_depth", ParamKind::Number, 0.045,
+                      "m", "how far at most the finger ends reach past the face",
+                      "ours", 0.005, 0.06, {}});
+  e.params.push_back({"knowledge_voxel", ParamKind::Number, 0.01,
+                      "m", "the planner gets one cluster point per voxel of this edge",
+                      "ours", 0.002, 0.1, {}});
   e.metrics = exploration_metric_names();
   for (const char* m : {"success_rate", "cloud_points", "clusters", "boxes", "hypotheses_first_cycle", "faces", "faces_on_table",
                         "faces_touching_box", "closings_too_wide", "fingers_below_table", "fingers_in_object", "wall_cloud_ms", "wall_segment_ms",

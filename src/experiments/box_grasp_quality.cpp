@@ -233,37 +233,64 @@ harness::Experiment box_grasp_quality_experiment() {
   e.description = "The Karlsruhe hand's ε and V on box-face grasps against spherical grasps around the model ([C] Fig. 6).";
   e.source = "[C] Huebner et al. 2008, §IV-B, Fig. 6; §V task semantics";
   e.params.push_back({"model", ParamKind::String, std::string("bunny00"),
-                      "CGAL sample mesh, assimp's duck, or our mug / can / box / phone / laptop", std::nullopt, std::nullopt,
+                      "", "CGAL sample mesh, assimp's duck, or our mug / can / box / phone / laptop",
+                      "ours", std::nullopt, std::nullopt,
                       grasp::reference_model_names()});
   e.params.push_back({"model_size", ParamKind::Number, 0.15,
-                      "m: the published meshes are scaled to this largest extent (ours keep their size; [C] gives none)", 0.02, 1.0, {}});
+                      "m", "the published meshes are scaled to this largest extent (ours keep their size)",
+                      "ours ([C] gives none)", 0.02, 1.0, {}});
   e.params.push_back({"gains", ParamKind::String, std::string("0.90,0.94,0.98"),
-                      "decompositions whose leaf faces are grasped ([C] §IV-B: 0.90, 0.94, 0.98), comma-separated", std::nullopt, std::nullopt, {}});
+                      "", "decompositions whose leaf faces are grasped, comma-separated",
+                      "[C] §IV-B: 0.90, 0.94, 0.98", std::nullopt, std::nullopt, {}});
   e.params.push_back({"sphere_step_deg", ParamKind::Number, 10.0,
-                      "deg: step of the two spherical angles and the hand rotation ([C] §IV-B: 10, 22,104 grasps)", 1.0, 180.0, {}});
+                      "deg", "step of the two spherical angles and the hand rotation",
+                      "[C] §IV-B: 10 deg, 22,104 grasps", 1.0, 180.0, {}});
   e.params.push_back({"shards", ParamKind::Integer, 36.0,
-                      "trials the spherical grasps are dealt over (set trials to it)", 1.0, 100000.0, {}});
+                      "", "trials the spherical grasps are dealt over (set trials to it)", "ours", 1.0, 100000.0, {}});
   e.params.push_back({"task", ParamKind::String, std::string("all"),
-                      "[C] §V: grasp only the biggest (move_stably), smallest (show_to_camera) or outermost (hand_over) leaf box", std::nullopt,
+                      "", "grasp only the biggest (move_stably), smallest (show_to_camera) or outermost (hand_over) "
+                      "leaf box, or all",
+                      "[C] §V", std::nullopt,
                       std::nullopt, {"all", "move_stably", "show_to_camera", "hand_over"}});
   e.params.push_back({"table", ParamKind::Bool, true,
-                      "leaf faces on the table (the model's lowest z) are ungraspable ([C] §IV-B)", std::nullopt, std::nullopt, {}});
+                      "", "leaf faces on the table (the model's lowest z) are ungraspable",
+                      "[C] §IV-B", std::nullopt, std::nullopt, {}});
   e.params.push_back({"occlusion_probe", ParamKind::Number, 0.01,
-                      "m: a face is occluded when points this far outside it lie in another box (ours)", 0.0, 0.1, {}});
+                      "m", "a face is occluded when points this far outside it lie in another box",
+                      "ours", 0.0, 0.1, {}});
   e.params.push_back({"start_clearance", ParamKind::Number, 0.11,
-                      "m: the hand starts this far beyond the object's bounding sphere ([C]: 'a constant distance')", 0.05, 1.0, {}});
-  e.params.push_back({"retreat", ParamKind::Number, 0.005, "m back after the first contact ([C]: 'a small distance')", 0.0, 0.1, {}});
-  e.params.push_back({"close_step_deg", ParamKind::Number, 4.0, "deg per closing step (then bisected down to 1/8 deg)", 0.5, 20.0, {}});
-  e.params.push_back({"patch_cell", ParamKind::Number, 0.012, "m: cell of the convex surface patches MuJoCo collides", 0.002, 0.1, {}});
-  e.params.push_back({"friction", ParamKind::Number, 0.5, "μ of the object and the hand links (GraspIt-style: one μ; [C] gives none)", 0.0, 2.0, {}});
+                      "m", "the hand starts this far beyond the object's bounding sphere",
+                      "[C]: 'a constant distance'; value ours", 0.05, 1.0, {}});
+  e.params.push_back({"retreat", ParamKind::Number, 0.005,
+                      "m", "distance back after the first contact",
+                      "[C]: 'a small distance'; value ours", 0.0, 0.1, {}});
+  e.params.push_back({"close_step_deg", ParamKind::Number, 4.0,
+                      "deg", "closing step (then bisected down to 1/8 deg)",
+                      "ours", 0.5, 20.0, {}});
+  e.params.push_back({"patch_cell", ParamKind::Number, 0.012,
+                      "m", "cell of the convex surface patches MuJoCo collides",
+                      "ours", 0.002, 0.1, {}});
+  e.params.push_back({"friction", ParamKind::Number, 0.5,
+                      "", "μ of the object and the hand links (GraspIt-style: one μ)",
+                      "ours ([C] gives none)", 0.0, 2.0, {}});
   e.params.push_back({"pads_collide", ParamKind::Bool, false,
-                      "the fingertip pads' rubber tips (μ 1.0, 3 mm proud) take part in the grasps (ours; GraspIt's hand has none)",
+                      "", "the fingertip pads' rubber tips (μ 1.0, 3 mm proud) take part in the grasps (GraspIt's hand "
+                      "has none)",
+                      "ours",
                       std::nullopt, std::nullopt, {}});
-  e.params.push_back({"grid_cells", ParamKind::Integer, 32.0, "decomposition: grid cells along a box's longest edge", 2.0, 1024.0, {}});
-  e.params.push_back({"min_points", ParamKind::Integer, 10.0, "decomposition: smaller children are noise", 1.0, 100000.0, {}});
-  e.params.push_back({"mvbb_grid", ParamKind::Integer, 3.0, "MVBB grid parameter ([C] §IV-A)", 1.0, 10.0, {}});
-  e.params.push_back({"mvbb_sample", ParamKind::Integer, 200.0, "MVBB sample size ([C] §IV-A)", 10.0, 100000.0, {}});
-  e.params.push_back({"object_samples", ParamKind::Integer, 2000.0, "surface samples of our mug, can, box, phone, laptop for the boxes", 100.0, 1000000.0, {}});
+  e.params.push_back({"grid_cells", ParamKind::Integer, 32.0,
+                      "", "decomposition: grid cells along a box's longest edge",
+                      "ours", 2.0, 1024.0, {}});
+  e.params.push_back({"min_points", ParamKind::Integer, 10.0,
+                      "", "decomposition: smaller children are noise",
+                      "ours", 1.0, 100000.0, {}});
+  e.params.push_back({"mvbb_grid", ParamKind::Integer, 3.0, "", "MVBB grid parameter", "[C] §IV-A", 1.0, 10.0, {}});
+  e.params.push_back({"mvbb_sample", ParamKind::Integer, 200.0,
+                      "", "MVBB sample size",
+                      "[C] §IV-A", 10.0, 100000.0, {}});
+  e.params.push_back({"object_samples", ParamKind::Integer, 2000.0,
+                      "", "surface samples of our mug, can, box, phone, laptop for the boxes",
+                      "ours", 100.0, 1000000.0, {}});
   e.metrics = {"best_epsilon_box", "best_epsilon_sphere", "force_closure_share_box", "force_closure_share_sphere", "grasps_box",
                "grasps_sphere", "grasps_sphere_total", "best_volume_box", "best_volume_sphere", "force_closure_sphere",
                "grasps_root", "best_epsilon_root", "force_closure_share_root", "wall_box_seconds", "wall_sphere_ms_per_grasp",

@@ -238,28 +238,41 @@ harness::Experiment circle_grasp_experiment() {
   for (auto& d : e.params)
     if (d.name == "scene_knowledge") d.default_value = std::string("perceived");
   e.params.push_back({"perception", ParamKind::String, std::string("stereo"),
-                      "stereo (the robot's own) or oracle_depth (3D from the true depth buffer)", std::nullopt,
+                      "", "stereo (the robot's own) or oracle_depth (3D from the true depth buffer)",
+                      "ours", std::nullopt,
                       std::nullopt, {"stereo", "oracle_depth"}});
-  e.params.push_back({"alpha1_px", ParamKind::Number, 1.0, "α1 of [B] eq. (2): a supporting primitive's distance to the ellipse, px", 0.1, 10.0, {}});
-  e.params.push_back({"alpha2_deg", ParamKind::Number, 10.0, "α2 of [B] eq. (3): its orientation against the ellipse's tangent, deg", 0.5, 45.0, {}});
-  e.params.push_back({"alpha3", ParamKind::Number, 0.6, "α3 of [B] §2.2: the covered share of the perimeter a true ellipse needs", 0.05, 1.0, {}});
+  e.params.push_back({"alpha1_px", ParamKind::Number, 1.0,
+                      "px", "α1 of [B] eq. (2): a supporting primitive's distance to the ellipse",
+                      "[B] eq. (2)", 0.1, 10.0, {}});
+  e.params.push_back({"alpha2_deg", ParamKind::Number, 10.0,
+                      "deg", "α2 of [B] eq. (3): its orientation against the ellipse's tangent",
+                      "[B] eq. (3)", 0.5, 45.0, {}});
+  e.params.push_back({"alpha3", ParamKind::Number, 0.6,
+                      "", "α3 of [B] §2.2: the covered share of the perimeter a true ellipse needs",
+                      "[B] §2.2", 0.05, 1.0, {}});
   e.params.push_back({"min_projected_significance", ParamKind::Number, 0.45,
-                      "[B] §2.4: the projected 3D circle's significance a group's best needs to be kept ([B] gives none; "
-                      "ours, measured: docs/circles.md)", 0.0, 1.0, {}});
+                      "", "[B] §2.4: the projected 3D circle's significance a group's best needs to be kept",
+                      "ours, measured: docs/circles.md ([B] gives none)", 0.0, 1.0, {}});
   e.params.push_back({"merge_distance_px", ParamKind::Number, 15.0,
-                      "[B] §2.1: contours are merged when their closest end points are this close (ours: 3 primitive spacings)", 1.0, 100.0, {}});
-  e.params.push_back({"brim_depth", ParamKind::Number, 0.02, "h of [B] eq. (6): the finger ends this far below the brim, m", 0.0, 0.06, {}});
+                      "", "[B] §2.1: contours are merged when their closest end points are this close",
+                      "ours: 3 primitive spacings", 1.0, 100.0, {}});
+  e.params.push_back({"brim_depth", ParamKind::Number, 0.02,
+                      "m", "h of [B] eq. (6): the finger ends this far below the brim",
+                      "[B] eq. (6)", 0.0, 0.06, {}});
   e.params.push_back({"brim_touch", ParamKind::Bool, true,
-                      "[B] §3.2 leaves h to \"the requirements of the scene\": the approach stops where the wrist F/T "
-                      "sensor first feels a touch (a closed lid, a bottom nearer than h) and the grasp is made there; "
-                      "false: always h", std::nullopt, std::nullopt, {}});
+                      "", "the approach stops where the wrist F/T sensor first feels a touch (a closed lid, a bottom "
+                      "nearer than h) and the grasp is made there; false: always h",
+                      "ours ([B] §3.2 leaves h to \"the requirements of the scene\")", std::nullopt, std::nullopt, {}});
   e.params.push_back({"brim_touch_force", ParamKind::Number, 3.0,
-                      "N of |F_d| on the straight approach that counts as a touch (ours: 1/5 of L_force)", 0.5, 15.0, {}});
+                      "N", "|F_d| on the straight approach that counts as a touch",
+                      "ours: 1/5 of L_force", 0.5, 15.0, {}});
   e.params.push_back({"brim_touch_torque", ParamKind::Number, 0.1,
-                      "N m of |T_d| that counts as a touch (ours: 1/5 of L_torque)", 0.02, 0.5, {}});
+                      "N m", "|T_d| that counts as a touch", "ours: 1/5 of L_torque", 0.02, 0.5, {}});
   e.params.push_back({"brim_touch_backoff", ParamKind::Number, 0.0015,
-                      "m the fingers back off from where the touch stopped them (ours)", 0.0, 0.01, {}});
-  e.params.push_back({"brim_samples", ParamKind::Integer, 16.0, "t sampled around each circle (the manifold of eq. 6)", 1.0, 72.0, {}});
+                      "m", "the fingers back off this far from where the touch stopped them", "ours", 0.0, 0.01, {}});
+  e.params.push_back({"brim_samples", ParamKind::Integer, 16.0,
+                      "", "t sampled around each circle (the manifold of eq. 6)",
+                      "ours", 1.0, 72.0, {}});
   e.metrics = exploration_metric_names();
   for (const char* m : {"true_brims", "brims_detected", "circle_recall", "false_circles", "duplicate_circles",
                         "circles_detected", "center_error_mm", "radius_error_mm", "normal_error_deg", "max_brim_tilt_deg",

@@ -209,30 +209,43 @@ harness::Experiment discovery_by_doing_experiment() {
   e.name = "discovery_by_doing";
   e.description = "OACs learned by doing with a teacher, then STRIPS-like rules and a planner clear new box arrangements ([G] §5.1).";
   e.source = "[G] Wörgötter et al. §5, §5.1 (box, Fig. 5), seed lines 2128-2477; deliverable §4.2";
-  auto num = [&](const char* n, double v, const char* doc, double lo, double hi) {
-    e.params.push_back({n, ParamKind::Number, v, doc, lo, hi, {}});
+  auto num = [&](const char* n, double v, const char* unit, const char* meaning, const char* source, double lo, double hi) {
+    e.params.push_back({n, ParamKind::Number, v, unit, meaning, source, lo, hi, {}});
   };
-  auto integer = [&](const char* n, int v, const char* doc, int lo, int hi) {
-    e.params.push_back({n, ParamKind::Integer, static_cast<double>(v), doc, lo, hi, {}});
+  auto integer = [&](const char* n, int v, const char* unit, const char* meaning, const char* source, int lo, int hi) {
+    e.params.push_back({n, ParamKind::Integer, static_cast<double>(v), unit, meaning, source, lo, hi, {}});
   };
-  integer("episodes", 12, "training arrangements, one after the other; the agent keeps what it learned", 1, 1000);
-  integer("rows", 7, "cells along the corridor (row 0 start, the last the goal)", 3, 20);
-  integer("max_steps_per_episode", 40, "OAC performances allowed per arrangement", 1, 10000);
-  integer("test_arrangements", 4, "unseen arrangements cleared by the planner with the learned rules", 0, 100);
-  num("p_path", 0.5, "probability of a box on each path row (ours)", 0, 1);
-  num("p_left", 0.4, "probability of a box beside a path box (ours)", 0, 1);
+  integer("episodes", 12,
+          "", "training arrangements, one after the other; the agent keeps what it learned",
+          "ours", 1, 1000);
+  integer("rows", 7, "", "cells along the corridor (row 0 start, the last the goal)", "ours", 3, 20);
+  integer("max_steps_per_episode", 40, "", "OAC performances allowed per arrangement", "ours", 1, 10000);
+  integer("test_arrangements", 4,
+          "", "unseen arrangements cleared by the planner with the learned rules",
+          "ours", 0, 100);
+  num("p_path", 0.5, "", "probability of a box on each path row", "ours", 0, 1);
+  num("p_left", 0.4, "", "probability of a box beside a path box", "ours", 0, 1);
   e.params.push_back({"first_episode_empty", ParamKind::Bool, true,
-                      "the first corridor has no boxes: Go first learns free walking ([G] §5.1)", std::nullopt, std::nullopt, {}});
-  num("box_mass", 0.4, "kg (ours)", 0.05, 5);
-  num("box_friction", 0.5, "box-floor friction (ours)", 0.05, 1.5);
-  num("pusher_force_n", 3.0, "drive force limit for pushes: more than one box resists, less than two (ours)", 0.1, 100);
-  num("walk_force_n", 1.0, "drive force limit while walking (Go): less than a box resists (ours)", 0.1, 100);
-  num("phi_s_lowering", 0.5, "factor that lowers Φ_S after a success (line 25; [G] gives no value)", 0.05, 1);
-  num("phi_s_min", 0.25, "the lowest Φ_S (ours: above the outcomes' spread)", 0, 10);
-  num("phi_b", 0.0, "Φ_B: boredom when σ < Φ_B (line 4; 0 turns it off)", 0, 10);
-  integer("boredom_repeats", 10, "B large: boredom after this many performances in a row (line 4)", 1, 1000);
-  integer("retry_below_n", 3, "N small: a failed OAC is retried while N is below this (line 8)", 0, 1000);
-  integer("forgetting_window", 8, "successful outcomes the inner model averages (forgetting, [G] §5)", 1, 1000);
+                      "", "the first corridor has no boxes: Go first learns free walking",
+                      "[G] §5.1", std::nullopt, std::nullopt, {}});
+  num("box_mass", 0.4, "kg", "mass of each box", "ours", 0.05, 5);
+  num("box_friction", 0.5, "", "box-floor friction coefficient", "ours", 0.05, 1.5);
+  num("pusher_force_n", 3.0,
+      "N", "drive force limit for pushes: more than one box resists, less than two",
+      "ours", 0.1, 100);
+  num("walk_force_n", 1.0, "N", "drive force limit while walking (Go): less than a box resists", "ours", 0.1, 100);
+  num("phi_s_lowering", 0.5,
+      "", "factor that lowers Φ_S after a success ([G] §5 box, line 25)",
+      "ours ([G] gives no value)", 0.05, 1);
+  num("phi_s_min", 0.25, "", "the lowest Φ_S (above the outcomes' spread)", "ours", 0, 10);
+  num("phi_b", 0.0, "", "Φ_B: boredom when σ < Φ_B (0 turns it off)", "[G] §5 box, line 4", 0, 10);
+  integer("boredom_repeats", 10,
+          "", "B large: boredom after this many performances in a row",
+          "[G] §5 box, line 4", 1, 1000);
+  integer("retry_below_n", 3,
+          "", "N small: a failed OAC is retried while N is below this",
+          "[G] §5 box, line 8", 0, 1000);
+  integer("forgetting_window", 8, "", "successful outcomes the inner model averages (forgetting)", "[G] §5", 1, 1000);
   e.metrics = {"teacher_requests", "teacher_requests_first_half", "teacher_requests_second_half", "failures",
                "episodes_reaching_goal", "episodes_stuck", "oacs", "rules_learned", "plan_success", "plans_found", "plan_steps_mean",
                "pfr_model_error_first", "pfr_model_error_last", "pfr_phi_s_final", "pfr_performed"};

@@ -157,16 +157,35 @@ harness::Experiment elasticity_experiment() {
   e.source = "[D] section III-D, Figs. 10-11";
   e.robots = {"cartesian_pg70_tactile"};
   e.params = micronav_param_decls();
-  e.params.push_back({"force_threshold_n", ParamKind::Number, 5.0, "N: the close stops here ([D] Fig. 11: 5 N)", 0.5, 50.0, {}});
-  e.params.push_back({"close_speed_mm_s", ParamKind::Number, 5.0, "mm/s per jaw, constant ([D]: slowly, constant velocity)", 0.1, 83.0, {}});
-  e.params.push_back({"heights", ParamKind::Integer, 5.0, "grasp heights from the bottom to the top ([D]: five)", 2.0, 20.0, {}});
-  e.params.push_back({"lowest_height_m", ParamKind::Number, 0.028, "m: TCP height of the bottom grasp above the table (at least where the housing clears the rim)", 0.02, 0.2, {}});
-  e.params.push_back({"highest_height_m", ParamKind::Number, 0.058, "m: TCP height of the top grasp (at most 12 mm under the rim)", 0.02, 0.2, {}});
-  e.params.push_back({"repeats_top", ParamKind::Integer, 11.0, "repeats at the top ([D]: 11)", 0.0, 100.0, {}});
-  e.params.push_back({"repeats_bottom", ParamKind::Integer, 16.0, "repeats at the bottom ([D]: 16)", 0.0, 100.0, {}});
-  e.params.push_back({"grasp_jitter_mm", ParamKind::Number, 0.05, "mm: std of the grasp position from repeat to repeat (the RX60 repeats to 0.02 mm; the cup stays put)", 0.0, 10.0, {}});
-  e.params.push_back({"fit_from_fraction", ParamKind::Number, 0.2, "Hooke's line fitted from this fraction of the threshold force up", 0.0, 0.9, {}});
-  e.params.push_back({"sample_every_s", ParamKind::Number, 0.01, "s between samples of force and finger distance", 0.001, 1.0, {}});
+  e.params.push_back({"force_threshold_n", ParamKind::Number, 5.0,
+                      "N", "the close stops here",
+                      "[D] Fig. 11: 5 N", 0.5, 50.0, {}});
+  e.params.push_back({"close_speed_mm_s", ParamKind::Number, 5.0,
+                      "mm/s", "closing speed per jaw, constant",
+                      "[D]: slowly, constant velocity", 0.1, 83.0, {}});
+  e.params.push_back({"heights", ParamKind::Integer, 5.0,
+                      "", "grasp heights from the bottom to the top",
+                      "[D]: five", 2.0, 20.0, {}});
+  e.params.push_back({"lowest_height_m", ParamKind::Number, 0.028,
+                      "m", "TCP height of the bottom grasp above the table (at least where the housing clears the rim)",
+                      "ours", 0.02, 0.2, {}});
+  e.params.push_back({"highest_height_m", ParamKind::Number, 0.058,
+                      "m", "TCP height of the top grasp (at most 12 mm under the rim)",
+                      "ours", 0.02, 0.2, {}});
+  e.params.push_back({"repeats_top", ParamKind::Integer, 11.0, "", "repeats at the top", "[D]: 11", 0.0, 100.0, {}});
+  e.params.push_back({"repeats_bottom", ParamKind::Integer, 16.0,
+                      "", "repeats at the bottom",
+                      "[D]: 16", 0.0, 100.0, {}});
+  e.params.push_back({"grasp_jitter_mm", ParamKind::Number, 0.05,
+                      "mm", "std of the grasp position from repeat to repeat (the RX60 repeats to 0.02 mm; the cup "
+                      "stays put)",
+                      "estimate", 0.0, 10.0, {}});
+  e.params.push_back({"fit_from_fraction", ParamKind::Number, 0.2,
+                      "", "Hooke's line fitted from this fraction of the threshold force up",
+                      "ours", 0.0, 0.9, {}});
+  e.params.push_back({"sample_every_s", ParamKind::Number, 0.01,
+                      "s", "time between samples of force and finger distance",
+                      "ours", 0.001, 1.0, {}});
   e.metrics = {"stiffness_top", "stiffness_bottom", "hooke_residual_fraction", "stiffness_slope_per_m", "distance_top_mm", "distance_bottom_mm", "separation", "missed"};
   e.run_trial = run_elasticity;
   return e;

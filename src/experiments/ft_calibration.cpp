@@ -68,12 +68,20 @@ harness::Experiment ft_calibration_experiment() {
   e.description = "Dead-load weight and centre of mass of the gripper from the wrist F/T sensor in three orientations.";
   e.source = "thesis [F] section 6.2, eqs. 6.7-6.10, Fig. 6.2";
   e.params = {
-      {"samples_per_orientation", ParamKind::Integer, 200.0, "F/T samples (1 kHz) averaged per orientation", 1.0, 100000.0, {}},
-      {"settle_s", ParamKind::Number, 0.5, "s: wait after each move before sampling", 0.0, 10.0, {}},
-      {"orientation_jitter_deg", ParamKind::Number, 5.0, "deg: random offset of the wrist joints per trial", 0.0, 30.0, {}},
-      {"force_noise_std_n", ParamKind::Number, 0.08, "N: sensor force noise per sample (estimate)", 0.0, 10.0, {}},
-      {"torque_noise_std_nm", ParamKind::Number, 0.004, "N m: sensor torque noise per sample (estimate)", 0.0, 1.0, {}},
-      {"speed_fraction", ParamKind::Number, 0.5, "fraction of the nominal joint speeds for the moves", 0.01, 1.0, {}},
+      {"samples_per_orientation", ParamKind::Integer, 200.0,
+       "", "F/T samples (1 kHz) averaged per orientation",
+       "ours", 1.0, 100000.0, {}},
+      {"settle_s", ParamKind::Number, 0.5, "s", "wait after each move before sampling", "ours", 0.0, 10.0, {}},
+      {"orientation_jitter_deg", ParamKind::Number, 5.0,
+       "deg", "random offset of the wrist joints per trial",
+       "ours", 0.0, 30.0, {}},
+      {"force_noise_std_n", ParamKind::Number, 0.08, "N", "sensor force noise per sample", "estimate", 0.0, 10.0, {}},
+      {"torque_noise_std_nm", ParamKind::Number, 0.004,
+       "N m", "sensor torque noise per sample",
+       "estimate", 0.0, 1.0, {}},
+      {"speed_fraction", ParamKind::Number, 0.5,
+       "", "fraction of the nominal joint speeds for the moves",
+       "ours", 0.01, 1.0, {}},
   };
   e.metrics = {"weight_n", "weight_true_n", "weight_error_n", "com_error_mm", "residual_force_n", "residual_torque_nm"};
   e.run_trial = run_ft_calibration;

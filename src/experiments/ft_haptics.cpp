@@ -327,21 +327,47 @@ harness::Experiment ft_haptics_experiment() {
                   "closed containers by where the lowered closed gripper is stopped.";
   e.source = "deliverable section 2; thesis [F] ch. 6 (dead load, collision detector)";
   e.params = attempt_param_decls();
-  e.params.push_back({"weigh_objects", ParamKind::String, std::string(""), "comma-separated objects to grasp and weigh", std::nullopt, std::nullopt, {}});
-  e.params.push_back({"probe_objects", ParamKind::String, std::string(""), "comma-separated containers to probe for open or closed", std::nullopt, std::nullopt, {}});
-  e.params.push_back({"grasp_tcp_height_m", ParamKind::Number, 0.040, "m: TCP above the object's foot for the top grasp", 0.0, 0.3, {}});
-  e.params.push_back({"weigh_hold_s", ParamKind::Number, 0.5, "s: still after the lift before the F/T samples", 0.0, 10.0, {}});
-  e.params.push_back({"ft_samples", ParamKind::Integer, 500.0, "F/T samples (1 kHz) averaged per weighing", 1.0, 100000.0, {}});
-  e.params.push_back({"probe_start_height_m", ParamKind::Number, 0.16, "m: above the floor, where each descent starts (above every container of the cell)", 0.05, 0.6, {}});
-  e.params.push_back({"probe_floor_clearance_m", ParamKind::Number, 0.03, "m: the rim descent's finger ends stop this far above the floor (the cell's containers are taller)", 0.0, 0.2, {}});
-  e.params.push_back({"probe_depth_m", ParamKind::Number, 0.04, "m: the centre descent goes this far below the top", 0.0, 0.2, {}});
-  e.params.push_back({"probe_speed_mm_s", ParamKind::Number, 20.0, "mm/s: TCP speed of the guarded descent (estimate)", 1.0, 200.0, {}});
-  e.params.push_back({"probe_limit_force_n", ParamKind::Number, 5.0, "N: the detector's force limit while probing (lower than L_force: a touch, not a collision)", 0.5, 300.0, {}});
-  e.params.push_back({"probe_limit_torque_nm", ParamKind::Number, 0.5, "N m: the detector's torque limit while probing (thesis §6.3)", 0.01, 15.0, {}});
-  e.params.push_back({"open_depth_mm", ParamKind::Number, 15.0, "mm: the centre lower than the top by more than this is open", 0.0, 200.0, {}});
+  e.params.push_back({"weigh_objects", ParamKind::String, std::string(""),
+                      "", "comma-separated objects to grasp and weigh",
+                      "ours", std::nullopt, std::nullopt, {}});
+  e.params.push_back({"probe_objects", ParamKind::String, std::string(""),
+                      "", "comma-separated containers to probe for open or closed",
+                      "ours", std::nullopt, std::nullopt, {}});
+  e.params.push_back({"grasp_tcp_height_m", ParamKind::Number, 0.040,
+                      "m", "TCP height above the object's foot for the top grasp",
+                      "ours", 0.0, 0.3, {}});
+  e.params.push_back({"weigh_hold_s", ParamKind::Number, 0.5,
+                      "s", "time held still after the lift before the F/T samples",
+                      "ours", 0.0, 10.0, {}});
+  e.params.push_back({"ft_samples", ParamKind::Integer, 500.0,
+                      "", "F/T samples (1 kHz) averaged per weighing",
+                      "ours", 1.0, 100000.0, {}});
+  e.params.push_back({"probe_start_height_m", ParamKind::Number, 0.16,
+                      "m", "height above the floor where each descent starts (above every container of the cell)",
+                      "ours", 0.05, 0.6, {}});
+  e.params.push_back({"probe_floor_clearance_m", ParamKind::Number, 0.03,
+                      "m", "the rim descent's finger ends stop this far above the floor (the cell's containers are "
+                      "taller)",
+                      "ours", 0.0, 0.2, {}});
+  e.params.push_back({"probe_depth_m", ParamKind::Number, 0.04,
+                      "m", "how far below the top the centre descent goes",
+                      "ours", 0.0, 0.2, {}});
+  e.params.push_back({"probe_speed_mm_s", ParamKind::Number, 20.0,
+                      "mm/s", "TCP speed of the guarded descent",
+                      "estimate", 1.0, 200.0, {}});
+  e.params.push_back({"probe_limit_force_n", ParamKind::Number, 5.0,
+                      "N", "the detector's force limit while probing (lower than L_force: a touch, not a collision)",
+                      "ours", 0.5, 300.0, {}});
+  e.params.push_back({"probe_limit_torque_nm", ParamKind::Number, 0.5,
+                      "N m", "the detector's torque limit while probing",
+                      "thesis §6.3", 0.01, 15.0, {}});
+  e.params.push_back({"open_depth_mm", ParamKind::Number, 15.0,
+                      "mm", "a centre lower than the top by more than this is open",
+                      "ours", 0.0, 200.0, {}});
   e.params.push_back({"top_reference", ParamKind::String, std::string("rim_probe"),
-                      "the top the centre's touch is compared with: rim_probe (a first touch on the rim, F/T only) or "
-                      "oracle (the true top height from the scene)",
+                      "", "the top the centre's touch is compared with: rim_probe (a first touch on the rim, F/T only) "
+                      "or oracle (the true top height from the scene)",
+                      "ours",
                       std::nullopt, std::nullopt, {"rim_probe", "oracle"}});
   e.metrics = {"weight_error_g", "weighed", "not_weighed", "open_closed_accuracy", "probed", "dead_load_weight_n"};
   e.run_trial = run_ft_haptics;

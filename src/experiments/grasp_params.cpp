@@ -11,33 +11,64 @@ using harness::ParamKind;
 
 std::vector<harness::ParamDecl> attempt_param_decls() {
   return {
-      {"L_force", ParamKind::Number, 15.0, "N: total force collision limit of eq. 6.3 (thesis §6.3)", 0.1, 300.0, {}},
-      {"L_torque", ParamKind::Number, 0.5, "N m: total torque collision limit of eq. 6.3 (thesis §6.3)", 0.001, 15.0, {}},
-      {"approach_distance", ParamKind::Number, 0.10, "m: approach pose back from the grasp along -Z_TCP (estimate)", 0.01, 0.5, {}},
-      {"grip_force", ParamKind::Number, 200.0, "N: PG70 grip force limit (sum over both jaws)", 1.0, 400.0, {}},
-      {"free_speed_fraction", ParamKind::Number, 0.35, "fraction of nominal joint speed, home <-> approach", 0.01, 1.0, {}},
-      {"free_acceleration", ParamKind::Number, 4.0, "rad/s^2, home <-> approach", 0.1, 50.0, {}},
-      {"tool_speed_fraction", ParamKind::Number, 0.10, "fraction of nominal joint speed, approach <-> grasp", 0.01, 1.0, {}},
-      {"tool_acceleration", ParamKind::Number, 2.0, "rad/s^2, approach <-> grasp", 0.1, 50.0, {}},
-      {"pinch_delta_min", ParamKind::Number, 0.030, "m: Delta_min of [A] for the R_ft early failure", 0.0, 0.068, {}},
-      {"planner_iterations", ParamKind::Integer, 1000.0, "RRT-Connect iterations per query (a count, so runs repeat)", 10.0, 1000000.0, {}},
-      {"floor_lowering", ParamKind::Number, 0.01, "m: the floor of the collision model is lowered by this (thesis §7)", 0.0, 0.1, {}},
+      {"L_force", ParamKind::Number, 15.0,
+       "N", "total force collision limit of eq. 6.3",
+       "thesis §6.3", 0.1, 300.0, {}},
+      {"L_torque", ParamKind::Number, 0.5,
+       "N m", "total torque collision limit of eq. 6.3",
+       "thesis §6.3", 0.001, 15.0, {}},
+      {"approach_distance", ParamKind::Number, 0.10,
+       "m", "approach pose back from the grasp along -Z_TCP",
+       "estimate", 0.01, 0.5, {}},
+      {"grip_force", ParamKind::Number, 200.0,
+       "N", "PG70 grip force limit (sum over both jaws)",
+       "Schunk PG70 data (docs/models.md)", 1.0, 400.0, {}},
+      {"free_speed_fraction", ParamKind::Number, 0.35,
+       "", "fraction of nominal joint speed, home <-> approach",
+       "ours", 0.01, 1.0, {}},
+      {"free_acceleration", ParamKind::Number, 4.0,
+       "rad/s^2", "joint acceleration, home <-> approach",
+       "ours", 0.1, 50.0, {}},
+      {"tool_speed_fraction", ParamKind::Number, 0.10,
+       "", "fraction of nominal joint speed, approach <-> grasp",
+       "ours", 0.01, 1.0, {}},
+      {"tool_acceleration", ParamKind::Number, 2.0,
+       "rad/s^2", "joint acceleration, approach <-> grasp",
+       "ours", 0.1, 50.0, {}},
+      {"pinch_delta_min", ParamKind::Number, 0.030,
+       "m", "Delta_min of [A] for the R_ft early failure",
+       "[A]", 0.0, 0.068, {}},
+      {"planner_iterations", ParamKind::Integer, 1000.0,
+       "", "RRT-Connect iterations per query (a count, so runs repeat)",
+       "ours", 10.0, 1000000.0, {}},
+      {"floor_lowering", ParamKind::Number, 0.01,
+       "m", "the floor of the collision model is lowered by this",
+       "thesis §7", 0.0, 0.1, {}},
       {"scene_knowledge", ParamKind::String, std::string("oracle"),
-       "what the planner knows of the objects: oracle (true geometry), none, or perceived (the 3D primitives a "
-       "perceiving strategy saw, as small cubes: thesis Fig. 5.7)",
+       "", "what the planner knows of the objects: oracle (true geometry), none, or perceived (the 3D primitives a "
+       "perceiving strategy saw, as small cubes)",
+       "thesis Fig. 5.7",
        std::nullopt, std::nullopt, {"oracle", "none", "perceived"}},
-      {"ft_calibration_samples", ParamKind::Integer, 200.0, "F/T samples averaged per calibration orientation", 1.0, 100000.0, {}},
-      {"place_in_storage", ParamKind::Bool, true, "put successfully grasped objects into the storage box", std::nullopt, std::nullopt, {}},
+      {"ft_calibration_samples", ParamKind::Integer, 200.0,
+       "", "F/T samples averaged per calibration orientation",
+       "ours", 1.0, 100000.0, {}},
+      {"place_in_storage", ParamKind::Bool, true,
+       "", "put successfully grasped objects into the storage box",
+       "thesis ch. 5", std::nullopt, std::nullopt, {}},
   };
 }
 
 std::vector<harness::ParamDecl> exploration_param_decls() {
   auto p = attempt_param_decls();
-  p.push_back({"attempts", ParamKind::Integer, 30.0, "grasp attempts per scene (thesis §7.2: 30)", 1.0, 1000.0, {}});
-  p.push_back({"per_cycle", ParamKind::Integer, 5.0, "executable grasps per exploration cycle (thesis §7: 5)", 1.0, 100.0, {}});
+  p.push_back({"attempts", ParamKind::Integer, 30.0,
+               "", "grasp attempts per scene",
+               "thesis §7.2: 30", 1.0, 1000.0, {}});
+  p.push_back({"per_cycle", ParamKind::Integer, 5.0,
+               "", "executable grasps per exploration cycle",
+               "thesis §7: 5", 1.0, 100.0, {}});
   p.push_back({"reset_scene_after_attempt", ParamKind::Bool, false,
-               "put the objects back after every attempt and do not end the cycle on a success ([A] §9 tested "
-               "every hypothesis on the same scene)", std::nullopt, std::nullopt, {}});
+               "", "put the objects back after every attempt and do not end the cycle on a success",
+               "[A] §9 tested every hypothesis on the same scene", std::nullopt, std::nullopt, {}});
   return p;
 }
 

@@ -211,30 +211,46 @@ harness::Experiment grasp_reflex_experiment() {
   for (auto& d : e.params)
     if (d.name == "scene_knowledge") d.default_value = std::string("perceived");
   e.params.push_back({"perception", ParamKind::String, std::string("stereo"),
-                      "stereo (the robot's own), oracle_depth (3D from the true depth buffer) or oracle_edges "
-                      "(3D primitives sampled from the true object edges)",
+                      "", "stereo (the robot's own), oracle_depth (3D from the true depth buffer) or oracle_edges (3D "
+                      "primitives sampled from the true object edges)",
+                      "ours",
                       std::nullopt, std::nullopt, {"stereo", "oracle_depth", "oracle_edges"}});
   e.params.push_back({"ega_definition", ParamKind::String, std::string("popovic2008"),
-                      "popovic2008 (thesis §5.1, EGA1-4 from similar contours) or aarno2007 ([A] §5-8, EGA1-5)",
+                      "", "popovic2008 (thesis §5.1, EGA1-4 from similar contours) or aarno2007 ([A] §5-8, EGA1-5)",
+                      "thesis §5.1",
                       std::nullopt, std::nullopt, {"popovic2008", "aarno2007"}});
   e.params.push_back({"selection", ParamKind::String, std::string("verticality"),
-                      "verticality (thesis §7) or diverse (verticality, near-duplicates of earlier ones last)",
+                      "", "verticality (the thesis's ranking) or diverse (verticality, near-duplicates of earlier ones "
+                      "last)",
+                      "thesis §7",
                       std::nullopt, std::nullopt, {"verticality", "diverse"}});
-  e.params.push_back({"orthogonality_c", ParamKind::Number, 0.25, "C of eq. 5.5, |Θ·D| < C for EGA1/2", 0.0, 1.0, {}});
-  e.params.push_back({"min_coplanarity", ParamKind::Number, 0.85, "co-planarity threshold (ours; the source gives none)", 0.0, 1.0, {}});
-  e.params.push_back({"min_cocolority", ParamKind::Number, 0.85, "co-colority threshold (ours)", 0.0, 1.0, {}});
-  e.params.push_back({"min_similar_share", ParamKind::Number, 0.6, "N_s/N_t above which two contours are similar (thesis §4.4)", 0.0, 1.0, {}});
+  e.params.push_back({"orthogonality_c", ParamKind::Number, 0.25,
+                      "", "C of eq. 5.5, |Θ·D| < C for EGA1/2",
+                      "thesis eq. 5.5", 0.0, 1.0, {}});
+  e.params.push_back({"min_coplanarity", ParamKind::Number, 0.85,
+                      "", "co-planarity threshold",
+                      "ours (the source gives none)", 0.0, 1.0, {}});
+  e.params.push_back({"min_cocolority", ParamKind::Number, 0.85,
+                      "", "co-colority threshold",
+                      "ours (the source gives none)", 0.0, 1.0, {}});
+  e.params.push_back({"min_similar_share", ParamKind::Number, 0.6,
+                      "", "N_s/N_t above which two contours are similar",
+                      "thesis §4.4", 0.0, 1.0, {}});
   e.params.push_back({"aarno_relations", ParamKind::String, std::string("pl+col"),
-                      "aarno2007: relations a pair must fulfil ([A] Table 1: pl co-planarity, col co-colority)",
+                      "", "aarno2007: relations a pair must fulfil (pl co-planarity, col co-colority)", "[A] Table 1",
                       std::nullopt, std::nullopt, {"none", "pl", "col", "pl+col"}});
-  e.params.push_back({"aarno_grouping", ParamKind::Bool, true, "aarno2007: use [A] §8's grouping", std::nullopt, std::nullopt, {}});
+  e.params.push_back({"aarno_grouping", ParamKind::Bool, true,
+                      "", "aarno2007: use [A] §8's grouping",
+                      "[A] §8", std::nullopt, std::nullopt, {}});
   e.params.push_back({"aarno_min_group_size", ParamKind::Integer, 5.0,
-                      "aarno2007: primitives a large group needs to be kept ([A] §8 \"sufficiently large\", no number; "
-                      "ours: our contours break at facet and shadow edges, 5 keeps an object's rim pieces)",
+                      "", "aarno2007: primitives a large group needs to be kept (our contours break at facet and "
+                      "shadow edges, 5 keeps an object's rim pieces)",
+                      "ours ([A] §8: \"sufficiently large\", no number)",
                       1.0, 1000.0, {}});
   e.params.push_back({"only_ega", ParamKind::String, std::string("all"),
-                      "try only this EGA type's hypotheses (all are still generated and counted), to study one type "
-                      "as [A] Figs. 8-9 do",
+                      "", "try only this EGA type's hypotheses (all are still generated and counted), to study one "
+                      "type as [A] Figs. 8-9 do",
+                      "ours",
                       std::nullopt, std::nullopt, {"all", "EGA1", "EGA2", "EGA3", "EGA4", "EGA5"}});
   e.metrics = exploration_metric_names();
   for (const char* m : {"primitives_2d", "primitives_3d", "contours", "similar_contour_pairs", "hypotheses_first_cycle",

@@ -179,16 +179,34 @@ harness::Experiment haptic_weight_experiment() {
   e.source = "[D] section III-C, Figs. 8-9";
   e.robots = {"cartesian_pg70_tactile"};
   e.params = micronav_param_decls();
-  e.params.push_back({"grip_force_n", ParamKind::Number, 0.5, "N each inner array must read before lifting ([D] §III-C: 0.5 N)", 0.05, 50.0, {}});
-  e.params.push_back({"lift_m", ParamKind::Number, 0.01, "m: lift height ([D]: 1 cm)", 0.001, 0.1, {}});
-  e.params.push_back({"lift_speed_mm_s", ParamKind::Number, 10.0, "mm/s: lift speed ([D]: slowly)", 0.1, 100.0, {}});
-  e.params.push_back({"hold_s", ParamKind::Number, 0.5, "s: wait after the lift for the tips to settle ([D]: until equilibrium)", 0.0, 10.0, {}});
-  e.params.push_back({"close_speed_mm_s", ParamKind::Number, 2.0, "mm/s per jaw while closing ([D]: slowly)", 0.1, 83.0, {}});
-  e.params.push_back({"grasp_height_m", ParamKind::Number, 0.065, "m: TCP height above the table (the housing, 42 mm above the TCP, must clear the rim)", 0.02, 0.2, {}});
-  e.params.push_back({"grasp_jitter_mm", ParamKind::Number, 0.5, "mm: std of the grasp position from repeat to repeat (estimate)", 0.0, 10.0, {}});
-  e.params.push_back({"fill_steps", ParamKind::Integer, 6.0, "discs added one by one (each a measurement)", 0.0, 50.0, {}});
-  e.params.push_back({"repeats_full", ParamKind::Integer, 20.0, "repeats at the full weight ([D]: 20 at 400 g)", 0.0, 200.0, {}});
-  e.params.push_back({"samples", ParamKind::Integer, 50.0, "readings (1 kHz) averaged before and after lifting", 1.0, 10000.0, {}});
+  e.params.push_back({"grip_force_n", ParamKind::Number, 0.5,
+                      "N", "force each inner array must read before lifting",
+                      "[D] §III-C: 0.5 N", 0.05, 50.0, {}});
+  e.params.push_back({"lift_m", ParamKind::Number, 0.01, "m", "lift height", "[D]: 1 cm", 0.001, 0.1, {}});
+  e.params.push_back({"lift_speed_mm_s", ParamKind::Number, 10.0,
+                      "mm/s", "lift speed",
+                      "[D]: slowly; value ours", 0.1, 100.0, {}});
+  e.params.push_back({"hold_s", ParamKind::Number, 0.5,
+                      "s", "wait after the lift for the tips to settle",
+                      "[D]: until equilibrium; value ours", 0.0, 10.0, {}});
+  e.params.push_back({"close_speed_mm_s", ParamKind::Number, 2.0,
+                      "mm/s", "closing speed per jaw",
+                      "[D]: slowly; value ours", 0.1, 83.0, {}});
+  e.params.push_back({"grasp_height_m", ParamKind::Number, 0.065,
+                      "m", "TCP height above the table (the housing, 42 mm above the TCP, must clear the rim)",
+                      "ours", 0.02, 0.2, {}});
+  e.params.push_back({"grasp_jitter_mm", ParamKind::Number, 0.5,
+                      "mm", "std of the grasp position from repeat to repeat",
+                      "estimate", 0.0, 10.0, {}});
+  e.params.push_back({"fill_steps", ParamKind::Integer, 6.0,
+                      "", "discs added one by one (each a measurement)",
+                      "ours", 0.0, 50.0, {}});
+  e.params.push_back({"repeats_full", ParamKind::Integer, 20.0,
+                      "", "repeats at the full weight",
+                      "[D]: 20 at 400 g", 0.0, 200.0, {}});
+  e.params.push_back({"samples", ParamKind::Integer, 50.0,
+                      "", "readings (1 kHz) averaged before and after lifting",
+                      "ours", 1.0, 10000.0, {}});
   e.metrics = {"slope", "offset_n", "residual", "std_at_full_n", "mean_at_full_n", "full_weight_g", "dropped"};
   e.run_trial = run_haptic_weight;
   return e;

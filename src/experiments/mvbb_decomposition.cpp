@@ -161,19 +161,34 @@ harness::Experiment mvbb_decomposition_experiment() {
   e.description = "A model's points in an approximate MVBB, split into boxes while the gain stays below t ([C]).";
   e.source = "[C] Huebner et al. 2008, §III, Table I";
   e.params.push_back({"model", ParamKind::String, std::string("bunny00"),
-                      "CGAL sample mesh (vertices), assimp's duck, or our mug / can / box / phone / laptop (surface samples)", std::nullopt,
+                      "", "CGAL sample mesh (vertices), assimp's duck, or our mug / can / box / phone / laptop "
+                      "(surface samples)",
+                      "ours", std::nullopt,
                       std::nullopt, grasp::reference_model_names()});
-  e.params.push_back({"gain", ParamKind::Number, 0.98, "t of [C] eq. 2: a split is kept while Θ* < t (Table I: 0.90, 0.94, 0.98)", 0.0, 1.0, {}});
-  e.params.push_back({"grid_cells", ParamKind::Integer, 32.0, "grid cells along a box's longest edge for the split measures (ours)", 2.0, 1024.0, {}});
-  e.params.push_back({"min_points", ParamKind::Integer, 10.0, "a child box with fewer points is dropped as noise (ours)", 1.0, 100000.0, {}});
-  e.params.push_back({"mvbb_grid", ParamKind::Integer, 3.0, "grid parameter of the MVBB approximation ([C] §IV-A)", 1.0, 10.0, {}});
-  e.params.push_back({"mvbb_sample", ParamKind::Integer, 200.0, "points sampled for the MVBB approximation ([C] §IV-A)", 10.0, 100000.0, {}});
+  e.params.push_back({"gain", ParamKind::Number, 0.98,
+                      "", "t of [C] eq. 2: a split is kept while Θ* < t",
+                      "[C] Table I: 0.90, 0.94, 0.98", 0.0, 1.0, {}});
+  e.params.push_back({"grid_cells", ParamKind::Integer, 32.0,
+                      "", "grid cells along a box's longest edge for the split measures",
+                      "ours", 2.0, 1024.0, {}});
+  e.params.push_back({"min_points", ParamKind::Integer, 10.0,
+                      "", "a child box with fewer points is dropped as noise",
+                      "ours", 1.0, 100000.0, {}});
+  e.params.push_back({"mvbb_grid", ParamKind::Integer, 3.0,
+                      "", "grid parameter of the MVBB approximation",
+                      "[C] §IV-A", 1.0, 10.0, {}});
+  e.params.push_back({"mvbb_sample", ParamKind::Integer, 200.0,
+                      "", "points sampled for the MVBB approximation",
+                      "[C] §IV-A", 10.0, 100000.0, {}});
   e.params.push_back({"input", ParamKind::String, std::string("model"),
-                      "model (the named model's points), camera (the scene's objects through dense stereo, the "
+                      "", "model (the named model's points), camera (the scene's objects through dense stereo, the "
                       "table removed, clustered: [C] Fig. 5(j)) or camera_oracle (the same from the true depth buffer)",
+                      "ours",
                       std::nullopt, std::nullopt, {"model", "camera", "camera_oracle"}});
   for (auto& d : camera_path_param_decls()) e.params.push_back(d);
-  e.params.push_back({"object_samples", ParamKind::Integer, 2000.0, "surface samples of the mug, can, box, phone and laptop models", 100.0, 1000000.0, {}});
+  e.params.push_back({"object_samples", ParamKind::Integer, 2000.0,
+                      "", "surface samples of the mug, can, box, phone and laptop models",
+                      "ours", 100.0, 1000000.0, {}});
   e.metrics = {"points", "boxes", "decompose_ms", "volume_ratio", "points_outside", "noise_points", "root_volume",
                // camera input only
                "cloud_points", "valid_pixels", "plane_rms_mm", "plane_height_error_mm", "plane_tilt_deg", "clusters",

@@ -361,57 +361,83 @@ harness::Experiment poking_experiment() {
   e.name = "poking";
   e.description = "Learning to poke by exploration: forward networks, their inverse, feedback control along a path ([E]).";
   e.source = "[E] Omrčen and Ude, seed lines 981-1019; deliverable §4.1";
-  auto num = [&](const char* n, double v, const char* doc, double lo, double hi) {
-    e.params.push_back({n, ParamKind::Number, v, doc, lo, hi, {}});
+  auto num = [&](const char* n, double v, const char* unit, const char* meaning, const char* source, double lo, double hi) {
+    e.params.push_back({n, ParamKind::Number, v, unit, meaning, source, lo, hi, {}});
   };
-  auto integer = [&](const char* n, int v, const char* doc, int lo, int hi) {
-    e.params.push_back({n, ParamKind::Integer, static_cast<double>(v), doc, lo, hi, {}});
+  auto integer = [&](const char* n, int v, const char* unit, const char* meaning, const char* source, int lo, int hi) {
+    e.params.push_back({n, ParamKind::Integer, static_cast<double>(v), unit, meaning, source, lo, hi, {}});
   };
   std::vector<std::string> shapes = shape_names();
-  e.params.push_back({"shape", ParamKind::String, std::string("square"), "the poked polygon (docs/poking.md)", std::nullopt, std::nullopt, shapes});
+  e.params.push_back({"shape", ParamKind::String, std::string("square"),
+                      "", "the poked polygon (docs/poking.md)",
+                      "ours", std::nullopt, std::nullopt, shapes});
   std::vector<std::string> train_shapes = shapes;
   train_shapes.insert(train_shapes.begin(), "");
   e.params.push_back({"train_shape", ParamKind::String, std::string(""),
-                      "shape the control model is learned on (empty: the same; another: generalisation, [E] left open)",
+                      "", "shape the control model is learned on (empty: the same; another: generalisation)",
+                      "ours ([E] left it open)",
                       std::nullopt, std::nullopt, train_shapes});
-  e.params.push_back({"path", ParamKind::String, std::string("line"), "desired path: 30 cm line, quarter arc r = 0.2 m, S-curve",
+  e.params.push_back({"path", ParamKind::String, std::string("line"),
+                      "", "desired path: 30 cm line, quarter arc r = 0.2 m, S-curve",
+                      "ours",
                       std::nullopt, std::nullopt, path_names()});
   e.params.push_back({"measurement", ParamKind::String, std::string("image"),
-                      "outcomes from the rendered top view, or `oracle` (the truth)", std::nullopt, std::nullopt, {"image", "oracle"}});
+                      "", "outcomes from the rendered top view, or `oracle` (the truth)",
+                      "ours", std::nullopt, std::nullopt, {"image", "oracle"}});
   e.params.push_back({"exploration", ParamKind::String, std::string("random"),
-                      "pokes the control model learns from ([E]: random, systematic, demonstration)", std::nullopt, std::nullopt,
+                      "", "pokes the control model learns from: random, systematic or demonstration",
+                      "[E]", std::nullopt, std::nullopt,
                       {"random", "systematic", "demonstration"}});
   e.params.push_back({"pusher", ParamKind::String, std::string("free"),
-                      "who executes the control pokes: the free finger, or the RX60 with the finger tool (the free finger's model transferred)",
+                      "", "who executes the control pokes: the free finger, or the RX60 with the finger tool (the free "
+                      "finger's model transferred)",
+                      "ours",
                       std::nullopt, std::nullopt, {"free", "arm"}});
   e.params.push_back({"support", ParamKind::String, std::string("grid"),
-                      "support points: grid (even pressure) or tripod (uneven)", std::nullopt, std::nullopt, {"grid", "tripod"}});
-  num("mass", 0.2, "object mass, kg (ours)", 0.01, 10);
-  num("friction", 0.4, "object-table friction coefficient (ours)", 0.05, 1.5);
-  num("finger_friction", 0.3, "finger-object friction coefficient (ours)", 0.0, 1.5);
-  num("com_offset_x", 0.0, "centre of mass offset from the area centroid, m (uneven pressure)", -0.03, 0.03);
-  num("com_offset_y", 0.0, "centre of mass offset from the area centroid, m", -0.03, 0.03);
-  num("push_length", 0.03, "finger travel after nominal contact, m (ours: a poke is a short push)", 0.005, 0.1);
-  num("push_speed", 0.1, "finger speed, m/s (ours)", 0.01, 0.5);
-  num("angle_max_deg", 57.3, "push angles in ±this from the inward normal, deg", 5, 80);
-  integer("test_pokes", 150, "held-out random pokes", 10, 5000);
-  integer("arm_test_pokes", 30, "pusher arm: held-out pokes also made by the arm (transfer check; 0: none)", 0, 5000);
-  integer("train_pokes", 200, "exploration pokes of the control model", 5, 5000);
-  e.params.push_back({"curve_pokes", ParamKind::String, std::string("10,25,50,100,200"), "learning curve sizes (comma separated)",
+                      "", "support points: grid (even pressure) or tripod (uneven)",
+                      "ours", std::nullopt, std::nullopt, {"grid", "tripod"}});
+  num("mass", 0.2, "kg", "object mass", "ours", 0.01, 10);
+  num("friction", 0.4, "", "object-table friction coefficient", "ours", 0.05, 1.5);
+  num("finger_friction", 0.3, "", "finger-object friction coefficient", "ours", 0.0, 1.5);
+  num("com_offset_x", 0.0, "m", "centre of mass offset from the area centroid (uneven pressure)", "ours", -0.03, 0.03);
+  num("com_offset_y", 0.0, "m", "centre of mass offset from the area centroid", "ours", -0.03, 0.03);
+  num("push_length", 0.03, "m", "finger travel after nominal contact (a poke is a short push)", "ours", 0.005, 0.1);
+  num("push_speed", 0.1, "m/s", "finger speed", "ours", 0.01, 0.5);
+  num("angle_max_deg", 57.3, "deg", "push angles in ±this from the inward normal", "ours", 5, 80);
+  integer("test_pokes", 150, "", "held-out random pokes", "ours", 10, 5000);
+  integer("arm_test_pokes", 30,
+          "", "pusher arm: held-out pokes also made by the arm (transfer check; 0: none)",
+          "ours", 0, 5000);
+  integer("train_pokes", 200, "", "exploration pokes of the control model", "ours", 5, 5000);
+  e.params.push_back({"curve_pokes", ParamKind::String, std::string("10,25,50,100,200"),
+                      "", "learning curve sizes (comma separated)",
+                      "ours",
                       std::nullopt, std::nullopt, {}});
-  e.params.push_back({"learning_curves", ParamKind::Bool, true, "measure the learning curves (random vs systematic)", std::nullopt, std::nullopt, {}});
-  e.params.push_back({"analytic", ParamKind::Bool, true, "score the quasi-static limit-surface reference", std::nullopt, std::nullopt, {}});
-  e.params.push_back({"track", ParamKind::Bool, true, "run the path-following variants", std::nullopt, std::nullopt, {}});
-  integer("hidden", 16, "units per hidden layer (two layers, [E])", 2, 256);
-  integer("epochs", 300, "Adam epochs of a fresh fit", 1, 100000);
-  integer("online_epochs", 20, "epochs of each online update", 1, 10000);
-  integer("online_initial_pokes", 10, "exploration pokes before online learning starts (0: skip that variant)", 0, 1000);
-  integer("max_pokes", 40, "pokes allowed per path", 1, 1000);
-  num("step", 0.03, "desired displacement per poke, m", 0.005, 0.1);
-  num("rotation_weight", 0.02, "inverse: m per rad of rotation error (0 ignores rotation, [E])", 0, 1);
-  num("stability_weight", 0.0, "inverse: preference for perpendicular pokes, m ([E] 'maximum stability')", 0, 1);
-  integer("response_points", 40, "[E] Fig. 2: contact points of the response sweep (0: none)", 0, 1000);
-  num("response_angle_deg", 0.0, "[E] Fig. 2: push angle of the sweep, deg", -80, 80);
+  e.params.push_back({"learning_curves", ParamKind::Bool, true,
+                      "", "measure the learning curves (random vs systematic)",
+                      "ours", std::nullopt, std::nullopt, {}});
+  e.params.push_back({"analytic", ParamKind::Bool, true,
+                      "", "score the quasi-static limit-surface reference",
+                      "ours", std::nullopt, std::nullopt, {}});
+  e.params.push_back({"track", ParamKind::Bool, true,
+                      "", "run the path-following variants",
+                      "ours", std::nullopt, std::nullopt, {}});
+  integer("hidden", 16, "", "units per hidden layer (two layers)", "[E]: two hidden layers; size ours", 2, 256);
+  integer("epochs", 300, "", "Adam epochs of a fresh fit", "ours", 1, 100000);
+  integer("online_epochs", 20, "", "epochs of each online update", "ours", 1, 10000);
+  integer("online_initial_pokes", 10,
+          "", "exploration pokes before online learning starts (0: skip that variant)",
+          "ours", 0, 1000);
+  integer("max_pokes", 40, "", "pokes allowed per path", "ours", 1, 1000);
+  num("step", 0.03, "m", "desired displacement per poke", "ours", 0.005, 0.1);
+  num("rotation_weight", 0.02,
+      "m/rad", "inverse: weight of the rotation error against the position error (0 ignores rotation)",
+      "[E]; value ours", 0, 1);
+  num("stability_weight", 0.0,
+      "m", "inverse: preference for perpendicular pokes",
+      "[E]: 'maximum stability'; value ours", 0, 1);
+  integer("response_points", 40, "", "contact points of the response sweep (0: none)", "[E] Fig. 2", 0, 1000);
+  num("response_angle_deg", 0.0, "deg", "push angle of the response sweep", "[E] Fig. 2", -80, 80);
   e.metrics = {"prediction_error", "prediction_error_dx", "prediction_error_dy", "prediction_error_dtheta", "prediction_error_truth",
                "constant_mean_error", "constant_mean_error_dx", "constant_mean_error_dy", "constant_mean_error_dtheta",
                "measurement_error_m", "analytic_error", "analytic_error_dx", "analytic_error_dy", "analytic_error_dtheta",

@@ -45,8 +45,12 @@ harness::Experiment random_grasp_experiment() {
   e.description = "Random grasps in the thesis's box, filtered by reachability and collision, through the exploration cycle.";
   e.source = "thesis [F] §7.2, Tables 7.17-7.21 (random column)";
   e.params = exploration_param_decls();
-  e.params.push_back({"closing_share", ParamKind::Number, 0.8, "share of closing grasps (\"majority ... by closing fingers\")", 0.0, 1.0, {}});
-  e.params.push_back({"batch_size", ParamKind::Integer, 200.0, "random hypotheses drawn at a time", 1.0, 100000.0, {}});
+  e.params.push_back({"closing_share", ParamKind::Number, 0.8,
+                      "", "share of closing grasps",
+                      "thesis ch. 7: \"majority ... by closing fingers\"; value ours", 0.0, 1.0, {}});
+  e.params.push_back({"batch_size", ParamKind::Integer, 200.0,
+                      "", "random hypotheses drawn at a time",
+                      "ours", 1.0, 100000.0, {}});
   e.metrics = exploration_metric_names();
   e.run_trial = run_random_grasp;
   return e;

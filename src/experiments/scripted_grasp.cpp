@@ -95,22 +95,34 @@ harness::Experiment scripted_grasp_experiment() {
   e.description = "One grasp given in the scenario (TCP pose in an object's frame), planned and executed in physics.";
   e.source = "issue 3; grasp procedure of thesis [F] §5.2";
   e.params = attempt_param_decls();
-  e.params.push_back({"object", ParamKind::String, std::string(""), "name of the object the grasp is relative to", std::nullopt, std::nullopt, {}});
-  e.params.push_back({"x", ParamKind::Number, 0.0, "m: TCP position in the object frame", -1.0, 1.0, {}});
-  e.params.push_back({"y", ParamKind::Number, 0.0, "m: TCP position in the object frame", -1.0, 1.0, {}});
-  e.params.push_back({"z", ParamKind::Number, 0.0, "m: TCP position in the object frame", -1.0, 1.0, {}});
-  e.params.push_back({"roll_deg", ParamKind::Number, 180.0, "TCP orientation (base frame, turned with the object's yaw): roll", -360.0, 360.0, {}});
-  e.params.push_back({"pitch_deg", ParamKind::Number, 0.0, "pitch", -360.0, 360.0, {}});
-  e.params.push_back({"yaw_deg", ParamKind::Number, 0.0, "yaw relative to the object's yaw", -360.0, 360.0, {}});
-  e.params.push_back({"grasp_type", ParamKind::String, std::string("closing"), "closing or opening", std::nullopt, std::nullopt, {"closing", "opening"}});
-  e.params.push_back({"opening", ParamKind::Number, 0.068, "m: finger distance before the grasp", 0.0, 0.068, {}});
+  e.params.push_back({"object", ParamKind::String, std::string(""),
+                      "", "name of the object the grasp is relative to",
+                      "ours", std::nullopt, std::nullopt, {}});
+  e.params.push_back({"x", ParamKind::Number, 0.0, "m", "TCP position in the object frame", "ours", -1.0, 1.0, {}});
+  e.params.push_back({"y", ParamKind::Number, 0.0, "m", "TCP position in the object frame", "ours", -1.0, 1.0, {}});
+  e.params.push_back({"z", ParamKind::Number, 0.0, "m", "TCP position in the object frame", "ours", -1.0, 1.0, {}});
+  e.params.push_back({"roll_deg", ParamKind::Number, 180.0,
+                      "deg", "TCP orientation (base frame, turned with the object's yaw): roll",
+                      "ours", -360.0, 360.0, {}});
+  e.params.push_back({"pitch_deg", ParamKind::Number, 0.0, "deg", "TCP orientation: pitch", "ours", -360.0, 360.0, {}});
+  e.params.push_back({"yaw_deg", ParamKind::Number, 0.0,
+                      "deg", "TCP orientation: yaw relative to the object's yaw",
+                      "ours", -360.0, 360.0, {}});
+  e.params.push_back({"grasp_type", ParamKind::String, std::string("closing"),
+                      "", "closing or opening",
+                      "ours", std::nullopt, std::nullopt, {"closing", "opening"}});
+  e.params.push_back({"opening", ParamKind::Number, 0.068,
+                      "m", "finger distance before the grasp",
+                      "ours", 0.0, 0.068, {}});
   e.params.push_back({"side_contact_expected", ParamKind::Bool, false,
-                      "the fingers' sides should touch after opening, as [A]'s EGA4: on a robot with side tactile "
+                      "", "the fingers' sides should touch after opening, as [A]'s EGA4: on a robot with side tactile "
                       "arrays (rx60_pg70_tactile) no reading there is the early failure R_fc",
+                      "ours",
                       std::nullopt, std::nullopt, {}});
   e.params.push_back({"approach_until_touch", ParamKind::Bool, false,
-                      "the straight approach stops at the first touch the F/T sensor feels and the grasp is made "
+                      "", "the straight approach stops at the first touch the F/T sensor feels and the grasp is made "
                       "there, backed off (the brim grasp's depth by touch, docs/circles.md)",
+                      "ours",
                       std::nullopt, std::nullopt, {}});
   e.metrics = {"successful", "unstable", "collisions", "unsuccessful", "unreachable", "in_collision", "no_path",
                "detector_max_force_n", "finger_home_mm", "object_lifted_truth", "final_tcp_height_m",

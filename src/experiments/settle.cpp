@@ -128,12 +128,22 @@ harness::Experiment settle_experiment() {
   e.description = "Drop objects into the workspace and let physics settle them; checks rest, penetration and energy.";
   e.source = "issue 2 (foundation); scenes as thesis [F] section 7.2";
   e.params = {
-      {"rest_linear_speed", ParamKind::Number, 0.005, "m/s: an object below this speed (and the angular one) is at rest", 0.0, 1.0, {}},
-      {"rest_angular_speed", ParamKind::Number, 0.05, "rad/s: angular rest threshold", 0.0, 10.0, {}},
-      {"rest_hold_s", ParamKind::Number, 0.25, "s: every object must stay at rest this long", 0.0, 5.0, {}},
-      {"max_settle_s", ParamKind::Number, 6.0, "s: give up settling after this much simulated time", 0.1, 60.0, {}},
-      {"energy_window_s", ParamKind::Number, 1.0, "s: window after rest over which energy drift and penetration are measured", 0.0, 10.0, {}},
-      {"upright_probability", ParamKind::Number, 0.7, "probability that a randomised object is dropped upright", 0.0, 1.0, {}},
+      {"rest_linear_speed", ParamKind::Number, 0.005,
+       "m/s", "an object below this speed (and the angular one) is at rest",
+       "ours", 0.0, 1.0, {}},
+      {"rest_angular_speed", ParamKind::Number, 0.05,
+       "rad/s", "angular speed below which an object is at rest",
+       "ours", 0.0, 10.0, {}},
+      {"rest_hold_s", ParamKind::Number, 0.25, "s", "every object must stay at rest this long", "ours", 0.0, 5.0, {}},
+      {"max_settle_s", ParamKind::Number, 6.0,
+       "s", "give up settling after this much simulated time",
+       "ours", 0.1, 60.0, {}},
+      {"energy_window_s", ParamKind::Number, 1.0,
+       "s", "window after rest over which energy drift and penetration are measured",
+       "ours", 0.0, 10.0, {}},
+      {"upright_probability", ParamKind::Number, 0.7,
+       "", "probability that a randomised object is dropped upright",
+       "ours", 0.0, 1.0, {}},
   };
   e.metrics = {"objects", "settled", "at_rest_fraction", "time_to_rest_s", "max_penetration_mm", "energy_drift"};
   e.run_trial = run_settle;

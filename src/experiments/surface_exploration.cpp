@@ -420,38 +420,65 @@ harness::Experiment surface_exploration_experiment() {
   e.source = "[D] section III-B and appendix, Figs. 6-7";
   e.robots = {"tactile_probe"};
   e.params = micronav_param_decls();
-  auto add = [&](const char* name, ParamKind kind, double value, const char* doc, double lo, double hi) {
-    e.params.push_back({name, kind, value, doc, lo, hi, {}});
+  auto add = [&](const char* name, ParamKind kind, double value, const char* unit, const char* meaning, const char* source, double lo, double hi) {
+    e.params.push_back({name, kind, value, unit, meaning, source, lo, hi, {}});
   };
   e.params.push_back({"surface_object", ParamKind::String, std::string(""),
-                      "the object whose true surface scores the points (empty: the scene's first)", std::nullopt, std::nullopt, {}});
-  add("f_d_n", ParamKind::Number, 1.5, "N: the desired total force f_d (ours; [D] gives none)", 0.3, 10.0);
-  add("a1_mm_s_per_n", ParamKind::Number, 0.1, "(mm/s)/N: a1 of the force PI loop (ours, for the mount's stiff contact)", 0.0, 100.0);
-  add("a2_mm_s2_per_n", ParamKind::Number, 0.02, "(mm/s^2)/N: a2 of the force PI loop (ours)", 0.0, 1000.0);
-  add("b1_deg_s_per_mm", ParamKind::Number, 20.0, "(deg/s)/mm: b1 of the alignment PI loop (ours)", 0.0, 10000.0);
-  add("b2_deg_s2_per_mm", ParamKind::Number, 5.0, "(deg/s^2)/mm: b2 of the alignment PI loop (ours)", 0.0, 100000.0);
-  add("contact_threshold_n", ParamKind::Number, 0.3, "N: phase 1 stops when the element reads this (ours)", 0.0, 10.0);
-  add("force_tolerance_n", ParamKind::Number, 0.15, "N: |e_n| counted as small (ours)", 0.001, 10.0);
-  add("alignment_tolerance_mm", ParamKind::Number, 0.2, "mm: |e_r| counted as small (ours)", 0.001, 5.0);
-  add("control_hz", ParamKind::Number, 100.0, "Hz: the controller's rate on the mean readings of its period (ours: a sensor module on a serial line)", 1.0, 1000.0);
-  add("error_filter_s", ParamKind::Number, 0.05, "s: time constant of the low-pass on e_r (ours; 0: none)", 0.0, 5.0);
-  add("max_turn_rate_deg_s", ParamKind::Number, 30.0, "deg/s: the alignment's turn rate is limited to this (ours)", 0.1, 1000.0);
-  add("settle_s", ParamKind::Number, 0.05, "s: both errors small this long before storing (ours)", 0.001, 5.0);
-  add("max_align_s", ParamKind::Number, 6.0, "s: phase 2 gives up after this (a failed alignment)", 0.05, 60.0);
-  add("approach_speed_mm_s", ParamKind::Number, 1.0, "mm/s: phase 1 along the sensor normal (ours)", 0.01, 100.0);
-  add("approach_max_mm", ParamKind::Number, 30.0, "mm: phase 1 gives up after this travel (the surface has ended)", 0.1, 200.0);
-  add("lift_speed_mm_s", ParamKind::Number, 2.0, "mm/s: phase 3 off the surface (ours)", 0.01, 100.0);
-  add("release_margin_mm", ParamKind::Number, 0.5, "mm: further off once the contact is released (ours)", 0.0, 20.0);
-  add("step_mm", ParamKind::Number, 8.0, "mm: the tangential step of phase 3 (ours)", 0.1, 100.0);
-  add("step_speed_mm_s", ParamKind::Number, 20.0, "mm/s: the tangential step's speed (ours)", 0.1, 500.0);
-  add("lines", ParamKind::Integer, 4.0, "lines of steps from the start point, at headings spread over 360 deg", 1.0, 64.0);
-  add("steps_per_line", ParamKind::Integer, 16.0, "cycles per line at most", 1.0, 1000.0);
-  add("heading_deg", ParamKind::Number, 0.0, "deg: the first line's heading in the base frame", -360.0, 360.0);
-  add("min_height_mm", ParamKind::Number, 12.0, "mm: a line ends when a point lies this low above the table (the tool keeps clear of it)", 0.0, 500.0);
-  add("start_x", ParamKind::Number, 0.45, "m: the given start point ([D]), base frame", -2.0, 2.0);
-  add("start_y", ParamKind::Number, 0.0, "m: the given start point", -2.0, 2.0);
-  add("start_z", ParamKind::Number, -0.18, "m: the given start point (above the surface: phase 1 finds it)", -0.25, 1.0);
-  add("start_tilt_deg", ParamKind::Number, 0.0, "deg: the start orientation's tilt from tool-down (toward N)", -80.0, 80.0);
+                      "", "the object whose true surface scores the points (empty: the scene's first)",
+                      "ours", std::nullopt, std::nullopt, {}});
+  add("f_d_n", ParamKind::Number, 1.5, "N", "the desired total force f_d", "ours ([D] gives none)", 0.3, 10.0);
+  add("a1_mm_s_per_n", ParamKind::Number, 0.1,
+      "(mm/s)/N", "a1 of the force PI loop (for the mount's stiff contact)",
+      "ours", 0.0, 100.0);
+  add("a2_mm_s2_per_n", ParamKind::Number, 0.02, "(mm/s^2)/N", "a2 of the force PI loop", "ours", 0.0, 1000.0);
+  add("b1_deg_s_per_mm", ParamKind::Number, 20.0, "(deg/s)/mm", "b1 of the alignment PI loop", "ours", 0.0, 10000.0);
+  add("b2_deg_s2_per_mm", ParamKind::Number, 5.0, "(deg/s^2)/mm", "b2 of the alignment PI loop", "ours", 0.0, 100000.0);
+  add("contact_threshold_n", ParamKind::Number, 0.3,
+      "N", "phase 1 stops when the element reads this",
+      "ours", 0.0, 10.0);
+  add("force_tolerance_n", ParamKind::Number, 0.15, "N", "|e_n| counted as small", "ours", 0.001, 10.0);
+  add("alignment_tolerance_mm", ParamKind::Number, 0.2, "mm", "|e_r| counted as small", "ours", 0.001, 5.0);
+  add("control_hz", ParamKind::Number, 100.0,
+      "Hz", "the controller's rate on the mean readings of its period (a sensor module on a serial line)",
+      "ours", 1.0, 1000.0);
+  add("error_filter_s", ParamKind::Number, 0.05,
+      "s", "time constant of the low-pass on e_r (0: none)",
+      "ours", 0.0, 5.0);
+  add("max_turn_rate_deg_s", ParamKind::Number, 30.0,
+      "deg/s", "the alignment's turn rate is limited to this",
+      "ours", 0.1, 1000.0);
+  add("settle_s", ParamKind::Number, 0.05, "s", "both errors small this long before storing", "ours", 0.001, 5.0);
+  add("max_align_s", ParamKind::Number, 6.0,
+      "s", "phase 2 gives up after this (a failed alignment)",
+      "ours", 0.05, 60.0);
+  add("approach_speed_mm_s", ParamKind::Number, 1.0,
+      "mm/s", "approach speed of phase 1 along the sensor normal",
+      "ours", 0.01, 100.0);
+  add("approach_max_mm", ParamKind::Number, 30.0,
+      "mm", "phase 1 gives up after this travel (the surface has ended)",
+      "ours", 0.1, 200.0);
+  add("lift_speed_mm_s", ParamKind::Number, 2.0, "mm/s", "lift speed of phase 3 off the surface", "ours", 0.01, 100.0);
+  add("release_margin_mm", ParamKind::Number, 0.5, "mm", "further off once the contact is released", "ours", 0.0, 20.0);
+  add("step_mm", ParamKind::Number, 8.0, "mm", "the tangential step of phase 3", "ours", 0.1, 100.0);
+  add("step_speed_mm_s", ParamKind::Number, 20.0, "mm/s", "the tangential step's speed", "ours", 0.1, 500.0);
+  add("lines", ParamKind::Integer, 4.0,
+      "", "lines of steps from the start point, at headings spread over 360 deg",
+      "ours", 1.0, 64.0);
+  add("steps_per_line", ParamKind::Integer, 16.0, "", "cycles per line at most", "ours", 1.0, 1000.0);
+  add("heading_deg", ParamKind::Number, 0.0,
+      "deg", "the first line's heading in the base frame",
+      "ours", -360.0, 360.0);
+  add("min_height_mm", ParamKind::Number, 12.0,
+      "mm", "a line ends when a point lies this low above the table (the tool keeps clear of it)",
+      "ours", 0.0, 500.0);
+  add("start_x", ParamKind::Number, 0.45, "m", "x of the given start point ([D]), base frame", "ours", -2.0, 2.0);
+  add("start_y", ParamKind::Number, 0.0, "m", "y of the given start point", "ours", -2.0, 2.0);
+  add("start_z", ParamKind::Number, -0.18,
+      "m", "z of the given start point (above the surface: phase 1 finds it)",
+      "ours", -0.25, 1.0);
+  add("start_tilt_deg", ParamKind::Number, 0.0,
+      "deg", "the start orientation's tilt from tool-down (toward N)",
+      "ours", -80.0, 80.0);
   e.metrics = {"point_error_mm", "normal_error_deg", "point_error_p90_mm", "normal_error_p90_deg", "points",
                "failed_alignments", "failed_approaches", "align_s", "true_force_n"};
   e.run_trial = run_surface_exploration;

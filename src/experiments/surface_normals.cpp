@@ -190,14 +190,30 @@ harness::Experiment surface_normals_experiment() {
   e.source = "[D] section III-A, Figs. 4-5";
   e.robots = {"tactile_probe"};
   e.params = micronav_param_decls();
-  e.params.push_back({"tilt_steps", ParamKind::Integer, 7.0, "tilts 0, pi/32, ... ([D]: 7, up to 6 pi/32)", 2.0, 16.0, {}});
-  e.params.push_back({"roll_steps", ParamKind::Integer, 4.0, "rolls 0, pi/6, ... ([D]: 4, up to pi/2)", 1.0, 12.0, {}});
-  e.params.push_back({"repeats", ParamKind::Integer, 6.0, "touches per (tilt, roll) ([D]: 6); the first half build the estimator", 2.0, 50.0, {}});
-  e.params.push_back({"touch_force_n", ParamKind::Number, 1.5, "N: the element's force at which a touch is read (estimate; [D] gives none)", 0.3, 10.0, {}});
-  e.params.push_back({"approach_speed_mm_s", ParamKind::Number, 0.5, "mm/s: approach along the table's normal (from 0.5 mm) until the tip touches", 0.01, 100.0, {}});
-  e.params.push_back({"press_speed_mm_s", ParamKind::Number, 0.05, "mm/s: from the touch until the touch force", 0.001, 10.0, {}});
-  e.params.push_back({"pose_jitter_deg", ParamKind::Number, 0.3, "deg: the robot's orientation repeatability per touch (estimate)", 0.0, 10.0, {}});
-  e.params.push_back({"samples", ParamKind::Integer, 20.0, "readings (1 kHz) averaged per touch", 1.0, 10000.0, {}});
+  e.params.push_back({"tilt_steps", ParamKind::Integer, 7.0,
+                      "", "tilts 0, pi/32, ...",
+                      "[D]: 7, up to 6 pi/32", 2.0, 16.0, {}});
+  e.params.push_back({"roll_steps", ParamKind::Integer, 4.0,
+                      "", "rolls 0, pi/6, ...",
+                      "[D]: 4, up to pi/2", 1.0, 12.0, {}});
+  e.params.push_back({"repeats", ParamKind::Integer, 6.0,
+                      "", "touches per (tilt, roll); the first half build the estimator",
+                      "[D]: 6", 2.0, 50.0, {}});
+  e.params.push_back({"touch_force_n", ParamKind::Number, 1.5,
+                      "N", "the element's force at which a touch is read",
+                      "estimate ([D] gives none)", 0.3, 10.0, {}});
+  e.params.push_back({"approach_speed_mm_s", ParamKind::Number, 0.5,
+                      "mm/s", "approach along the table's normal (from 0.5 mm) until the tip touches",
+                      "ours", 0.01, 100.0, {}});
+  e.params.push_back({"press_speed_mm_s", ParamKind::Number, 0.05,
+                      "mm/s", "press speed from the touch until the touch force",
+                      "ours", 0.001, 10.0, {}});
+  e.params.push_back({"pose_jitter_deg", ParamKind::Number, 0.3,
+                      "deg", "the robot's orientation repeatability per touch",
+                      "estimate", 0.0, 10.0, {}});
+  e.params.push_back({"samples", ParamKind::Integer, 20.0,
+                      "", "readings (1 kHz) averaged per touch",
+                      "ours", 1.0, 10000.0, {}});
   e.metrics = {"tilt_error_deg", "roll_error_deg", "tilt_unambiguous_rad", "touches", "failed_touches"};
   e.run_trial = run_surface_normals;
   return e;

@@ -162,14 +162,31 @@ harness::Experiment tactile_calibration_experiment() {
   e.source = "[D] section II, Fig. 3";
   e.robots = {"tactile_probe"};
   e.params = micronav_param_decls();
-  e.params.push_back({"max_force_n", ParamKind::Number, 6.0, "N: the press stops here (beyond the fit range, to show the bend)", 0.5, 30.0, {}});
-  e.params.push_back({"fit_max_force_n", ParamKind::Number, 4.0, "N: samples up to this force are fitted ([D] §II: above 4 N disregarded)", 0.3, 30.0, {}});
-  e.params.push_back({"approach_speed_mm_s", ParamKind::Number, 0.1, "mm/s: the probe's speed toward the plate (from 0.3 mm) until it touches", 0.001, 50.0, {}});
-  e.params.push_back({"press_speed_mm_s", ParamKind::Number, 0.02, "mm/s: the press from the first touch (the force rises about 700 N per mm)", 0.001, 50.0, {}});
-  e.params.push_back({"tip_drag_mm_s", ParamKind::Number, 0.0, "mm/s: the tool's sideways speed toward E while it presses, so that the plate's friction pulls the tip toward W ([D] §II footnote; 0: [D]'s perpendicular press)", 0.0, 50.0, {}});
-  e.params.push_back({"sample_every_s", ParamKind::Number, 0.001, "s between samples of force and conductance", 0.001, 1.0, {}});
+  e.params.push_back({"max_force_n", ParamKind::Number, 6.0,
+                      "N", "the press stops here (beyond the fit range, to show the bend)",
+                      "ours", 0.5, 30.0, {}});
+  e.params.push_back({"fit_max_force_n", ParamKind::Number, 4.0,
+                      "N", "samples up to this force are fitted",
+                      "[D] §II: above 4 N disregarded", 0.3, 30.0, {}});
+  e.params.push_back({"approach_speed_mm_s", ParamKind::Number, 0.1,
+                      "mm/s", "the probe's speed toward the plate (from 0.3 mm) until it touches",
+                      "ours", 0.001, 50.0, {}});
+  e.params.push_back({"press_speed_mm_s", ParamKind::Number, 0.02,
+                      "mm/s", "the press from the first touch (the force rises about 700 N per mm)",
+                      "ours", 0.001, 50.0, {}});
+  e.params.push_back({"tip_drag_mm_s", ParamKind::Number, 0.0,
+                      "mm/s", "the tool's sideways speed toward E while it presses, so that the plate's friction pulls "
+                      "the tip toward W (0: [D]'s perpendicular press)",
+                      "ours ([D] §II footnote)", 0.0, 50.0, {}});
+  e.params.push_back({"sample_every_s", ParamKind::Number, 0.001,
+                      "s", "time between samples of force and conductance",
+                      "ours", 0.001, 1.0, {}});
   e.metrics = {"slope", "offset", "residual", "break_force_n", "line_zero_force_n", "w_slope_ratio", "we_imbalance", "tangential_ratio", "bend_at_max_force", "max_force_n"};
-  e.params.push_back({"noslip_iterations", ParamKind::Integer, 0.0, "MuJoCo's noslip iterations: with them a stuck tip holds on the plate and the dragged mount's weld shears it, so the push grows with the press; without them stuck friction creeps and the push is set by the drag speed (docs/tactile.md)", 0.0, 100.0, {}});
+  e.params.push_back({"noslip_iterations", ParamKind::Integer, 0.0,
+                      "", "MuJoCo's noslip iterations: with them a stuck tip holds on the plate and the dragged "
+                      "mount's weld shears it, so the push grows with the press; without them stuck friction creeps "
+                      "and the push is set by the drag speed (docs/tactile.md)",
+                      "ours", 0.0, 100.0, {}});
   e.prepare_workcell = [](sim::WorkcellSpec& spec, const harness::Params& params) {
     spec.noslip_iterations = params.integer("noslip_iterations");
   };

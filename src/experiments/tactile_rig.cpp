@@ -145,14 +145,28 @@ std::vector<harness::ParamDecl> micronav_param_decls() {
   using harness::ParamKind;
   const tactile::MicronavParams d;
   return {
-      {"break_force_n", ParamKind::Number, d.break_force, "N: below it nothing reads ([D] §II)", 0.0, 5.0, {}},
-      {"knee_force_n", ParamKind::Number, d.knee_force, "N per quadrant where the conductance bends ([D] Fig. 3: 4 N on the element)", 0.05, 50.0, {}},
-      {"part_tolerance", ParamKind::Number, d.part_tolerance, "+- fraction of an element's gain from part to part ([D] §II: 15-25 %)", 0.0, 0.9, {}},
-      {"quadrant_mismatch", ParamKind::Number, d.quadrant_mismatch, "std of the sub-sensors' gains within an element (estimate)", 0.0, 0.5, {}},
-      {"noise_us", ParamKind::Number, d.noise_std, "µS: conductance noise per sample (estimate)", 0.0, 100.0, {}},
-      {"adc_bits", ParamKind::Integer, static_cast<double>(d.adc_bits), "ADC resolution (estimate)", 4.0, 24.0, {}},
-      {"spread_mm", ParamKind::Number, d.spread * 1000, "mm: width of the tip's load spread over the sensing plane (estimate)", 0.1, 20.0, {}},
-      {"moment_coupling", ParamKind::Number, d.moment_coupling, "share of a tangential force's moment the tip passes on ([D] §II footnote)", 0.0, 1.0, {}},
+      {"break_force_n", ParamKind::Number, d.break_force,
+       "N", "force below which nothing reads",
+       "[D] §II", 0.0, 5.0, {}},
+      {"knee_force_n", ParamKind::Number, d.knee_force,
+       "N", "force per quadrant where the conductance bends",
+       "[D] Fig. 3: 4 N on the element", 0.05, 50.0, {}},
+      {"part_tolerance", ParamKind::Number, d.part_tolerance,
+       "", "+- fraction of an element's gain from part to part",
+       "[D] §II: 15-25 %", 0.0, 0.9, {}},
+      {"quadrant_mismatch", ParamKind::Number, d.quadrant_mismatch,
+       "", "std of the sub-sensors' gains within an element",
+       "estimate", 0.0, 0.5, {}},
+      {"noise_us", ParamKind::Number, d.noise_std, "µS", "conductance noise per sample", "estimate", 0.0, 100.0, {}},
+      {"adc_bits", ParamKind::Integer, static_cast<double>(d.adc_bits),
+       "", "ADC resolution",
+       "estimate", 4.0, 24.0, {}},
+      {"spread_mm", ParamKind::Number, d.spread * 1000,
+       "mm", "width of the tip's load spread over the sensing plane",
+       "estimate", 0.1, 20.0, {}},
+      {"moment_coupling", ParamKind::Number, d.moment_coupling,
+       "", "share of a tangential force's moment the tip passes on",
+       "[D] §II footnote", 0.0, 1.0, {}},
   };
 }
 

@@ -914,62 +914,104 @@ harness::Experiment temporary_embodiment_experiment() {
   e.params = attempt_param_decls();
   for (auto& d : e.params)
     if (d.name == "grip_force") d.default_value = 10.0;
-  auto num = [&](const char* n, double v, const char* doc, double lo, double hi) {
-    e.params.push_back({n, ParamKind::Number, v, doc, lo, hi, {}});
+  auto num = [&](const char* n, double v, const char* unit, const char* meaning, const char* source, double lo, double hi) {
+    e.params.push_back({n, ParamKind::Number, v, unit, meaning, source, lo, hi, {}});
   };
-  auto integer = [&](const char* n, int v, const char* doc, int lo, int hi) {
-    e.params.push_back({n, ParamKind::Integer, static_cast<double>(v), doc, lo, hi, {}});
+  auto integer = [&](const char* n, int v, const char* unit, const char* meaning, const char* source, int lo, int hi) {
+    e.params.push_back({n, ParamKind::Integer, static_cast<double>(v), unit, meaning, source, lo, hi, {}});
   };
-  auto text = [&](const char* n, const char* v, const char* doc) {
-    e.params.push_back({n, ParamKind::String, std::string(v), doc, std::nullopt, std::nullopt, {}});
+  auto text = [&](const char* n, const char* v, const char* unit, const char* meaning, const char* source) {
+    e.params.push_back({n, ParamKind::String, std::string(v), unit, meaning, source, std::nullopt, std::nullopt, {}});
   };
-  integer("learn_frames", 10, "frames while the arm learns its body (process D, C)", 1, 200);
+  integer("learn_frames", 10, "", "frames while the arm learns its body (process D, C)", "ours", 1, 200);
   e.params.push_back({"learn_by_moving", ParamKind::Bool, true,
-                      "move between the learning frames (false: hold still, and no body can be learned)", std::nullopt,
+                      "", "move between the learning frames (false: hold still, and no body can be learned)",
+                      "ours", std::nullopt,
                       std::nullopt, {}});
-  integer("max_holding_moves", 30, "moves with the tool held at most: a robot that never gets bored keeps it this long", 0, 500);
-  integer("newcomer_after_moves", 4, "moves with the tool held before the newcomer enters", 0, 500);
-  num("success_threshold", 0.25, "Phi_S: a move whose unpredicted share of moving primitives near the body is below this was predicted ([G] §5)", 0.0, 1.0);
-  integer("boredom_threshold", 5, "Phi_B on B: predicted moves in a row after which the robot is bored and lets go ([G] §4.1 F, §5 box line 4)", 1, 500);
-  integer("after_frames", 8, "frames moving after the tool is put down", 0, 200);
-  text("tool", "spoon", "the object taken as the tool");
-  text("newcomer", "", "the object that enters later and is pushed with the tool (empty: none)");
-  text("first_newcomer", "", "an object that enters before the tool is taken: grasped by the reflex, or pushed when that fails (empty: none)");
-  num("first_newcomer_x", 0.45, "m: where the first newcomer enters", 0.2, 0.8);
-  num("first_newcomer_y", -0.15, "m: where the first newcomer enters", -0.5, 0.5);
-  integer("first_grasp_attempts", 3, "reflex grasps tried on the first newcomer before pushing it", 0, 30);
-  num("first_push_start", 0.12, "m before the first newcomer's centre where the push with the fingers starts", 0.0, 0.3);
-  text("drifting_object", "", "an object that moves on its own beside the gripper between frames (empty: none; a test device)");
-  num("newcomer_x", 0.50, "m: where the newcomer enters", 0.2, 0.8);
-  num("newcomer_y", -0.10, "m: where the newcomer enters", -0.5, 0.5);
-  text("tool_grasp", "reflex", "how the tool is grasped: reflex ([A]'s EGAs on its primitives) or oracle (tool_grasp_x/z from its true pose)");
+  integer("max_holding_moves", 30,
+          "", "moves with the tool held at most: a robot that never gets bored keeps it this long",
+          "ours", 0, 500);
+  integer("newcomer_after_moves", 4, "", "moves with the tool held before the newcomer enters", "ours", 0, 500);
+  num("success_threshold", 0.25,
+      "", "Phi_S: a move whose unpredicted share of moving primitives near the body is below this was predicted",
+      "[G] §5; value ours", 0.0, 1.0);
+  integer("boredom_threshold", 5,
+          "", "Phi_B on B: predicted moves in a row after which the robot is bored and lets go",
+          "[G] §4.1 F, §5 box line 4; value ours", 1, 500);
+  integer("after_frames", 8, "", "frames moving after the tool is put down", "ours", 0, 200);
+  text("tool", "spoon", "", "the object taken as the tool", "ours");
+  text("newcomer", "", "", "the object that enters later and is pushed with the tool (empty: none)", "ours");
+  text("first_newcomer", "",
+       "", "an object that enters before the tool is taken: grasped by the reflex, or pushed when that fails (empty: "
+       "none)",
+       "ours");
+  num("first_newcomer_x", 0.45, "m", "where the first newcomer enters", "ours", 0.2, 0.8);
+  num("first_newcomer_y", -0.15, "m", "where the first newcomer enters", "ours", -0.5, 0.5);
+  integer("first_grasp_attempts", 3, "", "reflex grasps tried on the first newcomer before pushing it", "ours", 0, 30);
+  num("first_push_start", 0.12,
+      "m", "distance before the first newcomer's centre where the push with the fingers starts",
+      "ours", 0.0, 0.3);
+  text("drifting_object", "",
+       "", "an object that moves on its own beside the gripper between frames (empty: none; a test device)",
+       "ours");
+  num("newcomer_x", 0.50, "m", "where the newcomer enters", "ours", 0.2, 0.8);
+  num("newcomer_y", -0.10, "m", "where the newcomer enters", "ours", -0.5, 0.5);
+  text("tool_grasp", "reflex",
+       "", "how the tool is grasped: reflex ([A]'s EGAs on its primitives) or oracle (tool_grasp_x/z from its true "
+       "pose)",
+       "ours");
   e.params.back().choices = {"reflex", "oracle"};
   e.params.push_back({"tool_enters", ParamKind::Bool, true,
-                      "the tool enters the scene at (tool_x, tool_y) after the first newcomer, and novelty finds it (false: it lies where the scene put it, is not new, and only the oracle grasp takes it)",
+                      "", "the tool enters the scene at (tool_x, tool_y) after the first newcomer, and novelty finds "
+                      "it (false: it lies where the scene put it, is not new, and only the oracle grasp takes it)",
+                      "ours",
                       std::nullopt, std::nullopt, {}});
-  num("tool_x", 0.42, "m: where the tool enters", 0.2, 0.8);
-  num("tool_y", 0.10, "m: where the tool enters", -0.5, 0.5);
-  integer("tool_grasp_attempts", 3, "reflex grasps tried on the tool", 0, 30);
-  num("reflex_radius", 0.08, "m: the reflex takes EGAs whose TCP lies this close (in the table plane) to the novel group's centre", 0.01, 0.5);
-  integer("aarno_min_group_size", 10, "[A] §8: primitives a large group needs ('sufficiently large')", 1, 1000);
+  num("tool_x", 0.42, "m", "where the tool enters", "ours", 0.2, 0.8);
+  num("tool_y", 0.10, "m", "where the tool enters", "ours", -0.5, 0.5);
+  integer("tool_grasp_attempts", 3, "", "reflex grasps tried on the tool", "ours", 0, 30);
+  num("reflex_radius", 0.08,
+      "m", "the reflex takes EGAs whose TCP lies this close (in the table plane) to the novel group's centre",
+      "ours", 0.01, 0.5);
+  integer("aarno_min_group_size", 10,
+          "", "primitives a large group needs ('sufficiently large')",
+          "[A] §8; value ours", 1, 1000);
   num("reflex_floor_clearance", 0.005,
-      "m: the reflex's region of interest starts this far above the floor (grasp_reflex: 10 mm; here 5 mm, above the "
-      "floor's edges, measured within 4 mm, and below the 8 mm handle's, docs/embodiment.md)", -0.05, 0.1);
-  num("finger_floor_clearance", 0.003, "m: the reflex's grasps stop with the finger ends this far above the floor (the table plane the robot knows; negative: into it)", -0.05, 0.05);
-  num("table_plane_margin", 0.005, "m: primitives lower than this above the floor lie on the table plane, which the robot knows (not body, not novel)", 0.0, 0.05);
+      "m", "the reflex's region of interest starts this far above the floor (grasp_reflex: 10 mm; here 5 mm, above the "
+      "floor's edges, measured within 4 mm, and below the 8 mm handle's, docs/embodiment.md)",
+      "ours", -0.05, 0.1);
+  num("finger_floor_clearance", 0.003,
+      "m", "the reflex's grasps stop with the finger ends this far above the floor (the table plane the robot knows; "
+      "negative: into it)",
+      "ours", -0.05, 0.05);
+  num("table_plane_margin", 0.005,
+      "m", "primitives lower than this above the floor lie on the table plane, which the robot knows (not body, not "
+      "novel)",
+      "ours", 0.0, 0.05);
   // Oracle mode only. Across the spoon's flat handle next to the bowl: flat faces hold it
   // against turning about the grasp axis, which a point contact on the round
   // bowl does not (the spoon swung down and fell).
-  num("tool_grasp_x", 0.02, "m: the grasp along the tool's axis (the spoon's handle next to its bowl)", -0.2, 0.2);
-  num("tool_grasp_z", 0.021, "m: TCP height above the tool's frame (the finger ends 3 mm above the floor)", -0.1, 0.2);
-  num("push_height", 0.02, "m above the floor at which the tool's end pushes", 0.0, 0.2);
-  num("push_start", 0.07, "m before the newcomer's centre where the push starts", 0.0, 0.3);
-  num("push_length", 0.08, "m of push past that start", 0.0, 0.3);
-  num("holding_speed_fraction", 0.15, "of the joint speeds while the tool is held (ours)", 0.01, 1.0);
-  num("novelty_max_height", 0.12, "m above the floor up to which new primitives are looked for as new objects on the table (the arm rises above)", 0.01, 1.0);
-  integer("novel_min_primitives", 10, "primitives a new group needs to count as a new object (process G)", 1, 1000);
-  num("body_threshold", 0.6, "confidence from which a body-image point is body", 0.05, 1.0);
-  num("gripper_reach", 0.06, "m from the TCP's axis beyond which a new body point at finger height is the tool's, not the gripper's", 0.0, 0.5);
+  num("tool_grasp_x", 0.02,
+      "m", "the grasp along the tool's axis (the spoon's handle next to its bowl)",
+      "ours", -0.2, 0.2);
+  num("tool_grasp_z", 0.021,
+      "m", "TCP height above the tool's frame (the finger ends 3 mm above the floor)",
+      "ours", -0.1, 0.2);
+  num("push_height", 0.02, "m", "height above the floor at which the tool's end pushes", "ours", 0.0, 0.2);
+  num("push_start", 0.07, "m", "distance before the newcomer's centre where the push starts", "ours", 0.0, 0.3);
+  num("push_length", 0.08, "m", "push length past that start", "ours", 0.0, 0.3);
+  num("holding_speed_fraction", 0.15, "", "fraction of the joint speeds while the tool is held", "ours", 0.01, 1.0);
+  num("novelty_max_height", 0.12,
+      "m", "height above the floor up to which new primitives are looked for as new objects on the table (the arm "
+      "rises above)",
+      "ours", 0.01, 1.0);
+  integer("novel_min_primitives", 10,
+          "", "primitives a new group needs to count as a new object (process G)",
+          "ours", 1, 1000);
+  num("body_threshold", 0.6, "", "confidence from which a body-image point is body", "ours", 0.05, 1.0);
+  num("gripper_reach", 0.06,
+      "m", "distance from the TCP's axis beyond which a new body point at finger height is the tool's, not the "
+      "gripper's",
+      "ours", 0.0, 0.5);
   e.metrics = {"body_points_learned", "gripper_body_fraction", "false_body_fraction", "drifting_body_fraction",
                "drifting_primitives", "tool_held", "first_grasp_success", "pushed_after_failed_grasp",
                "tool_integrated_fraction_final", "tool_integrated_fraction_mean", "tool_integration_time_s",

@@ -23,11 +23,18 @@ namespace oac::harness {
 
 enum class ParamKind { Number, Integer, Bool, String };
 
+// A parameter an experiment takes. `oacbench list EXPERIMENT` prints every
+// field, and the parameter tables of docs/scenarios.md are generated from them.
 struct ParamDecl {
   std::string name;
   ParamKind kind = ParamKind::Number;
   ParamValue default_value;
-  std::string doc;                          // meaning, unit and source ("thesis eq. 6.3")
+  std::string unit;                         // "m", "N m", "mm/s"; empty for a count, a share, a flag or a string
+  std::string meaning;                      // what it sets, in a line
+  // Where the default comes from: a citation of the seed ("thesis §6.3",
+  // "[D] §II: 15-25 %"), "estimate" (of the real setup; the source gives no
+  // value) or "ours" (a setting of this reproduction the source has no value for).
+  std::string source;
   std::optional<double> min, max;           // numbers only
   std::vector<std::string> choices;         // strings only, empty: any
 };
