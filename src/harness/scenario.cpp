@@ -95,6 +95,21 @@ std::string suggestion(const std::string& given, const std::vector<std::string>&
   return best.empty() ? "" : " (did you mean " + in_quotes(best) + "?)";
 }
 
+}  // namespace
+
+std::string did_you_mean(const std::string& given, const std::vector<std::string>& known) {
+  return suggestion(given, known);
+}
+
+const std::vector<std::string>& scenario_top_level_keys() {
+  static const std::vector<std::string> keys = {"experiment", "name", "description", "robot", "cameras",
+                                                "scene", "scene_from", "params", "trials", "quick_trials",
+                                                "quick_params", "seed", "save_images", "expect", "quick_expect"};
+  return keys;
+}
+
+namespace {
+
 // Names end up in MJCF body names and output paths: keep them plain.
 bool is_plain_name(const std::string& s) {
   if (s.empty()) return false;
@@ -659,9 +674,7 @@ Scenario load_scenario_at_depth(const std::filesystem::path& file, int depth) {
   const Reader r(file_name);
   const Item root{documents[0], "", line_of(documents[0], 1)};
   if (!root.node.IsMap()) r.fail(root, "the top level must be a map of keys, got " + describe(root.node));
-  const Fields top = r.map(root, {"experiment", "name", "description", "robot", "cameras", "scene", "scene_from", "params",
-                                  "trials", "quick_trials", "quick_params", "seed", "save_images", "expect",
-                                  "quick_expect"});
+  const Fields top = r.map(root, scenario_top_level_keys());
 
   Scenario s;
   s.file = file;

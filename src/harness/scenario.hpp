@@ -67,6 +67,14 @@ struct Scenario {
 // experiment, declared params, known metrics) are done by validate_against().
 Scenario load_scenario(const std::filesystem::path& file);
 
+// The keys a scenario file may have at its top level (docs/scenarios.md,
+// "Top level", lists each).
+const std::vector<std::string>& scenario_top_level_keys();
+
+// " (did you mean 'x'?)" when a name of `known` is one or two edits from
+// `given`, else "": for messages about unknown names.
+std::string did_you_mean(const std::string& given, const std::vector<std::string>& known);
+
 // The scenario as `suite --quick` runs it: quick_params merged over params,
 // quick_expect (when given) instead of expect, quick_trials as the trial count.
 Scenario quick_variant(const Scenario& s);
