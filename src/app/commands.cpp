@@ -6,12 +6,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <exception>
 #include <memory>
 #include <mutex>
 #include <thread>
 
+#include "app/experiment_docs.hpp"
 #include "core/paths.hpp"
 #include "experiments/experiments.hpp"
 #include "harness/runner.hpp"
@@ -204,7 +206,20 @@ int main_entry(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("oacbench ") + OACBENCH_VERSION + ", MuJoCo " + mj_versionString());
 
-  auto* list = app.add_subcommand("list", "List the experiments, object types and shipped scenarios");
+  std::string list_experiment;
+  bool list_markdown = false;
+  auto* list = app.add_subcommand("list", "List the experiments, object types and shipped scenarios; "
+                                          "with EXPERIMENT, its parameters and metrics");
+  list->add_option("experiment", list_experiment, "an experiment: print its parameters and metrics");
+  list->add_flag("--markdown", list_markdown, "print the experiment's section of docs/scenarios.md instead");
+
+  std::string docs_file;
+  bool docs_check = false;
+  auto* docs = app.add_subcommand("docs", "Rewrite the experiment tables of docs/scenarios.md from the declarations");
+  docs->add_option("file", docs_file, "the page (docs/scenarios.md), between its generated-part markers")
+      ->required()
+      ->check(CLI::ExistingFile);
+  docs->add_flag("--check", docs_check, "write nothing; exit 1 when the page's tables differ from the declarations");
 
   std::vector<std::string> validate_files;
   auto* validate = app.add_subcommand("validate", "Check scenario files against the schema (exit 2 with FILE:LINE: field: reason)");
@@ -303,6 +318,25 @@ int main_entry(int argc, char** argv) {
 
   try {
     if (list->parsed()) {
+      const auto& registry = experiments::builtin_registry();
+      if (!list_experiment.empty()) {
+        const harness::Experiment* e = registry.find(list_experiment);
+        if (!e) {
+          std::vector<std::string> known;
+          for (const auto& x : registry.all()) known.push_back(x.name);
+          std::string names;
+          for (const auto& k : known) names += (names.empty() ? "" : ", ") + k;
+          std::fprintf(stderr, "list: unknown experiment '%s'%s; known: %s\n", list_experiment.c_str(),
+                       harness::did_you_mean(list_experiment, known).c_str(), names.c_str());
+          return 2;
+        }
+        std::fputs((list_markdown ? experiment_markdown(*e) : experiment_listing(*e)).c_str(), stdout);
+        return 0;
+      }
+      if (list_markdown) {
+        std::fputs(experiments_markdown(registry).c_str(), stdout);
+        return 0;
+      }
       std::printf("Experiments:\n");
       for (const auto& e : experiments::builtin_registry().all())
         std::printf("  %-18s %s\n", e.name.c_str(), e.description.c_str());
@@ -312,6 +346,32 @@ int main_entry(int argc, char** argv) {
       for (const auto& t : sim::object_types()) std::printf("  %-18s %s\n", t.name.c_str(), t.description.c_str());
       std::printf("\nShipped scenarios (%s):\n", scenarios_dir().c_str());
       for (const auto& f : shipped_scenarios()) std::printf("  %s\n", fs::relative(f, scenarios_dir()).c_str());
+      std::printf("\n`oacbench list EXPERIMENT` prints an experiment's parameters and metrics.\n");
+      return 0;
+    }
+    if (docs->parsed()) {
+      const std::string text = read_text_file(docs_file);
+      const std::string updated = with_generated_part(text, experiments_markdown(experiments::builtin_registry()), docs_file);
+      const int line = first_difference(text, updated);
+      if (docs_check) {
+        if (line == 0) return 0;
+        std::fprintf(stderr,
+                     "%s:%d: the experiment tables differ from the parameter and metric declarations in "
+                     "src/experiments/; regenerate them with tools/update_docs.sh (oacbench docs %s)\n",
+                     docs_file.c_str(), line, docs_file.c_str());
+        return 1;
+      }
+      if (line == 0) {
+        std::printf("%s: up to date\n", docs_file.c_str());
+        return 0;
+      }
+      std::ofstream out(docs_file, std::ios::binary | std::ios::trunc);
+      out << updated;
+      if (!out.flush()) {
+        std::fprintf(stderr, "%s: cannot write the file\n", docs_file.c_str());
+        return 2;
+      }
+      std::printf("%s: experiment tables rewritten (from line %d)\n", docs_file.c_str(), line);
       return 0;
     }
     if (validate->parsed()) {
