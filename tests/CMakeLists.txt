@@ -33,6 +33,12 @@ add_test(NAME suite_quick COMMAND oacbench suite --quick --scenarios-at-once 2 -
 set_tests_properties(suite_quick PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
 set_tests_properties(shipped_scenarios_validate PROPERTIES ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
 
+# The experiment tables of docs/scenarios.md are generated from the parameter
+# and metric declarations; this fails (naming tools/update_docs.sh, which
+# regenerates them) when a declaration changed and the page did not.
+add_test(NAME docs_scenarios_in_sync COMMAND oacbench docs --check ${CMAKE_SOURCE_DIR}/docs/scenarios.md)
+set_tests_properties(docs_scenarios_in_sync PROPERTIES ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
+
 # The quick suite's metrics against their committed baseline (docs/results-db.md,
 # "Baselines"; regenerate with tools/update_baseline.sh). Runs after
 # suite_quick, on its output folder.

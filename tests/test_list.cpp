@@ -1,0 +1,202 @@
+// `oacbench list EXPERIMENT`, the experiment tables of docs/scenarios.md that
+// the same declarations generate, and the page's table of top-level keys.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "app/experiment_docs.hpp"
+#include "cli_run.hpp"
+#include "core/paths.hpp"
+#include "experiments/experiments.hpp"
+#include "harness/scenario.hpp"
+
+namespace fs = std::filesystem;
+using namespace oac;
+
+namespace {
+
+const fs::path kScenariosPage = fs::path(OACBENCH_SOURCE_DIR) / "docs" / "scenarios.md";
+
+struct CliOutput {
+  int rc = -1;
+  std::string out;  // stdout and stderr
+};
+
+CliOutput run_cli_output(const std::string& args) {
+  CliOutput r;
+  const std::string cmd = std::string(OACBENCH_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// The line of `text` that starts with `prefix` (after its indentation), and the one after it.
+std::pair<std::string, std::string> line_starting(const std::string& text, const std::string& prefix) {
+  std::istringstream in(text);
+  std::string line, next;
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(' ') != std::string::npos && line.substr(line.find_first_not_of(' ')).rfind(prefix, 0) == 0) {
+      std::getline(in, next);
+      return {line, next};
+    }
+  }
+  return {"", ""};
+}
+
+}  // namespace
+
+TEST(ListExperiment, PrintsEachParameterWithTypeDefaultRangeUnitSourceAndMeaning) {
+  const CliOutput r = run_cli_output("list grasp_reflex");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  const auto [force, force_meaning] = line_starting(r.out, "L_force ");
+  EXPECT_NE(force.find("number, default 15 N, [0.1, 300] N; source: thesis §6.3"), std::string::npos) << force;
+  EXPECT_NE(force_meaning.find("total force collision limit of eq. 6.3"), std::string::npos) << force_meaning;
+  // A string with choices, at grasp_reflex's own default (the shared declaration says oracle).
+  const auto [knowledge, unused] = line_starting(r.out, "scene_knowledge ");
+  EXPECT_NE(knowledge.find("string, default perceived, one of oracle, none, perceived; source: thesis Fig. 5.7"),
+            std::string::npos)
+      << knowledge;
+  const auto [attempts, attempts_meaning] = line_starting(r.out, "attempts ");
+  EXPECT_NE(attempts.find("integer, default 30, [1, 1000]; source: thesis §7.2: 30"), std::string::npos) << attempts;
+  // Every declared parameter and metric is there.
+  const auto* e = experiments::builtin_registry().find("grasp_reflex");
+  ASSERT_NE(e, nullptr);
+  const std::size_t metrics_at = r.out.find("\nMetrics");
+  ASSERT_NE(metrics_at, std::string::npos) << r.out;
+  for (const auto& p : e->params) EXPECT_NE(line_starting(r.out.substr(0, metrics_at), p.name + " ").first, "") << p.name;
+  for (const auto& m : e->metrics) EXPECT_NE(r.out.find("\n  " + m.name, metrics_at), std::string::npos) << m.name;
+}
+
+TEST(ListExperiment, PrintsAMetricsUnitAndMeaning) {
+  harness::Experiment e;
+  e.name = "lift";
+  e.description = "Lifts a cup.";
+  e.source = "[D] §III-C";
+  e.params.push_back({"lift_m", harness::ParamKind::Number, 0.01, "m", "lift height", "[D]: 1 cm", 0.001, 0.1, {}});
+  e.metrics = {{"rise_mm", "mm", "how far the cup rose"}, {"dropped"}};
+  const std::string text = app::experiment_listing(e);
+  EXPECT_NE(text.find("  rise_mm  mm  how far the cup rose\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  dropped\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  lift_m  number, default 0.01 m, [0.001, 0.1] m; source: [D]: 1 cm\n          lift height\n"),
+            std::string::npos)
+      << text;
+  const std::string md = app::experiment_markdown(e);
+  EXPECT_NE(md.find("| `rise_mm` | mm | how far the cup rose |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `lift_m` | number | `0.01` | [0.001, 0.1] | m | lift height | [D]: 1 cm |"), std::string::npos) << md;
+}
+
+TEST(ListExperiment, EveryParameterSaysWhereItsDefaultComesFrom) {
+  for (const auto& e : experiments::builtin_registry().all())
+    for (const auto& p : e.params) {
+      EXPECT_FALSE(p.meaning.empty()) << e.name << " " << p.name;
+      EXPECT_FALSE(p.source.empty()) << e.name << " " << p.name;
+      if (p.kind == harness::ParamKind::Bool || p.kind == harness::ParamKind::String) {
+        EXPECT_TRUE(p.unit.empty()) << e.name << " " << p.name << " has a unit: " << p.unit;
+      }
+    }
+}
+
+TEST(ListExperiment, UnknownExperimentExitsTwoWithTheKnownNamesAndANearMiss) {
+  const CliOutput r = run_cli_output("list grasp_reflx");
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("unknown experiment 'grasp_reflx' (did you mean 'grasp_reflex'?); known: "), std::string::npos)
+      << r.out;
+  for (const auto& e : experiments::builtin_registry().all()) EXPECT_NE(r.out.find(e.name), std::string::npos) << e.name;
+}
+
+TEST(ListExperiment, PlainListStillListsEverythingAndPointsToTheDetails) {
+  const CliOutput r = run_cli_output("list");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(r.out.rfind("Experiments:\n", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("Object types:"), std::string::npos);
+  EXPECT_NE(r.out.find("`oacbench list EXPERIMENT` prints an experiment's parameters and metrics."), std::string::npos);
+}
+
+TEST(ScenariosPage, ExperimentTablesMatchTheDeclarations) {
+  const std::string page = read_text_file(kScenariosPage);
+  const std::string generated =
+      app::with_generated_part(page, app::experiments_markdown(experiments::builtin_registry()), kScenariosPage.string());
+  const int line = app::first_difference(page, generated);
+  EXPECT_EQ(line, 0) << "docs/scenarios.md:" << line
+                     << ": the experiment tables differ from the declarations in src/experiments/; regenerate them "
+                        "with tools/update_docs.sh";
+  for (const auto& e : experiments::builtin_registry().all())
+    EXPECT_NE(page.find("### `" + e.name + "`\n"), std::string::npos) << "no section for " << e.name;
+}
+
+TEST(ScenariosPage, DocsCheckFailsOnAStaleTableAndDocsRewritesIt) {
+  const fs::path dir = test::fresh_dir("list", "docs");
+  fs::create_directories(dir);
+  const fs::path copy = dir / "scenarios.md";
+  std::string page = read_text_file(kScenariosPage);
+  const std::string row = "| `L_force` | number | `15` |";
+  const auto at = page.find(row);
+  ASSERT_NE(at, std::string::npos);
+  page.replace(at, row.size(), "| `L_force` | number | `16` |");
+  std::ofstream(copy, std::ios::binary) << page;
+
+  CliOutput r = run_cli_output("docs --check '" + copy.string() + "'");
+  EXPECT_EQ(r.rc, 1) << r.out;
+  EXPECT_NE(r.out.find("regenerate them with tools/update_docs.sh"), std::string::npos) << r.out;
+  EXPECT_EQ(read_text_file(copy), page) << "--check wrote the file";
+
+  r = run_cli_output("docs '" + copy.string() + "'");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(read_text_file(copy), read_text_file(kScenariosPage));
+  r = run_cli_output("docs --check '" + copy.string() + "'");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  fs::remove_all(dir);
+}
+
+TEST(ScenariosPage, AMissingMarkerIsAnErrorNamingTheFile) {
+  try {
+    app::with_generated_part("# page\nno markers\n", "x\n", "page.md");
+    FAIL() << "no error";
+  } catch (const harness::InputError& e) {
+    EXPECT_EQ(e.file, "page.md");
+    EXPECT_NE(e.reason.find("no begin marker"), std::string::npos) << e.reason;
+  }
+  const std::string end_first = std::string(app::kGeneratedEnd) + "\n" + app::kGeneratedBegin + "\n";
+  EXPECT_THROW(app::with_generated_part(end_first, "x\n", "page.md"), harness::InputError);
+}
+
+// The "Top level" table of docs/scenarios.md lists exactly the keys the parser accepts.
+TEST(ScenariosPage, TopLevelTableListsEveryKeyTheParserAccepts) {
+  std::ifstream in(kScenariosPage);
+  std::string line;
+  while (std::getline(in, line) && line != "## Top level") {}
+  ASSERT_EQ(line, "## Top level") << "no \"## Top level\" section";
+  std::set<std::string> documented;
+  while (std::getline(in, line) && line.rfind("## ", 0) != 0) {
+    if (line.rfind("| `", 0) != 0) continue;
+    const auto end = line.find('`', 3);
+    documented.insert(line.substr(3, end - 3));
+  }
+  const auto& keys = harness::scenario_top_level_keys();
+  const std::set<std::string> accepted(keys.begin(), keys.end());
+  EXPECT_EQ(documented, accepted);
+  for (const char* key : {"quick_params", "quick_expect", "quick_trials"}) EXPECT_TRUE(documented.count(key)) << key;
+
+  // Each listed key is one the parser takes (an unknown one is refused, naming the allowed ones).
+  const fs::path dir = test::fresh_dir("list", "keys");
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.yaml") << "experiment: settle\nquick_expects: {}\n";
+  const CliOutput r = run_cli_output("validate '" + (dir / "bad.yaml").string() + "'");
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("(did you mean 'quick_expect'?)"), std::string::npos) << r.out;
+  for (const auto& key : documented) EXPECT_NE(r.out.find(key), std::string::npos) << key;
+  fs::remove_all(dir);
+}
