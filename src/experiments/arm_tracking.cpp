@@ -110,7 +110,7 @@ harness::Experiment arm_tracking_experiment() {
   harness::Experiment e;
   e.name = "arm_tracking";
   e.description = "TCP tracking error of the RX60 on random joint trajectories at nominal speed with a payload.";
-  e.source = "issue 2; Staubli RX60 data (repeatability +-0.02 mm, nominal joint speeds)";
+  e.source = "Staubli RX60 data (repeatability +-0.02 mm, nominal joint speeds)";
   e.params = {
       {"payload_kg", ParamKind::Number, 1.0, "kg", "mass held rigidly at the TCP", "ours", 0.0, 10.0, {}},
       {"waypoints", ParamKind::Integer, 6.0, "", "random waypoints per trajectory", "ours", 1.0, 100.0, {}},

@@ -161,7 +161,7 @@ harness::Experiment box_grasp_experiment() {
   e.name = "box_grasp";
   e.description =
       "Box-face grasps with the PG70 on the box decomposition of dense-stereo clusters, tried through the exploration cycle.";
-  e.source = "[C] Huebner et al. 2008, §III, §IV-B (box grasps), Fig. 5(j) (stereo input); issue 6 \"On the robot\"";
+  e.source = "[C] Huebner et al. 2008, §III, §IV-B (box grasps), Fig. 5(j) (stereo input); adapted to the PG70 on the RX60 (docs/boxes.md)";
   e.params = exploration_param_decls();
   for (auto& d : e.params)
     if (d.name == "scene_knowledge") d.default_value = std::string("perceived");

@@ -93,7 +93,7 @@ harness::Experiment scripted_grasp_experiment() {
   harness::Experiment e;
   e.name = "scripted_grasp";
   e.description = "One grasp given in the scenario (TCP pose in an object's frame), planned and executed in physics.";
-  e.source = "issue 3; grasp procedure of thesis [F] §5.2";
+  e.source = "grasp procedure of thesis [F] §5.2";
   e.params = attempt_param_decls();
   e.params.push_back({"object", ParamKind::String, std::string(""),
                       "", "name of the object the grasp is relative to",

@@ -126,7 +126,7 @@ harness::Experiment settle_experiment() {
   harness::Experiment e;
   e.name = "settle";
   e.description = "Drop objects into the workspace and let physics settle them; checks rest, penetration and energy.";
-  e.source = "issue 2 (foundation); scenes as thesis [F] section 7.2";
+  e.source = "the testbed's physics check; scenes as thesis [F] section 7.2";
   e.params = {
       {"rest_linear_speed", ParamKind::Number, 0.005,
        "m/s", "an object below this speed (and the angular one) is at rest",
