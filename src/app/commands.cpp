@@ -6,12 +6,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <exception>
 #include <memory>
 #include <mutex>
 #include <thread>
 
+#include "app/experiment_docs.hpp"
 #include "core/paths.hpp"
 #include "experiments/experiments.hpp"
 #include "harness/runner.hpp"
@@ -250,7 +252,20 @@ int main_entry(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("oacbench ") + OACBENCH_VERSION + ", MuJoCo " + mj_versionString());
 
-  auto* list = app.add_subcommand("list", "List the experiments, object types and shipped scenarios");
+  std::string list_experiment;
+  bool list_markdown = false;
+  auto* list = app.add_subcommand("list", "List the experiments, object types and shipped scenarios; "
+                                          "with EXPERIMENT, its parameters and metrics");
+  list->add_option("experiment", list_experiment, "an experiment: print its parameters and metrics");
+  list->add_flag("--markdown", list_markdown, "print the experiment's section of docs/scenarios.md instead");
+
+  std::string docs_file;
+  bool docs_check = false;
+  auto* docs = app.add_subcommand("docs", "Rewrite the experiment tables of docs/scenarios.md from the declarations");
+  docs->add_option("file", docs_file, "the page (docs/scenarios.md), between its generated-part markers")
+      ->required()
+      ->check(CLI::ExistingFile);
+  docs->add_flag("--check", docs_check, "write nothing; exit 1 when the page's tables differ from the declarations");
 
   std::vector<std::string> validate_files;
   auto* validate = app.add_subcommand("validate", "Check scenario files against the schema (exit 2 with FILE:LINE: field: reason)");
@@ -335,15 +350,35 @@ int main_entry(int argc, char** argv) {
   std::string render_file, render_out;
   int render_frames = 50;
   double render_every = 0.1;
-  auto* render_cmd = app.add_subcommand("render", "Render a scenario's first trial as a stereo PNG sequence with its calibration");
+  bool render_depth = false;
+  auto* render_cmd = app.add_subcommand(
+      "render", "Render trial 0 of a scenario (the trial `run` makes first, same seed) as a stereo PNG sequence with its "
+                "calibration, into OUT/trial0000 (docs/rendering.md)");
   render_cmd->add_option("file", render_file, "scenario file")->required();
-  render_cmd->add_option("--out", render_out, "output folder")->required();
-  render_cmd->add_option("--frames", render_frames, "number of frames")->check(CLI::Range(1, 100000));
-  render_cmd->add_option("--every", render_every, "seconds of simulated time between frames")->check(CLI::PositiveNumber);
+  render_cmd->add_option("--out", render_out, "output folder: trial0000/ holds the frames, run/ the trial's results")
+      ->required();
+  render_cmd->add_option("--frames", render_frames, "number of frames at most (fewer when the trial ends first)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  render_cmd->add_option("--every", render_every, "seconds of simulated time between frames")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  render_cmd->add_flag("--depth", render_depth,
+                       "also write both cameras' depth: _depth.png (16-bit, mm) and _depth.yml.gz (float, m)");
 
   std::string report_dir;
-  auto* report = app.add_subcommand("report", "Write report.html (tables, plots, images) for a results folder");
+  bool report_embed = false, report_no_plots = false, report_source_figures_only = false;
+  int report_max_images = 0;
+  auto* report = app.add_subcommand("report", "Write report.html (tables, plots, images) for a results folder (docs/report.md)");
   report->add_option("dir", report_dir, "results folder of run or suite")->required()->check(CLI::ExistingDirectory);
+  // Passed on to tools/report.py, which owns their defaults.
+  report->add_flag("--embed", report_embed, "put plots and images into the page as base64 (one self-contained file)");
+  report->add_flag("--no-plots", report_no_plots, "skip matplotlib: no plots, for speed");
+  report->add_flag("--source-figures-only", report_source_figures_only,
+                   "draw the source papers' figures but not one plot per metric");
+  auto* report_max_images_option =
+      report->add_option("--max-images", report_max_images, "stereo images shown per scenario (default 24)")
+          ->check(CLI::Range(0, 1000000));
 
   try {
     app.parse(argc, argv);
@@ -354,6 +389,25 @@ int main_entry(int argc, char** argv) {
 
   try {
     if (list->parsed()) {
+      const auto& registry = experiments::builtin_registry();
+      if (!list_experiment.empty()) {
+        const harness::Experiment* e = registry.find(list_experiment);
+        if (!e) {
+          std::vector<std::string> known;
+          for (const auto& x : registry.all()) known.push_back(x.name);
+          std::string names;
+          for (const auto& k : known) names += (names.empty() ? "" : ", ") + k;
+          std::fprintf(stderr, "list: unknown experiment '%s'%s; known: %s\n", list_experiment.c_str(),
+                       harness::did_you_mean(list_experiment, known).c_str(), names.c_str());
+          return 2;
+        }
+        std::fputs((list_markdown ? experiment_markdown(*e) : experiment_listing(*e)).c_str(), stdout);
+        return 0;
+      }
+      if (list_markdown) {
+        std::fputs(experiments_markdown(registry).c_str(), stdout);
+        return 0;
+      }
       std::printf("Experiments:\n");
       for (const auto& e : experiments::builtin_registry().all())
         std::printf("  %-18s %s\n", e.name.c_str(), e.description.c_str());
@@ -363,6 +417,32 @@ int main_entry(int argc, char** argv) {
       for (const auto& t : sim::object_types()) std::printf("  %-18s %s\n", t.name.c_str(), t.description.c_str());
       std::printf("\nShipped scenarios (%s):\n", scenarios_dir().c_str());
       for (const auto& f : shipped_scenarios()) std::printf("  %s\n", fs::relative(f, scenarios_dir()).c_str());
+      std::printf("\n`oacbench list EXPERIMENT` prints an experiment's parameters and metrics.\n");
+      return 0;
+    }
+    if (docs->parsed()) {
+      const std::string text = read_text_file(docs_file);
+      const std::string updated = with_generated_part(text, experiments_markdown(experiments::builtin_registry()), docs_file);
+      const int line = first_difference(text, updated);
+      if (docs_check) {
+        if (line == 0) return 0;
+        std::fprintf(stderr,
+                     "%s:%d: the experiment tables differ from the parameter and metric declarations in "
+                     "src/experiments/; regenerate them with tools/update_docs.sh (oacbench docs %s)\n",
+                     docs_file.c_str(), line, docs_file.c_str());
+        return 1;
+      }
+      if (line == 0) {
+        std::printf("%s: up to date\n", docs_file.c_str());
+        return 0;
+      }
+      std::ofstream out(docs_file, std::ios::binary | std::ios::trunc);
+      out << updated;
+      if (!out.flush()) {
+        std::fprintf(stderr, "%s: cannot write the file\n", docs_file.c_str());
+        return 2;
+      }
+      std::printf("%s: experiment tables rewritten (from line %d)\n", docs_file.c_str(), line);
       return 0;
     }
     if (validate->parsed()) {
@@ -482,17 +562,17 @@ int main_entry(int argc, char** argv) {
       o.frames = render_out;
       o.frame_every = render_every;
       o.max_frames = render_frames;
+      o.frame_depth = render_depth;
       harness::install_interrupt_handlers();
       harness::run_scenario(l.scenario, *l.experiment, l.params, o);
+      // The frame recorder wrote calibration.yaml and frames.csv with the first frame.
       const fs::path frames = fs::path(render_out) / "trial0000";
-      // The calibration of the rig as it stands in the cell.
-      {
-        const sim::WorkcellSpec spec = harness::workcell_spec(l.scenario, *l.experiment, l.params);
-        sim::Workcell wc = sim::make_workcell(spec, 0);
-        sim::DataPtr d = sim::make_data(wc.model.get());
-        mj_forward(wc.model.get(), d.get());
-        render::StereoRenderer r(wc.model.get(), spec.camera.name, spec.camera.width, spec.camera.height);
-        render::save_calibration(r.calibration(d.get()), frames / "calibration.yaml");
+      if (!fs::exists(frames / "frames.csv")) {
+        std::fprintf(stderr,
+                     "render: trial 0 drew no frame: experiment %s does not step the cell's physics through the "
+                     "trial (it simulates in a model of its own, or not at all)\n",
+                     l.scenario.experiment.c_str());
+        return 1;
       }
       if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
         const double fps = std::clamp(1.0 / render_every, 1.0, 60.0);
@@ -507,7 +587,14 @@ int main_entry(int argc, char** argv) {
       std::printf("frames: %s\n", frames.c_str());
       return 0;
     }
-    if (report->parsed()) return run_report(report_dir);
+    if (report->parsed()) {
+      std::string options;
+      if (report_embed) options += " --embed";
+      if (report_no_plots) options += " --no-plots";
+      if (report_source_figures_only) options += " --source-figures-only";
+      if (report_max_images_option->count() > 0) options += " --max-images " + std::to_string(report_max_images);
+      return run_report(report_dir, options.empty() ? options : options.substr(1));
+    }
     if (compare->parsed()) {
       std::vector<std::string> strategies = split_list(compare_strategies);
       std::vector<std::string> experiments;

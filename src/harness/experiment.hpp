@@ -24,11 +24,18 @@ namespace oac::harness {
 
 enum class ParamKind { Number, Integer, Bool, String };
 
+// A parameter an experiment takes. `oacbench list EXPERIMENT` prints every
+// field, and the parameter tables of docs/scenarios.md are generated from them.
 struct ParamDecl {
   std::string name;
   ParamKind kind = ParamKind::Number;
   ParamValue default_value;
-  std::string doc;                          // meaning, unit and source ("thesis eq. 6.3")
+  std::string unit;                         // "m", "N m", "mm/s"; empty for a count, a share, a flag or a string
+  std::string meaning;                      // what it sets, in a line
+  // Where the default comes from: a citation of the seed ("thesis §6.3",
+  // "[D] §II: 15-25 %"), "estimate" (of the real setup; the source gives no
+  // value) or "ours" (a setting of this reproduction the source has no value for).
+  std::string source;
   std::optional<double> min, max;           // numbers only
   std::vector<std::string> choices;         // strings only, empty: any
 };
@@ -46,10 +53,17 @@ class Params {
 };
 
 // Records a stereo image sequence while a trial runs (`--frames`, `render`).
+// Frame k is drawn right after the first physics step (TrialContext::step) at
+// which the simulated time reaches k * every: frame 0 after the trial's first
+// step, at t = one timestep. Into `dir` go frameNNNNN_left/right.png, with
+// `depth` also each camera's depth (_depth.png, 16-bit mm; _depth.yml.gz,
+// metres), the rig's calibration.yaml with frame 0, and frames.csv, the
+// simulated time of each frame.
 struct FrameRecorder {
   std::filesystem::path dir;                // empty: no recording
   double every = 0.1;                       // s of simulated time between frames
   int max_frames = 1000000;
+  bool depth = false;                       // also write both cameras' depth maps
   int frames = 0;
   double next_time = 0;
 };
