@@ -197,7 +197,7 @@ TEST(Baseline, ABrokenFileIsAnInputErrorNamingIt) {
   oac::write_file_atomic(dir / "not_a_baseline.json", R"({"format": 2, "scenarios": {"a": {"metrics": {"x": {"mean": "1"}}}}})");
   const auto shape = oac::test::run_cli_captured({"check", (dir / "run").string(), "--against", (dir / "not_a_baseline.json").string()});
   EXPECT_EQ(shape.exit_code, 2) << shape.output;
-  EXPECT_NE(shape.output.find("not_a_baseline.json:0: scenarios.a.metrics.x.mean: "), std::string::npos) << shape.output;
+  EXPECT_NE(shape.output.find("not_a_baseline.json: scenarios.a.metrics.x.mean: "), std::string::npos) << shape.output;
 
   // A truncated summary.json in the results (a killed copy) names that file, for check and baseline save.
   const fs::path summary = dir / "run" / "a" / "summary.json";
