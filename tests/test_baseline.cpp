@@ -43,12 +43,13 @@ TEST(Baseline, FailsOnlyBeyondTheNoiseOfBothRuns) {
 
   // se = sqrt(1/10 + 1/10) = 0.447, tolerance 3.29 se = 1.47.
   write_summary(dir / "near" / "a", {{"noisy", stats(11.4, 1, 10)}, {"exact", stats(5 + 1e-9, 0, 10)}, {"gone", stats(1, 0, 10)},
-                                     {"fresh", stats(2, 0, 10)}});
+                                     {"fresh", stats(2, 0, 10)}, {"unmeasured", {{"mean", nullptr}, {"std", nullptr}, {"n", 0}}}});
   write_summary(dir / "near" / "b", {{"x", stats(1, 0, 1)}});
   const auto near = oac::results::check_against(dir / "near", baseline);
   EXPECT_EQ(near.failures(), 0) << oac::results::format_check_report(near);
   EXPECT_NEAR(find(near, "noisy")->tolerance, 3.29 * std::sqrt(0.2), 1e-12);
   EXPECT_EQ(find(near, "fresh")->status, "new");
+  EXPECT_EQ(find(near, "unmeasured"), nullptr) << "a declared metric the run did not measure is not new";
   EXPECT_EQ(near.new_scenarios, std::vector<std::string>{"b"});
 
   write_summary(dir / "far" / "a", {{"noisy", stats(11.6, 1, 10)}, {"exact", stats(5.001, 0, 10)}, {"gone", {{"mean", nullptr}, {"std", nullptr}, {"n", 0}}}});

@@ -222,12 +222,14 @@ CheckReport check_against(const fs::path& dir, const json& baseline, const Check
       report.metrics.push_back(c);
     }
     for (const auto& [name, m] : now.items()) {
-      if (base.contains(name)) continue;
+      // A declared metric this run did not measure (n 0, mean null) is
+      // nothing new: there is no value for a later check to hold on to.
+      if (base.contains(name) || !m["mean"].is_number()) continue;
       MetricCheck c;
       c.scenario = key;
       c.metric = name;
       c.status = "new";
-      c.mean = number_or(m["mean"], std::nan(""));
+      c.mean = m["mean"].get<double>();
       c.n = m["n"].is_number() ? m["n"].get<long long>() : 0;
       report.metrics.push_back(c);
     }
