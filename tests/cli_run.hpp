@@ -1,9 +1,11 @@
 #pragma once
-// Running the oacbench CLI from a test and reading what it wrote: shared by
-// the end-to-end tests of the grasping experiments.
+// Running the oacbench CLI (or another command) from a test and reading what
+// it wrote: the one copy every test uses, so a fix here reaches them all.
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -22,13 +24,52 @@ inline std::filesystem::path fresh_dir(const std::string& suite, const std::stri
   return dir;
 }
 
-// The CLI's exit code (output discarded), -1 when it did not exit normally.
-inline int run_cli(const std::vector<std::string>& args) {
+// The shell command line that runs the CLI with `args`, each in single quotes.
+inline std::string cli_command(const std::vector<std::string>& args) {
   std::string cmd = OACBENCH_BINARY;
   for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " >/dev/null 2>&1";
-  const int rc = std::system(cmd.c_str());
+  return cmd;
+}
+
+// The CLI's exit code (output discarded), -1 when it did not exit normally.
+inline int run_cli(const std::vector<std::string>& args) {
+  const int rc = std::system((cli_command(args) + " >/dev/null 2>&1").c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+struct CliResult {
+  int exit_code = -1;  // -1 when it did not exit normally
+  std::string output;  // what it printed: stdout and stderr, or stderr alone (run_cli_stderr)
+};
+
+namespace detail {
+// Runs a shell command line as given (its redirections included) and reads its stdout.
+inline CliResult run_piped(const std::string& command_line) {
+  CliResult r;
+  FILE* pipe = ::popen(command_line.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int rc = ::pclose(pipe);
+  r.exit_code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return r;
+}
+}  // namespace detail
+
+// A shell command's exit code and its stdout and stderr; run from folder `dir` when given.
+inline CliResult run_shell_captured(const std::string& command, const std::filesystem::path& dir = {}) {
+  return detail::run_piped((dir.empty() ? "" : "cd '" + dir.string() + "' && ") + command + " 2>&1");
+}
+
+// The CLI's exit code and its stdout and stderr.
+inline CliResult run_cli_captured(const std::vector<std::string>& args) {
+  return run_shell_captured(cli_command(args));
+}
+
+// The CLI's exit code and its stderr alone (stdout discarded).
+inline CliResult run_cli_stderr(const std::vector<std::string>& args) {
+  return detail::run_piped(cli_command(args) + " 2>&1 >/dev/null");
 }
 
 // trials.jsonl without what depends on the machine: the trial's wall time and,

@@ -8,7 +8,6 @@
 #include "harness/scenario.hpp"
 #include "results/baseline.hpp"
 #include "results/database.hpp"
-#include "results_cli.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;

@@ -14,7 +14,6 @@
 #include "harness/experiment.hpp"
 #include "results/compare.hpp"
 #include "results/stats.hpp"
-#include "results_cli.hpp"
 #include "robot/rx60.hpp"
 
 namespace fs = std::filesystem;

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cli_run.hpp"
 #include "core/paths.hpp"
 #include "harness/runner.hpp"
 #include "harness/scenario.hpp"
@@ -28,19 +29,9 @@ namespace {
 
 const fs::path kData = fs::path(OACBENCH_TEST_DATA) / "harness";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("oacbench_test_harness_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return oac::test::fresh_dir("harness", name); }
 
-int run_cli(const std::vector<std::string>& args, const fs::path& stderr_file = {}) {
-  std::string cmd = OACBENCH_BINARY;
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += stderr_file.empty() ? " >/dev/null 2>&1" : " >/dev/null 2>" + stderr_file.string();
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+using oac::test::run_cli;
 
 // trials.jsonl with the wall-clock fields removed, one record per line.
 std::vector<json> records_without_wall_time(const fs::path& file) {
@@ -219,15 +210,13 @@ TEST(Harness, ResumeOfAnotherRunIsRefused) {
 
 TEST(Harness, BadInputExitsTwoAndWritesNothing) {
   const auto dir = fresh_dir("bad");
-  const auto err = fresh_dir("bad_stderr");
-  fs::create_directories(err);
-  EXPECT_EQ(run_cli({"run", (kData / "bad_mass.yaml").string(), "--out", dir.string()}, err / "stderr.txt"), 2);
+  const auto run = oac::test::run_cli_stderr({"run", (kData / "bad_mass.yaml").string(), "--out", dir.string()});
+  EXPECT_EQ(run.exit_code, 2);
   EXPECT_FALSE(fs::exists(dir));
-  const std::string message = oac::read_text_file(err / "stderr.txt");
+  const std::string& message = run.output;
   EXPECT_NE(message.find("bad_mass.yaml:5:"), std::string::npos) << message;
   EXPECT_NE(message.find("mass"), std::string::npos) << message;
   EXPECT_EQ(run_cli({"validate", (kData / "bad_mass.yaml").string()}), 2);
-  fs::remove_all(err);
 }
 
 TEST(Harness, FailedExpectationExitsOne) {
@@ -311,20 +300,16 @@ TEST(Harness, EveryMalformedFileExitsTwoThroughTheCli) {
   files.push_back(kData / "unknown_experiment.yaml");
   files.push_back(kData / "bad_mass.yaml");
   ASSERT_GT(files.size(), 30u);
-  const auto err = fresh_dir("malformed_err");
-  fs::create_directories(err);
   for (const auto& file : files) {
     const auto out = fresh_dir("malformed_out");
-    EXPECT_EQ(run_cli({"run", file.string(), "--out", out.string()}, err / "stderr.txt"), 2) << file;
+    const auto run = oac::test::run_cli_stderr({"run", file.string(), "--out", out.string()});
+    EXPECT_EQ(run.exit_code, 2) << file;
     EXPECT_FALSE(fs::exists(out)) << file;
-    const std::string message = oac::read_text_file(err / "stderr.txt");
+    const std::string& message = run.output;
     EXPECT_EQ(message.rfind(file.string() + ":", 0), 0u) << file << ": " << message;
     EXPECT_EQ(run_cli({"validate", file.string()}), 2) << file;
   }
-  const std::string unknown = [&] {
-    run_cli({"validate", (kData / "unknown_experiment.yaml").string()}, err / "stderr.txt");
-    return oac::read_text_file(err / "stderr.txt");
-  }();
+  const std::string unknown =
+      oac::test::run_cli_stderr({"validate", (kData / "unknown_experiment.yaml").string()}).output;
   EXPECT_NE(unknown.find("unknown_experiment.yaml:2: experiment:"), std::string::npos) << unknown;
-  fs::remove_all(err);
 }

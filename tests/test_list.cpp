@@ -2,10 +2,6 @@
 // the same declarations generate, and the page's table of top-level keys.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -25,24 +21,6 @@ namespace {
 
 const fs::path kScenariosPage = fs::path(OACBENCH_SOURCE_DIR) / "docs" / "scenarios.md";
 
-struct CliOutput {
-  int rc = -1;
-  std::string out;  // stdout and stderr
-};
-
-CliOutput run_cli_output(const std::string& args) {
-  CliOutput r;
-  const std::string cmd = std::string(OACBENCH_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
 // The line of `text` that starts with `prefix` (after its indentation), and the one after it.
 std::pair<std::string, std::string> line_starting(const std::string& text, const std::string& prefix) {
   std::istringstream in(text);
@@ -59,25 +37,26 @@ std::pair<std::string, std::string> line_starting(const std::string& text, const
 }  // namespace
 
 TEST(ListExperiment, PrintsEachParameterWithTypeDefaultRangeUnitSourceAndMeaning) {
-  const CliOutput r = run_cli_output("list grasp_reflex");
-  ASSERT_EQ(r.rc, 0) << r.out;
-  const auto [force, force_meaning] = line_starting(r.out, "L_force ");
+  const auto r = test::run_cli_captured({"list", "grasp_reflex"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto [force, force_meaning] = line_starting(r.output, "L_force ");
   EXPECT_NE(force.find("number, default 15 N, [0.1, 300] N; source: thesis §6.3"), std::string::npos) << force;
   EXPECT_NE(force_meaning.find("total force collision limit of eq. 6.3"), std::string::npos) << force_meaning;
   // A string with choices, at grasp_reflex's own default (the shared declaration says oracle).
-  const auto [knowledge, unused] = line_starting(r.out, "scene_knowledge ");
+  const auto [knowledge, unused] = line_starting(r.output, "scene_knowledge ");
   EXPECT_NE(knowledge.find("string, default perceived, one of oracle, none, perceived; source: thesis Fig. 5.7"),
             std::string::npos)
       << knowledge;
-  const auto [attempts, attempts_meaning] = line_starting(r.out, "attempts ");
+  const auto [attempts, attempts_meaning] = line_starting(r.output, "attempts ");
   EXPECT_NE(attempts.find("integer, default 30, [1, 1000]; source: thesis §7.2: 30"), std::string::npos) << attempts;
   // Every declared parameter and metric is there.
   const auto* e = experiments::builtin_registry().find("grasp_reflex");
   ASSERT_NE(e, nullptr);
-  const std::size_t metrics_at = r.out.find("\nMetrics");
-  ASSERT_NE(metrics_at, std::string::npos) << r.out;
-  for (const auto& p : e->params) EXPECT_NE(line_starting(r.out.substr(0, metrics_at), p.name + " ").first, "") << p.name;
-  for (const auto& m : e->metrics) EXPECT_NE(r.out.find("\n  " + m.name, metrics_at), std::string::npos) << m.name;
+  const std::size_t metrics_at = r.output.find("\nMetrics");
+  ASSERT_NE(metrics_at, std::string::npos) << r.output;
+  for (const auto& p : e->params)
+    EXPECT_NE(line_starting(r.output.substr(0, metrics_at), p.name + " ").first, "") << p.name;
+  for (const auto& m : e->metrics) EXPECT_NE(r.output.find("\n  " + m.name, metrics_at), std::string::npos) << m.name;
 }
 
 TEST(ListExperiment, PrintsAMetricsUnitAndMeaning) {
@@ -110,19 +89,22 @@ TEST(ListExperiment, EveryParameterSaysWhereItsDefaultComesFrom) {
 }
 
 TEST(ListExperiment, UnknownExperimentExitsTwoWithTheKnownNamesAndANearMiss) {
-  const CliOutput r = run_cli_output("list grasp_reflx");
-  EXPECT_EQ(r.rc, 2) << r.out;
-  EXPECT_NE(r.out.find("unknown experiment 'grasp_reflx' (did you mean 'grasp_reflex'?); known: "), std::string::npos)
-      << r.out;
-  for (const auto& e : experiments::builtin_registry().all()) EXPECT_NE(r.out.find(e.name), std::string::npos) << e.name;
+  const auto r = test::run_cli_captured({"list", "grasp_reflx"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown experiment 'grasp_reflx' (did you mean 'grasp_reflex'?); known: "),
+            std::string::npos)
+      << r.output;
+  for (const auto& e : experiments::builtin_registry().all())
+    EXPECT_NE(r.output.find(e.name), std::string::npos) << e.name;
 }
 
 TEST(ListExperiment, PlainListStillListsEverythingAndPointsToTheDetails) {
-  const CliOutput r = run_cli_output("list");
-  ASSERT_EQ(r.rc, 0) << r.out;
-  EXPECT_EQ(r.out.rfind("Experiments:\n", 0), 0u) << r.out;
-  EXPECT_NE(r.out.find("Object types:"), std::string::npos);
-  EXPECT_NE(r.out.find("`oacbench list EXPERIMENT` prints an experiment's parameters and metrics."), std::string::npos);
+  const auto r = test::run_cli_captured({"list"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("Experiments:\n", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("Object types:"), std::string::npos);
+  EXPECT_NE(r.output.find("`oacbench list EXPERIMENT` prints an experiment's parameters and metrics."),
+            std::string::npos);
 }
 
 TEST(ScenariosPage, ExperimentTablesMatchTheDeclarations) {
@@ -148,16 +130,16 @@ TEST(ScenariosPage, DocsCheckFailsOnAStaleTableAndDocsRewritesIt) {
   page.replace(at, row.size(), "| `L_force` | number | `16` |");
   std::ofstream(copy, std::ios::binary) << page;
 
-  CliOutput r = run_cli_output("docs --check '" + copy.string() + "'");
-  EXPECT_EQ(r.rc, 1) << r.out;
-  EXPECT_NE(r.out.find("regenerate them with tools/update_docs.sh"), std::string::npos) << r.out;
+  auto r = test::run_cli_captured({"docs", "--check", copy.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("regenerate them with tools/update_docs.sh"), std::string::npos) << r.output;
   EXPECT_EQ(read_text_file(copy), page) << "--check wrote the file";
 
-  r = run_cli_output("docs '" + copy.string() + "'");
-  EXPECT_EQ(r.rc, 0) << r.out;
+  r = test::run_cli_captured({"docs", copy.string()});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read_text_file(copy), read_text_file(kScenariosPage));
-  r = run_cli_output("docs --check '" + copy.string() + "'");
-  EXPECT_EQ(r.rc, 0) << r.out;
+  r = test::run_cli_captured({"docs", "--check", copy.string()});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
   fs::remove_all(dir);
 }
 
@@ -194,9 +176,9 @@ TEST(ScenariosPage, TopLevelTableListsEveryKeyTheParserAccepts) {
   const fs::path dir = test::fresh_dir("list", "keys");
   fs::create_directories(dir);
   std::ofstream(dir / "bad.yaml") << "experiment: settle\nquick_expects: {}\n";
-  const CliOutput r = run_cli_output("validate '" + (dir / "bad.yaml").string() + "'");
-  EXPECT_EQ(r.rc, 2) << r.out;
-  EXPECT_NE(r.out.find("(did you mean 'quick_expect'?)"), std::string::npos) << r.out;
-  for (const auto& key : documented) EXPECT_NE(r.out.find(key), std::string::npos) << key;
+  const auto r = test::run_cli_captured({"validate", (dir / "bad.yaml").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("(did you mean 'quick_expect'?)"), std::string::npos) << r.output;
+  for (const auto& key : documented) EXPECT_NE(r.output.find(key), std::string::npos) << key;
   fs::remove_all(dir);
 }

@@ -8,19 +8,16 @@
 // the model file's folder in front of every <include> name, absolute ones
 // too, and a run's workcell.xml includes mjcf/ by absolute paths.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <mujoco/mujoco.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "cli_run.hpp"
-#include "core/paths.hpp"
 
 namespace fs = std::filesystem;
 
@@ -58,14 +55,13 @@ ModelPtr load(const char* file) {
 }  // namespace
 
 TEST(MujocoTools, TestxmlLoadsARunsModel) {
-  if (std::system("command -v mujoco-testxml >/dev/null 2>&1") != 0)
+  if (oac::test::run_shell_captured("command -v mujoco-testxml").exit_code != 0)
     GTEST_SKIP() << "mujoco-testxml is not installed (Debian's libmujoco-samples; tools/setup.sh installs it)";
   const fs::path dir = probe_run("testxml");
-  const std::string command = "cd '" + dir.string() + "' && mujoco-testxml workcell.xml >testxml.log 2>&1";
-  const int status = std::system(command.c_str());
-  const std::string log = oac::read_text_file(dir / "testxml.log");
-  ASSERT_TRUE(WIFEXITED(status)) << "mujoco-testxml did not exit normally:\n" << log;
-  EXPECT_EQ(WEXITSTATUS(status), 0) << log;
+  const auto testxml = oac::test::run_shell_captured("mujoco-testxml workcell.xml", dir);
+  const std::string& log = testxml.output;
+  ASSERT_NE(testxml.exit_code, -1) << "mujoco-testxml did not exit normally:\n" << log;
+  EXPECT_EQ(testxml.exit_code, 0) << log;
   EXPECT_EQ(log.find("terminate"), std::string::npos) << log;
   // It got as far as comparing the loaded model with the one it saved.
   EXPECT_NE(log.find("Comparison of original and saved model"), std::string::npos) << log;

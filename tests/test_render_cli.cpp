@@ -4,8 +4,6 @@
 // the rendered trial being trial 0 of `run`, and the Python block of the docs
 // run as written.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -33,27 +31,6 @@ namespace {
 const fs::path kScenario = fs::path(OACBENCH_TEST_DATA) / "harness" / "settle_small.yaml";
 const fs::path kRenderingDoc = fs::path(OACBENCH_SOURCE_DIR) / "docs" / "rendering.md";
 
-struct Output {
-  int exit_code = -1;
-  std::string text;  // stdout and stderr
-};
-
-Output output_of(const std::string& command) {
-  const fs::path log = fs::temp_directory_path() / ("oacbench_test_render_cli_" + std::to_string(::getpid()) + ".log");
-  const int status = std::system((command + " >'" + log.string() + "' 2>&1").c_str());
-  Output out;
-  out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  out.text = oac::read_text_file(log);
-  fs::remove(log);
-  return out;
-}
-
-std::string cli(const std::vector<std::string>& args) {
-  std::string command = OACBENCH_BINARY;
-  for (const auto& a : args) command += " '" + a + "'";
-  return command;
-}
-
 // The fenced block of `language` that follows the first line containing `after` in `text`.
 std::string fenced_block(const std::string& text, const std::string& after, const std::string& language) {
   const auto start = text.find(after);
@@ -71,8 +48,8 @@ class RenderCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     out_ = new fs::path(oac::test::fresh_dir("render_cli", "depth"));
-    render_ = new Output(output_of(cli({"render", kScenario.string(), "--out", out_->string(), "--frames", "3",
-                                        "--every", "0.05", "--depth"})));
+    render_ = new oac::test::CliResult(oac::test::run_cli_captured(
+        {"render", kScenario.string(), "--out", out_->string(), "--frames", "3", "--every", "0.05", "--depth"}));
   }
   static void TearDownTestSuite() {
     fs::remove_all(*out_);
@@ -81,10 +58,10 @@ class RenderCli : public ::testing::Test {
   }
   static fs::path frames() { return *out_ / "trial0000"; }
   static fs::path* out_;
-  static Output* render_;
+  static oac::test::CliResult* render_;
 };
 fs::path* RenderCli::out_ = nullptr;
-Output* RenderCli::render_ = nullptr;
+oac::test::CliResult* RenderCli::render_ = nullptr;
 
 std::string frame_file(int k, const std::string& suffix) {
   char name[64];
@@ -103,15 +80,15 @@ double floor_depth(const oac::render::CameraModel& cam, int u, int v) {
 }  // namespace
 
 TEST(RenderCliHelp, ShowsTheDefaultsAndDepth) {
-  const Output help = output_of(cli({"render", "--help"}));
-  ASSERT_EQ(help.exit_code, 0) << help.text;
-  EXPECT_TRUE(std::regex_search(help.text, std::regex(R"(--frames[^\n]*=50\b)"))) << help.text;
-  EXPECT_TRUE(std::regex_search(help.text, std::regex(R"(--every[^\n]*=0\.1\b)"))) << help.text;
-  EXPECT_NE(help.text.find("--depth"), std::string::npos) << help.text;
+  const auto help = oac::test::run_cli_captured({"render", "--help"});
+  ASSERT_EQ(help.exit_code, 0) << help.output;
+  EXPECT_TRUE(std::regex_search(help.output, std::regex(R"(--frames[^\n]*=50\b)"))) << help.output;
+  EXPECT_TRUE(std::regex_search(help.output, std::regex(R"(--every[^\n]*=0\.1\b)"))) << help.output;
+  EXPECT_NE(help.output.find("--depth"), std::string::npos) << help.output;
 }
 
 TEST_F(RenderCli, DepthFilesMatchTheMetricDepthAndTheFloor) {
-  ASSERT_EQ(render_->exit_code, 0) << render_->text;
+  ASSERT_EQ(render_->exit_code, 0) << render_->output;
   const oac::render::StereoCalibration calib = oac::render::load_calibration(frames() / "calibration.yaml");
   for (int k = 0; k < 3; ++k) {
     for (const std::string side : {"left", "right"}) {
@@ -146,7 +123,7 @@ TEST_F(RenderCli, DepthFilesMatchTheMetricDepthAndTheFloor) {
 }
 
 TEST_F(RenderCli, FirstFrameIsOneTimestepInAndTheTrialIsRunsTrialZero) {
-  ASSERT_EQ(render_->exit_code, 0) << render_->text;
+  ASSERT_EQ(render_->exit_code, 0) << render_->output;
   // frames.csv: frame 0 after the first physics step, then every 0.05 s.
   std::smatch timestep;
   const std::string model = oac::read_text_file(*out_ / "run" / "workcell.xml");
@@ -177,9 +154,9 @@ TEST_F(RenderCli, FirstFrameIsOneTimestepInAndTheTrialIsRunsTrialZero) {
 }
 
 TEST_F(RenderCli, PythonBlockOfTheDocsRunsAndPrintsWhatTheDocsSay) {
-  ASSERT_EQ(render_->exit_code, 0) << render_->text;
+  ASSERT_EQ(render_->exit_code, 0) << render_->output;
   // Debian's interpreter, where python3-opencv installs cv2 (tools/setup.sh).
-  if (output_of("/usr/bin/python3 -c 'import cv2, numpy'").exit_code != 0)
+  if (oac::test::run_shell_captured("/usr/bin/python3 -c 'import cv2, numpy'").exit_code != 0)
     GTEST_SKIP() << "/usr/bin/python3 has no cv2 (Debian's python3-opencv)";
   const std::string doc = oac::read_text_file(kRenderingDoc);
   const std::string code = fenced_block(doc, "### Reading the files in Python", "python");
@@ -188,9 +165,9 @@ TEST_F(RenderCli, PythonBlockOfTheDocsRunsAndPrintsWhatTheDocsSay) {
   ASSERT_FALSE(printed.empty());
   const fs::path script = *out_ / "read_frames.py";
   std::ofstream(script) << code;
-  const Output run = output_of("cd '" + frames().string() + "' && /usr/bin/python3 '" + script.string() + "'");
-  ASSERT_EQ(run.exit_code, 0) << run.text;
-  EXPECT_EQ(run.text, printed);
+  const auto run = oac::test::run_shell_captured("/usr/bin/python3 '" + script.string() + "'", frames());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.output, printed);
 }
 
 TEST(DepthMetricFile, KeepsEveryFloatAndNamesTheFileWhenItCannotBeRead) {

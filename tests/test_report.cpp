@@ -2,10 +2,7 @@
 // brim_cup has a failing expectation and stereo images, reflex_plate a sim_error
 // trial and a truncated last line in trials.jsonl (a killed run).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -13,6 +10,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "cli_run.hpp"
 
 namespace fs = std::filesystem;
 
@@ -32,45 +31,25 @@ std::string shell_quoted(const std::string& text) {
   return quoted + "'";
 }
 
-int exit_code_of(const std::string& command) {
-  const int status = std::system(command.c_str());
-  return (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
-}
-
 std::string read_file(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 bool interpreter_has_matplotlib() {
-  return exit_code_of(python_interpreter() + " -c 'import matplotlib' >/dev/null 2>&1") == 0;
+  return oac::test::run_shell_captured(python_interpreter() + " -c 'import matplotlib'").exit_code == 0;
 }
 
-struct ReportRun {
-  int exit_code = -1;
-  std::string log;  // stdout + stderr of the script, for failure messages
-};
-
+// The script's exit code and its stdout + stderr (for failure messages).
 // env_prefix: "NAME=value ..." put before the interpreter.
-ReportRun run_report(const fs::path& results, const std::string& options = "",
-                     const std::string& env_prefix = "") {
-  const fs::path log_file = fs::temp_directory_path() /
-                            ("oacbench_report_log_" + std::to_string(::getpid()) + ".txt");
-  const std::string command = env_prefix + " " + python_interpreter() + " " +
-                              shell_quoted(kScript.string()) + " " + options + " " +
-                              shell_quoted(results.string()) + " >" +
-                              shell_quoted(log_file.string()) + " 2>&1";
-  ReportRun run;
-  run.exit_code = exit_code_of(command);
-  run.log = read_file(log_file);
-  fs::remove(log_file);
-  return run;
+oac::test::CliResult run_report(const fs::path& results, const std::string& options = "",
+                                const std::string& env_prefix = "") {
+  return oac::test::run_shell_captured(env_prefix + " " + python_interpreter() + " " + shell_quoted(kScript.string()) +
+                                       " " + options + " " + shell_quoted(results.string()));
 }
 
 fs::path fresh_temp_folder(const std::string& tag) {
-  const fs::path folder = fs::temp_directory_path() /
-                          ("oacbench_test_report_" + tag + "_" + std::to_string(::getpid()));
-  fs::remove_all(folder);
+  const fs::path folder = oac::test::fresh_dir("report", tag);
   fs::create_directories(folder);
   return folder;
 }
@@ -105,7 +84,7 @@ class SuiteReport : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     results_ = new fs::path(copy_of_fixture("suite"));
-    run_ = new ReportRun(run_report(*results_));
+    run_ = new oac::test::CliResult(run_report(*results_));
     page_ = new std::string(read_file(*results_ / "report.html"));
   }
   static void TearDownTestSuite() {
@@ -115,13 +94,13 @@ class SuiteReport : public ::testing::Test {
     delete page_;
   }
   static inline fs::path* results_ = nullptr;
-  static inline ReportRun* run_ = nullptr;
+  static inline oac::test::CliResult* run_ = nullptr;
   static inline std::string* page_ = nullptr;
 };
 
 TEST_F(SuiteReport, WritesThePageWithEveryScenario) {
-  ASSERT_EQ(run_->exit_code, 0) << run_->log;
-  ASSERT_TRUE(fs::is_regular_file(*results_ / "report.html")) << run_->log;
+  ASSERT_EQ(run_->exit_code, 0) << run_->output;
+  ASSERT_TRUE(fs::is_regular_file(*results_ / "report.html")) << run_->output;
   EXPECT_NE(page_->find("brim_cup"), std::string::npos);
   EXPECT_NE(page_->find("reflex_plate"), std::string::npos);
   EXPECT_NE(page_->find("<section id=\"s-brim_cup\">"), std::string::npos);
@@ -146,7 +125,7 @@ TEST_F(SuiteReport, MarksTheFailingExpectationAsFailing) {
 }
 
 TEST_F(SuiteReport, SkipsTheTruncatedLastTrialLine) {
-  ASSERT_EQ(run_->exit_code, 0) << run_->log;
+  ASSERT_EQ(run_->exit_code, 0) << run_->output;
   const auto section = page_->find("<section id=\"s-reflex_plate\">");
   ASSERT_NE(section, std::string::npos);
   const std::string reflex = page_->substr(section);
@@ -194,17 +173,17 @@ TEST_F(SuiteReport, ShowsStereoThumbnailsLinkingToFullSize) {
 TEST(Report, MissingOrEmptyResultsFolderExitsTwo) {
   const fs::path empty = fresh_temp_folder("empty");
   EXPECT_EQ(run_report(empty / "does_not_exist").exit_code, 2);
-  const ReportRun on_empty = run_report(empty);
+  const auto on_empty = run_report(empty);
   EXPECT_EQ(on_empty.exit_code, 2);
-  EXPECT_NE(on_empty.log.find("no results"), std::string::npos) << on_empty.log;
+  EXPECT_NE(on_empty.output.find("no results"), std::string::npos) << on_empty.output;
   EXPECT_FALSE(fs::exists(empty / "report.html"));
   fs::remove_all(empty);
 }
 
 TEST(Report, ReadsASingleRunFolder) {
   const fs::path results = copy_of_fixture("single");
-  const ReportRun run = run_report(results / "brim_cup", "--no-plots");
-  ASSERT_EQ(run.exit_code, 0) << run.log;
+  const auto run = run_report(results / "brim_cup", "--no-plots");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string page = read_file(results / "brim_cup" / "report.html");
   EXPECT_NE(page.find("<section id=\"s-brim_cup\">"), std::string::npos);
   EXPECT_EQ(page.find("reflex_plate"), std::string::npos);
@@ -220,10 +199,9 @@ TEST(Report, WithoutMatplotlibWritesThePageAndSaysSo) {
   const fs::path fake_site = results / "fake_site";
   fs::create_directories(fake_site / "matplotlib");
   std::ofstream(fake_site / "matplotlib" / "__init__.py") << "raise ImportError('hidden by test_report')\n";
-  const ReportRun run = run_report(results, "",
-                                   "PYTHONPATH=" + shell_quoted(fake_site.string()) +
-                                       " OACBENCH_REPORT_NO_REEXEC=1");
-  ASSERT_EQ(run.exit_code, 0) << run.log;
+  const auto run =
+      run_report(results, "", "PYTHONPATH=" + shell_quoted(fake_site.string()) + " OACBENCH_REPORT_NO_REEXEC=1");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string page = read_file(results / "report.html");
   EXPECT_NE(page.find("No plots: matplotlib could not be imported"), std::string::npos);
   EXPECT_TRUE(plot_sources(page).empty());
@@ -255,8 +233,8 @@ TEST(Report, ShowsTheStrategyOfEachCompareRunInTheGivenOrder) {
                                     "neither": 0, "p_value": 1.0, "smallest_possible_p": 1.0, "verdict_possible": false,
                                     "verdict": "no verdict possible: 1 paired trial, smallest possible p 1"}]}],
              "overall": {"strategies": {}, "pairs": []}})";
-  const ReportRun run = run_report(results, "--no-plots");
-  ASSERT_EQ(run.exit_code, 0) << run.log;
+  const auto run = run_report(results, "--no-plots");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string page = read_file(results / "report.html");
 
   // The overview and the section titles name the strategy, not only the shared scenario name.

@@ -1,10 +1,7 @@
 // `oacbench report` passes the report options through to tools/report.py,
 // and the pandas block of docs/report.md runs as written on real run folders.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -16,27 +13,6 @@
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Output {
-  int exit_code = -1;
-  std::string text;  // stdout and stderr
-};
-
-Output output_of(const std::string& command) {
-  const fs::path log = fs::temp_directory_path() / ("oacbench_test_report_cli_" + std::to_string(::getpid()) + ".log");
-  const int status = std::system((command + " >'" + log.string() + "' 2>&1").c_str());
-  Output out;
-  out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  out.text = oac::read_text_file(log);
-  fs::remove(log);
-  return out;
-}
-
-std::string cli(const std::vector<std::string>& args) {
-  std::string command = OACBENCH_BINARY;
-  for (const auto& a : args) command += " '" + a + "'";
-  return command;
-}
 
 std::size_t count_of(const std::string& text, const std::string& what) {
   std::size_t n = 0;
@@ -61,8 +37,9 @@ TEST(ReportCli, PassesEmbedNoPlotsAndMaxImagesToTheScript) {
   // The hand-written fixture of tests/test_report.cpp: brim_cup has two stereo images.
   const fs::path results = oac::test::fresh_dir("report_cli", "options");
   fs::copy(fs::path(OACBENCH_TEST_DATA) / "report_fixture", results, fs::copy_options::recursive);
-  const Output out = output_of(cli({"report", results.string(), "--embed", "--no-plots", "--max-images", "1"}));
-  ASSERT_EQ(out.exit_code, 0) << out.text;
+  const auto out =
+      oac::test::run_cli_captured({"report", results.string(), "--embed", "--no-plots", "--max-images", "1"});
+  ASSERT_EQ(out.exit_code, 0) << out.output;
   const std::string page = oac::read_text_file(results / "report.html");
   EXPECT_NE(page.find("Plots were turned off (--no-plots)."), std::string::npos);
   EXPECT_FALSE(fs::exists(results / "report_files")) << "plots drawn despite --no-plots";
@@ -70,14 +47,14 @@ TEST(ReportCli, PassesEmbedNoPlotsAndMaxImagesToTheScript) {
   // The one image shown is in the page, not linked.
   EXPECT_EQ(count_of(page, "src=\"data:image/png;base64,"), 1u);
   EXPECT_EQ(page.find("src=\"brim_cup/images/"), std::string::npos);
-  const Output negative = output_of(cli({"report", results.string(), "--max-images", "-1"}));
-  EXPECT_EQ(negative.exit_code, 2) << negative.text;  // bad input
-  EXPECT_NE(negative.text.find("--max-images"), std::string::npos) << negative.text;
+  const auto negative = oac::test::run_cli_captured({"report", results.string(), "--max-images", "-1"});
+  EXPECT_EQ(negative.exit_code, 2) << negative.output;  // bad input
+  EXPECT_NE(negative.output.find("--max-images"), std::string::npos) << negative.output;
   fs::remove_all(results);
 }
 
 TEST(ReportCli, PandasBlockOfTheDocsRunsOnRealRunFolders) {
-  if (output_of("/usr/bin/python3 -c 'import pandas'").exit_code != 0)
+  if (oac::test::run_shell_captured("/usr/bin/python3 -c 'import pandas'").exit_code != 0)
     GTEST_SKIP() << "/usr/bin/python3 has no pandas (Debian's python3-pandas)";
   const fs::path doc = fs::path(OACBENCH_SOURCE_DIR) / "docs" / "report.md";
   const std::string code = python_block(oac::read_text_file(doc), "## trials.jsonl in pandas");
@@ -100,9 +77,10 @@ TEST(ReportCli, PandasBlockOfTheDocsRunsOnRealRunFolders) {
     ASSERT_EQ(oac::test::run_cli({"run", (fs::path(OACBENCH_TEST_DATA) / c.scenario).string(), "--out", run.string(),
                                   "--trials", c.name == "settle" ? "3" : "1", "--jobs", "2"}),
               0);
-    const Output out = output_of("cd '" + run.string() + "' && /usr/bin/python3 '" + (root / "recipe.py").string() + "'");
-    ASSERT_EQ(out.exit_code, 0) << out.text;
-    for (const auto& text : c.expected) EXPECT_NE(out.text.find(text), std::string::npos) << text << "\n" << out.text;
+    const auto out = oac::test::run_shell_captured("/usr/bin/python3 '" + (root / "recipe.py").string() + "'", run);
+    ASSERT_EQ(out.exit_code, 0) << out.output;
+    for (const auto& text : c.expected)
+      EXPECT_NE(out.output.find(text), std::string::npos) << text << "\n" << out.output;
   }
   fs::remove_all(root);
 }

@@ -16,7 +16,6 @@
 #include "experiments/grasp_params.hpp"
 #include "harness/runner.hpp"
 #include "harness/scenario.hpp"
-#include "results_cli.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;

@@ -15,7 +15,6 @@
 #include "harness/experiment.hpp"
 #include "harness/scenario.hpp"
 #include "core/rng.hpp"
-#include "results_cli.hpp"
 #include "sim/objects.hpp"
 #include "sim/world.hpp"
 

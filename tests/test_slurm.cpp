@@ -18,7 +18,6 @@
 
 #include "cli_run.hpp"
 #include "core/paths.hpp"
-#include "results_cli.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -29,19 +28,8 @@ const char* const kMunged = "/usr/sbin/munged";
 const char* const kSlurmctld = "/usr/sbin/slurmctld";
 const char* const kSlurmd = "/usr/sbin/slurmd";
 
-std::string shell_output(const std::string& cmd) {
-  std::string out;
-  FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  ::pclose(p);
-  return out;
-}
-
 std::string find_on_path(const std::string& name) {
-  const std::string out = shell_output("command -v " + name);
+  const std::string out = oac::test::run_shell_captured("command -v " + name).output;
   return out.empty() || out[0] != '/' ? "" : out.substr(0, out.find('\n'));
 }
 
@@ -51,7 +39,7 @@ class Daemons {
  public:
   explicit Daemons(fs::path dir) : dir_(std::move(dir)) {}
   ~Daemons() {
-    if (!jobs_.empty()) shell_output("scancel " + jobs_);
+    if (!jobs_.empty()) oac::test::run_shell_captured("scancel " + jobs_);
     for (auto it = pids_.rbegin(); it != pids_.rend(); ++it) ::kill(*it, SIGTERM);
     for (pid_t pid : pids_) {
       bool gone = false;
@@ -120,7 +108,7 @@ TEST(Slurm, ArrayOfShardsAndMergeEqualASingleMachineRun) {
   fs::create_directories(dir / "spool");
   Daemons daemons(dir);
 
-  std::string host = shell_output("hostname -s");
+  std::string host = oac::test::run_shell_captured("hostname -s").output;
   host = host.substr(0, host.find('\n'));
   const passwd* pw = ::getpwuid(::geteuid());
   ASSERT_NE(pw, nullptr);
@@ -164,7 +152,7 @@ TEST(Slurm, ArrayOfShardsAndMergeEqualASingleMachineRun) {
 
   std::string state;
   for (int k = 0; k < 120; ++k) {
-    state = shell_output("sinfo -h -o %t");
+    state = oac::test::run_shell_captured("sinfo -h -o %t").output;
     if (state.rfind("idle", 0) == 0 || state.rfind("mix", 0) == 0) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(250));
   }
@@ -174,7 +162,7 @@ TEST(Slurm, ArrayOfShardsAndMergeEqualASingleMachineRun) {
   const fs::path out = dir / "out";
   const std::string submit = "OACBENCH='" + std::string(OACBENCH_BINARY) + "' '" + std::string(OACBENCH_SOURCE_DIR) +
                              "/tools/slurm/submit.sh' '" + file + "' '" + out.string() + "' 4 --trials 6";
-  const std::string submitted = shell_output(submit);
+  const std::string submitted = oac::test::run_shell_captured(submit).output;
   const auto merge_at = submitted.find("merge ");
   ASSERT_NE(merge_at, std::string::npos) << submitted << log_of(dir);
   const std::string merge_job = submitted.substr(merge_at + 6, submitted.find('\n', merge_at) - merge_at - 6);
@@ -183,7 +171,7 @@ TEST(Slurm, ArrayOfShardsAndMergeEqualASingleMachineRun) {
   std::string job_state;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(240);
   while (std::chrono::steady_clock::now() < deadline) {
-    const std::string info = shell_output("scontrol -o show job " + merge_job);
+    const std::string info = oac::test::run_shell_captured("scontrol -o show job " + merge_job).output;
     const auto at = info.find("JobState=");
     job_state = at == std::string::npos ? info : info.substr(at + 9, info.find(' ', at) - at - 9);
     // COMPLETING is transient: the job's processes have exited, slurmd is still cleaning up.
