@@ -1,8 +1,7 @@
 #pragma once
 // The `oacbench` command line. Each command returns the process exit code:
 // 0 success / all expectations hold, 1 an expectation failed, 2 bad input.
-#include <string>
-#include <vector>
+// The subcommands live one per file (cmd_NAME.cpp, declared in subcommands.hpp).
 
 namespace oac::app {
 
