@@ -37,6 +37,11 @@ add_compile_definitions(OACBENCH_VERSION="${PROJECT_VERSION}")
 # and a compiler cache can share them between checkouts.
 set(OACBENCH_SOURCE_DIR_DEFINITION OACBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# Every header is addressed from src/ ("sim/world.hpp"). The path is the same for
+# every target; which library may include which is not the compiler's business
+# but the layer check's (tools/check_layers.py, against docs/architecture.md).
+include_directories(${PROJECT_SOURCE_DIR}/src)
+
 add_subdirectory(src/core)
 add_subdirectory(src/sim)
 add_subdirectory(src/render)

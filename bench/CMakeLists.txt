@@ -2,7 +2,7 @@ file(GLOB OAC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_
 foreach(src ${OAC_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE oac_app benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE oac_app oac_experiments oac_results benchmark::benchmark)
 endforeach()
 
 # CGAL's optimal oriented bounding box is the reference of bench_mvbb only.

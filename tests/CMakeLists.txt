@@ -1,4 +1,5 @@
-# One executable per tests/test_*.cpp, each linked against the whole stack.
+# One executable per tests/test_*.cpp, each linked against the whole stack
+# (oac_app exposes only what its own headers include, so the stack is named).
 include(GoogleTest)
 # Under the sanitizer build, Mesa's own never-freed state is not our leak.
 set(OAC_TEST_ENVIRONMENT "")
@@ -9,7 +10,7 @@ file(GLOB OAC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.
 foreach(src ${OAC_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE oac_app GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE oac_app oac_experiments oac_results GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ${OACBENCH_SOURCE_DIR_DEFINITION} OACBENCH_BINARY="$<TARGET_FILE:oacbench>"
                                              OACBENCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")

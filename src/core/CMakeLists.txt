@@ -1,5 +1,3 @@
 add_library(oac_core STATIC rng.cpp paths.cpp)
 # The shipped models and scenarios are found through this path unless OACBENCH_DATA_DIR is set.
 set_source_files_properties(paths.cpp PROPERTIES COMPILE_DEFINITIONS "${OACBENCH_SOURCE_DIR_DEFINITION}")
-target_include_directories(oac_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(oac_core PUBLIC Eigen3::Eigen)

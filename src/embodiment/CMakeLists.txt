@@ -2,4 +2,4 @@
 # motion and the 3D primitives of the vision pipeline.
 file(GLOB OAC_EMBODIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(oac_embodiment STATIC ${OAC_EMBODIMENT_SOURCES})
-target_link_libraries(oac_embodiment PUBLIC oac_core Eigen3::Eigen)
+target_link_libraries(oac_embodiment PUBLIC Eigen3::Eigen)

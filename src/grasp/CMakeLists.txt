@@ -5,7 +5,7 @@ add_library(oac_grasp STATIC ${OAC_GRASP_SOURCES})
 # CGAL sample meshes straight out of their data.tar.gz.
 find_package(assimp REQUIRED)
 find_package(ZLIB REQUIRED)
-target_link_libraries(oac_grasp PUBLIC oac_vision oac_robot oac_core Eigen3::Eigen PRIVATE assimp::assimp ZLIB::ZLIB)
+target_link_libraries(oac_grasp PUBLIC oac_vision oac_sim oac_core Eigen3::Eigen PRIVATE assimp::assimp ZLIB::ZLIB)
 # Grasp quality ε and V (grasp_quality.cpp): reentrant qhull, Debian
 # libqhull-dev (C API libqhull_r/qhull_ra.h, libqhull_r.so).
 find_path(QHULL_R_INCLUDE_DIR libqhull_r/qhull_ra.h REQUIRED)

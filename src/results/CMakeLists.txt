@@ -4,4 +4,4 @@
 find_package(SQLite3 REQUIRED)
 file(GLOB OAC_RESULTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(oac_results STATIC ${OAC_RESULTS_SOURCES})
-target_link_libraries(oac_results PUBLIC oac_harness SQLite::SQLite3)
+target_link_libraries(oac_results PUBLIC oac_harness SQLite::SQLite3 PRIVATE oac_core mujoco::mujoco)

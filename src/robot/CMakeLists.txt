@@ -1,6 +1,6 @@
 file(GLOB OAC_ROBOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(oac_robot STATIC ${OAC_ROBOT_SOURCES})
-target_link_libraries(oac_robot PUBLIC oac_sim Eigen3::Eigen)
+target_link_libraries(oac_robot PUBLIC oac_core mujoco::mujoco Eigen3::Eigen PRIVATE oac_sim)
 
 # Collision checking (FCL) and motion planning (OMPL), Debian's libfcl-dev 0.7
 # and libompl-dev 1.5.
