@@ -40,6 +40,13 @@ set_tests_properties(shipped_scenarios_validate PROPERTIES ENVIRONMENT "${OAC_TE
 add_test(NAME docs_scenarios_in_sync COMMAND oacbench docs --check ${CMAKE_SOURCE_DIR}/docs/scenarios.md)
 set_tests_properties(docs_scenarios_in_sync PROPERTIES ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
 
+# The layers: every include of src/ and every oac_* link against the "may
+# include" column of docs/architecture.md; and that check itself, on copies of
+# the checkout with an upward include, a stale row or a wrong link planted.
+add_test(NAME layers_declared COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layers.py ${CMAKE_SOURCE_DIR})
+add_test(NAME layers_check_catches_faults
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layers_test.py ${CMAKE_SOURCE_DIR})
+
 # The quick suite's metrics against their committed baseline (docs/results-db.md,
 # "Baselines"; regenerate with tools/update_baseline.sh). Runs after
 # suite_quick, on its output folder.
