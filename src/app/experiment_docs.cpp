@@ -6,24 +6,20 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/text.hpp"
+
 namespace oac::app {
 
 namespace {
 
-// Shortest round-trip text of a number, as the validation messages print it,
-// but whole numbers in full (100000, not 1e+05: as one would write them).
-std::string num_text(double v) {
+// Shortest round-trip text of a number, as the validation messages print it
+// (num_text), but whole numbers in full (100000, not 1e+05: as one would write
+// them in a scenario).
+std::string num_text_whole_in_full(double v) {
+  if (!(v == std::floor(v) && std::abs(v) < 1e15)) return num_text(v);
   std::array<char, 64> buf{};
-  const bool whole = v == std::floor(v) && std::abs(v) < 1e15;
-  const auto r = whole ? std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::fixed)
-                       : std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::fixed);
   return std::string(buf.data(), r.ptr);
-}
-
-std::string join(const std::vector<std::string>& items, const std::string& separator = ", ") {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? separator : "") + items[i];
-  return out;
 }
 
 const char* kind_word(harness::ParamKind k) {
@@ -38,7 +34,7 @@ const char* kind_word(harness::ParamKind k) {
 
 // As it would be written in a scenario file.
 std::string default_text(const harness::ParamValue& v) {
-  if (const auto* d = std::get_if<double>(&v)) return num_text(*d);
+  if (const auto* d = std::get_if<double>(&v)) return num_text_whole_in_full(*d);
   if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
   const auto& s = std::get<std::string>(v);
   return s.empty() ? "\"\"" : s;
@@ -52,7 +48,8 @@ std::string allowed_text(const harness::ParamDecl& p) {
     return std::string("one of ").append(join(shown));
   }
   if (!p.min && !p.max) return "";
-  const std::string low = p.min ? num_text(*p.min) : "-inf", high = p.max ? num_text(*p.max) : "inf";
+  const std::string low = p.min ? num_text_whole_in_full(*p.min) : "-inf";
+  const std::string high = p.max ? num_text_whole_in_full(*p.max) : "inf";
   return std::string("[").append(low).append(", ").append(high).append("]");
 }
 

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "core/numeric.hpp"
 #include "experiments/circle_scoring.hpp"
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_params.hpp"
@@ -28,12 +29,6 @@ namespace {
 using harness::ParamKind;
 
 Eigen::Vector3d to_eigen(const cv::Vec3d& v) { return {v[0], v[1], v[2]}; }
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
 
 // What the first cycle saw, scored against the scene's true circles.
 struct FirstLook {

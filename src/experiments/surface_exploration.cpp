@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/numeric.hpp"
 #include "experiments/experiments.hpp"
 #include "experiments/tactile_rig.hpp"
 #include "sim/workcell.hpp"
@@ -25,13 +26,6 @@ namespace oac::experiments {
 namespace {
 
 using harness::ParamKind;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return std::nan("");

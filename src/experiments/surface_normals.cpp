@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/numeric.hpp"
 #include "experiments/experiments.hpp"
 #include "experiments/tactile_rig.hpp"
 #include "sim/workcell.hpp"
@@ -26,13 +27,6 @@ struct Touch {
 };
 
 double wrap_angle(double a) { return std::remainder(a, 2.0 * M_PI); }
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 harness::TrialResult run_surface_normals(harness::TrialContext& ctx) {
   const auto& p = ctx.params;

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/numeric.hpp"
 #include "experiments/experiments.hpp"
 #include "experiments/tactile_rig.hpp"
 #include "sim/workcell.hpp"
@@ -26,12 +27,10 @@ using tactile::Quadrant;
 
 constexpr const char* kQuadrantNames[4] = {"n", "s", "w", "e"};
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t h = v.size() / 2;
-  return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
-}
+// 0, not core's NaN, when there is no sample: the value these metrics have
+// always had then (the fits above need five samples per quadrant, so it does
+// not arise in a finished press).
+double median_or_zero(const std::vector<double>& v) { return v.empty() ? 0.0 : median(v); }
 
 // The element's y axis (toward W) in the world frame.
 Eigen::Vector3d element_y_world(harness::TrialContext& ctx, const tactile::Element& element) {
@@ -139,8 +138,8 @@ harness::TrialResult run_tactile_calibration(harness::TrialContext& ctx) {
     imbalance.push_back((w - e_) / (w + e_));
     push.push_back(tangential[i] / force[i]);
   }
-  r.metrics["we_imbalance"] = median(imbalance);
-  r.metrics["tangential_ratio"] = median(push);
+  r.metrics["we_imbalance"] = median_or_zero(imbalance);
+  r.metrics["tangential_ratio"] = median_or_zero(push);
   r.metrics["bend_at_max_force"] = bend_sum / 4;
   r.metrics["max_force_n"] = force.back();
   // Fig. 3: conductance of every sub-sensor over force.

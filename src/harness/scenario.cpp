@@ -21,6 +21,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "core/text.hpp"
 #include "sim/objects.hpp"
 #include "sim/overlap.hpp"
 
@@ -85,23 +86,7 @@ namespace {
 // ---------------------------------------------------------------------------
 // Text helpers
 
-std::string join(const std::vector<std::string>& items, const char* sep = ", ") {
-  std::string out;
-  for (const auto& s : items) {
-    if (!out.empty()) out += sep;
-    out += s;
-  }
-  return out;
-}
-
 std::string in_quotes(const std::string& s) { return "'" + s + "'"; }
-
-// Shortest round-trip text of a number, for messages ("got 2.5").
-std::string num_text(double v) {
-  std::array<char, 64> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  return std::string(buf.data(), r.ptr);
-}
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);

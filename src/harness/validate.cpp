@@ -6,23 +6,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/text.hpp"
 #include "harness/experiment.hpp"
 
 namespace oac::harness {
 
 namespace {
-
-std::string num_text(double v) {
-  std::array<char, 64> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  return std::string(buf.data(), r.ptr);
-}
-
-std::string join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
 
 const char* kind_name(ParamKind k) {
   switch (k) {

@@ -4,11 +4,12 @@
 #include <array>
 #include <cmath>
 
+#include "core/numeric.hpp"
+
 namespace oac::robot {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kHalfPi = kPi / 2;
 
 // The closed form below is written for this shape of the DH table: a

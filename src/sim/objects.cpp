@@ -13,9 +13,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <optional>
 #include <stdexcept>
+
+#include "core/numeric.hpp"
 
 namespace oac::sim {
 namespace {
@@ -23,7 +24,6 @@ namespace {
 using Vec3 = std::array<double, 3>;
 using Quat = std::array<double, 4>;  // w x y z
 
-constexpr double kPi = std::numbers::pi;
 constexpr Quat kIdentity{1, 0, 0, 0};
 
 enum class Shape { box, cylinder, capsule, sphere, ellipsoid };
@@ -186,7 +186,6 @@ void add_wall(std::vector<Part>& parts, const std::string& prefix, double r_bott
   ring.visual_ring = Part::Ring{r_bottom, r_top, z0, z1, wall / std::cos(tilt)};
   parts.push_back(std::move(ring));
 }
-
 
 // A flat disc (bottom or lid) of outer radius `radius` from z0 to z0 + thickness.
 void add_disc(std::vector<Part>& parts, const std::string& name, double radius, double z0,

@@ -11,11 +11,12 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/numeric.hpp"
+
 namespace oac::vision {
 
 namespace {
 
-constexpr double kPi = CV_PI;
 using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point start) {

@@ -6,9 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <numbers>
 #include <stdexcept>
 #include <unordered_map>
+
+#include "core/numeric.hpp"
 
 namespace oac::vision {
 namespace {
@@ -16,8 +17,6 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
-
-constexpr double kPi = std::numbers::pi;
 
 // ---------------------------------------------------------------------------
 // Object geoms and their analytic surfaces

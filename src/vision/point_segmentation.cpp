@@ -10,13 +10,12 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "core/numeric.hpp"
 #include "core/rng.hpp"
 
 namespace oac::vision {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::size_t count_inliers(const std::vector<Eigen::Vector3d>& points, const Plane& plane, double band) {
   std::size_t n = 0;

@@ -7,13 +7,12 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/numeric.hpp"
 #include "vision/relations.hpp"
 
 namespace oac::vision {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The filtered images of one extraction (CV_32F, image size).
 struct Filtered {

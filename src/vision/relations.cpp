@@ -4,10 +4,11 @@
 
 #include <cmath>
 
+#include "core/numeric.hpp"
+
 namespace oac::vision {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 

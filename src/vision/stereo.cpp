@@ -8,11 +8,11 @@
 #include <limits>
 #include <numeric>
 
+#include "core/numeric.hpp"
+
 namespace oac::vision {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Matrix3d eigen(const cv::Matx33d& m) {
   Eigen::Matrix3d e;
