@@ -1,4 +1,5 @@
-# One executable per tests/test_*.cpp, each linked against the whole stack.
+# One executable per tests/test_*.cpp, each linked against the whole stack
+# (oac_app exposes only what its own headers include, so the stack is named).
 include(GoogleTest)
 # Under the sanitizer build, Mesa's own never-freed state is not our leak.
 set(OAC_TEST_ENVIRONMENT "")
@@ -9,7 +10,7 @@ file(GLOB OAC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.
 foreach(src ${OAC_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE oac_app GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE oac_app oac_experiments oac_results GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ${OACBENCH_SOURCE_DIR_DEFINITION} OACBENCH_BINARY="$<TARGET_FILE:oacbench>"
                                              OACBENCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
@@ -38,6 +39,13 @@ set_tests_properties(shipped_scenarios_validate PROPERTIES ENVIRONMENT "${OAC_TE
 # regenerates them) when a declaration changed and the page did not.
 add_test(NAME docs_scenarios_in_sync COMMAND oacbench docs --check ${CMAKE_SOURCE_DIR}/docs/scenarios.md)
 set_tests_properties(docs_scenarios_in_sync PROPERTIES ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
+
+# The layers: every include of src/ and every oac_* link against the "may
+# include" column of docs/architecture.md; and that check itself, on copies of
+# the checkout with an upward include, a stale row or a wrong link planted.
+add_test(NAME layers_declared COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layers.py ${CMAKE_SOURCE_DIR})
+add_test(NAME layers_check_catches_faults
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layers_test.py ${CMAKE_SOURCE_DIR})
 
 # The quick suite's metrics against their committed baseline (docs/results-db.md,
 # "Baselines"; regenerate with tools/update_baseline.sh). Runs after
