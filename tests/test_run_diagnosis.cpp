@@ -143,6 +143,36 @@ TEST(RunDiagnosis, GraspingExperimentsDefaultToTheGraspingRig) {
             oac::sim::StereoCameraSpec{}.position);
 }
 
+// A file that gives some camera keys changes only those: the rest stay the
+// experiment's rig, so `lens: 43deg` alone does not move a grasping scene's
+// camera to the general default's place 1.4 m away.
+TEST(RunDiagnosis, CameraKeysAFileGivesReplaceOnlyThoseOfTheExperimentsRig) {
+  const fs::path dir = oac::test::fresh_dir("run_diagnosis", "partial_rig");
+  fs::create_directories(dir);
+  oac::write_file_atomic(dir / "lens_only.yaml",
+                         "experiment: grasp_reflex\n"
+                         "cameras:\n  stereo: {lens: 65deg, resolution: [640, 480]}\n"
+                         "scene_from: " + data("reflex", "no_attempt_wide_rig.yaml") + "\n");
+  const auto s = oac::harness::load_scenario(dir / "lens_only.yaml");
+  const auto rig = oac::experiments::grasping_camera_rig();
+  const auto camera = oac::harness::effective_camera(s, experiment("grasp_reflex"));
+  EXPECT_EQ(camera.lens, "65deg");
+  EXPECT_EQ(camera.width, 640);
+  EXPECT_EQ(camera.height, 480);
+  EXPECT_EQ(camera.position, rig.position);
+  EXPECT_EQ(camera.look_at, rig.look_at);
+  EXPECT_EQ(oac::harness::workcell_spec(s, experiment("grasp_reflex"), oac::harness::Params{}).camera.position, rig.position);
+  // An experiment without a rig of its own takes the file's keys over the general defaults.
+  const auto general = oac::harness::effective_camera(s, experiment("settle"));
+  EXPECT_EQ(general.position, oac::sim::StereoCameraSpec{}.position);
+  EXPECT_EQ(general.width, 640);
+  // summary.json says which rig the run had.
+  const json summary = oac::harness::summarise(s, experiment("grasp_reflex"), oac::harness::Params{}, 1, {}, 0.0);
+  EXPECT_EQ(summary["camera"]["lens"], "65deg");
+  EXPECT_EQ(summary["camera"]["position_m"], json(rig.position));
+  fs::remove_all(dir);
+}
+
 TEST(RunDiagnosis, SomeTrialsWithoutAnAttemptAreCountedWithTheirCause) {
   const std::vector<json> trials = {
       exploration_trial(0, 2, 1, json::array({cycle(30, 8, 5, 2, 1, 0)})),

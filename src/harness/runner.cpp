@@ -140,9 +140,31 @@ int effective_trials(const Scenario& s, const RunOptions& o) {
   return s.trials;
 }
 
+sim::StereoCameraSpec effective_camera(const Scenario& s, const Experiment& e) {
+  if (!e.default_camera) return s.workcell.camera;
+  // The experiment's rig, with each key the file gives taken from the file.
+  sim::StereoCameraSpec camera = *e.default_camera;
+  const sim::StereoCameraSpec& file = s.workcell.camera;
+  const auto given = [&](const char* key) {
+    return std::find(s.camera_keys.begin(), s.camera_keys.end(), key) != s.camera_keys.end();
+  };
+  if (given("model")) camera.name = file.name;
+  if (given("lens")) camera.lens = file.lens;
+  if (given("resolution")) {
+    camera.width = file.width;
+    camera.height = file.height;
+  }
+  if (given("baseline")) camera.baseline = file.baseline;
+  if (given("position")) camera.position = file.position;
+  if (given("look_at")) camera.look_at = file.look_at;
+  if (given("znear")) camera.znear = file.znear;
+  if (given("zfar")) camera.zfar = file.zfar;
+  return camera;
+}
+
 sim::WorkcellSpec workcell_spec(const Scenario& s, const Experiment& e, const Params& params) {
   sim::WorkcellSpec spec = s.workcell;
-  if (s.cameras_line == 0 && e.default_camera) spec.camera = *e.default_camera;
+  spec.camera = effective_camera(s, e);
   if (e.prepare_workcell) e.prepare_workcell(spec, params);
   return spec;
 }
@@ -168,6 +190,17 @@ std::optional<RunWarning> unfinished_trials_warning(const Experiment& e, const s
   if (unfinished == static_cast<int>(trials.size()))
     for (const auto& m : e.metrics) w.metrics.push_back(m.name);
   return w;
+}
+
+}  // namespace
+
+namespace {
+
+// The rig as summary.json records it, so a reader sees which camera a run had.
+json camera_json(const sim::StereoCameraSpec& c) {
+  return json{{"model", c.name},          {"lens", c.lens},         {"resolution", {c.width, c.height}},
+              {"baseline_m", c.baseline}, {"position_m", c.position}, {"look_at_m", c.look_at},
+              {"znear_m", c.znear},       {"zfar_m", c.zfar}};
 }
 
 }  // namespace
@@ -238,6 +271,7 @@ json summarise(const Scenario& s, const Experiment& e, const Params& params, std
               {"trials_sim_error", sim_errors},
               {"trials_error", errors},
               {"params", params.to_json()},
+              {"camera", camera_json(effective_camera(s, e))},
               {"metrics", metrics},
               {"expect", expect},
               {"all_expectations_pass", all_pass},

@@ -55,6 +55,11 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
 // The workcell a run builds: the scenario's, with the experiment's default
 // rig when the file has no `cameras:` key, changed by the experiment's
 // prepare_workcell.
+// The stereo rig a run uses: the experiment's own rig (Experiment::default_camera)
+// when it has one, with every `cameras.stereo` key the file gives taken from the
+// file; else the file's rig over the general defaults. summary.json records it.
+sim::StereoCameraSpec effective_camera(const Scenario& s, const Experiment& e);
+
 sim::WorkcellSpec workcell_spec(const Scenario& s, const Experiment& e, const Params& params);
 
 // Aggregates trial records into a summary (exposed for merge and tests),

@@ -693,9 +693,13 @@ sim::SceneSpec read_scene(const Reader& r, const Item& item, std::vector<InputWa
   return scene;
 }
 
-sim::StereoCameraSpec read_stereo(const Reader& r, const Item& item) {
-  const Fields f =
-      r.map(item, {"model", "lens", "resolution", "baseline", "position", "look_at", "znear", "zfar"}, "cameras.stereo");
+const std::vector<std::string> kStereoKeys = {"model", "lens", "resolution", "baseline", "position", "look_at", "znear", "zfar"};
+
+// `given` receives the keys the file sets, for an experiment's own rig to fill the rest.
+sim::StereoCameraSpec read_stereo(const Reader& r, const Item& item, std::vector<std::string>& given) {
+  const Fields f = r.map(item, kStereoKeys, "cameras.stereo");
+  for (const auto& key : kStereoKeys)
+    if (f.has(key)) given.push_back(key);
   sim::StereoCameraSpec cam;
   bool ok = true;
   if (const auto m = f.get("model")) ok &= r.collect([&] { cam.name = r.choice(*m, {"bumblebee2"}); });
@@ -951,7 +955,7 @@ Scenario read_scenario_at_depth(const std::filesystem::path& file, int depth, st
     s.cameras_line = c->key_line > 0 ? c->key_line : c->line;
     r.collect([&] {
       const Fields cams = r.map(*c, {"stereo"});
-      if (const auto st = cams.get("stereo")) s.workcell.camera = read_stereo(r, *st);
+      if (const auto st = cams.get("stereo")) s.workcell.camera = read_stereo(r, *st, s.camera_keys);
     });
   }
   if (const auto sc = top.get("scene")) r.collect([&] { s.workcell.scene = read_scene(r, *sc, s.warnings); });

@@ -74,6 +74,10 @@ struct Scenario {
   sim::WorkcellSpec workcell;        // robot, cameras, scene
   int robot_line = 0;                // line of `robot:`, 0 when the file leaves the default
   int cameras_line = 0;              // line of `cameras:`, 0 when the file leaves the rig to the experiment
+  // The `cameras.stereo` keys the file gives; an experiment with a rig of its
+  // own (Experiment::default_camera) takes the others from that rig, not from
+  // the general defaults, so `lens: 43deg` alone does not move the camera.
+  std::vector<std::string> camera_keys;
   std::filesystem::path scene_from;  // the scenario file the scene came from (`scene_from:`), else empty
   std::map<std::string, ParamValue> params;     // as written (declared-key check by the experiment)
   std::map<std::string, int> param_lines;       // for error messages
