@@ -367,6 +367,24 @@ TEST(ValidateAgainst, UnknownMetric) {
   EXPECT_NE(e.reason.find("success_rate, attempts"), std::string::npos) << e.reason;
 }
 
+// A misspelt parameter or metric gets the near name, as a misspelt key does.
+TEST(ValidateAgainst, NearMisspellingsOfParametersAndMetricsAreSuggested) {
+  const auto file = oac::test::fresh_dir("scenario", "misspelt").replace_extension(".yaml");
+  oac::write_file_atomic(file, "experiment: hand_made\nparams:\n  alpah: 0.3\nexpect:\n  atempts: {min: 1}\n");
+  try {
+    validate_against(load_scenario(file), hand_made_experiment());
+    ADD_FAILURE() << "validated without an error";
+  } catch (const InputError& e) {
+    const std::string all = e.what();
+    EXPECT_NE(all.find("no parameter 'alpah' (did you mean 'alpha'?)"), std::string::npos) << all;
+    EXPECT_NE(all.find("no metric 'atempts' (did you mean 'attempts'?)"), std::string::npos) << all;
+  }
+  // A name far from every declared one gets no guess.
+  const InputError far = validate_error("validate_unknown_param.yaml");
+  EXPECT_EQ(far.reason.find("did you mean"), std::string::npos) << far.reason;
+  std::filesystem::remove(file);
+}
+
 TEST(CheckExperimentKnown, ThrowsAtTheExperimentLine) {
   Registry registry;
   registry.add(hand_made_experiment());

@@ -238,13 +238,13 @@ harness::Experiment circle_grasp_experiment() {
                       std::nullopt, {"stereo", "oracle_depth"}});
   e.params.push_back({"alpha1_px", ParamKind::Number, 1.0,
                       "px", "α1 of [B] eq. (2): a supporting primitive's distance to the ellipse",
-                      "[B] eq. (2)", 0.1, 10.0, {}});
+                      "[B] eq. (2); value ours ([B] names no value)", 0.1, 10.0, {}});
   e.params.push_back({"alpha2_deg", ParamKind::Number, 10.0,
                       "deg", "α2 of [B] eq. (3): its orientation against the ellipse's tangent",
-                      "[B] eq. (3)", 0.5, 45.0, {}});
+                      "[B] eq. (3); value ours ([B] names no value)", 0.5, 45.0, {}});
   e.params.push_back({"alpha3", ParamKind::Number, 0.6,
                       "", "α3 of [B] §2.2: the covered share of the perimeter a true ellipse needs",
-                      "[B] §2.2", 0.05, 1.0, {}});
+                      "[B] §2.2; value ours ([B] names no value)", 0.05, 1.0, {}});
   e.params.push_back({"min_projected_significance", ParamKind::Number, 0.45,
                       "", "[B] §2.4: the projected 3D circle's significance a group's best needs to be kept",
                       "ours, measured: docs/circles.md ([B] gives none)", 0.0, 1.0, {}});

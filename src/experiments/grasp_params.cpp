@@ -38,7 +38,7 @@ std::vector<harness::ParamDecl> attempt_param_decls() {
        "ours", 0.1, 50.0, {}},
       {"pinch_delta_min", ParamKind::Number, 0.030,
        "m", "Delta_min of [A] for the R_ft early failure",
-       "[A]", 0.0, 0.068, {}},
+       "[A]; value ours ([A] names no value)", 0.0, 0.068, {}},
       {"planner_iterations", ParamKind::Integer, 1000.0,
        "", "RRT-Connect iterations per query (a count, so runs repeat)",
        "ours", 10.0, 1000000.0, {}},

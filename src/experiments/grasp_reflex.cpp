@@ -240,7 +240,7 @@ harness::Experiment grasp_reflex_experiment() {
                       std::nullopt, std::nullopt, {"verticality", "diverse"}});
   e.params.push_back({"orthogonality_c", ParamKind::Number, 0.25,
                       "", "C of eq. 5.5, |Θ·D| < C for EGA1/2",
-                      "thesis eq. 5.5", 0.0, 1.0, {}});
+                      "thesis eq. 5.5; value ours (the thesis gives no C)", 0.0, 1.0, {}});
   e.params.push_back({"min_coplanarity", ParamKind::Number, 0.85,
                       "", "co-planarity threshold",
                       "ours (the source gives none)", 0.0, 1.0, {}});
@@ -249,7 +249,7 @@ harness::Experiment grasp_reflex_experiment() {
                       "ours (the source gives none)", 0.0, 1.0, {}});
   e.params.push_back({"min_similar_share", ParamKind::Number, 0.6,
                       "", "N_s/N_t above which two contours are similar",
-                      "thesis §4.4", 0.0, 1.0, {}});
+                      "thesis §4.4; value ours (\"a threshold value\")", 0.0, 1.0, {}});
   e.params.push_back({"aarno_relations", ParamKind::String, std::string("pl+col"),
                       "", "aarno2007: relations a pair must fulfil (pl co-planarity, col co-colority)", "[A] Table 1",
                       std::nullopt, std::nullopt, {"none", "pl", "col", "pl+col"}});

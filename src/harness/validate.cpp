@@ -164,7 +164,7 @@ Params validate_against(const Scenario& s, const Experiment& e, std::vector<Inpu
       std::vector<std::string> declared;
       for (const auto& d : e.params) declared.push_back(d.name);
       errors.push_back(InputError(file, line_of(key), field_of(key),
-                                  "experiment '" + e.name + "' has no parameter '" + key + "'; declared: " +
+                                  "experiment '" + e.name + "' has no parameter '" + key + "'" + did_you_mean(key, declared) + "; declared: " +
                                       (declared.empty() ? "(none)" : join(declared))));
       continue;
     }
@@ -189,7 +189,7 @@ Params validate_against(const Scenario& s, const Experiment& e, std::vector<Inpu
     if (std::find(metric_names.begin(), metric_names.end(), x.metric) == metric_names.end())
       errors.push_back(InputError(file, x.line,
                                   (s.is_quick_variant && s.quick_expect ? "quick_expect." : "expect.") + x.metric,
-                                  "experiment '" + e.name + "' reports no metric '" + x.metric + "'; its metrics: " +
+                                  "experiment '" + e.name + "' reports no metric '" + x.metric + "'" + did_you_mean(x.metric, metric_names) + "; its metrics: " +
                                       (metric_names.empty() ? "(none)" : join(metric_names))));
   return p;
 }
