@@ -143,6 +143,21 @@ TEST(RunDiagnosis, GraspingExperimentsDefaultToTheGraspingRig) {
             oac::sim::StereoCameraSpec{}.position);
 }
 
+// A trial that ended in an error shows on the summary line, beside ok and
+// sim_error, so a run that did nothing cannot look clean there.
+TEST(RunDiagnosis, SummaryLineCountsErroredTrials) {
+  const auto dir = oac::test::fresh_dir("diagnosis", "errored");
+  const auto r = oac::test::run_cli_captured({"run", data("harness", "scripted_missing_object.yaml"), "--out", dir.string()});
+  EXPECT_NE(r.output.find("ok   0 sim_error  0 error 1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no object named 'cc'"), std::string::npos) << r.output;
+  // A clean run keeps the line's columns: no error column.
+  const auto clean = oac::test::fresh_dir("diagnosis", "clean");
+  const auto c = oac::test::run_cli_captured({"run", data("harness", "settle_small.yaml"), "--out", clean.string(), "--trials", "1"});
+  EXPECT_EQ(c.output.find(" error "), std::string::npos) << c.output;
+  fs::remove_all(dir);
+  fs::remove_all(clean);
+}
+
 // A file that gives some camera keys changes only those: the rest stay the
 // experiment's rig, so `lens: 43deg` alone does not move a grasping scene's
 // camera to the general default's place 1.4 m away.

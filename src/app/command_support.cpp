@@ -105,10 +105,14 @@ void print_summary_line(const nlohmann::json& summary) {
       totals += (totals.empty() ? "" : ", ") + name + " " + number;
     }
   if (!totals.empty()) totals += "  ";
-  std::printf("%-40s %-16s trials %3d ok %3d sim_error %2d  %sexpectations %zu, failed %d\n",
+  // Trials that ended in an error (not a divergence) are shown only when there
+  // are some, so the common line keeps its columns.
+  const int errors = summary.value("trials_error", 0);
+  const std::string error_column = errors > 0 ? " error " + std::to_string(errors) : "";
+  std::printf("%-40s %-16s trials %3d ok %3d sim_error %2d%s  %sexpectations %zu, failed %d\n",
               summary["scenario"].get<std::string>().c_str(), summary["experiment"].get<std::string>().c_str(),
               summary["trials"].get<int>(), summary["trials_ok"].get<int>(), summary["trials_sim_error"].get<int>(),
-              totals.c_str(), summary["expect"].size(), failed);
+              error_column.c_str(), totals.c_str(), summary["expect"].size(), failed);
   std::vector<std::string> quoted;
   for (const auto& x : summary["expect"])
     if (!x["pass"].get<bool>()) {

@@ -1,0 +1,7 @@
+# A scripted grasp of an object the scene does not have: the trial ends in an
+# error, which the summary line counts (tests/test_run_diagnosis.cpp).
+experiment: scripted_grasp
+scene:
+  objects:
+    - {type: box, name: box, pose: {position: [0.45, 0.0, -0.25]}}
+params: {object: cc}
