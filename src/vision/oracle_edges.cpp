@@ -536,28 +536,33 @@ void link(Links& links, int a, int b) {
   links[b].push_back(a);
 }
 
-}  // namespace
+// ---------------------------------------------------------------------------
+// The stages of oracle_edge_representation, in the order the data flows
+// (oracle_edges.hpp, steps 1-5): object geoms -> surface pixels -> edge pairs
+// -> snapped edge points -> runs -> joined chains -> sampled primitives. Each
+// takes what the one before it made and nothing else of the simulator.
 
-SceneRepresentation oracle_edge_representation(const mjModel* m, const mjData* d,
-                                               const std::vector<int>& object_bodies,
-                                               const render::StereoFrame& frame,
-                                               const render::StereoCalibration& calib, const OracleEdgeParams& p,
-                                               OracleEdgeStats* stats) {
-  const auto start = std::chrono::steady_clock::now();
-  const cv::Mat& depth = frame.left_depth;
-  const cv::Mat& bgr = frame.left;
-  if (depth.type() != CV_32FC1 || bgr.type() != CV_8UC3 || depth.size() != bgr.size() ||
-      depth.size() != calib.image_size)
-    throw std::invalid_argument("oracle_edge_representation: the frame's left image and depth must be CV_8UC3 and "
-                                "CV_32FC1 of the calibration's image size");
-  const Camera cam = left_camera(calib);
-  OracleEdgeStats st;
-  SceneRepresentation scene;
-
-  // Geoms of the listed bodies the renderer draws (mjv_defaultOption shows
-  // groups 0-2) and whose shape is analytic here.
+// The analytic geoms of the listed bodies; body_geoms[slot] lists the geoms
+// of object_bodies[slot] by index into `geoms`.
+struct ObjectGeoms {
   std::vector<Geom> geoms;
-  std::vector<std::vector<int>> body_geoms(object_bodies.size());
+  std::vector<std::vector<int>> body_geoms;
+};
+
+// Two geoms of the same shape and size (the segments of one ring).
+bool congruent(const ObjectGeoms& og, int ga, int gb) {
+  return ga != gb && og.geoms[ga].type == og.geoms[gb].type && (og.geoms[ga].size - og.geoms[gb].size).norm() < 1e-9;
+}
+
+// Stage 0. Geoms of the listed bodies the renderer draws (mjv_defaultOption
+// shows groups 0-2) and whose shape is analytic here, a drawn ring as its
+// boxes, with the seam faces of congruent boxes marked (the fins a flared
+// ring leaves exposed are no surface of the wall it stands for).
+ObjectGeoms collect_object_geoms(const mjModel* m, const mjData* d, const std::vector<int>& object_bodies,
+                                 const Vector3d& eye_world) {
+  ObjectGeoms og;
+  std::vector<Geom>& geoms = og.geoms;
+  og.body_geoms.resize(object_bodies.size());
   for (std::size_t slot = 0; slot < object_bodies.size(); ++slot)
     for (int g = 0; g < m->ngeom; ++g) {
       // An object may be several bodies (the elastic cup's wall pieces are
@@ -567,63 +572,82 @@ SceneRepresentation oracle_edge_representation(const mjModel* m, const mjData* d
       if (body != object_bodies[slot]) continue;
       if (m->geom_group[g] > 2 || m->geom_rgba[4 * g + 3] <= 0) continue;
       if (m->geom_type[g] == mjGEOM_MESH) {
-        for (auto& box : ring_boxes(m, d, g, int(slot), cam.t)) {
-          body_geoms[slot].push_back(int(geoms.size()));
+        for (auto& box : ring_boxes(m, d, g, int(slot), eye_world)) {
+          og.body_geoms[slot].push_back(int(geoms.size()));
           geoms.push_back(std::move(box));
         }
         continue;
       }
       if (!supported(m->geom_type[g])) continue;
-      body_geoms[slot].push_back(int(geoms.size()));
-      geoms.push_back(make_geom(m, d, g, int(slot), cam.t));
+      og.body_geoms[slot].push_back(int(geoms.size()));
+      geoms.push_back(make_geom(m, d, g, int(slot), eye_world));
     }
-  const auto congruent = [&](int ga, int gb) {
-    return ga != gb && geoms[ga].type == geoms[gb].type && (geoms[ga].size - geoms[gb].size).norm() < 1e-9;
-  };
-  for (const auto& members : body_geoms)
+  for (const auto& members : og.body_geoms)
     for (int gi : members) {
       Geom& g = geoms[gi];
       if (g.type != mjGEOM_BOX) continue;
       for (int face = 0; face < 6; ++face) {
         const Vector3d middle = g.to_world((face % 2 ? 1.0 : -1.0) * g.size[face / 2] * Vector3d::Unit(face / 2));
         for (int other : members)
-          if (congruent(gi, other) && signed_distance(geoms[other], geoms[other].to_local(middle)) < -1e-6)
+          if (congruent(og, gi, other) && signed_distance(geoms[other], geoms[other].to_local(middle)) < -1e-6)
             g.seam_faces |= 1u << face;
       }
     }
+  return og;
+}
 
-  // 1. Pixels on the objects' surfaces, with the true normal. Each body is
-  // visited over the image of a sphere around it, its geoms only where a
-  // pixel's point is within that sphere.
-  auto surface_tolerance = [&](const Geom& g, double z) {
-    return p.surface_tolerance + p.surface_tolerance_px * cam.footprint(z) + g.tessellation;
-  };
+// How far from a geom's surface a pixel's point at depth z may lie and still
+// be on it: the renderer's tessellation and a fraction of a pixel footprint
+// on top of the depth buffer's own error.
+double surface_tolerance(const Geom& g, double z, const Camera& cam, const OracleEdgeParams& p) {
+  return p.surface_tolerance + p.surface_tolerance_px * cam.footprint(z) + g.tessellation;
+}
+
+// The pixels of the region of interest that lie on an object's surface. Only
+// those keep a 3D point and normal (a frame's worth of them would be tens of
+// MB touched per call); `index` maps a pixel of `roi` to its entry or -1.
+struct SurfacePixels {
+  cv::Rect roi;
+  std::vector<int> index;
+  std::vector<Vector3d> point, normal;  // world
+  std::vector<int> owner;               // the geom the point is nearest to
+  std::vector<double> distance;         // |signed distance| to that geom
+
+  int at(int u, int v) const { return (v - roi.y) * roi.width + (u - roi.x); }
+  bool inside(int u, int v) const {
+    return u >= roi.x && v >= roi.y && u < roi.x + roi.width && v < roi.y + roi.height;
+  }
+  int owner_of(int i) const { return index[i] >= 0 ? owner[index[i]] : -1; }
+  const Vector3d& point_of(int i) const { return point[index[i]]; }
+  const Vector3d& normal_of(int i) const { return normal[index[i]]; }
+};
+
+// Stage 1. Pixels on the objects' surfaces, with the true normal of the geom
+// they lie nearest to. Each body is visited over the image of a sphere
+// around it, its geoms only where a pixel's point is within that sphere.
+SurfacePixels label_surface_pixels(const ObjectGeoms& og, const Camera& cam, const cv::Mat& depth,
+                                   const OracleEdgeParams& p) {
+  const std::vector<Geom>& geoms = og.geoms;
   struct BodySphere {
     Vector3d centre = Vector3d::Zero();
     double radius = 0;
     cv::Rect rect;
   };
-  std::vector<BodySphere> spheres(body_geoms.size());
-  cv::Rect roi;
-  for (std::size_t slot = 0; slot < body_geoms.size(); ++slot) {
-    if (body_geoms[slot].empty()) continue;
+  std::vector<BodySphere> spheres(og.body_geoms.size());
+  SurfacePixels px;
+  cv::Rect& roi = px.roi;
+  for (std::size_t slot = 0; slot < og.body_geoms.size(); ++slot) {
+    if (og.body_geoms[slot].empty()) continue;
     BodySphere& b = spheres[slot];
-    for (int gi : body_geoms[slot]) b.centre += geoms[gi].centre;
-    b.centre /= double(body_geoms[slot].size());
-    for (int gi : body_geoms[slot])
+    for (int gi : og.body_geoms[slot]) b.centre += geoms[gi].centre;
+    b.centre /= double(og.body_geoms[slot].size());
+    for (int gi : og.body_geoms[slot])
       b.radius = std::max(b.radius, (geoms[gi].centre - b.centre).norm() + geoms[gi].rbound + 0.01);
     b.rect = bounding_rect(cam, b.centre, b.radius);
     roi = roi.area() ? (roi | b.rect) : b.rect;
   }
-  const int rw = roi.width, rh = roi.height;
-  const auto at = [&](int u, int v) { return (v - roi.y) * rw + (u - roi.x); };
-  // Only pixels on an object keep a 3D point and normal (a frame's worth of
-  // them would be tens of MB touched per call).
-  std::vector<int> surface_of(std::size_t(rw) * rh, -1);
-  std::vector<Vector3d> surface_point, surface_normal_w;
-  std::vector<int> surface_owner;
-  std::vector<double> surface_distance;
-  for (std::size_t slot = 0; slot < body_geoms.size(); ++slot) {
+  px.index.assign(std::size_t(roi.width) * roi.height, -1);
+  for (std::size_t slot = 0; slot < og.body_geoms.size(); ++slot) {
     const BodySphere& b = spheres[slot];
     for (int v = b.rect.y; v < b.rect.y + b.rect.height; ++v)
       for (int u = b.rect.x; u < b.rect.x + b.rect.width; ++u) {
@@ -631,47 +655,53 @@ SceneRepresentation oracle_edge_representation(const mjModel* m, const mjData* d
         if (!(z > 0)) continue;
         const Vector3d w = cam.back_project(u, v, z);
         if ((w - b.centre).squaredNorm() > b.radius * b.radius) continue;
-        const int i = at(u, v);
-        for (int gi : body_geoms[slot]) {
+        const int i = px.at(u, v);
+        for (int gi : og.body_geoms[slot]) {
           const Geom& g = geoms[gi];
-          const double tol = surface_tolerance(g, z);
+          const double tol = surface_tolerance(g, z, cam, p);
           if ((w - g.centre).squaredNorm() > (g.rbound + tol) * (g.rbound + tol)) continue;
           const Vector3d x = g.to_local(w);
           const double dist = std::abs(signed_distance(g, x));
           if (dist > tol) continue;
-          int& k = surface_of[i];
+          int& k = px.index[i];
           if (k < 0) {
-            k = int(surface_owner.size());
-            surface_point.push_back(w);
-            surface_normal_w.push_back(Vector3d::Zero());
-            surface_owner.push_back(-1);
-            surface_distance.push_back(1e9);
+            k = int(px.owner.size());
+            px.point.push_back(w);
+            px.normal.push_back(Vector3d::Zero());
+            px.owner.push_back(-1);
+            px.distance.push_back(1e9);
           }
-          if (dist < surface_distance[k]) {
-            surface_distance[k] = dist;
-            surface_owner[k] = gi;
-            surface_normal_w[k] = g.R * surface_normal(g, x);
+          if (dist < px.distance[k]) {
+            px.distance[k] = dist;
+            px.owner[k] = gi;
+            px.normal[k] = g.R * surface_normal(g, x);
           }
         }
       }
   }
-  st.object_pixels = int(surface_owner.size());
-  const auto owner_of = [&](int i) { return surface_of[i] >= 0 ? surface_owner[surface_of[i]] : -1; };
-  const auto point_of = [&](int i) -> const Vector3d& { return surface_point[surface_of[i]]; };
-  const auto normal_of = [&](int i) -> const Vector3d& { return surface_normal_w[surface_of[i]]; };
+  return px;
+}
 
-  // 2. Pairs of neighbouring pixels across an edge; the nearer side is a candidate.
-  struct Pair {
-    int u, v, nu, nv;
-  };
+// A candidate pixel (u, v) on the near side of an edge and its neighbour
+// (nu, nv) across it.
+struct Pair {
+  int u, v, nu, nv;
+};
+
+// Stage 2. Pairs of neighbouring pixels across an edge: of two bodies (or a
+// body and nothing), across a crease of the normal, or across a depth
+// discontinuity of one body. The nearer side is a candidate.
+std::vector<Pair> edge_pairs(const ObjectGeoms& og, const SurfacePixels& px, const Camera& cam, const cv::Mat& depth,
+                             const OracleEdgeParams& p) {
+  const std::vector<Geom>& geoms = og.geoms;
+  const cv::Rect& roi = px.roi;
   std::vector<Pair> pairs;
   const double cos_crease = std::cos(p.crease_angle), cos_segment = std::cos(p.segment_crease_angle);
-  const auto inside = [&](int u, int v) { return u >= roi.x && v >= roi.y && u < roi.x + rw && v < roi.y + rh; };
-  const auto body_of = [&](int i) { return owner_of(i) >= 0 ? geoms[owner_of(i)].body_slot : -1; };
+  const auto body_of = [&](int i) { return px.owner_of(i) >= 0 ? geoms[px.owner_of(i)].body_slot : -1; };
   // The signed distance to the union of a body's geoms (negative inside).
   const auto body_distance = [&](int slot, const Vector3d& w) {
     double best = 1e9;
-    for (int gi : body_geoms[slot]) {
+    for (int gi : og.body_geoms[slot]) {
       const Geom& g = geoms[gi];
       const Vector3d x = g.to_local(w);
       if (x.norm() - g.rbound >= best) continue;  // the geom's distance is at least that
@@ -687,24 +717,25 @@ SceneRepresentation oracle_edge_representation(const mjModel* m, const mjData* d
   // of the surface (inside for a convex one, outside for a concave one);
   // across an occluding contour its middle is out in the air.
   const auto jump = [&](int a, int b) {
-    if (owner_of(a) == owner_of(b)) return false;
-    const double za = (cam.to_camera(point_of(a))).z(), zb = (cam.to_camera(point_of(b))).z();
+    if (px.owner_of(a) == px.owner_of(b)) return false;
+    const double za = (cam.to_camera(px.point_of(a))).z(), zb = (cam.to_camera(px.point_of(b))).z();
     const double limit = std::max(p.depth_jump, p.depth_jump_px * cam.footprint(std::min(za, zb)));
-    const Vector3d gap = point_of(b) - point_of(a);
-    if (std::abs(normal_of(a).dot(gap)) <= limit && std::abs(normal_of(b).dot(gap)) <= limit) return false;
-    return body_distance(geoms[owner_of(a)].body_slot, (point_of(a) + point_of(b)) / 2) >
+    const Vector3d gap = px.point_of(b) - px.point_of(a);
+    if (std::abs(px.normal_of(a).dot(gap)) <= limit && std::abs(px.normal_of(b).dot(gap)) <= limit) return false;
+    return body_distance(geoms[px.owner_of(a)].body_slot, (px.point_of(a) + px.point_of(b)) / 2) >
            std::max(limit, 0.42 * gap.norm());
   };
   const auto normals_break = [&](int a, int b) {
-    return normal_of(a).dot(normal_of(b)) < (congruent(owner_of(a), owner_of(b)) ? cos_segment : cos_crease);
+    return px.normal_of(a).dot(px.normal_of(b)) <
+           (congruent(og, px.owner_of(a), px.owner_of(b)) ? cos_segment : cos_crease);
   };
-  for (int v = roi.y; v < roi.y + rh; ++v)
-    for (int u = roi.x; u < roi.x + rw; ++u)
+  for (int v = roi.y; v < roi.y + roi.height; ++v)
+    for (int u = roi.x; u < roi.x + roi.width; ++u)
       for (const auto& [du, dv] : {std::pair{1, 0}, std::pair{0, 1}}) {
         const int nu = u + du, nv = v + dv;
-        if (!inside(nu, nv)) continue;
-        const int a = at(u, v), b = at(nu, nv);
-        const int ga = owner_of(a), gb = owner_of(b);
+        if (!px.inside(nu, nv)) continue;
+        const int a = px.at(u, v), b = px.at(nu, nv);
+        const int ga = px.owner_of(a), gb = px.owner_of(b);
         if (ga < 0 && gb < 0) continue;
         const double za = depth.at<float>(v, u), zb = depth.at<float>(nv, nu);
         const bool edge = body_of(a) != body_of(b) || jump(a, b) || normals_break(a, b);
@@ -713,14 +744,21 @@ SceneRepresentation oracle_edge_representation(const mjModel* m, const mjData* d
         if (ga >= 0 && (!(zb > 0) || za <= zb + p.near_side_tolerance)) pairs.push_back({u, v, nu, nv});
         if (gb >= 0 && (!(za > 0) || zb <= za + p.near_side_tolerance)) pairs.push_back({nu, nv, u, v});
       }
-  st.candidate_pairs = int(pairs.size());
+  return pairs;
+}
 
-  // 3. Snap each candidate to a visible, exposed feature of its body passing
-  // between the two pixels.
+// Stage 3. Each candidate snapped to a visible, exposed feature of its body
+// passing between the two pixels: the owner geom's features first, then
+// those of any other geom of the body the point is on; the first feature in
+// reach that projects between the pixels, is not buried in another geom of
+// the body and is not hidden wins.
+std::vector<EdgePoint> snap_to_features(const ObjectGeoms& og, const SurfacePixels& px, const std::vector<Pair>& pairs,
+                                        const Camera& cam, const cv::Mat& depth, const OracleEdgeParams& p) {
+  const std::vector<Geom>& geoms = og.geoms;
   std::vector<EdgePoint> points;
   std::vector<FeatureCandidate> candidates;
   auto buried = [&](const Vector3d& w, int slot, int except) {
-    for (int gi : body_geoms[slot]) {
+    for (int gi : og.body_geoms[slot]) {
       if (gi == except) continue;
       const Geom& g = geoms[gi];
       const Vector3d x = g.to_local(w);
@@ -741,19 +779,20 @@ SceneRepresentation oracle_edge_representation(const mjModel* m, const mjData* d
   };
   std::vector<int> tried;
   for (const Pair& pr : pairs) {
-    const int i = at(pr.u, pr.v);
-    const Vector3d& w = point_of(i);
+    const int i = px.at(pr.u, pr.v);
+    const Vector3d& w = px.point_of(i);
     const double z = depth.at<float>(pr.v, pr.u);
     // snap_reach_px of the image on the surface: a pixel covers
     // footprint / |n · ray| of a slanted one.
-    const double slant = std::max(std::abs(normal_of(i).dot((w - cam.t).normalized())), p.min_slant);
+    const double slant = std::max(std::abs(px.normal_of(i).dot((w - cam.t).normalized())), p.min_slant);
     const double reach = p.snap_reach_px * cam.footprint(z) / slant;
     const Vector2d pa(pr.u, pr.v), pb(pr.nu, pr.nv);
-    const int owner = owner_of(i), slot = geoms[owner].body_slot;
+    const int owner = px.owner_of(i), slot = geoms[owner].body_slot;
     // The owner first, then any other geom of the body the point is on.
     tried.assign(1, owner);
-    for (int gi : body_geoms[slot])
-      if (gi != owner && std::abs(signed_distance(geoms[gi], geoms[gi].to_local(w))) <= surface_tolerance(geoms[gi], z))
+    for (int gi : og.body_geoms[slot])
+      if (gi != owner &&
+          std::abs(signed_distance(geoms[gi], geoms[gi].to_local(w))) <= surface_tolerance(geoms[gi], z, cam, p))
         tried.push_back(gi);
     bool found = false;
     for (int gi : tried) {
@@ -790,35 +829,47 @@ SceneRepresentation oracle_edge_representation(const mjModel* m, const mjData* d
       if (found) break;
     }
   }
-  st.snapped_points = int(points.size());
+  return points;
+}
 
-  // 4a. Runs along each feature, cut at gaps.
+// The points `ordered` (of one feature, in param order) as runs, cut where
+// consecutive points are more than max_gap_px apart in the image.
+void split_at_gaps(const std::vector<EdgePoint>& points, FeatureKey key, const std::vector<int>& ordered,
+                   double max_gap_px, std::vector<Run>& out) {
+  Run run{key, {}};
+  for (int id : ordered) {
+    if (!run.points.empty() && (points[id].uv - points[run.points.back()].uv).norm() > max_gap_px) {
+      out.push_back(std::move(run));
+      run = Run{key, {}};
+    }
+    run.points.push_back(id);
+  }
+  if (!run.points.empty()) out.push_back(std::move(run));
+}
+
+// Stage 4a. Runs along each feature: its points in param order, cut at gaps.
+std::vector<Run> runs_along_features(const std::vector<EdgePoint>& points, const OracleEdgeParams& p) {
   std::vector<int> order(points.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = int(i);
   std::sort(order.begin(), order.end(), [&](int a, int b) {
     return points[a].key != points[b].key ? points[a].key < points[b].key : points[a].param < points[b].param;
   });
-  auto split_runs = [&](FeatureKey key, const std::vector<int>& ordered, std::vector<Run>& out) {
-    Run run{key, {}};
-    for (int id : ordered) {
-      if (!run.points.empty() && (points[id].uv - points[run.points.back()].uv).norm() > p.max_gap_px) {
-        out.push_back(std::move(run));
-        run = Run{key, {}};
-      }
-      run.points.push_back(id);
-    }
-    if (!run.points.empty()) out.push_back(std::move(run));
-  };
   std::vector<Run> raw_runs;
   for (std::size_t b = 0; b < order.size();) {
     std::size_t e = b;
     while (e < order.size() && points[order[e]].key == points[order[b]].key) ++e;
-    split_runs(points[order[b]].key, std::vector<int>(order.begin() + long(b), order.begin() + long(e)), raw_runs);
+    split_at_gaps(points, points[order[b]].key, std::vector<int>(order.begin() + long(b), order.begin() + long(e)),
+                  p.max_gap_px, raw_runs);
     b = e;
   }
+  return raw_runs;
+}
 
-  // 4b. One edge seen as two coincident features (two geoms sharing it): the
-  // longer run keeps it.
+// Stage 4b. One edge seen as two coincident features (two geoms sharing it,
+// e.g. a carton's body and roof meeting on one line): the longer run keeps
+// it, the other loses those points and may fall apart into pieces.
+std::vector<Run> drop_duplicate_runs(const std::vector<EdgePoint>& points, std::vector<Run> raw_runs,
+                                     const OracleEdgeParams& p) {
   std::stable_sort(raw_runs.begin(), raw_runs.end(),
                    [](const Run& a, const Run& b) { return a.points.size() > b.points.size(); });
   PointGrid grid(std::max(p.duplicate_distance, 1e-6));
@@ -834,22 +885,27 @@ SceneRepresentation oracle_edge_representation(const mjModel* m, const mjData* d
                std::abs(points[other].dir.dot(e.dir)) >= cos_duplicate;
       });
       if (duplicate) {
-        if (!kept.empty()) split_runs(r.key, kept, pieces);
+        if (!kept.empty()) split_at_gaps(points, r.key, kept, p.max_gap_px, pieces);
         kept.clear();
       } else {
         kept.push_back(id);
       }
     }
-    if (!kept.empty()) split_runs(r.key, kept, pieces);
+    if (!kept.empty()) split_at_gaps(points, r.key, kept, p.max_gap_px, pieces);
     for (Run& piece : pieces) {
       for (int id : piece.points) grid.add(points[id].pos, id);
       runs.push_back(std::move(piece));
     }
   }
-  st.runs = int(runs.size());
+  return runs;
+}
 
-  // 4c. Join run ends that continue each other. End 2r is run r's start
-  // (outward = -dir), 2r + 1 its end (outward = +dir).
+// Stage 4c. Run ends that continue each other (the straight top edges of a
+// ring of wall boxes, a rim split at the angle wrap), paired greedily by
+// cost. End 2r is run r's start (outward = -dir), 2r + 1 its end (outward =
+// +dir); partner[end] is the end it joins, or -1.
+std::vector<int> join_run_ends(const std::vector<EdgePoint>& points, const std::vector<Run>& runs, const Camera& cam,
+                               const OracleEdgeParams& p) {
   const int n_ends = int(2 * runs.size());
   auto end_point = [&](int end) -> const EdgePoint& {
     const Run& r = runs[std::size_t(end / 2)];
@@ -901,12 +957,22 @@ SceneRepresentation oracle_edge_representation(const mjModel* m, const mjData* d
       partner[j.a] = j.b;
       partner[j.b] = j.a;
     }
+  return partner;
+}
 
-  // 4d. Chains: walk from free ends first, then the remaining loops.
-  struct ChainPoint {
-    int point, run;
-  };
-  std::vector<std::pair<std::vector<ChainPoint>, bool>> chains;  // points, closed
+struct ChainPoint {
+  int point, run;
+};
+
+struct Chain {
+  std::vector<ChainPoint> points;
+  bool closed = false;
+};
+
+// Stage 4d. Chains: the joined runs walked end to end, from free ends first,
+// then the remaining loops (closed chains, e.g. a whole rim).
+std::vector<Chain> walk_chains(const std::vector<Run>& runs, const std::vector<int>& partner) {
+  std::vector<Chain> chains;
   std::vector<bool> visited(runs.size(), false);
   auto walk = [&](int entry_end) {
     std::vector<ChainPoint> chain;
@@ -939,8 +1005,71 @@ SceneRepresentation oracle_edge_representation(const mjModel* m, const mjData* d
   }
   for (std::size_t r = 0; r < runs.size(); ++r)
     if (!visited[r]) walk(int(2 * r));
+  return chains;
+}
 
-  // 5. Samples every spacing_px along each chain, exactly on the features.
+// Stage 5, one sample: the 2D primitive at the projection of (pos, dir), its
+// direction reduced to [0, pi), side colours and a step phase from the left
+// image as the extractor takes them, and the 3D primitive on the true edge
+// with its direction signed to project onto the 2D one. False when the point
+// is behind the camera.
+bool sample_primitive(Vector3d pos, Vector3d dir, const Camera& cam, const cv::Mat& bgr, const OracleEdgeParams& p,
+                      Primitive2D& q, Primitive3D& P) {
+  Vector2d uv, ahead;
+  if (!cam.project(pos, uv) || !cam.project(pos + 1e-3 * dir, ahead)) return false;
+  Vector2d t2 = ahead - uv;
+  if (t2.norm() < 1e-12) t2 = Vector2d::UnitX();
+  double theta = std::atan2(t2.y(), t2.x());
+  if (theta < 0) {
+    theta += kPi;
+    dir = -dir;
+  }
+  if (theta >= kPi) {
+    theta = 0;
+    dir = -dir;
+  }
+  const Vector2d t(std::cos(theta), std::sin(theta)), n_left(std::sin(theta), -std::cos(theta));
+  Colour left{0, 0, 0}, middle{0, 0, 0}, right{0, 0, 0};
+  constexpr int kAlong = 5;
+  for (int a = 0; a < kAlong; ++a) {
+    const Vector2d c = uv + (-1.0 + 2.0 * a / (kAlong - 1)) * p.colour_half_length_px * t;
+    const Vector2d l = c + p.colour_offset_px * n_left, r = c - p.colour_offset_px * n_left;
+    left += bilinear_rgb(bgr, l.x(), l.y());
+    middle += bilinear_rgb(bgr, c.x(), c.y());
+    right += bilinear_rgb(bgr, r.x(), r.y());
+  }
+  left *= 1.0f / kAlong;
+  middle *= 1.0f / kAlong;
+  right *= 1.0f / kAlong;
+
+  q = Primitive2D{};
+  q.position = cv::Point2d(uv.x(), uv.y());
+  q.orientation = theta;
+  q.phase = grey(left) >= grey(right) ? kPi / 2 : -kPi / 2;  // a step edge, brighter side on the left: +pi/2
+  q.magnitude = 255.0 * std::abs(grey(left) - grey(right));
+  q.colour_left = left;
+  q.colour_middle = middle;
+  q.colour_right = right;
+
+  P = Primitive3D{};
+  P.position = pos;
+  P.orientation = dir.normalized();
+  P.phase = q.phase;
+  P.colour_left = left;
+  P.colour_middle = middle;
+  P.colour_right = right;
+  return true;
+}
+
+// Stage 5. Each chain at least min_chain_length_px long sampled every
+// spacing_px of its image length ([A] §4: primitives about 5 px apart),
+// exactly on the features (a sample between two points of one run is
+// evaluated on the run's feature at the interpolated param); consecutive
+// samples linked, a closed chain's last to its first, and a chain of at
+// least min_contour_size samples made a contour. Returns the chains sampled.
+int sample_chains(const std::vector<Chain>& chains, const std::vector<EdgePoint>& points, const ObjectGeoms& og,
+                  const Camera& cam, const cv::Mat& bgr, const OracleEdgeParams& p, SceneRepresentation& scene) {
+  int sampled = 0;
   for (const auto& [chain, closed] : chains) {
     const std::size_t n_pts = chain.size();
     std::vector<double> cum(n_pts + 1, 0);
@@ -950,7 +1079,7 @@ SceneRepresentation oracle_edge_representation(const mjModel* m, const mjData* d
                  (closed ? (points[chain.front().point].uv - points[chain.back().point].uv).norm() : 0.0);
     const double length = closed ? cum[n_pts] : cum[n_pts - 1];
     if (length < p.min_chain_length_px) continue;
-    ++st.chains;
+    ++sampled;
     const int n = closed ? std::max(3, int(std::lround(length / p.spacing_px)))
                          : std::max(1, int(std::lround(length / p.spacing_px)));
     const int first_sample = int(scene.primitives.size());
@@ -967,58 +1096,16 @@ SceneRepresentation oracle_edge_representation(const mjModel* m, const mjData* d
       const EdgePoint& eb = points[B.point];
       Vector3d pos = f < 0.5 ? ea.pos : eb.pos, dir = f < 0.5 ? ea.dir : eb.dir;
       if (A.run == B.run && seg + 1 < n_pts) {  // not across a closed chain's wrap
-        const Geom& g = geoms[std::size_t(key_geom(ea.key))];
+        const Geom& g = og.geoms[std::size_t(key_geom(ea.key))];
         Vector3d lp, ld;
         if (evaluate_feature(g, key_kind(ea.key), key_index(ea.key), ea.param + f * (eb.param - ea.param), lp, ld)) {
           pos = g.to_world(lp);
           dir = g.R * ld;
         }
       }
-      // The 2D primitive: the projection, its direction reduced to [0, pi),
-      // and the 3D direction signed to project onto it.
-      Vector2d uv, ahead;
-      if (!cam.project(pos, uv) || !cam.project(pos + 1e-3 * dir, ahead)) continue;
-      Vector2d t2 = ahead - uv;
-      if (t2.norm() < 1e-12) t2 = Vector2d::UnitX();
-      double theta = std::atan2(t2.y(), t2.x());
-      if (theta < 0) {
-        theta += kPi;
-        dir = -dir;
-      }
-      if (theta >= kPi) {
-        theta = 0;
-        dir = -dir;
-      }
-      const Vector2d t(std::cos(theta), std::sin(theta)), n_left(std::sin(theta), -std::cos(theta));
-      Colour left{0, 0, 0}, middle{0, 0, 0}, right{0, 0, 0};
-      constexpr int kAlong = 5;
-      for (int a = 0; a < kAlong; ++a) {
-        const Vector2d c = uv + (-1.0 + 2.0 * a / (kAlong - 1)) * p.colour_half_length_px * t;
-        const Vector2d l = c + p.colour_offset_px * n_left, r = c - p.colour_offset_px * n_left;
-        left += bilinear_rgb(bgr, l.x(), l.y());
-        middle += bilinear_rgb(bgr, c.x(), c.y());
-        right += bilinear_rgb(bgr, r.x(), r.y());
-      }
-      left *= 1.0f / kAlong;
-      middle *= 1.0f / kAlong;
-      right *= 1.0f / kAlong;
-
       Primitive2D q;
-      q.position = cv::Point2d(uv.x(), uv.y());
-      q.orientation = theta;
-      q.phase = grey(left) >= grey(right) ? kPi / 2 : -kPi / 2;  // a step edge, brighter side on the left: +pi/2
-      q.magnitude = 255.0 * std::abs(grey(left) - grey(right));
-      q.colour_left = left;
-      q.colour_middle = middle;
-      q.colour_right = right;
-
       Primitive3D P;
-      P.position = pos;
-      P.orientation = dir.normalized();
-      P.phase = q.phase;
-      P.colour_left = left;
-      P.colour_middle = middle;
-      P.colour_right = right;
+      if (!sample_primitive(pos, dir, cam, bgr, p, q, P)) continue;
       P.left_index = int(scene.left.size());
       P.right_index = -1;
       P.match_similarity = 1;
@@ -1041,6 +1128,38 @@ SceneRepresentation oracle_edge_representation(const mjModel* m, const mjData* d
   }
   scene.left_links.resize(scene.left.size());
   scene.links_3d = scene.left_links;
+  return sampled;
+}
+
+}  // namespace
+
+SceneRepresentation oracle_edge_representation(const mjModel* m, const mjData* d,
+                                               const std::vector<int>& object_bodies,
+                                               const render::StereoFrame& frame,
+                                               const render::StereoCalibration& calib, const OracleEdgeParams& p,
+                                               OracleEdgeStats* stats) {
+  const auto start = std::chrono::steady_clock::now();
+  const cv::Mat& depth = frame.left_depth;
+  const cv::Mat& bgr = frame.left;
+  if (depth.type() != CV_32FC1 || bgr.type() != CV_8UC3 || depth.size() != bgr.size() ||
+      depth.size() != calib.image_size)
+    throw std::invalid_argument("oracle_edge_representation: the frame's left image and depth must be CV_8UC3 and "
+                                "CV_32FC1 of the calibration's image size");
+  const Camera cam = left_camera(calib);
+  OracleEdgeStats st;
+  SceneRepresentation scene;
+
+  const ObjectGeoms og = collect_object_geoms(m, d, object_bodies, cam.t);
+  const SurfacePixels px = label_surface_pixels(og, cam, depth, p);
+  st.object_pixels = int(px.owner.size());
+  const std::vector<Pair> pairs = edge_pairs(og, px, cam, depth, p);
+  st.candidate_pairs = int(pairs.size());
+  const std::vector<EdgePoint> points = snap_to_features(og, px, pairs, cam, depth, p);
+  st.snapped_points = int(points.size());
+  const std::vector<Run> runs = drop_duplicate_runs(points, runs_along_features(points, p), p);
+  st.runs = int(runs.size());
+  const std::vector<Chain> chains = walk_chains(runs, join_run_ends(points, runs, cam, p));
+  st.chains = sample_chains(chains, points, og, cam, bgr, p, scene);
 
   st.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (stats) *stats = st;
