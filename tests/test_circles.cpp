@@ -373,7 +373,7 @@ std::unique_ptr<RenderedVessel> render_vessel(const Vessel& v) {
   render::StereoRenderer renderer(wc.model.get(), spec.camera.name, spec.camera.width, spec.camera.height);
   out->frame = renderer.render(data.get());
   out->calib = renderer.calibration(data.get());
-  // The brim is the top of the wall (sim/objects.cpp add_wall): its outer
+  // The brim is the top of the wall (sim/objects_geometry.cpp add_wall): its outer
   // face's polygon has apothem `radius`, the inner face `radius - wall`.
   out->truth.centre = base + rotate(q, cv::Vec3d(0, 0, v.height));
   out->truth.normal = rotate(q, cv::Vec3d(0, 0, 1));

@@ -292,12 +292,13 @@ Geom make_geom(const mjModel* m, const mjData* d, int id, int body_slot, const V
   return g;
 }
 
-// A drawn ring (sim/objects.cpp draws a vessel's wall as a closed mesh of
-// kVisualRingSegments facets over its hidden collision segments) as the same
-// number of thin boxes: one per facet, between the ring's outer and inner
-// cone, found from the mesh's vertices in the body frame (the ring's axis is
-// the body's Z). The boxes' seams are congruent-box seams, so they give no
-// edges, as the mesh's facets do not. Empty when the mesh is not such a ring.
+// A drawn ring (sim/objects_geometry.cpp, add_wall, draws a vessel's wall as
+// a closed mesh of kVisualRingSegments facets over its hidden collision
+// segments) as the same number of thin boxes: one per facet, between the
+// ring's outer and inner cone, found from the mesh's vertices in the body
+// frame (the ring's axis is the body's Z). The boxes' seams are congruent-box
+// seams, so they give no edges, as the mesh's facets do not. Empty when the
+// mesh is not such a ring.
 std::vector<Geom> ring_boxes(const mjModel* m, const mjData* d, int id, int body_slot, const Vector3d& eye_world) {
   const int mesh = m->geom_dataid[id];
   if (mesh < 0) return {};

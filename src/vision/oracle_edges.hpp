@@ -36,7 +36,7 @@
 //    step phase from the left image; consecutive samples are linked, and a
 //    chain of at least `min_contour_size` samples is a contour.
 //
-// Round walls (sim/objects.cpp) are rings of congruent thin boxes; they stand
+// Round walls (sim/objects_geometry.cpp, add_wall) are rings of congruent thin boxes; they stand
 // for a smooth wall, so a seam between two segments is no edge: between
 // congruent geoms of one body the normal must turn by more than
 // `segment_crease_angle`, and a segment's side faces (those buried in a
