@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli_run.hpp"
+#include "core/paths.hpp"
 
 namespace fs = std::filesystem;
 
@@ -189,6 +190,24 @@ TEST(Report, ReadsASingleRunFolder) {
   EXPECT_EQ(page.find("reflex_plate"), std::string::npos);
   // Image links are relative to the page, now inside the run folder.
   EXPECT_NE(page.find("href=\"images/trial0000_left.png\""), std::string::npos);
+  fs::remove_all(results);
+}
+
+// A run's warnings (summary.json: warnings, input_warnings) are on its section
+// of the page, as the terminal showed them.
+TEST(Report, ShowsTheRunsWarnings) {
+  const fs::path results = copy_of_fixture("warnings");
+  const fs::path summary_file = results / "brim_cup" / "summary.json";
+  nlohmann::json summary = nlohmann::json::parse(read_file(summary_file));
+  summary["warnings"] = {"the trial made no grasp attempt: all 20 hypotheses rejected (19 unreachable, 1 in collision)"};
+  summary["input_warnings"] = {"brim_cup.yaml:9: warning: scene.objects[1]: objects 'a' (line 8) and 'b' (line 9) overlap"};
+  oac::write_file_atomic(summary_file, summary.dump());
+  const auto run = run_report(results / "brim_cup", "--no-plots");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string page = read_file(results / "brim_cup" / "report.html");
+  EXPECT_NE(page.find("Warning: the trial made no grasp attempt: all 20 hypotheses rejected"), std::string::npos);
+  EXPECT_NE(page.find("Warning: brim_cup.yaml:9: warning: scene.objects[1]: objects &#x27;a&#x27;"), std::string::npos)
+      << page.substr(0, 2000);
   fs::remove_all(results);
 }
 

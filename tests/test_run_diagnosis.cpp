@@ -158,6 +158,16 @@ TEST(RunDiagnosis, SummaryLineCountsErroredTrials) {
   fs::remove_all(clean);
 }
 
+// The scenario file's warnings reach summary.json (and so the report), not only the terminal.
+TEST(RunDiagnosis, SummaryKeepsTheScenarioFilesWarnings) {
+  const auto s = oac::harness::load_scenario(data("scenarios", "minimal_overlapping_objects.yaml"));
+  ASSERT_FALSE(s.warnings.empty());
+  const json summary = oac::harness::summarise(s, experiment(s.experiment), oac::harness::Params{}, 1, {}, 0.0);
+  ASSERT_EQ(summary["input_warnings"].size(), s.warnings.size());
+  EXPECT_EQ(summary["input_warnings"][0], s.warnings[0].text());
+  EXPECT_NE(summary["input_warnings"][0].get<std::string>().find("overlap"), std::string::npos);
+}
+
 // A file that gives some camera keys changes only those: the rest stay the
 // experiment's rig, so `lens: 43deg` alone does not move a grasping scene's
 // camera to the general default's place 1.4 m away.

@@ -546,6 +546,13 @@ def run_notices_html(run: Run) -> str:
         lines = ", ".join(str(n) for n in run.trials.unreadable_lines[:20])
         notices.append(f"Unreadable lines in trials.jsonl skipped: {lines}"
                        + (" …" if len(run.trials.unreadable_lines) > 20 else "") + ".")
+    # What the run said about itself (work that did not happen, the scenario
+    # file's warnings such as overlapping start poses): the reader of the page
+    # should see what the terminal showed.
+    for key in ("warnings", "input_warnings"):
+        said = run.summary.get(key) if isinstance(run.summary, dict) else None
+        for warning in said if isinstance(said, list) else []:
+            notices.append(f"Warning: {warning}")
     return "".join(f'<p class="notice">{esc(n)}</p>' for n in notices)
 
 

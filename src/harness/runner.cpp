@@ -233,6 +233,10 @@ json summarise(const Scenario& s, const Experiment& e, const Params& params, std
   if (auto w = unfinished_trials_warning(e, trials)) diagnosis.warnings.insert(diagnosis.warnings.begin(), std::move(*w));
   json warnings = json::array();
   for (const auto& w : diagnosis.warnings) warnings.push_back(w.text);
+  // The scenario file's own warnings (e.g. objects overlapping at their start
+  // poses), printed when it was loaded, kept here for the report.
+  json input_warnings = json::array();
+  for (const auto& w : s.warnings) input_warnings.push_back(w.text());
 
   json expect = json::array();
   bool all_pass = true;
@@ -277,6 +281,7 @@ json summarise(const Scenario& s, const Experiment& e, const Params& params, std
               {"all_expectations_pass", all_pass},
               {"totals", diagnosis.totals},
               {"warnings", warnings},
+              {"input_warnings", input_warnings},
               {"images", images},
               {"timing",
                {{"wall_seconds", wall_seconds},
