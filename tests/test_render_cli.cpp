@@ -170,6 +170,24 @@ TEST_F(RenderCli, PythonBlockOfTheDocsRunsAndPrintsWhatTheDocsSay) {
   EXPECT_EQ(run.output, printed);
 }
 
+// A second, shorter render into the same folder leaves only its own frames.
+TEST(RenderCliAgain, ReplacesTheEarlierSequence) {
+  const fs::path out = oac::test::fresh_dir("render_cli", "again");
+  const auto first = oac::test::run_cli_captured(
+      {"render", kScenario.string(), "--out", out.string(), "--frames", "3", "--every", "0.05", "--depth"});
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  ASSERT_TRUE(fs::exists(out / "trial0000" / frame_file(2, "left.png")));
+  fs::create_directories(out / "mine");  // the user's own files in OUT stay
+  const auto second = oac::test::run_cli_captured(
+      {"render", kScenario.string(), "--out", out.string(), "--frames", "1", "--every", "0.05"});
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  EXPECT_TRUE(fs::exists(out / "trial0000" / frame_file(0, "left.png")));
+  EXPECT_FALSE(fs::exists(out / "trial0000" / frame_file(1, "left.png")));
+  EXPECT_FALSE(fs::exists(out / "trial0000" / frame_file(0, "left_depth.png")));
+  EXPECT_TRUE(fs::exists(out / "mine"));
+  fs::remove_all(out);
+}
+
 TEST(DepthMetricFile, KeepsEveryFloatAndNamesTheFileWhenItCannotBeRead) {
   const fs::path dir = oac::test::fresh_dir("render_cli", "metric_file");
   fs::create_directories(dir);

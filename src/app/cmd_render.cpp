@@ -26,6 +26,11 @@ struct RenderArgs {
 
 int execute_render(const RenderArgs& a) {
   Loaded l = load_checked(a.file);
+  // trial0000/ and run/ are this command's own output: a second render into
+  // the same folder replaces them, so no frame of an earlier, longer sequence
+  // is left beside the new one. Nothing else in OUT is touched.
+  fs::remove_all(fs::path(a.out) / "trial0000");
+  fs::remove_all(fs::path(a.out) / "run");
   harness::RunOptions o;
   o.out = fs::path(a.out) / "run";
   o.trials = 1;
