@@ -7,7 +7,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
+#include <stdexcept>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/commands.hpp"
 #include "cli_run.hpp"
 #include "core/paths.hpp"
 #include "harness/runner.hpp"
@@ -268,6 +271,50 @@ TEST(Harness, DivergingTrialIsSimErrorAndTheRunGoesOn) {
   }
   EXPECT_EQ(outcome.summary["trials_sim_error"].get<int>(), 2);
   EXPECT_EQ(outcome.summary["metrics"]["steps"]["n"].get<int>(), 2);
+  fs::remove_all(o.out);
+}
+
+// A logic_error is a bug, not a trial outcome: the run stops with exit code
+// 3 and a message naming the scenario and trial; the trials that finished
+// before it stay in trials.jsonl.
+TEST(Harness, LogicErrorInATrialStopsTheRunAsABug) {
+  oac::harness::Scenario s = oac::harness::load_scenario(kData / "settle_small.yaml");
+  s.trials = 3;
+  s.expect.clear();
+  oac::harness::Experiment e;
+  e.name = "bug_in_trial_1";
+  e.metrics = {"steps"};
+  std::atomic<int> trials_started{0};
+  e.run_trial = [&trials_started](oac::harness::TrialContext& ctx) {
+    ++trials_started;
+    if (ctx.index == 1) throw std::invalid_argument("parameter 'mass_kgg' is not declared by the experiment");
+    ctx.step(5);
+    oac::harness::TrialResult r;
+    r.metrics["steps"] = 5;
+    return r;
+  };
+  oac::harness::Params params;
+  oac::harness::RunOptions o;
+  o.out = fresh_dir("bug");
+  o.jobs = 1;  // trial order is fixed, so trial 2 must never start
+  o.progress = false;
+
+  testing::internal::CaptureStderr();
+  const int exit_code = oac::app::exit_code_of([&] { return oac::harness::run_scenario(s, e, params, o).exit_code; });
+  const std::string message = testing::internal::GetCapturedStderr();
+
+  EXPECT_EQ(exit_code, oac::harness::kBugExitCode);
+  EXPECT_EQ(exit_code, 3);
+  EXPECT_NE(message.find("bug"), std::string::npos) << message;
+  EXPECT_NE(message.find(s.name), std::string::npos) << message;
+  EXPECT_NE(message.find("trial 1"), std::string::npos) << message;
+  EXPECT_NE(message.find("mass_kgg"), std::string::npos) << message;
+  EXPECT_EQ(trials_started.load(), 2) << "the run went on after the bug";
+  const auto records = records_without_wall_time(o.out / "trials.jsonl");
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(records[0]["trial"], 0);
+  EXPECT_EQ(records[0]["status"], "ok");
+  EXPECT_FALSE(fs::exists(o.out / "summary.json"));
   fs::remove_all(o.out);
 }
 

@@ -166,6 +166,10 @@ harness::RunOutcome run_recorded(Recorder& rec, const Loaded& l, harness::RunOpt
   harness::RunOutcome outcome;
   try {
     outcome = harness::run_scenario(l.scenario, *l.experiment, l.params, o);
+  } catch (const harness::TrialBug&) {
+    const std::lock_guard lock(*rec.db_mutex);
+    rec.db->finish_run(id, "failed", harness::kBugExitCode);
+    throw;
   } catch (...) {
     const std::lock_guard lock(*rec.db_mutex);
     rec.db->finish_run(id, "failed", 2);

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -47,20 +48,29 @@ int main_entry(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
 
-  try {
+  return exit_code_of([&] {
     for (const auto& sub : subcommands)
       if (sub.cli->parsed()) return sub.execute(joined_command(argc, argv));
+    return 0;
+  });
+}
+
+int exit_code_of(const std::function<int()>& command) {
+  try {
+    return command();
   } catch (const harness::InputError& err) {
     print_input_error(err);
     return 2;
   } catch (const sim::ModelError& err) {
     std::fprintf(stderr, "model error: %s\n", err.what());
     return 2;
+  } catch (const harness::TrialBug& err) {
+    std::fprintf(stderr, "oacbench: %s\n", err.what());
+    return harness::kBugExitCode;
   } catch (const std::exception& err) {
     std::fprintf(stderr, "error: %s\n", err.what());
     return 2;
   }
-  return 0;
 }
 
 }  // namespace oac::app

@@ -117,7 +117,7 @@ harness::TrialResult run_tactile_calibration(harness::TrialContext& ctx) {
                                                           {"residual", fits[q].residual}, {"n", fits[q].n}};
   }
   if (fitted < 4 || force.empty() || force.back() < max_force * 0.95) {
-    r.status = "failed";
+    r.status = harness::TrialStatus::failed;
     r.message = "the press did not reach " + std::to_string(max_force) + " N with every quadrant reading";
     return r;
   }

@@ -16,6 +16,7 @@
 
 #include "core/rng.hpp"
 #include "harness/scenario.hpp"
+#include "harness/trial_record.hpp"
 #include "sim/world.hpp"
 
 namespace oac::render { class StereoRenderer; }
@@ -94,8 +95,8 @@ struct TrialContext {
 };
 
 struct TrialResult {
-  std::string status = "ok";                // ok | sim_error | failed | skipped
-  std::string message;                      // the warning text of a sim_error
+  TrialStatus status = TrialStatus::ok;     // the runner sets sim_error and error; experiments may set failed or skipped
+  std::string message;                      // why it did not end ok (the warning text of a sim_error)
   std::map<std::string, double> metrics;    // aggregated over trials into summary.json
   nlohmann::json details = nlohmann::json::object();  // per-trial extra record (attempt lists, ...)
   std::vector<nlohmann::json> events;       // e.g. F/T overload events

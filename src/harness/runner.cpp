@@ -1,24 +1,20 @@
 #include "harness/runner.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <fstream>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <set>
-#include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "core/paths.hpp"
+#include "harness/trial_sinks.hpp"
 #include "render/calibration.hpp"
 #include "render/image_io.hpp"
 #include "render/stereo_renderer.hpp"
@@ -39,87 +35,6 @@ void on_signal(int) {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// Appends whole lines with one write() each, so a killed process leaves no half line.
-class LineAppender {
- public:
-  explicit LineAppender(const fs::path& path) {
-    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw std::runtime_error("cannot open " + path.string() + " for writing");
-  }
-  ~LineAppender() { if (fd_ >= 0) ::close(fd_); }
-  LineAppender(const LineAppender&) = delete;
-  LineAppender& operator=(const LineAppender&) = delete;
-  void append(const std::string& line) {
-    std::lock_guard lock(mutex_);
-    const std::string text = line + "\n";
-    std::size_t done = 0;
-    while (done < text.size()) {
-      const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
-      if (n < 0) {
-        if (errno == EINTR) continue;
-        throw std::runtime_error("write to trials.jsonl failed");
-      }
-      done += static_cast<std::size_t>(n);
-    }
-  }
- private:
-  int fd_ = -1;
-  std::mutex mutex_;
-};
-
-// Complete trial records already in a trials.jsonl; truncates a half-written
-// last line so appending continues cleanly.
-std::vector<json> read_finished_trials(const fs::path& path, std::uint64_t run_seed, int trials) {
-  std::vector<json> out;
-  if (!fs::exists(path)) return out;
-  std::string text = read_text_file(path);
-  std::size_t keep = 0, pos = 0;
-  while (pos < text.size()) {
-    const auto nl = text.find('\n', pos);
-    if (nl == std::string::npos) break;  // a half line from a killed run
-    const std::string line = text.substr(pos, nl - pos);
-    json record;
-    try {
-      record = json::parse(line);
-    } catch (const json::exception&) {
-      break;
-    }
-    const int index = record.value("trial", -1);
-    const std::uint64_t seed = record.value("seed", std::uint64_t{0});
-    if (index < 0 || index >= trials || seed != trial_seed(run_seed, static_cast<std::uint64_t>(index)))
-      throw InputError(path.string(), static_cast<int>(out.size()) + 1, "trial",
-                       "--resume: this trials.jsonl belongs to another run (different seed or trial count)");
-    out.push_back(std::move(record));
-    pos = nl + 1;
-    keep = pos;
-  }
-  if (keep < text.size()) fs::resize_file(path, keep);
-  return out;
-}
-
-json metric_stats(const std::vector<double>& v) {
-  if (v.empty()) return json{{"n", 0}, {"mean", nullptr}, {"std", nullptr}, {"min", nullptr}, {"max", nullptr}};
-  double sum = 0, lo = v.front(), hi = v.front();
-  for (double x : v) {
-    sum += x;
-    lo = std::min(lo, x);
-    hi = std::max(hi, x);
-  }
-  const double mean = sum / static_cast<double>(v.size());
-  double ss = 0;
-  for (double x : v) ss += (x - mean) * (x - mean);
-  const double sd = v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0.0;
-  return json{{"n", v.size()}, {"mean", mean}, {"std", sd}, {"min", lo}, {"max", hi}};
-}
-
-std::string format_eta(double s) {
-  char buf[32];
-  if (s >= 3600) std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
-  else if (s >= 60) std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
-  else std::snprintf(buf, sizeof buf, "%.0f s", s);
-  return buf;
 }
 
 }  // namespace
@@ -147,110 +62,6 @@ sim::WorkcellSpec workcell_spec(const Scenario& s, const Experiment& e, const Pa
   return spec;
 }
 
-namespace {
-
-// Trials that did not end ok: their metrics are missing from the summary, so
-// the run did less than it was asked to.
-std::optional<RunWarning> unfinished_trials_warning(const Experiment& e, const std::vector<json>& trials) {
-  int unfinished = 0;
-  std::string first;
-  for (const auto& t : trials) {
-    const std::string status = t.value("status", "");
-    if (status == "ok") continue;
-    if (unfinished++ == 0)
-      first = "trial " + std::to_string(t.value("trial", -1)) + ": " + status +
-              (t.contains("message") ? ": " + t["message"].get<std::string>() : std::string());
-  }
-  if (unfinished == 0) return std::nullopt;
-  RunWarning w{std::to_string(unfinished) + " of " + std::to_string(trials.size()) + " trials did not end ok (" + first + ")",
-               {}};
-  // With no trial left, every expectation fails for this reason.
-  if (unfinished == static_cast<int>(trials.size()))
-    for (const auto& m : e.metrics) w.metrics.push_back(m.name);
-  return w;
-}
-
-}  // namespace
-
-json summarise(const Scenario& s, const Experiment& e, const Params& params, std::uint64_t seed,
-               const std::vector<json>& trials, double wall_seconds) {
-  std::map<std::string, std::vector<double>> values;
-  int ok = 0, sim_errors = 0, errors = 0;
-  double sim_seconds = 0;
-  json images = json::array();
-  for (const auto& t : trials) {
-    const std::string status = t.value("status", "");
-    sim_seconds += t.value("sim_seconds", 0.0);
-    if (t.contains("images"))
-      for (const auto& img : t["images"]) images.push_back(img);
-    if (status == "sim_error") ++sim_errors;
-    if (status != "ok") {
-      if (status != "sim_error") ++errors;
-      continue;
-    }
-    ++ok;
-    for (const auto& [name, v] : t["metrics"].items())
-      if (v.is_number()) values[name].push_back(v.get<double>());
-  }
-  for (const auto& m : e.metrics) values.try_emplace(m.name);
-  json metrics = json::object();
-  for (const auto& [name, v] : values) metrics[name] = metric_stats(v);
-
-  RunDiagnosis diagnosis = e.diagnose ? e.diagnose(trials) : RunDiagnosis{};
-  if (auto w = unfinished_trials_warning(e, trials)) diagnosis.warnings.insert(diagnosis.warnings.begin(), std::move(*w));
-  json warnings = json::array();
-  for (const auto& w : diagnosis.warnings) warnings.push_back(w.text);
-
-  json expect = json::array();
-  bool all_pass = true;
-  for (const auto& x : s.expect) {
-    json row{{"metric", x.metric}, {"stat", x.stat}};
-    if (x.min) row["min"] = *x.min;
-    if (x.max) row["max"] = *x.max;
-    const json& stats = metrics[x.metric];
-    bool pass = false;
-    if (stats.contains(x.stat) && stats[x.stat].is_number()) {
-      const double value = stats[x.stat].get<double>();
-      row["value"] = value;
-      pass = std::isfinite(value) && (!x.min || value >= *x.min) && (!x.max || value <= *x.max);
-    } else {
-      row["value"] = nullptr;
-    }
-    row["pass"] = pass;
-    // A failed expectation names the cause when a warning explains its metric.
-    std::string cause;
-    for (const auto& w : diagnosis.warnings)
-      if (!pass && std::find(w.metrics.begin(), w.metrics.end(), x.metric) != w.metrics.end())
-        cause += (cause.empty() ? "" : "; ") + w.text;
-    if (!cause.empty()) row["cause"] = cause;
-    all_pass = all_pass && pass;
-    expect.push_back(row);
-  }
-  char mujoco_version[16];
-  std::snprintf(mujoco_version, sizeof mujoco_version, "%s", mj_versionString());
-  return json{{"scenario", s.name},
-              {"scenario_file", s.file.string()},
-              {"experiment", e.name},
-              {"description", s.description},
-              {"seed", seed},
-              {"trials", trials.size()},
-              {"trials_ok", ok},
-              {"trials_sim_error", sim_errors},
-              {"trials_error", errors},
-              {"params", params.to_json()},
-              {"metrics", metrics},
-              {"expect", expect},
-              {"all_expectations_pass", all_pass},
-              {"totals", diagnosis.totals},
-              {"warnings", warnings},
-              {"images", images},
-              {"timing",
-               {{"wall_seconds", wall_seconds},
-                {"sim_seconds", sim_seconds},
-                {"realtime_factor", wall_seconds > 0 ? sim_seconds / wall_seconds : 0.0}}},
-              {"versions", {{"oacbench", OACBENCH_VERSION}, {"mujoco", mujoco_version}}}};
-}
-
 RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& params, const RunOptions& o) {
   if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count)
     throw InputError(s.file.string(), 0, "--shard", "K/N needs 0 <= K < N");
@@ -260,7 +71,7 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
   fs::create_directories(o.out);
   const fs::path trials_path = o.out / "trials.jsonl";
 
-  std::vector<json> finished;
+  std::vector<TrialRecord> finished;
   if (o.resume) {
     finished = read_finished_trials(trials_path, seed, n);
   } else {
@@ -268,7 +79,7 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
   }
   fs::remove(o.out / "summary.json");
   std::set<int> done;
-  for (const auto& t : finished) done.insert(t["trial"].get<int>());
+  for (const auto& t : finished) done.insert(t.index);
 
   const sim::WorkcellSpec spec = workcell_spec(s, e, params);
   const sim::Workcell workcell = sim::make_workcell(spec, stream_seed(seed, label_hash("model")));
@@ -278,15 +89,16 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
   for (int i = o.shard_index; i < n; i += o.shard_count)
     if (!done.count(i)) pending.push_back(i);
 
-  LineAppender appender(trials_path);
+  ProgressLine progress(s.name, n, static_cast<int>(finished.size()), static_cast<int>(pending.size()),
+                        o.progress && ::isatty(STDERR_FILENO));
+  TrialSinks sinks(trials_path, o.on_trial, progress);
   std::atomic<std::size_t> next{0};
-  std::atomic<int> completed{0};
-  std::mutex progress_mutex;
-  std::mutex on_trial_mutex;
-  const bool show_progress = o.progress && ::isatty(STDERR_FILENO);
   const int jobs = std::max(1, std::min<int>(o.jobs > 0 ? o.jobs : static_cast<int>(std::thread::hardware_concurrency()),
                                              static_cast<int>(pending.size())));
+  // The first exception that must stop the run (a bug, a failed write); the
+  // other workers stop taking trials once it is set.
   std::exception_ptr fatal;
+  std::atomic<bool> stopping{false};
   std::mutex fatal_mutex;
 
   auto worker = [&] {
@@ -301,7 +113,7 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
     };
     try {
       for (;;) {
-        if (interrupted()) return;
+        if (interrupted() || stopping.load()) return;
         const std::size_t k = next.fetch_add(1);
         if (k >= pending.size()) return;
         const int index = pending[k];
@@ -327,12 +139,16 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
           result = e.run_trial(ctx);
         } catch (const sim::SimDivergence& err) {
           result = TrialResult{};
-          result.status = "sim_error";
+          result.status = TrialStatus::sim_error;
           result.message = err.what();
+        } catch (const std::logic_error& err) {
+          // A broken invariant (e.g. a misspelt parameter name) is a bug in
+          // the code, not something this trial's scene did: stop the run.
+          throw TrialBug(s.name, e.name, index, err.what(), trials_path);
         } catch (const std::exception& err) {
           // A trial that fails for another reason is recorded; the run goes on.
           result = TrialResult{};
-          result.status = "error";
+          result.status = TrialStatus::error;
           result.message = err.what();
         }
         // Full contact or constraint buffers drop contacts silently: say so.
@@ -341,29 +157,23 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
           if (data->warning[warning].number > 0)
             result.events.push_back({{"type", "mujoco_warning"}, {"warning", text}, {"count", data->warning[warning].number}});
         }
-        json record{{"trial", index}, {"seed", tseed}, {"status", result.status}, {"metrics", result.metrics},
-                    {"details", result.details}, {"events", result.events}, {"images", result.images},
-                    {"sim_seconds", data->time}, {"wall_seconds", seconds_since(trial_start)}};
-        if (!result.message.empty()) record["message"] = result.message;
-        appender.append(record.dump());
-        if (o.on_trial) {
-          std::lock_guard lock(on_trial_mutex);
-          o.on_trial(record);
-        }
-        const int c = completed.fetch_add(1) + 1;
-        if (show_progress) {
-          std::lock_guard lock(progress_mutex);
-          const double elapsed = seconds_since(t0);
-          const double rate = c / std::max(elapsed, 1e-9);
-          const double eta = (static_cast<double>(pending.size()) - c) / std::max(rate, 1e-9);
-          std::fprintf(stderr, "\r%s: %d/%zu trials, %.2f trials/s, ETA %s   ", s.name.c_str(),
-                       c + static_cast<int>(finished.size()), static_cast<std::size_t>(n), rate, format_eta(eta).c_str());
-          std::fflush(stderr);
-        }
+        TrialRecord record;
+        record.index = index;
+        record.seed = tseed;
+        record.status = result.status;
+        record.message = result.message;
+        record.metrics = result.metrics;
+        record.details = result.details;
+        record.events = std::move(result.events);
+        record.images = result.images;
+        record.sim_seconds = data->time;
+        record.wall_seconds = seconds_since(trial_start);
+        sinks.finished(record);
       }
     } catch (...) {
       std::lock_guard lock(fatal_mutex);
       if (!fatal) fatal = std::current_exception();
+      stopping = true;
     }
   };
 
@@ -375,23 +185,22 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
   for (auto& t : threads) t.join();
-  if (show_progress) std::fprintf(stderr, "\n");
+  progress.end();
   if (fatal) std::rethrow_exception(fatal);
 
   RunOutcome outcome;
-  outcome.trials_run = completed.load();
+  outcome.trials_run = sinks.finished_count();
   if (interrupted()) {
     outcome.exit_code = 130;
     return outcome;
   }
-  // Put the records in trial order so the file does not depend on scheduling.
-  std::vector<json> all = read_finished_trials(trials_path, seed, n);
-  std::sort(all.begin(), all.end(), [](const json& a, const json& b) { return a["trial"].get<int>() < b["trial"].get<int>(); });
-  std::string text;
-  for (const auto& t : all) text += t.dump() + "\n";
-  write_file_atomic(trials_path, text);
+  std::vector<TrialRecord> all = read_finished_trials(trials_path, seed, n);
+  std::sort(all.begin(), all.end(), [](const TrialRecord& a, const TrialRecord& b) { return a.index < b.index; });
+  write_in_trial_order(trials_path, all);
+  std::vector<json> lines;
+  for (const auto& t : all) lines.push_back(to_json(t));
 
-  outcome.summary = summarise(s, e, params, seed, all, seconds_since(t0));
+  outcome.summary = summarise(s, e, params, seed, lines, seconds_since(t0));
   if (!o.command_line.empty()) outcome.summary["command"] = o.command_line;
   if (o.shard_count > 1)
     outcome.summary["shard"] = {{"index", o.shard_index}, {"count", o.shard_count}, {"trials_total", n}};

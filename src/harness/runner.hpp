@@ -1,7 +1,7 @@
 #pragma once
 // Runs the trials of one scenario on worker threads and writes the results:
-// DIR/trials.jsonl (one line per finished trial, flushed as it finishes) and
-// DIR/summary.json. The same scenario and seed give the same trials.jsonl for
+// DIR/trials.jsonl (one line per finished trial, flushed as it finishes;
+// trial_sinks.hpp) and DIR/summary.json (summary.hpp). The same scenario and seed give the same trials.jsonl for
 // any number of jobs (apart from the wall_* fields).
 #include <nlohmann/json.hpp>
 
@@ -9,10 +9,12 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "harness/experiment.hpp"
 #include "harness/scenario.hpp"
+#include "harness/summary.hpp"
 
 namespace oac::harness {
 
@@ -41,8 +43,30 @@ struct RunOptions {
 
 struct RunOutcome {
   int exit_code = 0;                        // 0 all expectations hold, 1 one failed, 130 interrupted
+                                            // (a bug is thrown as TrialBug: kBugExitCode)
   int trials_run = 0;                       // in this invocation
   nlohmann::json summary;
+};
+
+// The exit code of a run stopped by a bug (TrialBug): neither a failed
+// expectation (1) nor bad input (2).
+inline constexpr int kBugExitCode = 3;
+
+// A trial threw std::logic_error (or a subclass): a broken invariant, i.e. a
+// bug in the code, not an outcome of the trial. run_scenario stops taking
+// trials and throws this once the trials in progress have finished; those
+// finished stay in trials.jsonl, and no summary.json is written.
+struct TrialBug : std::logic_error {
+  TrialBug(const std::string& scenario_name, const std::string& experiment_name, int trial_index, const std::string& what,
+           const std::filesystem::path& trials_file)
+      : std::logic_error("bug: scenario " + scenario_name + " (experiment " + experiment_name + "), trial " +
+                         std::to_string(trial_index) + ": " + what +
+                         " (a logic_error is a bug in the code, not a trial outcome; the run stopped, finished trials are in " +
+                         trials_file.string() + ")"),
+        scenario(scenario_name),
+        trial(trial_index) {}
+  std::string scenario;
+  int trial;
 };
 
 // The trial count a run uses.
@@ -56,11 +80,6 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
 // rig when the file has no `cameras:` key, changed by the experiment's
 // prepare_workcell.
 sim::WorkcellSpec workcell_spec(const Scenario& s, const Experiment& e, const Params& params);
-
-// Aggregates trial records into a summary (exposed for merge and tests),
-// with the experiment's totals and the run's warnings (RunDiagnosis).
-nlohmann::json summarise(const Scenario& s, const Experiment& e, const Params& params, std::uint64_t seed,
-                         const std::vector<nlohmann::json>& trials, double wall_seconds);
 
 // Asks running scenarios to stop after the trials in progress (SIGINT/SIGTERM).
 void install_interrupt_handlers();
