@@ -22,6 +22,7 @@
 #include "core/paths.hpp"
 #include "harness/runner.hpp"
 #include "harness/scenario.hpp"
+#include "harness/trial_record.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -316,6 +317,35 @@ TEST(Harness, LogicErrorInATrialStopsTheRunAsABug) {
   EXPECT_EQ(records[0]["status"], "ok");
   EXPECT_FALSE(fs::exists(o.out / "summary.json"));
   fs::remove_all(o.out);
+}
+
+// The one writer and reader of a trials.jsonl line give back what they were
+// given, with the JSON text of today's lines (NaN as null, message only when set).
+TEST(Harness, TrialRecordRoundTripsItsLine) {
+  oac::harness::TrialRecord r;
+  r.index = 2;
+  r.seed = 18446744073709551615ULL;
+  r.status = oac::harness::TrialStatus::sim_error;
+  r.message = "bad qacc";
+  r.metrics = {{"a", 1.5}, {"undefined", std::nan("")}};
+  r.details = {{"outcomes", {"collision"}}};
+  r.events = {json{{"type", "ft_collision"}, {"t", 3.25}}};
+  r.images = {"images/left.png"};
+  r.sim_seconds = 1.25;
+  r.wall_seconds = 0.5;
+  const std::string line = oac::harness::to_json(r).dump();
+  EXPECT_EQ(line,
+            R"({"details":{"outcomes":["collision"]},"events":[{"t":3.25,"type":"ft_collision"}],"images":["images/left.png"],)"
+            R"("message":"bad qacc","metrics":{"a":1.5,"undefined":null},"seed":18446744073709551615,"sim_seconds":1.25,)"
+            R"("status":"sim_error","trial":2,"wall_seconds":0.5})");
+  const auto back = oac::harness::trial_record_from_json(json::parse(line));
+  EXPECT_EQ(oac::harness::to_json(back).dump(), line);
+  EXPECT_TRUE(std::isnan(back.metrics.at("undefined")));
+  r.message.clear();
+  EXPECT_FALSE(oac::harness::to_json(r).contains("message"));
+  for (const char* status : {"ok", "sim_error", "failed", "skipped", "error"})
+    EXPECT_EQ(oac::harness::to_string(oac::harness::trial_status_from_string(status).value()), status);
+  EXPECT_THROW(oac::harness::trial_record_from_json(json::parse(R"({"trial":0,"seed":1,"status":"fine"})")), std::runtime_error);
 }
 
 TEST(Harness, SummaryHasTheContractFields) {

@@ -35,7 +35,7 @@ std::optional<RunWarning> unfinished_trials_warning(const Experiment& e, const s
   std::string first;
   for (const auto& t : trials) {
     const std::string status = t.value("status", "");
-    if (status == "ok") continue;
+    if (status == to_string(TrialStatus::ok)) continue;
     if (unfinished++ == 0)
       first = "trial " + std::to_string(t.value("trial", -1)) + ": " + status +
               (t.contains("message") ? ": " + t["message"].get<std::string>() : std::string());
@@ -62,9 +62,9 @@ json summarise(const Scenario& s, const Experiment& e, const Params& params, std
     sim_seconds += t.value("sim_seconds", 0.0);
     if (t.contains("images"))
       for (const auto& img : t["images"]) images.push_back(img);
-    if (status == "sim_error") ++sim_errors;
-    if (status != "ok") {
-      if (status != "sim_error") ++errors;
+    if (status == to_string(TrialStatus::sim_error)) ++sim_errors;
+    if (status != to_string(TrialStatus::ok)) {
+      if (status != to_string(TrialStatus::sim_error)) ++errors;
       continue;
     }
     ++ok;
