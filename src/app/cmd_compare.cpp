@@ -104,7 +104,10 @@ int execute_compare(const CompareArgs& a, const std::string& command_line) {
       o.command_line = command_line;
       const auto outcome = run_recorded(rec, p.runs[k], o, p.scene + "-" + strategies[k], strategies[k]);
       if (outcome.exit_code == 130) return 130;
-      sr.by_strategy.push_back(results::read_trial_records(o.out / "trials.jsonl"));
+      // compare_statistics still takes the records as JSON (its success rules read metrics and details).
+      std::vector<nlohmann::json> records;
+      for (const auto& r : results::read_trial_records(o.out / "trials.jsonl")) records.push_back(harness::to_json(r));
+      sr.by_strategy.push_back(std::move(records));
     }
     scenes.push_back(std::move(sr));
   }

@@ -33,12 +33,12 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
-std::vector<json> read_trial_records(const fs::path& file) {
-  std::vector<json> out;
+std::vector<harness::TrialRecord> read_trial_records(const fs::path& file) {
+  std::vector<harness::TrialRecord> out;
   std::ifstream in(file);
   std::string line;
   while (std::getline(in, line))
-    if (!line.empty()) out.push_back(json::parse(line));
+    if (!line.empty()) out.push_back(harness::trial_record_from_json(json::parse(line)));
   return out;
 }
 
@@ -84,12 +84,12 @@ MergeOutcome merge_shards(const std::vector<fs::path>& shard_dirs, const fs::pat
   if (static_cast<int>(shard_indices.size()) != count)
     throw InputError("", 0, "merge", "got " + std::to_string(shard_indices.size()) + " of " + std::to_string(count) + " shards");
 
-  std::map<int, json> by_trial;
+  std::map<int, harness::TrialRecord> by_trial;
   double wall = 0;
   for (std::size_t k = 0; k < shard_dirs.size(); ++k) {
     wall += summaries[k]["timing"].value("wall_seconds", 0.0);
     for (auto& r : read_trial_records(shard_dirs[k] / "trials.jsonl")) {
-      const int i = r["trial"].get<int>();
+      const int i = r.index;
       if (!by_trial.emplace(i, std::move(r)).second)
         throw InputError((shard_dirs[k] / "trials.jsonl").string(), 0, "trial", "trial " + std::to_string(i) + " in two shards");
     }
@@ -110,7 +110,7 @@ MergeOutcome merge_shards(const std::vector<fs::path>& shard_dirs, const fs::pat
     throw InputError(scenario_file.string(), 0, "params", "changed since the shards ran");
 
   std::vector<json> all;
-  for (auto& [i, r] : by_trial) all.push_back(std::move(r));
+  for (const auto& [i, r] : by_trial) all.push_back(harness::to_json(r));
   fs::create_directories(out);
   std::string text;
   for (const auto& t : all) text += t.dump() + "\n";

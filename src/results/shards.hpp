@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "harness/experiment.hpp"
+#include "harness/trial_record.hpp"
 
 namespace oac::results {
 
@@ -37,7 +38,7 @@ struct MergeOutcome {
 MergeOutcome merge_shards(const std::vector<std::filesystem::path>& shard_dirs, const std::filesystem::path& out,
                           const harness::Registry& registry, const std::string& command_line);
 
-// Reads a trials.jsonl (complete lines only).
-std::vector<nlohmann::json> read_trial_records(const std::filesystem::path& file);
+// Reads a trials.jsonl (complete lines only) through the one trial-line reader.
+std::vector<harness::TrialRecord> read_trial_records(const std::filesystem::path& file);
 
 }  // namespace oac::results
