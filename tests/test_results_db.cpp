@@ -57,8 +57,10 @@ TEST(ResultsDb, StoresRunParamsTrialsAndMetrics) {
     run.trials_planned = 2;
     run.params = {{"attempts", 3}, {"mode", "oracle"}};
     const auto id = db.begin_run(run, {"abc", false, "host"});
-    db.add_trial(id, {{"trial", 0}, {"seed", 18446744073709551615ULL}, {"status", "ok"}, {"metrics", {{"a", 1.5}, {"b", 2}}}});
-    db.add_trial(id, {{"trial", 1}, {"seed", 5}, {"status", "sim_error"}, {"message", "bad qacc"}, {"metrics", nlohmann::json::object()}});
+    db.add_trial(id, oac::harness::trial_record_from_json(
+                         {{"trial", 0}, {"seed", 18446744073709551615ULL}, {"status", "ok"}, {"metrics", {{"a", 1.5}, {"b", 2}}}}));
+    db.add_trial(id, oac::harness::trial_record_from_json({{"trial", 1}, {"seed", 5}, {"status", "sim_error"}, {"message", "bad qacc"},
+                                                           {"metrics", nlohmann::json::object()}}));
     db.finish_run(id, "finished", 0);
   }
   const fs::path f = dir / "r.sqlite";

@@ -159,7 +159,7 @@ harness::RunOutcome run_recorded(Recorder& rec, const Loaded& l, harness::RunOpt
     const std::lock_guard lock(*rec.db_mutex);
     id = rec.db->begin_run(run, rec.provenance);
   }
-  o.on_trial = [&rec, id](const nlohmann::json& record) {
+  o.on_trial = [&rec, id](const harness::TrialRecord& record) {
     const std::lock_guard lock(*rec.db_mutex);
     rec.db->add_trial(id, record);
   };

@@ -38,7 +38,7 @@ struct RunOptions {
   // Called once per trial finished in this invocation, with its trials.jsonl
   // record, after the line is written (the results database hooks in here).
   // Called from worker threads, one call at a time.
-  std::function<void(const nlohmann::json& record)> on_trial;
+  std::function<void(const TrialRecord& record)> on_trial;
 };
 
 struct RunOutcome {

@@ -124,7 +124,7 @@ void TrialSinks::finished(const TrialRecord& record) {
   log_.append(record);
   if (on_trial_) {
     std::lock_guard lock(on_trial_mutex_);
-    on_trial_(to_json(record));
+    on_trial_(record);
   }
   progress_.trial_finished(finished_.fetch_add(1) + 1);
 }

@@ -60,7 +60,7 @@ class ProgressLine {
 // progress line. Called from worker threads.
 class TrialSinks {
  public:
-  using OnTrial = std::function<void(const nlohmann::json& record)>;
+  using OnTrial = std::function<void(const TrialRecord& record)>;
   TrialSinks(const std::filesystem::path& trials_path, OnTrial on_trial, ProgressLine& progress);
   void finished(const TrialRecord& record);
   int finished_count() const;

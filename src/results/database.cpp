@@ -216,26 +216,23 @@ std::int64_t ResultsDb::begin_run(const RunRecord& run, const Provenance& proven
   }
 }
 
-void ResultsDb::add_trial(std::int64_t run_id, const nlohmann::json& record) {
+void ResultsDb::add_trial(std::int64_t run_id, const harness::TrialRecord& record) {
   std::lock_guard lock(mutex_);
-  std::vector<std::pair<std::string, double>> numeric;
-  if (record.contains("metrics"))
-    for (const auto& [name, v] : record["metrics"].items())
-      if (v.is_number()) numeric.emplace_back(name, v.get<double>());
+  const std::vector<std::pair<std::string, double>> numeric(record.metrics.begin(), record.metrics.end());
   exec("BEGIN IMMEDIATE");
   try {
     Statement insert(db_,
                      "INSERT INTO trials (run_id, trial, seed, status, message, sim_seconds, wall_seconds, metric_count, "
                      "record) VALUES (?,?,?,?,?,?,?,?,?)");
     insert.bind(1, run_id);
-    insert.bind(2, record.value("trial", std::int64_t{-1}));
-    insert.bind(3, std::to_string(record.value("seed", std::uint64_t{0})));
-    insert.bind(4, record.value("status", std::string("ok")));
-    if (record.contains("message")) insert.bind(5, record["message"].get<std::string>()); else insert.bind_null(5);
-    insert.bind(6, record.value("sim_seconds", 0.0));
-    insert.bind(7, record.value("wall_seconds", 0.0));
+    insert.bind(2, static_cast<std::int64_t>(record.index));
+    insert.bind(3, std::to_string(record.seed));
+    insert.bind(4, std::string(harness::to_string(record.status)));
+    if (!record.message.empty()) insert.bind(5, record.message); else insert.bind_null(5);
+    insert.bind(6, record.sim_seconds);
+    insert.bind(7, record.wall_seconds);
     insert.bind(8, static_cast<std::int64_t>(numeric.size()));
-    insert.bind(9, record.dump());
+    insert.bind(9, harness::to_json(record).dump());
     insert.run();
     const std::int64_t trial_id = sqlite3_last_insert_rowid(db_);
     Statement metric(db_, "INSERT INTO metrics (trial_id, name, value) VALUES (?,?,?)");

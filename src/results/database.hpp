@@ -15,6 +15,8 @@
 #include <mutex>
 #include <string>
 
+#include "harness/trial_record.hpp"
+
 struct sqlite3;
 
 namespace oac::results {
@@ -56,9 +58,9 @@ class ResultsDb {
 
   // Inserts the run (status 'running') and its parameters; returns runs.id.
   std::int64_t begin_run(const RunRecord& run, const Provenance& provenance);
-  // Inserts one finished trial record (as written to trials.jsonl) and its
-  // numeric metrics. Safe to call from several threads.
-  void add_trial(std::int64_t run_id, const nlohmann::json& record);
+  // Inserts one finished trial record (its trials.jsonl line as the record
+  // column) and its metrics. Safe to call from several threads.
+  void add_trial(std::int64_t run_id, const harness::TrialRecord& record);
   // Status: finished | interrupted | failed; exit code of the run.
   void finish_run(std::int64_t run_id, const std::string& status, int exit_code);
 
