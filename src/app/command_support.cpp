@@ -163,13 +163,17 @@ harness::RunOutcome run_recorded(Recorder& rec, const Loaded& l, harness::RunOpt
     const std::lock_guard lock(*rec.db_mutex);
     id = rec.db->begin_run(run, rec.provenance);
   }
-  o.on_trial = [&rec, id](const nlohmann::json& record) {
+  o.on_trial = [&rec, id](const harness::TrialRecord& record) {
     const std::lock_guard lock(*rec.db_mutex);
     rec.db->add_trial(id, record);
   };
   harness::RunOutcome outcome;
   try {
     outcome = harness::run_scenario(l.scenario, *l.experiment, l.params, o);
+  } catch (const harness::TrialBug&) {
+    const std::lock_guard lock(*rec.db_mutex);
+    rec.db->finish_run(id, "failed", harness::kBugExitCode);
+    throw;
   } catch (...) {
     const std::lock_guard lock(*rec.db_mutex);
     rec.db->finish_run(id, "failed", 2);
