@@ -30,11 +30,23 @@ Primitive3D p3(Eigen::Vector3d position, Eigen::Vector3d orientation) {
   return p;
 }
 
+// The hypotheses of one EGA type, as pointers into `hs`: `hs` must outlive
+// the result.
 std::vector<const EgaHypothesis*> of_type(const std::vector<EgaHypothesis>& hs, int type) {
   std::vector<const EgaHypothesis*> out;
   for (const auto& h : hs)
     if (h.ega_type == type) out.push_back(&h);
   return out;
+}
+// Pointers into a temporary dangle at the end of the full expression (a
+// heap-use-after-free that passes by luck without AddressSanitizer), so a
+// temporary is refused at compile time: name the hypotheses first.
+std::vector<const EgaHypothesis*> of_type(std::vector<EgaHypothesis>&& hs, int type) = delete;
+
+// How many hypotheses are of one EGA type; safe on a temporary.
+std::size_t count_of_type(const std::vector<EgaHypothesis>& hs, int type) {
+  return static_cast<std::size_t>(
+      std::count_if(hs.begin(), hs.end(), [type](const EgaHypothesis& h) { return h.ega_type == type; }));
 }
 
 Eigen::Vector3d x_of(const EgaHypothesis& h) { return h.grasp.tcp.linear().col(0); }
@@ -109,7 +121,8 @@ TEST(PopovicEga, HundredMillimetreGapGivesEga2AndEga3NotEga1) {
 
 TEST(PopovicEga, Ega3OpeningPutsTheInnerFingerMidway) {
   const auto [a, b] = parallel_edges(0.050);
-  const auto ega3 = of_type(popovic_egas(a, b, kCamera), 3);
+  const auto hs = popovic_egas(a, b, kCamera);
+  const auto ega3 = of_type(hs, 3);
   ASSERT_EQ(ega3.size(), 2u);
   // Finger centre at d/2 + ft/2 = d_p/2 from the TCP.
   EXPECT_NEAR(ega3[0]->grasp.initial_opening / 2 + kFingerWidth / 2, 0.025, 1e-12);
@@ -118,7 +131,7 @@ TEST(PopovicEga, Ega3OpeningPutsTheInnerFingerMidway) {
 TEST(PopovicEga, DistanceLimits) {
   const auto count = [](double gap, int type) {
     const auto [a, b] = parallel_edges(gap);
-    return of_type(popovic_egas(a, b, kCamera), type).size();
+    return count_of_type(popovic_egas(a, b, kCamera), type);
   };
   EXPECT_EQ(count(0.004, 1), 0u);  // below 5 mm: the same edge
   EXPECT_EQ(count(0.004, 4), 0u);
@@ -145,7 +158,8 @@ TEST(PopovicEga, CameraRayChoosesTheNormal) {
   ASSERT_TRUE(plane_below);
   EXPECT_TRUE(plane_below->normal.isApprox(Eigen::Vector3d(0, 0, -1), 1e-9));
   EXPECT_LT(plane_below->normal.dot(plane_below->position - below), 0);
-  const auto ega1 = of_type(popovic_egas(a, b, below), 1);
+  const auto seen_from_below = popovic_egas(a, b, below);
+  const auto ega1 = of_type(seen_from_below, 1);
   ASSERT_EQ(ega1.size(), 1u);
   EXPECT_TRUE(z_of(*ega1[0]).isApprox(Eigen::Vector3d(0, 0, 1), 1e-9));
   // A vertical face seen from +X (the camera side): normal +X, approach -X.
@@ -163,7 +177,8 @@ TEST(PopovicEga, Ega4FingersPointToTheOtherPrimitive) {
         auto [a, b] = parallel_edges(gap);
         a.orientation *= sign;
         if (swap) std::swap(a, b);
-        const auto ega4 = of_type(popovic_egas(a, b, kCamera), 4);
+        const auto hs = popovic_egas(a, b, kCamera);
+        const auto ega4 = of_type(hs, 4);
         ASSERT_EQ(ega4.size(), 2u);
         for (const auto* h : ega4) {
           expect_rotation(h->grasp.tcp);
@@ -200,7 +215,8 @@ TEST(PopovicEga, SwitchFactorAveragesAntiparallelOrientations) {
   // Same-direction orientations keep sw = 1.
   EXPECT_EQ(common_plane(a, p3(b.position, {1, 0, 0}), kCamera)->switch_factor, 1.0);
   // The EGA1 of the antiparallel pair is the same as of the parallel one.
-  const auto ega1 = of_type(popovic_egas(a, b, kCamera), 1);
+  const auto antiparallel = popovic_egas(a, b, kCamera);
+  const auto ega1 = of_type(antiparallel, 1);
   ASSERT_EQ(ega1.size(), 1u);
   EXPECT_TRUE(z_of(*ega1[0]).isApprox(Eigen::Vector3d(0, 0, -1), 1e-9));
 }
@@ -220,10 +236,10 @@ TEST(PopovicEga, OrthogonalityRejectsEga1And2ButNotEga3And4) {
   const double t = 10 * kPi / 180;
   const auto c = p3({0.5, -0.02, 0}, {std::cos(t), std::sin(t), 0});
   const auto d = p3({0.5, 0.02, 0}, {std::cos(t), std::sin(t), 0});
-  EXPECT_EQ(of_type(popovic_egas(c, d, kCamera), 1).size(), 1u);
+  EXPECT_EQ(count_of_type(popovic_egas(c, d, kCamera), 1), 1u);
   PopovicEgaParams strict;
   strict.orthogonality_c = 0.1;
-  EXPECT_TRUE(of_type(popovic_egas(c, d, kCamera, strict), 1).empty());
+  EXPECT_EQ(count_of_type(popovic_egas(c, d, kCamera, strict), 1), 0u);
 }
 
 TEST(PopovicEga, DepthOffsetMovesTheTcpAlongZ) {
