@@ -16,6 +16,12 @@ add_compile_options(-Wall -Wextra)
 if(OACBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 under -fsanitize=address warns "may be used uninitialized" inside
+  # libstdc++'s <regex> (GCC bug 105616), a false positive in the standard
+  # library; the Release build still checks our code with it.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 # Put the executable at build/oacbench, as the README and scripts expect.
