@@ -5,13 +5,44 @@
 
 #include "experiments/experiments.hpp"
 #include "experiments/session.hpp"
+#include "harness/typed_params.hpp"
 #include "sim/world.hpp"
 
 namespace oac::experiments {
 
 namespace {
 
-using harness::ParamKind;
+// The parameters of a settle run (defaults: this testbed's own; the source
+// has no values for a physics check).
+struct SettleParams {
+  double rest_linear_speed = 0.005;
+  double rest_angular_speed = 0.05;
+  double rest_hold_s = 0.25;
+  double max_settle_s = 6.0;
+  double energy_window_s = 1.0;
+  double upright_probability = 0.7;
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    v("rest_linear_speed", rest_linear_speed,
+      {.unit = "m/s", .meaning = "an object below this speed (and the angular one) is at rest", .source = "ours",
+       .min = 0.0, .max = 1.0});
+    v("rest_angular_speed", rest_angular_speed,
+      {.unit = "rad/s", .meaning = "angular speed below which an object is at rest", .source = "ours", .min = 0.0,
+       .max = 10.0});
+    v("rest_hold_s", rest_hold_s,
+      {.unit = "s", .meaning = "every object must stay at rest this long", .source = "ours", .min = 0.0, .max = 5.0});
+    v("max_settle_s", max_settle_s,
+      {.unit = "s", .meaning = "give up settling after this much simulated time", .source = "ours", .min = 0.1,
+       .max = 60.0});
+    v("energy_window_s", energy_window_s,
+      {.unit = "s", .meaning = "window after rest over which energy drift and penetration are measured",
+       .source = "ours", .min = 0.0, .max = 10.0});
+    v("upright_probability", upright_probability,
+      {.meaning = "probability that a randomised object is dropped upright", .source = "ours", .min = 0.0,
+       .max = 1.0});
+  }
+};
 
 // Gravitational potential (relative to the floor) plus kinetic energy of the free objects.
 double object_energy(const sim::Workcell& wc, const mjData* d) {
@@ -58,19 +89,18 @@ int objects_at_rest(const sim::Workcell& wc, const mjData* d, double v_rest, dou
   return n;
 }
 
-harness::TrialResult run_settle(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
-  const double v_rest = p.num("rest_linear_speed");
-  const double w_rest = p.num("rest_angular_speed");
-  const double rest_hold = p.num("rest_hold_s");
-  const double max_settle = p.num("max_settle_s");
-  const double window = p.num("energy_window_s");
+harness::TrialResult run_settle(harness::TrialContext& ctx, const SettleParams& p) {
+  const double v_rest = p.rest_linear_speed;
+  const double w_rest = p.rest_angular_speed;
+  const double rest_hold = p.rest_hold_s;
+  const double max_settle = p.max_settle_s;
+  const double window = p.energy_window_s;
   const sim::Workcell& wc = ctx.workcell;
   const mjModel* m = ctx.model();
 
   RobotSession robot(ctx, robot::kHome);
   Rng layout = scene_layout_rng(ctx);
-  sim::place_random_objects(wc, ctx.data, layout, p.num("upright_probability"));
+  sim::place_random_objects(wc, ctx.data, layout, p.upright_probability);
   mj_forward(m, ctx.data);
   const double e_start = object_energy(wc, ctx.data);
 
@@ -127,24 +157,7 @@ harness::Experiment settle_experiment() {
   e.name = "settle";
   e.description = "Drop objects into the workspace and let physics settle them; checks rest, penetration and energy.";
   e.source = "the testbed's physics check; scenes as thesis [F] section 7.2";
-  e.params = {
-      {"rest_linear_speed", ParamKind::Number, 0.005,
-       "m/s", "an object below this speed (and the angular one) is at rest",
-       "ours", 0.0, 1.0, {}},
-      {"rest_angular_speed", ParamKind::Number, 0.05,
-       "rad/s", "angular speed below which an object is at rest",
-       "ours", 0.0, 10.0, {}},
-      {"rest_hold_s", ParamKind::Number, 0.25, "s", "every object must stay at rest this long", "ours", 0.0, 5.0, {}},
-      {"max_settle_s", ParamKind::Number, 6.0,
-       "s", "give up settling after this much simulated time",
-       "ours", 0.1, 60.0, {}},
-      {"energy_window_s", ParamKind::Number, 1.0,
-       "s", "window after rest over which energy drift and penetration are measured",
-       "ours", 0.0, 10.0, {}},
-      {"upright_probability", ParamKind::Number, 0.7,
-       "", "probability that a randomised object is dropped upright",
-       "ours", 0.0, 1.0, {}},
-  };
+  harness::set_params<SettleParams>(e);
   e.metrics = {
       {"objects", "", "free objects dropped into the workspace"},
       {"settled", "", "1 when every object stayed below both rest speeds for `rest_hold_s` within `max_settle_s`, else 0"},
@@ -153,7 +166,7 @@ harness::Experiment settle_experiment() {
       {"max_penetration_mm", "mm", "deepest contact penetration involving an object, from rest to the end of the energy window"},
       {"energy_drift", "", "change of the objects' potential plus kinetic energy over the window after rest, over the energy released while settling (0: a resting scene keeps its energy)"},
   };
-  e.run_trial = run_settle;
+  e.run_trial = harness::with_params<SettleParams>(run_settle);
   return e;
 }
 

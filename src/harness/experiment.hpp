@@ -145,6 +145,10 @@ struct Experiment {
   std::string description;
   std::string source;                       // where in the seed it comes from
   std::vector<ParamDecl> params;
+  // Set with `params` by set_params<P>() (harness/typed_params.hpp): the
+  // effective parameters read into the experiment's params struct and written
+  // back, which is what summary.json records. Empty: the values as validated.
+  std::function<Params(const Params&)> typed_params;
   std::vector<MetricDecl> metrics;          // what it reports (expectations must use these names)
   // The robot bundles it can run on (`robot:` of the scenario); empty: the
   // RX60 cells (kArmRobots).

@@ -128,7 +128,7 @@ json summarise(const Scenario& s, const Experiment& e, const Params& params, std
               {"trials_ok", ok},
               {"trials_sim_error", sim_errors},
               {"trials_error", errors},
-              {"params", params.to_json()},
+              {"params", (e.typed_params ? e.typed_params(params) : params).to_json()},
               {"camera", camera_json(effective_camera(s, e))},
               {"metrics", metrics},
               {"expect", expect},
