@@ -39,6 +39,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/choices.hpp"
 #include "harness/experiment.hpp"
 
 namespace oac::harness {
@@ -51,38 +52,6 @@ struct FieldInfo {
   std::optional<double> min{};
   std::optional<double> max{};
 };
-
-// One entry of an enum's choice table: the name a scenario file writes.
-template <class Enum>
-struct Choice {
-  const char* name;
-  Enum value;
-};
-
-// The name of `value` in `choices`; logic_error when the table lacks it (a
-// bug in the table, found by the declaration of its default at start-up).
-template <class Enum, std::size_t N>
-const char* choice_name(const std::array<Choice<Enum>, N>& choices, Enum value) {
-  for (const auto& c : choices)
-    if (c.value == value) return c.name;
-  throw std::logic_error("an enum value has no name in its choice table");
-}
-
-// The value named `name`, or nullopt.
-template <class Enum, std::size_t N>
-std::optional<Enum> choice_value(const std::array<Choice<Enum>, N>& choices, const std::string& name) {
-  for (const auto& c : choices)
-    if (name == c.name) return c.value;
-  return std::nullopt;
-}
-
-// The names of a choice table, in its order (for messages and declarations).
-template <class Enum, std::size_t N>
-std::vector<std::string> choice_names(const std::array<Choice<Enum>, N>& choices) {
-  std::vector<std::string> names;
-  for (const auto& c : choices) names.emplace_back(c.name);
-  return names;
-}
 
 // Collects the declarations of a default-constructed params struct.
 class DeclareVisitor {
