@@ -162,7 +162,8 @@ TEST(RunDiagnosis, SummaryLineCountsErroredTrials) {
 TEST(RunDiagnosis, SummaryKeepsTheScenarioFilesWarnings) {
   const auto s = oac::harness::load_scenario(data("scenarios", "minimal_overlapping_objects.yaml"));
   ASSERT_FALSE(s.warnings.empty());
-  const json summary = oac::harness::summarise(s, experiment(s.experiment), oac::harness::Params{}, 1, {}, 0.0);
+  const auto& e = experiment(s.experiment);
+  const json summary = oac::harness::summarise(s, e, oac::harness::validate_against(s, e), 1, {}, 0.0);
   ASSERT_EQ(summary["input_warnings"].size(), s.warnings.size());
   EXPECT_EQ(summary["input_warnings"][0], s.warnings[0].text());
   EXPECT_NE(summary["input_warnings"][0].get<std::string>().find("overlap"), std::string::npos);
@@ -192,7 +193,8 @@ TEST(RunDiagnosis, CameraKeysAFileGivesReplaceOnlyThoseOfTheExperimentsRig) {
   EXPECT_EQ(general.position, oac::sim::StereoCameraSpec{}.position);
   EXPECT_EQ(general.width, 640);
   // summary.json says which rig the run had.
-  const json summary = oac::harness::summarise(s, experiment("grasp_reflex"), oac::harness::Params{}, 1, {}, 0.0);
+  const json summary =
+      oac::harness::summarise(s, experiment("grasp_reflex"), oac::harness::validate_against(s, experiment("grasp_reflex")), 1, {}, 0.0);
   EXPECT_EQ(summary["camera"]["lens"], "65deg");
   EXPECT_EQ(summary["camera"]["position_m"], json(rig.position));
   fs::remove_all(dir);

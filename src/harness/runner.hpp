@@ -13,6 +13,7 @@
 #include <string>
 
 #include "harness/experiment.hpp"
+#include "harness/run_workcell.hpp"
 #include "harness/scenario.hpp"
 #include "harness/summary.hpp"
 
@@ -75,16 +76,6 @@ int effective_trials(const Scenario& s, const RunOptions& o);
 // Runs a validated scenario. Throws InputError for problems found before
 // anything is written (e.g. --resume of a different run).
 RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& params, const RunOptions& o);
-
-// The workcell a run builds: the scenario's, with the experiment's default
-// rig when the file has no `cameras:` key, changed by the experiment's
-// prepare_workcell.
-// The stereo rig a run uses: the experiment's own rig (Experiment::default_camera)
-// when it has one, with every `cameras.stereo` key the file gives taken from the
-// file; else the file's rig over the general defaults. summary.json records it.
-sim::StereoCameraSpec effective_camera(const Scenario& s, const Experiment& e);
-
-sim::WorkcellSpec workcell_spec(const Scenario& s, const Experiment& e, const Params& params);
 
 // Asks running scenarios to stop after the trials in progress (SIGINT/SIGTERM).
 void install_interrupt_handlers();

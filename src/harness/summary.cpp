@@ -1,5 +1,5 @@
 #include "harness/summary.hpp"
-#include "harness/runner.hpp"  // effective_camera: the rig the run used
+#include "harness/run_workcell.hpp"
 
 #include <algorithm>
 #include <cmath>
