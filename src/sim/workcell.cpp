@@ -1,4 +1,5 @@
 #include "sim/workcell.hpp"
+#include "sim/world.hpp"  // compile_mjcf, require_id
 
 #include <cmath>
 #include <cstdio>
@@ -245,6 +246,34 @@ std::string build_mjcf(const WorkcellSpec& spec) {
       xml.erase(at, std::string(kToolPlaceholder).size());
   }
   return xml;
+}
+
+Workcell make_workcell(const WorkcellSpec& spec, std::uint64_t model_seed) {
+  Workcell wc;
+  wc.spec = spec;
+  wc.objects = spec.scene.objects;
+  if (spec.scene.randomiser) {
+    auto extra = randomiser_objects(*spec.scene.randomiser, model_seed);
+    wc.n_random_objects = static_cast<int>(extra.size());
+    // Parked in a row high above the cell until place_random_objects drops them.
+    for (std::size_t i = 0; i < extra.size(); ++i)
+      extra[i].pose.pos = {0.2 + 0.25 * static_cast<double>(i % 6), -0.6 + 0.25 * static_cast<double>(i / 6), 1.5};
+    wc.objects.insert(wc.objects.end(), extra.begin(), extra.end());
+  }
+  WorkcellSpec full = spec;
+  full.scene.objects = wc.objects;
+  full.scene.randomiser.reset();
+  wc.xml = build_mjcf(full);
+  wc.model = compile_mjcf(wc.xml);
+  const mjModel* m = wc.model.get();
+  for (const auto& obj : wc.objects) {
+    const int body = require_id(m, mjOBJ_BODY, "obj_" + obj.name);
+    wc.object_body.push_back(body);
+    const int jnt = obj.fixed ? -1 : m->body_jntadr[body];
+    wc.object_qpos.push_back(jnt >= 0 ? m->jnt_qposadr[jnt] : -1);
+    wc.object_dof.push_back(jnt >= 0 ? m->jnt_dofadr[jnt] : -1);
+  }
+  return wc;
 }
 
 }  // namespace oac::sim

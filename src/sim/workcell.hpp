@@ -2,7 +2,11 @@
 // A workcell description (what a scenario's robot, cameras and scene say) and
 // its assembly into one MJCF model. No geometry is invented here that the
 // mjcf/ fragments or the object generators do not define.
+#include <mujoco/mujoco.h>
+
+#include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <map>
 #include <optional>
 #include <string>
@@ -93,5 +97,23 @@ std::string build_mjcf(const WorkcellSpec& spec);
 // drawn from `model_seed` (so every trial shares one mjModel); poses are drawn
 // per trial by the settle code.
 std::vector<ObjectInstance> randomiser_objects(const RandomiserSpec& r, std::uint64_t model_seed);
+
+using ModelPtr = std::shared_ptr<const mjModel>;
+
+// The model of a workcell with its MJCF text, and where its objects live.
+struct Workcell {
+  WorkcellSpec spec;
+  std::string xml;
+  ModelPtr model;
+  std::vector<ObjectInstance> objects;      // every object in the model, scene then randomised
+  std::vector<int> object_body;             // body id per object
+  std::vector<int> object_qpos;             // qpos address of its free joint, -1 if fixed
+  std::vector<int> object_dof;              // dof address of its free joint, -1 if fixed
+  int n_random_objects = 0;                 // the last n objects come from the randomiser
+};
+
+// Builds and compiles the workcell. `model_seed` draws the randomiser's object
+// types and sizes.
+Workcell make_workcell(const WorkcellSpec& spec, std::uint64_t model_seed);
 
 }  // namespace oac::sim

@@ -1,6 +1,6 @@
 #pragma once
 // The MuJoCo model/data split: one read-only mjModel shared by every trial of a
-// run, one mjData per trial. Stepping goes through step() so that divergence is
+// run (sim::Workcell, workcell.hpp), one mjData per trial. Stepping goes through step() so that divergence is
 // caught the same way everywhere.
 #include <mujoco/mujoco.h>
 
@@ -25,8 +25,6 @@ struct ModelError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-using ModelPtr = std::shared_ptr<const mjModel>;
-
 struct DataDeleter {
   void operator()(mjData* d) const { mj_deleteData(d); }
 };
@@ -38,22 +36,6 @@ void install_mujoco_handlers();
 
 // Compiles MJCF text (includes resolved from absolute paths) into a model.
 ModelPtr compile_mjcf(const std::string& xml);
-
-// The model of a workcell with its MJCF text, and where its objects live.
-struct Workcell {
-  WorkcellSpec spec;
-  std::string xml;
-  ModelPtr model;
-  std::vector<ObjectInstance> objects;      // every object in the model, scene then randomised
-  std::vector<int> object_body;             // body id per object
-  std::vector<int> object_qpos;             // qpos address of its free joint, -1 if fixed
-  std::vector<int> object_dof;              // dof address of its free joint, -1 if fixed
-  int n_random_objects = 0;                 // the last n objects come from the randomiser
-};
-
-// Builds and compiles the workcell. `model_seed` draws the randomiser's object
-// types and sizes.
-Workcell make_workcell(const WorkcellSpec& spec, std::uint64_t model_seed);
 
 DataPtr make_data(const mjModel* m);
 
