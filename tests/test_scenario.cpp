@@ -14,6 +14,7 @@
 #include "core/paths.hpp"
 #include "harness/experiment.hpp"
 #include "harness/scenario.hpp"
+#include "harness/typed_params.hpp"
 #include "core/rng.hpp"
 #include "sim/objects.hpp"
 #include "sim/world.hpp"
@@ -283,15 +284,24 @@ INSTANTIATE_TEST_SUITE_P(
 // ---------------------------------------------------------------------------
 // validate_against, with an experiment made for the test.
 
+struct HandMadeParams {
+  double alpha = 0.5;
+  int n_hypotheses = 10;
+  bool use_foam = true;
+  std::string strategy = "ega";
+  template <class V>
+  void visit(V& v) {
+    v("alpha", alpha, {.meaning = "a fraction", .source = "ours", .min = 0.0, .max = 1.0});
+    v("n_hypotheses", n_hypotheses, {.meaning = "a count", .source = "ours", .min = 1.0, .max = 100.0});
+    v("use_foam", use_foam, {.meaning = "a switch", .source = "ours"});
+    v("strategy", strategy, {.meaning = "a choice", .source = "ours"}, {"ega", "random"});
+  }
+};
+
 Experiment hand_made_experiment() {
   Experiment e;
   e.name = "hand_made";
-  e.params = {
-      {"alpha", ParamKind::Number, 0.5, "", "a fraction", "ours", 0.0, 1.0, {}},
-      {"n_hypotheses", ParamKind::Integer, 10.0, "", "a count", "ours", 1.0, 100.0, {}},
-      {"use_foam", ParamKind::Bool, true, "", "a switch", "ours", std::nullopt, std::nullopt, {}},
-      {"strategy", ParamKind::String, std::string("ega"), "", "a choice", "ours", std::nullopt, std::nullopt, {"ega", "random"}},
-  };
+  set_params<HandMadeParams>(e);
   e.metrics = {"success_rate", "attempts"};
   return e;
 }
@@ -311,12 +321,11 @@ TEST(ValidateAgainst, FillsDefaultsAndKeepsGivenValues) {
   const Scenario s = load_scenario(data("validate_params.yaml"));
   const Params p = validate_against(s, hand_made_experiment());
   EXPECT_EQ(p.values.size(), 4u);
-  EXPECT_DOUBLE_EQ(p.num("alpha"), 0.25);          // from the file
-  EXPECT_EQ(p.str("strategy"), "random");          // from the file
-  EXPECT_EQ(p.integer("n_hypotheses"), 10);        // default
-  EXPECT_TRUE(p.flag("use_foam"));                 // default
-  EXPECT_THROW(p.num("strategy"), std::logic_error);
-  EXPECT_THROW(p.num("undeclared"), std::logic_error);
+  const auto typed = read_params<HandMadeParams>(p);
+  EXPECT_DOUBLE_EQ(typed.alpha, 0.25);             // from the file
+  EXPECT_EQ(typed.strategy, "random");             // from the file
+  EXPECT_EQ(typed.n_hypotheses, 10);               // default
+  EXPECT_TRUE(typed.use_foam);                     // default
   const nlohmann::json j = p.to_json();
   EXPECT_EQ(j.at("alpha"), 0.25);
   EXPECT_TRUE(j.at("n_hypotheses").is_number_integer());
