@@ -1,4 +1,4 @@
-// The Karlsruhe hand's grasp evaluation (src/grasp/hand_grasp.hpp, issue 6:
+// The Karlsruhe hand's grasp evaluation (src/grasp/hand_evaluator.hpp, issue 6:
 // "the spherical evaluation of one model (22,104 grasps) in at most 2 minutes
 // with --jobs 2", i.e. about 10 ms per grasp and core). Prints, per model, the
 // time per spherical grasp, how much of it is the quality (force_closure_quality
@@ -19,7 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "grasp/hand_grasp.hpp"
+#include "grasp/grasp_target.hpp"
+#include "grasp/hand_evaluator.hpp"
+#include "grasp/hand_hypotheses.hpp"
 #include "sim/objects.hpp"
 
 namespace {

@@ -8,7 +8,11 @@
 #include <random>
 
 #include "core/paths.hpp"
-#include "grasp/hand_grasp.hpp"
+#include "grasp/grasp_quality.hpp"
+#include "grasp/grasp_target.hpp"
+#include "grasp/hand_evaluator.hpp"
+#include "grasp/hand_hypotheses.hpp"
+#include "grasp/task_semantics.hpp"
 #include "sim/objects.hpp"
 #include "sim/workcell.hpp"
 #include "sim/world.hpp"

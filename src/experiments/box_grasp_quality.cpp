@@ -5,7 +5,7 @@
 // positions on a sphere around it (two spherical angles and the hand's
 // rotation in `sphere_step_deg` steps, 22,104 grasps at 10 deg). Every grasp:
 // approach until contact, retreat, close all fingers (GraspIt's auto-grasp,
-// kinematic), ε and V of the MuJoCo contacts (grasp/hand_grasp.hpp).
+// kinematic), ε and V of the MuJoCo contacts (grasp/hand_evaluator.hpp).
 //
 // Work split: the spherical grasps are dealt out over `shards` trials (grasp
 // i goes to trial i mod shards), so `--jobs` runs them in parallel and any
@@ -25,8 +25,11 @@
 #include "experiments/camera_objects.hpp"
 #include "experiments/experiments.hpp"
 #include "grasp/box_decomposition.hpp"
-#include "grasp/hand_grasp.hpp"
+#include "grasp/grasp_target.hpp"
+#include "grasp/hand_evaluator.hpp"
+#include "grasp/hand_hypotheses.hpp"
 #include "grasp/point_cloud.hpp"
+#include "grasp/task_semantics.hpp"
 #include "sim/objects.hpp"
 #include "sim/world.hpp"
 

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <Eigen/SVD>
@@ -296,6 +297,54 @@ GraspQuality force_closure_quality(const std::vector<Contact>& contacts, const E
     return quality;
   }
   return wrench_space_quality(wrenches, params);
+}
+
+namespace {
+
+// Whether the origin lies strictly inside the convex hull of 3D points: if
+// not, some plane through the origin has every point on one side, and such a
+// plane can be turned about the origin until it holds two of the points, so
+// the candidate normals ±(p_i × p_j) decide it.
+bool origin_strictly_inside(const std::vector<Eigen::Vector3d>& pts) {
+  if (pts.size() < 4) return false;
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  double scale = 0;
+  for (const auto& p : pts) {
+    scatter += p * p.transpose();
+    scale = std::max(scale, p.squaredNorm());
+  }
+  if (Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvalues()(0) <= 1e-12 * scale * static_cast<double>(pts.size()))
+    return false;  // flat or less: no interior
+  const double tol = 1e-12 * scale;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (std::size_t j = i + 1; j < pts.size(); ++j) {
+      const Eigen::Vector3d u = pts[i].cross(pts[j]);
+      if (u.squaredNorm() <= 1e-18 * scale * scale) continue;
+      bool all_le = true, all_ge = true;
+      for (const auto& p : pts) {
+        const double d = u.dot(p);
+        all_le = all_le && d <= tol;
+        all_ge = all_ge && d >= -tol;
+        if (!all_le && !all_ge) break;
+      }
+      if (all_le || all_ge) return false;
+    }
+  return true;
+}
+
+}  // namespace
+
+bool may_be_force_closure(const std::vector<Contact>& contacts, const Eigen::Vector3d& centre_of_mass, double r_max,
+                          int friction_edges) {
+  // The origin inside the 6D hull implies it inside both 3D projections
+  // (forces, torques) of it, which are the hulls of the projected wrenches.
+  std::vector<Eigen::Vector3d> forces, torques;
+  for (const auto& c : contacts)
+    for (const auto& w : contact_wrenches(c, centre_of_mass, r_max, friction_edges)) {
+      forces.push_back(w.head<3>());
+      torques.push_back(w.tail<3>());
+    }
+  return origin_strictly_inside(forces) && origin_strictly_inside(torques);
 }
 
 }  // namespace oac::grasp

@@ -164,4 +164,12 @@ bool origin_separated(const std::vector<Wrench>& wrenches, double margin, Wrench
 GraspQuality force_closure_quality(const std::vector<Contact>& contacts, const Eigen::Vector3d& centre_of_mass, double r_max,
                                    const QualityParams& params = {});
 
+// A necessary condition for force closure, exact where it says no: the
+// origin strictly inside the hull of the contacts' edge forces and inside
+// that of their edge torques (the 6D hull's two 3D projections). The hand
+// evaluator used it before origin_separated, which skips more grasps
+// (docs/boxes.md); it stays as a cheap test of its own.
+bool may_be_force_closure(const std::vector<Contact>& contacts, const Eigen::Vector3d& centre_of_mass, double r_max,
+                          int friction_edges = 8);
+
 }  // namespace oac::grasp

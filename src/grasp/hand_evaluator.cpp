@@ -1,0 +1,474 @@
+// The Karlsruhe hand's GraspIt-style grasp evaluation of Huebner et al. [C]
+// §IV-B: the evaluation model, the approach, the auto-grasp and ε/V of the
+// merged contacts (hand_evaluator.hpp).
+#include "grasp/hand_evaluator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include <Eigen/Eigenvalues>
+
+#include "core/paths.hpp"
+#include "sim/mjcf_text.hpp"
+#include "sim/world.hpp"
+
+namespace oac::grasp {
+
+namespace {
+
+constexpr std::array<const char*, 5> kFingers = {"thumb", "index", "middle", "ring", "pinky"};
+
+// The model's name of joint j (0..9: j0, j1 of thumb, index, middle, ring, pinky).
+std::string finger_joint_name(std::size_t j) {
+  return std::string("karlsruhe_") + kFingers[j / 2] + "_j" + std::to_string(j % 2);
+}
+
+// --- The evaluation model ---------------------------------------------------
+
+// The evaluation model: the object's patch meshes (assets, geoms; empty for
+// the hand-only kinematics model) in a static body, then the hand on a free
+// joint. The hand's part of the text is the same with or without the object,
+// so both models compute the same hand poses.
+std::string evaluation_mjcf(const std::string& assets, const std::string& geoms, const HandGraspParams& params) {
+  const auto root = mjcf_dir();
+  // The hand fragment inline; unless `pads_collide`, the pads' rubber tips
+  // are left out of the collisions (the distal links' boxes touch instead,
+  // 3 mm further in): 20 geoms fewer per collision call.
+  std::string hand = oac::read_text_file(root / "hands/karlsruhe_hand.xml");
+  for (const char* tag : {"<mujocoinclude>", "</mujocoinclude>"}) hand.erase(hand.find(tag), std::string(tag).size());
+  if (!params.pads_collide) {
+    const std::string from = "class=\"tactile_tip\" contype=\"2\" conaffinity=\"1\"", to = "class=\"tactile_tip\" contype=\"0\" conaffinity=\"0\"";
+    for (auto at = hand.find(from); at != std::string::npos; at = hand.find(from, at)) hand.replace(at, from.size(), to);
+  }
+  std::ostringstream o;
+  o << "<mujoco model=\"hand_grasp\">\n"
+    << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
+    << "  <option timestep=\"0.001\" gravity=\"0 0 0\" cone=\"elliptic\"/>\n"
+    << "  <size nconmax=\"2000\" njmax=\"4000\"/>\n"
+    << "  <include file=\"" << (root / "scenes/defaults.xml").string() << "\"/>\n"
+    << "  <include file=\"" << (root / "scenes/assets.xml").string() << "\"/>\n";
+  if (!assets.empty()) o << "  <asset>\n" << assets << "  </asset>\n";
+  o << "  <worldbody>\n";
+  if (!geoms.empty()) o << "    <body name=\"grasp_object\">\n" << geoms << "    </body>\n";
+  o << "    <body name=\"hand_root\">\n"
+    << "      <freejoint name=\"hand_root\"/>\n"
+    << hand << "\n"
+    << "    </body>\n"
+    << "  </worldbody>\n"
+    << "  <include file=\"" << (root / "hands/karlsruhe_hand.top.xml").string() << "\"/>\n"
+    << "</mujoco>\n";
+  return o.str();
+}
+
+// The hand alone, for the kinematics of direct_collision (mj_kinematics of
+// the full model would also place every patch geom on every step). One per
+// process and pads setting; read-only, shared.
+std::shared_ptr<const mjModel> hand_kinematics_model(const HandGraspParams& params) {
+  static std::mutex mutex;
+  static std::map<bool, std::shared_ptr<const mjModel>> models;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& model = models[params.pads_collide];
+  if (!model) model = sim::compile_mjcf(evaluation_mjcf("", "", params));
+  return model;
+}
+
+// Whether a patch spans 3D, as MuJoCo's hull needs: a degenerate one (all on
+// one line, or zero-area triangles) has (1 µm)^2 spread or less in its
+// thinnest direction.
+bool spans_three_dimensions(const std::vector<Eigen::Vector3d>& pts) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : pts) mean += p;
+  mean /= static_cast<double>(pts.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : pts) cov += (p - mean) * (p - mean).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov / static_cast<double>(pts.size()));
+  return eig.eigenvalues()(0) > 1e-12;
+}
+
+// The model's tables: body id -> hand link (hand_link_names) or -1, and
+// geom id -> belongs to the object (the patches).
+std::vector<int> hand_link_of_bodies(const mjModel* m) {
+  std::vector<int> link_of_body(static_cast<std::size_t>(m->nbody), -1);
+  const auto set_link = [&](const std::string& body, int link) {
+    const int id = mj_name2id(m, mjOBJ_BODY, body.c_str());
+    if (id < 0) throw std::runtime_error("hand model has no body " + body);
+    link_of_body[static_cast<std::size_t>(id)] = link;
+  };
+  set_link("hand_root", 0);
+  set_link("karlsruhe_hand", 0);
+  set_link("karlsruhe_palm1", 0);
+  set_link("karlsruhe_palm2", 1);
+  for (std::size_t f = 0; f < kFingers.size(); ++f) {
+    set_link(std::string("karlsruhe_") + kFingers[f] + "_proximal", 2 + 2 * static_cast<int>(f));
+    set_link(std::string("karlsruhe_") + kFingers[f] + "_distal", 3 + 2 * static_cast<int>(f));
+  }
+  return link_of_body;
+}
+
+std::vector<bool> object_geoms_of(const mjModel* m) {
+  std::vector<bool> object_geom(static_cast<std::size_t>(m->ngeom), false);
+  for (int g = 0; g < m->ngeom; ++g) {
+    const char* gname = mj_id2name(m, mjOBJ_GEOM, g);
+    object_geom[static_cast<std::size_t>(g)] = gname != nullptr && std::string(gname).rfind("patch_", 0) == 0;
+  }
+  return object_geom;
+}
+
+// The GCP frame of a pose: columns x, y (the spread, made perpendicular to
+// the approach), z (the approach).
+Eigen::Matrix3d gcp_rotation(const GraspPose& pose) {
+  Eigen::Matrix3d rot;
+  const Eigen::Vector3d z = pose.approach.normalized();
+  Eigen::Vector3d y = pose.spread - pose.spread.dot(z) * z;
+  if (y.norm() < 1e-9) y = z.unitOrthogonal();
+  y.normalize();
+  rot.col(0) = y.cross(z);
+  rot.col(1) = y;
+  rot.col(2) = z;
+  return rot;
+}
+
+double closest(const std::array<double, kHandLinks>& distances) { return *std::min_element(distances.begin(), distances.end()); }
+
+}  // namespace
+
+std::string HandGraspEvaluator::mjcf(const GraspTarget& target, const HandGraspParams& params) {
+  // Each patch is thickened inward (against its triangles' normals) by a
+  // fraction of the cell, so that flat patches still have a volume MuJoCo
+  // can compile and collide; the outer surface stays where it is.
+  const double thickness = 0.25 * params.patch_cell;
+  std::ostringstream assets, geoms;
+  int n = 0;
+  for (const auto& pts : surface_patches(target.mesh, params.patch_cell, thickness)) {
+    if (!spans_three_dimensions(pts)) continue;
+    assets << "    <mesh name=\"patch_" << n << "\" vertex=\"";
+    for (const auto& p : pts)
+      assets << sim::mjcf_number(p.x()) << ' ' << sim::mjcf_number(p.y()) << ' ' << sim::mjcf_number(p.z()) << ' ';
+    assets << "\"/>\n";
+    // All patches in one static body. (One body per patch was slower,
+    // 2.2.2's broadphase sorts the bodies on every call, and its body boxes
+    // ignore the margin, so contacts within the margin went missing.)
+    geoms << "      <geom name=\"patch_" << n << "\" type=\"mesh\" mesh=\"patch_" << n
+          << "\" contype=\"1\" conaffinity=\"1\" condim=\"3\" margin=\"" << sim::mjcf_number(params.contact_margin) << "\" friction=\""
+          << sim::mjcf_number(params.object_friction) << " 0.005 0.0001\" rgba=\"0.7 0.6 0.4 1\" group=\"2\"/>\n";
+    ++n;
+  }
+  return evaluation_mjcf(assets.str(), geoms.str(), params);
+}
+
+// --- Construction -------------------------------------------------------------
+
+HandGraspEvaluator::HandGraspEvaluator(const GraspTarget& target, const HandGraspParams& params)
+    : HandGraspEvaluator(target, params, sim::compile_mjcf(mjcf(target, params))) {}
+
+HandGraspEvaluator::HandGraspEvaluator(const GraspTarget& target, const HandGraspParams& params,
+                                       std::shared_ptr<const mjModel> model)
+    : target_(target), params_(params), model_(std::move(model)) {
+  const mjModel* m = model_.get();
+  data_ = mj_makeData(m);
+  index_finger_joints();
+  std::vector<int> link_of_body = hand_link_of_bodies(m);
+  std::vector<bool> object_geom = object_geoms_of(m);
+  // The open hand at the origin: the object's geoms are where they stay.
+  mj_resetData(m, data_);
+  mj_kinematics(m, data_);
+  contacts_.emplace(m, data_, std::move(link_of_body), std::move(object_geom), params_.direct_collision);
+  measure_open_hand();
+  if (params_.direct_collision) attach_kinematics_model();
+}
+
+HandGraspEvaluator::~HandGraspEvaluator() {
+  contacts_.reset();  // it points into data_
+  if (data_) mj_deleteData(data_);
+  if (kin_data_) mj_deleteData(kin_data_);
+}
+
+void HandGraspEvaluator::index_finger_joints() {
+  const mjModel* m = model_.get();
+  free_qpos_ = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "hand_root")];
+  for (std::size_t j = 0; j < joint_qpos_.size(); ++j) {
+    const std::string name = finger_joint_name(j);
+    const int id = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+    if (id < 0) throw std::runtime_error("hand model has no joint " + name);
+    joint_qpos_[j] = m->jnt_qposadr[id];
+    joint_max_[j] = m->jnt_range[2 * id + 1];
+  }
+}
+
+void HandGraspEvaluator::measure_open_hand() {
+  // The GCP in the hand root's frame (the root is at the origin after the
+  // reset), and the open hand's reach from it.
+  const mjModel* m = model_.get();
+  const int gcp = mj_name2id(m, mjOBJ_SITE, "karlsruhe_gcp");
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r(i, j) = data_->site_xmat[9 * gcp + 3 * i + j];
+  const Eigen::Vector3d p(data_->site_xpos[3 * gcp], data_->site_xpos[3 * gcp + 1], data_->site_xpos[3 * gcp + 2]);
+  root_from_gcp_.linear() = r;
+  root_from_gcp_.translation() = p;
+  hand_reach_ = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (contacts_->link_of_body(m->geom_bodyid[g]) < 0) continue;
+    const Eigen::Vector3d c(data_->geom_xpos[3 * g], data_->geom_xpos[3 * g + 1], data_->geom_xpos[3 * g + 2]);
+    hand_reach_ = std::max(hand_reach_, (c - p).norm() + m->geom_rbound[g]);
+  }
+}
+
+void HandGraspEvaluator::attach_kinematics_model() {
+  kin_model_ = hand_kinematics_model(params_);
+  const mjModel* k = kin_model_.get();
+  kin_data_ = mj_makeData(k);
+  kin_free_qpos_ = k->jnt_qposadr[mj_name2id(k, mjOBJ_JOINT, "hand_root")];
+  for (std::size_t j = 0; j < joint_qpos_.size(); ++j)
+    kin_joint_qpos_[j] = k->jnt_qposadr[mj_name2id(k, mjOBJ_JOINT, finger_joint_name(j).c_str())];
+  for (int g : contacts_->touching_hand_geoms()) {
+    const char* name = mj_id2name(model_.get(), mjOBJ_GEOM, g);
+    const int kg = name ? mj_name2id(k, mjOBJ_GEOM, name) : -1;
+    if (kg < 0) throw std::runtime_error("hand grasp model: the kinematics model has no geom like " + std::to_string(g));
+    kin_geoms_.emplace_back(g, kg);
+  }
+}
+
+void HandGraspEvaluator::place(const Eigen::Vector3d& gcp, const Eigen::Matrix3d& gcp_rotation,
+                               const std::array<double, 10>& joints) {
+  Eigen::Isometry3d world_from_gcp = Eigen::Isometry3d::Identity();
+  world_from_gcp.linear() = gcp_rotation;
+  world_from_gcp.translation() = gcp;
+  const Eigen::Isometry3d world_from_root = world_from_gcp * root_from_gcp_.inverse();
+  const Eigen::Quaterniond q(world_from_root.linear());
+  const auto set = [&](mjData* d, int free_qpos, const std::array<int, 10>& joint_qpos) {
+    double* qpos = d->qpos + free_qpos;
+    for (int i = 0; i < 3; ++i) qpos[i] = world_from_root.translation()(i);
+    qpos[3] = q.w();
+    qpos[4] = q.x();
+    qpos[5] = q.y();
+    qpos[6] = q.z();
+    for (std::size_t j = 0; j < joints.size(); ++j) d->qpos[joint_qpos[j]] = joints[j];
+  };
+  set(data_, free_qpos_, joint_qpos_);
+  if (!kin_data_) {
+    mj_kinematics(model_.get(), data_);
+    return;
+  }
+  set(kin_data_, kin_free_qpos_, kin_joint_qpos_);
+  mj_kinematics(kin_model_.get(), kin_data_);
+  for (const auto& [g, kg] : kin_geoms_) {
+    std::copy_n(kin_data_->geom_xpos + 3 * kg, 3, data_->geom_xpos + 3 * g);
+    std::copy_n(kin_data_->geom_xmat + 9 * kg, 9, data_->geom_xmat + 9 * g);
+  }
+}
+
+// --- The grasp ------------------------------------------------------------------
+
+HandGraspResult HandGraspEvaluator::evaluate(const GraspPose& pose) {
+  HandGraspResult r;
+  const Eigen::Matrix3d rot = gcp_rotation(pose);
+  const Eigen::Vector3d z = rot.col(2);
+  const Eigen::Vector3d& com = target_.centre_of_mass;
+  const double start = (pose.target - com).norm() + target_.r_max + params_.start_clearance;
+  const Eigen::Vector3d gcp0 = pose.target - z * start;
+  const std::optional<double> travel = approach(gcp0, rot, r);
+  if (!travel) return r;
+  const Eigen::Vector3d gcp = gcp0 + z * *travel;
+  r.joints = close_fingers(gcp, rot, r.collision_calls);
+
+  place(gcp, rot, r.joints);
+  merge_link_contacts(contacts_->hand_object_contacts(), r);
+  ++r.collision_calls;
+  if (r.contacts.empty()) return r;
+  if (params_.skip_hull_without_closure) {
+    r.quality = force_closure_quality(r.contacts, com, target_.r_max, params_.quality);
+    r.hull_skipped = r.quality.hull_skipped;  // not force closure for certain; V not computed
+  } else {
+    r.quality = grasp_quality(r.contacts, com, target_.r_max, params_.quality);
+  }
+  return r;
+}
+
+std::optional<double> HandGraspEvaluator::approach(const Eigen::Vector3d& gcp0, const Eigen::Matrix3d& rot, HandGraspResult& r) {
+  const Eigen::Vector3d z = rot.col(2);
+  const Joints open{};
+  place(gcp0, rot, open);
+  ++r.collision_calls;
+  if (closest(contacts_->link_distances()) < 0) return std::nullopt;  // the start pose collides: no grasp
+  r.start_free = true;
+
+  // Travel that cannot touch: until the hand's bounding sphere meets the
+  // object's (|gcp0 + z s - com| = r_max + reach).
+  const Eigen::Vector3d w = gcp0 - target_.centre_of_mass;
+  const double reach = target_.r_max + hand_reach_;
+  const double b = w.dot(z), c = w.squaredNorm() - reach * reach;
+  const double disc = b * b - c;
+  if (disc < 0) return std::nullopt;  // the approach line misses the object
+  const double s_enter = std::max(0.0, -b - std::sqrt(disc));
+  const double s_leave = -b + std::sqrt(disc);
+  // Coarse steps until a link is within the margin ...
+  double s_free = s_enter, s = s_enter;
+  bool hit = false;
+  while (s <= s_leave) {
+    place(gcp0 + z * s, rot, open);
+    ++r.collision_calls;
+    const double d = closest(contacts_->link_distances());
+    if (d < params_.contact_margin) {
+      hit = true;
+      if (d >= 0) s_free = s;
+      break;
+    }
+    s_free = s;
+    s += params_.approach_step;
+  }
+  if (!hit) return std::nullopt;
+  // ... then bisected between the last free position and the first
+  // penetrating one.
+  double s_bad = s;
+  if (s_free < s_bad) {
+    while (s_bad - s_free > params_.approach_tolerance) {
+      const double mid = 0.5 * (s_free + s_bad);
+      place(gcp0 + z * mid, rot, open);
+      ++r.collision_calls;
+      if (closest(contacts_->link_distances()) < 0)
+        s_bad = mid;
+      else
+        s_free = mid;
+    }
+  }
+  r.touched = true;
+  r.travel = std::max(0.0, s_free - params_.retreat);
+  return r.travel;
+}
+
+namespace {
+
+// A finger in GraspIt's auto-grasp: both joints turning together, then (the
+// proximal link touched, or its joint at the limit: the breakaway) the
+// distal joint alone, then stopped; and its step, halved where it went in.
+enum class FingerPhase { Coupled, DistalOnly, Done };
+struct FingerClosing {
+  FingerPhase phase = FingerPhase::Coupled;
+  double step = 0;
+};
+using Fingers = std::array<FingerClosing, 5>;
+using Joints = std::array<double, 10>;
+
+// The joints after one closing step of every finger still moving.
+Joints closing_step(const Joints& joints, const Fingers& fingers, const Joints& joint_max) {
+  Joints trial = joints;
+  for (std::size_t f = 0; f < fingers.size(); ++f) {
+    const std::size_t j0 = 2 * f, j1 = j0 + 1;
+    if (fingers[f].phase == FingerPhase::Coupled) {
+      const double ds = std::min(fingers[f].step, joint_max[j0] - joints[j0]);
+      trial[j0] = joints[j0] + ds;
+      trial[j1] = std::min(joint_max[j1], joints[j1] + ds);
+    } else if (fingers[f].phase == FingerPhase::DistalOnly) {
+      trial[j1] = std::min(joint_max[j1], joints[j1] + fingers[f].step);
+    }
+  }
+  return trial;
+}
+
+// Bit k for hand link k of every finger still moving (link_distances).
+unsigned moving_links(const Fingers& fingers) {
+  unsigned links = 0;
+  for (std::size_t f = 0; f < fingers.size(); ++f)
+    if (fingers[f].phase != FingerPhase::Done) links |= 3u << (2 + 2 * f);
+  return links;
+}
+
+// Finger f after its trial step with its links' distances `proximal` and
+// `distal`: a step into the object is undone and halved, down to
+// `min_step`, where the link that went in stops; a step that holds is kept,
+// and a link within the margin or a joint at its limit moves the finger on.
+void advance_finger(std::size_t f, double proximal, double distal, const Joints& trial, const Joints& joint_max,
+                    const HandGraspParams& params, FingerClosing& finger, Joints& joints) {
+  const std::size_t j0 = 2 * f, j1 = j0 + 1;
+  if (std::min(proximal, distal) < 0) {
+    finger.step *= 0.5;
+    if (finger.step < params.min_close_step) {
+      // Touching to within a step: the link that went in stops.
+      if (finger.phase == FingerPhase::Coupled && proximal < 0 && distal >= 0) {
+        finger.phase = FingerPhase::DistalOnly;
+        finger.step = params.close_step;
+      } else {
+        finger.phase = FingerPhase::Done;
+      }
+    }
+    return;
+  }
+  joints[j0] = trial[j0];
+  joints[j1] = trial[j1];
+  const bool coupled = finger.phase == FingerPhase::Coupled;
+  if (distal < params.contact_margin) {
+    finger.phase = FingerPhase::Done;
+  } else if (coupled && (proximal < params.contact_margin || joints[j0] >= joint_max[j0])) {
+    finger.phase = FingerPhase::DistalOnly;
+    finger.step = params.close_step;
+  } else if (!coupled && joints[j1] >= joint_max[j1]) {
+    finger.phase = FingerPhase::Done;
+  } else if (coupled && joints[j1] >= joint_max[j1] && joints[j0] >= joint_max[j0]) {
+    finger.phase = FingerPhase::Done;
+  }
+}
+
+}  // namespace
+
+HandGraspEvaluator::Joints HandGraspEvaluator::close_fingers(const Eigen::Vector3d& gcp, const Eigen::Matrix3d& rot,
+                                                            int& collision_calls) {
+  Joints joints{};
+  Fingers fingers;
+  for (auto& finger : fingers) finger.step = params_.close_step;
+  for (int iter = 0; iter < 2000; ++iter) {
+    if (std::all_of(fingers.begin(), fingers.end(), [](const FingerClosing& f) { return f.phase == FingerPhase::Done; })) break;
+    const Joints trial = closing_step(joints, fingers, joint_max_);
+    place(gcp, rot, trial);
+    ++collision_calls;
+    const auto d = contacts_->link_distances(moving_links(fingers));
+    for (std::size_t f = 0; f < fingers.size(); ++f)
+      if (fingers[f].phase != FingerPhase::Done)
+        advance_finger(f, d[2 + 2 * f], d[3 + 2 * f], trial, joint_max_, params_, fingers[f], joints);
+  }
+  return joints;
+}
+
+void HandGraspEvaluator::merge_link_contacts(const std::vector<mjContact>& contacts, HandGraspResult& r) const {
+  // One contact per hand link: the mean position, the normalised mean
+  // normal, the mean μ.
+  struct Sum {
+    Eigen::Vector3d pos = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
+    double friction = 0;
+    int n = 0;
+  };
+  std::array<Sum, kHandLinks> sums;
+  for (const mjContact& c : contacts) {
+    const bool o1 = contacts_->is_object_geom(c.geom1), o2 = contacts_->is_object_geom(c.geom2);
+    if (o1 == o2 || c.dist >= params_.contact_margin) continue;
+    const int hand_geom = o1 ? c.geom2 : c.geom1;
+    const int link = contacts_->link_of_body(model_->geom_bodyid[hand_geom]);
+    if (link < 0) continue;
+    ++r.raw_contacts;
+    // frame[0..2] points from geom1 to geom2; the finger pushes into the object.
+    Eigen::Vector3d n(c.frame[0], c.frame[1], c.frame[2]);
+    if (o1) n = -n;
+    auto& s = sums[static_cast<std::size_t>(link)];
+    s.pos += Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]);
+    s.normal += n;
+    s.friction += c.friction[0];
+    ++s.n;
+  }
+  for (int link = 0; link < kHandLinks; ++link) {
+    const auto& s = sums[static_cast<std::size_t>(link)];
+    if (s.n == 0 || s.normal.norm() < 1e-9) continue;
+    Contact ct;
+    ct.position = s.pos / s.n;
+    ct.normal = s.normal.normalized();
+    ct.friction = s.friction / s.n;
+    r.contacts.push_back(ct);
+    r.contact_links.push_back(link);
+  }
+}
+
+}  // namespace oac::grasp
