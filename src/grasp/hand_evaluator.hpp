@@ -1,7 +1,8 @@
 #pragma once
 // Grasps of the Karlsruhe five-finger hand (mjcf/hands/karlsruhe_hand.xml;
 // [C]'s reference [18], Morales et al.) on an object, evaluated as Huebner
-// et al. [C] §IV-B did in GraspIt! (Miller and Allen, [C]'s reference [1]):
+// et al. [C] §IV-B did in GraspIt! (Miller and Allen, [C]'s reference [1];
+// D4.1.2 §3.2 and its Fig. 4 summarise the paper):
 //
 //  1. the hand's grasp centre point (GCP, Simox's "GCP R") starts at a fixed
 //     distance from the target along the approach direction, fingers open;

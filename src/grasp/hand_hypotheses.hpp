@@ -4,8 +4,8 @@
 // normal toward its centre, four hand rotations) less the faces that are
 // occluded by another box or lie on the table, and the "spherical" baseline
 // the paper compares them with (22,104 poses around the centre of mass at 10
-// deg). Geometry only: hand_evaluator.hpp runs the grasps (docs/boxes.md,
-// "Hypotheses").
+// deg; D4.1.2 §3.2, Fig. 4: the boxes and their grasps). Geometry only:
+// hand_evaluator.hpp runs the grasps (docs/boxes.md, "Hypotheses").
 #include <cstddef>
 #include <limits>
 #include <vector>
