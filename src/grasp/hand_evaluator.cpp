@@ -292,7 +292,7 @@ HandGraspResult HandGraspEvaluator::evaluate(const GraspPose& pose) {
 
 std::optional<double> HandGraspEvaluator::approach(const Eigen::Vector3d& gcp0, const Eigen::Matrix3d& rot, HandGraspResult& r) {
   const Eigen::Vector3d z = rot.col(2);
-  const Joints open{};
+  const HandJoints open{};
   place(gcp0, rot, open);
   ++r.collision_calls;
   if (closest(contacts_->link_distances()) < 0) return std::nullopt;  // the start pose collides: no grasp
@@ -342,94 +342,19 @@ std::optional<double> HandGraspEvaluator::approach(const Eigen::Vector3d& gcp0, 
   return r.travel;
 }
 
-namespace {
-
-// A finger in GraspIt's auto-grasp: both joints turning together, then (the
-// proximal link touched, or its joint at the limit: the breakaway) the
-// distal joint alone, then stopped; and its step, halved where it went in.
-enum class FingerPhase { Coupled, DistalOnly, Done };
-struct FingerClosing {
-  FingerPhase phase = FingerPhase::Coupled;
-  double step = 0;
-};
-using Fingers = std::array<FingerClosing, 5>;
-using Joints = std::array<double, 10>;
-
-// The joints after one closing step of every finger still moving.
-Joints closing_step(const Joints& joints, const Fingers& fingers, const Joints& joint_max) {
-  Joints trial = joints;
-  for (std::size_t f = 0; f < fingers.size(); ++f) {
-    const std::size_t j0 = 2 * f, j1 = j0 + 1;
-    if (fingers[f].phase == FingerPhase::Coupled) {
-      const double ds = std::min(fingers[f].step, joint_max[j0] - joints[j0]);
-      trial[j0] = joints[j0] + ds;
-      trial[j1] = std::min(joint_max[j1], joints[j1] + ds);
-    } else if (fingers[f].phase == FingerPhase::DistalOnly) {
-      trial[j1] = std::min(joint_max[j1], joints[j1] + fingers[f].step);
-    }
-  }
-  return trial;
-}
-
-// Bit k for hand link k of every finger still moving (link_distances).
-unsigned moving_links(const Fingers& fingers) {
-  unsigned links = 0;
-  for (std::size_t f = 0; f < fingers.size(); ++f)
-    if (fingers[f].phase != FingerPhase::Done) links |= 3u << (2 + 2 * f);
-  return links;
-}
-
-// Finger f after its trial step with its links' distances `proximal` and
-// `distal`: a step into the object is undone and halved, down to
-// `min_step`, where the link that went in stops; a step that holds is kept,
-// and a link within the margin or a joint at its limit moves the finger on.
-void advance_finger(std::size_t f, double proximal, double distal, const Joints& trial, const Joints& joint_max,
-                    const HandGraspParams& params, FingerClosing& finger, Joints& joints) {
-  const std::size_t j0 = 2 * f, j1 = j0 + 1;
-  if (std::min(proximal, distal) < 0) {
-    finger.step *= 0.5;
-    if (finger.step < params.min_close_step) {
-      // Touching to within a step: the link that went in stops.
-      if (finger.phase == FingerPhase::Coupled && proximal < 0 && distal >= 0) {
-        finger.phase = FingerPhase::DistalOnly;
-        finger.step = params.close_step;
-      } else {
-        finger.phase = FingerPhase::Done;
-      }
-    }
-    return;
-  }
-  joints[j0] = trial[j0];
-  joints[j1] = trial[j1];
-  const bool coupled = finger.phase == FingerPhase::Coupled;
-  if (distal < params.contact_margin) {
-    finger.phase = FingerPhase::Done;
-  } else if (coupled && (proximal < params.contact_margin || joints[j0] >= joint_max[j0])) {
-    finger.phase = FingerPhase::DistalOnly;
-    finger.step = params.close_step;
-  } else if (!coupled && joints[j1] >= joint_max[j1]) {
-    finger.phase = FingerPhase::Done;
-  } else if (coupled && joints[j1] >= joint_max[j1] && joints[j0] >= joint_max[j0]) {
-    finger.phase = FingerPhase::Done;
-  }
-}
-
-}  // namespace
-
-HandGraspEvaluator::Joints HandGraspEvaluator::close_fingers(const Eigen::Vector3d& gcp, const Eigen::Matrix3d& rot,
-                                                            int& collision_calls) {
-  Joints joints{};
-  Fingers fingers;
+HandJoints HandGraspEvaluator::close_fingers(const Eigen::Vector3d& gcp, const Eigen::Matrix3d& rot, int& collision_calls) {
+  const ClosingSteps steps{params_.close_step, params_.min_close_step, params_.contact_margin};
+  HandJoints joints{};
+  HandFingers fingers;
   for (auto& finger : fingers) finger.step = params_.close_step;
-  for (int iter = 0; iter < 2000; ++iter) {
-    if (std::all_of(fingers.begin(), fingers.end(), [](const FingerClosing& f) { return f.phase == FingerPhase::Done; })) break;
-    const Joints trial = closing_step(joints, fingers, joint_max_);
+  for (int iter = 0; iter < 2000 && !all_fingers_done(fingers); ++iter) {
+    const HandJoints trial = closing_step(joints, fingers, joint_max_);
     place(gcp, rot, trial);
     ++collision_calls;
     const auto d = contacts_->link_distances(moving_links(fingers));
     for (std::size_t f = 0; f < fingers.size(); ++f)
       if (fingers[f].phase != FingerPhase::Done)
-        advance_finger(f, d[2 + 2 * f], d[3 + 2 * f], trial, joint_max_, params_, fingers[f], joints);
+        advance_finger(f, d[2 + 2 * f], d[3 + 2 * f], trial, joint_max_, steps, fingers[f], joints);
   }
   return joints;
 }

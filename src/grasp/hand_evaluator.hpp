@@ -12,7 +12,7 @@
 //     finger turn together (the joint equality of the model); when the
 //     proximal link touches, it stops and the distal joint goes on (GraspIt's
 //     breakaway); when the distal link touches or a joint reaches its limit
-//     the finger stops;
+//     the finger stops (the rules: auto_grasp.hpp);
 //  4. ε and V (grasp_quality.hpp) of the contacts of the closed hand.
 //
 // Kinematic, not dynamic, as GraspIt's auto-grasp is: joint angles are
@@ -41,6 +41,7 @@
 #include <Eigen/Geometry>
 #include <mujoco/mujoco.h>
 
+#include "grasp/auto_grasp.hpp"
 #include "grasp/grasp_quality.hpp"
 #include "grasp/grasp_target.hpp"
 #include "grasp/hand_contacts.hpp"
@@ -124,7 +125,6 @@ class HandGraspEvaluator {
   void place(const Eigen::Vector3d& gcp, const Eigen::Matrix3d& gcp_rotation, const std::array<double, 10>& joints);
 
  private:
-  using Joints = std::array<double, 10>;
   // The construction, in order.
   void index_finger_joints();
   void measure_open_hand();
@@ -134,7 +134,7 @@ class HandGraspEvaluator {
   // close_fingers (step 3) the closed joints; merge_link_contacts and the
   // quality (step 4).
   std::optional<double> approach(const Eigen::Vector3d& gcp_start, const Eigen::Matrix3d& rotation, HandGraspResult& result);
-  Joints close_fingers(const Eigen::Vector3d& gcp, const Eigen::Matrix3d& rotation, int& collision_calls);
+  HandJoints close_fingers(const Eigen::Vector3d& gcp, const Eigen::Matrix3d& rotation, int& collision_calls);
   void merge_link_contacts(const std::vector<mjContact>& contacts, HandGraspResult& result) const;
 
   GraspTarget target_;
@@ -143,7 +143,7 @@ class HandGraspEvaluator {
   mjData* data_ = nullptr;
   int free_qpos_ = 0;
   std::array<int, 10> joint_qpos_{};
-  Joints joint_max_{};
+  HandJoints joint_max_{};
   std::optional<HandContactFinder> contacts_;
   // direct_collision: the hand's poses come from a hand-only model (the same
   // hand text, so the same numbers), copied into data_ for the hand geoms
