@@ -272,11 +272,12 @@ HandGraspResult HandGraspEvaluator::evaluate(const GraspPose& pose) {
   const Eigen::Vector3d& com = target_.centre_of_mass;
   const double start = (pose.target - com).norm() + target_.r_max + params_.start_clearance;
   const Eigen::Vector3d gcp0 = pose.target - z * start;
-  const std::optional<double> travel = approach(gcp0, rot, r);
+  const std::optional<double> travel = approach(gcp0, rot, r);  // steps 1 and 2
   if (!travel) return r;
   const Eigen::Vector3d gcp = gcp0 + z * *travel;
-  r.joints = close_fingers(gcp, rot, r.collision_calls);
+  r.joints = close_fingers(gcp, rot, r.collision_calls);  // step 3
 
+  // Step 4: ε and V of the closed hand's contacts, one per link.
   place(gcp, rot, r.joints);
   merge_link_contacts(contacts_->hand_object_contacts(), r);
   ++r.collision_calls;
