@@ -163,9 +163,37 @@ TEST(Poking, DemonstrationIsPerpendicularPokesOnEveryEdge) {
   ASSERT_EQ(demo.size(), 12u);  // three per edge of the square
   for (const auto& p : demo) EXPECT_EQ(p.angle, 0.0);
   oac::Rng rng(1);
-  const auto mixed = exploration_pokes("demonstration", world, 20, 1.0, rng);
+  const auto mixed = exploration_pokes(PokeExploration::demonstration, world, 20, 1.0, rng);
   ASSERT_EQ(mixed.size(), 20u);
   EXPECT_EQ(mixed[5].s, demo[5].s);
+}
+
+// The names a scenario writes pick their own generator and measurement: the
+// shipped scenarios all explore at random and measure from the image, so a
+// swapped table entry would show nowhere else.
+TEST(Poking, ScenarioNamesPickTheirExplorationAndMeasurement) {
+  PokingWorld world(PokingWorldSpec{}, Measurement::Oracle);
+  const auto same = [](const std::vector<Poke>& a, const std::vector<Poke>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (a[i].s != b[i].s || a[i].angle != b[i].angle) return false;
+    return true;
+  };
+  const auto by_name = [&](const char* name) {
+    const auto strategy = oac::choice_value(kPokeExplorationNames, name);
+    EXPECT_TRUE(strategy.has_value()) << name;
+    oac::Rng rng(4);
+    return strategy ? exploration_pokes(*strategy, world, 30, 1.0, rng) : std::vector<Poke>{};
+  };
+  oac::Rng rng(4);
+  EXPECT_TRUE(same(by_name("random"), random_pokes(world, 30, 1.0, rng)));
+  EXPECT_TRUE(same(by_name("systematic"), systematic_pokes(world, 30, 1.0)));
+  const auto demo = demonstration_pokes(world);
+  const auto demonstration = by_name("demonstration");
+  ASSERT_EQ(demonstration.size(), 30u);
+  EXPECT_TRUE(same({demonstration.begin(), demonstration.begin() + demo.size()}, demo));
+  EXPECT_EQ(oac::choice_value(kMeasurementNames, "image"), Measurement::Image);
+  EXPECT_EQ(oac::choice_value(kMeasurementNames, "oracle"), Measurement::Oracle);
 }
 
 TEST(Poking, ExperimentRunsAndIsDeterministic) {

@@ -43,18 +43,19 @@ std::vector<Poke> demonstration_pokes(const PokingWorld& world) {
   return pokes;
 }
 
-std::vector<Poke> exploration_pokes(const std::string& strategy, const PokingWorld& world, int n, double angle_max, Rng& rng) {
-  if (strategy == "random") return random_pokes(world, n, angle_max, rng);
-  if (strategy == "systematic") return systematic_pokes(world, n, angle_max);
-  if (strategy == "demonstration") {
-    // The demonstrated pokes first, the rest random exploration.
-    auto pokes = demonstration_pokes(world);
-    if (static_cast<int>(pokes.size()) > n) pokes.resize(static_cast<std::size_t>(n));
-    const auto more = random_pokes(world, n - static_cast<int>(pokes.size()), angle_max, rng);
-    pokes.insert(pokes.end(), more.begin(), more.end());
-    return pokes;
+std::vector<Poke> exploration_pokes(PokeExploration strategy, const PokingWorld& world, int n, double angle_max, Rng& rng) {
+  switch (strategy) {
+    case PokeExploration::random: return random_pokes(world, n, angle_max, rng);
+    case PokeExploration::systematic: return systematic_pokes(world, n, angle_max);
+    case PokeExploration::demonstration: {
+      auto pokes = demonstration_pokes(world);
+      if (static_cast<int>(pokes.size()) > n) pokes.resize(static_cast<std::size_t>(n));
+      const auto more = random_pokes(world, n - static_cast<int>(pokes.size()), angle_max, rng);
+      pokes.insert(pokes.end(), more.begin(), more.end());
+      return pokes;
+    }
   }
-  throw std::invalid_argument("exploration must be random, systematic or demonstration, not '" + strategy + "'");
+  throw std::logic_error("exploration_pokes: a strategy without a case");
 }
 
 Dataset collect(PokingWorld& world, const std::vector<Poke>& pokes, const Pose2& home, Dataset* truth) {

@@ -3,9 +3,10 @@
 // point and angle), and a "demonstration" of representative perpendicular
 // pokes from a few sides ([E], last paragraph). Every generator returns only
 // pokes the world can execute (PokingWorld::feasible).
-#include <string>
+#include <array>
 #include <vector>
 
+#include "core/choices.hpp"
 #include "core/rng.hpp"
 #include "learning/forward_model.hpp"
 #include "learning/poking_world.hpp"
@@ -19,7 +20,17 @@ std::vector<Poke> systematic_pokes(const PokingWorld& world, int n, double angle
 // Perpendicular pokes (angle 0) at the middle of each edge and at a quarter
 // and three quarters of it: what a teacher would show.
 std::vector<Poke> demonstration_pokes(const PokingWorld& world);
-std::vector<Poke> exploration_pokes(const std::string& strategy, const PokingWorld& world, int n, double angle_max, Rng& rng);
+
+// How the pokes a model learns from are chosen, and the names a scenario
+// writes (`exploration:`).
+enum class PokeExploration { random, systematic, demonstration };
+inline constexpr std::array<Choice<PokeExploration>, 3> kPokeExplorationNames{
+    {{"random", PokeExploration::random},
+     {"systematic", PokeExploration::systematic},
+     {"demonstration", PokeExploration::demonstration}}};
+// n pokes by `strategy`; `demonstration`: the demonstrated pokes first, the
+// rest random exploration.
+std::vector<Poke> exploration_pokes(PokeExploration strategy, const PokingWorld& world, int n, double angle_max, Rng& rng);
 
 // Executes each poke from `home` (the object is put back after every poke, as
 // a robot clearing its workspace would) and records the measured outcome.

@@ -34,12 +34,6 @@ Pose2 compose(const Pose2& pose, const Outcome& motion) {
   return {pose.x + d.x(), pose.y + d.y(), wrap_angle(pose.theta + motion.dtheta)};
 }
 
-Measurement measurement_from_name(const std::string& name) {
-  if (name == "image") return Measurement::Image;
-  if (name == "oracle") return Measurement::Oracle;
-  throw std::invalid_argument("measurement must be 'image' or 'oracle', not '" + name + "'");
-}
-
 std::vector<Vec2> support_points(const PokingWorldSpec& spec, const Shape& shape) {
   constexpr double spacing = 0.02, inset = 0.006;
   std::vector<Vec2> grid;

@@ -9,12 +9,14 @@
 // known to the scene and the same points feed the quasi-static reference.
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "core/choices.hpp"
 #include "learning/shapes.hpp"
 #include "sim/world.hpp"
 
@@ -72,7 +74,9 @@ Pose2 compose(const Pose2& pose, const Outcome& motion);
 double wrap_angle(double a);
 
 enum class Measurement { Image, Oracle };
-Measurement measurement_from_name(const std::string& name);  // "image" | "oracle"
+// The names a scenario writes (`measurement: image | oracle`).
+inline constexpr std::array<Choice<Measurement>, 2> kMeasurementNames{
+    {{"image", Measurement::Image}, {"oracle", Measurement::Oracle}}};
 
 struct PokeRecord {
   Poke poke;
