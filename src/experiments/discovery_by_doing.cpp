@@ -10,14 +10,71 @@
 
 #include "experiments/experiments.hpp"
 #include "experiments/session.hpp"
+#include "harness/typed_params.hpp"
 #include "learning/discovery.hpp"
 
 namespace oac::experiments {
 
 namespace {
 
-using harness::ParamKind;
 using namespace oac::learning;
+
+// The parameters of a discovery run. The corridor and the OAC procedure are
+// the learning library's own settings, bound by name; their defaults are the
+// declared ones.
+struct DiscoveryParams {
+  int episodes = 12;
+  ClearingWorldSpec world;  // rows, box_mass, box_friction, pusher_force_n, walk_force_n
+  int max_steps_per_episode = 40;
+  int test_arrangements = 4;
+  double p_path = 0.5;
+  double p_left = 0.4;
+  bool first_episode_empty = true;
+  OacParams oac;  // phi_s_lowering, phi_s_min, phi_b, boredom_repeats, retry_below_n, forgetting_window
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    v("episodes", episodes,
+      {.meaning = "training arrangements, one after the other; the agent keeps what it learned", .source = "ours",
+       .min = 1, .max = 1000});
+    v("rows", world.rows,
+      {.meaning = "cells along the corridor (row 0 start, the last the goal)", .source = "ours", .min = 3, .max = 20});
+    v("max_steps_per_episode", max_steps_per_episode,
+      {.meaning = "OAC performances allowed per arrangement", .source = "ours", .min = 1, .max = 10000});
+    v("test_arrangements", test_arrangements,
+      {.meaning = "unseen arrangements cleared by the planner with the learned rules", .source = "ours", .min = 0,
+       .max = 100});
+    v("p_path", p_path, {.meaning = "probability of a box on each path row", .source = "ours", .min = 0, .max = 1});
+    v("p_left", p_left, {.meaning = "probability of a box beside a path box", .source = "ours", .min = 0, .max = 1});
+    v("first_episode_empty", first_episode_empty,
+      {.meaning = "the first corridor has no boxes: Go first learns free walking", .source = "[G] §5.1"});
+    v("box_mass", world.box_mass, {.unit = "kg", .meaning = "mass of each box", .source = "ours", .min = 0.05, .max = 5});
+    v("box_friction", world.box_friction,
+      {.meaning = "box-floor friction coefficient", .source = "ours", .min = 0.05, .max = 1.5});
+    v("pusher_force_n", world.pusher_force,
+      {.unit = "N", .meaning = "drive force limit for pushes: more than one box resists, less than two",
+       .source = "ours", .min = 0.1, .max = 100});
+    v("walk_force_n", world.walk_force,
+      {.unit = "N", .meaning = "drive force limit while walking (Go): less than a box resists", .source = "ours",
+       .min = 0.1, .max = 100});
+    v("phi_s_lowering", oac.phi_s_lowering,
+      {.meaning = "factor that lowers Φ_S after a success ([G] §5 box, line 25)",
+       .source = "ours ([G] gives no value)", .min = 0.05, .max = 1});
+    v("phi_s_min", oac.phi_s_min,
+      {.meaning = "the lowest Φ_S (above the outcomes' spread)", .source = "ours", .min = 0, .max = 10});
+    v("phi_b", oac.phi_b,
+      {.meaning = "Φ_B: boredom when σ < Φ_B (0 turns it off)", .source = "[G] §5 box, line 4", .min = 0, .max = 10});
+    v("boredom_repeats", oac.boredom_repeats,
+      {.meaning = "B large: boredom after this many performances in a row", .source = "[G] §5 box, line 4",
+       .min = 1, .max = 1000});
+    v("retry_below_n", oac.retry_below_n,
+      {.meaning = "N small: a failed OAC is retried while N is below this", .source = "[G] §5 box, line 8",
+       .min = 0, .max = 1000});
+    v("forgetting_window", oac.window,
+      {.meaning = "successful outcomes the inner model averages (forgetting)", .source = "[G] §5", .min = 1,
+       .max = 1000});
+  }
+};
 
 nlohmann::json grid_json(const LaneGrid& g) {
   nlohmann::json a = nlohmann::json::array();
@@ -60,27 +117,14 @@ bool execute_plan(ClearingWorld& world, const std::vector<Rule>& rules, const st
   return world.robot_row() >= goal_row;
 }
 
-harness::TrialResult run_discovery(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
-  ClearingWorldSpec spec;
-  spec.rows = p.integer("rows");
-  spec.box_mass = p.num("box_mass");
-  spec.box_friction = p.num("box_friction");
-  spec.pusher_force = p.num("pusher_force_n");
-  spec.walk_force = p.num("walk_force_n");
+harness::TrialResult run_discovery(harness::TrialContext& ctx, const DiscoveryParams& p) {
+  const ClearingWorldSpec& spec = p.world;
   ClearingWorld world(spec);
-  OacParams op;
-  op.phi_s_lowering = p.num("phi_s_lowering");
-  op.phi_s_min = p.num("phi_s_min");
-  op.phi_b = p.num("phi_b");
-  op.boredom_repeats = p.integer("boredom_repeats");
-  op.retry_below_n = p.integer("retry_below_n");
-  op.window = p.integer("forgetting_window");
-  DiscoveryAgent agent(op, corridor_teacher);
+  DiscoveryAgent agent(p.oac, corridor_teacher);
 
   const int goal = spec.rows - 1;
-  const int episodes = p.integer("episodes");
-  const int max_steps = p.integer("max_steps_per_episode");
+  const int episodes = p.episodes;
+  const int max_steps = p.max_steps_per_episode;
   Rng arrangement_rng(ctx.seed, "training_arrangements");
   std::vector<LaneGrid> seen;
   nlohmann::json trials = nlohmann::json::array(), episode_log = nlohmann::json::array();
@@ -91,9 +135,9 @@ harness::TrialResult run_discovery(harness::TrialContext& ctx) {
   for (int e = 0; e < episodes; ++e) {
     // [G]: the robot first walks over empty space, so the innate Go has a
     // model of free walking before it meets a box.
-    const LaneGrid boxes = e == 0 && p.flag("first_episode_empty")
+    const LaneGrid boxes = e == 0 && p.first_episode_empty
                                ? LaneGrid(spec.rows, {false, false})
-                               : ClearingWorld::random_arrangement(spec, p.num("p_path"), p.num("p_left"), arrangement_rng);
+                               : ClearingWorld::random_arrangement(spec, p.p_path, p.p_left, arrangement_rng);
     seen.push_back(boxes);
     world.reset(boxes);
     const int requests_before = agent.teacher_requests();
@@ -125,14 +169,14 @@ harness::TrialResult run_discovery(harness::TrialContext& ctx) {
   // arrangements the agent has not seen.
   const auto rules = induce_rules(agent.experience());
   Rng test_rng(ctx.seed, "test_arrangements");
-  const int tests = p.integer("test_arrangements");
+  const int tests = p.test_arrangements;
   int planned = 0, plan_ok = 0;
   double plan_steps = 0;
   nlohmann::json test_log = nlohmann::json::array();
   for (int k = 0; k < tests; ++k) {
     LaneGrid boxes;
     do {
-      boxes = ClearingWorld::random_arrangement(spec, p.num("p_path"), p.num("p_left"), test_rng);
+      boxes = ClearingWorld::random_arrangement(spec, p.p_path, p.p_left, test_rng);
     } while (std::find(seen.begin(), seen.end(), boxes) != seen.end());
     world.reset(boxes);
     const View start = perceive_view(world);
@@ -209,43 +253,7 @@ harness::Experiment discovery_by_doing_experiment() {
   e.name = "discovery_by_doing";
   e.description = "OACs learned by doing with a teacher, then STRIPS-like rules and a planner clear new box arrangements ([G] §5.1).";
   e.source = "[G] Wörgötter et al. §5, §5.1 (box, Fig. 5), seed lines 2128-2477; deliverable §4.2";
-  auto num = [&](const char* n, double v, const char* unit, const char* meaning, const char* source, double lo, double hi) {
-    e.params.push_back({n, ParamKind::Number, v, unit, meaning, source, lo, hi, {}});
-  };
-  auto integer = [&](const char* n, int v, const char* unit, const char* meaning, const char* source, int lo, int hi) {
-    e.params.push_back({n, ParamKind::Integer, static_cast<double>(v), unit, meaning, source, lo, hi, {}});
-  };
-  integer("episodes", 12,
-          "", "training arrangements, one after the other; the agent keeps what it learned",
-          "ours", 1, 1000);
-  integer("rows", 7, "", "cells along the corridor (row 0 start, the last the goal)", "ours", 3, 20);
-  integer("max_steps_per_episode", 40, "", "OAC performances allowed per arrangement", "ours", 1, 10000);
-  integer("test_arrangements", 4,
-          "", "unseen arrangements cleared by the planner with the learned rules",
-          "ours", 0, 100);
-  num("p_path", 0.5, "", "probability of a box on each path row", "ours", 0, 1);
-  num("p_left", 0.4, "", "probability of a box beside a path box", "ours", 0, 1);
-  e.params.push_back({"first_episode_empty", ParamKind::Bool, true,
-                      "", "the first corridor has no boxes: Go first learns free walking",
-                      "[G] §5.1", std::nullopt, std::nullopt, {}});
-  num("box_mass", 0.4, "kg", "mass of each box", "ours", 0.05, 5);
-  num("box_friction", 0.5, "", "box-floor friction coefficient", "ours", 0.05, 1.5);
-  num("pusher_force_n", 3.0,
-      "N", "drive force limit for pushes: more than one box resists, less than two",
-      "ours", 0.1, 100);
-  num("walk_force_n", 1.0, "N", "drive force limit while walking (Go): less than a box resists", "ours", 0.1, 100);
-  num("phi_s_lowering", 0.5,
-      "", "factor that lowers Φ_S after a success ([G] §5 box, line 25)",
-      "ours ([G] gives no value)", 0.05, 1);
-  num("phi_s_min", 0.25, "", "the lowest Φ_S (above the outcomes' spread)", "ours", 0, 10);
-  num("phi_b", 0.0, "", "Φ_B: boredom when σ < Φ_B (0 turns it off)", "[G] §5 box, line 4", 0, 10);
-  integer("boredom_repeats", 10,
-          "", "B large: boredom after this many performances in a row",
-          "[G] §5 box, line 4", 1, 1000);
-  integer("retry_below_n", 3,
-          "", "N small: a failed OAC is retried while N is below this",
-          "[G] §5 box, line 8", 0, 1000);
-  integer("forgetting_window", 8, "", "successful outcomes the inner model averages (forgetting)", "[G] §5", 1, 1000);
+  harness::set_params<DiscoveryParams>(e);
   e.metrics = {
       {"teacher_requests", "", "questions to the teacher when no OAC was performable, over the training episodes ([G] §5.1 box, line 15)"},
       {"teacher_requests_first_half", "", "teacher requests in the first half of the episodes"},
@@ -263,7 +271,7 @@ harness::Experiment discovery_by_doing_experiment() {
       {"pfr_phi_s_final", "", "push-from-right's success threshold Φ_S at the end (lowered after each success, box line 25)"},
       {"pfr_performed", "", "push-from-right's performances in life, N ([G] Table 1)"},
   };
-  e.run_trial = run_discovery;
+  e.run_trial = harness::with_params<DiscoveryParams>(run_discovery);
   return e;
 }
 
