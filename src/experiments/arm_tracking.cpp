@@ -7,13 +7,34 @@
 
 #include "experiments/experiments.hpp"
 #include "experiments/session.hpp"
+#include "harness/typed_params.hpp"
 
 namespace oac::experiments {
 
 namespace {
 
-using harness::ParamKind;
 using robot::deg;
+
+// The parameters of an arm tracking run; the trajectory limits are the robot
+// library's own, bound by name (its defaults are the declared ones).
+struct ArmTrackingParams {
+  double payload_kg = 1.0;
+  int waypoints = 6;
+  robot::TrajectoryLimits limits;  // speed_fraction, max_acceleration
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    v("payload_kg", payload_kg,
+      {.unit = "kg", .meaning = "mass held rigidly at the TCP", .source = "ours", .min = 0.0, .max = 10.0});
+    v("waypoints", waypoints,
+      {.meaning = "random waypoints per trajectory", .source = "ours", .min = 1.0, .max = 100.0});
+    v("speed_fraction", limits.speed_fraction,
+      {.meaning = "fraction of the nominal joint speeds", .source = "ours", .min = 0.01, .max = 1.0});
+    v("max_acceleration", limits.max_acceleration,
+      {.unit = "rad/s^2", .meaning = "acceleration limit of every joint", .source = "estimate", .min = 0.1,
+       .max = 200.0});
+  }
+};
 
 // Waypoints stay in front of the robot and above the floor.
 constexpr robot::Joints kWaypointMin = {deg(-80), deg(-45), deg(60), deg(-90), deg(30), deg(-120)};
@@ -43,9 +64,8 @@ bool segment_free(const mjModel* m, mjData* scratch, const robot::Rx60Ids& ids, 
   return true;
 }
 
-harness::TrialResult run_arm_tracking(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
-  const int n_waypoints = p.integer("waypoints");
+harness::TrialResult run_arm_tracking(harness::TrialContext& ctx, const ArmTrackingParams& p) {
+  const int n_waypoints = p.waypoints;
   Rng rng(ctx.seed, "waypoints");
   const mjModel* m = ctx.model();
   const auto ids = robot::find_rx60(m);
@@ -67,8 +87,7 @@ harness::TrialResult run_arm_tracking(harness::TrialContext& ctx) {
 
   RobotSession robot(ctx, robot::kHome);
   robot.hold(0.2);
-  robot::TrajectoryLimits limits{p.num("speed_fraction"), p.num("max_acceleration")};
-  robot.start_move(waypoints, limits);
+  robot.start_move(waypoints, p.limits);
 
   // The commanded TCP comes from the same kinematic model in a scratch state.
   sim::DataPtr reference_state = sim::make_data(m);
@@ -111,14 +130,7 @@ harness::Experiment arm_tracking_experiment() {
   e.name = "arm_tracking";
   e.description = "TCP tracking error of the RX60 on random joint trajectories at nominal speed with a payload.";
   e.source = "Staubli RX60 data (repeatability +-0.02 mm, nominal joint speeds)";
-  e.params = {
-      {"payload_kg", ParamKind::Number, 1.0, "kg", "mass held rigidly at the TCP", "ours", 0.0, 10.0, {}},
-      {"waypoints", ParamKind::Integer, 6.0, "", "random waypoints per trajectory", "ours", 1.0, 100.0, {}},
-      {"speed_fraction", ParamKind::Number, 1.0, "", "fraction of the nominal joint speeds", "ours", 0.01, 1.0, {}},
-      {"max_acceleration", ParamKind::Number, 20.0,
-       "rad/s^2", "acceleration limit of every joint",
-       "estimate", 0.1, 200.0, {}},
-  };
+  harness::set_params<ArmTrackingParams>(e);
   e.metrics = {
       {"max_tcp_error_mm", "mm", "largest distance of the TCP from the commanded trajectory's TCP over the motion (the real RX60 repeats to 0.02 mm)"},
       {"rms_tcp_error_mm", "mm", "root mean square of that distance over the physics steps of the motion"},
@@ -126,10 +138,9 @@ harness::Experiment arm_tracking_experiment() {
       {"trajectory_s", "s", "duration of the commanded trajectory through the random waypoints and back home"},
       {"ft_overloads", "", "F/T sensor overload events (an axis beyond the FTACL 50-80 limits, thesis Table 6.1) during the run"},
   };
-  e.prepare_workcell = [](sim::WorkcellSpec& spec, const harness::Params& params) {
-    spec.tool_payload_kg = params.num("payload_kg");
-  };
-  e.run_trial = run_arm_tracking;
+  e.prepare_workcell = harness::prepare_with_params<ArmTrackingParams>(
+      [](sim::WorkcellSpec& spec, const ArmTrackingParams& p) { spec.tool_payload_kg = p.payload_kg; });
+  e.run_trial = harness::with_params<ArmTrackingParams>(run_arm_tracking);
   return e;
 }
 
