@@ -9,13 +9,12 @@
 
 #include "experiments/experiments.hpp"
 #include "experiments/tactile_rig.hpp"
+#include "harness/typed_params.hpp"
 #include "sim/workcell.hpp"
 
 namespace oac::experiments {
 
 namespace {
-
-using harness::ParamKind;
 
 constexpr double kHousingAboveTcp = 0.042;  // the housing's lower face above the TCP
 
@@ -40,10 +39,57 @@ double std_of(const std::vector<double>& v) {
   return std::sqrt(s / (v.size() - 1));
 }
 
-harness::TrialResult run_elasticity(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
+// The parameters of an elasticity run ([D] §III-D gives the threshold, the
+// heights and the repeats; the rest is ours).
+struct ElasticityParams {
+  MicronavParamGroup micronav;
+  double force_threshold_n = 5.0;
+  double close_speed_mm_s = 5.0;
+  int heights = 5;
+  double lowest_height_m = 0.028;
+  double highest_height_m = 0.058;
+  int repeats_top = 11;
+  int repeats_bottom = 16;
+  double grasp_jitter_mm = 0.05;
+  double fit_from_fraction = 0.2;
+  double sample_every_s = 0.01;
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    micronav.visit(v);
+    v("force_threshold_n", force_threshold_n,
+      {.unit = "N", .meaning = "the close stops here", .source = "[D] Fig. 11: 5 N", .min = 0.5, .max = 50.0});
+    v("close_speed_mm_s", close_speed_mm_s,
+      {.unit = "mm/s", .meaning = "closing speed per jaw, constant", .source = "[D]: slowly, constant velocity",
+       .min = 0.1, .max = 83.0});
+    v("heights", heights,
+      {.meaning = "grasp heights from the bottom to the top", .source = "[D]: five", .min = 2.0, .max = 20.0});
+    v("lowest_height_m", lowest_height_m,
+      {.unit = "m",
+       .meaning = "TCP height of the bottom grasp above the table (at least where the housing clears the rim)",
+       .source = "ours", .min = 0.02, .max = 0.2});
+    v("highest_height_m", highest_height_m,
+      {.unit = "m", .meaning = "TCP height of the top grasp (at most 12 mm under the rim)", .source = "ours",
+       .min = 0.02, .max = 0.2});
+    v("repeats_top", repeats_top, {.meaning = "repeats at the top", .source = "[D]: 11", .min = 0.0, .max = 100.0});
+    v("repeats_bottom", repeats_bottom,
+      {.meaning = "repeats at the bottom", .source = "[D]: 16", .min = 0.0, .max = 100.0});
+    v("grasp_jitter_mm", grasp_jitter_mm,
+      {.unit = "mm",
+       .meaning = "std of the grasp position from repeat to repeat (the RX60 repeats to 0.02 mm; the cup stays put)",
+       .source = "estimate", .min = 0.0, .max = 10.0});
+    v("fit_from_fraction", fit_from_fraction,
+      {.meaning = "Hooke's line fitted from this fraction of the threshold force up", .source = "ours", .min = 0.0,
+       .max = 0.9});
+    v("sample_every_s", sample_every_s,
+      {.unit = "s", .meaning = "time between samples of force and finger distance", .source = "ours", .min = 0.001,
+       .max = 1.0});
+  }
+};
+
+harness::TrialResult run_elasticity(harness::TrialContext& ctx, const ElasticityParams& p) {
   const mjModel* m = ctx.model();
-  const tactile::TactileSensors sensors(m, micronav_params(p), ctx.seed);
+  const tactile::TactileSensors sensors(m, p.micronav.model(), ctx.seed);
   const auto inner_pos = sensors.array("fpos_inner"), inner_neg = sensors.array("fneg_inner");
   if (inner_pos.empty() || inner_neg.empty()) throw std::runtime_error("elasticity needs the tactile fingers (cartesian_pg70_tactile)");
   int cup = -1;
@@ -57,10 +103,10 @@ harness::TrialResult run_elasticity(harness::TrialContext& ctx) {
 
   MountRig rig(ctx);
   mj_forward(m, ctx.data);  // the cup's pose, before anything has stepped
-  rig.gripper().speed = p.num("close_speed_mm_s") / 1000.0;
-  const double threshold = p.num("force_threshold_n");
-  const double pos_jitter = p.num("grasp_jitter_mm") / 1000.0;
-  const int every = std::max(1, static_cast<int>(std::lround(p.num("sample_every_s") / m->opt.timestep)));
+  rig.gripper().speed = p.close_speed_mm_s / 1000.0;
+  const double threshold = p.force_threshold_n;
+  const double pos_jitter = p.grasp_jitter_mm / 1000.0;
+  const int every = std::max(1, static_cast<int>(std::lround(p.sample_every_s / m->opt.timestep)));
 
   auto squeeze = [&](double height) {
     Squeeze s;
@@ -93,22 +139,22 @@ harness::TrialResult run_elasticity(harness::TrialContext& ctx) {
     // elements after the other comes into contact on the slightly conical wall).
     std::vector<double> x, y;
     for (std::size_t i = 0; i < s.force_n.size(); ++i)
-      if (s.force_n[i] >= p.num("fit_from_fraction") * threshold) x.push_back(s.decrement_mm[i]), y.push_back(s.force_n[i]);
+      if (s.force_n[i] >= p.fit_from_fraction * threshold) x.push_back(s.decrement_mm[i]), y.push_back(s.force_n[i]);
     s.hooke = tactile::fit_line(x, y);
     rig.open_gripper();
     return s;
   };
 
-  const int heights = p.integer("heights");
+  const int heights = p.heights;
   // The PG70's fingers are 60 mm long: the housing stands 42 mm above the
   // TCP, so it must clear the rim.
-  const double low = std::max(p.num("lowest_height_m"), cup_height - kHousingAboveTcp + 0.003);
-  const double high = std::min(p.num("highest_height_m"), cup_height - 0.012);
+  const double low = std::max(p.lowest_height_m, cup_height - kHousingAboveTcp + 0.003);
+  const double high = std::min(p.highest_height_m, cup_height - 0.012);
   std::vector<Squeeze> profile;
   for (int k = 0; k < heights; ++k) profile.push_back(squeeze(low + (high - low) * k / std::max(1, heights - 1)));
   std::vector<double> top, bottom;
-  for (int i = 0; i < p.integer("repeats_top"); ++i) top.push_back(squeeze(high).decrement_at_threshold_mm);
-  for (int i = 0; i < p.integer("repeats_bottom"); ++i) bottom.push_back(squeeze(low).decrement_at_threshold_mm);
+  for (int i = 0; i < p.repeats_top; ++i) top.push_back(squeeze(high).decrement_at_threshold_mm);
+  for (int i = 0; i < p.repeats_bottom; ++i) bottom.push_back(squeeze(low).decrement_at_threshold_mm);
 
   harness::TrialResult r;
   nlohmann::json fig10 = nlohmann::json::array();
@@ -156,36 +202,7 @@ harness::Experiment elasticity_experiment() {
   e.description = "Squeeze a plastic cup at constant speed to a force threshold at five heights (Hooke's law per height), then repeats at the top and the bottom to 5 N.";
   e.source = "[D] section III-D, Figs. 10-11";
   e.robots = {"cartesian_pg70_tactile"};
-  e.params = micronav_param_decls();
-  e.params.push_back({"force_threshold_n", ParamKind::Number, 5.0,
-                      "N", "the close stops here",
-                      "[D] Fig. 11: 5 N", 0.5, 50.0, {}});
-  e.params.push_back({"close_speed_mm_s", ParamKind::Number, 5.0,
-                      "mm/s", "closing speed per jaw, constant",
-                      "[D]: slowly, constant velocity", 0.1, 83.0, {}});
-  e.params.push_back({"heights", ParamKind::Integer, 5.0,
-                      "", "grasp heights from the bottom to the top",
-                      "[D]: five", 2.0, 20.0, {}});
-  e.params.push_back({"lowest_height_m", ParamKind::Number, 0.028,
-                      "m", "TCP height of the bottom grasp above the table (at least where the housing clears the rim)",
-                      "ours", 0.02, 0.2, {}});
-  e.params.push_back({"highest_height_m", ParamKind::Number, 0.058,
-                      "m", "TCP height of the top grasp (at most 12 mm under the rim)",
-                      "ours", 0.02, 0.2, {}});
-  e.params.push_back({"repeats_top", ParamKind::Integer, 11.0, "", "repeats at the top", "[D]: 11", 0.0, 100.0, {}});
-  e.params.push_back({"repeats_bottom", ParamKind::Integer, 16.0,
-                      "", "repeats at the bottom",
-                      "[D]: 16", 0.0, 100.0, {}});
-  e.params.push_back({"grasp_jitter_mm", ParamKind::Number, 0.05,
-                      "mm", "std of the grasp position from repeat to repeat (the RX60 repeats to 0.02 mm; the cup "
-                      "stays put)",
-                      "estimate", 0.0, 10.0, {}});
-  e.params.push_back({"fit_from_fraction", ParamKind::Number, 0.2,
-                      "", "Hooke's line fitted from this fraction of the threshold force up",
-                      "ours", 0.0, 0.9, {}});
-  e.params.push_back({"sample_every_s", ParamKind::Number, 0.01,
-                      "s", "time between samples of force and finger distance",
-                      "ours", 0.001, 1.0, {}});
+  harness::set_params<ElasticityParams>(e);
   e.metrics = {
       {"stiffness_top", "N/mm", "slope of Hooke's line, grip force over the finger distance's decrement, at the highest grasp ([D] §III-D, Fig. 10)"},
       {"stiffness_bottom", "N/mm", "the same at the lowest grasp"},
@@ -196,7 +213,7 @@ harness::Experiment elasticity_experiment() {
       {"separation", "", "gap between the top and bottom clusters of [D] Fig. 11 over the sum of their standard deviations ([D]: clearly apart)"},
       {"missed", "", "squeezes, profile and repeats, that never reached the threshold force"},
   };
-  e.run_trial = run_elasticity;
+  e.run_trial = harness::with_params<ElasticityParams>(run_elasticity);
   return e;
 }
 

@@ -6,25 +6,49 @@
 
 #include "experiments/experiments.hpp"
 #include "experiments/session.hpp"
+#include "harness/typed_params.hpp"
 
 namespace oac::experiments {
 
 namespace {
 
-using harness::ParamKind;
 using robot::deg;
+
+// The parameters of an F/T calibration run (thesis §6.2 gives the
+// orientations, not these values).
+struct FtCalibrationParams {
+  int samples_per_orientation = 200;
+  double settle_s = 0.5;
+  double orientation_jitter_deg = 5.0;
+  robot::FtNoise noise;  // its defaults are the declared ones (docs/models.md)
+  double speed_fraction = 0.5;
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    v("samples_per_orientation", samples_per_orientation,
+      {.meaning = "F/T samples (1 kHz) averaged per orientation", .source = "ours", .min = 1.0, .max = 100000.0});
+    v("settle_s", settle_s,
+      {.unit = "s", .meaning = "wait after each move before sampling", .source = "ours", .min = 0.0, .max = 10.0});
+    v("orientation_jitter_deg", orientation_jitter_deg,
+      {.unit = "deg", .meaning = "random offset of the wrist joints per trial", .source = "ours", .min = 0.0,
+       .max = 30.0});
+    v("force_noise_std_n", noise.force_std,
+      {.unit = "N", .meaning = "sensor force noise per sample", .source = "estimate", .min = 0.0, .max = 10.0});
+    v("torque_noise_std_nm", noise.torque_std,
+      {.unit = "N m", .meaning = "sensor torque noise per sample", .source = "estimate", .min = 0.0, .max = 1.0});
+    v("speed_fraction", speed_fraction,
+      {.meaning = "fraction of the nominal joint speeds for the moves", .source = "ours", .min = 0.01, .max = 1.0});
+  }
+};
 
 // A fourth orientation, not used for fitting, checks the calibrated model.
 constexpr robot::Joints kCheck = {deg(20), deg(-10), deg(100), deg(30), deg(50), deg(-60)};
 
-harness::TrialResult run_ft_calibration(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
-  const int samples = p.integer("samples_per_orientation");
-  const double settle = p.num("settle_s");
-  const double jitter = deg(p.num("orientation_jitter_deg"));
-  robot::FtNoise noise_model;
-  noise_model.force_std = p.num("force_noise_std_n");
-  noise_model.torque_std = p.num("torque_noise_std_nm");
+harness::TrialResult run_ft_calibration(harness::TrialContext& ctx, const FtCalibrationParams& p) {
+  const int samples = p.samples_per_orientation;
+  const double settle = p.settle_s;
+  const double jitter = deg(p.orientation_jitter_deg);
+  const robot::FtNoise& noise_model = p.noise;
   Rng noise(ctx.seed, "ft_noise");
   Rng jitter_rng(ctx.seed, "orientation_jitter");
 
@@ -33,7 +57,7 @@ harness::TrialResult run_ft_calibration(harness::TrialContext& ctx) {
   for (const auto& nominal : kFtCalibrationOrientations) {
     robot::Joints q = nominal;
     for (int i = 3; i < 6; ++i) q[i] += jitter_rng.uniform(-jitter, jitter);
-    robot.move({q}, {p.num("speed_fraction"), 20.0});
+    robot.move({q}, {p.speed_fraction, 20.0});
     robot.hold(settle);
     readings.push_back(average_ft_reading(robot, samples, noise, noise_model));
   }
@@ -42,7 +66,7 @@ harness::TrialResult run_ft_calibration(harness::TrialContext& ctx) {
 
   // The calibrated gravity model at an orientation it was not fitted on: what
   // is left is what the collision detector of thesis eq. 6.3 would see at rest.
-  robot.move({kCheck}, {p.num("speed_fraction"), 20.0});
+  robot.move({kCheck}, {p.speed_fraction, 20.0});
   robot.hold(settle);
   const auto measured = average_ft_reading(robot, samples, noise, noise_model);
   const auto predicted = robot::predict_gravity(estimate, robot::sensor_rotation(ctx.data, robot.ids()));
@@ -67,22 +91,7 @@ harness::Experiment ft_calibration_experiment() {
   e.name = "ft_calibration";
   e.description = "Dead-load weight and centre of mass of the gripper from the wrist F/T sensor in three orientations.";
   e.source = "thesis [F] section 6.2, eqs. 6.7-6.10, Fig. 6.2";
-  e.params = {
-      {"samples_per_orientation", ParamKind::Integer, 200.0,
-       "", "F/T samples (1 kHz) averaged per orientation",
-       "ours", 1.0, 100000.0, {}},
-      {"settle_s", ParamKind::Number, 0.5, "s", "wait after each move before sampling", "ours", 0.0, 10.0, {}},
-      {"orientation_jitter_deg", ParamKind::Number, 5.0,
-       "deg", "random offset of the wrist joints per trial",
-       "ours", 0.0, 30.0, {}},
-      {"force_noise_std_n", ParamKind::Number, 0.08, "N", "sensor force noise per sample", "estimate", 0.0, 10.0, {}},
-      {"torque_noise_std_nm", ParamKind::Number, 0.004,
-       "N m", "sensor torque noise per sample",
-       "estimate", 0.0, 1.0, {}},
-      {"speed_fraction", ParamKind::Number, 0.5,
-       "", "fraction of the nominal joint speeds for the moves",
-       "ours", 0.01, 1.0, {}},
-  };
+  harness::set_params<FtCalibrationParams>(e);
   e.metrics = {
       {"weight_n", "N", "weight of the dead load (gripper below the sensor) estimated from the three orientations (thesis eq. 6.9)"},
       {"weight_true_n", "N", "the model's true weight below the F/T sensor (truth, scoring only)"},
@@ -91,7 +100,7 @@ harness::Experiment ft_calibration_experiment() {
       {"residual_force_n", "N", "|measured - predicted gravity force| at a fourth orientation not used in the fit: what the collision detector of thesis eq. 6.3 sees at rest"},
       {"residual_torque_nm", "N m", "|measured - predicted gravity torque| at that orientation"},
   };
-  e.run_trial = run_ft_calibration;
+  e.run_trial = harness::with_params<FtCalibrationParams>(run_ft_calibration);
   return e;
 }
 

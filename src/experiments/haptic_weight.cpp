@@ -9,13 +9,13 @@
 
 #include "experiments/experiments.hpp"
 #include "experiments/tactile_rig.hpp"
+#include "harness/typed_params.hpp"
 #include "sim/workcell.hpp"
 
 namespace oac::experiments {
 
 namespace {
 
-using harness::ParamKind;
 using tactile::Quadrant;
 
 
@@ -35,10 +35,55 @@ double mean_s_minus_n(const std::vector<tactile::ElementReading>& r, const std::
   return n ? sum / n : 0.0;
 }
 
-harness::TrialResult run_haptic_weight(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
+// The parameters of a haptic weight run ([D] §III-C gives the grip force,
+// the lift and the repeats; the rest is ours).
+struct HapticWeightParams {
+  MicronavParamGroup micronav;
+  double grip_force_n = 0.5;
+  double lift_m = 0.01;
+  double lift_speed_mm_s = 10.0;
+  double hold_s = 0.5;
+  double close_speed_mm_s = 2.0;
+  double grasp_height_m = 0.065;
+  double grasp_jitter_mm = 0.5;
+  int fill_steps = 6;
+  int repeats_full = 20;
+  int samples = 50;
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    micronav.visit(v);
+    v("grip_force_n", grip_force_n,
+      {.unit = "N", .meaning = "force each inner array must read before lifting", .source = "[D] §III-C: 0.5 N",
+       .min = 0.05, .max = 50.0});
+    v("lift_m", lift_m, {.unit = "m", .meaning = "lift height", .source = "[D]: 1 cm", .min = 0.001, .max = 0.1});
+    v("lift_speed_mm_s", lift_speed_mm_s,
+      {.unit = "mm/s", .meaning = "lift speed", .source = "[D]: slowly; value ours", .min = 0.1, .max = 100.0});
+    v("hold_s", hold_s,
+      {.unit = "s", .meaning = "wait after the lift for the tips to settle",
+       .source = "[D]: until equilibrium; value ours", .min = 0.0, .max = 10.0});
+    v("close_speed_mm_s", close_speed_mm_s,
+      {.unit = "mm/s", .meaning = "closing speed per jaw", .source = "[D]: slowly; value ours", .min = 0.1,
+       .max = 83.0});
+    v("grasp_height_m", grasp_height_m,
+      {.unit = "m", .meaning = "TCP height above the table (the housing, 42 mm above the TCP, must clear the rim)",
+       .source = "ours", .min = 0.02, .max = 0.2});
+    v("grasp_jitter_mm", grasp_jitter_mm,
+      {.unit = "mm", .meaning = "std of the grasp position from repeat to repeat", .source = "estimate", .min = 0.0,
+       .max = 10.0});
+    v("fill_steps", fill_steps,
+      {.meaning = "discs added one by one (each a measurement)", .source = "ours", .min = 0.0, .max = 50.0});
+    v("repeats_full", repeats_full,
+      {.meaning = "repeats at the full weight", .source = "[D]: 20 at 400 g", .min = 0.0, .max = 200.0});
+    v("samples", samples,
+      {.meaning = "readings (1 kHz) averaged before and after lifting", .source = "ours", .min = 1.0,
+       .max = 10000.0});
+  }
+};
+
+harness::TrialResult run_haptic_weight(harness::TrialContext& ctx, const HapticWeightParams& p) {
   const mjModel* m = ctx.model();
-  const tactile::TactileSensors sensors(m, micronav_params(p), ctx.seed);
+  const tactile::TactileSensors sensors(m, p.micronav.model(), ctx.seed);
   const auto inner_pos = sensors.array("fpos_inner"), inner_neg = sensors.array("fneg_inner");
   if (inner_pos.empty() || inner_neg.empty()) throw std::runtime_error("haptic_weight needs the tactile fingers (cartesian_pg70_tactile)");
   std::vector<int> inner = inner_pos;
@@ -61,11 +106,11 @@ harness::TrialResult run_haptic_weight(harness::TrialContext& ctx) {
   const double bottom = cup_inst.size.count("bottom") ? cup_inst.size.at("bottom") : 0.005;
 
   MountRig rig(ctx);
-  const double grip = p.num("grip_force_n");
-  const double lift = p.num("lift_m");
-  const double grasp_height = p.num("grasp_height_m");
-  const double pos_jitter = p.num("grasp_jitter_mm") / 1000.0;
-  rig.gripper().speed = p.num("close_speed_mm_s") / 1000.0;
+  const double grip = p.grip_force_n;
+  const double lift = p.lift_m;
+  const double grasp_height = p.grasp_height_m;
+  const double pos_jitter = p.grasp_jitter_mm / 1000.0;
+  rig.gripper().speed = p.close_speed_mm_s / 1000.0;
 
   auto grasp_and_lift = [&](double weight_n) {
     Lift out;
@@ -92,15 +137,15 @@ harness::TrialResult run_haptic_weight(harness::TrialContext& ctx) {
     const double limit = rig.gripper().force_limit;
     rig.gripper().force_limit = 2.0 * std::max(out.grip_n, grip);
     rig.hold(0.1);
-    const int samples = p.integer("samples");
+    const int samples = p.samples;
     out.d_before = mean_s_minus_n(average_readings(rig, sensors, samples, noise), inner);
     const double z0 = ctx.data->xpos[3 * cup_body + 2];
-    rig.move_by({0, 0, lift}, p.num("lift_speed_mm_s") / 1000.0);
-    rig.hold(p.num("hold_s"));
+    rig.move_by({0, 0, lift}, p.lift_speed_mm_s / 1000.0);
+    rig.hold(p.hold_s);
     out.d_after = mean_s_minus_n(average_readings(rig, sensors, samples, noise), inner);
     out.held = ctx.data->xpos[3 * cup_body + 2] - z0 > 0.5 * lift;
     // Put it back down and let go.
-    rig.move_by({0, 0, -lift}, p.num("lift_speed_mm_s") / 1000.0);
+    rig.move_by({0, 0, -lift}, p.lift_speed_mm_s / 1000.0);
     rig.gripper().force_limit = limit;
     rig.open_gripper();
     rig.move_by({0, 0, 0.06}, 0.05);
@@ -115,7 +160,7 @@ harness::TrialResult run_haptic_weight(harness::TrialContext& ctx) {
 
   std::vector<Lift> sweep, repeats;
   double stack = bottom;
-  const int fill = std::min<int>(p.integer("fill_steps"), static_cast<int>(discs.size()));
+  const int fill = std::min<int>(p.fill_steps, static_cast<int>(discs.size()));
   for (int k = 0; k <= fill; ++k) {
     if (k > 0) {
       const auto& disc = ctx.workcell.objects[discs[k - 1]];
@@ -132,7 +177,7 @@ harness::TrialResult run_haptic_weight(harness::TrialContext& ctx) {
     }
     sweep.push_back(grasp_and_lift(weight));
   }
-  for (int i = 0; i < p.integer("repeats_full"); ++i) repeats.push_back(grasp_and_lift(weight));
+  for (int i = 0; i < p.repeats_full; ++i) repeats.push_back(grasp_and_lift(weight));
 
   harness::TrialResult r;
   std::vector<double> w, d;
@@ -178,35 +223,7 @@ harness::Experiment haptic_weight_experiment() {
   e.description = "Grasp a cup with the tactile arrays, lift it 1 cm, d = s - n over the N-S pairs; the cup filled step by step; the line of d over weight and the spread of repeats at the full weight.";
   e.source = "[D] section III-C, Figs. 8-9";
   e.robots = {"cartesian_pg70_tactile"};
-  e.params = micronav_param_decls();
-  e.params.push_back({"grip_force_n", ParamKind::Number, 0.5,
-                      "N", "force each inner array must read before lifting",
-                      "[D] §III-C: 0.5 N", 0.05, 50.0, {}});
-  e.params.push_back({"lift_m", ParamKind::Number, 0.01, "m", "lift height", "[D]: 1 cm", 0.001, 0.1, {}});
-  e.params.push_back({"lift_speed_mm_s", ParamKind::Number, 10.0,
-                      "mm/s", "lift speed",
-                      "[D]: slowly; value ours", 0.1, 100.0, {}});
-  e.params.push_back({"hold_s", ParamKind::Number, 0.5,
-                      "s", "wait after the lift for the tips to settle",
-                      "[D]: until equilibrium; value ours", 0.0, 10.0, {}});
-  e.params.push_back({"close_speed_mm_s", ParamKind::Number, 2.0,
-                      "mm/s", "closing speed per jaw",
-                      "[D]: slowly; value ours", 0.1, 83.0, {}});
-  e.params.push_back({"grasp_height_m", ParamKind::Number, 0.065,
-                      "m", "TCP height above the table (the housing, 42 mm above the TCP, must clear the rim)",
-                      "ours", 0.02, 0.2, {}});
-  e.params.push_back({"grasp_jitter_mm", ParamKind::Number, 0.5,
-                      "mm", "std of the grasp position from repeat to repeat",
-                      "estimate", 0.0, 10.0, {}});
-  e.params.push_back({"fill_steps", ParamKind::Integer, 6.0,
-                      "", "discs added one by one (each a measurement)",
-                      "ours", 0.0, 50.0, {}});
-  e.params.push_back({"repeats_full", ParamKind::Integer, 20.0,
-                      "", "repeats at the full weight",
-                      "[D]: 20 at 400 g", 0.0, 200.0, {}});
-  e.params.push_back({"samples", ParamKind::Integer, 50.0,
-                      "", "readings (1 kHz) averaged before and after lifting",
-                      "ours", 1.0, 10000.0, {}});
+  harness::set_params<HapticWeightParams>(e);
   e.metrics = {
       {"slope", "", "d = s - n (N, after minus before the lift) per newton of weight: the least-squares line over the held fill steps ([D] §III-C, Fig. 9)"},
       {"offset_n", "N", "that line's d at zero weight"},
@@ -216,7 +233,7 @@ harness::Experiment haptic_weight_experiment() {
       {"full_weight_g", "g", "true mass of the cup with every disc in it (truth)"},
       {"dropped", "", "lifts, fill steps and repeats, in which the cup did not rise with the gripper"},
   };
-  e.run_trial = run_haptic_weight;
+  e.run_trial = harness::with_params<HapticWeightParams>(run_haptic_weight);
   return e;
 }
 

@@ -19,13 +19,12 @@
 #include "core/numeric.hpp"
 #include "experiments/experiments.hpp"
 #include "experiments/tactile_rig.hpp"
+#include "harness/typed_params.hpp"
 #include "sim/workcell.hpp"
 
 namespace oac::experiments {
 
 namespace {
-
-using harness::ParamKind;
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return std::nan("");
@@ -202,12 +201,127 @@ struct ExploredPoint {
   double point_error_mm = 0, normal_error_deg = 0;
 };
 
-harness::TrialResult run_surface_exploration(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
+// The parameters of a surface exploration run ([D]'s appendix gives the three
+// phases and the PI loops, not their gains: the values are ours, for the
+// mount's stiff contact).
+struct SurfaceExplorationParams {
+  MicronavParamGroup micronav;
+  std::string surface_object;  // empty: the first object of the scene
+  double f_d_n = 1.5;
+  double a1_mm_s_per_n = 0.1;
+  double a2_mm_s2_per_n = 0.02;
+  double b1_deg_s_per_mm = 20.0;
+  double b2_deg_s2_per_mm = 5.0;
+  double contact_threshold_n = 0.3;
+  double force_tolerance_n = 0.15;
+  double alignment_tolerance_mm = 0.2;
+  double control_hz = 100.0;
+  double error_filter_s = 0.05;
+  double max_turn_rate_deg_s = 30.0;
+  double settle_s = 0.05;
+  double max_align_s = 6.0;
+  double approach_speed_mm_s = 1.0;
+  double approach_max_mm = 30.0;
+  double lift_speed_mm_s = 2.0;
+  double release_margin_mm = 0.5;
+  double step_mm = 8.0;
+  double step_speed_mm_s = 20.0;
+  int lines = 4;
+  int steps_per_line = 16;
+  double heading_deg = 0.0;
+  double min_height_mm = 12.0;
+  double start_x = 0.45;
+  double start_y = 0.0;
+  double start_z = -0.18;
+  double start_tilt_deg = 0.0;
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    micronav.visit(v);
+    v("surface_object", surface_object,
+      {.meaning = "the object whose true surface scores the points (empty: the scene's first)", .source = "ours"});
+    v("f_d_n", f_d_n,
+      {.unit = "N", .meaning = "the desired total force f_d", .source = "ours ([D] gives none)", .min = 0.3,
+       .max = 10.0});
+    v("a1_mm_s_per_n", a1_mm_s_per_n,
+      {.unit = "(mm/s)/N", .meaning = "a1 of the force PI loop (for the mount's stiff contact)", .source = "ours",
+       .min = 0.0, .max = 100.0});
+    v("a2_mm_s2_per_n", a2_mm_s2_per_n,
+      {.unit = "(mm/s^2)/N", .meaning = "a2 of the force PI loop", .source = "ours", .min = 0.0, .max = 1000.0});
+    v("b1_deg_s_per_mm", b1_deg_s_per_mm,
+      {.unit = "(deg/s)/mm", .meaning = "b1 of the alignment PI loop", .source = "ours", .min = 0.0, .max = 10000.0});
+    v("b2_deg_s2_per_mm", b2_deg_s2_per_mm,
+      {.unit = "(deg/s^2)/mm", .meaning = "b2 of the alignment PI loop", .source = "ours", .min = 0.0,
+       .max = 100000.0});
+    v("contact_threshold_n", contact_threshold_n,
+      {.unit = "N", .meaning = "phase 1 stops when the element reads this", .source = "ours", .min = 0.0,
+       .max = 10.0});
+    v("force_tolerance_n", force_tolerance_n,
+      {.unit = "N", .meaning = "|e_n| counted as small", .source = "ours", .min = 0.001, .max = 10.0});
+    v("alignment_tolerance_mm", alignment_tolerance_mm,
+      {.unit = "mm", .meaning = "|e_r| counted as small", .source = "ours", .min = 0.001, .max = 5.0});
+    v("control_hz", control_hz,
+      {.unit = "Hz",
+       .meaning = "the controller's rate on the mean readings of its period (a sensor module on a serial line)",
+       .source = "ours", .min = 1.0, .max = 1000.0});
+    v("error_filter_s", error_filter_s,
+      {.unit = "s", .meaning = "time constant of the low-pass on e_r (0: none)", .source = "ours", .min = 0.0,
+       .max = 5.0});
+    v("max_turn_rate_deg_s", max_turn_rate_deg_s,
+      {.unit = "deg/s", .meaning = "the alignment's turn rate is limited to this", .source = "ours", .min = 0.1,
+       .max = 1000.0});
+    v("settle_s", settle_s,
+      {.unit = "s", .meaning = "both errors small this long before storing", .source = "ours", .min = 0.001,
+       .max = 5.0});
+    v("max_align_s", max_align_s,
+      {.unit = "s", .meaning = "phase 2 gives up after this (a failed alignment)", .source = "ours", .min = 0.05,
+       .max = 60.0});
+    v("approach_speed_mm_s", approach_speed_mm_s,
+      {.unit = "mm/s", .meaning = "approach speed of phase 1 along the sensor normal", .source = "ours", .min = 0.01,
+       .max = 100.0});
+    v("approach_max_mm", approach_max_mm,
+      {.unit = "mm", .meaning = "phase 1 gives up after this travel (the surface has ended)", .source = "ours",
+       .min = 0.1, .max = 200.0});
+    v("lift_speed_mm_s", lift_speed_mm_s,
+      {.unit = "mm/s", .meaning = "lift speed of phase 3 off the surface", .source = "ours", .min = 0.01,
+       .max = 100.0});
+    v("release_margin_mm", release_margin_mm,
+      {.unit = "mm", .meaning = "further off once the contact is released", .source = "ours", .min = 0.0,
+       .max = 20.0});
+    v("step_mm", step_mm,
+      {.unit = "mm", .meaning = "the tangential step of phase 3", .source = "ours", .min = 0.1, .max = 100.0});
+    v("step_speed_mm_s", step_speed_mm_s,
+      {.unit = "mm/s", .meaning = "the tangential step's speed", .source = "ours", .min = 0.1, .max = 500.0});
+    v("lines", lines,
+      {.meaning = "lines of steps from the start point, at headings spread over 360 deg", .source = "ours",
+       .min = 1.0, .max = 64.0});
+    v("steps_per_line", steps_per_line,
+      {.meaning = "cycles per line at most", .source = "ours", .min = 1.0, .max = 1000.0});
+    v("heading_deg", heading_deg,
+      {.unit = "deg", .meaning = "the first line's heading in the base frame", .source = "ours", .min = -360.0,
+       .max = 360.0});
+    v("min_height_mm", min_height_mm,
+      {.unit = "mm", .meaning = "a line ends when a point lies this low above the table (the tool keeps clear of it)",
+       .source = "ours", .min = 0.0, .max = 500.0});
+    v("start_x", start_x,
+      {.unit = "m", .meaning = "x of the given start point ([D]), base frame", .source = "ours", .min = -2.0,
+       .max = 2.0});
+    v("start_y", start_y,
+      {.unit = "m", .meaning = "y of the given start point", .source = "ours", .min = -2.0, .max = 2.0});
+    v("start_z", start_z,
+      {.unit = "m", .meaning = "z of the given start point (above the surface: phase 1 finds it)", .source = "ours",
+       .min = -0.25, .max = 1.0});
+    v("start_tilt_deg", start_tilt_deg,
+      {.unit = "deg", .meaning = "the start orientation's tilt from tool-down (toward N)", .source = "ours",
+       .min = -80.0, .max = 80.0});
+  }
+};
+
+harness::TrialResult run_surface_exploration(harness::TrialContext& ctx, const SurfaceExplorationParams& p) {
   const mjModel* m = ctx.model();
   mjData* d = ctx.data;
   const double dt = m->opt.timestep;
-  const tactile::MicronavParams model = micronav_params(p);
+  const tactile::MicronavParams model = p.micronav.model();
   const tactile::TactileSensors sensors(m, model, ctx.seed);
   const int probe = sensors.find("tac_probe_0");
   if (probe < 0) throw std::runtime_error("surface_exploration needs the tactile_probe robot");
@@ -217,34 +331,34 @@ harness::TrialResult run_surface_exploration(harness::TrialContext& ctx) {
   // The explored object: named, or the scene's first (scoring only).
   int body = -1;
   for (std::size_t i = 0; i < ctx.workcell.objects.size(); ++i)
-    if (p.str("surface_object").empty() || ctx.workcell.objects[i].name == p.str("surface_object")) {
+    if (p.surface_object.empty() || ctx.workcell.objects[i].name == p.surface_object) {
       body = ctx.workcell.object_body[i];
       break;
     }
-  if (body < 0) throw std::runtime_error("surface_exploration: no object '" + p.str("surface_object") + "' in the scene");
+  if (body < 0) throw std::runtime_error("surface_exploration: no object '" + p.surface_object + "' in the scene");
 
   // The appendix's coefficients and thresholds ([D] gives no numbers: ours).
-  const double f_d = p.num("f_d_n");
-  const double a1 = p.num("a1_mm_s_per_n") / 1000.0, a2 = p.num("a2_mm_s2_per_n") / 1000.0;
-  const double b1 = p.num("b1_deg_s_per_mm") * M_PI / 180 * 1000.0, b2 = p.num("b2_deg_s2_per_mm") * M_PI / 180 * 1000.0;
-  const double contact_threshold = p.num("contact_threshold_n");
-  const double force_tol = p.num("force_tolerance_n");
-  const double align_tol = p.num("alignment_tolerance_mm") / 1000.0;
-  const int control_steps = std::max(1, static_cast<int>(std::lround(1.0 / (p.num("control_hz") * dt))));
+  const double f_d = p.f_d_n;
+  const double a1 = p.a1_mm_s_per_n / 1000.0, a2 = p.a2_mm_s2_per_n / 1000.0;
+  const double b1 = p.b1_deg_s_per_mm * M_PI / 180 * 1000.0, b2 = p.b2_deg_s2_per_mm * M_PI / 180 * 1000.0;
+  const double contact_threshold = p.contact_threshold_n;
+  const double force_tol = p.force_tolerance_n;
+  const double align_tol = p.alignment_tolerance_mm / 1000.0;
+  const int control_steps = std::max(1, static_cast<int>(std::lround(1.0 / (p.control_hz * dt))));
   const double control_dt = control_steps * dt;
-  const double error_alpha = 1.0 - std::exp(-control_dt / std::max(p.num("error_filter_s"), 1e-9));
-  const double max_turn_rate = p.num("max_turn_rate_deg_s") * M_PI / 180;
-  const int settle_cycles = std::max(1, static_cast<int>(std::lround(p.num("settle_s") / control_dt)));
-  const double max_align = p.num("max_align_s");
-  const double approach_speed = p.num("approach_speed_mm_s") / 1000.0;
-  const double approach_max = p.num("approach_max_mm") / 1000.0;
-  const double lift_speed = p.num("lift_speed_mm_s") / 1000.0;
-  const double release_margin = p.num("release_margin_mm") / 1000.0;
-  const double step_length = p.num("step_mm") / 1000.0;
-  const double step_speed = p.num("step_speed_mm_s") / 1000.0;
-  const int lines = p.integer("lines");
-  const int steps = p.integer("steps_per_line");
-  const double min_height = sim::CellLayout::floor_z + p.num("min_height_mm") / 1000.0;
+  const double error_alpha = 1.0 - std::exp(-control_dt / std::max(p.error_filter_s, 1e-9));
+  const double max_turn_rate = p.max_turn_rate_deg_s * M_PI / 180;
+  const int settle_cycles = std::max(1, static_cast<int>(std::lround(p.settle_s / control_dt)));
+  const double max_align = p.max_align_s;
+  const double approach_speed = p.approach_speed_mm_s / 1000.0;
+  const double approach_max = p.approach_max_mm / 1000.0;
+  const double lift_speed = p.lift_speed_mm_s / 1000.0;
+  const double release_margin = p.release_margin_mm / 1000.0;
+  const double step_length = p.step_mm / 1000.0;
+  const double step_speed = p.step_speed_mm_s / 1000.0;
+  const int lines = p.lines;
+  const int steps = p.steps_per_line;
+  const double min_height = sim::CellLayout::floor_z + p.min_height_mm / 1000.0;
   // The centre of contact p on the sensing plane from the four readings: the
   // element's half width times P ([D]: "from the geometry of the sensor array
   // and the force readings"; P = ±1 is a load wholly on one side).
@@ -254,8 +368,8 @@ harness::TrialResult run_surface_exploration(harness::TrialContext& ctx) {
   ProbeCommand cmd(ctx, element);
   // [D]: "the controller program needs to be provided with location and
   // orientation of a point on the surface of the bowl as starting point".
-  const Eigen::Vector3d start(p.num("start_x"), p.num("start_y"), p.num("start_z"));
-  const Eigen::Quaterniond down = tilted_tool(p.num("start_tilt_deg") * M_PI / 180, 0);
+  const Eigen::Vector3d start(p.start_x, p.start_y, p.start_z);
+  const Eigen::Quaterniond down = tilted_tool(p.start_tilt_deg * M_PI / 180, 0);
 
   auto reading = [&] { return sensors.read(d, &noise)[probe]; };
 
@@ -268,7 +382,7 @@ harness::TrialResult run_surface_exploration(harness::TrialContext& ctx) {
   int failed_approach = 0, failed_align = 0;
   double align_time_sum = 0;
   for (int line = 0; line < lines; ++line) {
-    const double heading = (p.num("heading_deg") + 360.0 * line / lines) * M_PI / 180;
+    const double heading = (p.heading_deg + 360.0 * line / lines) * M_PI / 180;
     const Eigen::Vector3d h(std::cos(heading), std::sin(heading), 0);
     // The tip's apex at the start point (the element faces along the mount's z).
     const auto [mp, mq] = cmd.pose_for(start - cmd.apex() * (down * Eigen::Vector3d::UnitZ()), down);
@@ -413,66 +527,7 @@ harness::Experiment surface_exploration_experiment() {
                   "sensor normal, PI control of force and alignment, store point and normal, lift, step tangentially.";
   e.source = "[D] section III-B and appendix, Figs. 6-7";
   e.robots = {"tactile_probe"};
-  e.params = micronav_param_decls();
-  auto add = [&](const char* name, ParamKind kind, double value, const char* unit, const char* meaning, const char* source, double lo, double hi) {
-    e.params.push_back({name, kind, value, unit, meaning, source, lo, hi, {}});
-  };
-  e.params.push_back({"surface_object", ParamKind::String, std::string(""),
-                      "", "the object whose true surface scores the points (empty: the scene's first)",
-                      "ours", std::nullopt, std::nullopt, {}});
-  add("f_d_n", ParamKind::Number, 1.5, "N", "the desired total force f_d", "ours ([D] gives none)", 0.3, 10.0);
-  add("a1_mm_s_per_n", ParamKind::Number, 0.1,
-      "(mm/s)/N", "a1 of the force PI loop (for the mount's stiff contact)",
-      "ours", 0.0, 100.0);
-  add("a2_mm_s2_per_n", ParamKind::Number, 0.02, "(mm/s^2)/N", "a2 of the force PI loop", "ours", 0.0, 1000.0);
-  add("b1_deg_s_per_mm", ParamKind::Number, 20.0, "(deg/s)/mm", "b1 of the alignment PI loop", "ours", 0.0, 10000.0);
-  add("b2_deg_s2_per_mm", ParamKind::Number, 5.0, "(deg/s^2)/mm", "b2 of the alignment PI loop", "ours", 0.0, 100000.0);
-  add("contact_threshold_n", ParamKind::Number, 0.3,
-      "N", "phase 1 stops when the element reads this",
-      "ours", 0.0, 10.0);
-  add("force_tolerance_n", ParamKind::Number, 0.15, "N", "|e_n| counted as small", "ours", 0.001, 10.0);
-  add("alignment_tolerance_mm", ParamKind::Number, 0.2, "mm", "|e_r| counted as small", "ours", 0.001, 5.0);
-  add("control_hz", ParamKind::Number, 100.0,
-      "Hz", "the controller's rate on the mean readings of its period (a sensor module on a serial line)",
-      "ours", 1.0, 1000.0);
-  add("error_filter_s", ParamKind::Number, 0.05,
-      "s", "time constant of the low-pass on e_r (0: none)",
-      "ours", 0.0, 5.0);
-  add("max_turn_rate_deg_s", ParamKind::Number, 30.0,
-      "deg/s", "the alignment's turn rate is limited to this",
-      "ours", 0.1, 1000.0);
-  add("settle_s", ParamKind::Number, 0.05, "s", "both errors small this long before storing", "ours", 0.001, 5.0);
-  add("max_align_s", ParamKind::Number, 6.0,
-      "s", "phase 2 gives up after this (a failed alignment)",
-      "ours", 0.05, 60.0);
-  add("approach_speed_mm_s", ParamKind::Number, 1.0,
-      "mm/s", "approach speed of phase 1 along the sensor normal",
-      "ours", 0.01, 100.0);
-  add("approach_max_mm", ParamKind::Number, 30.0,
-      "mm", "phase 1 gives up after this travel (the surface has ended)",
-      "ours", 0.1, 200.0);
-  add("lift_speed_mm_s", ParamKind::Number, 2.0, "mm/s", "lift speed of phase 3 off the surface", "ours", 0.01, 100.0);
-  add("release_margin_mm", ParamKind::Number, 0.5, "mm", "further off once the contact is released", "ours", 0.0, 20.0);
-  add("step_mm", ParamKind::Number, 8.0, "mm", "the tangential step of phase 3", "ours", 0.1, 100.0);
-  add("step_speed_mm_s", ParamKind::Number, 20.0, "mm/s", "the tangential step's speed", "ours", 0.1, 500.0);
-  add("lines", ParamKind::Integer, 4.0,
-      "", "lines of steps from the start point, at headings spread over 360 deg",
-      "ours", 1.0, 64.0);
-  add("steps_per_line", ParamKind::Integer, 16.0, "", "cycles per line at most", "ours", 1.0, 1000.0);
-  add("heading_deg", ParamKind::Number, 0.0,
-      "deg", "the first line's heading in the base frame",
-      "ours", -360.0, 360.0);
-  add("min_height_mm", ParamKind::Number, 12.0,
-      "mm", "a line ends when a point lies this low above the table (the tool keeps clear of it)",
-      "ours", 0.0, 500.0);
-  add("start_x", ParamKind::Number, 0.45, "m", "x of the given start point ([D]), base frame", "ours", -2.0, 2.0);
-  add("start_y", ParamKind::Number, 0.0, "m", "y of the given start point", "ours", -2.0, 2.0);
-  add("start_z", ParamKind::Number, -0.18,
-      "m", "z of the given start point (above the surface: phase 1 finds it)",
-      "ours", -0.25, 1.0);
-  add("start_tilt_deg", ParamKind::Number, 0.0,
-      "deg", "the start orientation's tilt from tool-down (toward N)",
-      "ours", -80.0, 80.0);
+  harness::set_params<SurfaceExplorationParams>(e);
   e.metrics = {
       {"point_error_mm", "mm", "median distance of the stored surface points from the object's true surface ([D] §III-B, Fig. 7)"},
       {"normal_error_deg", "deg", "median angle between a stored normal and the true surface's normal there"},
@@ -484,7 +539,7 @@ harness::Experiment surface_exploration_experiment() {
       {"align_s", "s", "mean simulated time phase 2 took per stored point"},
       {"true_force_n", "N", "median true normal contact force at the stored points (the loop holds f_d on the sensor's reading)"},
   };
-  e.run_trial = run_surface_exploration;
+  e.run_trial = harness::with_params<SurfaceExplorationParams>(run_surface_exploration);
   return e;
 }
 

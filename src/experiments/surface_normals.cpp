@@ -11,13 +11,12 @@
 #include "core/numeric.hpp"
 #include "experiments/experiments.hpp"
 #include "experiments/tactile_rig.hpp"
+#include "harness/typed_params.hpp"
 #include "sim/workcell.hpp"
 
 namespace oac::experiments {
 
 namespace {
-
-using harness::ParamKind;
 
 struct Touch {
   int tilt_index, roll_index, repeat;
@@ -28,9 +27,48 @@ struct Touch {
 
 double wrap_angle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
-harness::TrialResult run_surface_normals(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
-  const tactile::MicronavParams model = micronav_params(p);
+// The parameters of a surface normals run ([D] §III-A gives the tilt and roll
+// grid and the six repeats).
+struct SurfaceNormalsParams {
+  MicronavParamGroup micronav;
+  int tilt_steps = 7;
+  int roll_steps = 4;
+  int repeats = 6;
+  double touch_force_n = 1.5;
+  double approach_speed_mm_s = 0.5;
+  double press_speed_mm_s = 0.05;
+  double pose_jitter_deg = 0.3;
+  int samples = 20;
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    micronav.visit(v);
+    v("tilt_steps", tilt_steps,
+      {.meaning = "tilts 0, pi/32, ...", .source = "[D]: 7, up to 6 pi/32", .min = 2.0, .max = 16.0});
+    v("roll_steps", roll_steps,
+      {.meaning = "rolls 0, pi/6, ...", .source = "[D]: 4, up to pi/2", .min = 1.0, .max = 12.0});
+    v("repeats", repeats,
+      {.meaning = "touches per (tilt, roll); the first half build the estimator", .source = "[D]: 6", .min = 2.0,
+       .max = 50.0});
+    v("touch_force_n", touch_force_n,
+      {.unit = "N", .meaning = "the element's force at which a touch is read", .source = "estimate ([D] gives none)",
+       .min = 0.3, .max = 10.0});
+    v("approach_speed_mm_s", approach_speed_mm_s,
+      {.unit = "mm/s", .meaning = "approach along the table's normal (from 0.5 mm) until the tip touches",
+       .source = "ours", .min = 0.01, .max = 100.0});
+    v("press_speed_mm_s", press_speed_mm_s,
+      {.unit = "mm/s", .meaning = "press speed from the touch until the touch force", .source = "ours", .min = 0.001,
+       .max = 10.0});
+    v("pose_jitter_deg", pose_jitter_deg,
+      {.unit = "deg", .meaning = "the robot's orientation repeatability per touch", .source = "estimate", .min = 0.0,
+       .max = 10.0});
+    v("samples", samples,
+      {.meaning = "readings (1 kHz) averaged per touch", .source = "ours", .min = 1.0, .max = 10000.0});
+  }
+};
+
+harness::TrialResult run_surface_normals(harness::TrialContext& ctx, const SurfaceNormalsParams& p) {
+  const tactile::MicronavParams model = p.micronav.model();
   const tactile::TactileSensors sensors(ctx.model(), model, ctx.seed);
   const int probe = sensors.find("tac_probe_0");
   if (probe < 0) throw std::runtime_error("surface_normals needs the tactile_probe robot");
@@ -38,14 +76,14 @@ harness::TrialResult run_surface_normals(harness::TrialContext& ctx) {
   Rng noise(ctx.seed, "tactile_noise");
   Rng jitter(ctx.seed, "touch_jitter");
 
-  const int tilts = p.integer("tilt_steps");
-  const int rolls = p.integer("roll_steps");
-  const int repeats = p.integer("repeats");
+  const int tilts = p.tilt_steps;
+  const int rolls = p.roll_steps;
+  const int repeats = p.repeats;
   const double tilt_step = M_PI / 32, roll_step = M_PI / 6;  // [D] §III-A
-  const double press_force = p.num("touch_force_n");
-  const double speed = p.num("approach_speed_mm_s") / 1000.0;
-  const double pose_jitter = p.num("pose_jitter_deg") * M_PI / 180;
-  const int samples = p.integer("samples");
+  const double press_force = p.touch_force_n;
+  const double speed = p.approach_speed_mm_s / 1000.0;
+  const double pose_jitter = p.pose_jitter_deg * M_PI / 180;
+  const int samples = p.samples;
 
   MountRig rig(ctx);
   std::vector<Touch> touches;
@@ -60,7 +98,7 @@ harness::TrialResult run_surface_normals(harness::TrialContext& ctx) {
         rig.hold(0.05);
         // Approach along the table's normal until the element reads the touch force.
         const bool touched = experiments::press(
-            rig, Eigen::Vector3d(0, 0, -1), 0.003, speed, p.num("press_speed_mm_s") / 1000.0,
+            rig, Eigen::Vector3d(0, 0, -1), 0.003, speed, p.press_speed_mm_s / 1000.0,
             [&] { return !tactile::tip_contacts(ctx.model(), ctx.data, element).empty(); },
             [&] { return sensors.read(ctx.data, &noise)[probe].element_force() >= press_force; });
         if (!touched) {
@@ -183,31 +221,7 @@ harness::Experiment surface_normals_experiment() {
   e.description = "The probe's element touches a table at every tilt and roll of [D] §III-A, six times each; P against tilt per roll, and tilt and roll estimated from P.";
   e.source = "[D] section III-A, Figs. 4-5";
   e.robots = {"tactile_probe"};
-  e.params = micronav_param_decls();
-  e.params.push_back({"tilt_steps", ParamKind::Integer, 7.0,
-                      "", "tilts 0, pi/32, ...",
-                      "[D]: 7, up to 6 pi/32", 2.0, 16.0, {}});
-  e.params.push_back({"roll_steps", ParamKind::Integer, 4.0,
-                      "", "rolls 0, pi/6, ...",
-                      "[D]: 4, up to pi/2", 1.0, 12.0, {}});
-  e.params.push_back({"repeats", ParamKind::Integer, 6.0,
-                      "", "touches per (tilt, roll); the first half build the estimator",
-                      "[D]: 6", 2.0, 50.0, {}});
-  e.params.push_back({"touch_force_n", ParamKind::Number, 1.5,
-                      "N", "the element's force at which a touch is read",
-                      "estimate ([D] gives none)", 0.3, 10.0, {}});
-  e.params.push_back({"approach_speed_mm_s", ParamKind::Number, 0.5,
-                      "mm/s", "approach along the table's normal (from 0.5 mm) until the tip touches",
-                      "ours", 0.01, 100.0, {}});
-  e.params.push_back({"press_speed_mm_s", ParamKind::Number, 0.05,
-                      "mm/s", "press speed from the touch until the touch force",
-                      "ours", 0.001, 10.0, {}});
-  e.params.push_back({"pose_jitter_deg", ParamKind::Number, 0.3,
-                      "deg", "the robot's orientation repeatability per touch",
-                      "estimate", 0.0, 10.0, {}});
-  e.params.push_back({"samples", ParamKind::Integer, 20.0,
-                      "", "readings (1 kHz) averaged per touch",
-                      "ours", 1.0, 10000.0, {}});
+  harness::set_params<SurfaceNormalsParams>(e);
   e.metrics = {
       {"tilt_error_deg", "deg", "median |estimated - held tilt| of the held-out touches, up to the unambiguous tilt ([D] §III-A, Fig. 5)"},
       {"roll_error_deg", "deg", "median |estimated - held roll| of the held-out touches with a tilt (without one roll means nothing)"},
@@ -215,7 +229,7 @@ harness::Experiment surface_normals_experiment() {
       {"touches", "", "touches that reached the touch force and were recorded"},
       {"failed_touches", "", "touches whose approach never reached the touch force"},
   };
-  e.run_trial = run_surface_normals;
+  e.run_trial = harness::with_params<SurfaceNormalsParams>(run_surface_normals);
   return e;
 }
 

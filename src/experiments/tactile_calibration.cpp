@@ -16,13 +16,13 @@
 #include "core/numeric.hpp"
 #include "experiments/experiments.hpp"
 #include "experiments/tactile_rig.hpp"
+#include "harness/typed_params.hpp"
 #include "sim/workcell.hpp"
 
 namespace oac::experiments {
 
 namespace {
 
-using harness::ParamKind;
 using tactile::Quadrant;
 
 constexpr const char* kQuadrantNames[4] = {"n", "s", "w", "e"};
@@ -38,9 +38,49 @@ Eigen::Vector3d element_y_world(harness::TrialContext& ctx, const tactile::Eleme
   return {r[1], r[4], r[7]};
 }
 
-harness::TrialResult run_tactile_calibration(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
-  const tactile::MicronavParams model = micronav_params(p);
+// The parameters of a tactile calibration run ([D] §II gives the 4 N fit
+// range; the speeds are ours, for the stiffly carried tool).
+struct TactileCalibrationParams {
+  MicronavParamGroup micronav;
+  double max_force_n = 6.0;
+  double fit_max_force_n = 4.0;
+  double approach_speed_mm_s = 0.1;
+  double press_speed_mm_s = 0.02;
+  double tip_drag_mm_s = 0.0;
+  double sample_every_s = 0.001;
+  int noslip_iterations = 0;
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    micronav.visit(v);
+    v("max_force_n", max_force_n,
+      {.unit = "N", .meaning = "the press stops here (beyond the fit range, to show the bend)", .source = "ours",
+       .min = 0.5, .max = 30.0});
+    v("fit_max_force_n", fit_max_force_n,
+      {.unit = "N", .meaning = "samples up to this force are fitted", .source = "[D] §II: above 4 N disregarded",
+       .min = 0.3, .max = 30.0});
+    v("approach_speed_mm_s", approach_speed_mm_s,
+      {.unit = "mm/s", .meaning = "the probe's speed toward the plate (from 0.3 mm) until it touches",
+       .source = "ours", .min = 0.001, .max = 50.0});
+    v("press_speed_mm_s", press_speed_mm_s,
+      {.unit = "mm/s", .meaning = "the press from the first touch (the force rises about 700 N per mm)",
+       .source = "ours", .min = 0.001, .max = 50.0});
+    v("tip_drag_mm_s", tip_drag_mm_s,
+      {.unit = "mm/s",
+       .meaning = "the tool's sideways speed toward E while it presses, so that the plate's friction pulls the tip "
+       "toward W (0: [D]'s perpendicular press)", .source = "ours ([D] §II footnote)", .min = 0.0, .max = 50.0});
+    v("sample_every_s", sample_every_s,
+      {.unit = "s", .meaning = "time between samples of force and conductance", .source = "ours", .min = 0.001,
+       .max = 1.0});
+    v("noslip_iterations", noslip_iterations,
+      {.meaning = "MuJoCo's noslip iterations: with them a stuck tip holds on the plate and the dragged mount's "
+       "weld shears it, so the push grows with the press; without them stuck friction creeps and the push is set by "
+       "the drag speed (docs/tactile.md)", .source = "ours", .min = 0.0, .max = 100.0});
+  }
+};
+
+harness::TrialResult run_tactile_calibration(harness::TrialContext& ctx, const TactileCalibrationParams& p) {
+  const tactile::MicronavParams model = p.micronav.model();
   const tactile::TactileSensors sensors(ctx.model(), model, ctx.seed);
   const int probe = sensors.find("tac_probe_0");
   if (probe < 0) throw std::runtime_error("tactile_calibration needs the tactile_probe robot");
@@ -61,12 +101,12 @@ harness::TrialResult run_tactile_calibration(harness::TrialContext& ctx) {
     return f;
   };
   auto plate_force = [&] { return -tip_force().z(); };
-  const double speed = p.num("press_speed_mm_s") / 1000.0;
-  const double max_force = p.num("max_force_n");
-  const int every = std::max(1, static_cast<int>(std::lround(p.num("sample_every_s") / ctx.model()->opt.timestep)));
+  const double speed = p.press_speed_mm_s / 1000.0;
+  const double max_force = p.max_force_n;
+  const int every = std::max(1, static_cast<int>(std::lround(p.sample_every_s / ctx.model()->opt.timestep)));
   // The sideways motion toward E (world frame: the element's y, W, is the
   // tool's y, at home the world's -y), per metre of the 2 mm press path.
-  const double drag = p.num("tip_drag_mm_s") / 1000.0;
+  const double drag = p.tip_drag_mm_s / 1000.0;
   const Eigen::Vector3d toward_e = -Eigen::Vector3d(element_y_world(ctx, element));
   auto path = [&](double down, double speed) {
     return std::pair<Eigen::Vector3d, double>(Eigen::Vector3d(0, 0, -down) + toward_e * (down * drag / speed),
@@ -78,7 +118,7 @@ harness::TrialResult run_tactile_calibration(harness::TrialContext& ctx) {
   int step = 0;
   // Down to the plate, then the press: the tool is carried stiffly, so the
   // force rises by about 700 N per mm and the press is slow.
-  const auto approach = path(0.003, p.num("approach_speed_mm_s") / 1000.0);
+  const auto approach = path(0.003, p.approach_speed_mm_s / 1000.0);
   rig.move_by(approach.first, approach.second, [&] { return plate_force() > 0.01; });
   const auto pressing = path(0.002, speed);
   rig.move_by(pressing.first, pressing.second, [&] {
@@ -97,7 +137,7 @@ harness::TrialResult run_tactile_calibration(harness::TrialContext& ctx) {
   });
 
   harness::TrialResult r;
-  const double fit_max = p.num("fit_max_force_n");
+  const double fit_max = p.fit_max_force_n;
   std::array<tactile::LineFit, 4> fits;
   double slope_sum = 0, offset_sum = 0, residual_max = 0, bend_sum = 0;
   int fitted = 0;
@@ -160,26 +200,7 @@ harness::Experiment tactile_calibration_experiment() {
   e.description = "One MicroNav element pressed perpendicular onto a force plate at rising force; the line of conductance over force below 4 N per quadrant.";
   e.source = "[D] section II, Fig. 3";
   e.robots = {"tactile_probe"};
-  e.params = micronav_param_decls();
-  e.params.push_back({"max_force_n", ParamKind::Number, 6.0,
-                      "N", "the press stops here (beyond the fit range, to show the bend)",
-                      "ours", 0.5, 30.0, {}});
-  e.params.push_back({"fit_max_force_n", ParamKind::Number, 4.0,
-                      "N", "samples up to this force are fitted",
-                      "[D] §II: above 4 N disregarded", 0.3, 30.0, {}});
-  e.params.push_back({"approach_speed_mm_s", ParamKind::Number, 0.1,
-                      "mm/s", "the probe's speed toward the plate (from 0.3 mm) until it touches",
-                      "ours", 0.001, 50.0, {}});
-  e.params.push_back({"press_speed_mm_s", ParamKind::Number, 0.02,
-                      "mm/s", "the press from the first touch (the force rises about 700 N per mm)",
-                      "ours", 0.001, 50.0, {}});
-  e.params.push_back({"tip_drag_mm_s", ParamKind::Number, 0.0,
-                      "mm/s", "the tool's sideways speed toward E while it presses, so that the plate's friction pulls "
-                      "the tip toward W (0: [D]'s perpendicular press)",
-                      "ours ([D] §II footnote)", 0.0, 50.0, {}});
-  e.params.push_back({"sample_every_s", ParamKind::Number, 0.001,
-                      "s", "time between samples of force and conductance",
-                      "ours", 0.001, 1.0, {}});
+  harness::set_params<TactileCalibrationParams>(e);
   e.metrics = {
       {"slope", "µS/N", "conductance per newton of the least-squares line below `fit_max_force_n`, mean of the four quadrants ([D] §II, Fig. 3)"},
       {"offset", "µS", "that line's conductance at 0 N, mean of the four quadrants"},
@@ -192,15 +213,9 @@ harness::Experiment tactile_calibration_experiment() {
       {"bend_at_max_force", "", "the last sample's conductance over the line's extension there, mean of the quadrants: below 1 where the response bends"},
       {"max_force_n", "N", "plate force at the last sample (the press stops at `max_force_n`)"},
   };
-  e.params.push_back({"noslip_iterations", ParamKind::Integer, 0.0,
-                      "", "MuJoCo's noslip iterations: with them a stuck tip holds on the plate and the dragged "
-                      "mount's weld shears it, so the push grows with the press; without them stuck friction creeps "
-                      "and the push is set by the drag speed (docs/tactile.md)",
-                      "ours", 0.0, 100.0, {}});
-  e.prepare_workcell = [](sim::WorkcellSpec& spec, const harness::Params& params) {
-    spec.noslip_iterations = params.integer("noslip_iterations");
-  };
-  e.run_trial = run_tactile_calibration;
+  e.prepare_workcell = harness::prepare_with_params<TactileCalibrationParams>(
+      [](sim::WorkcellSpec& spec, const TactileCalibrationParams& p) { spec.noslip_iterations = p.noslip_iterations; });
+  e.run_trial = harness::with_params<TactileCalibrationParams>(run_tactile_calibration);
   return e;
 }
 

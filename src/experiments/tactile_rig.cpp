@@ -141,48 +141,6 @@ void place_tip_above_floor(MountRig& rig, const tactile::Element& element, doubl
   rig.place(guess + Eigen::Vector3d(0, 0, sim::CellLayout::floor_z + gap - low), q);
 }
 
-std::vector<harness::ParamDecl> micronav_param_decls() {
-  using harness::ParamKind;
-  const tactile::MicronavParams d;
-  return {
-      {"break_force_n", ParamKind::Number, d.break_force,
-       "N", "force below which nothing reads",
-       "[D] §II", 0.0, 5.0, {}},
-      {"knee_force_n", ParamKind::Number, d.knee_force,
-       "N", "force per quadrant where the conductance bends",
-       "[D] Fig. 3: 4 N on the element", 0.05, 50.0, {}},
-      {"part_tolerance", ParamKind::Number, d.part_tolerance,
-       "", "+- fraction of an element's gain from part to part",
-       "[D] §II: 15-25 %", 0.0, 0.9, {}},
-      {"quadrant_mismatch", ParamKind::Number, d.quadrant_mismatch,
-       "", "std of the sub-sensors' gains within an element",
-       "estimate", 0.0, 0.5, {}},
-      {"noise_us", ParamKind::Number, d.noise_std, "µS", "conductance noise per sample", "estimate", 0.0, 100.0, {}},
-      {"adc_bits", ParamKind::Integer, static_cast<double>(d.adc_bits),
-       "", "ADC resolution",
-       "estimate", 4.0, 24.0, {}},
-      {"spread_mm", ParamKind::Number, d.spread * 1000,
-       "mm", "width of the tip's load spread over the sensing plane",
-       "estimate", 0.1, 20.0, {}},
-      {"moment_coupling", ParamKind::Number, d.moment_coupling,
-       "", "share of a tangential force's moment the tip passes on",
-       "[D] §II footnote", 0.0, 1.0, {}},
-  };
-}
-
-tactile::MicronavParams micronav_params(const harness::Params& p) {
-  tactile::MicronavParams m;
-  m.break_force = p.num("break_force_n");
-  m.knee_force = p.num("knee_force_n");
-  m.part_tolerance = p.num("part_tolerance");
-  m.quadrant_mismatch = p.num("quadrant_mismatch");
-  m.noise_std = p.num("noise_us");
-  m.adc_bits = p.integer("adc_bits");
-  m.spread = p.num("spread_mm") / 1000.0;
-  m.moment_coupling = p.num("moment_coupling");
-  return m;
-}
-
 std::vector<tactile::ElementReading> average_readings(MountRig& rig, const tactile::TactileSensors& sensors,
                                                       int samples, Rng& noise) {
   std::vector<tactile::ElementReading> mean(sensors.elements().size());

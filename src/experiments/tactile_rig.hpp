@@ -11,6 +11,7 @@
 #include "harness/experiment.hpp"
 #include "robot/controller.hpp"
 #include "tactile/elements.hpp"
+#include "tactile/micronav.hpp"
 
 namespace oac::experiments {
 
@@ -68,10 +69,46 @@ bool press(MountRig& rig, const Eigen::Vector3d& direction, double distance, dou
 // (m) above the floor, at rest.
 void place_tip_above_floor(MountRig& rig, const tactile::Element& element, double gap, const Eigen::Quaterniond& q);
 
-// The MicroNav parameters every tactile experiment declares (defaults
-// [D]'s values and docs/tactile.md's estimates), and the model from them.
-std::vector<harness::ParamDecl> micronav_param_decls();
-tactile::MicronavParams micronav_params(const harness::Params& p);
+// The MicroNav parameters every tactile experiment declares, a group its
+// params struct holds and visits first (defaults: tactile::MicronavParams's,
+// [D]'s values and docs/tactile.md's estimates). The scenario gives the
+// tip's spread in mm; the model's own `spread` is in m, so `model()` sets it
+// from `spread_mm` and `sensor.spread` itself is never read.
+struct MicronavParamGroup {
+  tactile::MicronavParams sensor;
+  double spread_mm = tactile::MicronavParams{}.spread * 1000;
+
+  // The sensor model of a run.
+  tactile::MicronavParams model() const {
+    tactile::MicronavParams m = sensor;
+    m.spread = spread_mm / 1000.0;
+    return m;
+  }
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    v("break_force_n", sensor.break_force,
+      {.unit = "N", .meaning = "force below which nothing reads", .source = "[D] §II", .min = 0.0, .max = 5.0});
+    v("knee_force_n", sensor.knee_force,
+      {.unit = "N", .meaning = "force per quadrant where the conductance bends",
+       .source = "[D] Fig. 3: 4 N on the element", .min = 0.05, .max = 50.0});
+    v("part_tolerance", sensor.part_tolerance,
+      {.meaning = "+- fraction of an element's gain from part to part", .source = "[D] §II: 15-25 %", .min = 0.0,
+       .max = 0.9});
+    v("quadrant_mismatch", sensor.quadrant_mismatch,
+      {.meaning = "std of the sub-sensors' gains within an element", .source = "estimate", .min = 0.0, .max = 0.5});
+    v("noise_us", sensor.noise_std,
+      {.unit = "µS", .meaning = "conductance noise per sample", .source = "estimate", .min = 0.0, .max = 100.0});
+    v("adc_bits", sensor.adc_bits,
+      {.meaning = "ADC resolution", .source = "estimate", .min = 4.0, .max = 24.0});
+    v("spread_mm", spread_mm,
+      {.unit = "mm", .meaning = "width of the tip's load spread over the sensing plane", .source = "estimate",
+       .min = 0.1, .max = 20.0});
+    v("moment_coupling", sensor.moment_coupling,
+      {.meaning = "share of a tangential force's moment the tip passes on", .source = "[D] §II footnote",
+       .min = 0.0, .max = 1.0});
+  }
+};
 
 // The mean readings of `samples` consecutive steps.
 std::vector<tactile::ElementReading> average_readings(MountRig& rig, const tactile::TactileSensors& sensors,
