@@ -7,6 +7,8 @@
 #include <fstream>
 
 #include "cli_run.hpp"
+#include "experiments/tactile_rig.hpp"
+#include "harness/typed_params.hpp"
 
 namespace oac {
 namespace {
@@ -157,6 +159,35 @@ TEST(TactileExperiments, ProbeExperimentsRefuseTheArmRobot) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "bad.yaml") << "experiment: surface_normals\nrobot: rx60_pg70\ntrials: 1\n";
   EXPECT_EQ(test::run_cli({"validate", (dir / "bad.yaml").string()}), 2);
+}
+
+// Every MicroNav parameter a scenario names reaches its own member of the
+// sensor model, the tip's spread converted from mm to the model's m, and the
+// members no scenario names keep the model's values.
+TEST(TactileExperiments, MicronavParametersReachTheirOwnModelMembers) {
+  harness::Params given = harness::params_of(experiments::MicronavParamGroup{});
+  given.values["break_force_n"] = 0.31;
+  given.values["knee_force_n"] = 1.7;
+  given.values["part_tolerance"] = 0.11;
+  given.values["quadrant_mismatch"] = 0.07;
+  given.values["noise_us"] = 3.5;
+  given.values["adc_bits"] = 12.0;
+  given.values["spread_mm"] = 4.0;
+  given.values["moment_coupling"] = 0.6;
+  const tactile::MicronavParams model = harness::read_params<experiments::MicronavParamGroup>(given).model();
+  EXPECT_EQ(model.break_force, 0.31);
+  EXPECT_EQ(model.knee_force, 1.7);
+  EXPECT_EQ(model.part_tolerance, 0.11);
+  EXPECT_EQ(model.quadrant_mismatch, 0.07);
+  EXPECT_EQ(model.noise_std, 3.5);
+  EXPECT_EQ(model.adc_bits, 12);
+  EXPECT_EQ(model.spread, 4.0 / 1000.0);
+  EXPECT_EQ(model.moment_coupling, 0.6);
+  const tactile::MicronavParams library;
+  EXPECT_EQ(model.gain, library.gain);
+  EXPECT_EQ(model.adc_full_scale, library.adc_full_scale);
+  EXPECT_EQ(model.half_width, library.half_width);
+  EXPECT_DOUBLE_EQ(experiments::MicronavParamGroup{}.model().spread, library.spread);
 }
 
 }  // namespace
