@@ -11,6 +11,7 @@
 // The F/T sensor is the only measurement; the objects' masses, types and
 // heights only score (and, in `top_reference: oracle`, give the top height).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -19,14 +20,13 @@
 #include "experiments/exploration.hpp"
 #include "experiments/grasp_attempt.hpp"
 #include "experiments/grasp_params.hpp"
+#include "harness/typed_params.hpp"
 #include "robot/planner.hpp"
 #include "sim/workcell.hpp"
 
 namespace oac::experiments {
 
 namespace {
-
-using harness::ParamKind;
 
 // The PG70's TCP stands this far above the finger ends (grippers/pg70.xml).
 constexpr double kTcpAboveFingerEnds = 0.018;
@@ -83,6 +83,73 @@ double weight_along_gravity(const robot::FtReading& measured, const robot::DeadL
   return (measured.force - gravity.force).dot(down_in_sensor);
 }
 
+// What `top_reference` compares the centre's touch with.
+enum class TopReference { rim_probe, oracle };
+constexpr std::array<Choice<TopReference>, 2> kTopReferenceNames{
+    {{"rim_probe", TopReference::rim_probe}, {"oracle", TopReference::oracle}}};
+
+// The parameters of ft_haptics besides the grasp attempt's (attempt_param_decls,
+// read by attempt_settings): the objects, the weighing and the probing.
+struct FtHapticsParams {
+  std::string weigh_objects;
+  std::string probe_objects;
+  double grasp_tcp_height_m = 0.040;
+  double weigh_hold_s = 0.5;
+  int ft_samples = 500;
+  double probe_start_height_m = 0.16;
+  double probe_floor_clearance_m = 0.03;
+  double probe_depth_m = 0.04;
+  double probe_speed_mm_s = 20.0;
+  double probe_limit_force_n = 5.0;
+  double probe_limit_torque_nm = 0.5;
+  double open_depth_mm = 15.0;
+  TopReference top_reference = TopReference::rim_probe;
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    v("weigh_objects", weigh_objects, {.meaning = "comma-separated objects to grasp and weigh", .source = "ours"});
+    v("probe_objects", probe_objects,
+      {.meaning = "comma-separated containers to probe for open or closed", .source = "ours"});
+    v("grasp_tcp_height_m", grasp_tcp_height_m,
+      {.unit = "m", .meaning = "TCP height above the object's foot for the top grasp", .source = "ours", .min = 0.0,
+       .max = 0.3});
+    v("weigh_hold_s", weigh_hold_s,
+      {.unit = "s", .meaning = "time held still after the lift before the F/T samples", .source = "ours",
+       .min = 0.0, .max = 10.0});
+    v("ft_samples", ft_samples,
+      {.meaning = "F/T samples (1 kHz) averaged per weighing", .source = "ours", .min = 1.0, .max = 100000.0});
+    v("probe_start_height_m", probe_start_height_m,
+      {.unit = "m",
+       .meaning = "height above the floor where each descent starts (above every container of the cell)",
+       .source = "ours", .min = 0.05, .max = 0.6});
+    v("probe_floor_clearance_m", probe_floor_clearance_m,
+      {.unit = "m",
+       .meaning = "the rim descent's finger ends stop this far above the floor (the cell's containers are taller)",
+       .source = "ours", .min = 0.0, .max = 0.2});
+    v("probe_depth_m", probe_depth_m,
+      {.unit = "m", .meaning = "how far below the top the centre descent goes", .source = "ours", .min = 0.0,
+       .max = 0.2});
+    v("probe_speed_mm_s", probe_speed_mm_s,
+      {.unit = "mm/s", .meaning = "TCP speed of the guarded descent", .source = "estimate", .min = 1.0,
+       .max = 200.0});
+    v("probe_limit_force_n", probe_limit_force_n,
+      {.unit = "N",
+       .meaning = "the detector's force limit while probing (lower than L_force: a touch, not a collision)",
+       .source = "ours", .min = 0.5, .max = 300.0});
+    v("probe_limit_torque_nm", probe_limit_torque_nm,
+      {.unit = "N m", .meaning = "the detector's torque limit while probing", .source = "thesis §6.3", .min = 0.01,
+       .max = 15.0});
+    v("open_depth_mm", open_depth_mm,
+      {.unit = "mm", .meaning = "a centre lower than the top by more than this is open", .source = "ours",
+       .min = 0.0, .max = 200.0});
+    v("top_reference", top_reference,
+      {.meaning = "the top the centre's touch is compared with: rim_probe (a first touch on the rim, F/T only) or "
+                  "oracle (the true top height from the scene)",
+       .source = "ours"},
+      kTopReferenceNames);
+  }
+};
+
 struct Weighing {
   std::string object;
   double true_g = 0, estimate_g = 0;
@@ -100,192 +167,222 @@ struct Probe {
   std::string rim_status = "none", centre_status;  // touched | reached_end | no_ik | no_line_<step>
 };
 
-}  // namespace
+// What the stages of one trial share: the robot, the attempt's settings (its
+// detector holds the calibrated dead load, thesis §6.2), the planner's cell,
+// and the F/T noise stream, which every stage draws from in turn.
+struct HapticsTrial {
+  harness::TrialContext& ctx;
+  const FtHapticsParams& p;
+  RobotSession& robot;
+  Rng& sensor_noise;
+  const AttemptSettings& settings;
+  const robot::CollisionWorld& cell;
+  SceneKnowledge knowledge;
+};
 
-namespace {
-
-harness::TrialResult run_ft_haptics(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
-  const mjModel* m = ctx.model();
-  mjData* d = ctx.data;
-  const double g = -m->opt.gravity[2];
-  RobotSession robot(ctx, robot::kHome);
-  Rng sensor_noise(ctx.seed, "ft_noise");
-  AttemptSettings settings = attempt_settings(p);
-  settings.detector = prepare_grasping(robot, p, sensor_noise);
-  const robot::DeadLoad dead_load = settings.detector.dead_load;
-  const robot::CollisionWorld cell = cell_collision_world(ctx, p);
-  const int samples = p.integer("ft_samples");
-
-  auto wait_fingers = [&](double seconds) {
-    const double t_end = d->time + seconds;
-    while (d->time < t_end) {
-      robot.step();
-      if (std::abs(robot.gripper().setpoint - robot.gripper().target_jaw) < 1e-9 &&
-          std::abs(d->qvel[robot.ids().finger_pos_dof]) < 1e-3 && std::abs(d->qvel[robot.ids().finger_neg_dof]) < 1e-3)
-        break;
-    }
-    robot.hold(0.1);
-  };
-
-  // (a) Weight from the wrist sensor.
-  std::vector<Weighing> weighings;
-  for (const auto& name : split_names(p.str("weigh_objects"))) {
-    const int i = object_index(ctx.workcell, name);
-    Weighing w;
-    w.object = name;
-    w.true_g = m->body_mass[ctx.workcell.object_body[i]] * 1000.0;
-    grasp::GraspHypothesis h;
-    // A top grasp across the object's width (its y), given like a scripted
-    // grasp: the object's position and yaw are the robot's knowledge.
-    const double yaw = object_yaw(ctx, i) + M_PI / 2;
-    h.tcp = fingers_down(object_position(ctx, i) + Eigen::Vector3d(0, 0, p.num("grasp_tcp_height_m")), yaw);
-    h.type = grasp::GraspType::closing;
-    h.initial_opening = robot::PG70::max_opening;
-    h.label = "weigh";
-    GraspPlan plan;
-    // The planner's object knowledge as in scripted_grasp (the grasped object left out).
-    const auto world = scene_knowledge_from(p.str("scene_knowledge")) == SceneKnowledge::oracle
-                           ? cell.with_oracle_objects(d, {ctx.workcell.object_body[i]})
-                           : cell.without_objects();
-    const auto status = plan_grasp(h, world, robot::kHome, settings, stream_seed(ctx.seed, 10 + i), plan);
-    if (status != GraspPlanStatus::ok) {
-      w.status = to_string(status);
-      weighings.push_back(w);
-      continue;
-    }
-    robot.gripper().force_limit = settings.grip_force;
-    robot.gripper().command(robot::PG70::max_jaw);
-    wait_fingers(settings.finger_settle_s);
-    const std::vector<robot::Joints> to_approach(plan.home_to_approach.begin() + 1, plan.home_to_approach.end());
-    const std::vector<robot::Joints> to_grasp(plan.approach_to_grasp.begin() + 1, plan.approach_to_grasp.end());
-    robot.reset_detector_trace();
-    robot.arm_detector(settings.detector, &sensor_noise);
-    bool free = robot.guarded_move(to_approach, settings.free_motion) &&
-                robot.guarded_move_along(to_grasp, settings.tool_motion, settings.tool_line_speed);
-    robot.disarm_detector();
-    if (!free) {
-      w.status = "collision";
-      robot.hold(0.2);
-      robot.move({plan.approach}, settings.tool_motion);
-      robot.move(std::vector<robot::Joints>(plan.home_to_approach.rbegin(), plan.home_to_approach.rend()), settings.free_motion);
-      weighings.push_back(w);
-      continue;
-    }
-    robot.gripper().command(0.0);
-    wait_fingers(settings.finger_settle_s);
-    // Lift: the unapproach back to the approach pose, then still.
-    const std::vector<robot::Joints> up(plan.approach_to_grasp.rbegin(), plan.approach_to_grasp.rend());
-    robot.move_along(up, settings.tool_motion, settings.tool_line_speed);
-    robot.hold(p.num("weigh_hold_s"));
-    const auto reading = average_ft_reading(robot, samples, sensor_noise);
-    const double weight_n = weight_along_gravity(reading, dead_load, robot::sensor_rotation(d, robot.ids()));
-    w.estimate_g = weight_n / g * 1000.0;
-    w.status = robot::finger_distance(d, robot.ids()) > settings.empty_margin ? "ok" : "not_held";
-    // Put it back where it was and go home.
-    robot.move_along(to_grasp, settings.tool_motion, settings.tool_line_speed);
-    robot.gripper().command(robot::PG70::max_jaw);
-    wait_fingers(settings.finger_settle_s);
-    robot.move_along(up, settings.tool_motion, settings.tool_line_speed);
-    robot.move(std::vector<robot::Joints>(plan.home_to_approach.rbegin(), plan.home_to_approach.rend()), settings.free_motion);
-    weighings.push_back(w);
+// Lets the fingers reach their command (or stop on an object), then rest.
+void wait_for_fingers(RobotSession& robot, const mjData* d, double seconds) {
+  const double t_end = d->time + seconds;
+  while (d->time < t_end) {
+    robot.step();
+    if (std::abs(robot.gripper().setpoint - robot.gripper().target_jaw) < 1e-9 &&
+        std::abs(d->qvel[robot.ids().finger_pos_dof]) < 1e-3 && std::abs(d->qvel[robot.ids().finger_neg_dof]) < 1e-3)
+      break;
   }
+  robot.hold(0.1);
+}
 
-  // (b) Open or closed, by touching down with the closed gripper.
-  robot.gripper().command(0.0);
-  wait_fingers(settings.finger_settle_s);
-  CollisionDetector probe_detector = settings.detector;
-  probe_detector.limit_force = p.num("probe_limit_force_n");
-  probe_detector.limit_torque = p.num("probe_limit_torque_nm");
-  const double start_z = sim::CellLayout::floor_z + p.num("probe_start_height_m");
-  // The rim descent ends this high (every container of the cell is taller).
-  const double lowest_tcp_z = sim::CellLayout::floor_z + kTcpAboveFingerEnds + p.num("probe_floor_clearance_m");
-  const bool oracle = p.str("top_reference") == "oracle";
-  int probes_done = 0;
-  const auto free_world = cell.without_objects();
-  // Lowers the closed gripper at (x, y) from start_z; the finger ends' height
-  // where the detector fired (NaN: nothing stopped it down to end_z).
-  auto touch_down = [&](const Eigen::Vector2d& xy, double yaw, double end_z, double& force, std::string& status) {
-    // Planned as a grasp whose approach pose is the start of the descent and
-    // whose tool line goes straight down to the floor clearance; the
-    // objects are unknown to the planner (the fingers are meant to meet one).
-    grasp::GraspHypothesis h;
-    h.tcp = fingers_down({xy.x(), xy.y(), end_z}, yaw);
-    h.type = grasp::GraspType::closing;
-    h.initial_opening = 0.0;
-    h.label = "probe";
-    AttemptSettings probe_settings = settings;
-    probe_settings.approach_distance = start_z - end_z;
-    GraspPlan plan;
-    const auto planned = plan_grasp(h, free_world, robot::kHome, probe_settings, stream_seed(ctx.seed, 100 + probes_done++), plan);
-    if (planned != GraspPlanStatus::ok) {
-      status = to_string(planned);
-      return std::nan("");
-    }
-    const std::vector<robot::Joints> to_approach(plan.home_to_approach.begin() + 1, plan.home_to_approach.end());
-    const std::vector<robot::Joints> down(plan.approach_to_grasp.begin() + 1, plan.approach_to_grasp.end());
-    robot.reset_detector_trace();
-    robot.arm_detector(settings.detector, &sensor_noise);
-    const bool free = robot.guarded_move(to_approach, settings.free_motion);
-    robot.disarm_detector();
-    if (!free) {
-      status = "collision_on_the_way";
-      robot.move(std::vector<robot::Joints>(plan.home_to_approach.rbegin(), plan.home_to_approach.rend()), settings.free_motion);
-      return std::nan("");
-    }
+// The way home from a plan's approach pose.
+std::vector<robot::Joints> approach_to_home(const GraspPlan& plan) {
+  return std::vector<robot::Joints>(plan.home_to_approach.rbegin(), plan.home_to_approach.rend());
+}
+
+// (a) The top grasp of object i across its width (its y), given like a
+// scripted grasp: the object's position and yaw are the robot's knowledge.
+GraspPlanStatus plan_top_grasp(const HapticsTrial& t, int i, GraspPlan& plan) {
+  const mjData* d = t.ctx.data;
+  grasp::GraspHypothesis h;
+  const double yaw = object_yaw(t.ctx, i) + M_PI / 2;
+  h.tcp = fingers_down(object_position(t.ctx, i) + Eigen::Vector3d(0, 0, t.p.grasp_tcp_height_m), yaw);
+  h.type = grasp::GraspType::closing;
+  h.initial_opening = robot::PG70::max_opening;
+  h.label = "weigh";
+  // The planner's object knowledge as in scripted_grasp (the grasped object left out).
+  const auto world = t.knowledge == SceneKnowledge::oracle ? t.cell.with_oracle_objects(d, {t.ctx.workcell.object_body[i]})
+                                                           : t.cell.without_objects();
+  return plan_grasp(h, world, robot::kHome, t.settings, stream_seed(t.ctx.seed, 10 + i), plan);
+}
+
+// (a) Weighs one object: grasp it from above, lift it by the unapproach, hold
+// still and read F_d = F_m - F_g along gravity (thesis eqs. 6.1-6.2, the dead
+// load's gravity F_g predicted as in §6.2); then put it back and go home.
+Weighing weigh_object(HapticsTrial& t, const std::string& name) {
+  const mjModel* m = t.ctx.model();
+  mjData* d = t.ctx.data;
+  RobotSession& robot = t.robot;
+  const AttemptSettings& settings = t.settings;
+  const int i = object_index(t.ctx.workcell, name);
+  Weighing w;
+  w.object = name;
+  w.true_g = m->body_mass[t.ctx.workcell.object_body[i]] * 1000.0;
+  GraspPlan plan;
+  const auto status = plan_top_grasp(t, i, plan);
+  if (status != GraspPlanStatus::ok) {
+    w.status = to_string(status);
+    return w;
+  }
+  robot.gripper().force_limit = settings.grip_force;
+  robot.gripper().command(robot::PG70::max_jaw);
+  wait_for_fingers(robot, d, settings.finger_settle_s);
+  const std::vector<robot::Joints> to_approach(plan.home_to_approach.begin() + 1, plan.home_to_approach.end());
+  const std::vector<robot::Joints> to_grasp(plan.approach_to_grasp.begin() + 1, plan.approach_to_grasp.end());
+  // Home -> approach -> grasp with the collision detector armed (thesis §6.3).
+  robot.reset_detector_trace();
+  robot.arm_detector(settings.detector, &t.sensor_noise);
+  bool free = robot.guarded_move(to_approach, settings.free_motion) &&
+              robot.guarded_move_along(to_grasp, settings.tool_motion, settings.tool_line_speed);
+  robot.disarm_detector();
+  if (!free) {
+    w.status = "collision";
     robot.hold(0.2);
-    robot.reset_detector_trace();
-    robot.arm_detector(probe_detector, &sensor_noise);
-    const bool reached = robot.guarded_move_along(down, settings.tool_motion, p.num("probe_speed_mm_s") / 1000.0);
-    robot.disarm_detector();
-    force = robot.detector_trace().max_force;
-    // Where the arm is when the detector fired: its own kinematics.
-    const double tip_z = robot::fk_tcp(robot::arm_qpos(d, robot.ids())).translation().z() - kTcpAboveFingerEnds;
-    robot.hold(0.1);
     robot.move({plan.approach}, settings.tool_motion);
-    robot.move(std::vector<robot::Joints>(plan.home_to_approach.rbegin(), plan.home_to_approach.rend()), settings.free_motion);
-    status = reached ? "reached_end" : "touched";
-    return reached ? std::nan("") : tip_z;
-  };
-
-  std::vector<Probe> probes;
-  for (const auto& name : split_names(p.str("probe_objects"))) {
-    const int i = object_index(ctx.workcell, name);
-    const auto& inst = ctx.workcell.objects[i];
-    Probe pr;
-    pr.object = name;
-    pr.type = inst.type;
-    pr.truly_open = truly_open(inst.type);
-    const Eigen::Vector3d c = object_position(ctx, i);
-    const double yaw = object_yaw(ctx, i);
-    // The container's top as the robot is given it (its place, like a
-    // scripted grasp, and its top's half width: what a brim circle of [B]
-    // gives): the rim probe lands on the wall, half the fingers' footprint
-    // outside it.
-    const double half_top = inst.size.count("radius") ? size_or(inst, "radius", 0.03) - size_or(inst, "wall", 0.002) / 2
-                                                      : std::min(size_or(inst, "length", 0.1), size_or(inst, "width", 0.05)) / 2 - 0.005;
-    double force = 0;
-    if (oracle) {
-      // The true top (scoring geometry): the body origin is the foot.
-      pr.reference_z = c.z() + size_or(inst, "height", 0.0);
-    } else {
-      // On the side toward the robot, where the arm reaches lowest.
-      const Eigen::Vector2d rim = c.head<2>() - half_top * c.head<2>().normalized();
-      pr.rim_tip_z = touch_down(rim, yaw, lowest_tcp_z, force, pr.rim_status);
-      pr.reference_z = pr.rim_tip_z;
-    }
-    // The centre descent goes `probe_depth_m` below the top; nothing
-    // stopping it there is an open top.
-    const double centre_end = std::isnan(pr.reference_z) ? lowest_tcp_z
-                                                         : std::max(lowest_tcp_z, pr.reference_z + kTcpAboveFingerEnds - p.num("probe_depth_m"));
-    pr.centre_tip_z = touch_down(c.head<2>(), yaw, centre_end, pr.centre_force_n, pr.centre_status);
-    const double centre = std::isnan(pr.centre_tip_z) ? centre_end - kTcpAboveFingerEnds : pr.centre_tip_z;
-    pr.depth_mm = (pr.reference_z - centre) * 1000.0;
-    pr.decided_open = !(pr.depth_mm <= p.num("open_depth_mm"));  // NaN (no rim found) counts as open
-    probes.push_back(pr);
+    robot.move(approach_to_home(plan), settings.free_motion);
+    return w;
   }
-  robot.move({robot::kHome}, settings.free_motion);
+  robot.gripper().command(0.0);
+  wait_for_fingers(robot, d, settings.finger_settle_s);
+  // Lift: the unapproach back to the approach pose, then still.
+  const std::vector<robot::Joints> up(plan.approach_to_grasp.rbegin(), plan.approach_to_grasp.rend());
+  robot.move_along(up, settings.tool_motion, settings.tool_line_speed);
+  robot.hold(t.p.weigh_hold_s);
+  const auto reading = average_ft_reading(robot, t.p.ft_samples, t.sensor_noise);
+  const double weight_n =
+      weight_along_gravity(reading, settings.detector.dead_load, robot::sensor_rotation(d, robot.ids()));
+  const double g = -m->opt.gravity[2];
+  w.estimate_g = weight_n / g * 1000.0;
+  w.status = robot::finger_distance(d, robot.ids()) > settings.empty_margin ? "ok" : "not_held";
+  // Put it back where it was and go home.
+  robot.move_along(to_grasp, settings.tool_motion, settings.tool_line_speed);
+  robot.gripper().command(robot::PG70::max_jaw);
+  wait_for_fingers(robot, d, settings.finger_settle_s);
+  robot.move_along(up, settings.tool_motion, settings.tool_line_speed);
+  robot.move(approach_to_home(plan), settings.free_motion);
+  return w;
+}
 
+// (b) The guarded descents of the closed gripper: each starts at
+// `start_z` and goes straight down with the detector armed at the probe's
+// limits (lower than L_force, thesis §6.3: a touch, not a collision).
+struct TouchDowns {
+  CollisionDetector detector;
+  double start_z = 0;       // m: the TCP's height where every descent starts
+  double lowest_tcp_z = 0;  // m: the rim descent ends this high (every container of the cell is taller)
+  robot::CollisionWorld free_world;
+  int done = 0;             // descents planned so far (each its own planner seed)
+};
+
+TouchDowns touch_downs(const HapticsTrial& t) {
+  TouchDowns td{.detector = t.settings.detector,
+                .start_z = sim::CellLayout::floor_z + t.p.probe_start_height_m,
+                .lowest_tcp_z = sim::CellLayout::floor_z + kTcpAboveFingerEnds + t.p.probe_floor_clearance_m,
+                .free_world = t.cell.without_objects()};
+  td.detector.limit_force = t.p.probe_limit_force_n;
+  td.detector.limit_torque = t.p.probe_limit_torque_nm;
+  return td;
+}
+
+// (b) Lowers the closed gripper at (x, y) from start_z down to end_z; the
+// finger ends' height where the detector fired (NaN: nothing stopped it).
+double touch_down(HapticsTrial& t, TouchDowns& td, const Eigen::Vector2d& xy, double yaw, double end_z,
+                  double& force, std::string& status) {
+  RobotSession& robot = t.robot;
+  const AttemptSettings& settings = t.settings;
+  // Planned as a grasp whose approach pose is the start of the descent and
+  // whose tool line goes straight down to end_z; the objects are unknown to
+  // the planner (the fingers are meant to meet one).
+  grasp::GraspHypothesis h;
+  h.tcp = fingers_down({xy.x(), xy.y(), end_z}, yaw);
+  h.type = grasp::GraspType::closing;
+  h.initial_opening = 0.0;
+  h.label = "probe";
+  AttemptSettings probe_settings = settings;
+  probe_settings.approach_distance = td.start_z - end_z;
+  GraspPlan plan;
+  const auto planned =
+      plan_grasp(h, td.free_world, robot::kHome, probe_settings, stream_seed(t.ctx.seed, 100 + td.done++), plan);
+  if (planned != GraspPlanStatus::ok) {
+    status = to_string(planned);
+    return std::nan("");
+  }
+  const std::vector<robot::Joints> to_approach(plan.home_to_approach.begin() + 1, plan.home_to_approach.end());
+  const std::vector<robot::Joints> down(plan.approach_to_grasp.begin() + 1, plan.approach_to_grasp.end());
+  robot.reset_detector_trace();
+  robot.arm_detector(settings.detector, &t.sensor_noise);
+  const bool free = robot.guarded_move(to_approach, settings.free_motion);
+  robot.disarm_detector();
+  if (!free) {
+    status = "collision_on_the_way";
+    robot.move(approach_to_home(plan), settings.free_motion);
+    return std::nan("");
+  }
+  robot.hold(0.2);
+  robot.reset_detector_trace();
+  robot.arm_detector(td.detector, &t.sensor_noise);
+  const bool reached = robot.guarded_move_along(down, settings.tool_motion, t.p.probe_speed_mm_s / 1000.0);
+  robot.disarm_detector();
+  force = robot.detector_trace().max_force;
+  // Where the arm is when the detector fired: its own kinematics.
+  const double tip_z = robot::fk_tcp(robot::arm_qpos(t.ctx.data, robot.ids())).translation().z() - kTcpAboveFingerEnds;
+  robot.hold(0.1);
+  robot.move({plan.approach}, settings.tool_motion);
+  robot.move(approach_to_home(plan), settings.free_motion);
+  status = reached ? "reached_end" : "touched";
+  return reached ? std::nan("") : tip_z;
+}
+
+// (b) Open or closed (deliverable §2): a first touch on the rim gives the top
+// (or, with top_reference: oracle, the scene's true top); a centre that lets
+// the fingers go more than `open_depth_mm` deeper is an open top.
+Probe probe_container(HapticsTrial& t, TouchDowns& td, const std::string& name) {
+  const int i = object_index(t.ctx.workcell, name);
+  const auto& inst = t.ctx.workcell.objects[i];
+  Probe pr;
+  pr.object = name;
+  pr.type = inst.type;
+  pr.truly_open = truly_open(inst.type);
+  const Eigen::Vector3d c = object_position(t.ctx, i);
+  const double yaw = object_yaw(t.ctx, i);
+  // The container's top as the robot is given it (its place, like a
+  // scripted grasp, and its top's half width: what a brim circle of [B]
+  // gives): the rim probe lands on the wall, half the fingers' footprint
+  // outside it.
+  const double half_top = inst.size.count("radius") ? size_or(inst, "radius", 0.03) - size_or(inst, "wall", 0.002) / 2
+                                                    : std::min(size_or(inst, "length", 0.1), size_or(inst, "width", 0.05)) / 2 - 0.005;
+  double force = 0;
+  if (t.p.top_reference == TopReference::oracle) {
+    // The true top (scoring geometry): the body origin is the foot.
+    pr.reference_z = c.z() + size_or(inst, "height", 0.0);
+  } else {
+    // On the side toward the robot, where the arm reaches lowest.
+    const Eigen::Vector2d rim = c.head<2>() - half_top * c.head<2>().normalized();
+    pr.rim_tip_z = touch_down(t, td, rim, yaw, td.lowest_tcp_z, force, pr.rim_status);
+    pr.reference_z = pr.rim_tip_z;
+  }
+  // The centre descent goes `probe_depth_m` below the top; nothing
+  // stopping it there is an open top.
+  const double centre_end = std::isnan(pr.reference_z)
+                                ? td.lowest_tcp_z
+                                : std::max(td.lowest_tcp_z, pr.reference_z + kTcpAboveFingerEnds - t.p.probe_depth_m);
+  pr.centre_tip_z = touch_down(t, td, c.head<2>(), yaw, centre_end, pr.centre_force_n, pr.centre_status);
+  const double centre = std::isnan(pr.centre_tip_z) ? centre_end - kTcpAboveFingerEnds : pr.centre_tip_z;
+  pr.depth_mm = (pr.reference_z - centre) * 1000.0;
+  pr.decided_open = !(pr.depth_mm <= t.p.open_depth_mm);  // NaN (no rim found) counts as open
+  return pr;
+}
+
+// The metrics and details of the weighings and the probes.
+harness::TrialResult haptics_result(const std::vector<Weighing>& weighings, const std::vector<Probe>& probes,
+                                    const robot::DeadLoad& dead_load) {
   harness::TrialResult r;
   double abs_error = 0;
   int weighed = 0, not_weighed = 0;
@@ -313,8 +410,34 @@ harness::TrialResult run_ft_haptics(harness::TrialContext& ctx) {
   r.metrics["dead_load_weight_n"] = dead_load.weight;
   r.details["weighings"] = wj;
   r.details["probes"] = pj;
+  return r;
+}
+
+harness::TrialResult run_ft_haptics(harness::TrialContext& ctx, const FtHapticsParams& p) {
+  RobotSession robot(ctx, robot::kHome);
+  Rng sensor_noise(ctx.seed, "ft_noise");
+  // The grasp attempt's parameters (attempt_param_decls) are read from the
+  // run's parameters by grasp_params, which also calibrates the dead load.
+  AttemptSettings settings = attempt_settings(ctx.params);
+  settings.detector = prepare_grasping(robot, ctx.params, sensor_noise);
+  const robot::CollisionWorld cell = cell_collision_world(ctx, ctx.params);
+  HapticsTrial t{ctx, p, robot, sensor_noise, settings, cell, scene_knowledge_from(ctx.params.str("scene_knowledge"))};
+
+  // (a) Weight from the wrist sensor.
+  std::vector<Weighing> weighings;
+  for (const auto& name : split_names(p.weigh_objects)) weighings.push_back(weigh_object(t, name));
+
+  // (b) Open or closed, by touching down with the closed gripper.
+  robot.gripper().command(0.0);
+  wait_for_fingers(robot, ctx.data, settings.finger_settle_s);
+  TouchDowns td = touch_downs(t);
+  std::vector<Probe> probes;
+  for (const auto& name : split_names(p.probe_objects)) probes.push_back(probe_container(t, td, name));
+  robot.move({robot::kHome}, settings.free_motion);
+
+  harness::TrialResult r = haptics_result(weighings, probes, settings.detector.dead_load);
   r.events = robot.events();
-  r.sim_time = d->time;
+  r.sim_time = ctx.data->time;
   return r;
 }
 
@@ -327,48 +450,7 @@ harness::Experiment ft_haptics_experiment() {
                   "closed containers by where the lowered closed gripper is stopped.";
   e.source = "deliverable section 2; thesis [F] ch. 6 (dead load, collision detector)";
   e.params = attempt_param_decls();
-  e.params.push_back({"weigh_objects", ParamKind::String, std::string(""),
-                      "", "comma-separated objects to grasp and weigh",
-                      "ours", std::nullopt, std::nullopt, {}});
-  e.params.push_back({"probe_objects", ParamKind::String, std::string(""),
-                      "", "comma-separated containers to probe for open or closed",
-                      "ours", std::nullopt, std::nullopt, {}});
-  e.params.push_back({"grasp_tcp_height_m", ParamKind::Number, 0.040,
-                      "m", "TCP height above the object's foot for the top grasp",
-                      "ours", 0.0, 0.3, {}});
-  e.params.push_back({"weigh_hold_s", ParamKind::Number, 0.5,
-                      "s", "time held still after the lift before the F/T samples",
-                      "ours", 0.0, 10.0, {}});
-  e.params.push_back({"ft_samples", ParamKind::Integer, 500.0,
-                      "", "F/T samples (1 kHz) averaged per weighing",
-                      "ours", 1.0, 100000.0, {}});
-  e.params.push_back({"probe_start_height_m", ParamKind::Number, 0.16,
-                      "m", "height above the floor where each descent starts (above every container of the cell)",
-                      "ours", 0.05, 0.6, {}});
-  e.params.push_back({"probe_floor_clearance_m", ParamKind::Number, 0.03,
-                      "m", "the rim descent's finger ends stop this far above the floor (the cell's containers are "
-                      "taller)",
-                      "ours", 0.0, 0.2, {}});
-  e.params.push_back({"probe_depth_m", ParamKind::Number, 0.04,
-                      "m", "how far below the top the centre descent goes",
-                      "ours", 0.0, 0.2, {}});
-  e.params.push_back({"probe_speed_mm_s", ParamKind::Number, 20.0,
-                      "mm/s", "TCP speed of the guarded descent",
-                      "estimate", 1.0, 200.0, {}});
-  e.params.push_back({"probe_limit_force_n", ParamKind::Number, 5.0,
-                      "N", "the detector's force limit while probing (lower than L_force: a touch, not a collision)",
-                      "ours", 0.5, 300.0, {}});
-  e.params.push_back({"probe_limit_torque_nm", ParamKind::Number, 0.5,
-                      "N m", "the detector's torque limit while probing",
-                      "thesis §6.3", 0.01, 15.0, {}});
-  e.params.push_back({"open_depth_mm", ParamKind::Number, 15.0,
-                      "mm", "a centre lower than the top by more than this is open",
-                      "ours", 0.0, 200.0, {}});
-  e.params.push_back({"top_reference", ParamKind::String, std::string("rim_probe"),
-                      "", "the top the centre's touch is compared with: rim_probe (a first touch on the rim, F/T only) "
-                      "or oracle (the true top height from the scene)",
-                      "ours",
-                      std::nullopt, std::nullopt, {"rim_probe", "oracle"}});
+  for (auto& decl : harness::declare_params<FtHapticsParams>()) e.params.push_back(std::move(decl));
   e.metrics = {
       {"weight_error_g", "g", "mean |estimated - true mass| of the objects weighed, F_d = F_m - F_g along gravity (thesis eqs. 6.1-6.2)"},
       {"weighed", "", "objects grasped, held and weighed"},
@@ -377,7 +459,7 @@ harness::Experiment ft_haptics_experiment() {
       {"probed", "", "containers probed"},
       {"dead_load_weight_n", "N", "weight of the calibrated dead load (thesis §6.2, eq. 6.9)"},
   };
-  e.run_trial = run_ft_haptics;
+  e.run_trial = harness::with_params<FtHapticsParams>(run_ft_haptics);
   return e;
 }
 
