@@ -105,4 +105,20 @@ FrameUpdate BodyImage::update(const std::vector<Eigen::Vector3d>& primitives, co
   return u;
 }
 
+std::vector<Eigen::Vector3d> held_tool_points(const BodyImage& body, int born_from, double gripper_reach) {
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& b : body.points())
+    if (b.confidence >= body.params().threshold && b.born >= born_from && b.in_tcp.z() > kFingerHeightInTcp &&
+        b.in_tcp.head<2>().norm() > gripper_reach)
+      out.push_back(b.in_tcp);
+  return out;
+}
+
+std::optional<Eigen::Vector3d> held_tool_end(const BodyImage& body, int born_from, double gripper_reach) {
+  std::optional<Eigen::Vector3d> best;
+  for (const auto& q : held_tool_points(body, born_from, gripper_reach))
+    if (!best || q.head<2>().norm() > best->head<2>().norm()) best = q;
+  return best;
+}
+
 }  // namespace oac::embodiment

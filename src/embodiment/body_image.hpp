@@ -87,4 +87,19 @@ class BodyImage {
   int frames_ = 0;
 };
 
+// The height in the TCP frame from which a point lies at the fingers'
+// height or below (TCP z points down from the hand, along the approach):
+// the held tool's, not the arm's above, whose links move otherwise than the
+// TCP.
+inline constexpr double kFingerHeightInTcp = -0.02;  // m
+
+// The part of the body image a held tool added: the body points born at
+// update `born_from` (the grasp) or later, at the fingers' height or below
+// (TCP z is the approach direction) and farther from the TCP's axis than
+// the gripper reaches (`gripper_reach`, m). What the robot can tell of the
+// tool from its own image, not from the truth.
+std::vector<Eigen::Vector3d> held_tool_points(const BodyImage& body, int born_from, double gripper_reach);
+// Of those, the one farthest from the TCP's axis (TCP frame): the tool's end.
+std::optional<Eigen::Vector3d> held_tool_end(const BodyImage& body, int born_from, double gripper_reach);
+
 }  // namespace oac::embodiment
