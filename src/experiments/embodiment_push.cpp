@@ -56,7 +56,7 @@ double push_with_fingers(harness::TrialContext& ctx, RobotSession& robot, const 
   T.linear() = (Eigen::AngleAxisd(std::atan2(dir.y(), dir.x()), Eigen::Vector3d::UnitZ()) *
                 Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
                    .toRotationMatrix();
-  // The TCP 2 cm above the finger ends' push height.
+  // The TCP 2 cm above the push height: the finger ends reach 18 mm below it.
   const double tcp_height = sim::CellLayout::floor_z + push.height + 0.02;
   const Eigen::Vector3d from = Eigen::Vector3d(centre.x(), centre.y(), tcp_height) - dir * push.finger_start;
   const Eigen::Vector3d object_before(ctx.data->xpos + 3 * body);

@@ -4,7 +4,6 @@
 // image (processes B, C) and the novelty (G) are updated from the 3D
 // primitives and the joint sensors alone, and each frame is scored against
 // the truth (body_label_scoring.hpp) and drawn.
-#include <optional>
 #include <string>
 #include <vector>
 
