@@ -377,11 +377,11 @@ struct Holding {
   nlohmann::json boredom_log = nlohmann::json::object();
 };
 
-// The frame of a holding move, after novelty (G): a new object is pushed
-// with the held tool (F, E: holding, another grasp is inhibited), once and
-// only when it is the newcomer; anything new is another OAC than the
-// holding move, so B starts again (box lines 17-18). Returns whether it was
-// novelty.
+// The frame of a holding move, after novelty (G): the first new object
+// met in a scenario with a newcomer is pushed with the held tool (F, E:
+// holding, another grasp is inhibited); anything new is another OAC than
+// the holding move, so B starts again (box lines 17-18). Returns whether
+// something new was seen.
 bool react_to_novelty(Trial& t, const Grasping& g, FrameRecord& f, embodiment::Boredom& boredom, Holding& h) {
   const embodiment::NovelGroup novel = t.run.largest_new_group();
   f.novel = novel.size();
