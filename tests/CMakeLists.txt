@@ -1,19 +1,62 @@
-# One executable per tests/test_*.cpp, each linked against the whole stack
-# (oac_app exposes only what its own headers include, so the stack is named).
+# Tests per library, and end-to-end tests apart:
+# - tests/unit/LIB/test_*.cpp link oac_LIB alone (its own dependencies come
+#   with it), so they build once that library has, and a test that includes a
+#   library oac_LIB may not include (docs/architecture.md) does not link:
+#   a grasp test cannot call into harness/.
+# - tests/e2e/test_*.cpp run the oacbench binary (tests/cli_run.hpp's run_cli;
+#   only they are given OACBENCH_BINARY) and read what it wrote with the
+#   libraries they name below.
+# One executable per file; every gtest case is its own ctest test, so the
+# cases are independent and `ctest -j` runs them side by side.
 include(GoogleTest)
 # Under the sanitizer build, Mesa's own never-freed state is not our leak.
 set(OAC_TEST_ENVIRONMENT "")
 if(OACBENCH_SANITIZE)
   set(OAC_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tools/lsan.supp:print_suppressions=0")
 endif()
-file(GLOB OAC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-foreach(src ${OAC_TEST_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE oac_app oac_experiments oac_results GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE ${OACBENCH_SOURCE_DIR_DEFINITION} OACBENCH_BINARY="$<TARGET_FILE:oacbench>"
+
+# oac_add_test(SOURCE LIBRARIES lib...): the test executable of one file,
+# linked against the given libraries and GTest, its cases discovered.
+function(oac_add_test source)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "LIBRARIES")
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # cli_run.hpp
+  target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE ${OACBENCH_SOURCE_DIR_DEFINITION}
                                              OACBENCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
+endfunction()
+
+# A unit test that also uses a library its own does not depend on names it
+# here: the tactile elements on the hand's fingers, the tactile model and the
+# vision pipeline on sim models, the body image's test motions drawn with
+# core's Rng, and the strategies compare (results) runs as experiments.
+set(OAC_TEST_EXTRA_LIBRARIES_test_hand_grasp oac_tactile)
+set(OAC_TEST_EXTRA_LIBRARIES_test_tactile oac_sim)
+set(OAC_TEST_EXTRA_LIBRARIES_test_camera_cloud oac_sim)
+set(OAC_TEST_EXTRA_LIBRARIES_test_circles oac_sim)
+set(OAC_TEST_EXTRA_LIBRARIES_test_stereo oac_sim)
+set(OAC_TEST_EXTRA_LIBRARIES_test_embodiment oac_core)
+set(OAC_TEST_EXTRA_LIBRARIES_test_compare_strategies oac_results)
+
+foreach(library core sim render robot vision grasp tactile learning embodiment harness results experiments app)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${library}/test_*.cpp)
+  foreach(src ${sources})
+    get_filename_component(name ${src} NAME_WE)
+    oac_add_test(${src} LIBRARIES oac_${library} ${OAC_TEST_EXTRA_LIBRARIES_${name}})
+  endforeach()
+endforeach()
+
+# The end-to-end tests stand above every library: they read what a run wrote
+# and compare it with what the libraries say (oac_app exposes only what its
+# own headers include, so the stack is named). The binary is built first.
+file(GLOB OAC_E2E_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/test_*.cpp)
+foreach(src ${OAC_E2E_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  oac_add_test(${src} LIBRARIES oac_app oac_experiments oac_results)
+  target_compile_definitions(${name} PRIVATE OACBENCH_BINARY="$<TARGET_FILE:oacbench>")
+  add_dependencies(${name} oacbench)
 endforeach()
 
 # CGAL's optimal oriented bounding box is the reference of test_mvbb only

@@ -1,6 +1,9 @@
 #pragma once
-// Running the oacbench CLI (or another command) from a test and reading what
-// it wrote: the one copy every test uses, so a fix here reaches them all.
+// The test helpers, one copy every test uses so that a fix here reaches them
+// all: fresh folders, running a shell command and reading what it printed,
+// reading trials.jsonl, and running the oacbench CLI. Only the tests of
+// tests/e2e/ are given OACBENCH_BINARY (tests/CMakeLists.txt), so a unit test
+// that tries to run the binary does not compile: it belongs in tests/e2e/.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,19 +25,6 @@ inline std::filesystem::path fresh_dir(const std::string& suite, const std::stri
                    ("oacbench_test_" + suite + "_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir;
-}
-
-// The shell command line that runs the CLI with `args`, each in single quotes.
-inline std::string cli_command(const std::vector<std::string>& args) {
-  std::string cmd = OACBENCH_BINARY;
-  for (const auto& a : args) cmd += " '" + a + "'";
-  return cmd;
-}
-
-// The CLI's exit code (output discarded), -1 when it did not exit normally.
-inline int run_cli(const std::vector<std::string>& args) {
-  const int rc = std::system((cli_command(args) + " >/dev/null 2>&1").c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
 struct CliResult {
@@ -62,6 +52,20 @@ inline CliResult run_shell_captured(const std::string& command, const std::files
   return detail::run_piped((dir.empty() ? "" : "cd '" + dir.string() + "' && ") + command + " 2>&1");
 }
 
+#ifdef OACBENCH_BINARY
+// The shell command line that runs the CLI with `args`, each in single quotes.
+inline std::string cli_command(const std::vector<std::string>& args) {
+  std::string cmd = OACBENCH_BINARY;
+  for (const auto& a : args) cmd += " '" + a + "'";
+  return cmd;
+}
+
+// The CLI's exit code (output discarded), -1 when it did not exit normally.
+inline int run_cli(const std::vector<std::string>& args) {
+  const int rc = std::system((cli_command(args) + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
 // The CLI's exit code and its stdout and stderr.
 inline CliResult run_cli_captured(const std::vector<std::string>& args) {
   return run_shell_captured(cli_command(args));
@@ -71,6 +75,7 @@ inline CliResult run_cli_captured(const std::vector<std::string>& args) {
 inline CliResult run_cli_stderr(const std::vector<std::string>& args) {
   return detail::run_piped(cli_command(args) + " 2>&1 >/dev/null");
 }
+#endif  // OACBENCH_BINARY
 
 // trials.jsonl without what depends on the machine: the trial's wall time and,
 // when asked, the metrics named wall_*.

@@ -1,5 +1,7 @@
-// The harness contracts: determinism across --jobs, kill + --resume, sim_error
-// trials that do not stop the run, exit codes, and no output for bad input.
+// The harness contracts through the CLI on a real experiment (settle):
+// determinism across --jobs, SIGKILL, SIGINT and SIGTERM then --resume, the
+// exit codes, and no output for bad input. The runner's own contracts, on a
+// fake experiment, are in tests/unit/harness/test_runner.cpp.
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -7,22 +9,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
-#include <stdexcept>
-#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <thread>
 
-#include "app/commands.hpp"
 #include "cli_run.hpp"
 #include "core/paths.hpp"
-#include "harness/runner.hpp"
-#include "harness/scenario.hpp"
-#include "harness/trial_record.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -91,15 +86,6 @@ TEST(Harness, SameSeedSameTrialsForAnyJobs) {
   }
   // Different trials really are different scenes.
   EXPECT_NE(ra[0]["metrics"].dump(), ra[1]["metrics"].dump());
-  fs::remove_all(a);
-  fs::remove_all(b);
-}
-
-TEST(Harness, DifferentSeedGivesDifferentTrials) {
-  const auto a = fresh_dir("seed1"), b = fresh_dir("seed2");
-  ASSERT_EQ(run_cli({"run", (kData / "settle_small.yaml").string(), "--out", a.string(), "--trials", "1", "--seed", "1"}), 0);
-  ASSERT_EQ(run_cli({"run", (kData / "settle_small.yaml").string(), "--out", b.string(), "--trials", "1", "--seed", "2"}), 0);
-  EXPECT_NE(records_without_wall_time(a / "trials.jsonl"), records_without_wall_time(b / "trials.jsonl"));
   fs::remove_all(a);
   fs::remove_all(b);
 }
@@ -186,24 +172,6 @@ TEST(Harness, RenderWritesAStereoSequenceWithItsCalibration) {
   fs::remove_all(dir);
 }
 
-TEST(Harness, ResumeTruncatesAHalfWrittenLine) {
-  const auto full = fresh_dir("half_full"), cut = fresh_dir("half_cut");
-  const std::string scenario = (kData / "settle_small.yaml").string();
-  ASSERT_EQ(run_cli({"run", scenario, "--out", full.string(), "--trials", "3"}), 0);
-  fs::create_directories(cut);
-  // Two whole lines and half of the third, as a crash in the middle of a write would leave.
-  std::ifstream in(full / "trials.jsonl");
-  std::string l1, l2, l3;
-  std::getline(in, l1);
-  std::getline(in, l2);
-  std::getline(in, l3);
-  std::ofstream(cut / "trials.jsonl") << l1 << "\n" << l2 << "\n" << l3.substr(0, l3.size() / 2);
-  ASSERT_EQ(run_cli({"run", scenario, "--out", cut.string(), "--trials", "3", "--resume"}), 0);
-  EXPECT_EQ(records_without_wall_time(full / "trials.jsonl"), records_without_wall_time(cut / "trials.jsonl"));
-  fs::remove_all(full);
-  fs::remove_all(cut);
-}
-
 TEST(Harness, ResumeOfAnotherRunIsRefused) {
   const auto dir = fresh_dir("other");
   const std::string scenario = (kData / "settle_small.yaml").string();
@@ -232,120 +200,6 @@ TEST(Harness, FailedExpectationExitsOne) {
   EXPECT_FALSE(summary["expect"][0]["pass"].get<bool>());
   EXPECT_TRUE(summary["expect"][0]["value"].is_number());
   fs::remove_all(dir);
-}
-
-// A trial whose state blows up is recorded as sim_error and the others still run.
-TEST(Harness, DivergingTrialIsSimErrorAndTheRunGoesOn) {
-  oac::harness::Scenario s = oac::harness::load_scenario(kData / "settle_small.yaml");
-  s.trials = 4;
-  s.expect.clear();
-  oac::harness::Experiment e;
-  e.name = "diverge_on_odd_trials";
-  e.metrics = {"steps"};
-  e.run_trial = [](oac::harness::TrialContext& ctx) {
-    mj_forward(ctx.model(), ctx.data);
-    if (ctx.index % 2 == 1) {
-      const int dof = ctx.workcell.object_dof.front();
-      ctx.data->qvel[dof] = std::nan("");  // MuJoCo flags a bad qvel and resets
-    }
-    ctx.step(20);
-    oac::harness::TrialResult r;
-    r.metrics["steps"] = 20;
-    return r;
-  };
-  oac::harness::Params params;
-  oac::harness::RunOptions o;
-  o.out = fresh_dir("diverge");
-  o.jobs = 2;
-  o.progress = false;
-  const auto outcome = oac::harness::run_scenario(s, e, params, o);
-  EXPECT_EQ(outcome.exit_code, 0);
-  const auto records = records_without_wall_time(o.out / "trials.jsonl");
-  ASSERT_EQ(records.size(), 4u);
-  for (const auto& r : records) {
-    if (r["trial"].get<int>() % 2 == 1) {
-      EXPECT_EQ(r["status"], "sim_error");
-      EXPECT_FALSE(r["message"].get<std::string>().empty());
-    } else {
-      EXPECT_EQ(r["status"], "ok");
-    }
-  }
-  EXPECT_EQ(outcome.summary["trials_sim_error"].get<int>(), 2);
-  EXPECT_EQ(outcome.summary["metrics"]["steps"]["n"].get<int>(), 2);
-  fs::remove_all(o.out);
-}
-
-// A logic_error is a bug, not a trial outcome: the run stops with exit code
-// 3 and a message naming the scenario and trial; the trials that finished
-// before it stay in trials.jsonl.
-TEST(Harness, LogicErrorInATrialStopsTheRunAsABug) {
-  oac::harness::Scenario s = oac::harness::load_scenario(kData / "settle_small.yaml");
-  s.trials = 3;
-  s.expect.clear();
-  oac::harness::Experiment e;
-  e.name = "bug_in_trial_1";
-  e.metrics = {"steps"};
-  std::atomic<int> trials_started{0};
-  e.run_trial = [&trials_started](oac::harness::TrialContext& ctx) {
-    ++trials_started;
-    if (ctx.index == 1) throw std::invalid_argument("parameter 'mass_kgg' is not declared by the experiment");
-    ctx.step(5);
-    oac::harness::TrialResult r;
-    r.metrics["steps"] = 5;
-    return r;
-  };
-  oac::harness::Params params;
-  oac::harness::RunOptions o;
-  o.out = fresh_dir("bug");
-  o.jobs = 1;  // trial order is fixed, so trial 2 must never start
-  o.progress = false;
-
-  testing::internal::CaptureStderr();
-  const int exit_code = oac::app::exit_code_of([&] { return oac::harness::run_scenario(s, e, params, o).exit_code; });
-  const std::string message = testing::internal::GetCapturedStderr();
-
-  EXPECT_EQ(exit_code, oac::harness::kBugExitCode);
-  EXPECT_EQ(exit_code, 3);
-  EXPECT_NE(message.find("bug"), std::string::npos) << message;
-  EXPECT_NE(message.find(s.name), std::string::npos) << message;
-  EXPECT_NE(message.find("trial 1"), std::string::npos) << message;
-  EXPECT_NE(message.find("mass_kgg"), std::string::npos) << message;
-  EXPECT_EQ(trials_started.load(), 2) << "the run went on after the bug";
-  const auto records = records_without_wall_time(o.out / "trials.jsonl");
-  ASSERT_EQ(records.size(), 1u);
-  EXPECT_EQ(records[0]["trial"], 0);
-  EXPECT_EQ(records[0]["status"], "ok");
-  EXPECT_FALSE(fs::exists(o.out / "summary.json"));
-  fs::remove_all(o.out);
-}
-
-// The one writer and reader of a trials.jsonl line give back what they were
-// given, with the JSON text of today's lines (NaN as null, message only when set).
-TEST(Harness, TrialRecordRoundTripsItsLine) {
-  oac::harness::TrialRecord r;
-  r.index = 2;
-  r.seed = 18446744073709551615ULL;
-  r.status = oac::harness::TrialStatus::sim_error;
-  r.message = "bad qacc";
-  r.metrics = {{"a", 1.5}, {"undefined", std::nan("")}};
-  r.details = {{"outcomes", {"collision"}}};
-  r.events = {json{{"type", "ft_collision"}, {"t", 3.25}}};
-  r.images = {"images/left.png"};
-  r.sim_seconds = 1.25;
-  r.wall_seconds = 0.5;
-  const std::string line = oac::harness::to_json(r).dump();
-  EXPECT_EQ(line,
-            R"({"details":{"outcomes":["collision"]},"events":[{"t":3.25,"type":"ft_collision"}],"images":["images/left.png"],)"
-            R"("message":"bad qacc","metrics":{"a":1.5,"undefined":null},"seed":18446744073709551615,"sim_seconds":1.25,)"
-            R"("status":"sim_error","trial":2,"wall_seconds":0.5})");
-  const auto back = oac::harness::trial_record_from_json(json::parse(line));
-  EXPECT_EQ(oac::harness::to_json(back).dump(), line);
-  EXPECT_TRUE(std::isnan(back.metrics.at("undefined")));
-  r.message.clear();
-  EXPECT_FALSE(oac::harness::to_json(r).contains("message"));
-  for (const char* status : {"ok", "sim_error", "failed", "skipped", "error"})
-    EXPECT_EQ(oac::harness::to_string(oac::harness::trial_status_from_string(status).value()), status);
-  EXPECT_THROW(oac::harness::trial_record_from_json(json::parse(R"({"trial":0,"seed":1,"status":"fine"})")), std::runtime_error);
 }
 
 TEST(Harness, SummaryHasTheContractFields) {

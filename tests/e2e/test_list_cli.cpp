@@ -1,5 +1,6 @@
-// `oacbench list EXPERIMENT`, the experiment tables of docs/scenarios.md that
-// the same declarations generate, and the page's table of top-level keys.
+// Through the CLI: `oacbench list EXPERIMENT`, `docs --check` of the
+// experiment tables of docs/scenarios.md, and the page's table of top-level
+// keys (the text itself from the declarations: tests/unit/app/).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,7 +9,6 @@
 #include <sstream>
 #include <string>
 
-#include "app/experiment_docs.hpp"
 #include "cli_run.hpp"
 #include "core/paths.hpp"
 #include "experiments/experiments.hpp"
@@ -59,35 +59,6 @@ TEST(ListExperiment, PrintsEachParameterWithTypeDefaultRangeUnitSourceAndMeaning
   for (const auto& m : e->metrics) EXPECT_NE(r.output.find("\n  " + m.name, metrics_at), std::string::npos) << m.name;
 }
 
-TEST(ListExperiment, PrintsAMetricsUnitAndMeaning) {
-  harness::Experiment e;
-  e.name = "lift";
-  e.description = "Lifts a cup.";
-  e.source = "[D] §III-C";
-  e.params.push_back({"lift_m", harness::ParamKind::Number, 0.01, "m", "lift height", "[D]: 1 cm", 0.001, 0.1, {}});
-  e.metrics = {{"rise_mm", "mm", "how far the cup rose"}, {"dropped"}};
-  const std::string text = app::experiment_listing(e);
-  EXPECT_NE(text.find("  rise_mm  mm  how far the cup rose\n"), std::string::npos) << text;
-  EXPECT_NE(text.find("  dropped\n"), std::string::npos) << text;
-  EXPECT_NE(text.find("  lift_m  number, default 0.01 m, [0.001, 0.1] m; source: [D]: 1 cm\n          lift height\n"),
-            std::string::npos)
-      << text;
-  const std::string md = app::experiment_markdown(e);
-  EXPECT_NE(md.find("| `rise_mm` | mm | how far the cup rose |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| `lift_m` | number | `0.01` | [0.001, 0.1] | m | lift height | [D]: 1 cm |"), std::string::npos) << md;
-}
-
-TEST(ListExperiment, EveryParameterSaysWhereItsDefaultComesFrom) {
-  for (const auto& e : experiments::builtin_registry().all())
-    for (const auto& p : e.params) {
-      EXPECT_FALSE(p.meaning.empty()) << e.name << " " << p.name;
-      EXPECT_FALSE(p.source.empty()) << e.name << " " << p.name;
-      if (p.kind == harness::ParamKind::Bool || p.kind == harness::ParamKind::String) {
-        EXPECT_TRUE(p.unit.empty()) << e.name << " " << p.name << " has a unit: " << p.unit;
-      }
-    }
-}
-
 TEST(ListExperiment, UnknownExperimentExitsTwoWithTheKnownNamesAndANearMiss) {
   const auto r = test::run_cli_captured({"list", "grasp_reflx"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -105,18 +76,6 @@ TEST(ListExperiment, PlainListStillListsEverythingAndPointsToTheDetails) {
   EXPECT_NE(r.output.find("Object types:"), std::string::npos);
   EXPECT_NE(r.output.find("`oacbench list EXPERIMENT` prints an experiment's parameters and metrics."),
             std::string::npos);
-}
-
-TEST(ScenariosPage, ExperimentTablesMatchTheDeclarations) {
-  const std::string page = read_text_file(kScenariosPage);
-  const std::string generated =
-      app::with_generated_part(page, app::experiments_markdown(experiments::builtin_registry()), kScenariosPage.string());
-  const int line = app::first_difference(page, generated);
-  EXPECT_EQ(line, 0) << "docs/scenarios.md:" << line
-                     << ": the experiment tables differ from the declarations in src/experiments/; regenerate them "
-                        "with tools/update_docs.sh";
-  for (const auto& e : experiments::builtin_registry().all())
-    EXPECT_NE(page.find("### `" + e.name + "`\n"), std::string::npos) << "no section for " << e.name;
 }
 
 TEST(ScenariosPage, DocsCheckFailsOnAStaleTableAndDocsRewritesIt) {
@@ -141,18 +100,6 @@ TEST(ScenariosPage, DocsCheckFailsOnAStaleTableAndDocsRewritesIt) {
   r = test::run_cli_captured({"docs", "--check", copy.string()});
   EXPECT_EQ(r.exit_code, 0) << r.output;
   fs::remove_all(dir);
-}
-
-TEST(ScenariosPage, AMissingMarkerIsAnErrorNamingTheFile) {
-  try {
-    app::with_generated_part("# page\nno markers\n", "x\n", "page.md");
-    FAIL() << "no error";
-  } catch (const harness::InputError& e) {
-    EXPECT_EQ(e.file, "page.md");
-    EXPECT_NE(e.reason.find("no begin marker"), std::string::npos) << e.reason;
-  }
-  const std::string end_first = std::string(app::kGeneratedEnd) + "\n" + app::kGeneratedBegin + "\n";
-  EXPECT_THROW(app::with_generated_part(end_first, "x\n", "page.md"), harness::InputError);
 }
 
 // The "Top level" table of docs/scenarios.md lists exactly the keys the parser accepts.

@@ -32,14 +32,6 @@ std::vector<std::string> files_under(const fs::path& dir) {
 
 }  // namespace
 
-TEST(Shard, ParsesKOverN) {
-  const auto s = oac::results::parse_shard("2/5");
-  EXPECT_EQ(s.index, 2);
-  EXPECT_EQ(s.count, 5);
-  for (const char* bad : {"5/5", "-1/3", "1", "1/0", "a/b", "1/3x", "1//3"})
-    EXPECT_THROW(oac::results::parse_shard(bad), oac::harness::InputError) << bad;
-}
-
 TEST(Shard, MergedShardsEqualOneRun) {
   const fs::path dir = oac::test::fresh_dir("shard_merge", "equal");
   const std::string trials = "5";  // not a multiple of the shard count: uneven shards

@@ -1,5 +1,6 @@
 // The box decomposition of Huebner et al. [C] §III: the approximate MVBB
-// (Barequet and Har-Peled), fit-and-split, and the mesh inputs.
+// (Barequet and Har-Peled), fit-and-split, and the mesh inputs (through the
+// CLI: tests/e2e/test_mvbb_cli.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,11 +9,8 @@
 #include <random>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include <Eigen/Geometry>
 
-#include "cli_run.hpp"
 #include "grasp/box_decomposition.hpp"
 #include "grasp/mvbb.hpp"
 #include "grasp/point_cloud.hpp"
@@ -541,24 +539,3 @@ TEST(Mvbb, WithinTenPercentOfCgalOnTheMedianModel) {
 #endif
 
 }  // namespace
-
-// The experiment through the command line: the boxes hold every point, the
-// decomposition splits the duck, and the same seed gives the same boxes.
-TEST(MvbbDecomposition, ThroughTheCliEveryPointInABoxAndRepeatable) {
-  const std::filesystem::path scenario = std::filesystem::path(OACBENCH_SOURCE_DIR) / "scenarios" / "mvbb_decomposition" / "duck_t098.yaml";
-  std::vector<nlohmann::json> runs;
-  for (int k = 0; k < 2; ++k) {
-    const auto out = oac::test::fresh_dir("mvbb", "cli" + std::to_string(k));
-    ASSERT_EQ(oac::test::run_cli({"run", scenario.string(), "--out", out.string()}), 0);
-    const auto trials = oac::test::records(out / "trials.jsonl", false);
-    ASSERT_EQ(trials.size(), 1u);
-    auto j = trials[0];
-    EXPECT_EQ(j["metrics"]["points_outside"], 0.0);
-    EXPECT_GE(j["metrics"]["boxes"].get<double>(), 2.0);
-    EXPECT_LT(j["metrics"]["volume_ratio"].get<double>(), 1.0);
-    EXPECT_EQ(j["details"]["leaves"].size(), j["metrics"]["boxes"].get<std::size_t>());
-    j["metrics"].erase("decompose_ms");
-    runs.push_back(j);
-  }
-  EXPECT_EQ(runs[0], runs[1]);
-}

@@ -2,11 +2,6 @@
 // the OAC procedure, rule induction and the planner.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-
-#include "cli_run.hpp"
 #include "learning/discovery.hpp"
 
 using namespace oac::learning;
@@ -212,29 +207,4 @@ TEST(Rules, ThePlannerChainsTheLearnedRulesAndFailsWithoutTheOneNeeded) {
                                             PushAction::go, PushAction::go};
   EXPECT_EQ(*plan, expected);
   EXPECT_FALSE(plan_clearing({go, pfr}, grid, 0, 6, 30).has_value());
-}
-
-TEST(DiscoveryByDoing, SameNumbersForAnyJobs) {
-  namespace fs = std::filesystem;
-  const fs::path dir = oac::test::fresh_dir("discovery", "jobs");
-  fs::create_directories(dir);
-  const fs::path file = dir / "small.yaml";
-  std::ofstream(file) << "experiment: discovery_by_doing\n"
-                         "params: {episodes: 4, rows: 5, test_arrangements: 1}\n"
-                         "trials: 2\nseed: 3\n";
-  std::vector<nlohmann::json> runs[2];
-  for (int jobs : {1, 2}) {
-    const fs::path out = dir / ("jobs" + std::to_string(jobs));
-    ASSERT_EQ(oac::test::run_cli({"run", file.string(), "--out", out.string(), "--jobs", std::to_string(jobs)}), 0);
-    runs[jobs - 1] = oac::test::records(out / "trials.jsonl", true);
-  }
-  ASSERT_EQ(runs[0].size(), 2u);
-  ASSERT_EQ(runs[1].size(), 2u);
-  for (int k = 0; k < 2; ++k) {
-    EXPECT_EQ(runs[0][k]["metrics"], runs[1][k]["metrics"]);
-    EXPECT_EQ(runs[0][k]["details"]["trials"], runs[1][k]["details"]["trials"]);
-  }
-  // Different trials are different lives: their arrangements differ.
-  EXPECT_NE(runs[0][0]["details"]["episodes"], runs[0][1]["details"]["episodes"]);
-  fs::remove_all(dir);
 }

@@ -1,29 +1,20 @@
-// compare: the statistics against hand-computed values, the same scenes for
-// every strategy, and one short end-to-end run.
+// compare's statistics against hand-computed values and its table (the same
+// scenes for every strategy: tests/unit/experiments/test_compare_strategies.cpp;
+// a short run of the CLI: tests/e2e/test_compare_cli.cpp).
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <sstream>
+#include <string>
+#include <vector>
 
-#include "cli_run.hpp"
-#include "core/paths.hpp"
-#include "core/rng.hpp"
-#include "experiments/exploration.hpp"
-#include "experiments/experiments.hpp"
-#include "experiments/session.hpp"
-#include "harness/experiment.hpp"
+#include <nlohmann/json.hpp>
+
 #include "results/compare.hpp"
 #include "results/stats.hpp"
-#include "robot/rx60.hpp"
 
-namespace fs = std::filesystem;
 using nlohmann::json;
 using oac::results::mcnemar_exact_p;
 using oac::results::wilson_interval;
-
-namespace {
-const std::string kScenarios = std::string(OACBENCH_SOURCE_DIR) + "/scenarios/";
-}
 
 TEST(CompareStats, WilsonIntervalMatchesHandComputedValues) {
   // 8/10: centre (0.8 + 1.92/10) / 1.384 = 0.7167, half 1.416 * sqrt(0.016 + 0.0096) = 0.2266.
@@ -213,115 +204,4 @@ TEST(CompareTable, NamesThePairedStrategiesAndSaysWhenNoVerdictIsPossible) {
   EXPECT_EQ(oac::results::format_compare_table(enough).find("note:"), std::string::npos);
   // Five give at best p = 2 / 32 = 0.0625: still no verdict possible.
   EXPECT_FALSE(two_strategy_compare(5)["scenes"][0]["pairs"][0]["verdict_possible"].get<bool>());
-}
-
-TEST(Compare, DropsParametersTheStrategyDoesNotDeclare) {
-  const auto& registry = oac::experiments::builtin_registry();
-  const auto s = oac::harness::load_scenario(kScenarios + "random_grasp/complex_scene_1.yaml");
-  std::vector<std::string> dropped;
-  const auto v = oac::results::strategy_variant(s, *registry.find("grasp_reflex"), dropped);
-  EXPECT_EQ(v.experiment, "grasp_reflex");
-  EXPECT_EQ(dropped, std::vector<std::string>{"batch_size"});  // a quick_param of random_grasp
-  EXPECT_TRUE(v.expect.empty());
-  EXPECT_EQ(v.params.count("attempts"), 1u);
-  EXPECT_NO_THROW(oac::harness::validate_against(v, *registry.find("grasp_reflex")));
-}
-
-// The claim compare rests on: for one trial index every strategy starts its
-// grasping from the same settled scene. The model is built from the same
-// scene with the run seed's "model" stream (no grasping experiment changes the
-// workcell), the layout is drawn from Rng(trial seed, "layout"), and the
-// settling runs before any strategy-specific draw.
-TEST(Compare, EveryStrategySettlesTheSameObjectPoses) {
-  const auto& registry = oac::experiments::builtin_registry();
-  for (const char* file : {"settle/foam_10_random.yaml", "random_grasp/complex_scene_2.yaml"}) {
-    const auto scene = oac::harness::load_scenario(kScenarios + file);
-    std::vector<std::vector<double>> poses_by_trial;
-    for (int index = 0; index < 2; ++index) {
-      std::vector<double> first;
-      for (const auto& strategy : oac::results::known_strategies()) {
-        const oac::harness::Experiment& e = *registry.find(strategy.experiment);
-        std::vector<std::string> dropped;
-        const auto v = oac::results::strategy_variant(scene, e, dropped);
-        const auto params = oac::harness::validate_against(v, e);
-        oac::sim::WorkcellSpec spec = v.workcell;
-        if (e.prepare_workcell) e.prepare_workcell(spec, params);
-        const auto wc = oac::sim::make_workcell(spec, oac::stream_seed(v.seed, oac::label_hash("model")));
-        auto data = oac::sim::make_data(wc.model.get());
-        const std::uint64_t seed = oac::trial_seed(v.seed, static_cast<std::uint64_t>(index));
-        oac::Rng rng(seed);
-        mj_resetData(wc.model.get(), data.get());
-        std::function<oac::render::StereoRenderer&()> no_renderer = []() -> oac::render::StereoRenderer& {
-          throw std::logic_error("settling does not render");
-        };
-        oac::harness::TrialContext ctx{v, params, wc, data.get(), index, seed, rng, no_renderer, {}, {}, {}};
-        oac::experiments::RobotSession robot(ctx, oac::robot::kHome);
-        oac::experiments::settle_scene(robot);
-        std::vector<double> poses;
-        for (int body : wc.object_body) {
-          poses.insert(poses.end(), data->xpos + 3 * body, data->xpos + 3 * body + 3);
-          poses.insert(poses.end(), data->xquat + 4 * body, data->xquat + 4 * body + 4);
-        }
-        ASSERT_FALSE(poses.empty());
-        if (first.empty()) {
-          first = poses;
-        } else {
-          EXPECT_EQ(poses, first) << file << " trial " << index << ": " << strategy.name << " settles differently";
-        }
-      }
-      poses_by_trial.push_back(first);
-    }
-    // With a randomiser the trial index matters (else the check above would be vacuous).
-    if (std::string(file).rfind("settle/", 0) == 0) {
-      EXPECT_NE(poses_by_trial[0], poses_by_trial[1]);
-    }
-  }
-}
-
-TEST(Compare, EndToEndTwoQuickTrials) {
-  const fs::path dir = oac::test::fresh_dir("compare", "e2e");
-  // The reflex's file: its cameras see the scene (compare gives every strategy the file's cameras).
-  const auto r = oac::test::run_cli_captured({"compare", kScenarios + "grasp_reflex/complex/complex_scene_1.yaml", "--strategies",
-                                              "random,reflex", "--trials", "2", "--quick", "-j", "2", "--out", dir.string()});
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("exact McNemar"), std::string::npos) << r.output;
-  const json c = json::parse(oac::read_text_file(dir / "compare.json"));
-  ASSERT_EQ(c["scenes"].size(), 1u);
-  const json& scene = c["scenes"][0];
-  EXPECT_EQ(scene["scene"], "grasp_reflex-complex-complex_scene_1");
-  const fs::path random_dir = dir / "grasp_reflex-complex-complex_scene_1-random";
-  const fs::path reflex_dir = dir / "grasp_reflex-complex-complex_scene_1-reflex";
-  const auto random = oac::test::records(random_dir / "trials.jsonl", true);
-  const auto reflex = oac::test::records(reflex_dir / "trials.jsonl", true);
-  ASSERT_EQ(random.size(), 2u);
-  ASSERT_EQ(reflex.size(), 2u);
-  for (int i = 0; i < 2; ++i) EXPECT_EQ(random[i]["seed"], reflex[i]["seed"]) << "trial " << i;
-  EXPECT_EQ(oac::read_text_file(random_dir / "workcell.xml"), oac::read_text_file(reflex_dir / "workcell.xml"));
-  for (const char* strategy : {"random", "reflex"}) {
-    const json& s = scene["strategies"][strategy];
-    const auto& recs = std::string(strategy) == "random" ? random : reflex;
-    double attempts = 0, successes = 0;
-    for (const auto& t : recs) {
-      attempts += t["metrics"]["attempts"].get<double>();
-      successes += t["metrics"]["successful"].get<double>();
-    }
-    EXPECT_EQ(s["trials"], 2);
-    EXPECT_EQ(s["attempts"].get<double>(), attempts);
-    EXPECT_EQ(s["successful"].get<double>(), successes);
-    const auto ci = wilson_interval(static_cast<long long>(successes), static_cast<long long>(attempts));
-    EXPECT_DOUBLE_EQ(s["attempt_success_ci95"][0].get<double>(), ci.low);
-    EXPECT_DOUBLE_EQ(s["attempt_success_ci95"][1].get<double>(), ci.high);
-    EXPECT_TRUE(s["hypotheses_generated_mean"].is_number());
-  }
-  const json& pair = scene["pairs"][0];
-  EXPECT_EQ(pair["pairs"], 2);
-  EXPECT_DOUBLE_EQ(pair["p_value"].get<double>(), mcnemar_exact_p(pair["a_only"].get<long long>(), pair["b_only"].get<long long>()));
-  // Both strategies' runs are in the results database.
-  EXPECT_TRUE(fs::exists(dir / "results.sqlite"));
-  // The report has the compare page (when the report could run at all).
-  if (fs::exists(dir / "report.html")) {
-    const std::string html = oac::read_text_file(dir / "report.html");
-    EXPECT_NE(html.find("id=\"compare\""), std::string::npos);
-  }
-  fs::remove_all(dir);
 }

@@ -45,6 +45,7 @@ std::vector<std::string> query(const fs::path& db_path, const std::string& sql) 
 
 }  // namespace
 
+// The query of docs/results-db.md, across two runs of different seeds appended to one database.
 TEST(ResultsDb, StoresRunParamsTrialsAndMetrics) {
   const fs::path dir = oac::test::fresh_dir("results_db", "api");
   {
@@ -73,7 +74,6 @@ TEST(ResultsDb, StoresRunParamsTrialsAndMetrics) {
   fs::remove_all(dir);
 }
 
-// The query of docs/results-db.md, across two runs of different seeds appended to one database.
 TEST(ResultsDb, AnswersAQueryAcrossTwoRuns) {
   const fs::path dir = oac::test::fresh_dir("results_db", "two_runs");
   const fs::path db = dir / "results.sqlite";
