@@ -247,7 +247,7 @@ bool has_left(const vision::SceneRepresentation& s, const vision::Primitive3D& p
 // |n_i - proj_{n_j} n_i| <= 1 - t, i.e. (n_i . n_j)^2 >= (1 - (1-t)^2)
 // |n_i|^2 |n_j|^2 for the unnormalised plane normals; coc >= t is
 // |c_i - c_j|^2 <= 3 (1-t)^2. Decisions equal the relation functions'
-// (tests/test_ega.cpp compares them).
+// (tests/unit/grasp/test_ega.cpp compares them).
 class RelationTests {
  public:
   RelationTests(const vision::SceneRepresentation& s, const RelationThresholds& t) {

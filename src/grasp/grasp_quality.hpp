@@ -67,7 +67,7 @@ struct QualityParams {
   //     error trap. Without merging qhull cannot repair a facet that
   //     roundoff made non-convex; it checks flipped facets and convexity at
   //     the end whenever it met a precision event, and an error there hands
-  //     over to set 2. Checked against set 2 (tests/test_grasp_quality.cpp,
+  //     over to set 2. Checked against set 2 (tests/unit/grasp/test_grasp_quality.cpp,
   //     bench_sphere_speed): ε within 1e-12, V within 1e-9 relative, the
   //     same verdict, on the hand grasps of five models, random grasps and
   //     the coplanar cube, cross-polytope and hypercube sets; measured
@@ -160,7 +160,7 @@ bool origin_separated(const std::vector<Wrench>& wrenches, double margin, Wrench
 // force_closure = false, ε = 0, V = 0 not computed, hull_skipped = true).
 // Everywhere else it is grasp_quality itself, so the verdict is always
 // grasp_quality's, and ε and V are bit-identical where force closure holds
-// (tests/test_grasp_quality.cpp: FastPathAgreesWithTheFullHull).
+// (tests/unit/grasp/test_grasp_quality.cpp: FastPathAgreesWithTheFullHull).
 GraspQuality force_closure_quality(const std::vector<Contact>& contacts, const Eigen::Vector3d& centre_of_mass, double r_max,
                                    const QualityParams& params = {});
 

@@ -17,7 +17,7 @@ constexpr int kCells = 24;
 // diagonals, then W; the two cells centred on a diagonal are split between
 // their two sectors. The rows are summed in that layout, without testing each
 // cell, and each sector still takes its cells in the order cell by cell, so
-// the sums are the same to the bit (tests/test_tactile.cpp).
+// the sums are the same to the bit (tests/unit/tactile/test_tactile.cpp).
 void add_row(std::array<double, 4>& loads, int i, double row, const std::array<double, kCells>& gy) {
   const int x2 = 2 * i + 1 - kCells;                        // twice the centre's x, in cells: exact
   const int ax = x2 < 0 ? -x2 : x2;

@@ -50,7 +50,7 @@ struct StereoParams {
   // Uncertainty model: the standard deviation of a 2D primitive's position
   // across its edge (px) and of its orientation (rad), propagated through
   // triangulation and plane intersection.
-  // The source gives neither; on the rendered boxes of tests/test_stereo.cpp
+  // The source gives neither; on the rendered boxes of tests/unit/vision/test_stereo.cpp
   // the extractor's errors against the projected true edges were about
   // 0.06 px (median) and 0.15 px (90th percentile) across the edge, 1 deg and
   // 2 deg in orientation.

@@ -1,4 +1,4 @@
-# tests/test_box_grasp.cpp: one tea box on the foam floor, seen through dense
+# tests/e2e/test_box_grasp_cli.cpp: one tea box on the foam floor, seen through dense
 # stereo (not the oracle), decomposed and grasped on a box face in physics.
 experiment: box_grasp
 cameras:

@@ -1,5 +1,5 @@
 # A scripted grasp of an object the scene does not have: the trial ends in an
-# error, which the summary line counts (tests/test_run_diagnosis.cpp).
+# error, which the summary line counts (tests/e2e/test_run_diagnosis_cli.cpp).
 experiment: scripted_grasp
 scene:
   objects:
