@@ -4,8 +4,7 @@
 #   library oac_LIB may not include (docs/architecture.md) does not link:
 #   a grasp test cannot call into harness/.
 # - tests/e2e/test_*.cpp run the oacbench binary (tests/cli_run.hpp's run_cli;
-#   only they are given OACBENCH_BINARY) and read what it wrote with the
-#   libraries they name below.
+#   only they are given OACBENCH_BINARY) and read what it wrote.
 # One executable per file; every gtest case is its own ctest test, so the
 # cases are independent and `ctest -j` runs them side by side.
 include(GoogleTest)
@@ -40,7 +39,26 @@ set(OAC_TEST_EXTRA_LIBRARIES_test_stereo oac_sim)
 set(OAC_TEST_EXTRA_LIBRARIES_test_embodiment oac_core)
 set(OAC_TEST_EXTRA_LIBRARIES_test_compare_strategies oac_results)
 
-foreach(library core sim render robot vision grasp tactile learning embodiment harness results experiments app)
+set(OAC_LIBRARIES core sim render robot vision grasp tactile learning embodiment harness results experiments app)
+
+# A test file anywhere else would never be built: say so at configure time.
+file(GLOB OAC_UNPLACED_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+file(GLOB_RECURSE OAC_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+foreach(src ${OAC_UNIT_TESTS})
+  file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR}/unit ${src})
+  string(REGEX MATCH "^[a-z]+/test_[^/]*\\.cpp$" placed ${relative})
+  string(REGEX REPLACE "/.*" "" folder ${relative})
+  if(NOT placed OR NOT folder IN_LIST OAC_LIBRARIES)
+    list(APPEND OAC_UNPLACED_TESTS ${src})
+  endif()
+endforeach()
+if(OAC_UNPLACED_TESTS)
+  message(FATAL_ERROR "tests outside tests/unit/LIBRARY/test_*.cpp and tests/e2e/test_*.cpp are not built; "
+                      "move each under the highest library it needs, or to e2e/ when it runs the binary "
+                      "(docs/architecture.md, \"Tests by layer\"): ${OAC_UNPLACED_TESTS}")
+endif()
+
+foreach(library ${OAC_LIBRARIES})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${library}/test_*.cpp)
   foreach(src ${sources})
     get_filename_component(name ${src} NAME_WE)

@@ -15,16 +15,6 @@ using nlohmann::json;
 
 namespace {
 
-void write_summary(const fs::path& dir, const json& metrics, int ok = 10, int sim_errors = 0) {
-  fs::create_directories(dir);
-  oac::write_file_atomic(dir / "summary.json",
-                         json{{"scenario", dir.filename().string()}, {"experiment", "e"}, {"trials", ok + sim_errors},
-                              {"trials_ok", ok}, {"trials_sim_error", sim_errors}, {"metrics", metrics}}
-                             .dump());
-}
-
-json stats(double mean, double std, int n) { return json{{"mean", mean}, {"std", std}, {"n", n}}; }
-
 // A trial's records without what the machine decides: wall_* metrics (dropped
 // by records()) and the timings named *_ms, as the baseline leaves them out.
 std::vector<json> machine_free_records(const fs::path& file) {
@@ -43,8 +33,11 @@ std::vector<json> machine_free_records(const fs::path& file) {
 // file and the line, and exit 2 from the CLI with FILE:LINE on stderr.
 TEST(Baseline, ABrokenFileIsAnInputErrorNamingIt) {
   const fs::path dir = oac::test::fresh_dir("baseline", "broken");
-  write_summary(dir / "run" / "a", {{"x", stats(1, 0, 1)}});
-  fs::create_directories(dir);
+  // Results of one scenario, "a", with one metric.
+  fs::create_directories(dir / "run" / "a");
+  oac::write_file_atomic(dir / "run" / "a" / "summary.json",
+                         R"({"scenario": "a", "experiment": "e", "trials": 10, "trials_ok": 10, "trials_sim_error": 0, )"
+                         R"("metrics": {"x": {"mean": 1, "std": 0, "n": 1}}})");
   const fs::path broken = dir / "broken.json";
   oac::write_file_atomic(broken, "{\n  \"format\": 2,\n  \"scenarios\": {\n    <oops\n");
   try {
