@@ -31,6 +31,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -42,8 +43,9 @@
 #include "experiments/grasp_params.hpp"
 #include "grasp/random_grasps.hpp"
 #include "harness/experiment.hpp"
+#include "harness/runner.hpp"
 #include "harness/scenario.hpp"
-#include "render/stereo_renderer.hpp"
+#include "harness/trial_worker.hpp"
 #include "sim/world.hpp"
 
 namespace {
@@ -210,25 +212,24 @@ void print_stage_shares(const std::string& name, const mjData* d) {
   std::printf("\n");
 }
 
-// The parts of a trial the runner would build (runner.cpp), without images.
+// Trial 0 of a scenario as the runner makes it (harness::run_workcell and a
+// harness::TrialWorker, as in runner.cpp), without images.
 struct Trial {
   harness::Scenario scenario;
   const harness::Experiment* experiment = nullptr;
   harness::Params params;
   sim::Workcell workcell;
-  sim::DataPtr data;
-  std::uint64_t seed = 0;
-  Rng rng{0};
+  std::unique_ptr<harness::TrialWorker> worker;  // refers to the members above: a Trial stays where it is made
 
+  Trial(const Trial&) = delete;
+  Trial& operator=(const Trial&) = delete;
   Trial(const std::string& file, int attempts, const std::vector<std::pair<std::string, double>>& options) {
     scenario = harness::load_scenario(file);
     experiment = experiments::builtin_registry().find(scenario.experiment);
     if (!experiment) throw std::runtime_error(file + ": unknown experiment");
     if (attempts > 0 && scenario.experiment == "random_grasp") scenario.params["attempts"] = double(attempts);
     params = harness::validate_against(scenario, *experiment);
-    sim::WorkcellSpec spec = scenario.workcell;
-    if (experiment->prepare_workcell) experiment->prepare_workcell(spec, params);
-    workcell = sim::make_workcell(spec, stream_seed(scenario.seed, label_hash("model")));
+    workcell = harness::run_workcell(scenario, *experiment, params, scenario.seed);
     if (!options.empty()) {
       mjModel* copy = mj_copyModel(nullptr, workcell.model.get());
       for (const auto& [key, value] : options) {
@@ -242,16 +243,10 @@ struct Trial {
       }
       workcell.model = sim::ModelPtr(copy, [](const mjModel* m) { mj_deleteModel(const_cast<mjModel*>(m)); });
     }
-    data = sim::make_data(workcell.model.get());
-    seed = trial_seed(scenario.seed, 0);
-    rng = Rng(seed);
+    worker = std::make_unique<harness::TrialWorker>(scenario, params, workcell, scenario.seed);
   }
-  harness::TrialContext context() {
-    mj_resetData(workcell.model.get(), data.get());
-    return harness::TrialContext{scenario, params, workcell, data.get(), 0, seed, rng,
-                                 []() -> render::StereoRenderer& { throw std::logic_error("no renderer here"); },
-                                 {}, {}, {}};
-  }
+  // Trial 0 from its start (data reset, engine reseeded); valid until the next call.
+  harness::TrialContext& context() { return worker->begin_trial(0); }
 };
 
 struct Row {
@@ -269,13 +264,13 @@ void print_row(const Row& r) {
 }
 
 std::vector<Row> run_random(Trial& t, const std::string& name, Row& setup) {
-  auto ctx = t.context();
+  auto& ctx = t.context();
   const auto& p = t.params;
   double w0 = wall_now(), c0 = thread_cpu_now();
-  experiments::RobotSession robot(ctx, robot::kHome);
+  experiments::RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
   auto settings = experiments::exploration_settings(p);
-  settings.attempt.detector = experiments::prepare_grasping(robot, p, sensor_noise);
+  settings.attempt.detector = experiments::prepare_grasping(ctx, robot, p, sensor_noise);
   setup = {name, "set-up", ctx.data->time, wall_now() - w0, thread_cpu_now() - c0, 0};
 
   grasp::RandomGraspParams rp;
@@ -299,7 +294,7 @@ std::vector<Row> run_random(Trial& t, const std::string& name, Row& setup) {
   }
   w0 = wall_now();
   c0 = thread_cpu_now();
-  const auto result = experiments::explore(robot, strategy, settings, cell, sensor_noise);
+  const auto result = experiments::explore(ctx, robot, strategy, settings, cell, sensor_noise);
   const double explore_wall = wall_now() - w0, explore_cpu = thread_cpu_now() - c0;
   mjcb_control = nullptr;
   if (mjcb_contactfilter) print_pair_stats(name, step_stats.steps);
@@ -335,14 +330,14 @@ std::vector<Row> run_random(Trial& t, const std::string& name, Row& setup) {
 std::vector<Row> run_scripted(Trial& t, const std::string& name, Row& setup) {
   // Set-up only.
   {
-    auto ctx = t.context();
+    auto& ctx = t.context();
     const double w0 = wall_now(), c0 = thread_cpu_now();
-    experiments::RobotSession robot(ctx, robot::kHome);
+    experiments::RobotSession robot(ctx.stepper, robot::kHome);
     Rng sensor_noise(ctx.seed, "ft_noise");
-    experiments::prepare_grasping(robot, t.params, sensor_noise);
+    experiments::prepare_grasping(ctx, robot, t.params, sensor_noise);
     setup = {name, "set-up", ctx.data->time, wall_now() - w0, thread_cpu_now() - c0, 0};
   }
-  auto ctx = t.context();
+  auto& ctx = t.context();
   step_stats = {};
   mjcb_control = count_step;
   const double w0 = wall_now(), c0 = thread_cpu_now();

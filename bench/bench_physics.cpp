@@ -1,7 +1,7 @@
 // Steps per second of the settled 10-object workcell on one core (issue 2,
 // section 7, figure 1): a raw mj_step loop against the same scene stepped
 // inside the harness (RobotSession: arm computed torque + gripper drive +
-// TrialContext::step + F/T overload check). The variants in between split the
+// the trial's sim::Stepper::step + F/T overload check). The variants in between split the
 // harness overhead into its parts.
 //
 // Every iteration runs kBlockSteps steps from the same settled snapshot, so
@@ -86,9 +86,10 @@ void BM_Step_DivergenceChecked(benchmark::State& state) {
   run_blocks(state, [](const mjModel* m, mjData* d, oac::experiments::RobotSession&) { oac::sim::step(m, d); });
 }
 
-// TrialContext::step: sim::step plus the frame-recording check (no frames here).
+// A trial's stepping (TrialContext::step is sim::Stepper::step): sim::step
+// plus the call of the step observers (none here; --frames adds one).
 void BM_Step_TrialContext(benchmark::State& state) {
-  run_blocks(state, [](const mjModel*, mjData*, oac::experiments::RobotSession& session) { session.context().step(); });
+  run_blocks(state, [](const mjModel*, mjData*, oac::experiments::RobotSession& session) { session.stepper().step(); });
 }
 
 // Control laws without the F/T check.
@@ -96,7 +97,7 @@ void BM_Step_ControlAndContext(benchmark::State& state) {
   run_blocks(state, [](const mjModel* m, mjData* d, oac::experiments::RobotSession& session) {
     oac::robot::apply_arm_control(m, d, session.ids(), session.reference());
     session.gripper().apply(m, d, session.ids(), m->opt.timestep);
-    session.context().step();
+    session.stepper().step();
   });
 }
 
@@ -135,7 +136,7 @@ void BM_Step_RobotSessionDetectorArmed(benchmark::State& state) {
   SettledScene& s = settled_scene();
   const mjModel* m = s.fixture->workcell.model.get();
   mjData* d = s.fixture->data.get();
-  oac::experiments::RobotSession guarded(s.fixture->context, oac::robot::kHome);
+  oac::experiments::RobotSession guarded(s.fixture->physics, oac::robot::kHome);
   mj_copyData(d, m, s.snapshot.get());
   oac::experiments::CollisionDetector detector;
   detector.dead_load = oac::robot::true_dead_load(m, d, guarded.ids());

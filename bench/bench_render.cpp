@@ -11,6 +11,7 @@
 
 #include "bench_scene.hpp"
 #include "render/image_io.hpp"
+#include "render/stereo_renderer.hpp"
 
 namespace {
 

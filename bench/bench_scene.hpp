@@ -6,15 +6,12 @@
 #include <mujoco/mujoco.h>
 
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 
 #include "core/rng.hpp"
 #include "experiments/session.hpp"
-#include "harness/experiment.hpp"
-#include "harness/scenario.hpp"
-#include "render/stereo_renderer.hpp"
 #include "robot/rx60.hpp"
+#include "sim/stepper.hpp"
 #include "sim/world.hpp"
 
 namespace oac::bench {
@@ -33,22 +30,19 @@ inline sim::WorkcellSpec ten_object_spec() {
   return spec;
 }
 
-// A TrialContext built the way harness::run_scenario builds one (runner.cpp),
-// over a caller-owned mjData, with no images or frame recording.
+// The workcell compiled as harness::run_scenario compiles it (the run seed's
+// "model" stream), its mjData and the stepper a trial steps it with
+// (TrialContext::stepper, here without observers): what a RobotSession drives.
 struct HarnessFixture {
-  harness::Scenario scenario;
-  harness::Params params;
   sim::Workcell workcell;
   sim::DataPtr data;
-  Rng rng{kSceneSeed};
-  harness::TrialContext context;
+  sim::Stepper physics;
+  std::uint64_t seed = trial_seed(kSceneSeed, 0);  // trial 0's
 
   explicit HarnessFixture(const sim::WorkcellSpec& spec)
       : workcell(sim::make_workcell(spec, stream_seed(kSceneSeed, label_hash("model")))),
         data(sim::make_data(workcell.model.get())),
-        context{scenario, params, workcell, data.get(), 0, trial_seed(kSceneSeed, 0), rng,
-                [this]() -> render::StereoRenderer& { throw std::logic_error("no renderer in this benchmark"); },
-                {}, {}, {}} {}
+        physics(workcell.model.get(), data.get()) {}
   HarnessFixture(const HarnessFixture&) = delete;
   HarnessFixture& operator=(const HarnessFixture&) = delete;
 };
@@ -57,8 +51,8 @@ struct HarnessFixture {
 // the `settle` experiment does. Returns the session holding the arm.
 inline experiments::RobotSession settle_scene(HarnessFixture& f) {
   mj_resetData(f.workcell.model.get(), f.data.get());
-  experiments::RobotSession session(f.context, robot::kHome);
-  Rng layout(f.context.seed, "layout");
+  experiments::RobotSession session(f.physics, robot::kHome);
+  Rng layout(f.seed, "layout");
   sim::place_random_objects(f.workcell, f.data.get(), layout);
   mj_forward(f.workcell.model.get(), f.data.get());
   session.hold(kSettleSeconds);

@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "bench_scene.hpp"
+#include "render/stereo_renderer.hpp"
 #include "vision/draw.hpp"
 #include "vision/primitives2d.hpp"
 

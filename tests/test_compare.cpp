@@ -12,6 +12,8 @@
 #include "experiments/experiments.hpp"
 #include "experiments/session.hpp"
 #include "harness/experiment.hpp"
+#include "harness/runner.hpp"
+#include "harness/trial_worker.hpp"
 #include "results/compare.hpp"
 #include "results/stats.hpp"
 #include "robot/rx60.hpp"
@@ -244,23 +246,15 @@ TEST(Compare, EveryStrategySettlesTheSameObjectPoses) {
         std::vector<std::string> dropped;
         const auto v = oac::results::strategy_variant(scene, e, dropped);
         const auto params = oac::harness::validate_against(v, e);
-        oac::sim::WorkcellSpec spec = v.workcell;
-        if (e.prepare_workcell) e.prepare_workcell(spec, params);
-        const auto wc = oac::sim::make_workcell(spec, oac::stream_seed(v.seed, oac::label_hash("model")));
-        auto data = oac::sim::make_data(wc.model.get());
-        const std::uint64_t seed = oac::trial_seed(v.seed, static_cast<std::uint64_t>(index));
-        oac::Rng rng(seed);
-        mj_resetData(wc.model.get(), data.get());
-        std::function<oac::render::StereoRenderer&()> no_renderer = []() -> oac::render::StereoRenderer& {
-          throw std::logic_error("settling does not render");
-        };
-        oac::harness::TrialContext ctx{v, params, wc, data.get(), index, seed, rng, no_renderer, {}, {}, {}};
-        oac::experiments::RobotSession robot(ctx, oac::robot::kHome);
-        oac::experiments::settle_scene(robot);
+        const auto wc = oac::harness::run_workcell(v, e, params, v.seed);
+        oac::harness::TrialWorker worker(v, params, wc, v.seed);
+        oac::harness::TrialContext& ctx = worker.begin_trial(index);
+        oac::experiments::RobotSession robot(ctx.stepper, oac::robot::kHome);
+        oac::experiments::settle_scene(ctx, robot);
         std::vector<double> poses;
         for (int body : wc.object_body) {
-          poses.insert(poses.end(), data->xpos + 3 * body, data->xpos + 3 * body + 3);
-          poses.insert(poses.end(), data->xquat + 4 * body, data->xquat + 4 * body + 4);
+          poses.insert(poses.end(), ctx.data->xpos + 3 * body, ctx.data->xpos + 3 * body + 3);
+          poses.insert(poses.end(), ctx.data->xquat + 4 * body, ctx.data->xquat + 4 * body + 4);
         }
         ASSERT_FALSE(poses.empty());
         if (first.empty()) {

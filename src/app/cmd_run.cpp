@@ -7,6 +7,7 @@
 
 #include "app/command_support.hpp"
 #include "app/subcommands.hpp"
+#include "experiments/trial_rendering.hpp"
 #include "harness/runner.hpp"
 #include "results/shards.hpp"
 
@@ -18,7 +19,7 @@ struct RunArgs {
   std::string file;
   harness::RunOptions opts;  // the options CLI11 fills in directly
   std::string out;
-  std::string frames;
+  experiments::FrameRecording frames;      // --frames DIR, --every
   int trials = 0;
   long long seed = -1;
   std::string shard, db;
@@ -28,7 +29,8 @@ int execute_run(const RunArgs& a, const std::string& command_line) {
   Loaded l = load_checked(a.file);
   harness::RunOptions run_opts = a.opts;
   run_opts.out = a.out;
-  run_opts.frames = a.frames;
+  if (!a.frames.dir.empty())
+    run_opts.prepare_trial = [frames = a.frames](harness::TrialContext& ctx) { experiments::record_frames(ctx, frames); };
   if (a.trials > 0) run_opts.trials = a.trials;
   if (a.seed >= 0) run_opts.seed = static_cast<std::uint64_t>(a.seed);
   run_opts.command_line = command_line;
@@ -63,8 +65,8 @@ Subcommand add_run(CLI::App& app) {
   run->add_option("--trials", a->trials, "number of trials (default: the scenario's)")->check(CLI::Range(1, 10000000));
   run->add_option("--seed", a->seed, "run seed (default: the scenario's)")->check(CLI::NonNegativeNumber);
   run->add_option("--jobs,-j", a->opts.jobs, "worker threads (default: the core count)")->check(CLI::Range(0, 1024));
-  run->add_option("--frames", a->frames, "also record a stereo image sequence of every trial into this folder");
-  run->add_option("--every", a->opts.frame_every, "seconds of simulated time between recorded frames")->check(CLI::PositiveNumber);
+  run->add_option("--frames", a->frames.dir, "also record a stereo image sequence of every trial into this folder");
+  run->add_option("--every", a->frames.every, "seconds of simulated time between recorded frames")->check(CLI::PositiveNumber);
   run->add_flag("--resume", a->opts.resume, "run only the trials missing from an interrupted run in --out");
   run->add_option("--shard", a->shard, "K/N: run only the trials i with i % N == K (0-based; merge puts the shards together)");
   run->add_option("--db", a->db, "results database to append to (default: OUT/results.sqlite)");

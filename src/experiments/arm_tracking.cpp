@@ -65,7 +65,7 @@ harness::TrialResult run_arm_tracking(harness::TrialContext& ctx) {
   }
   waypoints.push_back(robot::kHome);
 
-  RobotSession robot(ctx, robot::kHome);
+  RobotSession robot(ctx.stepper, robot::kHome);
   robot.hold(0.2);
   robot::TrajectoryLimits limits{p.num("speed_fraction"), p.num("max_acceleration")};
   robot.start_move(waypoints, limits);

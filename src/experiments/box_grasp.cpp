@@ -19,6 +19,7 @@
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_params.hpp"
 #include "experiments/session.hpp"
+#include "experiments/trial_rendering.hpp"
 #include "grasp/box_grasps.hpp"
 #include "render/stereo_renderer.hpp"
 
@@ -37,10 +38,10 @@ struct FirstLook {
 
 harness::TrialResult run_box_grasp(harness::TrialContext& ctx) {
   const auto& p = ctx.params;
-  RobotSession robot(ctx, robot::kHome);
+  RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
   ExplorationSettings settings = exploration_settings(p);
-  settings.attempt.detector = prepare_grasping(robot, p, sensor_noise);
+  settings.attempt.detector = prepare_grasping(ctx, robot, p, sensor_noise);
 
   const CameraPathSettings camera = camera_path_settings(p);
   grasp::DecompositionParams decomposition;
@@ -117,7 +118,7 @@ harness::TrialResult run_box_grasp(harness::TrialContext& ctx) {
   };
   strategy.accepted = [&](harness::TrialContext& c, int cycle, const std::vector<grasp::GraspHypothesis>& chosen) {
     if (c.image_dir.empty() || last_seen.left.empty()) return;
-    const auto cam = c.renderer().calibration(c.data).left;
+    const auto cam = trial_renderer(c).calibration(c.data).left;
     cv::Mat img = cluster_picture(last_seen.left, cam, last_seen.scene.objects, last_trees);
     draw_hypotheses(img, cam, chosen, {255, 255, 255});
     images.push_back(save_trial_picture(c, cycle_label(cycle, "boxes"), img));
@@ -125,7 +126,7 @@ harness::TrialResult run_box_grasp(harness::TrialContext& ctx) {
 
   const robot::CollisionWorld cell = cell_collision_world(ctx, p);
   const auto before = object_heights(ctx.workcell, ctx.data);
-  const auto result = explore(robot, strategy, settings, cell, sensor_noise);
+  const auto result = explore(ctx, robot, strategy, settings, cell, sensor_noise);
 
   harness::TrialResult r = exploration_trial_result(ctx, robot, result, before, images);
   r.metrics["success_rate"] = result.attempts.empty() ? 0.0 : r.metrics["successful"] / static_cast<double>(result.attempts.size());

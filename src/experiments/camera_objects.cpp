@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "experiments/session.hpp"
+#include "experiments/trial_rendering.hpp"
 #include "grasp/point_cloud.hpp"
 #include "render/stereo_renderer.hpp"
 
@@ -84,7 +85,7 @@ CameraPathSettings camera_path_settings(const harness::Params& p) {
 
 CameraObjects perceive_objects(harness::TrialContext& ctx, const CameraPathSettings& s) {
   CameraObjects out;
-  auto& renderer = ctx.renderer();
+  auto& renderer = trial_renderer(ctx);
   const render::StereoFrame frame = renderer.render(ctx.data);
   const render::StereoCalibration calib = renderer.calibration(ctx.data);
   out.left = frame.left.clone();

@@ -15,6 +15,7 @@
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_params.hpp"
 #include "experiments/session.hpp"
+#include "experiments/trial_rendering.hpp"
 #include "grasp/brim.hpp"
 #include "grasp/ega.hpp"
 #include "render/stereo_renderer.hpp"
@@ -76,10 +77,10 @@ nlohmann::json first_look_json(const FirstLook& f) {
 
 harness::TrialResult run_circle_grasp(harness::TrialContext& ctx) {
   const auto& p = ctx.params;
-  RobotSession robot(ctx, robot::kHome);
+  RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
   ExplorationSettings settings = exploration_settings(p);
-  settings.attempt.detector = prepare_grasping(robot, p, sensor_noise);
+  settings.attempt.detector = prepare_grasping(ctx, robot, p, sensor_noise);
 
   vision::PerceptionParams perception;
   perception.mode = p.str("perception") == "oracle_depth" ? vision::PerceptionMode::oracle_depth
@@ -111,7 +112,7 @@ harness::TrialResult run_circle_grasp(harness::TrialContext& ctx) {
   Strategy strategy;
   strategy.name = "circle_brim";
   strategy.perceive = [&](harness::TrialContext& c, int) {
-    auto& renderer = c.renderer();
+    auto& renderer = trial_renderer(c);
     const auto t0 = std::chrono::steady_clock::now();
     const render::StereoFrame frame = renderer.render(c.data);
     last_calib = renderer.calibration(c.data);
@@ -175,7 +176,7 @@ harness::TrialResult run_circle_grasp(harness::TrialContext& ctx) {
 
   const robot::CollisionWorld cell = cell_collision_world(ctx, p);
   const auto before = object_heights(ctx.workcell, ctx.data);
-  const auto result = explore(robot, strategy, settings, cell, sensor_noise);
+  const auto result = explore(ctx, robot, strategy, settings, cell, sensor_noise);
 
   harness::TrialResult r = exploration_trial_result(ctx, robot, result, before, images);
   const auto& s = first.score;

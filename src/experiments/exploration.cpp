@@ -68,8 +68,8 @@ nlohmann::json ExplorationResult::to_json() const {
   return j;
 }
 
-void settle_scene(RobotSession& robot, double max_seconds) {
-  auto& ctx = robot.context();
+void settle_scene(harness::TrialContext& ctx, RobotSession& robot, double max_seconds) {
+  require_robot_of(ctx, robot);
   const auto& wc = ctx.workcell;
   Rng layout = scene_layout_rng(ctx);
   sim::place_random_objects(wc, ctx.data, layout);
@@ -98,12 +98,12 @@ int objects_in_storage(const sim::Workcell& wc, const mjData* d) {
   return n;
 }
 
-ExplorationResult explore(RobotSession& robot, const Strategy& strategy, const ExplorationSettings& s,
-                          const robot::CollisionWorld& cell, Rng& sensor_noise) {
+ExplorationResult explore(harness::TrialContext& ctx, RobotSession& robot, const Strategy& strategy,
+                          const ExplorationSettings& s, const robot::CollisionWorld& cell, Rng& sensor_noise) {
+  require_robot_of(ctx, robot);
   ExplorationResult out;
   out.limit_force = s.attempt.detector.limit_force;
   out.limit_torque = s.attempt.detector.limit_torque;
-  auto& ctx = robot.context();
   std::uint64_t plan_counter = 0;
   const auto& wc = ctx.workcell;
   // The objects' poses at the start, for reset_scene_after_attempt.
@@ -172,7 +172,7 @@ ExplorationResult explore(RobotSession& robot, const Strategy& strategy, const E
     if (accepted.empty()) break;  // nothing executable: the strategy has run dry
     for (const auto& [g, plan] : accepted) {
       if (static_cast<int>(out.attempts.size()) >= s.max_attempts) break;
-      auto result = execute_grasp(robot, plan, g, s.attempt, sensor_noise);
+      auto result = execute_grasp(ctx, robot, plan, g, s.attempt, sensor_noise);
       out.attempts.push_back(result);
       if (s.reset_scene_after_attempt) {
         reset_objects();

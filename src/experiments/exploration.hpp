@@ -69,11 +69,14 @@ struct ExplorationResult {
   nlohmann::json to_json() const;
 };
 
-ExplorationResult explore(RobotSession& robot, const Strategy& strategy, const ExplorationSettings& s,
-                          const robot::CollisionWorld& cell, Rng& sensor_noise);
+// The exploration cycle of the trial `ctx` with its robot (which drives
+// ctx.stepper); the strategy's callbacks get the trial.
+ExplorationResult explore(harness::TrialContext& ctx, RobotSession& robot, const Strategy& strategy,
+                          const ExplorationSettings& s, const robot::CollisionWorld& cell, Rng& sensor_noise);
 
-// Drops the randomised objects and lets physics settle them (arm at home).
-void settle_scene(RobotSession& robot, double max_seconds = 4.0);
+// Drops the trial's randomised objects and lets physics settle them, the arm
+// at home under the robot's control.
+void settle_scene(harness::TrialContext& ctx, RobotSession& robot, double max_seconds = 4.0);
 
 // Objects lying inside the storage box at the end (scoring only).
 int objects_in_storage(const sim::Workcell& wc, const mjData* d);

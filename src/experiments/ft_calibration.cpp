@@ -28,7 +28,7 @@ harness::TrialResult run_ft_calibration(harness::TrialContext& ctx) {
   Rng noise(ctx.seed, "ft_noise");
   Rng jitter_rng(ctx.seed, "orientation_jitter");
 
-  RobotSession robot(ctx, robot::kHome);
+  RobotSession robot(ctx.stepper, robot::kHome);
   std::vector<robot::FtReading> readings;
   for (const auto& nominal : kFtCalibrationOrientations) {
     robot::Joints q = nominal;

@@ -109,10 +109,10 @@ harness::TrialResult run_ft_haptics(harness::TrialContext& ctx) {
   const mjModel* m = ctx.model();
   mjData* d = ctx.data;
   const double g = -m->opt.gravity[2];
-  RobotSession robot(ctx, robot::kHome);
+  RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
   AttemptSettings settings = attempt_settings(p);
-  settings.detector = prepare_grasping(robot, p, sensor_noise);
+  settings.detector = prepare_grasping(ctx, robot, p, sensor_noise);
   const robot::DeadLoad dead_load = settings.detector.dead_load;
   const robot::CollisionWorld cell = cell_collision_world(ctx, p);
   const int samples = p.integer("ft_samples");

@@ -48,7 +48,7 @@ std::vector<double> remaining_to_grasp(const GraspPlan& plan, const grasp::Grasp
 std::vector<Joints> back_off_from_touch(RobotSession& robot, const GraspPlan& plan, const grasp::GraspHypothesis& g,
                                         const std::vector<double>& remaining, const AttemptSettings& s,
                                         double& short_of_grasp) {
-  const Joints stopped = robot::arm_qpos(robot.context().data, robot.ids());
+  const Joints stopped = robot::arm_qpos(robot.data(), robot.ids());
   const Eigen::Isometry3d backed = robot::fk_tcp(stopped) * Eigen::Translation3d(0, 0, -s.touch_backoff);
   short_of_grasp = (g.tcp.translation() - backed.translation()).dot(g.tcp.linear().col(2));
   // The IK solution nearest the stopped configuration keeps its branch and turn.
@@ -64,7 +64,7 @@ std::vector<Joints> back_off_from_touch(RobotSession& robot, const GraspPlan& pl
 // Waits until the fingers stop moving (or the time is up).
 void settle_fingers(RobotSession& robot, double max_seconds) {
   const auto& ids = robot.ids();
-  mjData* d = robot.context().data;
+  mjData* d = robot.data();
   const double t_end = d->time + max_seconds;
   double still_since = -1;
   while (d->time < t_end) {
@@ -81,16 +81,16 @@ void settle_fingers(RobotSession& robot, double max_seconds) {
 }
 
 // [A] §5 R_fc: reads the side arrays once; nothing when the fingers have none.
-void read_side_contact(RobotSession& robot, Rng& sensor_noise, AttemptResult& r) {
-  const mjModel* m = robot.context().model();
-  const tactile::TactileSensors sensors(m, tactile::MicronavParams{}, robot.context().seed);
+void read_side_contact(const harness::TrialContext& ctx, RobotSession& robot, Rng& sensor_noise, AttemptResult& r) {
+  const mjModel* m = robot.model();
+  const tactile::TactileSensors sensors(m, tactile::MicronavParams{}, ctx.seed);
   std::vector<int> side;
   for (const auto& name : kSideTactileArrays) {
     const auto a = sensors.array(name);
     side.insert(side.end(), a.begin(), a.end());
   }
   if (side.empty()) return;
-  const auto readings = sensors.read(robot.context().data, &sensor_noise);
+  const auto readings = sensors.read(robot.data(), &sensor_noise);
   r.side_force = tactile::array_force(readings, side);
   // Below the break force an element reads nothing at all, so any reading is a contact.
   r.side_contact = std::any_of(side.begin(), side.end(), [&](int i) { return readings[i].element_force() > 0; });
@@ -223,15 +223,16 @@ std::vector<std::string> lifted_objects(const sim::Workcell& wc, const std::vect
   return out;
 }
 
-AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const grasp::GraspHypothesis& g,
-                            const AttemptSettings& s, Rng& sensor_noise) {
+AttemptResult execute_grasp(harness::TrialContext& ctx, RobotSession& robot, const GraspPlan& plan,
+                            const grasp::GraspHypothesis& g, const AttemptSettings& s, Rng& sensor_noise) {
+  require_robot_of(ctx, robot);
   const auto wall_start = std::chrono::steady_clock::now();
   AttemptResult r;
   r.label = g.label;
   r.grasp_type = grasp::to_string(g.type);
   r.planning_seconds = plan.planning_seconds;
-  mjData* d = robot.context().data;
-  const auto& wc = robot.context().workcell;
+  mjData* d = robot.data();
+  const auto& wc = ctx.workcell;
   const double t_start = d->time;
   double phase_start = t_start;
   auto phase_done = [&](const char* name) {
@@ -317,7 +318,7 @@ AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const gr
   r.finger_after_grasp = robot::finger_distance(d, robot.ids());
   const bool empty_now = closing ? r.finger_after_grasp <= s.empty_margin
                                  : r.finger_after_grasp >= robot::PG70::max_opening - s.empty_margin;
-  if (g.side_contact_expected) read_side_contact(robot, sensor_noise, r);
+  if (g.side_contact_expected) read_side_contact(ctx, robot, sensor_noise, r);
   r.early_failure = "none";
   // [A] §5 names R_fc, not R_fh, as the failure of the grasp that expects side
   // contact; without side arrays only the finger distance can tell.

@@ -111,9 +111,10 @@ struct AttemptResult {
 inline const std::vector<std::string> kSideTactileArrays = {"fpos_outer",    "fneg_outer",    "fpos_flank_yp",
                                                             "fpos_flank_yn", "fneg_flank_yp", "fneg_flank_yn"};
 
-// Executes a planned grasp; the robot must be at home.
-AttemptResult execute_grasp(RobotSession& robot, const GraspPlan& plan, const grasp::GraspHypothesis& g,
-                            const AttemptSettings& s, Rng& sensor_noise);
+// Executes a planned grasp in the trial `ctx` with its robot (which drives
+// ctx.stepper); the robot must be at home.
+AttemptResult execute_grasp(harness::TrialContext& ctx, RobotSession& robot, const GraspPlan& plan,
+                            const grasp::GraspHypothesis& g, const AttemptSettings& s, Rng& sensor_noise);
 
 // The dead-load calibration of thesis §6.2 with the session's robot (three
 // orientations, averaged samples), ending at home.

@@ -240,8 +240,9 @@ robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, con
   return robot::CollisionWorld(ctx.model(), options);
 }
 
-CollisionDetector prepare_grasping(RobotSession& robot, const harness::Params& p, Rng& sensor_noise) {
-  settle_scene(robot);
+CollisionDetector prepare_grasping(harness::TrialContext& ctx, RobotSession& robot, const harness::Params& p,
+                                   Rng& sensor_noise) {
+  settle_scene(ctx, robot);
   CollisionDetector detector;
   detector.dead_load = calibrate_ft(robot, p.integer("ft_calibration_samples"), sensor_noise);
   detector.limit_force = p.num("L_force");

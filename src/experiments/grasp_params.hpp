@@ -40,9 +40,10 @@ harness::RunDiagnosis diagnose_scripted_run(const std::vector<nlohmann::json>& t
 // the `floor_lowering` parameter), without object knowledge.
 robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, const harness::Params& p);
 
-// The trial's set-up common to grasping: settle the scene, calibrate the F/T
-// dead load (thesis §6.2); returns the detector to arm.
-CollisionDetector prepare_grasping(RobotSession& robot, const harness::Params& p, Rng& sensor_noise);
+// The trial's set-up common to grasping with its robot: settle the scene,
+// calibrate the F/T dead load (thesis §6.2); returns the detector to arm.
+CollisionDetector prepare_grasping(harness::TrialContext& ctx, RobotSession& robot, const harness::Params& p,
+                                   Rng& sensor_noise);
 
 // The record every exploration experiment starts from: the exploration's
 // metrics and details, the objects in storage and lifted (scoring only), the

@@ -16,6 +16,7 @@
 #include "experiments/exploration.hpp"
 #include "experiments/experiments.hpp"
 #include "experiments/session.hpp"
+#include "experiments/trial_rendering.hpp"
 #include "grasp/box_decomposition.hpp"
 #include "grasp/point_cloud.hpp"
 #include "render/stereo_renderer.hpp"
@@ -76,8 +77,8 @@ harness::TrialResult run_mvbb_decomposition(harness::TrialContext& ctx) {
 harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx) {
   const auto& p = ctx.params;
   const CameraPathSettings settings = camera_path_settings(p);
-  RobotSession robot(ctx, robot::kHome);
-  settle_scene(robot);
+  RobotSession robot(ctx.stepper, robot::kHome);
+  settle_scene(ctx, robot);
   mj_forward(ctx.model(), ctx.data);
   const CameraObjects seen = perceive_objects(ctx, settings);
   const auto& clusters = seen.scene.objects;
@@ -148,7 +149,7 @@ harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx) {
   r.details["input"] = p.str("input");
   if (!ctx.image_dir.empty()) {
     r.images.push_back(save_trial_picture(
-        ctx, "clusters", cluster_picture(seen.left, ctx.renderer().calibration(ctx.data).left, clusters, trees)));
+        ctx, "clusters", cluster_picture(seen.left, trial_renderer(ctx).calibration(ctx.data).left, clusters, trees)));
   }
   return r;
 }

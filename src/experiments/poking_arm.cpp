@@ -93,9 +93,7 @@ ArmPokingWorld::ArmPokingWorld(learning::PokingWorldSpec spec, learning::Measure
   data_ = sim::make_data(workcell_.model.get());
   const mjModel* m = workcell_.model.get();
   record_every_ = std::max(1, static_cast<int>(std::lround(0.02 / m->opt.timestep)));
-  ctx_ = std::make_unique<harness::TrialContext>(harness::TrialContext{
-      scenario_, params_, workcell_, data_.get(), 0, 0, rng_,
-      []() -> render::StereoRenderer& { throw std::logic_error("the arm poking table has no stereo camera"); }, {}, {}, {}});
+  physics_.emplace(m, data_.get());
   const int obj_joint = sim::require_id(m, mjOBJ_JOINT, "object");
   object_qpos_ = m->jnt_qposadr[obj_joint];
   object_dof_ = m->jnt_dofadr[obj_joint];
@@ -158,7 +156,7 @@ bool ArmPokingWorld::feasible_from(const learning::Poke& poke, const Pose2& beli
 
 void ArmPokingWorld::new_session(const robot::Joints& q) {
   if (robot_) events_.insert(events_.end(), robot_->events().begin(), robot_->events().end());
-  robot_ = std::make_unique<RobotSession>(*ctx_, q);
+  robot_ = std::make_unique<RobotSession>(*physics_, q);
 }
 
 void ArmPokingWorld::reset(const Pose2& pose) {

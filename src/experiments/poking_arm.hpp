@@ -18,12 +18,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/rng.hpp"
 #include "experiments/session.hpp"
-#include "harness/experiment.hpp"
 #include "learning/poking_world.hpp"
 #include "learning/top_view.hpp"
 #include "robot/rx60.hpp"
+#include "sim/stepper.hpp"
 #include "sim/world.hpp"
 
 namespace oac::experiments {
@@ -108,12 +107,9 @@ class ArmPokingWorld : public learning::PokeScene {
   learning::Shape shape_;
   double perimeter_ = 0;
   learning::Measurement measurement_;
-  harness::Scenario scenario_;
-  harness::Params params_;
   sim::Workcell workcell_;
   sim::DataPtr data_;
-  Rng rng_{1, "arm_poking"};            // the TrialContext wants an engine; nothing here draws from it
-  std::unique_ptr<harness::TrialContext> ctx_;
+  std::optional<sim::Stepper> physics_;  // steps data_: what the RobotSession drives
   std::unique_ptr<RobotSession> robot_;
   int object_qpos_ = 0, object_dof_ = 0, finger_geom_ = 0, object_geom_first_ = 0, object_geom_count_ = 0;
   std::unique_ptr<learning::TopViewRenderer> renderer_;

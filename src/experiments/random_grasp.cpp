@@ -14,10 +14,10 @@ using harness::ParamKind;
 
 harness::TrialResult run_random_grasp(harness::TrialContext& ctx) {
   const auto& p = ctx.params;
-  RobotSession robot(ctx, robot::kHome);
+  RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
   ExplorationSettings settings = exploration_settings(p);
-  settings.attempt.detector = prepare_grasping(robot, p, sensor_noise);
+  settings.attempt.detector = prepare_grasping(ctx, robot, p, sensor_noise);
 
   grasp::RandomGraspParams rp;
   rp.closing_share = p.num("closing_share");
@@ -32,7 +32,7 @@ harness::TrialResult run_random_grasp(harness::TrialContext& ctx) {
   };
   const robot::CollisionWorld cell = cell_collision_world(ctx, p);
   const auto before = object_heights(ctx.workcell, ctx.data);
-  const auto result = explore(robot, strategy, settings, cell, sensor_noise);
+  const auto result = explore(ctx, robot, strategy, settings, cell, sensor_noise);
 
   return exploration_trial_result(ctx, robot, result, before);
 }

@@ -14,10 +14,10 @@ using harness::ParamKind;
 
 harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx) {
   const auto& p = ctx.params;
-  RobotSession robot(ctx, robot::kHome);
+  RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
   AttemptSettings settings = attempt_settings(p);
-  settings.detector = prepare_grasping(robot, p, sensor_noise);
+  settings.detector = prepare_grasping(ctx, robot, p, sensor_noise);
 
   // The grasp in the object's frame, placed where the object rests now.
   const auto& wc = ctx.workcell;
@@ -61,7 +61,7 @@ harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx) {
     r.metrics[to_string(status)] = 1;
     r.details["attempt"] = {{"outcome", status == GraspPlanStatus::no_path ? "no_path" : "unreachable"}};
   } else {
-    const auto a = execute_grasp(robot, plan, g, settings, sensor_noise);
+    const auto a = execute_grasp(ctx, robot, plan, g, settings, sensor_noise);
     r.details["attempt"] = a.to_json();
     const std::map<std::string, const char*> metric_of = {{"success", "successful"}, {"unstable", "unstable"},
                                                           {"collision", "collisions"}, {"unsuccessful", "unsuccessful"}};

@@ -2,34 +2,37 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
+#include <string>
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "experiments/trial_rendering.hpp"
 #include "render/calibration.hpp"
-#include "robot/kinematics.hpp"
 #include "render/image_io.hpp"
 #include "render/stereo_renderer.hpp"
+#include "robot/kinematics.hpp"
 
 namespace oac::experiments {
 
-RobotSession::RobotSession(harness::TrialContext& ctx, const robot::Joints& start, double jaw)
-    : ctx_(ctx), ids_(robot::find_rx60(ctx.model())) {
-  robot::set_configuration(ctx.model(), ctx.data, ids_, start, jaw);
-  trajectory_ = robot::make_trajectory({start}, ctx.data->time);
+RobotSession::RobotSession(sim::Stepper& physics, const robot::Joints& start, double jaw)
+    : physics_(physics), ids_(robot::find_rx60(physics.model())) {
+  robot::set_configuration(physics.model(), physics.data(), ids_, start, jaw);
+  trajectory_ = robot::make_trajectory({start}, physics.data()->time);
   gripper_.setpoint = jaw;
   gripper_.target_jaw = jaw;
 }
 
-robot::JointSample RobotSession::reference() const { return trajectory_.sample(ctx_.data->time); }
+robot::JointSample RobotSession::reference() const { return trajectory_.sample(data()->time); }
 
-bool RobotSession::moving() const { return ctx_.data->time < trajectory_.end(); }
+bool RobotSession::moving() const { return data()->time < trajectory_.end(); }
 
 void RobotSession::step() {
-  const mjModel* m = ctx_.model();
-  mjData* d = ctx_.data;
+  const mjModel* m = model();
+  mjData* d = data();
   robot::apply_arm_control(m, d, ids_, trajectory_.sample(d->time));
   gripper_.apply(m, d, ids_, m->opt.timestep);
-  ctx_.step();
+  physics_.step();
   const auto reading = robot::read_ft(d, ids_);
   const auto axis = robot::ft_overload(reading, ft_limits_);
   if (axis && !overloaded_.count(*axis)) {
@@ -86,7 +89,7 @@ bool RobotSession::guarded_move_along(const std::vector<robot::Joints>& path, co
 
 void RobotSession::start_path(const std::vector<robot::Joints>& path, const robot::TrajectoryLimits& limits,
                               double max_tcp_speed) {
-  std::vector<robot::Joints> points{trajectory_.sample(ctx_.data->time).q};
+  std::vector<robot::Joints> points{trajectory_.sample(data()->time).q};
   points.insert(points.end(), path.begin(), path.end());
   std::vector<double> min_seconds;
   if (max_tcp_speed > 0) {
@@ -97,7 +100,7 @@ void RobotSession::start_path(const std::vector<robot::Joints>& path, const robo
       previous = p;
     }
   }
-  trajectory_ = robot::make_path_trajectory(points, ctx_.data->time, limits, min_seconds);
+  trajectory_ = robot::make_path_trajectory(points, data()->time, limits, min_seconds);
 }
 
 void RobotSession::move_along(const std::vector<robot::Joints>& path, const robot::TrajectoryLimits& limits,
@@ -107,19 +110,24 @@ void RobotSession::move_along(const std::vector<robot::Joints>& path, const robo
 }
 
 void RobotSession::hold(double seconds) {
-  const int n = static_cast<int>(std::lround(seconds / ctx_.model()->opt.timestep));
+  const int n = static_cast<int>(std::lround(seconds / model()->opt.timestep));
   for (int k = 0; k < n; ++k) step();
 }
 
 void RobotSession::start_move(const std::vector<robot::Joints>& waypoints, const robot::TrajectoryLimits& limits) {
-  std::vector<robot::Joints> points{trajectory_.sample(ctx_.data->time).q};
+  std::vector<robot::Joints> points{trajectory_.sample(data()->time).q};
   points.insert(points.end(), waypoints.begin(), waypoints.end());
-  trajectory_ = robot::make_trajectory(points, ctx_.data->time, limits);
+  trajectory_ = robot::make_trajectory(points, data()->time, limits);
 }
 
 void RobotSession::move(const std::vector<robot::Joints>& waypoints, const robot::TrajectoryLimits& limits) {
   start_move(waypoints, limits);
   while (moving()) step();
+}
+
+void require_robot_of(const harness::TrialContext& ctx, const RobotSession& robot) {
+  if (&robot.stepper() != &ctx.stepper)
+    throw std::logic_error("the robot session drives other physics than trial " + std::to_string(ctx.index) + "'s");
 }
 
 Rng scene_layout_rng(const harness::TrialContext& ctx) {
@@ -137,7 +145,7 @@ robot::FtReading average_ft_reading(RobotSession& robot, int samples, Rng& noise
   robot::FtReading mean;
   for (int k = 0; k < samples; ++k) {
     robot.step();
-    const auto r = robot::read_ft(robot.context().data, robot.ids(), &noise, model);
+    const auto r = robot::read_ft(robot.data(), robot.ids(), &noise, model);
     mean.force += r.force;
     mean.torque += r.torque;
   }
@@ -172,7 +180,7 @@ std::vector<std::string> save_trial_images(harness::TrialContext& ctx, const std
   if (ctx.image_dir.empty()) return {};
   char prefix[64];
   std::snprintf(prefix, sizeof prefix, "trial%04d_%s", ctx.index, label.c_str());
-  auto& renderer = ctx.renderer();
+  auto& renderer = trial_renderer(ctx);
   const auto frame = renderer.render(ctx.data);
   render::save_stereo_frame(frame, ctx.image_dir, prefix);
   render::save_calibration(renderer.calibration(ctx.data), ctx.image_dir / "calibration.yaml");

@@ -1,7 +1,9 @@
 #pragma once
 // The robot inside a trial: arm trajectory tracking and the gripper drive run
 // every physics step (1 kHz, as the real controller), and the wrist F/T sensor
-// is watched for overloads, which become events in the trial record.
+// is watched for overloads, which become events in the trial record. The
+// session needs only the physics it drives (a sim::Stepper): a trial's
+// (TrialContext::stepper) or any world's of its own (the arm poking table).
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
@@ -9,10 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "core/rng.hpp"
 #include "harness/experiment.hpp"
 #include "robot/controller.hpp"
 #include "robot/ft_sensor.hpp"
 #include "robot/rx60.hpp"
+#include "sim/stepper.hpp"
 
 namespace oac::experiments {
 
@@ -39,7 +43,7 @@ struct DetectorTrace {
 
 class RobotSession {
  public:
-  RobotSession(harness::TrialContext& ctx, const robot::Joints& start, double jaw = robot::PG70::max_jaw);
+  RobotSession(sim::Stepper& physics, const robot::Joints& start, double jaw = robot::PG70::max_jaw);
 
   // One physics step with control.
   void step();
@@ -60,7 +64,10 @@ class RobotSession {
   robot::GripperDrive& gripper() { return gripper_; }
   const robot::JointTrajectory& trajectory() const { return trajectory_; }
   robot::JointSample reference() const;
-  harness::TrialContext& context() { return ctx_; }
+  sim::Stepper& stepper() { return physics_; }
+  const sim::Stepper& stepper() const { return physics_; }
+  const mjModel* model() const { return physics_.model(); }
+  mjData* data() const { return physics_.data(); }
   // F/T overload events seen so far (thesis Table 6.1 limits).
   const std::vector<nlohmann::json>& events() const { return events_; }
 
@@ -85,7 +92,7 @@ class RobotSession {
                           double max_tcp_speed);
 
  private:
-  harness::TrialContext& ctx_;
+  sim::Stepper& physics_;
   robot::Rx60Ids ids_;
   robot::GripperDrive gripper_;
   robot::JointTrajectory trajectory_;
@@ -100,6 +107,11 @@ class RobotSession {
 
   bool follow_guarded();
 };
+
+// A skill of a whole trial (settle_scene, explore, execute_grasp) takes the
+// trial and its robot; this throws std::logic_error (a bug) when the robot
+// drives other physics than the trial's (ctx.stepper).
+void require_robot_of(const harness::TrialContext& ctx, const RobotSession& robot);
 
 // The engine that places a trial's randomised objects: the randomiser's own
 // seed when the scenario fixes one (the same layout in every trial), else the

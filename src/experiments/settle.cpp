@@ -68,7 +68,7 @@ harness::TrialResult run_settle(harness::TrialContext& ctx) {
   const sim::Workcell& wc = ctx.workcell;
   const mjModel* m = ctx.model();
 
-  RobotSession robot(ctx, robot::kHome);
+  RobotSession robot(ctx.stepper, robot::kHome);
   Rng layout = scene_layout_rng(ctx);
   sim::place_random_objects(wc, ctx.data, layout, p.num("upright_probability"));
   mj_forward(m, ctx.data);

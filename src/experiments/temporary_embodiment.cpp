@@ -20,6 +20,7 @@
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_attempt.hpp"
 #include "experiments/grasp_params.hpp"
+#include "experiments/trial_rendering.hpp"
 #include "grasp/ega.hpp"
 #include "render/stereo_renderer.hpp"
 #include "vision/draw.hpp"
@@ -173,7 +174,7 @@ class EmbodimentRun {
     mjData* d = ctx_.data;
     const mjModel* m = ctx_.model();
     mj_forward(m, d);
-    auto& renderer = ctx_.renderer();
+    auto& renderer = trial_renderer(ctx_);
     const render::StereoFrame frame = renderer.render(d);
     const render::StereoCalibration calib = renderer.calibration(d);
     const vision::SceneRepresentation scene = vision::perceive(frame, calib, perception_);
@@ -490,7 +491,7 @@ MeetResult meet_newcomer(harness::TrialContext& ctx, RobotSession& robot, Embodi
   if (!novel) return out;
   const Eigen::Vector3d centre = novel->centre;
   out.log["novel_centre"] = {centre.x(), centre.y(), centre.z()};
-  const cv::Vec3d cam = ctx.renderer().calibration(ctx.data).left.t_base_cam;
+  const cv::Vec3d cam = trial_renderer(ctx).calibration(ctx.data).left.t_base_cam;
   const ReflexChoice choice =
       reflex_hypotheses(run.last_scene(), Eigen::Vector3d(cam[0], cam[1], cam[2]), *novel, ega, p.num("reflex_radius"),
                         p.num("finger_floor_clearance"));
@@ -507,7 +508,7 @@ MeetResult meet_newcomer(harness::TrialContext& ctx, RobotSession& robot, Embodi
     out.log["planned"] = planned;
     if (status != GraspPlanStatus::ok) continue;
     ++tried;
-    const auto a = execute_grasp(robot, plan, choice.near[k], settings, sensor_noise);
+    const auto a = execute_grasp(ctx, robot, plan, choice.near[k], settings, sensor_noise);
     auto j = a.to_json();
     j["hypothesis_rank"] = static_cast<int>(k);
     attempts.push_back(j);
@@ -669,8 +670,8 @@ bool push_with_tool(harness::TrialContext& ctx, RobotSession& robot, const Embod
 harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
   const auto& p = ctx.params;
   harness::TrialResult r;
-  RobotSession robot(ctx, robot::kHome);
-  settle_scene(robot);
+  RobotSession robot(ctx.stepper, robot::kHome);
+  settle_scene(ctx, robot);
   embodiment::BodyImageParams bp;
   bp.threshold = p.num("body_threshold");
   EmbodimentRun run(ctx, robot, bp, p.num("table_plane_margin"));
@@ -693,7 +694,7 @@ harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx) {
   Rng sensor_noise(ctx.seed, "ft_noise");
   robot.move({robot::kHome}, {0.5, 4.0});
   AttemptSettings settings = attempt_settings(p);
-  settings.detector = prepare_grasping(robot, p, sensor_noise);
+  settings.detector = prepare_grasping(ctx, robot, p, sensor_noise);
   settings.place_in_storage = false;
   const robot::CollisionWorld cell = cell_collision_world(ctx, p);
   // The reflex: [A]'s EGAs with grouping and the relations pl+col; its

@@ -12,14 +12,15 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/rng.hpp"
 #include "harness/scenario.hpp"
 #include "harness/trial_record.hpp"
+#include "harness/worker_cache.hpp"
+#include "sim/stepper.hpp"
 #include "sim/world.hpp"
-
-namespace oac::render { class StereoRenderer; }
 
 namespace oac::harness {
 
@@ -53,24 +54,10 @@ class Params {
   std::map<std::string, ParamValue> values;
 };
 
-// Records a stereo image sequence while a trial runs (`--frames`, `render`).
-// Frame k is drawn right after the first physics step (TrialContext::step) at
-// which the simulated time reaches k * every: frame 0 after the trial's first
-// step, at t = one timestep. Into `dir` go frameNNNNN_left/right.png, with
-// `depth` also each camera's depth (_depth.png, 16-bit mm; _depth.yml.gz,
-// metres), the rig's calibration.yaml with frame 0, and frames.csv, the
-// simulated time of each frame.
-struct FrameRecorder {
-  std::filesystem::path dir;                // empty: no recording
-  double every = 0.1;                       // s of simulated time between frames
-  int max_frames = 1000000;
-  bool depth = false;                       // also write both cameras' depth maps
-  int frames = 0;
-  double next_time = 0;
-};
-
-// Everything a trial may touch. The model is shared and read-only; the data,
-// the renderer and the engine are this trial's own.
+// Everything a trial may touch. The model is shared and read-only; the data
+// and the engine are this trial's own. Only a TrialWorker makes one
+// (trial_worker.hpp), for the runner and for tests and benchmarks alike, so
+// every trial context is made the way a run makes it.
 struct TrialContext {
   const Scenario& scenario;
   const Params& params;
@@ -79,19 +66,44 @@ struct TrialContext {
   int index;                                // trial index, 0-based
   std::uint64_t seed;                       // derived from (scenario seed, index)
   Rng& rng;
-  // The worker's renderer (created on first use; one OSMesa context per thread).
-  std::function<render::StereoRenderer&()> renderer;
   // Where to put this trial's images (empty: do not save), relative names are
   // reported in TrialResult::images relative to `run_dir`.
   std::filesystem::path image_dir;
   std::filesystem::path run_dir;
-  FrameRecorder frames;
+  // Steps `data`. A trial's physics goes through it, so that divergence is
+  // caught and its observers (e.g. the frame recorder of --frames, added by
+  // RunOptions::prepare_trial) see every step; a RobotSession gets only this.
+  sim::Stepper stepper;
+  // What this worker keeps across its trials for the layers above the
+  // harness, e.g. the experiments' stereo renderer (worker_cache.hpp).
+  WorkerCache& worker;
 
   const mjModel* model() const { return workcell.model.get(); }
-  // Steps physics n times (divergence-checked) and records frames when due.
-  void step(int n = 1);
+  // Steps physics n times (divergence-checked), calling the step observers.
+  void step(int n = 1) { stepper.step(n); }
   // Steps until `seconds` of simulated time have passed.
-  void advance(double seconds);
+  void advance(double seconds) { stepper.advance(seconds); }
+
+  // Sessions and observers hold references into it: it stays where it was made.
+  TrialContext(const TrialContext&) = delete;
+  TrialContext& operator=(const TrialContext&) = delete;
+
+ private:
+  friend class TrialWorker;
+  TrialContext(const Scenario& scenario, const Params& params, const sim::Workcell& workcell, mjData* data,
+               int index, std::uint64_t seed, Rng& rng, std::filesystem::path image_dir,
+               std::filesystem::path run_dir, WorkerCache& worker)
+      : scenario(scenario),
+        params(params),
+        workcell(workcell),
+        data(data),
+        index(index),
+        seed(seed),
+        rng(rng),
+        image_dir(std::move(image_dir)),
+        run_dir(std::move(run_dir)),
+        stepper(workcell.model.get(), data),
+        worker(worker) {}
 };
 
 struct TrialResult {

@@ -15,9 +15,7 @@
 
 #include "core/paths.hpp"
 #include "harness/trial_sinks.hpp"
-#include "render/calibration.hpp"
-#include "render/image_io.hpp"
-#include "render/stereo_renderer.hpp"
+#include "harness/trial_worker.hpp"
 
 namespace oac::harness {
 
@@ -84,6 +82,10 @@ sim::WorkcellSpec workcell_spec(const Scenario& s, const Experiment& e, const Pa
   return spec;
 }
 
+sim::Workcell run_workcell(const Scenario& s, const Experiment& e, const Params& params, std::uint64_t run_seed) {
+  return sim::make_workcell(workcell_spec(s, e, params), stream_seed(run_seed, label_hash("model")));
+}
+
 RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& params, const RunOptions& o) {
   if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count)
     throw InputError(s.file.string(), 0, "--shard", "K/N needs 0 <= K < N");
@@ -103,8 +105,7 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
   std::set<int> done;
   for (const auto& t : finished) done.insert(t.index);
 
-  const sim::WorkcellSpec spec = workcell_spec(s, e, params);
-  const sim::Workcell workcell = sim::make_workcell(spec, stream_seed(seed, label_hash("model")));
+  const sim::Workcell workcell = run_workcell(s, e, params, seed);
   write_file_atomic(o.out / "workcell.xml", workcell.xml);
 
   std::vector<int> pending;
@@ -124,15 +125,7 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
   std::mutex fatal_mutex;
 
   auto worker = [&] {
-    // One mjData per worker, reset before each trial: identical initial state,
-    // without reallocating MuJoCo's constraint arena every trial.
-    sim::DataPtr data = sim::make_data(workcell.model.get());
-    std::unique_ptr<render::StereoRenderer> renderer;
-    const auto& cam = workcell.spec.camera;
-    auto get_renderer = [&]() -> render::StereoRenderer& {
-      if (!renderer) renderer = std::make_unique<render::StereoRenderer>(workcell.model.get(), cam.name, cam.width, cam.height);
-      return *renderer;
-    };
+    TrialWorker trials(s, params, workcell, seed, o.out);
     try {
       for (;;) {
         if (interrupted() || stopping.load()) return;
@@ -140,22 +133,8 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
         if (k >= pending.size()) return;
         const int index = pending[k];
         const auto trial_start = std::chrono::steady_clock::now();
-        const std::uint64_t tseed = trial_seed(seed, static_cast<std::uint64_t>(index));
-        Rng rng(tseed);
-        mj_resetData(workcell.model.get(), data.get());
-        TrialContext ctx{s, params, workcell, data.get(), index, tseed, rng, get_renderer, {}, o.out, {}};
-        constexpr int kTrialsWithImages = 3;
-        if (s.save_images && index < kTrialsWithImages) ctx.image_dir = o.out / "images";
-        if (!o.frames.empty()) {
-          char name[32];
-          std::snprintf(name, sizeof name, "trial%04d", index);
-          ctx.frames.dir = o.frames / name;
-          ctx.frames.every = o.frame_every;
-          ctx.frames.max_frames = o.max_frames;
-          ctx.frames.depth = o.frame_depth;
-          fs::create_directories(ctx.frames.dir);
-        }
-        if (!ctx.image_dir.empty()) fs::create_directories(ctx.image_dir);
+        TrialContext& ctx = trials.begin_trial(index);
+        if (o.prepare_trial) o.prepare_trial(ctx);
         TrialResult result;
         try {
           result = e.run_trial(ctx);
@@ -176,19 +155,19 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
         // Full contact or constraint buffers drop contacts silently: say so.
         for (const auto& [warning, text] : {std::pair{mjWARN_CONTACTFULL, "contact list full"},
                                             std::pair{mjWARN_CNSTRFULL, "constraint buffer full"}}) {
-          if (data->warning[warning].number > 0)
-            result.events.push_back({{"type", "mujoco_warning"}, {"warning", text}, {"count", data->warning[warning].number}});
+          if (ctx.data->warning[warning].number > 0)
+            result.events.push_back({{"type", "mujoco_warning"}, {"warning", text}, {"count", ctx.data->warning[warning].number}});
         }
         TrialRecord record;
         record.index = index;
-        record.seed = tseed;
+        record.seed = ctx.seed;
         record.status = result.status;
         record.message = result.message;
         record.metrics = result.metrics;
         record.details = result.details;
         record.events = std::move(result.events);
         record.images = result.images;
-        record.sim_seconds = data->time;
+        record.sim_seconds = ctx.data->time;
         record.wall_seconds = seconds_since(trial_start);
         sinks.finished(record);
       }

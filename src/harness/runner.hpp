@@ -23,10 +23,6 @@ struct RunOptions {
   std::optional<int> trials;                // overrides the scenario's
   std::optional<std::uint64_t> seed;        // overrides the scenario's
   int jobs = 0;                             // 0: one per core
-  std::filesystem::path frames;             // --frames DIR: image sequences per trial
-  double frame_every = 0.1;                 // s of simulated time between frames
-  int max_frames = 1000000;                 // per trial
-  bool frame_depth = false;                 // frames also hold both cameras' depth maps
   bool resume = false;
   bool quick = false;                       // suite --quick: the scenario's quick trial count
   bool progress = true;                     // a progress line when stderr is a terminal
@@ -39,6 +35,11 @@ struct RunOptions {
   // record, after the line is written (the results database hooks in here).
   // Called from worker threads, one call at a time.
   std::function<void(const TrialRecord& record)> on_trial;
+  // Called on the worker thread before each trial runs, with its fresh
+  // context: how the layers above the harness watch a trial, e.g. by adding
+  // a step observer to ctx.stepper (the frame recorder of --frames and
+  // `render`, experiments/trial_rendering.hpp).
+  std::function<void(TrialContext& ctx)> prepare_trial;
 };
 
 struct RunOutcome {
@@ -76,15 +77,17 @@ int effective_trials(const Scenario& s, const RunOptions& o);
 // anything is written (e.g. --resume of a different run).
 RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& params, const RunOptions& o);
 
-// The workcell a run builds: the scenario's, with the experiment's default
-// rig when the file has no `cameras:` key, changed by the experiment's
-// prepare_workcell.
 // The stereo rig a run uses: the experiment's own rig (Experiment::default_camera)
 // when it has one, with every `cameras.stereo` key the file gives taken from the
 // file; else the file's rig over the general defaults. summary.json records it.
 sim::StereoCameraSpec effective_camera(const Scenario& s, const Experiment& e);
 
+// The workcell a run builds: the scenario's, with the rig of
+// effective_camera, changed by the experiment's prepare_workcell; and that
+// workcell compiled with the run seed's "model" stream (the object types a
+// randomiser draws), as run_scenario compiles it.
 sim::WorkcellSpec workcell_spec(const Scenario& s, const Experiment& e, const Params& params);
+sim::Workcell run_workcell(const Scenario& s, const Experiment& e, const Params& params, std::uint64_t run_seed);
 
 // Asks running scenarios to stop after the trials in progress (SIGINT/SIGTERM).
 void install_interrupt_handlers();
