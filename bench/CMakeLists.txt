@@ -11,3 +11,18 @@ if(TARGET bench_mvbb AND CGAL_FOUND)
   target_link_libraries(bench_mvbb PRIVATE CGAL::CGAL)
   target_compile_definitions(bench_mvbb PRIVATE CGAL_EIGEN3_ENABLED OACBENCH_HAVE_CGAL)
 endif()
+
+# bench_grasp_attempt on a reflex scenario: the whole trial runs (the reflex
+# perceives from the worker's renderer) and every attempt is reported. It once
+# died with "no renderer here", because it built its trial context by hand.
+add_test(NAME bench_grasp_attempt_reflex
+         COMMAND bench_grasp_attempt ${CMAKE_SOURCE_DIR}/tests/data/reflex/reset_scene.yaml)
+set_tests_properties(bench_grasp_attempt_reflex PROPERTIES
+                     PASS_REGULAR_EXPRESSION "reset_scene +MEDIAN of [1-9][0-9]* attempts"
+                     FAIL_REGULAR_EXPRESSION "terminate called|what\\(\\)|no grasp attempt"
+                     TIMEOUT 900)
+if(OACBENCH_SANITIZE)
+  # As for the tests (tests/CMakeLists.txt): Mesa's never-freed state is not our leak.
+  set_tests_properties(bench_grasp_attempt_reflex PROPERTIES ENVIRONMENT
+                       "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tools/lsan.supp:print_suppressions=0")
+endif()

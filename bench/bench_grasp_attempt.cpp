@@ -6,9 +6,11 @@
 // (scene settling, F/T calibration, then the exploration cycle with random
 // hypotheses) and every attempt is reported: outcome, simulated seconds,
 // wall and thread-CPU seconds of its execution, and the planning wall time
-// the cycle spent per attempt (including the hypotheses it threw away). For a
-// scripted_grasp scenario the experiment's own trial is run twice on the same
-// seed, once only up to the end of the set-up; the difference is the attempt.
+// the cycle spent per attempt (including the hypotheses it threw away). For
+// any other grasping scenario (scripted_grasp, grasp_reflex, circle_grasp,
+// box_grasp) the experiment's own trial is run twice on the same seed, once
+// only up to the end of the set-up; the difference is the attempts (of an
+// exploration, its time shared out by simulated seconds: run_whole_trial).
 //
 // Usage: bench_grasp_attempt [--attempts N] [--timers] [--pairs] [--opt KEY=VALUE]... SCENARIO.yaml...
 // Prints one line per attempt and a median line per scenario, plus the
@@ -327,7 +329,14 @@ std::vector<Row> run_random(Trial& t, const std::string& name, Row& setup) {
   return rows;
 }
 
-std::vector<Row> run_scripted(Trial& t, const std::string& name, Row& setup) {
+// Any other grasping experiment: its own trial, run twice on the same seed,
+// once only up to the end of the set-up (prepare_grasping, with which every
+// grasping trial starts); the difference is the attempts. A scripted_grasp
+// trial records its one attempt ("attempt"); an exploration (grasp_reflex,
+// circle_grasp, box_grasp) records the list ("attempts") but no wall time per
+// attempt, so the exploration's wall and CPU time (perception, planning and
+// execution) are shared out over its attempts by their simulated seconds.
+std::vector<Row> run_whole_trial(Trial& t, const std::string& name, Row& setup) {
   // Set-up only.
   {
     auto& ctx = t.context();
@@ -344,14 +353,31 @@ std::vector<Row> run_scripted(Trial& t, const std::string& name, Row& setup) {
   const auto result = t.experiment->run_trial(ctx);
   const double wall = wall_now() - w0, cpu = thread_cpu_now() - c0;
   mjcb_control = nullptr;
-  std::printf("%-28s per step (set-up and attempt): %.1f contacts, %.1f constraint rows, %.2f solver iterations\n",
+  if (result.status != harness::TrialStatus::ok)
+    throw std::runtime_error(name + ": the trial ended " + std::string(harness::to_string(result.status)) + ": " +
+                             result.message);
+  std::printf("%-28s per step (set-up and attempts): %.1f contacts, %.1f constraint rows, %.2f solver iterations\n",
               name.c_str(), step_stats.ncon / step_stats.steps, step_stats.nefc / step_stats.steps,
               step_stats.iter / step_stats.steps);
-  const auto& a = result.details["attempt"];
-  Row r{name, a.value("outcome", std::string("?")), ctx.data->time - setup.sim, wall - setup.wall, cpu - setup.cpu, 0,
-        a.value("detector_max_force_n", -1.0), a.value("detector_max_torque_nm", -1.0)};
-  print_row(r);
-  return {r};
+  const auto row_of = [&](const nlohmann::json& a, double sim, double share) {
+    return Row{name, a.value("outcome", std::string("?")), sim, share * (wall - setup.wall), share * (cpu - setup.cpu), 0,
+               a.value("detector_max_force_n", -1.0), a.value("detector_max_torque_nm", -1.0)};
+  };
+  std::vector<Row> rows;
+  if (result.details.contains("attempt")) {
+    rows.push_back(row_of(result.details["attempt"], ctx.data->time - setup.sim, 1.0));
+  } else if (result.details.contains("attempts")) {
+    double attempts_sim = 0;
+    for (const auto& a : result.details["attempts"]) attempts_sim += a.value("sim_seconds", 0.0);
+    for (const auto& a : result.details["attempts"]) {
+      const double sim = a.value("sim_seconds", 0.0);
+      rows.push_back(row_of(a, sim, attempts_sim > 0 ? sim / attempts_sim : 0.0));
+    }
+  } else {
+    throw std::runtime_error(name + ": experiment " + t.experiment->name + " records no grasp attempt");
+  }
+  for (const auto& r : rows) print_row(r);
+  return rows;
 }
 
 }  // namespace
@@ -398,7 +424,11 @@ int main(int argc, char** argv) {
                   o.iterations, o.tolerance, o.cone, o.impratio, o.noslip_iterations);
     }
     Row setup;
-    const auto rows = t.scenario.experiment == "random_grasp" ? run_random(t, name, setup) : run_scripted(t, name, setup);
+    const auto rows = t.scenario.experiment == "random_grasp" ? run_random(t, name, setup) : run_whole_trial(t, name, setup);
+    if (rows.empty()) {
+      std::printf("%-28s no grasp attempt was made (set-up: sim %.2f s, wall %.3f s)\n", name.c_str(), setup.sim, setup.wall);
+      continue;
+    }
     std::vector<double> sim, wall, rtf;
     for (const auto& r : rows) {
       sim.push_back(r.sim);
