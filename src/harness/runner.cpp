@@ -6,8 +6,6 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
-#include <cstdio>
-#include <memory>
 #include <mutex>
 #include <set>
 #include <stdexcept>
