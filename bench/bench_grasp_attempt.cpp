@@ -6,9 +6,11 @@
 // (scene settling, F/T calibration, then the exploration cycle with random
 // hypotheses) and every attempt is reported: outcome, simulated seconds,
 // wall and thread-CPU seconds of its execution, and the planning wall time
-// the cycle spent per attempt (including the hypotheses it threw away). For a
-// scripted_grasp scenario the experiment's own trial is run twice on the same
-// seed, once only up to the end of the set-up; the difference is the attempt.
+// the cycle spent per attempt (including the hypotheses it threw away). For
+// any other grasping scenario (scripted_grasp, grasp_reflex, circle_grasp,
+// box_grasp) the experiment's own trial is run twice on the same seed, once
+// only up to the end of the set-up; the difference is the attempts (of an
+// exploration, its time shared out by simulated seconds: run_whole_trial).
 //
 // Usage: bench_grasp_attempt [--attempts N] [--timers] [--pairs] [--opt KEY=VALUE]... SCENARIO.yaml...
 // Prints one line per attempt and a median line per scenario, plus the
@@ -31,6 +33,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -42,8 +45,9 @@
 #include "experiments/grasp_params.hpp"
 #include "grasp/random_grasps.hpp"
 #include "harness/experiment.hpp"
+#include "harness/runner.hpp"
 #include "harness/scenario.hpp"
-#include "render/stereo_renderer.hpp"
+#include "harness/trial_worker.hpp"
 #include "sim/world.hpp"
 
 namespace {
@@ -210,25 +214,24 @@ void print_stage_shares(const std::string& name, const mjData* d) {
   std::printf("\n");
 }
 
-// The parts of a trial the runner would build (runner.cpp), without images.
+// Trial 0 of a scenario as the runner makes it (harness::run_workcell and a
+// harness::TrialWorker, as in runner.cpp), without images.
 struct Trial {
   harness::Scenario scenario;
   const harness::Experiment* experiment = nullptr;
   harness::Params params;
   sim::Workcell workcell;
-  sim::DataPtr data;
-  std::uint64_t seed = 0;
-  Rng rng{0};
+  std::unique_ptr<harness::TrialWorker> worker;  // refers to the members above: a Trial stays where it is made
 
+  Trial(const Trial&) = delete;
+  Trial& operator=(const Trial&) = delete;
   Trial(const std::string& file, int attempts, const std::vector<std::pair<std::string, double>>& options) {
     scenario = harness::load_scenario(file);
     experiment = experiments::builtin_registry().find(scenario.experiment);
     if (!experiment) throw std::runtime_error(file + ": unknown experiment");
     if (attempts > 0 && scenario.experiment == "random_grasp") scenario.params["attempts"] = double(attempts);
     params = harness::validate_against(scenario, *experiment);
-    sim::WorkcellSpec spec = scenario.workcell;
-    if (experiment->prepare_workcell) experiment->prepare_workcell(spec, params);
-    workcell = sim::make_workcell(spec, stream_seed(scenario.seed, label_hash("model")));
+    workcell = harness::run_workcell(scenario, *experiment, params, scenario.seed);
     if (!options.empty()) {
       mjModel* copy = mj_copyModel(nullptr, workcell.model.get());
       for (const auto& [key, value] : options) {
@@ -242,16 +245,10 @@ struct Trial {
       }
       workcell.model = sim::ModelPtr(copy, [](const mjModel* m) { mj_deleteModel(const_cast<mjModel*>(m)); });
     }
-    data = sim::make_data(workcell.model.get());
-    seed = trial_seed(scenario.seed, 0);
-    rng = Rng(seed);
+    worker = std::make_unique<harness::TrialWorker>(scenario, params, workcell, scenario.seed);
   }
-  harness::TrialContext context() {
-    mj_resetData(workcell.model.get(), data.get());
-    return harness::TrialContext{scenario, params, workcell, data.get(), 0, seed, rng,
-                                 []() -> render::StereoRenderer& { throw std::logic_error("no renderer here"); },
-                                 {}, {}, {}};
-  }
+  // Trial 0 from its start (data reset, engine reseeded); valid until the next call.
+  harness::TrialContext& context() { return worker->begin_trial(0); }
 };
 
 struct Row {
@@ -269,13 +266,13 @@ void print_row(const Row& r) {
 }
 
 std::vector<Row> run_random(Trial& t, const std::string& name, Row& setup) {
-  auto ctx = t.context();
+  auto& ctx = t.context();
   const auto& p = t.params;
   double w0 = wall_now(), c0 = thread_cpu_now();
-  experiments::RobotSession robot(ctx, robot::kHome);
+  experiments::RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
   auto settings = experiments::exploration_settings(p);
-  settings.attempt.detector = experiments::prepare_grasping(robot, p, sensor_noise);
+  settings.attempt.detector = experiments::prepare_grasping(ctx, robot, p, sensor_noise);
   setup = {name, "set-up", ctx.data->time, wall_now() - w0, thread_cpu_now() - c0, 0};
 
   grasp::RandomGraspParams rp;
@@ -299,7 +296,7 @@ std::vector<Row> run_random(Trial& t, const std::string& name, Row& setup) {
   }
   w0 = wall_now();
   c0 = thread_cpu_now();
-  const auto result = experiments::explore(robot, strategy, settings, cell, sensor_noise);
+  const auto result = experiments::explore(ctx, robot, strategy, settings, cell, sensor_noise);
   const double explore_wall = wall_now() - w0, explore_cpu = thread_cpu_now() - c0;
   mjcb_control = nullptr;
   if (mjcb_contactfilter) print_pair_stats(name, step_stats.steps);
@@ -332,31 +329,55 @@ std::vector<Row> run_random(Trial& t, const std::string& name, Row& setup) {
   return rows;
 }
 
-std::vector<Row> run_scripted(Trial& t, const std::string& name, Row& setup) {
+// Any other grasping experiment: its own trial, run twice on the same seed,
+// once only up to the end of the set-up (prepare_grasping, with which every
+// grasping trial starts); the difference is the attempts. A scripted_grasp
+// trial records its one attempt ("attempt"); an exploration (grasp_reflex,
+// circle_grasp, box_grasp) records the list ("attempts") but no wall time per
+// attempt, so the exploration's wall and CPU time (perception, planning and
+// execution) are shared out over its attempts by their simulated seconds.
+std::vector<Row> run_whole_trial(Trial& t, const std::string& name, Row& setup) {
   // Set-up only.
   {
-    auto ctx = t.context();
+    auto& ctx = t.context();
     const double w0 = wall_now(), c0 = thread_cpu_now();
-    experiments::RobotSession robot(ctx, robot::kHome);
+    experiments::RobotSession robot(ctx.stepper, robot::kHome);
     Rng sensor_noise(ctx.seed, "ft_noise");
-    experiments::prepare_grasping(robot, t.params, sensor_noise);
+    experiments::prepare_grasping(ctx, robot, t.params, sensor_noise);
     setup = {name, "set-up", ctx.data->time, wall_now() - w0, thread_cpu_now() - c0, 0};
   }
-  auto ctx = t.context();
+  auto& ctx = t.context();
   step_stats = {};
   mjcb_control = count_step;
   const double w0 = wall_now(), c0 = thread_cpu_now();
   const auto result = t.experiment->run_trial(ctx);
   const double wall = wall_now() - w0, cpu = thread_cpu_now() - c0;
   mjcb_control = nullptr;
-  std::printf("%-28s per step (set-up and attempt): %.1f contacts, %.1f constraint rows, %.2f solver iterations\n",
+  if (result.status != harness::TrialStatus::ok)
+    throw std::runtime_error(name + ": the trial ended " + std::string(harness::to_string(result.status)) + ": " +
+                             result.message);
+  std::printf("%-28s per step (set-up and attempts): %.1f contacts, %.1f constraint rows, %.2f solver iterations\n",
               name.c_str(), step_stats.ncon / step_stats.steps, step_stats.nefc / step_stats.steps,
               step_stats.iter / step_stats.steps);
-  const auto& a = result.details["attempt"];
-  Row r{name, a.value("outcome", std::string("?")), ctx.data->time - setup.sim, wall - setup.wall, cpu - setup.cpu, 0,
-        a.value("detector_max_force_n", -1.0), a.value("detector_max_torque_nm", -1.0)};
-  print_row(r);
-  return {r};
+  const auto row_of = [&](const nlohmann::json& a, double sim, double share) {
+    return Row{name, a.value("outcome", std::string("?")), sim, share * (wall - setup.wall), share * (cpu - setup.cpu), 0,
+               a.value("detector_max_force_n", -1.0), a.value("detector_max_torque_nm", -1.0)};
+  };
+  std::vector<Row> rows;
+  if (result.details.contains("attempt")) {
+    rows.push_back(row_of(result.details["attempt"], ctx.data->time - setup.sim, 1.0));
+  } else if (result.details.contains("attempts")) {
+    double attempts_sim = 0;
+    for (const auto& a : result.details["attempts"]) attempts_sim += a.value("sim_seconds", 0.0);
+    for (const auto& a : result.details["attempts"]) {
+      const double sim = a.value("sim_seconds", 0.0);
+      rows.push_back(row_of(a, sim, attempts_sim > 0 ? sim / attempts_sim : 0.0));
+    }
+  } else {
+    throw std::runtime_error(name + ": experiment " + t.experiment->name + " records no grasp attempt");
+  }
+  for (const auto& r : rows) print_row(r);
+  return rows;
 }
 
 }  // namespace
@@ -403,7 +424,11 @@ int main(int argc, char** argv) {
                   o.iterations, o.tolerance, o.cone, o.impratio, o.noslip_iterations);
     }
     Row setup;
-    const auto rows = t.scenario.experiment == "random_grasp" ? run_random(t, name, setup) : run_scripted(t, name, setup);
+    const auto rows = t.scenario.experiment == "random_grasp" ? run_random(t, name, setup) : run_whole_trial(t, name, setup);
+    if (rows.empty()) {
+      std::printf("%-28s no grasp attempt was made (set-up: sim %.2f s, wall %.3f s)\n", name.c_str(), setup.sim, setup.wall);
+      continue;
+    }
     std::vector<double> sim, wall, rtf;
     for (const auto& r : rows) {
       sim.push_back(r.sim);

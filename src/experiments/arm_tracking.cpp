@@ -85,7 +85,7 @@ harness::TrialResult run_arm_tracking(harness::TrialContext& ctx, const ArmTrack
   }
   waypoints.push_back(robot::kHome);
 
-  RobotSession robot(ctx, robot::kHome);
+  RobotSession robot(ctx.stepper, robot::kHome);
   robot.hold(0.2);
   robot.start_move(waypoints, p.limits);
 

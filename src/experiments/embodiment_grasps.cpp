@@ -1,3 +1,4 @@
+#include "experiments/trial_rendering.hpp"
 #include "experiments/embodiment_grasps.hpp"
 
 #include <algorithm>
@@ -68,7 +69,7 @@ ReflexGrasp grasp_by_reflex(harness::TrialContext& ctx, RobotSession& robot, con
                             int attempts_allowed, std::uint64_t seed_offset) {
   ReflexGrasp out;
   const int body = ctx.workcell.object_body[object];
-  const cv::Vec3d cam = ctx.renderer().calibration(ctx.data).left.t_base_cam;
+  const cv::Vec3d cam = trial_renderer(ctx).calibration(ctx.data).left.t_base_cam;
   const ReflexChoice choice = reflex_hypotheses(scene, Eigen::Vector3d(cam[0], cam[1], cam[2]), novel, reflex);
   out.log["reflex"] = choice.log;
   nlohmann::json attempts = nlohmann::json::array();
@@ -82,7 +83,7 @@ ReflexGrasp grasp_by_reflex(harness::TrialContext& ctx, RobotSession& robot, con
     out.log["planned"] = planned;
     if (status != GraspPlanStatus::ok) continue;
     ++tried;
-    const auto a = execute_grasp(robot, plan, choice.near[k], settings, sensor_noise);
+    const auto a = execute_grasp(ctx, robot, plan, choice.near[k], settings, sensor_noise);
     auto j = a.to_json();
     j["hypothesis_rank"] = static_cast<int>(k);
     attempts.push_back(j);

@@ -1,3 +1,4 @@
+#include "experiments/trial_rendering.hpp"
 #include "experiments/embodiment_run.hpp"
 
 #include <cmath>
@@ -102,7 +103,7 @@ void EmbodimentRun::perceive(const std::string& phase) {
   if (drifting >= 0 && phase == "learn_body") drift();
   mjData* d = ctx_.data;
   mj_forward(ctx_.model(), d);
-  auto& renderer = ctx_.renderer();
+  auto& renderer = trial_renderer(ctx_);
   const render::StereoFrame frame = renderer.render(d);
   const render::StereoCalibration calib = renderer.calibration(d);
   vision::SceneRepresentation scene = vision::perceive(frame, calib, perception_);

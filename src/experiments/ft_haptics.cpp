@@ -414,12 +414,12 @@ harness::TrialResult haptics_result(const std::vector<Weighing>& weighings, cons
 }
 
 harness::TrialResult run_ft_haptics(harness::TrialContext& ctx, const FtHapticsParams& p) {
-  RobotSession robot(ctx, robot::kHome);
+  RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
   // The grasp attempt's parameters (attempt_param_decls) are read from the
   // run's parameters by grasp_params, which also calibrates the dead load.
   AttemptSettings settings = attempt_settings(ctx.params);
-  settings.detector = prepare_grasping(robot, ctx.params, sensor_noise);
+  settings.detector = prepare_grasping(ctx, robot, ctx.params, sensor_noise);
   const robot::CollisionWorld cell = cell_collision_world(ctx, ctx.params);
   HapticsTrial t{ctx, p, robot, sensor_noise, settings, cell, scene_knowledge_from(ctx.params.str("scene_knowledge"))};
 

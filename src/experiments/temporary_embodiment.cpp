@@ -248,7 +248,7 @@ Grasping arm_grasping(Trial& t) {
   Rng sensor_noise(t.ctx.seed, "ft_noise");
   t.robot.move({robot::kHome}, {0.5, 4.0});
   AttemptSettings settings = attempt_settings(t.ctx.params);
-  settings.detector = prepare_grasping(t.robot, t.ctx.params, sensor_noise);
+  settings.detector = prepare_grasping(t.ctx, t.robot, t.ctx.params, sensor_noise);
   settings.place_in_storage = false;
   return {sensor_noise, settings, cell_collision_world(t.ctx, t.ctx.params)};
 }
@@ -515,8 +515,8 @@ void score_frames(const std::vector<FrameRecord>& frames, harness::TrialResult& 
 
 harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx, const TemporaryEmbodimentParams& p) {
   harness::TrialResult r;
-  RobotSession robot(ctx, robot::kHome);
-  settle_scene(robot);
+  RobotSession robot(ctx.stepper, robot::kHome);
+  settle_scene(ctx, robot);
   EmbodimentRun run(ctx, robot, p.body_image, p.novelty, p.table_plane_margin);
   Trial t{ctx, p, robot, run, find_roles(ctx.workcell, p), r};
   run.drifting = t.roles.drifting;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/rng.hpp"
+
 namespace oac::harness {
 
 sim::StereoCameraSpec effective_camera(const Scenario& s, const Experiment& e) {
@@ -31,6 +33,10 @@ sim::WorkcellSpec workcell_spec(const Scenario& s, const Experiment& e, const Pa
   spec.camera = effective_camera(s, e);
   if (e.prepare_workcell) e.prepare_workcell(spec, params);
   return spec;
+}
+
+sim::Workcell run_workcell(const Scenario& s, const Experiment& e, const Params& params, std::uint64_t run_seed) {
+  return sim::make_workcell(workcell_spec(s, e, params), stream_seed(run_seed, label_hash("model")));
 }
 
 }  // namespace oac::harness

@@ -24,10 +24,6 @@ struct RunOptions {
   std::optional<int> trials;                // overrides the scenario's
   std::optional<std::uint64_t> seed;        // overrides the scenario's
   int jobs = 0;                             // 0: one per core
-  std::filesystem::path frames;             // --frames DIR: image sequences per trial
-  double frame_every = 0.1;                 // s of simulated time between frames
-  int max_frames = 1000000;                 // per trial
-  bool frame_depth = false;                 // frames also hold both cameras' depth maps
   bool resume = false;
   bool quick = false;                       // suite --quick: the scenario's quick trial count
   bool progress = true;                     // a progress line when stderr is a terminal
@@ -40,6 +36,11 @@ struct RunOptions {
   // record, after the line is written (the results database hooks in here).
   // Called from worker threads, one call at a time.
   std::function<void(const TrialRecord& record)> on_trial;
+  // Called on the worker thread before each trial runs, with its fresh
+  // context: how the layers above the harness watch a trial, e.g. by adding
+  // a step observer to ctx.stepper (the frame recorder of --frames and
+  // `render`, experiments/trial_rendering.hpp).
+  std::function<void(TrialContext& ctx)> prepare_trial;
 };
 
 struct RunOutcome {
