@@ -3,7 +3,7 @@
 // on 1,000 pokes in at most 5 s.
 #include <benchmark/benchmark.h>
 
-#include "learning/exploration.hpp"
+#include "learning/poke_exploration.hpp"
 #include "learning/forward_model.hpp"
 
 using namespace oac::learning;

@@ -18,7 +18,7 @@
 #include "experiments/poking_arm.hpp"
 #include "harness/typed_params.hpp"
 #include "learning/control.hpp"
-#include "learning/exploration.hpp"
+#include "learning/poke_exploration.hpp"
 #include "learning/quasi_static.hpp"
 
 namespace oac::experiments {

@@ -10,7 +10,7 @@
 
 #include "experiments/poking_arm.hpp"
 #include "learning/control.hpp"
-#include "learning/exploration.hpp"
+#include "learning/poke_exploration.hpp"
 #include "robot/kinematics.hpp"
 
 using namespace oac;

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "learning/control.hpp"
-#include "learning/exploration.hpp"
+#include "learning/poke_exploration.hpp"
 #include "learning/inverse.hpp"
 #include "learning/quasi_static.hpp"
 

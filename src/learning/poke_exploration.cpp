@@ -1,4 +1,4 @@
-#include "learning/exploration.hpp"
+#include "learning/poke_exploration.hpp"
 
 #include <cmath>
 #include <stdexcept>
