@@ -22,20 +22,23 @@
 //   };
 //
 // The default of a field is its value in a default-constructed struct. Field
-// types: double (Number), int (Integer), bool (Bool), std::string (String,
+// types: double (Number), int and std::size_t (Integer; a size_t is a count of
+// points or samples, as the libraries keep them), bool (Bool), std::string (String,
 // with an optional list of allowed strings) and any enum with a choice table
-// (String whose choices are the table's names). Groups shared by several
+// (String whose choices are the table's names); a table may also name the
+// values of a small comparable struct, e.g. a pair of flags that a scenario
+// writes as one word ("pl+col"). Groups shared by several
 // experiments are structs of their own with a visit method; an experiment's
 // visit calls theirs (`attempt.visit(v)`), so the names stay flat.
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -62,6 +65,9 @@ class DeclareVisitor {
   void operator()(const std::string& name, const int& field, FieldInfo info) {
     add(name, ParamKind::Integer, static_cast<double>(field), std::move(info), {});
   }
+  void operator()(const std::string& name, const std::size_t& field, FieldInfo info) {
+    add(name, ParamKind::Integer, static_cast<double>(field), std::move(info), {});
+  }
   void operator()(const std::string& name, const bool& field, FieldInfo info) {
     add(name, ParamKind::Bool, field, std::move(info), {});
   }
@@ -71,10 +77,10 @@ class DeclareVisitor {
       throw std::logic_error("parameter '" + name + "': the default '" + field + "' is not one of its choices");
     add(name, ParamKind::String, field, std::move(info), std::move(choices));
   }
-  template <class Enum, std::size_t N>
-    requires std::is_enum_v<Enum>
-  void operator()(const std::string& name, const Enum& field, FieldInfo info,
-                  const std::array<Choice<Enum>, N>& choices) {
+  template <class Value, std::size_t N>
+    requires std::equality_comparable<Value>
+  void operator()(const std::string& name, const Value& field, FieldInfo info,
+                  const std::array<Choice<Value>, N>& choices) {
     add(name, ParamKind::String, std::string(choice_name(choices, field)), std::move(info), choice_names(choices));
   }
 
@@ -108,14 +114,20 @@ class ReadVisitor {
       throw std::logic_error("parameter '" + name + "' is not an int");
     field = static_cast<int>(d);
   }
+  void operator()(const std::string& name, std::size_t& field, const FieldInfo&) {
+    const double d = number(name);
+    if (d != std::floor(d) || d < 0 || d > 9007199254740992.0)
+      throw std::logic_error("parameter '" + name + "' is not a count");
+    field = static_cast<std::size_t>(d);
+  }
   void operator()(const std::string& name, bool& field, const FieldInfo&) { field = get<bool>(name, "a bool"); }
   void operator()(const std::string& name, std::string& field, const FieldInfo&,
                   const std::vector<std::string>& = {}) {
     field = get<std::string>(name, "a string");
   }
-  template <class Enum, std::size_t N>
-    requires std::is_enum_v<Enum>
-  void operator()(const std::string& name, Enum& field, const FieldInfo&, const std::array<Choice<Enum>, N>& choices) {
+  template <class Value, std::size_t N>
+    requires std::equality_comparable<Value>
+  void operator()(const std::string& name, Value& field, const FieldInfo&, const std::array<Choice<Value>, N>& choices) {
     const auto& text = get<std::string>(name, "a string");
     const auto value = choice_value(choices, text);
     if (!value) throw std::logic_error("parameter '" + name + "': '" + text + "' is none of its choices");
@@ -142,15 +154,18 @@ class WriteVisitor {
   void operator()(const std::string& name, const int& field, const FieldInfo&) {
     out.values[name] = static_cast<double>(field);
   }
+  void operator()(const std::string& name, const std::size_t& field, const FieldInfo&) {
+    out.values[name] = static_cast<double>(field);
+  }
   void operator()(const std::string& name, const bool& field, const FieldInfo&) { out.values[name] = field; }
   void operator()(const std::string& name, const std::string& field, const FieldInfo&,
                   const std::vector<std::string>& = {}) {
     out.values[name] = field;
   }
-  template <class Enum, std::size_t N>
-    requires std::is_enum_v<Enum>
-  void operator()(const std::string& name, const Enum& field, const FieldInfo&,
-                  const std::array<Choice<Enum>, N>& choices) {
+  template <class Value, std::size_t N>
+    requires std::equality_comparable<Value>
+  void operator()(const std::string& name, const Value& field, const FieldInfo&,
+                  const std::array<Choice<Value>, N>& choices) {
     out.values[name] = std::string(choice_name(choices, field));
   }
   Params out;

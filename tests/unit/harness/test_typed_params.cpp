@@ -111,6 +111,47 @@ TEST(TypedParams, AValueOfTheWrongKindOrMissingIsABug) {
   EXPECT_THROW(read_params<Sample>(p), std::logic_error);
 }
 
+// A count as the libraries keep it (std::size_t), and a pair of flags named
+// by one word: the two field types besides the scalars and enums.
+struct Flags {
+  bool left = false, right = false;
+  friend bool operator==(const Flags&, const Flags&) = default;
+};
+constexpr std::array<Choice<Flags>, 3> kFlagNames{
+    {{"none", {false, false}}, {"left", {true, false}}, {"both", {true, true}}}};
+struct CountsAndFlags {
+  std::size_t points = 200;
+  Flags flags{true, false};
+  template <class V>
+  void visit(V& v) {
+    v("points", points, {.meaning = "points sampled", .source = "ours", .min = 1.0, .max = 100000.0});
+    v("flags", flags, {.meaning = "which sides", .source = "ours"}, kFlagNames);
+  }
+};
+
+TEST(TypedParams, ACountIsAnIntegerAndATableMayNameStructValues) {
+  const auto decls = declare_params<CountsAndFlags>();
+  ASSERT_EQ(decls.size(), 2u);
+  EXPECT_EQ(decls[0].kind, ParamKind::Integer);
+  EXPECT_EQ(std::get<double>(decls[0].default_value), 200.0);
+  EXPECT_EQ(decls[1].kind, ParamKind::String);
+  EXPECT_EQ(std::get<std::string>(decls[1].default_value), "left");
+  EXPECT_EQ(decls[1].choices, (std::vector<std::string>{"none", "left", "both"}));
+
+  Params p = params_of(CountsAndFlags{});
+  p.values["points"] = 4096.0;
+  p.values["flags"] = std::string("both");
+  const CountsAndFlags read = read_params<CountsAndFlags>(p);
+  EXPECT_EQ(read.points, 4096u);
+  EXPECT_EQ(read.flags, (Flags{true, true}));
+  EXPECT_EQ(params_of(read).values, p.values);
+
+  p.values["points"] = -1.0;  // not a count
+  EXPECT_THROW(read_params<CountsAndFlags>(p), std::logic_error);
+  p.values["points"] = 2.5;
+  EXPECT_THROW(read_params<CountsAndFlags>(p), std::logic_error);
+}
+
 struct TwiceDeclared {
   double a = 1, b = 2;
   template <class V>
