@@ -43,6 +43,7 @@
 #include "experiments/experiments.hpp"
 #include "experiments/exploration.hpp"
 #include "experiments/grasp_params.hpp"
+#include "experiments/random_grasp.hpp"
 #include "grasp/random_grasps.hpp"
 #include "harness/experiment.hpp"
 #include "harness/runner.hpp"
@@ -267,26 +268,23 @@ void print_row(const Row& r) {
 
 std::vector<Row> run_random(Trial& t, const std::string& name, Row& setup) {
   auto& ctx = t.context();
-  const auto& p = t.params;
+  const auto p = harness::read_params<experiments::RandomGraspExperimentParams>(t.params);
   double w0 = wall_now(), c0 = thread_cpu_now();
   experiments::RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
-  auto settings = experiments::exploration_settings(p);
-  settings.attempt.detector = experiments::prepare_grasping(ctx, robot, p, sensor_noise);
+  auto settings = p.exploring.exploration;
+  experiments::prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
   setup = {name, "set-up", ctx.data->time, wall_now() - w0, thread_cpu_now() - c0, 0};
 
-  grasp::RandomGraspParams rp;
-  rp.closing_share = p.num("closing_share");
-  const int batch_size = p.integer("batch_size");
   Rng hypotheses(ctx.seed, "random_grasps");
   experiments::Strategy strategy;
   strategy.name = "random";
   strategy.propose = [&](harness::TrialContext&, int, int) {
     std::vector<grasp::GraspHypothesis> out;
-    for (int k = 0; k < batch_size; ++k) out.push_back(grasp::random_grasp(hypotheses, rp));
+    for (int k = 0; k < p.batch_size; ++k) out.push_back(grasp::random_grasp(hypotheses, p.random_grasps));
     return out;
   };
-  const auto cell = experiments::cell_collision_world(ctx, p);
+  const auto cell = experiments::cell_collision_world(ctx, p.exploring.setup);
   for (auto& t : ctx.data->timer) t = {};
   step_stats = {};
   mjcb_control = count_step;
@@ -343,7 +341,8 @@ std::vector<Row> run_whole_trial(Trial& t, const std::string& name, Row& setup) 
     const double w0 = wall_now(), c0 = thread_cpu_now();
     experiments::RobotSession robot(ctx.stepper, robot::kHome);
     Rng sensor_noise(ctx.seed, "ft_noise");
-    experiments::prepare_grasping(ctx, robot, t.params, sensor_noise);
+    auto grasping = harness::read_params<experiments::AttemptParams>(t.params);
+    experiments::prepare_grasping(ctx, robot, grasping.setup, grasping.attempt.detector, sensor_noise);
     setup = {name, "set-up", ctx.data->time, wall_now() - w0, thread_cpu_now() - c0, 0};
   }
   auto& ctx = t.context();
@@ -441,6 +440,7 @@ int main(int argc, char** argv) {
     std::printf("%-28s set-up: sim %.2f s, wall %.3f s (cpu %.3f s)\n", name.c_str(), setup.sim, setup.wall, setup.cpu);
     // The detector's margin on motions that met nothing (as the exploration
     // metrics report it): the arm's own acceleration peaks against the limits.
+    const auto limits = harness::read_params<experiments::AttemptParams>(t.params).attempt.detector;
     double peak_force = 0, peak_torque = 0;
     for (const auto& r : rows)
       if (r.outcome != "collision") {
@@ -449,8 +449,8 @@ int main(int argc, char** argv) {
       }
     std::printf("%-28s detector peaks without a collision: |F_d| %.2f N (margin %.2f N to L_force %.1f), |T_d| %.3f N m "
                 "(margin %.3f to L_torque %.2f)\n",
-                name.c_str(), peak_force, t.params.num("L_force") - peak_force, t.params.num("L_force"), peak_torque,
-                t.params.num("L_torque") - peak_torque, t.params.num("L_torque"));
+                name.c_str(), peak_force, limits.limit_force - peak_force, limits.limit_force, peak_torque,
+                limits.limit_torque - peak_torque, limits.limit_torque);
     std::printf("%-28s MEDIAN of %zu attempts: sim %.2f s  wall %.3f s  RTF %.1f  (max wall %.3f s)\n", name.c_str(),
                 rows.size(), median(sim), median(wall), median(rtf), *std::max_element(wall.begin(), wall.end()));
     std::fflush(stdout);

@@ -27,7 +27,51 @@ namespace oac::experiments {
 
 namespace {
 
-using harness::ParamKind;
+// The decomposition of box_grasp: [C] Table I's middle gain, t = 0.94.
+grasp::DecompositionParams box_grasp_decomposition_defaults() {
+  grasp::DecompositionParams d;
+  d.gain_threshold = 0.94;
+  return d;
+}
+
+// The parameters of a box run: the exploration group (the planner knows the
+// clusters' points), the camera path, the decomposition of [C] §III and the
+// box-face grasps for the PG70.
+struct BoxGraspExperimentParams {
+  ExplorationParams exploring = perceiving_exploration_params();
+  CameraPathSettings camera;
+  grasp::DecompositionParams decomposition = box_grasp_decomposition_defaults();
+  grasp::BoxGraspParams grasps;
+  double knowledge_voxel = 0.01;  // m
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    exploring.visit(v);
+    v("input", camera.input,
+      {.meaning = "camera (dense stereo on the rendered pair) or camera_oracle (the true depth buffer)",
+       .source = "ours"},
+      kCloudInputNames);
+    camera.visit(v);
+    v("gain", decomposition.gain_threshold,
+      {.meaning = "t of [C] eq. 2 for the decomposition", .source = "[C] Table I (its middle value)", .min = 0.0,
+       .max = 1.0});
+    v("min_points", decomposition.min_points,
+      {.meaning = "a child box with fewer points is dropped as noise", .source = "ours", .min = 1.0,
+       .max = 100000.0});
+    v("opening_margin", grasps.opening_margin,
+      {.unit = "m", .meaning = "box width + this must fit the 68 mm opening", .source = "ours", .min = 0.0,
+       .max = 0.06});
+    v("tip_depth_share", grasps.tip_depth_share,
+      {.meaning = "finger ends this share of the box depth past the face", .source = "ours", .min = 0.05,
+       .max = 1.0});
+    v("max_tip_depth", grasps.max_tip_depth,
+      {.unit = "m", .meaning = "how far at most the finger ends reach past the face", .source = "ours",
+       .min = 0.005, .max = 0.06});
+    v("knowledge_voxel", knowledge_voxel,
+      {.unit = "m", .meaning = "the planner gets one cluster point per voxel of this edge", .source = "ours",
+       .min = 0.002, .max = 0.1});
+  }
+};
 
 struct FirstLook {
   bool done = false;
@@ -36,22 +80,17 @@ struct FirstLook {
   SceneScore score;
 };
 
-harness::TrialResult run_box_grasp(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
+harness::TrialResult run_box_grasp(harness::TrialContext& ctx, const BoxGraspExperimentParams& p) {
   RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
-  ExplorationSettings settings = exploration_settings(p);
-  settings.attempt.detector = prepare_grasping(ctx, robot, p, sensor_noise);
+  ExplorationSettings settings = p.exploring.exploration;
+  prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
 
-  const CameraPathSettings camera = camera_path_settings(p);
-  grasp::DecompositionParams decomposition;
-  decomposition.gain_threshold = p.num("gain");
-  decomposition.min_points = static_cast<std::size_t>(p.integer("min_points"));
-  grasp::BoxGraspParams box_params;
-  box_params.opening_margin = p.num("opening_margin");
-  box_params.tip_depth_share = p.num("tip_depth_share");
-  box_params.max_tip_depth = p.num("max_tip_depth");
-  const double knowledge_voxel = p.num("knowledge_voxel");
+  const CameraPathSettings& camera = p.camera;
+  camera.require_odd_block_size();
+  const grasp::DecompositionParams& decomposition = p.decomposition;
+  const grasp::BoxGraspParams& box_params = p.grasps;
+  const double knowledge_voxel = p.knowledge_voxel;
 
   FirstLook first;
   std::vector<grasp::GraspHypothesis> cycle_hypotheses;
@@ -124,7 +163,7 @@ harness::TrialResult run_box_grasp(harness::TrialContext& ctx) {
     images.push_back(save_trial_picture(c, cycle_label(cycle, "boxes"), img));
   };
 
-  const robot::CollisionWorld cell = cell_collision_world(ctx, p);
+  const robot::CollisionWorld cell = cell_collision_world(ctx, p.exploring.setup);
   const auto before = object_heights(ctx.workcell, ctx.data);
   const auto result = explore(ctx, robot, strategy, settings, cell, sensor_noise);
 
@@ -163,32 +202,7 @@ harness::Experiment box_grasp_experiment() {
   e.description =
       "Box-face grasps with the PG70 on the box decomposition of dense-stereo clusters, tried through the exploration cycle.";
   e.source = "[C] Huebner et al. 2008, §III, §IV-B (box grasps), Fig. 5(j) (stereo input); adapted to the PG70 on the RX60 (docs/boxes.md)";
-  e.params = exploration_param_decls();
-  for (auto& d : e.params)
-    if (d.name == "scene_knowledge") d.default_value = std::string("perceived");
-  e.params.push_back({"input", ParamKind::String, std::string("camera"),
-                      "", "camera (dense stereo on the rendered pair) or camera_oracle (the true depth buffer)",
-                      "ours", std::nullopt,
-                      std::nullopt, {"camera", "camera_oracle"}});
-  for (auto& d : camera_path_param_decls()) e.params.push_back(d);
-  e.params.push_back({"gain", ParamKind::Number, 0.94,
-                      "", "t of [C] eq. 2 for the decomposition",
-                      "[C] Table I (its middle value)", 0.0, 1.0, {}});
-  e.params.push_back({"min_points", ParamKind::Integer, 10.0,
-                      "", "a child box with fewer points is dropped as noise",
-                      "ours", 1.0, 100000.0, {}});
-  e.params.push_back({"opening_margin", ParamKind::Number, 0.005,
-                      "m", "box width + this must fit the 68 mm opening",
-                      "ours", 0.0, 0.06, {}});
-  e.params.push_back({"tip_depth_share", ParamKind::Number, 0.6,
-                      "", "finger ends this share of the box depth past the face",
-                      "ours", 0.05, 1.0, {}});
-  e.params.push_back({"max_tip_depth", ParamKind::Number, 0.045,
-                      "m", "how far at most the finger ends reach past the face",
-                      "ours", 0.005, 0.06, {}});
-  e.params.push_back({"knowledge_voxel", ParamKind::Number, 0.01,
-                      "m", "the planner gets one cluster point per voxel of this edge",
-                      "ours", 0.002, 0.1, {}});
+  harness::set_params<BoxGraspExperimentParams>(e);
   e.metrics = exploration_metric_names();
   for (const harness::MetricDecl& m : std::vector<harness::MetricDecl>{
            {"success_rate", "", "share of the executed attempts that were successful (0 without attempts)"},
@@ -210,7 +224,7 @@ harness::Experiment box_grasp_experiment() {
            {"cluster_count_error", "", "clusters minus objects_truth: positive for split or spurious clusters"},
            {"centre_error_mm", "mm", "mean distance of a matched cluster's root box centre from its object's centre (scoring only)"}})
     e.metrics.push_back(m);
-  e.run_trial = run_box_grasp;
+  e.run_trial = harness::with_params<BoxGraspExperimentParams>(run_box_grasp);
   e.default_camera = grasping_camera_rig();
   e.diagnose = diagnose_exploration_run;
   return e;

@@ -20,7 +20,7 @@
 #include <memory>
 #include <mutex>
 #include <sstream>
-#include <variant>
+#include <string>
 
 #include "experiments/camera_objects.hpp"
 #include "experiments/experiments.hpp"
@@ -30,14 +30,13 @@
 #include "grasp/hand_hypotheses.hpp"
 #include "grasp/point_cloud.hpp"
 #include "grasp/task_semantics.hpp"
+#include "harness/typed_params.hpp"
 #include "sim/objects.hpp"
 #include "sim/world.hpp"
 
 namespace oac::experiments {
 
 namespace {
-
-using harness::ParamKind;
 
 std::vector<double> parse_gains(const std::string& text) {
   std::vector<double> out;
@@ -58,6 +57,89 @@ std::string gain_tag(double g) {
   std::snprintf(buf, sizeof buf, "t%03d", static_cast<int>(std::lround(g * 100)));
   return buf;
 }
+
+// The parameters of a box_grasp_quality run: the model, the decompositions
+// whose faces are grasped, the spherical baseline and its shards, the hand's
+// auto-grasp ([C] §IV-B).
+struct BoxGraspQualityParams {
+  std::string model = "bunny00";
+  double model_size = 0.15;  // m
+  std::string gains = "0.90,0.94,0.98";
+  double sphere_step_deg = 10.0;
+  int shards = 36;
+  std::string task = "all";
+  bool table = true;
+  grasp::FaceFilter faces;  // the table height follows `table`
+  grasp::HandGraspParams hand;
+  double close_step_deg = 4.0;                // hand.close_step in deg: hand_grasp()
+  grasp::DecompositionParams decomposition;   // the gain and the seed are set per level
+  std::size_t object_samples = 2000;
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    v("model", model,
+      {.meaning = "CGAL sample mesh, assimp's duck, or our mug / can / box / phone / laptop", .source = "ours"},
+      grasp::reference_model_names());
+    v("model_size", model_size,
+      {.unit = "m", .meaning = "the published meshes are scaled to this largest extent (ours keep their size)",
+       .source = "ours ([C] gives none)", .min = 0.02, .max = 1.0});
+    v("gains", gains,
+      {.meaning = "decompositions whose leaf faces are grasped, comma-separated", .source = "[C] §IV-B: 0.90, 0.94, 0.98"});
+    v("sphere_step_deg", sphere_step_deg,
+      {.unit = "deg", .meaning = "step of the two spherical angles and the hand rotation",
+       .source = "[C] §IV-B: 10 deg, 22,104 grasps", .min = 1.0, .max = 180.0});
+    v("shards", shards,
+      {.meaning = "trials the spherical grasps are dealt over (set trials to it)", .source = "ours", .min = 1.0,
+       .max = 100000.0});
+    v("task", task,
+      {.meaning = "grasp only the biggest (move_stably), smallest (show_to_camera) or outermost (hand_over) "
+                  "leaf box, or all",
+       .source = "[C] §V"},
+      {"all", "move_stably", "show_to_camera", "hand_over"});
+    v("table", table, {.meaning = "leaf faces on the table (the model's lowest z) are ungraspable", .source = "[C] §IV-B"});
+    v("occlusion_probe", faces.probe,
+      {.unit = "m", .meaning = "a face is occluded when points this far outside it lie in another box", .source = "ours",
+       .min = 0.0, .max = 0.1});
+    v("start_clearance", hand.start_clearance,
+      {.unit = "m", .meaning = "the hand starts this far beyond the object's bounding sphere",
+       .source = "[C]: 'a constant distance'; value ours", .min = 0.05, .max = 1.0});
+    v("retreat", hand.retreat,
+      {.unit = "m", .meaning = "distance back after the first contact", .source = "[C]: 'a small distance'; value ours",
+       .min = 0.0, .max = 0.1});
+    v("close_step_deg", close_step_deg,
+      {.unit = "deg", .meaning = "closing step (then bisected down to 1/8 deg)", .source = "ours", .min = 0.5,
+       .max = 20.0});
+    v("patch_cell", hand.patch_cell,
+      {.unit = "m", .meaning = "cell of the convex surface patches MuJoCo collides", .source = "ours", .min = 0.002,
+       .max = 0.1});
+    v("friction", hand.object_friction,
+      {.meaning = "μ of the object and the hand links (GraspIt-style: one μ)", .source = "ours ([C] gives none)",
+       .min = 0.0, .max = 2.0});
+    v("pads_collide", hand.pads_collide,
+      {.meaning = "the fingertip pads' rubber tips (μ 1.0, 3 mm proud) take part in the grasps (GraspIt's hand "
+                  "has none)",
+       .source = "ours"});
+    v("grid_cells", decomposition.cells_along_longest_edge,
+      {.meaning = "decomposition: grid cells along a box's longest edge", .source = "ours", .min = 2.0,
+       .max = 1024.0});
+    v("min_points", decomposition.min_points,
+      {.meaning = "decomposition: smaller children are noise", .source = "ours", .min = 1.0, .max = 100000.0});
+    v("mvbb_grid", decomposition.mvbb.grid_size,
+      {.meaning = "MVBB grid parameter", .source = "[C] §IV-A", .min = 1.0, .max = 10.0});
+    v("mvbb_sample", decomposition.mvbb.sample_size,
+      {.meaning = "MVBB sample size", .source = "[C] §IV-A", .min = 10.0, .max = 100000.0});
+    v("object_samples", object_samples,
+      {.meaning = "surface samples of our mug, can, box, phone, laptop for the boxes", .source = "ours", .min = 100.0,
+       .max = 1000000.0});
+  }
+
+  // The hand's auto-grasp, with the closing step in rad.
+  grasp::HandGraspParams hand_grasp() const {
+    grasp::HandGraspParams h = hand;
+    h.close_step = close_step_deg * M_PI / 180.0;
+    return h;
+  }
+};
 
 struct Tally {
   int grasps = 0, force_closure = 0;
@@ -94,25 +176,18 @@ std::pair<std::shared_ptr<const grasp::GraspTarget>, std::shared_ptr<const mjMod
   return cache[key] = {target, model};
 }
 
-harness::TrialResult run_box_grasp_quality(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
-  const std::string name = p.str("model");
+harness::TrialResult run_box_grasp_quality(harness::TrialContext& ctx, const BoxGraspQualityParams& p) {
+  const std::string& name = p.model;
   const bool ours = sim::find_object_type(name) != nullptr;
-  grasp::HandGraspParams hp;
-  hp.start_clearance = p.num("start_clearance");
-  hp.retreat = p.num("retreat");
-  hp.close_step = p.num("close_step_deg") * M_PI / 180.0;
-  hp.patch_cell = p.num("patch_cell");
-  hp.object_friction = p.num("friction");
-  hp.pads_collide = p.flag("pads_collide");
-  const auto [target_ptr, model] = cached_target(name, ours ? 0.0 : p.num("model_size"), hp);
+  const grasp::HandGraspParams hp = p.hand_grasp();
+  const auto [target_ptr, model] = cached_target(name, ours ? 0.0 : p.model_size, hp);
   const grasp::GraspTarget& target = *target_ptr;
   const grasp::TriangleMesh& mesh = target.mesh;
   grasp::HandGraspEvaluator hand(target, hp, model);
 
   harness::TrialResult r;
-  const int shards = p.integer("shards");
-  const double step_deg = p.num("sphere_step_deg");
+  const int shards = p.shards;
+  const double step_deg = p.sphere_step_deg;
   r.metrics["grasps_sphere_total"] = static_cast<double>(grasp::spherical_grasp_count(step_deg));
   r.metrics["r_max"] = target.r_max;
 
@@ -124,26 +199,21 @@ harness::TrialResult run_box_grasp_quality(harness::TrialContext& ctx) {
   // --- Box grasps (trial 0) ---
   if (ctx.index == 0) {
     const auto t0 = std::chrono::steady_clock::now();
-    grasp::PointCloud points = ours ? grasp::sample_surface(mesh, static_cast<std::size_t>(p.integer("object_samples")), ctx.scenario.seed)
+    grasp::PointCloud points = ours ? grasp::sample_surface(mesh, p.object_samples, ctx.scenario.seed)
                                     : grasp::mesh_vertices(mesh);
-    grasp::DecompositionParams d;
-    d.cells_along_longest_edge = p.integer("grid_cells");
-    d.min_points = static_cast<std::size_t>(p.integer("min_points"));
-    d.mvbb.grid_size = p.integer("mvbb_grid");
-    d.mvbb.sample_size = static_cast<std::size_t>(p.integer("mvbb_sample"));
+    grasp::DecompositionParams d = p.decomposition;
     d.mvbb.seed = ctx.scenario.seed;
-    grasp::FaceFilter filter;
-    filter.probe = p.num("occlusion_probe");
-    if (p.flag("table")) {
+    grasp::FaceFilter filter = p.faces;
+    if (p.table) {
       double z_min = 1e300;
       for (const auto& v : mesh.vertices) z_min = std::min(z_min, v.z());
       filter.table_z = z_min;
     }
-    const std::string task_name = p.str("task");
+    const std::string& task_name = p.task;
     Tally all_box;
     nlohmann::json levels = nlohmann::json::array();
     // The root: all 24 hypotheses ([C] §IV-B); then each gain's leaves.
-    std::vector<double> gains = parse_gains(p.str("gains"));
+    std::vector<double> gains = parse_gains(p.gains);
     gains.insert(gains.begin(), 0.0);  // 0: the root box alone
     for (double g : gains) {
       d.gain_threshold = g > 0 ? g : 0.0;
@@ -238,65 +308,7 @@ harness::Experiment box_grasp_quality_experiment() {
   e.name = "box_grasp_quality";
   e.description = "The Karlsruhe hand's ε and V on box-face grasps against spherical grasps around the model ([C] Fig. 6).";
   e.source = "[C] Huebner et al. 2008, §IV-B, Fig. 6; §V task semantics";
-  e.params.push_back({"model", ParamKind::String, std::string("bunny00"),
-                      "", "CGAL sample mesh, assimp's duck, or our mug / can / box / phone / laptop",
-                      "ours", std::nullopt, std::nullopt,
-                      grasp::reference_model_names()});
-  e.params.push_back({"model_size", ParamKind::Number, 0.15,
-                      "m", "the published meshes are scaled to this largest extent (ours keep their size)",
-                      "ours ([C] gives none)", 0.02, 1.0, {}});
-  e.params.push_back({"gains", ParamKind::String, std::string("0.90,0.94,0.98"),
-                      "", "decompositions whose leaf faces are grasped, comma-separated",
-                      "[C] §IV-B: 0.90, 0.94, 0.98", std::nullopt, std::nullopt, {}});
-  e.params.push_back({"sphere_step_deg", ParamKind::Number, 10.0,
-                      "deg", "step of the two spherical angles and the hand rotation",
-                      "[C] §IV-B: 10 deg, 22,104 grasps", 1.0, 180.0, {}});
-  e.params.push_back({"shards", ParamKind::Integer, 36.0,
-                      "", "trials the spherical grasps are dealt over (set trials to it)", "ours", 1.0, 100000.0, {}});
-  e.params.push_back({"task", ParamKind::String, std::string("all"),
-                      "", "grasp only the biggest (move_stably), smallest (show_to_camera) or outermost (hand_over) "
-                      "leaf box, or all",
-                      "[C] §V", std::nullopt,
-                      std::nullopt, {"all", "move_stably", "show_to_camera", "hand_over"}});
-  e.params.push_back({"table", ParamKind::Bool, true,
-                      "", "leaf faces on the table (the model's lowest z) are ungraspable",
-                      "[C] §IV-B", std::nullopt, std::nullopt, {}});
-  e.params.push_back({"occlusion_probe", ParamKind::Number, 0.01,
-                      "m", "a face is occluded when points this far outside it lie in another box",
-                      "ours", 0.0, 0.1, {}});
-  e.params.push_back({"start_clearance", ParamKind::Number, 0.11,
-                      "m", "the hand starts this far beyond the object's bounding sphere",
-                      "[C]: 'a constant distance'; value ours", 0.05, 1.0, {}});
-  e.params.push_back({"retreat", ParamKind::Number, 0.005,
-                      "m", "distance back after the first contact",
-                      "[C]: 'a small distance'; value ours", 0.0, 0.1, {}});
-  e.params.push_back({"close_step_deg", ParamKind::Number, 4.0,
-                      "deg", "closing step (then bisected down to 1/8 deg)",
-                      "ours", 0.5, 20.0, {}});
-  e.params.push_back({"patch_cell", ParamKind::Number, 0.012,
-                      "m", "cell of the convex surface patches MuJoCo collides",
-                      "ours", 0.002, 0.1, {}});
-  e.params.push_back({"friction", ParamKind::Number, 0.5,
-                      "", "μ of the object and the hand links (GraspIt-style: one μ)",
-                      "ours ([C] gives none)", 0.0, 2.0, {}});
-  e.params.push_back({"pads_collide", ParamKind::Bool, false,
-                      "", "the fingertip pads' rubber tips (μ 1.0, 3 mm proud) take part in the grasps (GraspIt's hand "
-                      "has none)",
-                      "ours",
-                      std::nullopt, std::nullopt, {}});
-  e.params.push_back({"grid_cells", ParamKind::Integer, 32.0,
-                      "", "decomposition: grid cells along a box's longest edge",
-                      "ours", 2.0, 1024.0, {}});
-  e.params.push_back({"min_points", ParamKind::Integer, 10.0,
-                      "", "decomposition: smaller children are noise",
-                      "ours", 1.0, 100000.0, {}});
-  e.params.push_back({"mvbb_grid", ParamKind::Integer, 3.0, "", "MVBB grid parameter", "[C] §IV-A", 1.0, 10.0, {}});
-  e.params.push_back({"mvbb_sample", ParamKind::Integer, 200.0,
-                      "", "MVBB sample size",
-                      "[C] §IV-A", 10.0, 100000.0, {}});
-  e.params.push_back({"object_samples", ParamKind::Integer, 2000.0,
-                      "", "surface samples of our mug, can, box, phone, laptop for the boxes",
-                      "ours", 100.0, 1000000.0, {}});
+  harness::set_params<BoxGraspQualityParams>(e);
   e.metrics = {
       {"best_epsilon_box", "", "best ε (GraspIt's worst-case force-closure measure) over every box-face grasp, root and all gains; 0 without force closure ([C] §IV-B, Fig. 6)"},
       {"best_epsilon_sphere", "", "best ε of this trial's shard of the spherical grasps (the maximum over the trials is the model's best)"},
@@ -319,8 +331,7 @@ harness::Experiment box_grasp_quality_experiment() {
   // Trial 0's metrics per decomposition level, named by gain_tag: declared
   // for the default `gains`, [C] §IV-B's 0.90, 0.94 and 0.98; other gains
   // report under their own tags, undeclared.
-  const auto gains = std::find_if(e.params.begin(), e.params.end(), [](const harness::ParamDecl& d) { return d.name == "gains"; });
-  for (double g : parse_gains(std::get<std::string>(gains->default_value))) {
+  for (double g : parse_gains(BoxGraspQualityParams{}.gains)) {
     const std::string tag = gain_tag(g);
     char at[64];
     std::snprintf(at, sizeof at, "the t = %.2f decomposition", g);
@@ -332,7 +343,7 @@ harness::Experiment box_grasp_quality_experiment() {
     e.metrics.push_back({"faces_occluded_" + tag, "", std::string("leaf faces of ") + at + " occluded by another box: not grasped ([C] §IV-B)"});
     e.metrics.push_back({"faces_on_table_" + tag, "", std::string("leaf faces of ") + at + " on the table (`table`): not grasped ([C] §IV-B)"});
   }
-  e.run_trial = run_box_grasp_quality;
+  e.run_trial = harness::with_params<BoxGraspQualityParams>(run_box_grasp_quality);
   return e;
 }
 

@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include "experiments/session.hpp"
 #include "experiments/trial_rendering.hpp"
@@ -15,74 +14,6 @@
 
 namespace oac::experiments {
 
-using harness::ParamKind;
-
-CloudInput cloud_input_from(const std::string& name) {
-  if (name == "camera") return CloudInput::camera;
-  if (name == "camera_oracle") return CloudInput::camera_oracle;
-  throw std::invalid_argument("unknown camera input '" + name + "'");
-}
-
-std::vector<harness::ParamDecl> camera_path_param_decls() {
-  const vision::DenseStereoParams st;
-  const vision::SegmentationParams sg;
-  return {
-      {"stereo_downscale", ParamKind::Integer, static_cast<double>(st.downscale),
-       "", "dense stereo: the pair is matched at 1/n of its size (docs/boxes.md)", "ours", 1.0, 8.0, {}},
-      {"sgbm_block_size", ParamKind::Integer, static_cast<double>(st.block_size),
-       "px", "dense stereo: StereoSGBM's matched window (odd, at the matched scale)", "ours", 1.0, 21.0, {}},
-      {"sgbm_uniqueness", ParamKind::Integer, static_cast<double>(st.uniqueness_ratio),
-       "%", "dense stereo: StereoSGBM's uniqueness ratio", "ours", 0.0, 100.0, {}},
-      {"stereo_min_depth", ParamKind::Number, st.min_depth,
-       "m", "nearest depth searched (sets the disparity range)",
-       "ours", 0.1, 5.0, {}},
-      {"stereo_max_depth", ParamKind::Number, st.max_depth, "m", "farthest depth searched", "ours", 0.2, 10.0, {}},
-      {"plane_band", ParamKind::Number, sg.plane.inlier_distance,
-       "m", "RANSAC inlier band of the support plane",
-       "ours", 0.0005, 0.05, {}},
-      {"min_height", ParamKind::Number, sg.min_height,
-       "m", "height above the fitted plane below which points belong to it",
-       "ours", 0.0, 0.1, {}},
-      {"cluster_voxel", ParamKind::Number, sg.clusters.voxel_size,
-       "m", "voxel edge of the connected-component clustering",
-       "ours", 0.001, 0.1, {}},
-      {"outlier_radius", ParamKind::Number, sg.outlier_radius,
-       "m", "radius of the per-cluster outlier filter",
-       "ours", 0.0005, 0.05, {}},
-      {"outlier_min_neighbours", ParamKind::Integer, static_cast<double>(sg.outlier_min_neighbours),
-       "", "a cluster point needs this many others within outlier_radius (0: no filter)", "ours", 0.0, 1000.0, {}},
-      {"max_disparity_gradient", ParamKind::Number, st.max_disparity_gradient,
-       "px/px", "dense stereo: a steeper disparity (a depth edge) drops the pixel (0: keep all)",
-       "ours", 0.0, 10.0, {}},
-      {"min_texture", ParamKind::Number, st.min_texture,
-       "", "dense stereo: texture validation, the grey-level std. dev. a pixel's window needs (0: off)",
-       "ours", 0.0, 100.0, {}},
-      {"cluster_min_points", ParamKind::Integer, static_cast<double>(sg.clusters.min_points),
-       "", "clusters with fewer points are dropped as noise", "ours", 1.0, 100000.0, {}},
-  };
-}
-
-CameraPathSettings camera_path_settings(const harness::Params& p) {
-  CameraPathSettings s;
-  s.input = cloud_input_from(p.str("input"));
-  s.stereo.downscale = p.integer("stereo_downscale");
-  s.stereo.block_size = p.integer("sgbm_block_size");
-  if (s.stereo.block_size % 2 == 0) throw std::invalid_argument("sgbm_block_size must be odd");
-  s.stereo.uniqueness_ratio = p.integer("sgbm_uniqueness");
-  s.stereo.min_depth = p.num("stereo_min_depth");
-  s.stereo.max_depth = p.num("stereo_max_depth");
-  s.oracle_stride = s.stereo.downscale;
-  s.segmentation.plane.inlier_distance = p.num("plane_band");
-  s.segmentation.min_height = p.num("min_height");
-  s.segmentation.clusters.voxel_size = p.num("cluster_voxel");
-  s.segmentation.outlier_radius = p.num("outlier_radius");
-  s.segmentation.outlier_min_neighbours = p.integer("outlier_min_neighbours");
-  s.stereo.max_disparity_gradient = p.num("max_disparity_gradient");
-  s.stereo.min_texture = p.num("min_texture");
-  s.segmentation.clusters.min_points = static_cast<std::size_t>(p.integer("cluster_min_points"));
-  return s;
-}
-
 CameraObjects perceive_objects(harness::TrialContext& ctx, const CameraPathSettings& s) {
   CameraObjects out;
   auto& renderer = trial_renderer(ctx);
@@ -90,7 +21,7 @@ CameraObjects perceive_objects(harness::TrialContext& ctx, const CameraPathSetti
   const render::StereoCalibration calib = renderer.calibration(ctx.data);
   out.left = frame.left.clone();
   out.cloud = s.input == CloudInput::camera ? vision::dense_stereo_cloud(frame, calib, s.stereo)
-                                            : vision::depth_buffer_cloud(frame, calib.left, s.oracle_stride, s.stereo.max_depth);
+                                            : vision::depth_buffer_cloud(frame, calib.left, s.stereo.downscale, s.stereo.max_depth);
   out.cloud_ms = out.cloud.ms;
   const auto t0 = std::chrono::steady_clock::now();
   vision::SegmentationParams seg = s.segmentation;

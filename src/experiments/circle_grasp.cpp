@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 
@@ -27,7 +28,70 @@ namespace oac::experiments {
 
 namespace {
 
-using harness::ParamKind;
+// The two perception modes the circle detector runs on (it needs the 2D
+// primitives of the left image, which oracle_edges has none of).
+constexpr std::array<Choice<vision::PerceptionMode>, 2> kCirclePerceptionModes{
+    {{"stereo", vision::PerceptionMode::stereo}, {"oracle_depth", vision::PerceptionMode::oracle_depth}}};
+
+// The parameters of a circle run: the exploration group (the planner knows
+// what the robot perceived), the perception, [B]'s circle detection and the
+// brim grasp with its approach until touch.
+struct CircleGraspParams {
+  ExplorationParams exploring = perceiving_exploration_params();
+  vision::PerceptionParams perception;
+  vision::CircleParams circles;
+  double alpha2_deg = 10.0;  // α2 as a scenario gives it; circles.significance.max_angle is in rad
+  grasp::BrimParams brim;
+  bool brim_touch = true;
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    exploring.visit(v);
+    v("perception", perception.mode,
+      {.meaning = "stereo (the robot's own) or oracle_depth (3D from the true depth buffer)", .source = "ours"},
+      kCirclePerceptionModes);
+    v("alpha1_px", circles.significance.max_distance_px,
+      {.unit = "px", .meaning = "α1 of [B] eq. (2): a supporting primitive's distance to the ellipse",
+       .source = "[B] eq. (2); value ours ([B] names no value)", .min = 0.1, .max = 10.0});
+    v("alpha2_deg", alpha2_deg,
+      {.unit = "deg", .meaning = "α2 of [B] eq. (3): its orientation against the ellipse's tangent",
+       .source = "[B] eq. (3); value ours ([B] names no value)", .min = 0.5, .max = 45.0});
+    v("alpha3", circles.min_significance,
+      {.meaning = "α3 of [B] §2.2: the covered share of the perimeter a true ellipse needs",
+       .source = "[B] §2.2; value ours ([B] names no value)", .min = 0.05, .max = 1.0});
+    v("min_projected_significance", circles.min_projected_significance,
+      {.meaning = "[B] §2.4: the projected 3D circle's significance a group's best needs to be kept",
+       .source = "ours, measured: docs/circles.md ([B] gives none)", .min = 0.0, .max = 1.0});
+    v("merge_distance_px", circles.merge_distance_px,
+      {.meaning = "[B] §2.1: contours are merged when their closest end points are this close",
+       .source = "ours: 3 primitive spacings", .min = 1.0, .max = 100.0});
+    v("brim_depth", brim.depth,
+      {.unit = "m", .meaning = "h of [B] eq. (6): the finger ends this far below the brim", .source = "[B] eq. (6)",
+       .min = 0.0, .max = 0.06});
+    v("brim_touch", brim_touch,
+      {.meaning = "the approach stops where the wrist F/T sensor first feels a touch (a closed lid, a bottom "
+                  "nearer than h) and the grasp is made there; false: always h",
+       .source = "ours ([B] §3.2 leaves h to \"the requirements of the scene\")"});
+    v("brim_touch_force", exploring.exploration.attempt.touch_force,
+      {.unit = "N", .meaning = "|F_d| on the straight approach that counts as a touch",
+       .source = "ours: 1/5 of L_force", .min = 0.5, .max = 15.0});
+    v("brim_touch_torque", exploring.exploration.attempt.touch_torque,
+      {.unit = "N m", .meaning = "|T_d| that counts as a touch", .source = "ours: 1/5 of L_torque", .min = 0.02,
+       .max = 0.5});
+    v("brim_touch_backoff", exploring.exploration.attempt.touch_backoff,
+      {.unit = "m", .meaning = "the fingers back off this far from where the touch stopped them", .source = "ours",
+       .min = 0.0, .max = 0.01});
+    v("brim_samples", brim.samples,
+      {.meaning = "t sampled around each circle (the manifold of eq. 6)", .source = "ours", .min = 1.0, .max = 72.0});
+  }
+
+  // The detection's parameters, with α2 in rad.
+  vision::CircleParams circle_detection() const {
+    vision::CircleParams c = circles;
+    c.significance.max_angle = alpha2_deg * CV_PI / 180.0;
+    return c;
+  }
+};
 
 Eigen::Vector3d to_eigen(const cv::Vec3d& v) { return {v[0], v[1], v[2]}; }
 
@@ -75,29 +139,16 @@ nlohmann::json first_look_json(const FirstLook& f) {
   return {{"true_circles", truth}, {"detections", detections}};
 }
 
-harness::TrialResult run_circle_grasp(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
+harness::TrialResult run_circle_grasp(harness::TrialContext& ctx, const CircleGraspParams& p) {
   RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
-  ExplorationSettings settings = exploration_settings(p);
-  settings.attempt.detector = prepare_grasping(ctx, robot, p, sensor_noise);
+  ExplorationSettings settings = p.exploring.exploration;
+  prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
 
-  vision::PerceptionParams perception;
-  perception.mode = p.str("perception") == "oracle_depth" ? vision::PerceptionMode::oracle_depth
-                                                          : vision::PerceptionMode::stereo;
-  vision::CircleParams circles;
-  circles.significance.max_distance_px = p.num("alpha1_px");
-  circles.significance.max_angle = p.num("alpha2_deg") * CV_PI / 180.0;
-  circles.min_significance = p.num("alpha3");
-  circles.min_projected_significance = p.num("min_projected_significance");
-  circles.merge_distance_px = p.num("merge_distance_px");
-  grasp::BrimParams brim;
-  brim.depth = p.num("brim_depth");
-  brim.samples = p.integer("brim_samples");
-  const bool brim_touch = p.flag("brim_touch");
-  settings.attempt.touch_force = p.num("brim_touch_force");
-  settings.attempt.touch_torque = p.num("brim_touch_torque");
-  settings.attempt.touch_backoff = p.num("brim_touch_backoff");
+  const vision::PerceptionParams& perception = p.perception;
+  const vision::CircleParams circles = p.circle_detection();
+  const grasp::BrimParams& brim = p.brim;
+  const bool brim_touch = p.brim_touch;
   CircleMatchParams matching;
   const grasp::RegionOfInterest roi;
 
@@ -174,7 +225,7 @@ harness::TrialResult run_circle_grasp(harness::TrialContext& ctx) {
     images.push_back(save_trial_picture(c, cycle_label(cycle, "circles"), img));
   };
 
-  const robot::CollisionWorld cell = cell_collision_world(ctx, p);
+  const robot::CollisionWorld cell = cell_collision_world(ctx, p.exploring.setup);
   const auto before = object_heights(ctx.workcell, ctx.data);
   const auto result = explore(ctx, robot, strategy, settings, cell, sensor_noise);
 
@@ -230,45 +281,7 @@ harness::Experiment circle_grasp_experiment() {
   e.name = "circle_grasp";
   e.description = "3D circles from the stereo pair ([B]) and brim grasps on them, tried through the exploration cycle.";
   e.source = "[B] Başeski et al. 2008, §2-3; deliverable §3.1";
-  e.params = exploration_param_decls();
-  for (auto& d : e.params)
-    if (d.name == "scene_knowledge") d.default_value = std::string("perceived");
-  e.params.push_back({"perception", ParamKind::String, std::string("stereo"),
-                      "", "stereo (the robot's own) or oracle_depth (3D from the true depth buffer)",
-                      "ours", std::nullopt,
-                      std::nullopt, {"stereo", "oracle_depth"}});
-  e.params.push_back({"alpha1_px", ParamKind::Number, 1.0,
-                      "px", "α1 of [B] eq. (2): a supporting primitive's distance to the ellipse",
-                      "[B] eq. (2); value ours ([B] names no value)", 0.1, 10.0, {}});
-  e.params.push_back({"alpha2_deg", ParamKind::Number, 10.0,
-                      "deg", "α2 of [B] eq. (3): its orientation against the ellipse's tangent",
-                      "[B] eq. (3); value ours ([B] names no value)", 0.5, 45.0, {}});
-  e.params.push_back({"alpha3", ParamKind::Number, 0.6,
-                      "", "α3 of [B] §2.2: the covered share of the perimeter a true ellipse needs",
-                      "[B] §2.2; value ours ([B] names no value)", 0.05, 1.0, {}});
-  e.params.push_back({"min_projected_significance", ParamKind::Number, 0.45,
-                      "", "[B] §2.4: the projected 3D circle's significance a group's best needs to be kept",
-                      "ours, measured: docs/circles.md ([B] gives none)", 0.0, 1.0, {}});
-  e.params.push_back({"merge_distance_px", ParamKind::Number, 15.0,
-                      "", "[B] §2.1: contours are merged when their closest end points are this close",
-                      "ours: 3 primitive spacings", 1.0, 100.0, {}});
-  e.params.push_back({"brim_depth", ParamKind::Number, 0.02,
-                      "m", "h of [B] eq. (6): the finger ends this far below the brim",
-                      "[B] eq. (6)", 0.0, 0.06, {}});
-  e.params.push_back({"brim_touch", ParamKind::Bool, true,
-                      "", "the approach stops where the wrist F/T sensor first feels a touch (a closed lid, a bottom "
-                      "nearer than h) and the grasp is made there; false: always h",
-                      "ours ([B] §3.2 leaves h to \"the requirements of the scene\")", std::nullopt, std::nullopt, {}});
-  e.params.push_back({"brim_touch_force", ParamKind::Number, 3.0,
-                      "N", "|F_d| on the straight approach that counts as a touch",
-                      "ours: 1/5 of L_force", 0.5, 15.0, {}});
-  e.params.push_back({"brim_touch_torque", ParamKind::Number, 0.1,
-                      "N m", "|T_d| that counts as a touch", "ours: 1/5 of L_torque", 0.02, 0.5, {}});
-  e.params.push_back({"brim_touch_backoff", ParamKind::Number, 0.0015,
-                      "m", "the fingers back off this far from where the touch stopped them", "ours", 0.0, 0.01, {}});
-  e.params.push_back({"brim_samples", ParamKind::Integer, 16.0,
-                      "", "t sampled around each circle (the manifold of eq. 6)",
-                      "ours", 1.0, 72.0, {}});
+  harness::set_params<CircleGraspParams>(e);
   e.metrics = exploration_metric_names();
   for (const harness::MetricDecl& m : std::vector<harness::MetricDecl>{
            {"true_brims", "", "brims the left camera sees at least 80 % of in the first cycle (truth, scoring only)"},
@@ -288,7 +301,7 @@ harness::Experiment circle_grasp_experiment() {
            {"brim_success_rate", "", "share of the brim grasp attempts ([B] §3.2) that were successful; none without one"},
            {"brim_touch_stops", "", "brim grasp attempts whose approach a touch at the F/T sensor stopped (`brim_touch`)"}})
     e.metrics.push_back(m);
-  e.run_trial = run_circle_grasp;
+  e.run_trial = harness::with_params<CircleGraspParams>(run_circle_grasp);
   e.default_camera = grasping_camera_rig();
   e.diagnose = diagnose_exploration_run;
   return e;

@@ -8,9 +8,7 @@
 namespace oac::experiments {
 
 SceneKnowledge scene_knowledge_from(const std::string& name) {
-  if (name == "oracle") return SceneKnowledge::oracle;
-  if (name == "none") return SceneKnowledge::none;
-  if (name == "perceived") return SceneKnowledge::perceived;
+  if (const auto knowledge = choice_value(kSceneKnowledgeNames, name)) return *knowledge;
   throw std::invalid_argument("unknown scene knowledge '" + name + "'");
 }
 

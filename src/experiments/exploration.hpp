@@ -4,10 +4,12 @@
 // are found (reachable, collision-free, with a path), execute them in turn; a
 // success or an unstable grasp changes the scene, so it ends the cycle and the
 // scene is perceived again.
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "core/choices.hpp"
 #include "experiments/grasp_attempt.hpp"
 
 namespace oac::experiments {
@@ -38,6 +40,11 @@ struct Strategy {
 // the true geometry (oracle), nothing, or what the strategy perceived (the
 // thesis: 3D primitives as small cubes, Fig. 5.7).
 enum class SceneKnowledge { oracle, none, perceived };
+inline constexpr std::array<Choice<SceneKnowledge>, 3> kSceneKnowledgeNames{
+    {{"oracle", SceneKnowledge::oracle}, {"none", SceneKnowledge::none}, {"perceived", SceneKnowledge::perceived}}};
+// Temporary, for the experiments not yet on typed parameters (they read
+// `scene_knowledge` as a string): the value of kSceneKnowledgeNames named
+// `name`; throws std::invalid_argument for another name.
 SceneKnowledge scene_knowledge_from(const std::string& name);
 
 // Thesis Table 7.1, per cycle.

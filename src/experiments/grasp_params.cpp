@@ -8,94 +8,9 @@
 
 namespace oac::experiments {
 
-using harness::ParamKind;
+std::vector<harness::ParamDecl> attempt_param_decls() { return harness::declare_params<AttemptParams>(); }
 
-std::vector<harness::ParamDecl> attempt_param_decls() {
-  return {
-      {"L_force", ParamKind::Number, 15.0,
-       "N", "total force collision limit of eq. 6.3",
-       "thesis §6.3", 0.1, 300.0, {}},
-      {"L_torque", ParamKind::Number, 0.5,
-       "N m", "total torque collision limit of eq. 6.3",
-       "thesis §6.3", 0.001, 15.0, {}},
-      {"approach_distance", ParamKind::Number, 0.10,
-       "m", "approach pose back from the grasp along -Z_TCP",
-       "estimate", 0.01, 0.5, {}},
-      {"grip_force", ParamKind::Number, 200.0,
-       "N", "PG70 grip force limit (sum over both jaws)",
-       "Schunk PG70 data (docs/models.md)", 1.0, 400.0, {}},
-      {"free_speed_fraction", ParamKind::Number, 0.35,
-       "", "fraction of nominal joint speed, home <-> approach",
-       "ours", 0.01, 1.0, {}},
-      {"free_acceleration", ParamKind::Number, 4.0,
-       "rad/s^2", "joint acceleration, home <-> approach",
-       "ours", 0.1, 50.0, {}},
-      {"tool_speed_fraction", ParamKind::Number, 0.10,
-       "", "fraction of nominal joint speed, approach <-> grasp",
-       "ours", 0.01, 1.0, {}},
-      {"tool_acceleration", ParamKind::Number, 2.0,
-       "rad/s^2", "joint acceleration, approach <-> grasp",
-       "ours", 0.1, 50.0, {}},
-      {"pinch_delta_min", ParamKind::Number, 0.030,
-       "m", "Delta_min of [A] for the R_ft early failure",
-       "[A]; value ours ([A] names no value)", 0.0, 0.068, {}},
-      {"planner_iterations", ParamKind::Integer, 1000.0,
-       "", "RRT-Connect iterations per query (a count, so runs repeat)",
-       "ours", 10.0, 1000000.0, {}},
-      {"floor_lowering", ParamKind::Number, 0.01,
-       "m", "the floor of the collision model is lowered by this",
-       "thesis §7", 0.0, 0.1, {}},
-      {"scene_knowledge", ParamKind::String, std::string("oracle"),
-       "", "what the planner knows of the objects: oracle (true geometry), none, or perceived (the 3D primitives a "
-       "perceiving strategy saw, as small cubes)",
-       "thesis Fig. 5.7",
-       std::nullopt, std::nullopt, {"oracle", "none", "perceived"}},
-      {"ft_calibration_samples", ParamKind::Integer, 200.0,
-       "", "F/T samples averaged per calibration orientation",
-       "ours", 1.0, 100000.0, {}},
-      {"place_in_storage", ParamKind::Bool, true,
-       "", "put successfully grasped objects into the storage box",
-       "thesis ch. 5", std::nullopt, std::nullopt, {}},
-  };
-}
-
-std::vector<harness::ParamDecl> exploration_param_decls() {
-  auto p = attempt_param_decls();
-  p.push_back({"attempts", ParamKind::Integer, 30.0,
-               "", "grasp attempts per scene",
-               "thesis §7.2: 30", 1.0, 1000.0, {}});
-  p.push_back({"per_cycle", ParamKind::Integer, 5.0,
-               "", "executable grasps per exploration cycle",
-               "thesis §7: 5", 1.0, 100.0, {}});
-  p.push_back({"reset_scene_after_attempt", ParamKind::Bool, false,
-               "", "put the objects back after every attempt and do not end the cycle on a success",
-               "[A] §9 tested every hypothesis on the same scene", std::nullopt, std::nullopt, {}});
-  return p;
-}
-
-AttemptSettings attempt_settings(const harness::Params& p) {
-  AttemptSettings s;
-  s.detector.limit_force = p.num("L_force");
-  s.detector.limit_torque = p.num("L_torque");
-  s.approach_distance = p.num("approach_distance");
-  s.grip_force = p.num("grip_force");
-  s.free_motion = {p.num("free_speed_fraction"), p.num("free_acceleration")};
-  s.tool_motion = {p.num("tool_speed_fraction"), p.num("tool_acceleration")};
-  s.pinch_delta_min = p.num("pinch_delta_min");
-  s.planner_iterations = p.integer("planner_iterations");
-  s.place_in_storage = p.flag("place_in_storage");
-  return s;
-}
-
-ExplorationSettings exploration_settings(const harness::Params& p) {
-  ExplorationSettings s;
-  s.attempt = attempt_settings(p);
-  s.max_attempts = p.integer("attempts");
-  s.per_cycle = p.integer("per_cycle");
-  s.knowledge = scene_knowledge_from(p.str("scene_knowledge"));
-  s.reset_scene_after_attempt = p.flag("reset_scene_after_attempt");
-  return s;
-}
+AttemptSettings attempt_settings(const harness::Params& p) { return harness::read_params<AttemptParams>(p).attempt; }
 
 std::vector<harness::MetricDecl> exploration_metric_names() {
   return {
@@ -234,20 +149,27 @@ harness::RunDiagnosis diagnose_scripted_run(const std::vector<nlohmann::json>& t
   return d;
 }
 
-robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, const harness::Params& p) {
+robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, const GraspingSetup& setup) {
   robot::CollisionOptions options;
-  options.floor_lowering = p.num("floor_lowering");
+  options.floor_lowering = setup.floor_lowering;
   return robot::CollisionWorld(ctx.model(), options);
+}
+
+void prepare_grasping(harness::TrialContext& ctx, RobotSession& robot, const GraspingSetup& setup,
+                      CollisionDetector& detector, Rng& sensor_noise) {
+  settle_scene(ctx, robot);
+  detector.dead_load = calibrate_ft(robot, setup.ft_calibration_samples, sensor_noise);
+}
+
+robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, const harness::Params& p) {
+  return cell_collision_world(ctx, harness::read_params<AttemptParams>(p).setup);
 }
 
 CollisionDetector prepare_grasping(harness::TrialContext& ctx, RobotSession& robot, const harness::Params& p,
                                    Rng& sensor_noise) {
-  settle_scene(ctx, robot);
-  CollisionDetector detector;
-  detector.dead_load = calibrate_ft(robot, p.integer("ft_calibration_samples"), sensor_noise);
-  detector.limit_force = p.num("L_force");
-  detector.limit_torque = p.num("L_torque");
-  return detector;
+  AttemptParams typed = harness::read_params<AttemptParams>(p);
+  prepare_grasping(ctx, robot, typed.setup, typed.attempt.detector, sensor_noise);
+  return typed.attempt.detector;
 }
 
 harness::TrialResult exploration_trial_result(harness::TrialContext& ctx, const RobotSession& robot,

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <string>
 
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_params.hpp"
@@ -27,22 +28,78 @@ namespace oac::experiments {
 
 namespace {
 
-using harness::ParamKind;
-
-vision::PerceptionMode perception_mode_from(const std::string& name) {
-  if (name == "stereo") return vision::PerceptionMode::stereo;
-  if (name == "oracle_depth") return vision::PerceptionMode::oracle_depth;
-  if (name == "oracle_edges") return vision::PerceptionMode::oracle_edges;
-  throw std::invalid_argument("unknown perception mode '" + name + "'");
+// The reflex's grasp generation as this testbed runs it: [A]'s large groups
+// need 5 primitives here, not the grouping's general 10 (our contours break
+// at facet and shadow edges; 5 keeps an object's rim pieces).
+grasp::EgaParams reflex_ega_defaults() {
+  grasp::EgaParams ega;
+  ega.aarno.grouping.min_large_group_size = 5;
+  return ega;
 }
 
-grasp::RelationCombination relations_from(const std::string& name) {
-  if (name == "none") return {false, false};
-  if (name == "pl") return {true, false};
-  if (name == "col") return {false, true};
-  if (name == "pl+col") return {true, true};
-  throw std::invalid_argument("unknown relation combination '" + name + "'");
-}
+// The parameters of a reflex run: the exploration group (the planner knows
+// what the robot perceived), the perception, the EGA generation and the
+// ranking.
+struct GraspReflexParams {
+  ExplorationParams exploring = perceiving_exploration_params();
+  vision::PerceptionParams perception;
+  grasp::EgaParams ega = reflex_ega_defaults();
+  grasp::SelectionParams selection;
+  std::string only_ega = "all";
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    exploring.visit(v);
+    v("perception", perception.mode,
+      {.meaning = "stereo (the robot's own), oracle_depth (3D from the true depth buffer) or oracle_edges (3D "
+                  "primitives sampled from the true object edges)",
+       .source = "ours"},
+      vision::kPerceptionModeNames);
+    v("ega_definition", ega.definition,
+      {.meaning = "popovic2008 (thesis §5.1, EGA1-4 from similar contours) or aarno2007 ([A] §5-8, EGA1-5)",
+       .source = "thesis §5.1"},
+      grasp::kEgaDefinitionNames);
+    v("selection", selection.method,
+      {.meaning = "verticality (the thesis's ranking) or diverse (verticality, near-duplicates of earlier ones "
+                  "last)",
+       .source = "thesis §7"},
+      grasp::kSelectionMethodNames);
+    v("orthogonality_c", ega.popovic.ega.orthogonality_c,
+      {.meaning = "C of eq. 5.5, |Θ·D| < C for EGA1/2", .source = "thesis eq. 5.5; value ours (the thesis gives no C)",
+       .min = 0.0, .max = 1.0});
+    v("min_coplanarity", ega.popovic.similarity.min_coplanarity,
+      {.meaning = "co-planarity threshold", .source = "ours (the source gives none)", .min = 0.0, .max = 1.0});
+    v("min_cocolority", ega.popovic.similarity.min_cocolority,
+      {.meaning = "co-colority threshold", .source = "ours (the source gives none)", .min = 0.0, .max = 1.0});
+    v("min_similar_share", ega.popovic.similarity.min_similar_share,
+      {.meaning = "N_s/N_t above which two contours are similar",
+       .source = "thesis §4.4; value ours (\"a threshold value\")", .min = 0.0, .max = 1.0});
+    v("aarno_relations", ega.aarno.combination,
+      {.meaning = "aarno2007: relations a pair must fulfil (pl co-planarity, col co-colority)",
+       .source = "[A] Table 1"},
+      grasp::kRelationCombinationNames);
+    v("aarno_grouping", ega.aarno.use_grouping, {.meaning = "aarno2007: use [A] §8's grouping", .source = "[A] §8"});
+    v("aarno_min_group_size", ega.aarno.grouping.min_large_group_size,
+      {.meaning = "aarno2007: primitives a large group needs to be kept (our contours break at facet and "
+                  "shadow edges, 5 keeps an object's rim pieces)",
+       .source = "ours ([A] §8: \"sufficiently large\", no number)", .min = 1.0, .max = 1000.0});
+    v("only_ega", only_ega,
+      {.meaning = "try only this EGA type's hypotheses (all are still generated and counted), to study one "
+                  "type as [A] Figs. 8-9 do",
+       .source = "ours"},
+      {"all", "EGA1", "EGA2", "EGA3", "EGA4", "EGA5"});
+  }
+
+  // The generation's parameters: [A]'s relations between primitives take the
+  // thresholds of the thesis's contour similarity (min_coplanarity,
+  // min_cocolority), one pair for both definitions.
+  grasp::EgaParams generation() const {
+    grasp::EgaParams g = ega;
+    g.aarno.relations.min_coplanarity = ega.popovic.similarity.min_coplanarity;
+    g.aarno.relations.min_cocolority = ega.popovic.similarity.min_cocolority;
+    return g;
+  }
+};
 
 // What the first cycle saw: the scene before the robot touched it.
 struct FirstLook {
@@ -94,30 +151,17 @@ cv::Mat cycle_picture(const cv::Mat& left_bgr, const vision::SceneRepresentation
   return img;
 }
 
-harness::TrialResult run_grasp_reflex(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
+harness::TrialResult run_grasp_reflex(harness::TrialContext& ctx, const GraspReflexParams& p) {
   RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
-  ExplorationSettings settings = exploration_settings(p);
-  settings.attempt.detector = prepare_grasping(ctx, robot, p, sensor_noise);
+  ExplorationSettings settings = p.exploring.exploration;
+  prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
 
-  vision::PerceptionParams perception;
-  perception.mode = perception_mode_from(p.str("perception"));
-  grasp::EgaParams ega;
-  ega.definition = grasp::ega_definition_from_string(p.str("ega_definition"));
-  ega.popovic.ega.orthogonality_c = p.num("orthogonality_c");
-  ega.popovic.similarity.min_coplanarity = p.num("min_coplanarity");
-  ega.popovic.similarity.min_cocolority = p.num("min_cocolority");
-  ega.popovic.similarity.min_similar_share = p.num("min_similar_share");
-  ega.aarno.relations.min_coplanarity = p.num("min_coplanarity");
-  ega.aarno.relations.min_cocolority = p.num("min_cocolority");
-  ega.aarno.combination = relations_from(p.str("aarno_relations"));
-  ega.aarno.use_grouping = p.flag("aarno_grouping");
-  ega.aarno.grouping.min_large_group_size = p.integer("aarno_min_group_size");
-  grasp::SelectionParams selection;
-  selection.method = grasp::selection_method_from_string(p.str("selection"));
+  const vision::PerceptionParams& perception = p.perception;
+  const grasp::EgaParams ega = p.generation();
+  const grasp::SelectionParams& selection = p.selection;
   const grasp::RegionOfInterest roi = ega.popovic.roi;
-  const std::string only_ega = p.str("only_ega");
+  const std::string& only_ega = p.only_ega;
 
   FirstLook first;
   std::vector<grasp::GraspHypothesis> cycle_hypotheses;
@@ -191,7 +235,7 @@ harness::TrialResult run_grasp_reflex(harness::TrialContext& ctx) {
     images.push_back(save_trial_picture(c, cycle_label(cycle, "reflex"), cycle_picture(last_left, last_scene, last_calib, chosen)));
   };
 
-  const robot::CollisionWorld cell = cell_collision_world(ctx, p);
+  const robot::CollisionWorld cell = cell_collision_world(ctx, p.exploring.setup);
   const auto before = object_heights(ctx.workcell, ctx.data);
   const auto result = explore(ctx, robot, strategy, settings, cell, sensor_noise);
 
@@ -222,51 +266,7 @@ harness::Experiment grasp_reflex_experiment() {
   e.description =
       "The early grasping reflex: EGA hypotheses from the stereo pair's 3D contours, tried through the exploration cycle.";
   e.source = "[A] Aarno et al. 2007; thesis [F] ch. 4-5, §7.1-7.2, Tables 7.1-7.22";
-  e.params = exploration_param_decls();
-  for (auto& d : e.params)
-    if (d.name == "scene_knowledge") d.default_value = std::string("perceived");
-  e.params.push_back({"perception", ParamKind::String, std::string("stereo"),
-                      "", "stereo (the robot's own), oracle_depth (3D from the true depth buffer) or oracle_edges (3D "
-                      "primitives sampled from the true object edges)",
-                      "ours",
-                      std::nullopt, std::nullopt, {"stereo", "oracle_depth", "oracle_edges"}});
-  e.params.push_back({"ega_definition", ParamKind::String, std::string("popovic2008"),
-                      "", "popovic2008 (thesis §5.1, EGA1-4 from similar contours) or aarno2007 ([A] §5-8, EGA1-5)",
-                      "thesis §5.1",
-                      std::nullopt, std::nullopt, {"popovic2008", "aarno2007"}});
-  e.params.push_back({"selection", ParamKind::String, std::string("verticality"),
-                      "", "verticality (the thesis's ranking) or diverse (verticality, near-duplicates of earlier ones "
-                      "last)",
-                      "thesis §7",
-                      std::nullopt, std::nullopt, {"verticality", "diverse"}});
-  e.params.push_back({"orthogonality_c", ParamKind::Number, 0.25,
-                      "", "C of eq. 5.5, |Θ·D| < C for EGA1/2",
-                      "thesis eq. 5.5; value ours (the thesis gives no C)", 0.0, 1.0, {}});
-  e.params.push_back({"min_coplanarity", ParamKind::Number, 0.85,
-                      "", "co-planarity threshold",
-                      "ours (the source gives none)", 0.0, 1.0, {}});
-  e.params.push_back({"min_cocolority", ParamKind::Number, 0.85,
-                      "", "co-colority threshold",
-                      "ours (the source gives none)", 0.0, 1.0, {}});
-  e.params.push_back({"min_similar_share", ParamKind::Number, 0.6,
-                      "", "N_s/N_t above which two contours are similar",
-                      "thesis §4.4; value ours (\"a threshold value\")", 0.0, 1.0, {}});
-  e.params.push_back({"aarno_relations", ParamKind::String, std::string("pl+col"),
-                      "", "aarno2007: relations a pair must fulfil (pl co-planarity, col co-colority)", "[A] Table 1",
-                      std::nullopt, std::nullopt, {"none", "pl", "col", "pl+col"}});
-  e.params.push_back({"aarno_grouping", ParamKind::Bool, true,
-                      "", "aarno2007: use [A] §8's grouping",
-                      "[A] §8", std::nullopt, std::nullopt, {}});
-  e.params.push_back({"aarno_min_group_size", ParamKind::Integer, 5.0,
-                      "", "aarno2007: primitives a large group needs to be kept (our contours break at facet and "
-                      "shadow edges, 5 keeps an object's rim pieces)",
-                      "ours ([A] §8: \"sufficiently large\", no number)",
-                      1.0, 1000.0, {}});
-  e.params.push_back({"only_ega", ParamKind::String, std::string("all"),
-                      "", "try only this EGA type's hypotheses (all are still generated and counted), to study one "
-                      "type as [A] Figs. 8-9 do",
-                      "ours",
-                      std::nullopt, std::nullopt, {"all", "EGA1", "EGA2", "EGA3", "EGA4", "EGA5"}});
+  harness::set_params<GraspReflexParams>(e);
   e.metrics = exploration_metric_names();
   for (const harness::MetricDecl& m : std::vector<harness::MetricDecl>{
            {"primitives_2d", "", "2D primitives in the first cycle's left image, before the robot touched the scene (thesis §4.1)"},
@@ -285,7 +285,7 @@ harness::Experiment grasp_reflex_experiment() {
     e.metrics.push_back(m);
   for (const auto& [name, column] : aarno_count_columns())
     e.metrics.push_back({name, "", aarno_count_meaning(column.first, column.second)});
-  e.run_trial = run_grasp_reflex;
+  e.run_trial = harness::with_params<GraspReflexParams>(run_grasp_reflex);
   e.default_camera = grasping_camera_rig();
   e.diagnose = diagnose_exploration_run;
   return e;

@@ -9,6 +9,7 @@
 // scored against the true objects (scoring only).
 #include <opencv2/imgcodecs.hpp>
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 
@@ -19,37 +20,85 @@
 #include "experiments/trial_rendering.hpp"
 #include "grasp/box_decomposition.hpp"
 #include "grasp/point_cloud.hpp"
+#include "harness/typed_params.hpp"
 #include "render/stereo_renderer.hpp"
 
 namespace oac::experiments {
 
 namespace {
 
-using harness::ParamKind;
+// Where the decomposed points come from: the named model, or the scene's
+// objects through the camera path (dense stereo, or the true depth buffer).
+enum class DecompositionInput { model, camera, camera_oracle };
+constexpr std::array<Choice<DecompositionInput>, 3> kDecompositionInputNames{
+    {{"model", DecompositionInput::model},
+     {"camera", DecompositionInput::camera},
+     {"camera_oracle", DecompositionInput::camera_oracle}}};
 
-grasp::DecompositionParams decomposition_params(const harness::Params& p, std::uint64_t seed) {
-  grasp::DecompositionParams d;
-  d.gain_threshold = p.num("gain");
-  d.cells_along_longest_edge = p.integer("grid_cells");
-  d.min_points = static_cast<std::size_t>(p.integer("min_points"));
-  d.mvbb.grid_size = p.integer("mvbb_grid");
-  d.mvbb.sample_size = static_cast<std::size_t>(p.integer("mvbb_sample"));
+struct MvbbDecompositionParams {
+  std::string model = "bunny00";
+  grasp::DecompositionParams decomposition;  // its seed is set per trial and per cluster
+  DecompositionInput input = DecompositionInput::model;
+  CameraPathSettings camera;                 // its input follows `input`: camera_path()
+  std::size_t object_samples = 2000;
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    v("model", model,
+      {.meaning = "CGAL sample mesh (vertices), assimp's duck, or our mug / can / box / phone / laptop "
+                  "(surface samples)",
+       .source = "ours"},
+      grasp::reference_model_names());
+    v("gain", decomposition.gain_threshold,
+      {.meaning = "t of [C] eq. 2: a split is kept while Θ* < t", .source = "[C] Table I: 0.90, 0.94, 0.98",
+       .min = 0.0, .max = 1.0});
+    v("grid_cells", decomposition.cells_along_longest_edge,
+      {.meaning = "grid cells along a box's longest edge for the split measures", .source = "ours", .min = 2.0,
+       .max = 1024.0});
+    v("min_points", decomposition.min_points,
+      {.meaning = "a child box with fewer points is dropped as noise", .source = "ours", .min = 1.0,
+       .max = 100000.0});
+    v("mvbb_grid", decomposition.mvbb.grid_size,
+      {.meaning = "grid parameter of the MVBB approximation", .source = "[C] §IV-A", .min = 1.0, .max = 10.0});
+    v("mvbb_sample", decomposition.mvbb.sample_size,
+      {.meaning = "points sampled for the MVBB approximation", .source = "[C] §IV-A", .min = 10.0,
+       .max = 100000.0});
+    v("input", input,
+      {.meaning = "model (the named model's points), camera (the scene's objects through dense stereo, the "
+                  "table removed, clustered: [C] Fig. 5(j)) or camera_oracle (the same from the true depth buffer)",
+       .source = "ours"},
+      kDecompositionInputNames);
+    camera.visit(v);
+    v("object_samples", object_samples,
+      {.meaning = "surface samples of the mug, can, box, phone and laptop models", .source = "ours", .min = 100.0,
+       .max = 1000000.0});
+  }
+
+  // The camera path with the cloud `input` names (camera input only).
+  CameraPathSettings camera_path() const {
+    CameraPathSettings c = camera;
+    c.input = input == DecompositionInput::camera ? CloudInput::camera : CloudInput::camera_oracle;
+    return c;
+  }
+};
+
+// The decomposition with the MVBB's sampling seed.
+grasp::DecompositionParams seeded(grasp::DecompositionParams d, std::uint64_t seed) {
   d.mvbb.seed = seed;
   return d;
 }
 
-harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx);
+harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx, const MvbbDecompositionParams& p);
 
-harness::TrialResult run_mvbb_decomposition(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
-  if (p.str("input") != "model") return run_camera_decomposition(ctx);
-  const std::string name = p.str("model");
-  const auto models = grasp::reference_models({name}, static_cast<std::size_t>(p.integer("object_samples")), ctx.seed);
+harness::TrialResult run_mvbb_decomposition(harness::TrialContext& ctx, const MvbbDecompositionParams& p) {
+  if (p.input != DecompositionInput::model) return run_camera_decomposition(ctx, p);
+  const std::string& name = p.model;
+  const auto models = grasp::reference_models({name}, p.object_samples, ctx.seed);
   if (models.empty())
     throw std::runtime_error("model '" + name + "' is not installed (tools/setup.sh installs libcgal-dev and assimp-testmodels)");
   const grasp::PointCloud& points = models.front().points;
 
-  const grasp::DecompositionParams d = decomposition_params(p, ctx.seed);
+  const grasp::DecompositionParams d = seeded(p.decomposition, ctx.seed);
   const auto t0 = std::chrono::steady_clock::now();
   const grasp::BoxTree tree = grasp::decompose(points, d);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -74,9 +123,9 @@ harness::TrialResult run_mvbb_decomposition(harness::TrialContext& ctx) {
   return r;
 }
 
-harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
-  const CameraPathSettings settings = camera_path_settings(p);
+harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx, const MvbbDecompositionParams& p) {
+  const CameraPathSettings settings = p.camera_path();
+  settings.require_odd_block_size();
   RobotSession robot(ctx.stepper, robot::kHome);
   settle_scene(ctx, robot);
   mj_forward(ctx.model(), ctx.data);
@@ -90,7 +139,7 @@ harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx) {
   nlohmann::json per_cluster = nlohmann::json::array();
   for (std::size_t c = 0; c < clusters.size(); ++c) {
     const auto t0 = std::chrono::steady_clock::now();
-    trees.push_back(grasp::decompose(clusters[c], decomposition_params(p, stream_seed(ctx.seed, c))));
+    trees.push_back(grasp::decompose(clusters[c], seeded(p.decomposition, stream_seed(ctx.seed, c))));
     ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const auto& tree = trees.back();
     roots.push_back(tree.nodes.front().box);
@@ -146,7 +195,7 @@ harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx) {
   r.metrics["root_volume"] = root_volume;
   r.details["clusters"] = per_cluster;
   r.details["score"] = score.to_json();
-  r.details["input"] = p.str("input");
+  r.details["input"] = choice_name(kDecompositionInputNames, p.input);
   if (!ctx.image_dir.empty()) {
     r.images.push_back(save_trial_picture(
         ctx, "clusters", cluster_picture(seen.left, trial_renderer(ctx).calibration(ctx.data).left, clusters, trees)));
@@ -161,35 +210,7 @@ harness::Experiment mvbb_decomposition_experiment() {
   e.name = "mvbb_decomposition";
   e.description = "A model's points in an approximate MVBB, split into boxes while the gain stays below t ([C]).";
   e.source = "[C] Huebner et al. 2008, §III, Table I";
-  e.params.push_back({"model", ParamKind::String, std::string("bunny00"),
-                      "", "CGAL sample mesh (vertices), assimp's duck, or our mug / can / box / phone / laptop "
-                      "(surface samples)",
-                      "ours", std::nullopt,
-                      std::nullopt, grasp::reference_model_names()});
-  e.params.push_back({"gain", ParamKind::Number, 0.98,
-                      "", "t of [C] eq. 2: a split is kept while Θ* < t",
-                      "[C] Table I: 0.90, 0.94, 0.98", 0.0, 1.0, {}});
-  e.params.push_back({"grid_cells", ParamKind::Integer, 32.0,
-                      "", "grid cells along a box's longest edge for the split measures",
-                      "ours", 2.0, 1024.0, {}});
-  e.params.push_back({"min_points", ParamKind::Integer, 10.0,
-                      "", "a child box with fewer points is dropped as noise",
-                      "ours", 1.0, 100000.0, {}});
-  e.params.push_back({"mvbb_grid", ParamKind::Integer, 3.0,
-                      "", "grid parameter of the MVBB approximation",
-                      "[C] §IV-A", 1.0, 10.0, {}});
-  e.params.push_back({"mvbb_sample", ParamKind::Integer, 200.0,
-                      "", "points sampled for the MVBB approximation",
-                      "[C] §IV-A", 10.0, 100000.0, {}});
-  e.params.push_back({"input", ParamKind::String, std::string("model"),
-                      "", "model (the named model's points), camera (the scene's objects through dense stereo, the "
-                      "table removed, clustered: [C] Fig. 5(j)) or camera_oracle (the same from the true depth buffer)",
-                      "ours",
-                      std::nullopt, std::nullopt, {"model", "camera", "camera_oracle"}});
-  for (auto& d : camera_path_param_decls()) e.params.push_back(d);
-  e.params.push_back({"object_samples", ParamKind::Integer, 2000.0,
-                      "", "surface samples of the mug, can, box, phone and laptop models",
-                      "ours", 100.0, 1000000.0, {}});
+  harness::set_params<MvbbDecompositionParams>(e);
   e.metrics = {
       {"points", "", "points decomposed: the model's (input model), or all clusters' (camera) ([C] Table I: #points)"},
       {"boxes", "", "leaf boxes of the decomposition, summed over the clusters with camera input ([C] Table I: #boxes)"},
@@ -216,7 +237,7 @@ harness::Experiment mvbb_decomposition_experiment() {
       {"cloud_ms", "ms", "wall time of the dense cloud, machine-dependent (camera input)"},
       {"segment_ms", "ms", "wall time of the plane fit and clustering, machine-dependent (camera input)"},
   };
-  e.run_trial = run_mvbb_decomposition;
+  e.run_trial = harness::with_params<MvbbDecompositionParams>(run_mvbb_decomposition);
   return e;
 }
 

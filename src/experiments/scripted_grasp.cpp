@@ -2,6 +2,7 @@
 // named object's frame, the grasp type and the initial opening), planned and
 // executed like any other. For testing a hand-made grasp.
 #include <cmath>
+#include <string>
 
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_params.hpp"
@@ -10,21 +11,59 @@ namespace oac::experiments {
 
 namespace {
 
-using harness::ParamKind;
+// The grasp the scenario gives, and the attempt group (defaults: ours, a
+// grasp from above with the fingers fully open).
+struct ScriptedGraspParams {
+  AttemptParams grasping;
+  std::string object;
+  double x = 0.0, y = 0.0, z = 0.0;
+  double roll_deg = 180.0, pitch_deg = 0.0, yaw_deg = 0.0;
+  grasp::GraspType grasp_type = grasp::GraspType::closing;
+  double opening = 0.068;
+  bool side_contact_expected = false;
+  bool approach_until_touch = false;
 
-harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx) {
-  const auto& p = ctx.params;
+  template <class Visitor>
+  void visit(Visitor& v) {
+    grasping.visit(v);
+    v("object", object, {.meaning = "name of the object the grasp is relative to", .source = "ours"});
+    v("x", x, {.unit = "m", .meaning = "TCP position in the object frame", .source = "ours", .min = -1.0, .max = 1.0});
+    v("y", y, {.unit = "m", .meaning = "TCP position in the object frame", .source = "ours", .min = -1.0, .max = 1.0});
+    v("z", z, {.unit = "m", .meaning = "TCP position in the object frame", .source = "ours", .min = -1.0, .max = 1.0});
+    v("roll_deg", roll_deg,
+      {.unit = "deg", .meaning = "TCP orientation (base frame, turned with the object's yaw): roll", .source = "ours",
+       .min = -360.0, .max = 360.0});
+    v("pitch_deg", pitch_deg,
+      {.unit = "deg", .meaning = "TCP orientation: pitch", .source = "ours", .min = -360.0, .max = 360.0});
+    v("yaw_deg", yaw_deg,
+      {.unit = "deg", .meaning = "TCP orientation: yaw relative to the object's yaw", .source = "ours", .min = -360.0,
+       .max = 360.0});
+    v("grasp_type", grasp_type, {.meaning = "closing or opening", .source = "ours"}, grasp::kGraspTypeNames);
+    v("opening", opening,
+      {.unit = "m", .meaning = "finger distance before the grasp", .source = "ours", .min = 0.0, .max = 0.068});
+    v("side_contact_expected", side_contact_expected,
+      {.meaning = "the fingers' sides should touch after opening, as [A]'s EGA4: on a robot with side tactile "
+                  "arrays (rx60_pg70_tactile) no reading there is the early failure R_fc",
+       .source = "ours"});
+    v("approach_until_touch", approach_until_touch,
+      {.meaning = "the straight approach stops at the first touch the F/T sensor feels and the grasp is made "
+                  "there, backed off (the brim grasp's depth by touch, docs/circles.md)",
+       .source = "ours"});
+  }
+};
+
+harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx, const ScriptedGraspParams& p) {
   RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
-  AttemptSettings settings = attempt_settings(p);
-  settings.detector = prepare_grasping(ctx, robot, p, sensor_noise);
+  AttemptSettings settings = p.grasping.attempt;
+  prepare_grasping(ctx, robot, p.grasping.setup, settings.detector, sensor_noise);
 
   // The grasp in the object's frame, placed where the object rests now.
   const auto& wc = ctx.workcell;
   int body = -1;
   for (std::size_t i = 0; i < wc.objects.size(); ++i)
-    if (wc.objects[i].name == p.str("object")) body = wc.object_body[i];
-  if (body < 0) throw std::runtime_error("scripted_grasp: no object named '" + p.str("object") + "' in the scene");
+    if (wc.objects[i].name == p.object) body = wc.object_body[i];
+  if (body < 0) throw std::runtime_error("scripted_grasp: no object named '" + p.object + "' in the scene");
   mj_forward(ctx.model(), ctx.data);
   const Eigen::Isometry3d object = body_pose(ctx.data, body);
   // The grasp's position is in the object frame; its orientation is given
@@ -32,22 +71,21 @@ harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx) {
   // object's yaw so a grasp follows the object it names.
   const double yaw = std::atan2(object.linear()(1, 0), object.linear()(0, 0));
   using robot::deg;
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw + deg(p.num("yaw_deg")), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-                            Eigen::AngleAxisd(deg(p.num("pitch_deg")), Eigen::Vector3d::UnitY()).toRotationMatrix() *
-                            Eigen::AngleAxisd(deg(p.num("roll_deg")), Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw + deg(p.yaw_deg), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                            Eigen::AngleAxisd(deg(p.pitch_deg), Eigen::Vector3d::UnitY()).toRotationMatrix() *
+                            Eigen::AngleAxisd(deg(p.roll_deg), Eigen::Vector3d::UnitX()).toRotationMatrix();
   grasp::GraspHypothesis g;
   g.tcp = Eigen::Isometry3d::Identity();
   g.tcp.linear() = R;
-  g.tcp.translation() = object * Eigen::Vector3d(p.num("x"), p.num("y"), p.num("z"));
-  g.type = p.str("grasp_type") == "opening" ? grasp::GraspType::opening : grasp::GraspType::closing;
-  g.initial_opening = p.num("opening");
+  g.tcp.translation() = object * Eigen::Vector3d(p.x, p.y, p.z);
+  g.type = p.grasp_type;
+  g.initial_opening = p.opening;
   g.label = "scripted";
-  g.side_contact_expected = p.flag("side_contact_expected");
-  g.approach_until_touch = p.flag("approach_until_touch");
+  g.side_contact_expected = p.side_contact_expected;
+  g.approach_until_touch = p.approach_until_touch;
 
-  const robot::CollisionWorld cell = cell_collision_world(ctx, p);
-  const auto knowledge = scene_knowledge_from(p.str("scene_knowledge"));
-  const auto world = knowledge == SceneKnowledge::oracle ? cell.with_oracle_objects(ctx.data, {body}) : cell.without_objects();
+  const robot::CollisionWorld cell = cell_collision_world(ctx, p.grasping.setup);
+  const auto world = p.grasping.scene_knowledge == SceneKnowledge::oracle ? cell.with_oracle_objects(ctx.data, {body}) : cell.without_objects();
   // The grasped object itself is left out of the checks: the fingers are
   // meant to touch it.
   GraspPlan plan;
@@ -78,7 +116,7 @@ harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx) {
       r.metrics["touch_short_of_grasp_mm"] = a.touch_short_of_grasp * 1000.0;
     }
     r.metrics["object_lifted_truth"] =
-        std::find(a.lifted_truth.begin(), a.lifted_truth.end(), p.str("object")) != a.lifted_truth.end() ? 1.0 : 0.0;
+        std::find(a.lifted_truth.begin(), a.lifted_truth.end(), p.object) != a.lifted_truth.end() ? 1.0 : 0.0;
   }
   // The arm must have backed off: the TCP ends at home, above the floor.
   r.metrics["final_tcp_height_m"] = ctx.data->site_xpos[3 * robot.ids().tcp_site + 2] - sim::CellLayout::floor_z;
@@ -94,36 +132,7 @@ harness::Experiment scripted_grasp_experiment() {
   e.name = "scripted_grasp";
   e.description = "One grasp given in the scenario (TCP pose in an object's frame), planned and executed in physics.";
   e.source = "grasp procedure of thesis [F] §5.2";
-  e.params = attempt_param_decls();
-  e.params.push_back({"object", ParamKind::String, std::string(""),
-                      "", "name of the object the grasp is relative to",
-                      "ours", std::nullopt, std::nullopt, {}});
-  e.params.push_back({"x", ParamKind::Number, 0.0, "m", "TCP position in the object frame", "ours", -1.0, 1.0, {}});
-  e.params.push_back({"y", ParamKind::Number, 0.0, "m", "TCP position in the object frame", "ours", -1.0, 1.0, {}});
-  e.params.push_back({"z", ParamKind::Number, 0.0, "m", "TCP position in the object frame", "ours", -1.0, 1.0, {}});
-  e.params.push_back({"roll_deg", ParamKind::Number, 180.0,
-                      "deg", "TCP orientation (base frame, turned with the object's yaw): roll",
-                      "ours", -360.0, 360.0, {}});
-  e.params.push_back({"pitch_deg", ParamKind::Number, 0.0, "deg", "TCP orientation: pitch", "ours", -360.0, 360.0, {}});
-  e.params.push_back({"yaw_deg", ParamKind::Number, 0.0,
-                      "deg", "TCP orientation: yaw relative to the object's yaw",
-                      "ours", -360.0, 360.0, {}});
-  e.params.push_back({"grasp_type", ParamKind::String, std::string("closing"),
-                      "", "closing or opening",
-                      "ours", std::nullopt, std::nullopt, {"closing", "opening"}});
-  e.params.push_back({"opening", ParamKind::Number, 0.068,
-                      "m", "finger distance before the grasp",
-                      "ours", 0.0, 0.068, {}});
-  e.params.push_back({"side_contact_expected", ParamKind::Bool, false,
-                      "", "the fingers' sides should touch after opening, as [A]'s EGA4: on a robot with side tactile "
-                      "arrays (rx60_pg70_tactile) no reading there is the early failure R_fc",
-                      "ours",
-                      std::nullopt, std::nullopt, {}});
-  e.params.push_back({"approach_until_touch", ParamKind::Bool, false,
-                      "", "the straight approach stops at the first touch the F/T sensor feels and the grasp is made "
-                      "there, backed off (the brim grasp's depth by touch, docs/circles.md)",
-                      "ours",
-                      std::nullopt, std::nullopt, {}});
+  harness::set_params<ScriptedGraspParams>(e);
   e.metrics = {
       {"successful", "", "1 when the grasp still held at home after the lift (thesis §5.2: successful), else 0"},
       {"unstable", "", "1 when it held after closing but lost the object on the way home (thesis §5.2: unstable)"},
@@ -142,7 +151,7 @@ harness::Experiment scripted_grasp_experiment() {
       {"stopped_at_touch", "", "1 when the approach-until-touch tool line was stopped by a touch felt at the F/T sensor (`approach_until_touch`)"},
       {"touch_short_of_grasp_mm", "mm", "how far short of the planned grasp (along Z_TCP) the touch stopped the tool, the back-off included"},
   };
-  e.run_trial = run_scripted_grasp;
+  e.run_trial = harness::with_params<ScriptedGraspParams>(run_scripted_grasp);
   e.default_camera = grasping_camera_rig();
   e.diagnose = diagnose_scripted_run;
   return e;

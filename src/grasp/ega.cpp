@@ -31,13 +31,7 @@ std::string ega_label(int type) { return "EGA" + std::to_string(type); }
 
 }  // namespace
 
-const char* to_string(EgaDefinition d) { return d == EgaDefinition::popovic2008 ? "popovic2008" : "aarno2007"; }
-
-EgaDefinition ega_definition_from_string(const std::string& name) {
-  if (name == "popovic2008") return EgaDefinition::popovic2008;
-  if (name == "aarno2007") return EgaDefinition::aarno2007;
-  throw std::invalid_argument("unknown EGA definition '" + name + "' (popovic2008, aarno2007)");
-}
+const char* to_string(EgaDefinition d) { return choice_name(kEgaDefinitionNames, d); }
 
 bool RegionOfInterest::contains(const Eigen::Vector3d& p) const {
   return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();

@@ -14,11 +14,13 @@
 // mjcf/grippers/pg70.xml: 18 mm inside the 60 mm fingers), so the mapping is
 // the identity; `tcp_depth_offset` moves the TCP further along Z_TCP
 // (positive: deeper) where a scenario wants it.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/choices.hpp"
 #include "grasp/hypothesis.hpp"
 #include "vision/contours.hpp"
 #include "vision/primitives.hpp"
@@ -26,9 +28,9 @@
 namespace oac::grasp {
 
 enum class EgaDefinition { popovic2008, aarno2007 };
+inline constexpr std::array<Choice<EgaDefinition>, 2> kEgaDefinitionNames{
+    {{"popovic2008", EgaDefinition::popovic2008}, {"aarno2007", EgaDefinition::aarno2007}}};
 const char* to_string(EgaDefinition d);
-// "popovic2008" or "aarno2007"; throws std::invalid_argument otherwise.
-EgaDefinition ega_definition_from_string(const std::string& name);
 
 // An axis-aligned box in the robot base frame.
 struct RegionOfInterest {
@@ -208,7 +210,13 @@ Grouping group_primitives(const vision::SceneRepresentation& scene, const Groupi
 struct RelationCombination {
   bool coplanarity = false;
   bool cocolority = false;
+  friend bool operator==(const RelationCombination&, const RelationCombination&) = default;
 };
+// The combinations by [A] Table 1's names, as a scenario writes them.
+inline constexpr std::array<Choice<RelationCombination>, 4> kRelationCombinationNames{{{"none", {false, false}},
+                                                                                       {"pl", {true, false}},
+                                                                                       {"col", {false, true}},
+                                                                                       {"pl+col", {true, true}}}};
 
 // [A] Table 2: hypothesis counts, 8 per qualifying pair, without grouping
 // (all unordered primitive pairs, filtered by the relations) and with it (one

@@ -2,7 +2,7 @@
 
 namespace oac::grasp {
 
-const char* to_string(GraspType t) { return t == GraspType::closing ? "closing" : "opening"; }
+const char* to_string(GraspType t) { return choice_name(kGraspTypeNames, t); }
 
 double verticality(const GraspHypothesis& g) { return g.tcp.linear().col(2).dot(Eigen::Vector3d(0, 0, -1)); }
 

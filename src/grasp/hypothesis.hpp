@@ -4,8 +4,11 @@
 // and the exploration cycle ranks, filters and executes them.
 #include <Eigen/Geometry>
 
+#include <array>
 #include <string>
 #include <vector>
+
+#include "core/choices.hpp"
 
 namespace oac::grasp {
 
@@ -13,6 +16,8 @@ namespace oac::grasp {
 // thesis). Opening: they start closed inside a concavity and open against it
 // (EGA 2).
 enum class GraspType { closing, opening };
+inline constexpr std::array<Choice<GraspType>, 2> kGraspTypeNames{
+    {{"closing", GraspType::closing}, {"opening", GraspType::opening}}};
 const char* to_string(GraspType t);
 
 struct GraspHypothesis {

@@ -3,17 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <stdexcept>
 
 namespace oac::grasp {
 
-const char* to_string(SelectionMethod m) { return m == SelectionMethod::verticality ? "verticality" : "diverse"; }
-
-SelectionMethod selection_method_from_string(const std::string& name) {
-  if (name == "verticality") return SelectionMethod::verticality;
-  if (name == "diverse") return SelectionMethod::diverse;
-  throw std::invalid_argument("unknown selection method '" + name + "' (verticality, diverse)");
-}
+const char* to_string(SelectionMethod m) { return choice_name(kSelectionMethodNames, m); }
 
 namespace {
 double rotation_angle(const Eigen::Matrix3d& r) {

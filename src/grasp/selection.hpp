@@ -6,18 +6,20 @@
 // all the distinct ones: thesis §7.3 names repeated near-identical attempts as
 // the main failure of the verticality ranking and asks for diversity.
 // Deterministic: ties keep the input order.
+#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
 
+#include "core/choices.hpp"
 #include "grasp/hypothesis.hpp"
 
 namespace oac::grasp {
 
 enum class SelectionMethod { verticality, diverse };
+inline constexpr std::array<Choice<SelectionMethod>, 2> kSelectionMethodNames{
+    {{"verticality", SelectionMethod::verticality}, {"diverse", SelectionMethod::diverse}}};
 const char* to_string(SelectionMethod m);
-// "verticality" or "diverse"; throws std::invalid_argument otherwise.
-SelectionMethod selection_method_from_string(const std::string& name);
 
 struct SelectionParams {
   SelectionMethod method = SelectionMethod::verticality;

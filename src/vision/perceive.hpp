@@ -2,6 +2,9 @@
 // One perception pass of the early cognitive vision system ([A] §4, thesis
 // ch. 4): 2D primitives and links in each image, 3D primitives, 3D links and
 // ordered contours.
+#include <array>
+
+#include "core/choices.hpp"
 #include "render/calibration.hpp"
 #include "render/stereo_renderer.hpp"
 #include "vision/primitives.hpp"
@@ -15,6 +18,9 @@ enum class PerceptionMode {
   oracle_depth,  // 2D primitives from the left image, 3D from the true left depth buffer
   oracle_edges,  // 3D primitives sampled from the true object edges (vision/oracle_edges.hpp; perceive() refuses it)
 };
+inline constexpr std::array<Choice<PerceptionMode>, 3> kPerceptionModeNames{{{"stereo", PerceptionMode::stereo},
+                                                                             {"oracle_depth", PerceptionMode::oracle_depth},
+                                                                             {"oracle_edges", PerceptionMode::oracle_edges}}};
 
 struct PerceptionParams {
   PerceptionMode mode = PerceptionMode::stereo;

@@ -590,10 +590,20 @@ TEST(AarnoGrouping, UngroupedCountsAgreeWithTheRelationFunctions) {
 }
 
 TEST(EgaDefinition, Names) {
-  EXPECT_EQ(ega_definition_from_string("popovic2008"), EgaDefinition::popovic2008);
-  EXPECT_EQ(ega_definition_from_string("aarno2007"), EgaDefinition::aarno2007);
+  EXPECT_EQ(choice_value(kEgaDefinitionNames, "popovic2008"), EgaDefinition::popovic2008);
+  EXPECT_EQ(choice_value(kEgaDefinitionNames, "aarno2007"), EgaDefinition::aarno2007);
   EXPECT_STREQ(to_string(EgaDefinition::aarno2007), "aarno2007");
-  EXPECT_THROW(ega_definition_from_string("x"), std::invalid_argument);
+  EXPECT_STREQ(to_string(EgaDefinition::popovic2008), "popovic2008");
+  EXPECT_FALSE(choice_value(kEgaDefinitionNames, "x"));
+}
+
+// [A] Table 1's names: pl is co-planarity, col co-colority.
+TEST(RelationCombination, Names) {
+  EXPECT_EQ(choice_value(kRelationCombinationNames, "none"), (RelationCombination{false, false}));
+  EXPECT_EQ(choice_value(kRelationCombinationNames, "pl"), (RelationCombination{true, false}));
+  EXPECT_EQ(choice_value(kRelationCombinationNames, "col"), (RelationCombination{false, true}));
+  EXPECT_EQ(choice_value(kRelationCombinationNames, "pl+col"), (RelationCombination{true, true}));
+  EXPECT_FALSE(choice_value(kRelationCombinationNames, "gr"));
 }
 
 // --- ranking and selection ---------------------------------------------------
@@ -633,12 +643,13 @@ TEST(Selection, VerticalityFirstThenDiverseSkipsNearDuplicates) {
   EXPECT_NEAR(hs[0].score, std::cos(0.6), 1e-12);
   EXPECT_EQ(select_hypotheses(hs, 2, p), (std::vector<std::size_t>{1, 2}));
 
-  p.method = selection_method_from_string("diverse");
+  p.method = *choice_value(kSelectionMethodNames, "diverse");
   EXPECT_EQ(rank_hypotheses(hs, p), (std::vector<std::size_t>{1, 3, 0, 2}));  // duplicate 2 last, not dropped
   EXPECT_EQ(select_hypotheses(hs, 2, p), (std::vector<std::size_t>{1, 3}));
   // A failed attempt at 1's pose pushes 1 and 2 behind the others.
   const std::vector<Eigen::Isometry3d> failed = {hs[1].tcp};
   EXPECT_EQ(rank_hypotheses(hs, p, failed), (std::vector<std::size_t>{3, 0, 1, 2}));
   EXPECT_EQ(select_hypotheses(hs, 5, p, failed), (std::vector<std::size_t>{3, 0}));
-  EXPECT_THROW(selection_method_from_string("best"), std::invalid_argument);
+  EXPECT_FALSE(choice_value(kSelectionMethodNames, "best"));
+  EXPECT_STREQ(to_string(SelectionMethod::diverse), "diverse");
 }
