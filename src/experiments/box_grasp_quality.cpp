@@ -19,6 +19,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -58,6 +59,13 @@ std::string gain_tag(double g) {
   return buf;
 }
 
+// The `task` names: all, or one of [C] §V's tasks.
+std::vector<std::string> task_choices() {
+  std::vector<std::string> names = choice_names(grasp::kGraspTaskNames);
+  names.insert(names.begin(), "all");
+  return names;
+}
+
 // The parameters of a box_grasp_quality run: the model, the decompositions
 // whose faces are grasped, the spherical baseline and its shards, the hand's
 // auto-grasp ([C] §IV-B).
@@ -67,7 +75,7 @@ struct BoxGraspQualityParams {
   std::string gains = "0.90,0.94,0.98";
   double sphere_step_deg = 10.0;
   int shards = 36;
-  std::string task = "all";
+  std::string task = "all";  // or a name of grasp::kGraspTaskNames: grasp_task()
   bool table = true;
   grasp::FaceFilter faces;  // the table height follows `table`
   grasp::HandGraspParams hand;
@@ -95,7 +103,7 @@ struct BoxGraspQualityParams {
       {.meaning = "grasp only the biggest (move_stably), smallest (show_to_camera) or outermost (hand_over) "
                   "leaf box, or all",
        .source = "[C] §V"},
-      {"all", "move_stably", "show_to_camera", "hand_over"});
+      task_choices());
     v("table", table, {.meaning = "leaf faces on the table (the model's lowest z) are ungraspable", .source = "[C] §IV-B"});
     v("occlusion_probe", faces.probe,
       {.unit = "m", .meaning = "a face is occluded when points this far outside it lie in another box", .source = "ours",
@@ -132,6 +140,9 @@ struct BoxGraspQualityParams {
       {.meaning = "surface samples of our mug, can, box, phone, laptop for the boxes", .source = "ours", .min = 100.0,
        .max = 1000000.0});
   }
+
+  // The task whose box alone is grasped; none for all.
+  std::optional<grasp::GraspTask> grasp_task() const { return choice_value(grasp::kGraspTaskNames, task); }
 
   // The hand's auto-grasp, with the closing step in rad.
   grasp::HandGraspParams hand_grasp() const {
@@ -209,7 +220,7 @@ harness::TrialResult run_box_grasp_quality(harness::TrialContext& ctx, const Box
       for (const auto& v : mesh.vertices) z_min = std::min(z_min, v.z());
       filter.table_z = z_min;
     }
-    const std::string& task_name = p.task;
+    const std::optional<grasp::GraspTask> task = p.grasp_task();
     Tally all_box;
     nlohmann::json levels = nlohmann::json::array();
     // The root: all 24 hypotheses ([C] §IV-B); then each gain's leaves.
@@ -229,8 +240,8 @@ harness::TrialResult run_box_grasp_quality(harness::TrialContext& ctx, const Box
       if (g > 0) {
         sel = grasp::graspable_faces(boxes, filter);
         faces = sel.graspable;
-        if (task_name != "all") {
-          task_box = grasp::box_for_task(boxes, grasp::parse_grasp_task(task_name), target.centre_of_mass);
+        if (task) {
+          task_box = grasp::box_for_task(boxes, *task, target.centre_of_mass);
           std::vector<grasp::BoxFace> kept;
           for (const auto& f : faces)
             if (f.box == task_box) kept.push_back(f);

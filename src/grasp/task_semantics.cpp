@@ -1,25 +1,9 @@
 // The box a task grasps, after Huebner et al. [C] §V (task_semantics.hpp).
 #include "grasp/task_semantics.hpp"
 
-#include <stdexcept>
-
 namespace oac::grasp {
 
-GraspTask parse_grasp_task(const std::string& name) {
-  if (name == "move_stably") return GraspTask::MoveStably;
-  if (name == "show_to_camera") return GraspTask::ShowToCamera;
-  if (name == "hand_over") return GraspTask::HandOver;
-  throw std::invalid_argument("unknown grasp task '" + name + "' (move_stably, show_to_camera, hand_over)");
-}
-
-const char* grasp_task_name(GraspTask task) {
-  switch (task) {
-    case GraspTask::MoveStably: return "move_stably";
-    case GraspTask::ShowToCamera: return "show_to_camera";
-    case GraspTask::HandOver: return "hand_over";
-  }
-  return "?";
-}
+const char* grasp_task_name(GraspTask task) { return choice_name(kGraspTaskNames, task); }
 
 int box_for_task(const std::vector<OrientedBox>& boxes, GraspTask task, const Eigen::Vector3d& object_centre) {
   int best = -1;

@@ -5,18 +5,21 @@
 // unoccluded object to a viewer / a camera", the outermost "to hand over to
 // another human / another robot"). The paper leaves it as future work; the
 // box_grasp_quality experiment's `task` keeps only that box's faces.
+#include <array>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "core/choices.hpp"
 #include "grasp/box_decomposition.hpp"
 
 namespace oac::grasp {
 
 enum class GraspTask { MoveStably, ShowToCamera, HandOver };
-// "move_stably", "show_to_camera", "hand_over"; std::invalid_argument else.
-GraspTask parse_grasp_task(const std::string& name);
+inline constexpr std::array<Choice<GraspTask>, 3> kGraspTaskNames{{{"move_stably", GraspTask::MoveStably},
+                                                                   {"show_to_camera", GraspTask::ShowToCamera},
+                                                                   {"hand_over", GraspTask::HandOver}}};
 const char* grasp_task_name(GraspTask task);
 // The box a task grasps ([C] §V): the biggest (volume) to move the object
 // stably, the smallest to show the object to a camera least occluded, the

@@ -300,11 +300,12 @@ TEST(TaskSemantics, BiggestSmallestOutermost) {
   boxes[2].half_extents = {0.02, 0.02, 0.02};  // outermost
   boxes[2].center = {0, 0.12, 0};
   const Eigen::Vector3d centre(0.0, 0.01, 0.0);
-  EXPECT_EQ(box_for_task(boxes, parse_grasp_task("move_stably"), centre), 0);
-  EXPECT_EQ(box_for_task(boxes, parse_grasp_task("show_to_camera"), centre), 1);
-  EXPECT_EQ(box_for_task(boxes, parse_grasp_task("hand_over"), centre), 2);
+  EXPECT_EQ(box_for_task(boxes, *choice_value(kGraspTaskNames, "move_stably"), centre), 0);
+  EXPECT_EQ(box_for_task(boxes, *choice_value(kGraspTaskNames, "show_to_camera"), centre), 1);
+  EXPECT_EQ(box_for_task(boxes, *choice_value(kGraspTaskNames, "hand_over"), centre), 2);
   EXPECT_EQ(box_for_task({}, GraspTask::HandOver, centre), -1);
-  EXPECT_THROW(parse_grasp_task("throw"), std::invalid_argument);
+  EXPECT_FALSE(choice_value(kGraspTaskNames, "throw"));
+  EXPECT_STREQ(grasp_task_name(GraspTask::ShowToCamera), "show_to_camera");
 }
 
 }  // namespace
