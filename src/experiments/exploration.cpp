@@ -7,11 +7,6 @@
 
 namespace oac::experiments {
 
-SceneKnowledge scene_knowledge_from(const std::string& name) {
-  if (const auto knowledge = choice_value(kSceneKnowledgeNames, name)) return *knowledge;
-  throw std::invalid_argument("unknown scene knowledge '" + name + "'");
-}
-
 nlohmann::json CycleCounts::to_json() const {
   return {{"generated", generated}, {"processed", processed}, {"accepted", accepted},
           {"unreachable", unreachable}, {"in_collision", in_collision}, {"no_path", no_path}};

@@ -42,10 +42,6 @@ struct Strategy {
 enum class SceneKnowledge { oracle, none, perceived };
 inline constexpr std::array<Choice<SceneKnowledge>, 3> kSceneKnowledgeNames{
     {{"oracle", SceneKnowledge::oracle}, {"none", SceneKnowledge::none}, {"perceived", SceneKnowledge::perceived}}};
-// Temporary, for the experiments not yet on typed parameters (they read
-// `scene_knowledge` as a string): the value of kSceneKnowledgeNames named
-// `name`; throws std::invalid_argument for another name.
-SceneKnowledge scene_knowledge_from(const std::string& name);
 
 // Thesis Table 7.1, per cycle.
 struct CycleCounts {

@@ -88,9 +88,10 @@ enum class TopReference { rim_probe, oracle };
 constexpr std::array<Choice<TopReference>, 2> kTopReferenceNames{
     {{"rim_probe", TopReference::rim_probe}, {"oracle", TopReference::oracle}}};
 
-// The parameters of ft_haptics besides the grasp attempt's (attempt_param_decls,
-// read by attempt_settings): the objects, the weighing and the probing.
+// The parameters of ft_haptics: the grasp attempt's (shared with the grasping
+// experiments, declared first), the objects, the weighing and the probing.
 struct FtHapticsParams {
+  AttemptParams grasping;
   std::string weigh_objects;
   std::string probe_objects;
   double grasp_tcp_height_m = 0.040;
@@ -107,6 +108,7 @@ struct FtHapticsParams {
 
   template <class Visitor>
   void visit(Visitor& v) {
+    grasping.visit(v);
     v("weigh_objects", weigh_objects, {.meaning = "comma-separated objects to grasp and weigh", .source = "ours"});
     v("probe_objects", probe_objects,
       {.meaning = "comma-separated containers to probe for open or closed", .source = "ours"});
@@ -416,12 +418,10 @@ harness::TrialResult haptics_result(const std::vector<Weighing>& weighings, cons
 harness::TrialResult run_ft_haptics(harness::TrialContext& ctx, const FtHapticsParams& p) {
   RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
-  // The grasp attempt's parameters (attempt_param_decls) are read from the
-  // run's parameters by grasp_params, which also calibrates the dead load.
-  AttemptSettings settings = attempt_settings(ctx.params);
-  settings.detector = prepare_grasping(ctx, robot, ctx.params, sensor_noise);
-  const robot::CollisionWorld cell = cell_collision_world(ctx, ctx.params);
-  HapticsTrial t{ctx, p, robot, sensor_noise, settings, cell, scene_knowledge_from(ctx.params.str("scene_knowledge"))};
+  AttemptSettings settings = p.grasping.attempt;
+  prepare_grasping(ctx, robot, p.grasping.setup, settings.detector, sensor_noise);  // the dead load, thesis §6.2
+  const robot::CollisionWorld cell = cell_collision_world(ctx, p.grasping.setup);
+  HapticsTrial t{ctx, p, robot, sensor_noise, settings, cell, p.grasping.scene_knowledge};
 
   // (a) Weight from the wrist sensor.
   std::vector<Weighing> weighings;
@@ -449,8 +449,7 @@ harness::Experiment ft_haptics_experiment() {
   e.description = "The wrist F/T sensor weighs grasped objects (F_d = F_m - F_g along gravity) and tells open from "
                   "closed containers by where the lowered closed gripper is stopped.";
   e.source = "deliverable section 2; thesis [F] ch. 6 (dead load, collision detector)";
-  e.params = attempt_param_decls();
-  for (auto& decl : harness::declare_params<FtHapticsParams>()) e.params.push_back(std::move(decl));
+  harness::set_params<FtHapticsParams>(e);
   e.metrics = {
       {"weight_error_g", "g", "mean |estimated - true mass| of the objects weighed, F_d = F_m - F_g along gravity (thesis eqs. 6.1-6.2)"},
       {"weighed", "", "objects grasped, held and weighed"},

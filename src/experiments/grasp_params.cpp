@@ -8,10 +8,6 @@
 
 namespace oac::experiments {
 
-std::vector<harness::ParamDecl> attempt_param_decls() { return harness::declare_params<AttemptParams>(); }
-
-AttemptSettings attempt_settings(const harness::Params& p) { return harness::read_params<AttemptParams>(p).attempt; }
-
 std::vector<harness::MetricDecl> exploration_metric_names() {
   return {
       {"attempts", "", "grasp attempts executed in physics, at most the `attempts` parameter (thesis Tables 7.4-7.21: number of grasping attempts)"},
@@ -159,17 +155,6 @@ void prepare_grasping(harness::TrialContext& ctx, RobotSession& robot, const Gra
                       CollisionDetector& detector, Rng& sensor_noise) {
   settle_scene(ctx, robot);
   detector.dead_load = calibrate_ft(robot, setup.ft_calibration_samples, sensor_noise);
-}
-
-robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, const harness::Params& p) {
-  return cell_collision_world(ctx, harness::read_params<AttemptParams>(p).setup);
-}
-
-CollisionDetector prepare_grasping(harness::TrialContext& ctx, RobotSession& robot, const harness::Params& p,
-                                   Rng& sensor_noise) {
-  AttemptParams typed = harness::read_params<AttemptParams>(p);
-  prepare_grasping(ctx, robot, typed.setup, typed.attempt.detector, sensor_noise);
-  return typed.attempt.detector;
 }
 
 harness::TrialResult exploration_trial_result(harness::TrialContext& ctx, const RobotSession& robot,

@@ -115,11 +115,6 @@ inline ExplorationParams perceiving_exploration_params() {
   return p;
 }
 
-// Temporary, for the experiments not yet on typed parameters: the attempt
-// group's declarations, and its values read from a run's parameters.
-std::vector<harness::ParamDecl> attempt_param_decls();
-AttemptSettings attempt_settings(const harness::Params& p);
-
 // Metric names of a scene (exploration) run.
 std::vector<harness::MetricDecl> exploration_metric_names();
 
@@ -146,12 +141,6 @@ robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, con
 void prepare_grasping(harness::TrialContext& ctx, RobotSession& robot, const GraspingSetup& setup,
                       CollisionDetector& detector, Rng& sensor_noise);
 
-// Temporary, for the experiments not yet on typed parameters: the same, with
-// the values read from a run's parameters (the attempt group); the Params
-// prepare_grasping returns the detector with its limits and dead load.
-robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, const harness::Params& p);
-CollisionDetector prepare_grasping(harness::TrialContext& ctx, RobotSession& robot, const harness::Params& p,
-                                   Rng& sensor_noise);
 
 // The record every exploration experiment starts from: the exploration's
 // metrics and details, the objects in storage and lifted (scoring only), the

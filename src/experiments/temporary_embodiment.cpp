@@ -43,9 +43,17 @@ enum class ToolGrasp {
 constexpr std::array<Choice<ToolGrasp>, 2> kToolGraspChoices{{{"reflex", ToolGrasp::reflex},
                                                              {"oracle", ToolGrasp::oracle}}};
 
-// The parameters of a temporary_embodiment run (the attempt group of
-// grasp_params comes before them; temporary_embodiment_experiment()).
+// The grasp attempt's group of grasp_params, with the light grip (10 N) that
+// holds the spoon gently.
+AttemptParams light_grip_attempt_params() {
+  AttemptParams a;
+  a.attempt.grip_force = 10.0;
+  return a;
+}
+
+// The parameters of a temporary_embodiment run; the attempt group comes first.
 struct TemporaryEmbodimentParams {
+  AttemptParams grasping = light_grip_attempt_params();
   int learn_frames = 10;
   bool learn_by_moving = true;
   int max_holding_moves = 30;
@@ -77,6 +85,7 @@ struct TemporaryEmbodimentParams {
 
   template <class Visitor>
   void visit(Visitor& v) {
+    grasping.visit(v);
     v("learn_frames", learn_frames,
       {.meaning = "frames while the arm learns its body (process D, C)", .source = "ours", .min = 1, .max = 200});
     v("learn_by_moving", learn_by_moving,
@@ -247,10 +256,10 @@ struct Grasping {
 Grasping arm_grasping(Trial& t) {
   Rng sensor_noise(t.ctx.seed, "ft_noise");
   t.robot.move({robot::kHome}, {0.5, 4.0});
-  AttemptSettings settings = attempt_settings(t.ctx.params);
-  settings.detector = prepare_grasping(t.ctx, t.robot, t.ctx.params, sensor_noise);
+  AttemptSettings settings = t.p.grasping.attempt;
+  prepare_grasping(t.ctx, t.robot, t.p.grasping.setup, settings.detector, sensor_noise);
   settings.place_in_storage = false;
-  return {sensor_noise, settings, cell_collision_world(t.ctx, t.ctx.params)};
+  return {sensor_noise, settings, cell_collision_world(t.ctx, t.p.grasping.setup)};
 }
 
 // 1. Processes D and C: the arm moves around (or, to show that motion is
@@ -558,18 +567,6 @@ harness::Experiment temporary_embodiment_experiment() {
   e.description = "The body image learned from motion; a held spoon joins it, pushes a newcomer, and leaves it again ([G] §4.1).";
   e.source = "[G] Wörgötter et al. §4.1, Fig. 4, seed lines 2128-2477; deliverable §4.2, Fig. 7";
   harness::set_params<TemporaryEmbodimentParams>(e);
-  // The grasp attempt's group (grasp_params), first, still declared and read
-  // by name; here with the light grip (10 N) that holds the spoon gently.
-  std::vector<harness::ParamDecl> attempt = attempt_param_decls();
-  for (auto& d : attempt)
-    if (d.name == "grip_force") d.default_value = 10.0;
-  e.params.insert(e.params.begin(), attempt.begin(), attempt.end());
-  e.typed_params = [](const harness::Params& params) {
-    harness::Params out = params;  // the attempt group as validated
-    for (const auto& [name, value] : harness::params_of(harness::read_params<TemporaryEmbodimentParams>(params)).values)
-      out.values[name] = value;
-    return out;
-  };
   e.metrics = {
       {"body_points_learned", "", "body-image points at `body_threshold` confidence or more at the end of the learning phase ([G] §4.1, processes D and C)"},
       {"gripper_body_fraction", "", "share of the gripper's and wrist's primitives (truth: robot within 12 cm of the TCP) labelled body, last three learning frames"},

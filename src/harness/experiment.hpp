@@ -44,12 +44,10 @@ struct ParamDecl {
 
 // The effective parameters of a run: every declared parameter, defaults
 // overridden by the scenario file.
+// Experiments read them through their params struct (read_params,
+// typed_params.hpp), never by name.
 class Params {
  public:
-  double num(const std::string& name) const;
-  int integer(const std::string& name) const;
-  bool flag(const std::string& name) const;
-  const std::string& str(const std::string& name) const;
   nlohmann::json to_json() const;
   std::map<std::string, ParamValue> values;
 };

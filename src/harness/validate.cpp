@@ -56,42 +56,10 @@ std::string param_problem(const ParamDecl& decl, const ParamValue& v) {
   return "";
 }
 
-const ParamValue& lookup(const std::map<std::string, ParamValue>& values, const std::string& name) {
-  const auto it = values.find(name);
-  if (it == values.end()) throw std::logic_error("parameter '" + name + "' is not declared by the experiment");
-  return it->second;
-}
-
 }  // namespace
 
 // ---------------------------------------------------------------------------
-// Params. A wrong-kind access is a bug in the experiment (validate_against has
-// already checked the file), hence logic_error.
-
-double Params::num(const std::string& name) const {
-  const auto* d = std::get_if<double>(&lookup(values, name));
-  if (!d) throw std::logic_error("parameter '" + name + "' is not a number");
-  return *d;
-}
-
-int Params::integer(const std::string& name) const {
-  const double d = num(name);
-  if (d != std::floor(d) || std::abs(d) > 2147483647.0)
-    throw std::logic_error("parameter '" + name + "' is not an int: " + num_text(d));
-  return static_cast<int>(d);
-}
-
-bool Params::flag(const std::string& name) const {
-  const auto* b = std::get_if<bool>(&lookup(values, name));
-  if (!b) throw std::logic_error("parameter '" + name + "' is not a bool");
-  return *b;
-}
-
-const std::string& Params::str(const std::string& name) const {
-  const auto* s = std::get_if<std::string>(&lookup(values, name));
-  if (!s) throw std::logic_error("parameter '" + name + "' is not a string");
-  return *s;
-}
+// Params
 
 nlohmann::json Params::to_json() const {
   nlohmann::json out = nlohmann::json::object();
