@@ -41,7 +41,7 @@
 
 #include "core/rng.hpp"
 #include "experiments/experiments.hpp"
-#include "experiments/exploration.hpp"
+#include "experiments/grasp_exploration.hpp"
 #include "experiments/grasp_params.hpp"
 #include "experiments/random_grasp.hpp"
 #include "grasp/random_grasps.hpp"

@@ -138,7 +138,7 @@ void BM_Step_RobotSessionDetectorArmed(benchmark::State& state) {
   mjData* d = s.fixture->data.get();
   oac::experiments::RobotSession guarded(s.fixture->physics, oac::robot::kHome);
   mj_copyData(d, m, s.snapshot.get());
-  oac::experiments::CollisionDetector detector;
+  oac::experiments::FtCollisionDetector detector;
   detector.dead_load = oac::robot::true_dead_load(m, d, guarded.ids());
   oac::Rng noise(oac::bench::kSceneSeed, "noise");
   guarded.arm_detector(detector, &noise);

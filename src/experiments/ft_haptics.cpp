@@ -17,7 +17,7 @@
 #include <sstream>
 
 #include "experiments/experiments.hpp"
-#include "experiments/exploration.hpp"
+#include "experiments/grasp_exploration.hpp"
 #include "experiments/grasp_attempt.hpp"
 #include "experiments/grasp_params.hpp"
 #include "harness/typed_params.hpp"
@@ -276,7 +276,7 @@ Weighing weigh_object(HapticsTrial& t, const std::string& name) {
 // `start_z` and goes straight down with the detector armed at the probe's
 // limits (lower than L_force, thesis §6.3: a touch, not a collision).
 struct TouchDowns {
-  CollisionDetector detector;
+  FtCollisionDetector detector;
   double start_z = 0;       // m: the TCP's height where every descent starts
   double lowest_tcp_z = 0;  // m: the rim descent ends this high (every container of the cell is taller)
   robot::CollisionWorld free_world;

@@ -39,7 +39,7 @@ struct AttemptSettings {
   // A success is kept in the hand at home instead (the fingers stay closed):
   // temporary_embodiment's reflex grasp of the tool it goes on to hold.
   bool keep_holding = false;
-  CollisionDetector detector;                      // armed on home -> approach -> grasp (thesis §5.2)
+  FtCollisionDetector detector;                      // armed on home -> approach -> grasp (thesis §5.2)
   // For hypotheses that approach until touch (grasp::GraspHypothesis):
   double touch_force = 3.0;     // N of |F_d| on the tool line that counts as a touch (ours: 1/5 of L_force)
   double touch_torque = 0.1;    // N m of |T_d|, the same (1/5 of L_torque): a touch off the axis shows as torque first

@@ -152,7 +152,7 @@ robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, con
 }
 
 void prepare_grasping(harness::TrialContext& ctx, RobotSession& robot, const GraspingSetup& setup,
-                      CollisionDetector& detector, Rng& sensor_noise) {
+                      FtCollisionDetector& detector, Rng& sensor_noise) {
   settle_scene(ctx, robot);
   detector.dead_load = calibrate_ft(robot, setup.ft_calibration_samples, sensor_noise);
 }

@@ -9,7 +9,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "experiments/exploration.hpp"
+#include "experiments/grasp_exploration.hpp"
 #include "grasp/ega.hpp"
 #include "harness/experiment.hpp"
 #include "harness/typed_params.hpp"
@@ -139,7 +139,7 @@ robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, con
 // The trial's set-up common to grasping with its robot: settle the scene,
 // calibrate the F/T dead load (thesis §6.2) into the detector the attempts arm.
 void prepare_grasping(harness::TrialContext& ctx, RobotSession& robot, const GraspingSetup& setup,
-                      CollisionDetector& detector, Rng& sensor_noise);
+                      FtCollisionDetector& detector, Rng& sensor_noise);
 
 
 // The record every exploration experiment starts from: the exploration's

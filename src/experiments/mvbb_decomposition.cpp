@@ -14,7 +14,7 @@
 #include <cstdio>
 
 #include "experiments/camera_objects.hpp"
-#include "experiments/exploration.hpp"
+#include "experiments/grasp_exploration.hpp"
 #include "experiments/experiments.hpp"
 #include "experiments/session.hpp"
 #include "experiments/trial_rendering.hpp"

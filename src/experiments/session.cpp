@@ -62,7 +62,7 @@ void RobotSession::step() {
   }
 }
 
-void RobotSession::arm_detector(const CollisionDetector& detector, Rng* noise) {
+void RobotSession::arm_detector(const FtCollisionDetector& detector, Rng* noise) {
   detector_ = detector;
   detector_noise_ = noise;
   detector_armed_ = true;

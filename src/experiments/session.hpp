@@ -23,7 +23,7 @@ namespace oac::experiments {
 // Active collision detection with the wrist F/T sensor (thesis ch. 6): the
 // measured load minus the calibrated dead load's gravity (eqs. 6.1, 6.2),
 // against the total force and torque limits (eq. 6.3).
-struct CollisionDetector {
+struct FtCollisionDetector {
   robot::DeadLoad dead_load;          // from the ft_calibration procedure
   double limit_force = 15.0;          // N, L_force (thesis §6.3)
   double limit_torque = 0.5;          // N m, L_torque (thesis §6.3)
@@ -74,7 +74,7 @@ class RobotSession {
   // Arms the collision detector: from now on step() compares every F/T sample
   // with the gravity model and stops the arm (holds its reference) when it
   // fires. `noise` draws the sensor noise.
-  void arm_detector(const CollisionDetector& detector, Rng* noise);
+  void arm_detector(const FtCollisionDetector& detector, Rng* noise);
   void disarm_detector() { detector_armed_ = false; }
   // While the detector is armed, a |F_d| above `force` (N) or a |T_d| above
   // `torque` (N m) stops the arm where it is, as a touch, not a collision;
@@ -99,7 +99,7 @@ class RobotSession {
   robot::FtLimits ft_limits_;
   std::set<std::string> overloaded_;   // axes in overload now (an event fires on entry)
   std::vector<nlohmann::json> events_;
-  CollisionDetector detector_;
+  FtCollisionDetector detector_;
   Rng* detector_noise_ = nullptr;
   bool detector_armed_ = false;
   double touch_force_ = 0, touch_torque_ = 0;

@@ -25,7 +25,7 @@
 #include "experiments/embodiment_push.hpp"
 #include "experiments/embodiment_run.hpp"
 #include "experiments/experiments.hpp"
-#include "experiments/exploration.hpp"
+#include "experiments/grasp_exploration.hpp"
 #include "experiments/grasp_params.hpp"
 #include "harness/typed_params.hpp"
 #include "robot/kinematics.hpp"

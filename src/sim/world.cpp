@@ -4,7 +4,7 @@
 #include <cstring>
 #include <mutex>
 
-#include "sim/collision_filter.hpp"
+#include "sim/contact_filter.hpp"
 
 namespace oac::sim {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/rng.hpp"
-#include "experiments/exploration.hpp"
+#include "experiments/grasp_exploration.hpp"
 #include "experiments/experiments.hpp"
 #include "experiments/session.hpp"
 #include "harness/experiment.hpp"

@@ -10,7 +10,7 @@
 #include <map>
 #include <string>
 
-#include "sim/collision_filter.hpp"
+#include "sim/contact_filter.hpp"
 #include "sim/workcell.hpp"
 #include "sim/world.hpp"
 #include "tactile/elements.hpp"

@@ -1,4 +1,4 @@
-#include "sim/collision_filter.hpp"
+#include "sim/contact_filter.hpp"
 
 #include <cmath>
 #include <mutex>

@@ -1,4 +1,4 @@
-#include "experiments/exploration.hpp"
+#include "experiments/grasp_exploration.hpp"
 
 #include <map>
 
