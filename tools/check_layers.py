@@ -17,7 +17,11 @@ problem) when
   - a library's CMakeLists.txt links an oac_* library other than those it
     includes, or fails to link one it includes, or links it with the wrong
     scope: PUBLIC when one of its headers includes it (its users compile that
-    header too), PRIVATE when only its .cpp files do.
+    header too), PRIVATE when only its .cpp files do;
+  - a unit test (tests/unit/LIB/) includes a library that LIB does not reach
+    through the table, nor one of the extra libraries tests/CMakeLists.txt
+    names for it (OAC_TEST_EXTRA_LIBRARIES_<test>): the test links LIB alone,
+    so such an include works only while the code it uses is header-only.
 
 Usage: check_layers.py [ROOT]  (ROOT: the checkout, default: this file's ../)
 """
@@ -137,6 +141,43 @@ def linked_libraries(cmake: Path, library: str) -> dict[str, str]:
     return links
 
 
+EXTRA_LIBRARIES = re.compile(r"set\(\s*OAC_TEST_EXTRA_LIBRARIES_([A-Za-z0-9_]+)((?:\s+oac_[a-z_]+)+)\s*\)")
+
+
+def reachable(declared: dict[str, set[str]], start: set[str]) -> set[str]:
+    """The libraries `start` includes through the table, `start` among them."""
+    seen, todo = set(), list(start)
+    while todo:
+        lib = todo.pop()
+        if lib not in seen:
+            seen.add(lib)
+            todo.extend(declared.get(lib, ()))
+    return seen
+
+
+def check_unit_tests(root: Path, declared: dict[str, set[str]], folders: set[str]) -> list[str]:
+    """Each tests/unit/LIB/ file's includes against what LIB (and its named extras) reaches."""
+    unit = root / "tests" / "unit"
+    cmake = root / "tests" / "CMakeLists.txt"
+    if not unit.is_dir():
+        return []
+    extras: dict[str, set[str]] = {}
+    if cmake.exists():
+        for match in EXTRA_LIBRARIES.finditer(re.sub(r"#[^\n]*", "", cmake.read_text())):
+            extras[match.group(1)] = {w[len("oac_"):] for w in match.group(2).split()}
+    problems: list[str] = []
+    for folder in sorted(p for p in unit.iterdir() if p.is_dir() and p.name in declared):
+        for source in sorted(folder.glob("*.cpp")):
+            allowed = reachable(declared, {folder.name} | extras.get(source.stem, set()))
+            for number, line in enumerate(source.read_text().splitlines(), 1):
+                match = INCLUDE.match(line)
+                if match and match.group(1) in folders and match.group(1) not in allowed:
+                    problems.append(f"{source.relative_to(root)}:{number}: {line.strip()}: a unit test of "
+                                    f"{folder.name} includes {match.group(1)}, which oac_{folder.name} does not "
+                                    f"link; move the test up or name the library in tests/CMakeLists.txt")
+    return problems
+
+
 def check(root: Path) -> list[str]:
     architecture = root / "docs" / "architecture.md"
     src = root / "src"
@@ -181,6 +222,7 @@ def check(root: Path) -> list[str]:
                 why = "a header of it includes" if wanted == "PUBLIC" else "only its .cpp files include"
                 problems.append(f"{where}: oac_{lib} links oac_{used} {links[used]}, but {why} {used}: "
                                 f"link it {wanted}")
+    problems += check_unit_tests(root, declared, folders)
     return problems
 
 

@@ -29,6 +29,8 @@ class PlantedFaults(unittest.TestCase):
         shutil.copy(ROOT / "docs" / "architecture.md", self.copy / "docs")
         shutil.copytree(ROOT / "src", self.copy / "src",
                         ignore=lambda _, names: [n for n in names if n.endswith((".py", ".md"))])
+        shutil.copytree(ROOT / "tests" / "unit", self.copy / "tests" / "unit")
+        shutil.copy(ROOT / "tests" / "CMakeLists.txt", self.copy / "tests")
 
     def tearDown(self) -> None:
         self.tmp.cleanup()
@@ -83,6 +85,17 @@ class PlantedFaults(unittest.TestCase):
         self.edit("src/grasp/CMakeLists.txt", "PUBLIC oac_vision oac_sim", "PUBLIC oac_sim PRIVATE oac_vision")
         self.assertIn("src/grasp/CMakeLists.txt: oac_grasp links oac_vision PRIVATE, but a header of it includes "
                       "vision: link it PUBLIC", self.problems())
+
+    def test_a_unit_test_including_above_its_library_fails(self) -> None:
+        line = self.plant_include("tests/unit/grasp/test_auto_grasp.cpp", '#include "harness/typed_params.hpp"')
+        self.assertIn(f'tests/unit/grasp/test_auto_grasp.cpp:{line}: #include "harness/typed_params.hpp": a unit '
+                      f"test of grasp includes harness, which oac_grasp does not link; move the test up or name "
+                      f"the library in tests/CMakeLists.txt", self.problems())
+
+    def test_a_unit_test_may_include_what_its_library_reaches_and_its_named_extras(self) -> None:
+        self.plant_include("tests/unit/grasp/test_auto_grasp.cpp", '#include "core/rng.hpp"')  # grasp reaches core
+        self.plant_include("tests/unit/grasp/test_hand_grasp.cpp", '#include "tactile/pad.hpp"')  # a named extra
+        self.assertEqual(self.problems(), [])
 
     def test_a_declared_cycle_fails(self) -> None:
         self.edit("docs/architecture.md", "| nothing | none |", "| sim | none |")
