@@ -71,6 +71,8 @@ struct BoxGraspExperimentParams {
       {.unit = "m", .meaning = "the planner gets one cluster point per voxel of this edge", .source = "ours",
        .min = 0.002, .max = 0.1});
   }
+
+  void check(std::vector<harness::ParamProblem>& problems) const { camera.check(problems); }
 };
 
 struct FirstLook {
@@ -87,7 +89,6 @@ harness::TrialResult run_box_grasp(harness::TrialContext& ctx, const BoxGraspExp
   prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
 
   const CameraPathSettings& camera = p.camera;
-  camera.require_odd_block_size();
   const grasp::DecompositionParams& decomposition = p.decomposition;
   const grasp::BoxGraspParams& box_params = p.grasps;
   const double knowledge_voxel = p.knowledge_voxel;

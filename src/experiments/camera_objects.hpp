@@ -76,10 +76,12 @@ struct CameraPathSettings {
       {.meaning = "clusters with fewer points are dropped as noise", .source = "ours", .min = 1.0, .max = 100000.0});
   }
 
-  // StereoSGBM needs an odd window: throws std::invalid_argument otherwise,
-  // for a trial to call before it does anything.
-  void require_odd_block_size() const {
-    if (stereo.block_size % 2 == 0) throw std::invalid_argument("sgbm_block_size must be odd");
+  // StereoSGBM needs an odd window (a file with an even one is bad input);
+  // dense stereo's nearest depth searched must lie before its farthest.
+  void check(std::vector<harness::ParamProblem>& problems) const {
+    if (stereo.block_size % 2 == 0) problems.push_back({"sgbm_block_size", "StereoSGBM needs an odd window"});
+    if (input == CloudInput::camera && stereo.min_depth >= stereo.max_depth)
+      problems.push_back({"stereo_min_depth", "must be less than stereo_max_depth"});
   }
 };
 

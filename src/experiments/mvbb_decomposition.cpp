@@ -74,6 +74,11 @@ struct MvbbDecompositionParams {
        .max = 1000000.0});
   }
 
+  // The camera path's own checks, when the cloud comes from the camera.
+  void check(std::vector<harness::ParamProblem>& problems) const {
+    if (input != DecompositionInput::model) camera_path().check(problems);
+  }
+
   // The camera path with the cloud `input` names (camera input only).
   CameraPathSettings camera_path() const {
     CameraPathSettings c = camera;
@@ -125,7 +130,6 @@ harness::TrialResult run_mvbb_decomposition(harness::TrialContext& ctx, const Mv
 
 harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx, const MvbbDecompositionParams& p) {
   const CameraPathSettings settings = p.camera_path();
-  settings.require_odd_block_size();
   RobotSession robot(ctx.stepper, robot::kHome);
   settle_scene(ctx, robot);
   mj_forward(ctx.model(), ctx.data);

@@ -150,6 +150,13 @@ struct RunDiagnosis {
   std::vector<RunWarning> warnings;         // the work the run was for did not happen
 };
 
+// What a params struct's own check (typed_params.hpp) found wrong with a
+// value that its range alone cannot say: the parameter and why.
+struct ParamProblem {
+  std::string name;
+  std::string message;
+};
+
 struct Experiment {
   std::string name;
   std::string description;
@@ -159,6 +166,9 @@ struct Experiment {
   // effective parameters read into the experiment's params struct and written
   // back, which is what summary.json records. Empty: the values as validated.
   std::function<Params(const Params&)> typed_params;
+  // Set by set_params<P>() when P has a check method: what validate_against
+  // reports as bad input beyond the declared kinds and ranges.
+  std::function<std::vector<ParamProblem>(const Params&)> check_params;
   std::vector<MetricDecl> metrics;          // what it reports (expectations must use these names)
   // The robot bundles it can run on (`robot:` of the scenario); empty: the
   // RX60 cells (kArmRobots).

@@ -194,6 +194,14 @@ Params params_of(P p) {
   return v.out;
 }
 
+// A params struct may check what a field's range cannot say (an odd window,
+// one value below another) with
+//   void check(std::vector<ParamProblem>& problems) const;
+// adding the parameter's name and the reason; validate_against reports each
+// at the parameter's line in the file, as bad input.
+template <class P>
+concept ChecksItsValues = requires(const P& p, std::vector<ParamProblem>& problems) { p.check(problems); };
+
 // Declares an experiment's parameters from its params struct P: the
 // declarations, and the round trip (read the effective parameters into P and
 // write them back) that summary.json's effective parameters go through, so
@@ -202,6 +210,12 @@ template <class P>
 void set_params(Experiment& e) {
   e.params = declare_params<P>();
   e.typed_params = [](const Params& params) { return params_of(read_params<P>(params)); };
+  if constexpr (ChecksItsValues<P>)
+    e.check_params = [](const Params& params) {
+      std::vector<ParamProblem> problems;
+      read_params<P>(params).check(problems);
+      return problems;
+    };
 }
 
 // Wraps a trial function of the typed parameters as Experiment::run_trial.

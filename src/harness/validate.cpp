@@ -142,6 +142,12 @@ Params validate_against(const Scenario& s, const Experiment& e, std::vector<Inpu
     }
     p.values[key] = value;
   }
+  // What the params struct checks beyond kinds and ranges, on values that
+  // passed those (a value at fault kept its default above).
+  if (e.check_params)
+    for (const auto& problem : e.check_params(p))
+      errors.push_back(InputError(file, line_of(problem.name), field_of(problem.name),
+                                  problem.message + ", got " + value_text(p.values.at(problem.name))));
 
   // An empty robot is one the file names but load_scenario could not read (it
   // reported that).

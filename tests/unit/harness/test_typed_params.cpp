@@ -96,6 +96,38 @@ TEST(TypedParams, ExperimentRoundTripIsWhatTheSummaryRecords) {
   EXPECT_EQ(e.params.size(), 5u);
 }
 
+struct Window {
+  int block = 5;
+  double near = 0.5, far = 2.0;
+  template <class V>
+  void visit(V& v) {
+    v("block", block, {.source = "ours", .min = 1.0, .max = 21.0});
+    v("near", near, {.source = "ours"});
+    v("far", far, {.source = "ours"});
+  }
+  void check(std::vector<ParamProblem>& problems) const {
+    if (block % 2 == 0) problems.push_back({"block", "must be odd"});
+    if (near >= far) problems.push_back({"near", "must be less than far"});
+  }
+};
+
+TEST(TypedParams, AStructsOwnCheckBecomesTheExperimentsAndSeesTheReadValues) {
+  Experiment e;
+  set_params<Window>(e);
+  ASSERT_TRUE(e.check_params);
+  Params p = params_of(Window{});
+  EXPECT_TRUE(e.check_params(p).empty());
+  p.values["block"] = 6.0;
+  p.values["near"] = 3.0;
+  const auto problems = e.check_params(p);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].name, "block");
+  EXPECT_EQ(problems[1].name, "near");
+  Experiment without;
+  set_params<Sample>(without);  // no check method: nothing beyond kinds and ranges
+  EXPECT_FALSE(without.check_params);
+}
+
 TEST(TypedParams, AValueOfTheWrongKindOrMissingIsABug) {
   Params p = params_of(Sample{});
   p.values["attempts"] = 2.5;  // validate_against refuses this in a file; here it is a bug
