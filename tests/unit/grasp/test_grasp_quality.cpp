@@ -17,6 +17,7 @@ namespace {
 using oac::grasp::Contact;
 using oac::grasp::force_closure_quality;
 using oac::grasp::grasp_quality;
+using oac::grasp::may_be_force_closure;
 using oac::grasp::GraspQuality;
 using oac::grasp::Wrench;
 using oac::grasp::wrench_space_quality;
@@ -578,6 +579,32 @@ TEST(GraspQuality, UnmergedHullMatchesMergedHull) {
     EXPECT_NEAR(a.volume, b.volume, 1e-9 * b.volume) << "grasp " << g;
   }
   EXPECT_GT(compared, 60);
+}
+
+TEST(GraspQuality, ProjectionTestNeverRejectsAForceClosureGrasp) {
+  // may_be_force_closure is a necessary condition: it may only say "no" where
+  // the 6D hull says no. Random 2-8 contact grasps on a sphere.
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> gauss;
+  int closures = 0, rejected = 0;
+  for (int g = 0; g < 120; ++g) {
+    std::vector<Contact> contacts(static_cast<std::size_t>(2 + g % 7));
+    for (auto& c : contacts) {
+      const Eigen::Vector3d p = Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)).normalized();
+      c.position = p;
+      c.normal = (-p + 0.3 * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng))).normalized();
+      c.friction = 0.5;
+    }
+    const bool closure = grasp_quality(contacts, Eigen::Vector3d::Zero(), 1.0).force_closure;
+    const bool maybe = may_be_force_closure(contacts, Eigen::Vector3d::Zero(), 1.0);
+    if (closure) {
+      EXPECT_TRUE(maybe) << "grasp " << g;
+    }
+    closures += closure;
+    rejected += !maybe;
+  }
+  EXPECT_GT(closures, 10);  // both kinds occur
+  EXPECT_GT(rejected, 10);
 }
 
 }  // namespace

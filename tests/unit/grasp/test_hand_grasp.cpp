@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <memory>
-#include <random>
 
 #include "core/paths.hpp"
 #include "grasp/grasp_quality.hpp"
@@ -155,32 +154,6 @@ TEST(HandGrasp, BoxGraspIsForceClosureFingertipsOnOneFaceIsNot) {
   for (const auto& c : bad.contacts) EXPECT_GT(-c.normal.z(), 0.99);
   EXPECT_FALSE(bad.quality.force_closure);
   EXPECT_EQ(bad.quality.epsilon, 0.0);
-}
-
-TEST(HandGrasp, ProjectionTestNeverRejectsAForceClosureGrasp) {
-  // may_be_force_closure lets the spherical sweep skip qhull; it may only say
-  // "no" where the 6D hull says no. Random 2-8 contact grasps on a sphere.
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> gauss;
-  int closures = 0, rejected = 0;
-  for (int g = 0; g < 120; ++g) {
-    std::vector<Contact> contacts(static_cast<std::size_t>(2 + g % 7));
-    for (auto& c : contacts) {
-      const Eigen::Vector3d p = Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)).normalized();
-      c.position = p;
-      c.normal = (-p + 0.3 * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng))).normalized();
-      c.friction = 0.5;
-    }
-    const bool closure = grasp_quality(contacts, Eigen::Vector3d::Zero(), 1.0).force_closure;
-    const bool maybe = may_be_force_closure(contacts, Eigen::Vector3d::Zero(), 1.0);
-    if (closure) {
-      EXPECT_TRUE(maybe) << "grasp " << g;
-    }
-    closures += closure;
-    rejected += !maybe;
-  }
-  EXPECT_GT(closures, 10);  // both kinds occur
-  EXPECT_GT(rejected, 10);
 }
 
 // The speed-ups of the spherical sweep (direct collision, the separation test
