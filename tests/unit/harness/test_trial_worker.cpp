@@ -30,8 +30,6 @@ const fs::path kData = fs::path(OACBENCH_TEST_DATA) / "harness";
 
 fs::path fresh_dir(const std::string& name) { return oac::test::fresh_dir("trial_worker", name); }
 
-std::vector<nlohmann::json> records_without_wall_time(const fs::path& file) { return oac::test::records(file, true); }
-
 }  // namespace
 
 // The contexts the runner runs are made by harness::TrialWorker, which tests
@@ -62,7 +60,7 @@ TEST(TrialWorker, TrialWorkerMakesEachTrialAsTheRunDefinesIt) {
   o.jobs = 2;
   o.progress = false;
   ASSERT_EQ(oac::harness::run_scenario(s, e, params, o).exit_code, 0);
-  const auto records = records_without_wall_time(o.out / "trials.jsonl");
+  const auto records = oac::test::records(o.out / "trials.jsonl", true);
   ASSERT_EQ(records.size(), 5u);
   for (const auto& r : records) {
     const int i = r["trial"].get<int>();
@@ -158,7 +156,7 @@ TEST(TrialWorker, WorkerCacheMakesItsObjectOncePerWorker) {
   o.progress = false;
   ASSERT_EQ(oac::harness::run_scenario(s, e, oac::harness::Params{}, o).exit_code, 0);
   EXPECT_EQ(made.load(), 1);
-  const auto records = records_without_wall_time(o.out / "trials.jsonl");
+  const auto records = oac::test::records(o.out / "trials.jsonl", true);
   ASSERT_EQ(records.size(), 4u);
   for (const auto& r : records) EXPECT_EQ(r["metrics"]["served"].get<int>(), r["trial"].get<int>() + 1);
   fs::remove_all(o.out);
