@@ -41,7 +41,7 @@
 
 #include "core/rng.hpp"
 #include "experiments/experiments.hpp"
-#include "experiments/grasp_exploration.hpp"
+#include "skills/grasp_exploration.hpp"
 #include "experiments/grasp_params.hpp"
 #include "experiments/random_grasp.hpp"
 #include "grasp/random_grasps.hpp"
@@ -270,14 +270,14 @@ std::vector<Row> run_random(Trial& t, const std::string& name, Row& setup) {
   auto& ctx = t.context();
   const auto p = harness::read_params<experiments::RandomGraspExperimentParams>(t.params);
   double w0 = wall_now(), c0 = thread_cpu_now();
-  experiments::RobotSession robot(ctx.stepper, robot::kHome);
+  skills::RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
   auto settings = p.exploring.exploration;
   experiments::prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
   setup = {name, "set-up", ctx.data->time, wall_now() - w0, thread_cpu_now() - c0, 0};
 
   Rng hypotheses(ctx.seed, "random_grasps");
-  experiments::Strategy strategy;
+  skills::Strategy strategy;
   strategy.name = "random";
   strategy.propose = [&](harness::TrialContext&, int, int) {
     std::vector<grasp::GraspHypothesis> out;
@@ -294,7 +294,7 @@ std::vector<Row> run_random(Trial& t, const std::string& name, Row& setup) {
   }
   w0 = wall_now();
   c0 = thread_cpu_now();
-  const auto result = experiments::explore(ctx, robot, strategy, settings, cell, sensor_noise);
+  const auto result = skills::explore(ctx, robot, strategy, settings, cell, sensor_noise);
   const double explore_wall = wall_now() - w0, explore_cpu = thread_cpu_now() - c0;
   mjcb_control = nullptr;
   if (mjcb_contactfilter) print_pair_stats(name, step_stats.steps);
@@ -339,7 +339,7 @@ std::vector<Row> run_whole_trial(Trial& t, const std::string& name, Row& setup) 
   {
     auto& ctx = t.context();
     const double w0 = wall_now(), c0 = thread_cpu_now();
-    experiments::RobotSession robot(ctx.stepper, robot::kHome);
+    skills::RobotSession robot(ctx.stepper, robot::kHome);
     Rng sensor_noise(ctx.seed, "ft_noise");
     auto grasping = harness::read_params<experiments::AttemptParams>(t.params);
     experiments::prepare_grasping(ctx, robot, grasping.setup, grasping.attempt.detector, sensor_noise);

@@ -27,7 +27,7 @@ constexpr int kBlockSteps = 1000;  // 1 s of simulated time at the 1 kHz step
 
 struct SettledScene {
   std::unique_ptr<HarnessFixture> fixture;
-  std::unique_ptr<oac::experiments::RobotSession> session;
+  std::unique_ptr<oac::skills::RobotSession> session;
   oac::sim::DataPtr snapshot;
 };
 
@@ -37,7 +37,7 @@ SettledScene& settled_scene() {
   static SettledScene scene = [] {
     SettledScene s;
     s.fixture = std::make_unique<HarnessFixture>(oac::bench::ten_object_spec());
-    s.session = std::make_unique<oac::experiments::RobotSession>(oac::bench::settle_scene(*s.fixture));
+    s.session = std::make_unique<oac::skills::RobotSession>(oac::bench::settle_scene(*s.fixture));
     const mjModel* m = s.fixture->workcell.model.get();
     s.snapshot = oac::sim::make_data(m);
     mj_copyData(s.snapshot.get(), m, s.fixture->data.get());
@@ -78,23 +78,23 @@ void run_blocks(benchmark::State& state, StepFn step_once) {
 // (a) MuJoCo alone; ctrl keeps the last torques of the settling controller,
 // which hold the arm still over one block.
 void BM_Step_RawMujoco(benchmark::State& state) {
-  run_blocks(state, [](const mjModel* m, mjData* d, oac::experiments::RobotSession&) { mj_step(m, d); });
+  run_blocks(state, [](const mjModel* m, mjData* d, oac::skills::RobotSession&) { mj_step(m, d); });
 }
 
 // sim::step: mj_step plus the divergence checks (warning counters, finite state).
 void BM_Step_DivergenceChecked(benchmark::State& state) {
-  run_blocks(state, [](const mjModel* m, mjData* d, oac::experiments::RobotSession&) { oac::sim::step(m, d); });
+  run_blocks(state, [](const mjModel* m, mjData* d, oac::skills::RobotSession&) { oac::sim::step(m, d); });
 }
 
 // A trial's stepping (TrialContext::step is sim::Stepper::step): sim::step
 // plus the call of the step observers (none here; --frames adds one).
 void BM_Step_TrialContext(benchmark::State& state) {
-  run_blocks(state, [](const mjModel*, mjData*, oac::experiments::RobotSession& session) { session.stepper().step(); });
+  run_blocks(state, [](const mjModel*, mjData*, oac::skills::RobotSession& session) { session.stepper().step(); });
 }
 
 // Control laws without the F/T check.
 void BM_Step_ControlAndContext(benchmark::State& state) {
-  run_blocks(state, [](const mjModel* m, mjData* d, oac::experiments::RobotSession& session) {
+  run_blocks(state, [](const mjModel* m, mjData* d, oac::skills::RobotSession& session) {
     oac::robot::apply_arm_control(m, d, session.ids(), session.reference());
     session.gripper().apply(m, d, session.ids(), m->opt.timestep);
     session.stepper().step();
@@ -103,7 +103,7 @@ void BM_Step_ControlAndContext(benchmark::State& state) {
 
 // (b) The harness as an experiment runs it: RobotSession::step.
 void BM_Step_RobotSession(benchmark::State& state) {
-  run_blocks(state, [](const mjModel*, mjData*, oac::experiments::RobotSession& session) { session.step(); });
+  run_blocks(state, [](const mjModel*, mjData*, oac::skills::RobotSession& session) { session.step(); });
 }
 
 // mj_step with MuJoCo's internal stage timers on (they cost a little, so this is
@@ -116,7 +116,7 @@ mjtNum wall_clock_us() {
 void BM_Step_RawMujocoStageShares(benchmark::State& state) {
   mjData* d = settled_scene().fixture->data.get();
   mjcb_time = wall_clock_us;
-  run_blocks(state, [](const mjModel* mm, mjData* dd, oac::experiments::RobotSession&) { mj_step(mm, dd); });
+  run_blocks(state, [](const mjModel* mm, mjData* dd, oac::skills::RobotSession&) { mj_step(mm, dd); });
   mjcb_time = nullptr;
   // mj_copyData of the snapshot overwrites the timers every block, so the
   // shares are those of the last block.
@@ -136,13 +136,13 @@ void BM_Step_RobotSessionDetectorArmed(benchmark::State& state) {
   SettledScene& s = settled_scene();
   const mjModel* m = s.fixture->workcell.model.get();
   mjData* d = s.fixture->data.get();
-  oac::experiments::RobotSession guarded(s.fixture->physics, oac::robot::kHome);
+  oac::skills::RobotSession guarded(s.fixture->physics, oac::robot::kHome);
   mj_copyData(d, m, s.snapshot.get());
-  oac::experiments::FtCollisionDetector detector;
+  oac::skills::FtCollisionDetector detector;
   detector.dead_load = oac::robot::true_dead_load(m, d, guarded.ids());
   oac::Rng noise(oac::bench::kSceneSeed, "noise");
   guarded.arm_detector(detector, &noise);
-  run_blocks(state, [&](const mjModel*, mjData*, oac::experiments::RobotSession&) { guarded.step(); });
+  run_blocks(state, [&](const mjModel*, mjData*, oac::skills::RobotSession&) { guarded.step(); });
   state.counters["detector_fired"] = guarded.detector_trace().fired;
 }
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "core/rng.hpp"
-#include "experiments/session.hpp"
+#include "skills/session.hpp"
 #include "robot/rx60.hpp"
 #include "sim/stepper.hpp"
 #include "sim/world.hpp"
@@ -49,9 +49,9 @@ struct HarnessFixture {
 
 // Drops the objects and lets the scene settle with the arm under control, as
 // the `settle` experiment does. Returns the session holding the arm.
-inline experiments::RobotSession settle_scene(HarnessFixture& f) {
+inline skills::RobotSession settle_scene(HarnessFixture& f) {
   mj_resetData(f.workcell.model.get(), f.data.get());
-  experiments::RobotSession session(f.physics, robot::kHome);
+  skills::RobotSession session(f.physics, robot::kHome);
   Rng layout(f.seed, "layout");
   sim::place_random_objects(f.workcell, f.data.get(), layout);
   mj_forward(f.workcell.model.get(), f.data.get());

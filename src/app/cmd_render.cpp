@@ -9,7 +9,7 @@
 
 #include "app/command_support.hpp"
 #include "app/subcommands.hpp"
-#include "experiments/trial_rendering.hpp"
+#include "skills/trial_rendering.hpp"
 #include "harness/runner.hpp"
 
 namespace oac::app {
@@ -36,8 +36,8 @@ int execute_render(const RenderArgs& a) {
   o.out = fs::path(a.out) / "run";
   o.trials = 1;
   o.jobs = 1;
-  const experiments::FrameRecording recording{.dir = a.out, .every = a.every, .max_frames = a.frames, .depth = a.depth};
-  o.prepare_trial = [recording](harness::TrialContext& ctx) { experiments::record_frames(ctx, recording); };
+  const skills::FrameRecording recording{.dir = a.out, .every = a.every, .max_frames = a.frames, .depth = a.depth};
+  o.prepare_trial = [recording](harness::TrialContext& ctx) { skills::record_frames(ctx, recording); };
   harness::install_interrupt_handlers();
   harness::run_scenario(l.scenario, *l.experiment, l.params, o);
   // The frame recorder wrote calibration.yaml and frames.csv with the first frame.

@@ -7,7 +7,7 @@
 
 #include "app/command_support.hpp"
 #include "app/subcommands.hpp"
-#include "experiments/trial_rendering.hpp"
+#include "skills/trial_rendering.hpp"
 #include "harness/runner.hpp"
 #include "results/shards.hpp"
 
@@ -19,7 +19,7 @@ struct RunArgs {
   std::string file;
   harness::RunOptions opts;  // the options CLI11 fills in directly
   std::string out;
-  experiments::FrameRecording frames;      // --frames DIR, --every
+  skills::FrameRecording frames;      // --frames DIR, --every
   int trials = 0;
   long long seed = -1;
   std::string shard, db;
@@ -30,7 +30,7 @@ int execute_run(const RunArgs& a, const std::string& command_line) {
   harness::RunOptions run_opts = a.opts;
   run_opts.out = a.out;
   if (!a.frames.dir.empty())
-    run_opts.prepare_trial = [frames = a.frames](harness::TrialContext& ctx) { experiments::record_frames(ctx, frames); };
+    run_opts.prepare_trial = [frames = a.frames](harness::TrialContext& ctx) { skills::record_frames(ctx, frames); };
   if (a.trials > 0) run_opts.trials = a.trials;
   if (a.seed >= 0) run_opts.seed = static_cast<std::uint64_t>(a.seed);
   run_opts.command_line = command_line;

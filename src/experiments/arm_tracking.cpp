@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "experiments/experiments.hpp"
-#include "experiments/session.hpp"
+#include "skills/session.hpp"
 #include "harness/typed_params.hpp"
 
 namespace oac::experiments {
@@ -85,7 +85,7 @@ harness::TrialResult run_arm_tracking(harness::TrialContext& ctx, const ArmTrack
   }
   waypoints.push_back(robot::kHome);
 
-  RobotSession robot(ctx.stepper, robot::kHome);
+  skills::RobotSession robot(ctx.stepper, robot::kHome);
   robot.hold(0.2);
   robot.start_move(waypoints, p.limits);
 

@@ -18,8 +18,9 @@
 #include "experiments/camera_objects.hpp"
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_params.hpp"
-#include "experiments/session.hpp"
-#include "experiments/trial_rendering.hpp"
+#include "scoring/object_truth.hpp"
+#include "skills/session.hpp"
+#include "skills/trial_rendering.hpp"
 #include "grasp/box_grasps.hpp"
 #include "render/stereo_renderer.hpp"
 
@@ -83,9 +84,9 @@ struct FirstLook {
 };
 
 harness::TrialResult run_box_grasp(harness::TrialContext& ctx, const BoxGraspExperimentParams& p) {
-  RobotSession robot(ctx.stepper, robot::kHome);
+  skills::RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
-  ExplorationSettings settings = p.exploring.exploration;
+  skills::ExplorationSettings settings = p.exploring.exploration;
   prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
 
   const CameraPathSettings& camera = p.camera;
@@ -100,7 +101,7 @@ harness::TrialResult run_box_grasp(harness::TrialContext& ctx, const BoxGraspExp
   std::vector<std::string> images;
   std::vector<std::vector<Eigen::Vector3d>> known_per_object;
 
-  Strategy strategy;
+  skills::Strategy strategy;
   strategy.name = "box";
   strategy.perceive = [&](harness::TrialContext& c, int cycle) {
     mj_forward(c.model(), c.data);
@@ -158,15 +159,15 @@ harness::TrialResult run_box_grasp(harness::TrialContext& ctx, const BoxGraspExp
   };
   strategy.accepted = [&](harness::TrialContext& c, int cycle, const std::vector<grasp::GraspHypothesis>& chosen) {
     if (c.image_dir.empty() || last_seen.left.empty()) return;
-    const auto cam = trial_renderer(c).calibration(c.data).left;
+    const auto cam = skills::trial_renderer(c).calibration(c.data).left;
     cv::Mat img = cluster_picture(last_seen.left, cam, last_seen.scene.objects, last_trees);
     draw_hypotheses(img, cam, chosen, {255, 255, 255});
-    images.push_back(save_trial_picture(c, cycle_label(cycle, "boxes"), img));
+    images.push_back(skills::save_trial_picture(c, skills::cycle_label(cycle, "boxes"), img));
   };
 
   const robot::CollisionWorld cell = cell_collision_world(ctx, p.exploring.setup);
-  const auto before = object_heights(ctx.workcell, ctx.data);
-  const auto result = explore(ctx, robot, strategy, settings, cell, sensor_noise);
+  const auto before = scoring::object_heights(ctx.workcell, ctx.data);
+  const auto result = skills::explore(ctx, robot, strategy, settings, cell, sensor_noise);
 
   harness::TrialResult r = exploration_trial_result(ctx, robot, result, before, images);
   r.metrics["success_rate"] = result.attempts.empty() ? 0.0 : r.metrics["successful"] / static_cast<double>(result.attempts.size());

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "experiments/session.hpp"
-#include "experiments/trial_rendering.hpp"
+#include "skills/session.hpp"
+#include "skills/trial_rendering.hpp"
 #include "grasp/point_cloud.hpp"
 #include "render/stereo_renderer.hpp"
 
@@ -16,7 +16,7 @@ namespace oac::experiments {
 
 CameraObjects perceive_objects(harness::TrialContext& ctx, const CameraPathSettings& s) {
   CameraObjects out;
-  auto& renderer = trial_renderer(ctx);
+  auto& renderer = skills::trial_renderer(ctx);
   const render::StereoFrame frame = renderer.render(ctx.data);
   const render::StereoCalibration calib = renderer.calibration(ctx.data);
   out.left = frame.left.clone();
@@ -37,7 +37,7 @@ std::vector<TrueObject> true_objects(const harness::TrialContext& ctx) {
   for (std::size_t i = 0; i < wc.objects.size(); ++i) {
     const int body = wc.object_body[i];
     const grasp::TriangleMesh mesh = grasp::body_surface(ctx.model(), ctx.data, body);
-    const Eigen::Isometry3d pose = body_pose(ctx.data, body);
+    const Eigen::Isometry3d pose = skills::body_pose(ctx.data, body);
     TrueObject t;
     t.name = wc.objects[i].name;
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;

@@ -12,11 +12,12 @@
 #include <cstdio>
 
 #include "core/numeric.hpp"
-#include "experiments/circle_scoring.hpp"
+#include "scoring/circle_scoring.hpp"
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_params.hpp"
-#include "experiments/session.hpp"
-#include "experiments/trial_rendering.hpp"
+#include "scoring/object_truth.hpp"
+#include "skills/session.hpp"
+#include "skills/trial_rendering.hpp"
 #include "grasp/brim.hpp"
 #include "grasp/ega.hpp"
 #include "render/stereo_renderer.hpp"
@@ -98,9 +99,9 @@ Eigen::Vector3d to_eigen(const cv::Vec3d& v) { return {v[0], v[1], v[2]}; }
 // What the first cycle saw, scored against the scene's true circles.
 struct FirstLook {
   bool done = false;
-  std::vector<TrueCircle> truth;
-  std::vector<CircleEstimate> estimates;
-  CircleScore score;
+  std::vector<scoring::TrueCircle> truth;
+  std::vector<scoring::CircleEstimate> estimates;
+  scoring::CircleScore score;
   double circles_ms = 0, perception_ms = 0;
   vision::CircleTimings timings;
   std::size_t primitives_2d = 0, primitives_3d = 0;
@@ -140,16 +141,16 @@ nlohmann::json first_look_json(const FirstLook& f) {
 }
 
 harness::TrialResult run_circle_grasp(harness::TrialContext& ctx, const CircleGraspParams& p) {
-  RobotSession robot(ctx.stepper, robot::kHome);
+  skills::RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
-  ExplorationSettings settings = p.exploring.exploration;
+  skills::ExplorationSettings settings = p.exploring.exploration;
   prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
 
   const vision::PerceptionParams& perception = p.perception;
   const vision::CircleParams circles = p.circle_detection();
   const grasp::BrimParams& brim = p.brim;
   const bool brim_touch = p.brim_touch;
-  CircleMatchParams matching;
+  scoring::CircleMatchParams matching;
   const grasp::RegionOfInterest roi;
 
   FirstLook first;
@@ -160,10 +161,10 @@ harness::TrialResult run_circle_grasp(harness::TrialContext& ctx, const CircleGr
   std::vector<std::string> images;
   int circles_detected_total = 0;
 
-  Strategy strategy;
+  skills::Strategy strategy;
   strategy.name = "circle_brim";
   strategy.perceive = [&](harness::TrialContext& c, int) {
-    auto& renderer = trial_renderer(c);
+    auto& renderer = skills::trial_renderer(c);
     const auto t0 = std::chrono::steady_clock::now();
     const render::StereoFrame frame = renderer.render(c.data);
     last_calib = renderer.calibration(c.data);
@@ -198,10 +199,10 @@ harness::TrialResult run_circle_grasp(harness::TrialContext& ctx, const CircleGr
 
     if (!first.done) {
       first.done = true;
-      first.truth = true_circles(c.workcell, c.data, last_calib, frame.left_depth);
+      first.truth = scoring::true_circles(c.workcell, c.data, last_calib, frame.left_depth);
       for (const auto& d : last_circles)
         first.estimates.push_back({to_eigen(d.circle.centre), to_eigen(d.circle.normal), d.circle.radius});
-      first.score = score_circles(first.truth, first.estimates, matching);
+      first.score = scoring::score_circles(first.truth, first.estimates, matching);
       first.perception_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
       first.circles_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
       first.timings = timings;
@@ -222,12 +223,12 @@ harness::TrialResult run_circle_grasp(harness::TrialContext& ctx, const CircleGr
     cv::Mat img = last_left.clone();
     vision::draw_circles(img, last_circles, last_calib);
     draw_hypotheses(img, last_calib.left, chosen, {80, 255, 80});
-    images.push_back(save_trial_picture(c, cycle_label(cycle, "circles"), img));
+    images.push_back(skills::save_trial_picture(c, skills::cycle_label(cycle, "circles"), img));
   };
 
   const robot::CollisionWorld cell = cell_collision_world(ctx, p.exploring.setup);
-  const auto before = object_heights(ctx.workcell, ctx.data);
-  const auto result = explore(ctx, robot, strategy, settings, cell, sensor_noise);
+  const auto before = scoring::object_heights(ctx.workcell, ctx.data);
+  const auto result = skills::explore(ctx, robot, strategy, settings, cell, sensor_noise);
 
   harness::TrialResult r = exploration_trial_result(ctx, robot, result, before, images);
   const auto& s = first.score;

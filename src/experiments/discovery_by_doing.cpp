@@ -9,7 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "experiments/experiments.hpp"
-#include "experiments/session.hpp"
+#include "skills/session.hpp"
 #include "harness/typed_params.hpp"
 #include "learning/discovery.hpp"
 
@@ -161,7 +161,7 @@ harness::TrialResult run_discovery(harness::TrialContext& ctx, const DiscoveryPa
     if (!ctx.image_dir.empty() && e < 3) {
       char label[32];
       std::snprintf(label, sizeof label, "episode%02d_end", e);
-      r.images.push_back(save_trial_picture(ctx, label, world.last_view()));
+      r.images.push_back(skills::save_trial_picture(ctx, label, world.last_view()));
     }
   }
 

@@ -1,4 +1,4 @@
-#include "experiments/trial_rendering.hpp"
+#include "skills/trial_rendering.hpp"
 #include "experiments/embodiment_grasps.hpp"
 
 #include <algorithm>
@@ -63,27 +63,27 @@ ReflexChoice reflex_hypotheses(const vision::SceneRepresentation& scene, const E
   return out;
 }
 
-ReflexGrasp grasp_by_reflex(harness::TrialContext& ctx, RobotSession& robot, const vision::SceneRepresentation& scene,
+ReflexGrasp grasp_by_reflex(harness::TrialContext& ctx, skills::RobotSession& robot, const vision::SceneRepresentation& scene,
                             const embodiment::NovelGroup& novel, int object, const ReflexSettings& reflex,
-                            const AttemptSettings& settings, const robot::CollisionWorld& cell, Rng& sensor_noise,
+                            const skills::AttemptSettings& settings, const robot::CollisionWorld& cell, Rng& sensor_noise,
                             int attempts_allowed, std::uint64_t seed_offset) {
   ReflexGrasp out;
   const int body = ctx.workcell.object_body[object];
-  const cv::Vec3d cam = trial_renderer(ctx).calibration(ctx.data).left.t_base_cam;
+  const cv::Vec3d cam = skills::trial_renderer(ctx).calibration(ctx.data).left.t_base_cam;
   const ReflexChoice choice = reflex_hypotheses(scene, Eigen::Vector3d(cam[0], cam[1], cam[2]), novel, reflex);
   out.log["reflex"] = choice.log;
   nlohmann::json attempts = nlohmann::json::array();
   int tried = 0;
   nlohmann::json planned = nlohmann::json::array();
   for (std::size_t k = 0; k < choice.near.size() && tried < attempts_allowed; ++k) {
-    GraspPlan plan;
-    const auto status = plan_grasp(choice.near[k], cell.with_oracle_objects(ctx.data, {body}), robot::kHome, settings,
+    skills::GraspPlan plan;
+    const auto status = skills::plan_grasp(choice.near[k], cell.with_oracle_objects(ctx.data, {body}), robot::kHome, settings,
                                    stream_seed(ctx.seed, seed_offset + k), plan);
     planned.push_back(choice.near[k].label + " " + to_string(status));
     out.log["planned"] = planned;
-    if (status != GraspPlanStatus::ok) continue;
+    if (status != skills::GraspPlanStatus::ok) continue;
     ++tried;
-    const auto a = execute_grasp(ctx, robot, plan, choice.near[k], settings, sensor_noise);
+    const auto a = skills::execute_grasp(ctx, robot, plan, choice.near[k], settings, sensor_noise);
     auto j = a.to_json();
     j["hypothesis_rank"] = static_cast<int>(k);
     attempts.push_back(j);
@@ -96,11 +96,11 @@ ReflexGrasp grasp_by_reflex(harness::TrialContext& ctx, RobotSession& robot, con
   return out;
 }
 
-bool oracle_tool_grasp(harness::TrialContext& ctx, RobotSession& robot, int tool, const OracleToolGrasp& grasp,
-                       const AttemptSettings& settings, const robot::CollisionWorld& cell, nlohmann::json& log) {
+bool oracle_tool_grasp(harness::TrialContext& ctx, skills::RobotSession& robot, int tool, const OracleToolGrasp& grasp,
+                       const skills::AttemptSettings& settings, const robot::CollisionWorld& cell, nlohmann::json& log) {
   mj_forward(ctx.model(), ctx.data);
   const int tool_body = ctx.workcell.object_body[tool];
-  const Eigen::Isometry3d spoon = body_pose(ctx.data, tool_body);
+  const Eigen::Isometry3d spoon = skills::body_pose(ctx.data, tool_body);
   const double spoon_yaw = std::atan2(spoon.linear()(1, 0), spoon.linear()(0, 0));
   grasp::GraspHypothesis g;
   g.tcp.linear() = (Eigen::AngleAxisd(spoon_yaw + M_PI / 2, Eigen::Vector3d::UnitZ()) *
@@ -110,11 +110,11 @@ bool oracle_tool_grasp(harness::TrialContext& ctx, RobotSession& robot, int tool
   g.type = grasp::GraspType::closing;
   g.initial_opening = robot::PG70::max_opening;
   g.label = "tool";
-  GraspPlan plan;
-  const auto status = plan_grasp(g, cell.with_oracle_objects(ctx.data, {tool_body}), robot::kHome, settings,
+  skills::GraspPlan plan;
+  const auto status = skills::plan_grasp(g, cell.with_oracle_objects(ctx.data, {tool_body}), robot::kHome, settings,
                                  stream_seed(ctx.seed, 1), plan);
   log["plan"] = to_string(status);
-  if (status != GraspPlanStatus::ok) return false;
+  if (status != skills::GraspPlanStatus::ok) return false;
   robot.gripper().force_limit = settings.grip_force;
   robot.gripper().command(robot::PG70::max_jaw);
   robot.move(plan.home_to_approach, settings.free_motion);

@@ -11,8 +11,8 @@
 
 #include "core/rng.hpp"
 #include "embodiment/novelty.hpp"
-#include "experiments/grasp_attempt.hpp"
-#include "experiments/session.hpp"
+#include "skills/grasp_attempt.hpp"
+#include "skills/session.hpp"
 #include "grasp/ega.hpp"
 #include "harness/experiment.hpp"
 #include "robot/collision.hpp"
@@ -64,9 +64,9 @@ struct ReflexGrasp {
 // other objects as they are (oracle), not the new one, and executes up to
 // `attempts_allowed` of them until one succeeds. Planner seeds are streams
 // `seed_offset + k` of the trial seed, k the hypothesis's rank.
-ReflexGrasp grasp_by_reflex(harness::TrialContext& ctx, RobotSession& robot, const vision::SceneRepresentation& scene,
+ReflexGrasp grasp_by_reflex(harness::TrialContext& ctx, skills::RobotSession& robot, const vision::SceneRepresentation& scene,
                             const embodiment::NovelGroup& novel, int object, const ReflexSettings& reflex,
-                            const AttemptSettings& settings, const robot::CollisionWorld& cell, Rng& sensor_noise,
+                            const skills::AttemptSettings& settings, const robot::CollisionWorld& cell, Rng& sensor_noise,
                             int attempts_allowed, std::uint64_t seed_offset);
 
 // Where the scenario's grasp takes the tool, in the tool's frame.
@@ -78,7 +78,7 @@ struct OracleToolGrasp {
 // The grasp given in the scenario: across the tool's axis, from the true
 // pose of the tool (object index `tool`). Returns whether the fingers hold
 // it; `log` gets the plan's status.
-bool oracle_tool_grasp(harness::TrialContext& ctx, RobotSession& robot, int tool, const OracleToolGrasp& grasp,
-                       const AttemptSettings& settings, const robot::CollisionWorld& cell, nlohmann::json& log);
+bool oracle_tool_grasp(harness::TrialContext& ctx, skills::RobotSession& robot, int tool, const OracleToolGrasp& grasp,
+                       const skills::AttemptSettings& settings, const robot::CollisionWorld& cell, nlohmann::json& log);
 
 }  // namespace oac::experiments

@@ -47,7 +47,7 @@ std::vector<robot::Joints> push_path(const Eigen::Vector3d& from, const Eigen::V
   return path;
 }
 
-double push_with_fingers(harness::TrialContext& ctx, RobotSession& robot, const Eigen::Vector3d& centre, int body,
+double push_with_fingers(harness::TrialContext& ctx, skills::RobotSession& robot, const Eigen::Vector3d& centre, int body,
                          const PushSettings& push, const robot::TrajectoryLimits& tool_motion) {
   robot.gripper().command(0.0);
   robot.hold(1.0);
@@ -81,7 +81,7 @@ double push_with_fingers(harness::TrialContext& ctx, RobotSession& robot, const 
   return moved;
 }
 
-ToolPushResult push_with_tool(harness::TrialContext& ctx, RobotSession& robot, const embodiment::BodyImage& body,
+ToolPushResult push_with_tool(harness::TrialContext& ctx, skills::RobotSession& robot, const embodiment::BodyImage& body,
                               const HeldTool& tool, const embodiment::NovelGroup& novel, int newcomer,
                               const PushSettings& push, const robot::TrajectoryLimits& tool_motion,
                               const robot::TrajectoryLimits& gentle) {

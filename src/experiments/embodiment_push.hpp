@@ -10,7 +10,7 @@
 
 #include "embodiment/body_image.hpp"
 #include "embodiment/novelty.hpp"
-#include "experiments/session.hpp"
+#include "skills/session.hpp"
 #include "harness/experiment.hpp"
 #include "robot/controller.hpp"
 #include "robot/rx60.hpp"
@@ -37,7 +37,7 @@ std::vector<robot::Joints> push_path(const Eigen::Vector3d& from, const Eigen::V
 // closed fingers, from the robot's side, and goes home with the fingers
 // open. Returns how far (m, in the table plane; truth, for scoring) the
 // object moved.
-double push_with_fingers(harness::TrialContext& ctx, RobotSession& robot, const Eigen::Vector3d& centre, int body,
+double push_with_fingers(harness::TrialContext& ctx, skills::RobotSession& robot, const Eigen::Vector3d& centre, int body,
                          const PushSettings& push, const robot::TrajectoryLimits& tool_motion);
 
 // The held tool as the push knows it: its part of the body image (born from
@@ -58,7 +58,7 @@ struct ToolPushResult {
 // Pushes the newcomer (object index) through the novel group's centre, led by
 // the tool's end (the tool's body point farthest from the TCP's axis), with
 // the `gentle` limits of holding.
-ToolPushResult push_with_tool(harness::TrialContext& ctx, RobotSession& robot, const embodiment::BodyImage& body,
+ToolPushResult push_with_tool(harness::TrialContext& ctx, skills::RobotSession& robot, const embodiment::BodyImage& body,
                               const HeldTool& tool, const embodiment::NovelGroup& novel, int newcomer,
                               const PushSettings& push, const robot::TrajectoryLimits& tool_motion,
                               const robot::TrajectoryLimits& gentle);

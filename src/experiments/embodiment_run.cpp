@@ -1,4 +1,4 @@
-#include "experiments/trial_rendering.hpp"
+#include "skills/trial_rendering.hpp"
 #include "experiments/embodiment_run.hpp"
 
 #include <cmath>
@@ -36,7 +36,7 @@ nlohmann::json frame_json(const FrameRecord& f) {
           {"novel_primitives", f.novel}};
 }
 
-EmbodimentRun::EmbodimentRun(harness::TrialContext& ctx, RobotSession& robot,
+EmbodimentRun::EmbodimentRun(harness::TrialContext& ctx, skills::RobotSession& robot,
                              const embodiment::BodyImageParams& body_image, const embodiment::NoveltyParams& novelty,
                              double table_plane_margin)
     : ctx_(ctx),
@@ -103,7 +103,7 @@ void EmbodimentRun::perceive(const std::string& phase) {
   if (drifting >= 0 && phase == "learn_body") drift();
   mjData* d = ctx_.data;
   mj_forward(ctx_.model(), d);
-  auto& renderer = trial_renderer(ctx_);
+  auto& renderer = skills::trial_renderer(ctx_);
   const render::StereoFrame frame = renderer.render(d);
   const render::StereoCalibration calib = renderer.calibration(d);
   vision::SceneRepresentation scene = vision::perceive(frame, calib, perception_);
@@ -152,8 +152,8 @@ FrameRecord EmbodimentRun::record_frame(const std::string& phase, const std::vec
   if (tool_object >= 0)
     f.tool_height = d->xpos[3 * ctx_.workcell.object_body[tool_object] + 2] - sim::CellLayout::floor_z;
   for (std::size_t i = 0; i < points.size(); ++i) f.body += update.body[i];
-  const ScoredScene scored{ctx_.workcell.object_body, robot_root_, tool, drifting};
-  f.truth = score_body_labels(ctx_.model(), d, camera, points, update.body, tcp, scored);
+  const scoring::ScoredScene scored{ctx_.workcell.object_body, robot_root_, tool, drifting};
+  f.truth = scoring::score_body_labels(ctx_.model(), d, camera, points, update.body, tcp, scored);
   return f;
 }
 

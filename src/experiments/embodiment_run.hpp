@@ -13,8 +13,8 @@
 #include "core/rng.hpp"
 #include "embodiment/body_image.hpp"
 #include "embodiment/novelty.hpp"
-#include "experiments/body_label_scoring.hpp"
-#include "experiments/session.hpp"
+#include "scoring/body_label_scoring.hpp"
+#include "skills/session.hpp"
 #include "harness/experiment.hpp"
 #include "robot/controller.hpp"
 #include "vision/perceive.hpp"
@@ -27,7 +27,7 @@ struct FrameRecord {
   std::string phase;
   double time = 0;
   int primitives = 0, body = 0;       // primitives above the table plane, and those labelled body
-  BodyLabelScore truth;               // the labels by their true owners (scoring)
+  scoring::BodyLabelScore truth;               // the labels by their true owners (scoring)
   int body_points = 0;
   bool evidence = false;
   double tool_height = 0;             // truth: the tool's height above the floor (scoring)
@@ -45,7 +45,7 @@ class EmbodimentRun {
  public:
   // `table_plane_margin`: primitives lower than this above the floor lie on
   // the table plane, which the robot knows (neither body nor novel).
-  EmbodimentRun(harness::TrialContext& ctx, RobotSession& robot, const embodiment::BodyImageParams& body_image,
+  EmbodimentRun(harness::TrialContext& ctx, skills::RobotSession& robot, const embodiment::BodyImageParams& body_image,
                 const embodiment::NoveltyParams& novelty, double table_plane_margin);
 
   int tool = -1;         // object index of the held tool, while held
@@ -79,7 +79,7 @@ class EmbodimentRun {
   void drift();
 
   harness::TrialContext& ctx_;
-  RobotSession& robot_;
+  skills::RobotSession& robot_;
   embodiment::BodyImage body_;
   embodiment::NoveltyDetector novelty_;
   Rng motion_rng_, drift_rng_;

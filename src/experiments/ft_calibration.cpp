@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "experiments/experiments.hpp"
-#include "experiments/session.hpp"
+#include "skills/session.hpp"
 #include "harness/typed_params.hpp"
 
 namespace oac::experiments {
@@ -52,14 +52,14 @@ harness::TrialResult run_ft_calibration(harness::TrialContext& ctx, const FtCali
   Rng noise(ctx.seed, "ft_noise");
   Rng jitter_rng(ctx.seed, "orientation_jitter");
 
-  RobotSession robot(ctx.stepper, robot::kHome);
+  skills::RobotSession robot(ctx.stepper, robot::kHome);
   std::vector<robot::FtReading> readings;
-  for (const auto& nominal : kFtCalibrationOrientations) {
+  for (const auto& nominal : skills::kFtCalibrationOrientations) {
     robot::Joints q = nominal;
     for (int i = 3; i < 6; ++i) q[i] += jitter_rng.uniform(-jitter, jitter);
     robot.move({q}, {p.speed_fraction, 20.0});
     robot.hold(settle);
-    readings.push_back(average_ft_reading(robot, samples, noise, noise_model));
+    readings.push_back(skills::average_ft_reading(robot, samples, noise, noise_model));
   }
   const robot::DeadLoad estimate = robot::calibrate_dead_load(readings);
   const robot::DeadLoad truth = robot::true_dead_load(ctx.model(), ctx.data, robot.ids());
@@ -68,7 +68,7 @@ harness::TrialResult run_ft_calibration(harness::TrialContext& ctx, const FtCali
   // is left is what the collision detector of thesis eq. 6.3 would see at rest.
   robot.move({kCheck}, {p.speed_fraction, 20.0});
   robot.hold(settle);
-  const auto measured = average_ft_reading(robot, samples, noise, noise_model);
+  const auto measured = skills::average_ft_reading(robot, samples, noise, noise_model);
   const auto predicted = robot::predict_gravity(estimate, robot::sensor_rotation(ctx.data, robot.ids()));
 
   harness::TrialResult r;

@@ -17,8 +17,8 @@
 #include <sstream>
 
 #include "experiments/experiments.hpp"
-#include "experiments/grasp_exploration.hpp"
-#include "experiments/grasp_attempt.hpp"
+#include "skills/grasp_exploration.hpp"
+#include "skills/grasp_attempt.hpp"
 #include "experiments/grasp_params.hpp"
 #include "harness/typed_params.hpp"
 #include "robot/planner.hpp"
@@ -175,15 +175,15 @@ struct Probe {
 struct HapticsTrial {
   harness::TrialContext& ctx;
   const FtHapticsParams& p;
-  RobotSession& robot;
+  skills::RobotSession& robot;
   Rng& sensor_noise;
-  const AttemptSettings& settings;
+  const skills::AttemptSettings& settings;
   const robot::CollisionWorld& cell;
-  SceneKnowledge knowledge;
+  skills::SceneKnowledge knowledge;
 };
 
 // Lets the fingers reach their command (or stop on an object), then rest.
-void wait_for_fingers(RobotSession& robot, const mjData* d, double seconds) {
+void wait_for_fingers(skills::RobotSession& robot, const mjData* d, double seconds) {
   const double t_end = d->time + seconds;
   while (d->time < t_end) {
     robot.step();
@@ -195,13 +195,13 @@ void wait_for_fingers(RobotSession& robot, const mjData* d, double seconds) {
 }
 
 // The way home from a plan's approach pose.
-std::vector<robot::Joints> approach_to_home(const GraspPlan& plan) {
+std::vector<robot::Joints> approach_to_home(const skills::GraspPlan& plan) {
   return std::vector<robot::Joints>(plan.home_to_approach.rbegin(), plan.home_to_approach.rend());
 }
 
 // (a) The top grasp of object i across its width (its y), given like a
 // scripted grasp: the object's position and yaw are the robot's knowledge.
-GraspPlanStatus plan_top_grasp(const HapticsTrial& t, int i, GraspPlan& plan) {
+skills::GraspPlanStatus plan_top_grasp(const HapticsTrial& t, int i, skills::GraspPlan& plan) {
   const mjData* d = t.ctx.data;
   grasp::GraspHypothesis h;
   const double yaw = object_yaw(t.ctx, i) + M_PI / 2;
@@ -210,9 +210,9 @@ GraspPlanStatus plan_top_grasp(const HapticsTrial& t, int i, GraspPlan& plan) {
   h.initial_opening = robot::PG70::max_opening;
   h.label = "weigh";
   // The planner's object knowledge as in scripted_grasp (the grasped object left out).
-  const auto world = t.knowledge == SceneKnowledge::oracle ? t.cell.with_oracle_objects(d, {t.ctx.workcell.object_body[i]})
+  const auto world = t.knowledge == skills::SceneKnowledge::oracle ? t.cell.with_oracle_objects(d, {t.ctx.workcell.object_body[i]})
                                                            : t.cell.without_objects();
-  return plan_grasp(h, world, robot::kHome, t.settings, stream_seed(t.ctx.seed, 10 + i), plan);
+  return skills::plan_grasp(h, world, robot::kHome, t.settings, stream_seed(t.ctx.seed, 10 + i), plan);
 }
 
 // (a) Weighs one object: grasp it from above, lift it by the unapproach, hold
@@ -221,15 +221,15 @@ GraspPlanStatus plan_top_grasp(const HapticsTrial& t, int i, GraspPlan& plan) {
 Weighing weigh_object(HapticsTrial& t, const std::string& name) {
   const mjModel* m = t.ctx.model();
   mjData* d = t.ctx.data;
-  RobotSession& robot = t.robot;
-  const AttemptSettings& settings = t.settings;
+  skills::RobotSession& robot = t.robot;
+  const skills::AttemptSettings& settings = t.settings;
   const int i = object_index(t.ctx.workcell, name);
   Weighing w;
   w.object = name;
   w.true_g = m->body_mass[t.ctx.workcell.object_body[i]] * 1000.0;
-  GraspPlan plan;
+  skills::GraspPlan plan;
   const auto status = plan_top_grasp(t, i, plan);
-  if (status != GraspPlanStatus::ok) {
+  if (status != skills::GraspPlanStatus::ok) {
     w.status = to_string(status);
     return w;
   }
@@ -257,7 +257,7 @@ Weighing weigh_object(HapticsTrial& t, const std::string& name) {
   const std::vector<robot::Joints> up(plan.approach_to_grasp.rbegin(), plan.approach_to_grasp.rend());
   robot.move_along(up, settings.tool_motion, settings.tool_line_speed);
   robot.hold(t.p.weigh_hold_s);
-  const auto reading = average_ft_reading(robot, t.p.ft_samples, t.sensor_noise);
+  const auto reading = skills::average_ft_reading(robot, t.p.ft_samples, t.sensor_noise);
   const double weight_n =
       weight_along_gravity(reading, settings.detector.dead_load, robot::sensor_rotation(d, robot.ids()));
   const double g = -m->opt.gravity[2];
@@ -276,7 +276,7 @@ Weighing weigh_object(HapticsTrial& t, const std::string& name) {
 // `start_z` and goes straight down with the detector armed at the probe's
 // limits (lower than L_force, thesis §6.3: a touch, not a collision).
 struct TouchDowns {
-  FtCollisionDetector detector;
+  skills::FtCollisionDetector detector;
   double start_z = 0;       // m: the TCP's height where every descent starts
   double lowest_tcp_z = 0;  // m: the rim descent ends this high (every container of the cell is taller)
   robot::CollisionWorld free_world;
@@ -297,8 +297,8 @@ TouchDowns touch_downs(const HapticsTrial& t) {
 // finger ends' height where the detector fired (NaN: nothing stopped it).
 double touch_down(HapticsTrial& t, TouchDowns& td, const Eigen::Vector2d& xy, double yaw, double end_z,
                   double& force, std::string& status) {
-  RobotSession& robot = t.robot;
-  const AttemptSettings& settings = t.settings;
+  skills::RobotSession& robot = t.robot;
+  const skills::AttemptSettings& settings = t.settings;
   // Planned as a grasp whose approach pose is the start of the descent and
   // whose tool line goes straight down to end_z; the objects are unknown to
   // the planner (the fingers are meant to meet one).
@@ -307,12 +307,12 @@ double touch_down(HapticsTrial& t, TouchDowns& td, const Eigen::Vector2d& xy, do
   h.type = grasp::GraspType::closing;
   h.initial_opening = 0.0;
   h.label = "probe";
-  AttemptSettings probe_settings = settings;
+  skills::AttemptSettings probe_settings = settings;
   probe_settings.approach_distance = td.start_z - end_z;
-  GraspPlan plan;
+  skills::GraspPlan plan;
   const auto planned =
-      plan_grasp(h, td.free_world, robot::kHome, probe_settings, stream_seed(t.ctx.seed, 100 + td.done++), plan);
-  if (planned != GraspPlanStatus::ok) {
+      skills::plan_grasp(h, td.free_world, robot::kHome, probe_settings, stream_seed(t.ctx.seed, 100 + td.done++), plan);
+  if (planned != skills::GraspPlanStatus::ok) {
     status = to_string(planned);
     return std::nan("");
   }
@@ -416,9 +416,9 @@ harness::TrialResult haptics_result(const std::vector<Weighing>& weighings, cons
 }
 
 harness::TrialResult run_ft_haptics(harness::TrialContext& ctx, const FtHapticsParams& p) {
-  RobotSession robot(ctx.stepper, robot::kHome);
+  skills::RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
-  AttemptSettings settings = p.grasping.attempt;
+  skills::AttemptSettings settings = p.grasping.attempt;
   prepare_grasping(ctx, robot, p.grasping.setup, settings.detector, sensor_noise);  // the dead load, thesis §6.2
   const robot::CollisionWorld cell = cell_collision_world(ctx, p.grasping.setup);
   HapticsTrial t{ctx, p, robot, sensor_noise, settings, cell, p.grasping.scene_knowledge};

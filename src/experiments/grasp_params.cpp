@@ -4,6 +4,7 @@
 #include <map>
 
 #include "render/calibration.hpp"
+#include "scoring/object_truth.hpp"
 #include "vision/draw.hpp"
 
 namespace oac::experiments {
@@ -18,6 +19,7 @@ std::vector<harness::MetricDecl> exploration_metric_names() {
       {"unreachable", "", "hypotheses processed without an IK solution for the approach and grasp poses (thesis Table 7.1: unreachable GHs)"},
       {"in_collision", "", "hypotheses processed for which every IK pair's approach, grasp or tool line collides in the planner's world (thesis Table 7.1: GHs in collision)"},
       {"no_path", "", "hypotheses processed for which RRT-Connect found no path home -> approach (thesis Table 7.1: no path found)"},
+      {"invalid_grasps", "", "proposed grasps that cannot be tried at all (a number not finite, a rotation not orthonormal, an opening outside the PG70's range, a TCP outside the workspace), summed over the cycles (docs/strategies.md)"},
       {"cycles", "", "exploration cycles: perceive, generate, rank, try (thesis §3.3; Tables 7.4-7.16: number of exploration cycles)"},
       {"hypotheses_generated", "", "grasp hypotheses generated, summed over the cycles (thesis Table 7.1: number of GHs)"},
       {"hypotheses_processed", "", "hypotheses checked for reachability, collision and path, summed over the cycles (thesis Table 7.1: processed GHs)"},
@@ -67,7 +69,7 @@ std::string trials_that(int matching, int ok, const std::string& what) {
 }
 
 // Why cycles ended with nothing to execute, from their counts.
-std::string rejection_cause(const CycleCounts& c, int cycles) {
+std::string rejection_cause(const skills::CycleCounts& c, int cycles) {
   if (cycles == 0) return "no exploration cycle ran";
   if (c.generated == 0)
     return "the strategy generated no grasp hypothesis (" + count_of(cycles, "cycle", "cycles") + ")";
@@ -75,6 +77,7 @@ std::string rejection_cause(const CycleCounts& c, int cycles) {
   if (c.unreachable) parts.push_back(std::to_string(c.unreachable) + " unreachable");
   if (c.in_collision) parts.push_back(std::to_string(c.in_collision) + " in collision");
   if (c.no_path) parts.push_back(std::to_string(c.no_path) + " without a collision-free path");
+  if (c.invalid) parts.push_back(std::to_string(c.invalid) + " invalid (not a grasp the robot can try)");
   if (parts.empty()) return count_of(c.generated, "hypothesis", "hypotheses") + " generated, none accepted";
   std::string list;
   for (std::size_t i = 0; i < parts.size(); ++i) list += (i ? ", " : "") + parts[i];
@@ -91,7 +94,7 @@ harness::RunDiagnosis diagnose_exploration_run(const std::vector<nlohmann::json>
   harness::RunDiagnosis d;
   d.totals = {{"attempts", 0.0}, {"successful", 0.0}};
   int ok = 0, idle = 0, cycles = 0;
-  CycleCounts idle_counts;  // summed over the trials without an attempt
+  skills::CycleCounts idle_counts;  // summed over the trials without an attempt
   for (const auto& t : trials) {
     if (t.value("status", "") != "ok") continue;
     ++ok;
@@ -107,6 +110,7 @@ harness::RunDiagnosis diagnose_exploration_run(const std::vector<nlohmann::json>
       idle_counts.unreachable += c.value("unreachable", 0);
       idle_counts.in_collision += c.value("in_collision", 0);
       idle_counts.no_path += c.value("no_path", 0);
+      idle_counts.invalid += c.value("invalid", 0);
     }
   }
   if (idle > 0)
@@ -151,28 +155,37 @@ robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, con
   return robot::CollisionWorld(ctx.model(), options);
 }
 
-void prepare_grasping(harness::TrialContext& ctx, RobotSession& robot, const GraspingSetup& setup,
-                      FtCollisionDetector& detector, Rng& sensor_noise) {
-  settle_scene(ctx, robot);
-  detector.dead_load = calibrate_ft(robot, setup.ft_calibration_samples, sensor_noise);
+void prepare_grasping(harness::TrialContext& ctx, skills::RobotSession& robot, const GraspingSetup& setup,
+                      skills::FtCollisionDetector& detector, Rng& sensor_noise) {
+  skills::settle_scene(ctx, robot);
+  detector.dead_load = skills::calibrate_ft(robot, setup.ft_calibration_samples, sensor_noise);
 }
 
-harness::TrialResult exploration_trial_result(harness::TrialContext& ctx, const RobotSession& robot,
-                                              const ExplorationResult& result, const std::vector<double>& heights_before,
+harness::TrialResult exploration_trial_result(harness::TrialContext& ctx, const skills::RobotSession& robot,
+                                              const skills::ExplorationResult& result, const std::vector<double>& heights_before,
                                               const std::vector<std::string>& cycle_images) {
   harness::TrialResult r;
   r.metrics = result.metrics();
-  r.metrics["objects_in_storage_truth"] = objects_in_storage(ctx.workcell, ctx.data);
-  r.metrics["objects_lifted_truth"] = static_cast<double>(lifted_objects(ctx.workcell, heights_before, ctx.data).size());
+  r.metrics["objects_in_storage_truth"] = scoring::objects_in_storage(ctx.workcell, ctx.data);
+  r.metrics["objects_lifted_truth"] = static_cast<double>(scoring::lifted_objects(ctx.workcell, heights_before, ctx.data).size());
   // [A] §5's reinforcements per class, over the executed attempts.
   for (const char* reinforcement : {"R_fe", "R_fl", "R_ft", "R_fh", "R_fc"})
     r.metrics[std::string("early_failure_") + reinforcement] = static_cast<double>(
         std::count_if(result.attempts.begin(), result.attempts.end(),
-                      [&](const AttemptResult& a) { return a.early_failure == reinforcement; }));
+                      [&](const skills::AttemptResult& a) { return a.early_failure == reinforcement; }));
+  for (const auto& [name, value] : result.report.metrics) r.metrics[name] = value;
   r.details = result.to_json();
+  if (!result.report.details.empty()) r.details["strategy_details"] = result.report.details;
   r.events = robot.events();
   r.images = cycle_images;
-  const auto after = save_trial_images(ctx, "after");
+  r.images.insert(r.images.end(), result.images.begin(), result.images.end());
+  // A strategy that misbehaved ends the trial: its attempts so far stay in
+  // the record, its metrics do not count in the summary.
+  if (!result.strategy_error.empty()) {
+    r.status = harness::TrialStatus::strategy_error;
+    r.message = result.strategy_error;
+  }
+  const auto after = skills::save_trial_images(ctx, "after");
   r.images.insert(r.images.end(), after.begin(), after.end());
   return r;
 }

@@ -9,7 +9,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "experiments/grasp_exploration.hpp"
+#include "skills/grasp_exploration.hpp"
 #include "grasp/ega.hpp"
 #include "harness/experiment.hpp"
 #include "harness/typed_params.hpp"
@@ -30,7 +30,7 @@ struct GraspingSetup {
 // them the same way and in the same order, while the values go straight into
 // the library structs (AttemptSettings, and the exploration's knowledge).
 template <class Visitor>
-void visit_attempt_params(Visitor& v, AttemptSettings& attempt, SceneKnowledge& scene_knowledge,
+void visit_attempt_params(Visitor& v, skills::AttemptSettings& attempt, skills::SceneKnowledge& scene_knowledge,
                           GraspingSetup& setup) {
   v("L_force", attempt.detector.limit_force,
     {.unit = "N", .meaning = "total force collision limit of eq. 6.3", .source = "thesis §6.3", .min = 0.1,
@@ -67,7 +67,7 @@ void visit_attempt_params(Visitor& v, AttemptSettings& attempt, SceneKnowledge& 
     {.meaning = "what the planner knows of the objects: oracle (true geometry), none, or perceived (the 3D "
                 "primitives a perceiving strategy saw, as small cubes)",
      .source = "thesis Fig. 5.7"},
-    kSceneKnowledgeNames);
+    skills::kSceneKnowledgeNames);
   v("ft_calibration_samples", setup.ft_calibration_samples,
     {.meaning = "F/T samples averaged per calibration orientation", .source = "ours", .min = 1.0, .max = 100000.0});
   v("place_in_storage", attempt.place_in_storage,
@@ -77,8 +77,8 @@ void visit_attempt_params(Visitor& v, AttemptSettings& attempt, SceneKnowledge& 
 // The attempt group, for experiments that make single attempts
 // (scripted_grasp, ft_haptics, temporary_embodiment).
 struct AttemptParams {
-  AttemptSettings attempt;
-  SceneKnowledge scene_knowledge = SceneKnowledge::oracle;
+  skills::AttemptSettings attempt;
+  skills::SceneKnowledge scene_knowledge = skills::SceneKnowledge::oracle;
   GraspingSetup setup;
 
   template <class Visitor>
@@ -90,7 +90,7 @@ struct AttemptParams {
 // The exploration group: the attempt group, then the counts of the
 // exploration cycle (thesis §3.3, §7), for the exploring experiments.
 struct ExplorationParams {
-  ExplorationSettings exploration;
+  skills::ExplorationSettings exploration;
   GraspingSetup setup;
 
   template <class Visitor>
@@ -111,7 +111,7 @@ struct ExplorationParams {
 // strategy perceived them (thesis Fig. 5.7).
 inline ExplorationParams perceiving_exploration_params() {
   ExplorationParams p;
-  p.exploration.knowledge = SceneKnowledge::perceived;
+  p.exploration.knowledge = skills::SceneKnowledge::perceived;
   return p;
 }
 
@@ -138,16 +138,16 @@ robot::CollisionWorld cell_collision_world(const harness::TrialContext& ctx, con
 
 // The trial's set-up common to grasping with its robot: settle the scene,
 // calibrate the F/T dead load (thesis §6.2) into the detector the attempts arm.
-void prepare_grasping(harness::TrialContext& ctx, RobotSession& robot, const GraspingSetup& setup,
-                      FtCollisionDetector& detector, Rng& sensor_noise);
+void prepare_grasping(harness::TrialContext& ctx, skills::RobotSession& robot, const GraspingSetup& setup,
+                      skills::FtCollisionDetector& detector, Rng& sensor_noise);
 
 
 // The record every exploration experiment starts from: the exploration's
 // metrics and details, the objects in storage and lifted (scoring only), the
 // F/T events, and the trial's images (`cycle_images` first, then the after
 // pictures).
-harness::TrialResult exploration_trial_result(harness::TrialContext& ctx, const RobotSession& robot,
-                                              const ExplorationResult& result, const std::vector<double>& heights_before,
+harness::TrialResult exploration_trial_result(harness::TrialContext& ctx, const skills::RobotSession& robot,
+                                              const skills::ExplorationResult& result, const std::vector<double>& heights_before,
                                               const std::vector<std::string>& cycle_images = {});
 
 // The robot's object knowledge from one perception pass (thesis Fig. 5.7):

@@ -15,8 +15,9 @@
 
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_params.hpp"
-#include "experiments/session.hpp"
-#include "experiments/trial_rendering.hpp"
+#include "scoring/object_truth.hpp"
+#include "skills/session.hpp"
+#include "skills/trial_rendering.hpp"
 #include "grasp/ega.hpp"
 #include "grasp/selection.hpp"
 #include "render/stereo_renderer.hpp"
@@ -152,9 +153,9 @@ cv::Mat cycle_picture(const cv::Mat& left_bgr, const vision::SceneRepresentation
 }
 
 harness::TrialResult run_grasp_reflex(harness::TrialContext& ctx, const GraspReflexParams& p) {
-  RobotSession robot(ctx.stepper, robot::kHome);
+  skills::RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
-  ExplorationSettings settings = p.exploring.exploration;
+  skills::ExplorationSettings settings = p.exploring.exploration;
   prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
 
   const vision::PerceptionParams& perception = p.perception;
@@ -172,10 +173,10 @@ harness::TrialResult run_grasp_reflex(harness::TrialContext& ctx, const GraspRef
   std::vector<std::string> images;
   std::map<std::string, int> generated_by_type;
 
-  Strategy strategy;
+  skills::Strategy strategy;
   strategy.name = "reflex";
   strategy.perceive = [&](harness::TrialContext& c, int) {
-    auto& renderer = trial_renderer(c);
+    auto& renderer = skills::trial_renderer(c);
     const auto t0 = std::chrono::steady_clock::now();
     const render::StereoFrame frame = renderer.render(c.data);
     last_calib = renderer.calibration(c.data);
@@ -232,12 +233,12 @@ harness::TrialResult run_grasp_reflex(harness::TrialContext& ctx, const GraspRef
   strategy.accepted = [&](harness::TrialContext& c, int cycle, const std::vector<grasp::GraspHypothesis>& chosen) {
     for (const auto& g : chosen) tried.push_back(g.tcp);
     if (c.image_dir.empty() || last_left.empty()) return;
-    images.push_back(save_trial_picture(c, cycle_label(cycle, "reflex"), cycle_picture(last_left, last_scene, last_calib, chosen)));
+    images.push_back(skills::save_trial_picture(c, skills::cycle_label(cycle, "reflex"), cycle_picture(last_left, last_scene, last_calib, chosen)));
   };
 
   const robot::CollisionWorld cell = cell_collision_world(ctx, p.exploring.setup);
-  const auto before = object_heights(ctx.workcell, ctx.data);
-  const auto result = explore(ctx, robot, strategy, settings, cell, sensor_noise);
+  const auto before = scoring::object_heights(ctx.workcell, ctx.data);
+  const auto result = skills::explore(ctx, robot, strategy, settings, cell, sensor_noise);
 
   harness::TrialResult r = exploration_trial_result(ctx, robot, result, before, images);
   r.metrics["primitives_2d"] = first.primitives_2d;

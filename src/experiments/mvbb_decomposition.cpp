@@ -14,10 +14,10 @@
 #include <cstdio>
 
 #include "experiments/camera_objects.hpp"
-#include "experiments/grasp_exploration.hpp"
+#include "skills/grasp_exploration.hpp"
 #include "experiments/experiments.hpp"
-#include "experiments/session.hpp"
-#include "experiments/trial_rendering.hpp"
+#include "skills/session.hpp"
+#include "skills/trial_rendering.hpp"
 #include "grasp/box_decomposition.hpp"
 #include "grasp/point_cloud.hpp"
 #include "harness/typed_params.hpp"
@@ -130,8 +130,8 @@ harness::TrialResult run_mvbb_decomposition(harness::TrialContext& ctx, const Mv
 
 harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx, const MvbbDecompositionParams& p) {
   const CameraPathSettings settings = p.camera_path();
-  RobotSession robot(ctx.stepper, robot::kHome);
-  settle_scene(ctx, robot);
+  skills::RobotSession robot(ctx.stepper, robot::kHome);
+  skills::settle_scene(ctx, robot);
   mj_forward(ctx.model(), ctx.data);
   const CameraObjects seen = perceive_objects(ctx, settings);
   const auto& clusters = seen.scene.objects;
@@ -201,8 +201,8 @@ harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx, const 
   r.details["score"] = score.to_json();
   r.details["input"] = choice_name(kDecompositionInputNames, p.input);
   if (!ctx.image_dir.empty()) {
-    r.images.push_back(save_trial_picture(
-        ctx, "clusters", cluster_picture(seen.left, trial_renderer(ctx).calibration(ctx.data).left, clusters, trees)));
+    r.images.push_back(skills::save_trial_picture(
+        ctx, "clusters", cluster_picture(seen.left, skills::trial_renderer(ctx).calibration(ctx.data).left, clusters, trees)));
   }
   return r;
 }

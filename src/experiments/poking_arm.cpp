@@ -156,7 +156,7 @@ bool ArmPokingWorld::feasible_from(const learning::Poke& poke, const Pose2& beli
 
 void ArmPokingWorld::new_session(const robot::Joints& q) {
   if (robot_) events_.insert(events_.end(), robot_->events().begin(), robot_->events().end());
-  robot_ = std::make_unique<RobotSession>(*physics_, q);
+  robot_ = std::make_unique<skills::RobotSession>(*physics_, q);
 }
 
 void ArmPokingWorld::reset(const Pose2& pose) {

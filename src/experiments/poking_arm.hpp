@@ -18,7 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiments/session.hpp"
+#include "skills/session.hpp"
 #include "learning/poking_world.hpp"
 #include "learning/top_view.hpp"
 #include "robot/rx60.hpp"
@@ -109,8 +109,8 @@ class ArmPokingWorld : public learning::PokeScene {
   learning::Measurement measurement_;
   sim::Workcell workcell_;
   sim::DataPtr data_;
-  std::optional<sim::Stepper> physics_;  // steps data_: what the RobotSession drives
-  std::unique_ptr<RobotSession> robot_;
+  std::optional<sim::Stepper> physics_;  // steps data_: what the skills::RobotSession drives
+  std::unique_ptr<skills::RobotSession> robot_;
   int object_qpos_ = 0, object_dof_ = 0, finger_geom_ = 0, object_geom_first_ = 0, object_geom_count_ = 0;
   std::unique_ptr<learning::TopViewRenderer> renderer_;
   cv::Mat last_view_, last_depth_;

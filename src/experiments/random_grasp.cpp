@@ -5,28 +5,22 @@
 #include "experiments/random_grasp.hpp"
 
 #include "experiments/experiments.hpp"
+#include "scoring/object_truth.hpp"
 
 namespace oac::experiments {
 
 namespace {
 
 harness::TrialResult run_random_grasp(harness::TrialContext& ctx, const RandomGraspExperimentParams& p) {
-  RobotSession robot(ctx.stepper, robot::kHome);
+  skills::RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
-  ExplorationSettings settings = p.exploring.exploration;
+  skills::ExplorationSettings settings = p.exploring.exploration;
   prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
 
-  Rng hypotheses(ctx.seed, "random_grasps");
-  Strategy strategy;
-  strategy.name = "random";
-  strategy.propose = [&](harness::TrialContext&, int, int) {
-    std::vector<grasp::GraspHypothesis> out;
-    for (int k = 0; k < p.batch_size; ++k) out.push_back(grasp::random_grasp(hypotheses, p.random_grasps));
-    return out;  // not ranked: every score is 0
-  };
+  strategies::RandomStrategy strategy(p.strategy);
   const robot::CollisionWorld cell = cell_collision_world(ctx, p.exploring.setup);
-  const auto before = object_heights(ctx.workcell, ctx.data);
-  const auto result = explore(ctx, robot, strategy, settings, cell, sensor_noise);
+  const auto before = scoring::object_heights(ctx.workcell, ctx.data);
+  const auto result = skills::explore(ctx, robot, strategy, settings, cell, sensor_noise);
 
   return exploration_trial_result(ctx, robot, result, before);
 }

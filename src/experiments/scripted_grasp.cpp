@@ -53,9 +53,9 @@ struct ScriptedGraspParams {
 };
 
 harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx, const ScriptedGraspParams& p) {
-  RobotSession robot(ctx.stepper, robot::kHome);
+  skills::RobotSession robot(ctx.stepper, robot::kHome);
   Rng sensor_noise(ctx.seed, "ft_noise");
-  AttemptSettings settings = p.grasping.attempt;
+  skills::AttemptSettings settings = p.grasping.attempt;
   prepare_grasping(ctx, robot, p.grasping.setup, settings.detector, sensor_noise);
 
   // The grasp in the object's frame, placed where the object rests now.
@@ -65,7 +65,7 @@ harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx, const Script
     if (wc.objects[i].name == p.object) body = wc.object_body[i];
   if (body < 0) throw std::runtime_error("scripted_grasp: no object named '" + p.object + "' in the scene");
   mj_forward(ctx.model(), ctx.data);
-  const Eigen::Isometry3d object = body_pose(ctx.data, body);
+  const Eigen::Isometry3d object = skills::body_pose(ctx.data, body);
   // The grasp's position is in the object frame; its orientation is given
   // in the robot base frame (fingers down is roll 180), turned with the
   // object's yaw so a grasp follows the object it names.
@@ -85,21 +85,21 @@ harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx, const Script
   g.approach_until_touch = p.approach_until_touch;
 
   const robot::CollisionWorld cell = cell_collision_world(ctx, p.grasping.setup);
-  const auto world = p.grasping.scene_knowledge == SceneKnowledge::oracle ? cell.with_oracle_objects(ctx.data, {body}) : cell.without_objects();
+  const auto world = p.grasping.scene_knowledge == skills::SceneKnowledge::oracle ? cell.with_oracle_objects(ctx.data, {body}) : cell.without_objects();
   // The grasped object itself is left out of the checks: the fingers are
   // meant to touch it.
-  GraspPlan plan;
-  const auto status = plan_grasp(g, world, robot::kHome, settings, stream_seed(ctx.seed, 1), plan);
+  skills::GraspPlan plan;
+  const auto status = skills::plan_grasp(g, world, robot::kHome, settings, stream_seed(ctx.seed, 1), plan);
 
   harness::TrialResult r;
   for (const char* k : {"successful", "unstable", "collisions", "unsuccessful", "unreachable", "in_collision", "no_path"})
     r.metrics[k] = 0;
   r.details["plan_status"] = to_string(status);
-  if (status != GraspPlanStatus::ok) {
+  if (status != skills::GraspPlanStatus::ok) {
     r.metrics[to_string(status)] = 1;
-    r.details["attempt"] = {{"outcome", status == GraspPlanStatus::no_path ? "no_path" : "unreachable"}};
+    r.details["attempt"] = {{"outcome", status == skills::GraspPlanStatus::no_path ? "no_path" : "unreachable"}};
   } else {
-    const auto a = execute_grasp(ctx, robot, plan, g, settings, sensor_noise);
+    const auto a = skills::execute_grasp(ctx, robot, plan, g, settings, sensor_noise);
     r.details["attempt"] = a.to_json();
     const std::map<std::string, const char*> metric_of = {{"success", "successful"}, {"unstable", "unstable"},
                                                           {"collision", "collisions"}, {"unsuccessful", "unsuccessful"}};
@@ -121,7 +121,7 @@ harness::TrialResult run_scripted_grasp(harness::TrialContext& ctx, const Script
   // The arm must have backed off: the TCP ends at home, above the floor.
   r.metrics["final_tcp_height_m"] = ctx.data->site_xpos[3 * robot.ids().tcp_site + 2] - sim::CellLayout::floor_z;
   r.events = robot.events();
-  r.images = save_trial_images(ctx, "after");
+  r.images = skills::save_trial_images(ctx, "after");
   return r;
 }
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "experiments/experiments.hpp"
-#include "experiments/session.hpp"
+#include "skills/session.hpp"
 #include "harness/typed_params.hpp"
 #include "sim/world.hpp"
 
@@ -98,8 +98,8 @@ harness::TrialResult run_settle(harness::TrialContext& ctx, const SettleParams& 
   const sim::Workcell& wc = ctx.workcell;
   const mjModel* m = ctx.model();
 
-  RobotSession robot(ctx.stepper, robot::kHome);
-  Rng layout = scene_layout_rng(ctx);
+  skills::RobotSession robot(ctx.stepper, robot::kHome);
+  Rng layout = skills::scene_layout_rng(ctx);
   sim::place_random_objects(wc, ctx.data, layout, p.upright_probability);
   mj_forward(m, ctx.data);
   const double e_start = object_energy(wc, ctx.data);
@@ -146,7 +146,7 @@ harness::TrialResult run_settle(harness::TrialContext& ctx, const SettleParams& 
   r.metrics["max_penetration_mm"] = penetration * 1000.0;
   r.metrics["energy_drift"] = (e_end - e_rest) / released;
   r.events = robot.events();
-  r.images = save_trial_images(ctx, "settled");
+  r.images = skills::save_trial_images(ctx, "settled");
   return r;
 }
 

@@ -25,7 +25,7 @@
 #include "experiments/embodiment_push.hpp"
 #include "experiments/embodiment_run.hpp"
 #include "experiments/experiments.hpp"
-#include "experiments/grasp_exploration.hpp"
+#include "skills/grasp_exploration.hpp"
 #include "experiments/grasp_params.hpp"
 #include "harness/typed_params.hpp"
 #include "robot/kinematics.hpp"
@@ -238,7 +238,7 @@ Roles find_roles(const sim::Workcell& wc, const TemporaryEmbodimentParams& p) {
 struct Trial {
   harness::TrialContext& ctx;
   const TemporaryEmbodimentParams& p;
-  RobotSession& robot;
+  skills::RobotSession& robot;
   EmbodimentRun& run;
   Roles roles;
   harness::TrialResult& r;
@@ -247,7 +247,7 @@ struct Trial {
 // The grasping the reflex and the oracle grasp share, armed once the body is learned.
 struct Grasping {
   Rng sensor_noise;
-  AttemptSettings settings;
+  skills::AttemptSettings settings;
   robot::CollisionWorld cell;
 };
 
@@ -256,7 +256,7 @@ struct Grasping {
 Grasping arm_grasping(Trial& t) {
   Rng sensor_noise(t.ctx.seed, "ft_noise");
   t.robot.move({robot::kHome}, {0.5, 4.0});
-  AttemptSettings settings = t.p.grasping.attempt;
+  skills::AttemptSettings settings = t.p.grasping.attempt;
   prepare_grasping(t.ctx, t.robot, t.p.grasping.setup, settings.detector, sensor_noise);
   settings.place_in_storage = false;
   return {sensor_noise, settings, cell_collision_world(t.ctx, t.p.grasping.setup)};
@@ -281,7 +281,7 @@ struct MeetResult {
 // novelty finds it, the reflex tries to grasp it, and if the fingers (or the
 // wrist's F/T sensor) say that failed, the robot pushes it with its closed
 // fingers, from the robot's side through its centre.
-MeetResult meet_newcomer(Trial& t, Grasping& g, int object, const AttemptSettings& settings, int attempts_allowed,
+MeetResult meet_newcomer(Trial& t, Grasping& g, int object, const skills::AttemptSettings& settings, int attempts_allowed,
                          std::uint64_t seed_offset) {
   MeetResult out;
   const embodiment::NovelGroup novel = t.run.largest_new_group();
@@ -334,7 +334,7 @@ struct ToolTaken {
 // where the arm goes, gently, to the level hand above the table the moves
 // start from.
 bool take_tool_by_reflex(Trial& t, Grasping& g, nlohmann::json& log) {
-  AttemptSettings keep = g.settings;
+  skills::AttemptSettings keep = g.settings;
   keep.keep_holding = true;
   const MeetResult met = meet_newcomer(t, g, t.roles.tool, keep, t.p.tool_grasp_attempts, 200);
   log["reflex"] = met.log;
@@ -524,8 +524,8 @@ void score_frames(const std::vector<FrameRecord>& frames, harness::TrialResult& 
 
 harness::TrialResult run_temporary_embodiment(harness::TrialContext& ctx, const TemporaryEmbodimentParams& p) {
   harness::TrialResult r;
-  RobotSession robot(ctx.stepper, robot::kHome);
-  settle_scene(ctx, robot);
+  skills::RobotSession robot(ctx.stepper, robot::kHome);
+  skills::settle_scene(ctx, robot);
   EmbodimentRun run(ctx, robot, p.body_image, p.novelty, p.table_plane_margin);
   Trial t{ctx, p, robot, run, find_roles(ctx.workcell, p), r};
   run.drifting = t.roles.drifting;

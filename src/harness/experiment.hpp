@@ -179,6 +179,11 @@ struct Experiment {
   // Optional: the camera rig of a scenario whose file has no `cameras:` key
   // (empty: sim::StereoCameraSpec's defaults).
   std::optional<sim::StereoCameraSpec> default_camera;
+  // Set by an experiment that takes a `strategy:` (the grasping experiment):
+  // checks the scenario's strategy spec (known name, declared parameters),
+  // adding what is wrong as InputErrors at the spec's lines. Without it a
+  // scenario's `strategy:` is bad input.
+  std::function<void(const Scenario&, std::vector<InputError>&)> check_strategy;
   // Optional: totals and warnings from a run's trial records (summarise()).
   std::function<RunDiagnosis(const std::vector<nlohmann::json>& trials)> diagnose;
 };
@@ -199,6 +204,18 @@ class Registry {
 Params validate_against(const Scenario& s, const Experiment& e);
 // The same with the problems added to `errors` (a param at fault keeps its default).
 Params validate_against(const Scenario& s, const Experiment& e, std::vector<InputError>& errors);
+
+// Checks the given parameter values against their declarations (kinds,
+// ranges, choices, then `check`), each problem an InputError at
+// line_of(key) and field_of(key); `owner` names whose parameters they are in
+// the unknown-name message ("experiment 'grasp'", "strategy 'reflex'").
+// Returns the effective values (a value at fault keeps its default).
+Params validate_param_values(const std::map<std::string, ParamValue>& given,
+                             const std::function<int(const std::string&)>& line_of,
+                             const std::function<std::string(const std::string&)>& field_of, const std::string& owner,
+                             const std::vector<ParamDecl>& decls,
+                             const std::function<std::vector<ParamProblem>(const Params&)>& check, const std::string& file,
+                             std::vector<InputError>& errors);
 
 // Throws InputError at the `experiment:` line when the registry has no
 // experiment of the scenario's name (listing the known ones).

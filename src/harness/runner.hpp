@@ -39,7 +39,7 @@ struct RunOptions {
   // Called on the worker thread before each trial runs, with its fresh
   // context: how the layers above the harness watch a trial, e.g. by adding
   // a step observer to ctx.stepper (the frame recorder of --frames and
-  // `render`, experiments/trial_rendering.hpp).
+  // `render`, skills/trial_rendering.hpp).
   std::function<void(TrialContext& ctx)> prepare_trial;
 };
 

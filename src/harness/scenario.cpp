@@ -125,7 +125,7 @@ std::string did_you_mean(const std::string& given, const std::vector<std::string
 
 const std::vector<std::string>& scenario_top_level_keys() {
   static const std::vector<std::string> keys = {"experiment", "name", "description", "robot", "cameras",
-                                                "scene", "scene_from", "params", "trials", "quick_trials",
+                                                "scene", "scene_from", "strategy", "params", "trials", "quick_trials",
                                                 "quick_params", "seed", "save_images", "expect", "quick_expect"};
   return keys;
 }
@@ -993,6 +993,37 @@ Scenario read_scenario_at_depth(const std::filesystem::path& file, int depth, st
           s.params[key] = read_param_value(r, value);
           s.param_lines[key] = value.key_line;
         });
+    });
+
+  if (const auto st = top.get("strategy"))
+    r.collect([&] {
+      StrategySpec spec;
+      spec.line = st->line;
+      if (st->node.IsScalar()) {
+        spec.name = r.text(*st);
+        if (spec.name.empty()) r.fail(*st, "must name a strategy");
+      } else {
+        const Fields fields = r.map(*st, {});
+        for (const auto& [key, value] : fields.entries())
+          r.collect([&] {
+            if (key == "name") {
+              spec.name = r.text(value);
+            } else if (key == "external") {
+              for (const auto& arg : r.list(value)) spec.command.push_back(r.text(arg));
+              if (spec.command.empty()) r.fail(value, "must give the program to start, e.g. [python3, my_strategy.py]");
+            } else {
+              spec.params[key] = read_param_value(r, value);
+              spec.param_lines[key] = value.key_line;
+            }
+          });
+        const bool external = !spec.command.empty(), from_file = spec.params.count("grasps_file") > 0;
+        if (external + from_file + !spec.name.empty() > 1)
+          r.fail(*st, "give one of `name`, `external` and `grasps_file`");
+        if (external) spec.name = "external";
+        if (from_file) spec.name = "grasps_file";
+        if (spec.name.empty()) r.fail(*st, "must give `name`, `external` or `grasps_file`");
+      }
+      s.strategy = spec;
     });
 
   if (const auto p = top.get("quick_params"))

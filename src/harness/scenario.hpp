@@ -65,6 +65,23 @@ struct Expectation {
   int line = 0;
 };
 
+// The `strategy:` of a grasping scenario (docs/strategies.md): a registered
+// strategy by name with its parameters, an external process, or a file of
+// saved grasps. Written as
+//   strategy: reflex
+//   strategy: {name: reflex, ega_definition: aarno2007}
+//   strategy: {external: [python3, examples/strategies/top_down.py], call_timeout_s: 20}
+//   strategy: {grasps_file: grasps.jsonl}
+// The strategies' registry checks the name and the parameters (validate_against,
+// through Experiment::check_strategy).
+struct StrategySpec {
+  std::string name;                          // "external" and "grasps_file" for those two forms
+  int line = 0;                              // of `strategy:`
+  std::vector<std::string> command;          // external: the program and its arguments, as written
+  std::map<std::string, ParamValue> params;  // every other key (grasps_file's path is its parameter `grasps_file`)
+  std::map<std::string, int> param_lines;
+};
+
 struct Scenario {
   std::filesystem::path file;
   std::string name;                  // file stem unless `name:` is given
@@ -79,6 +96,7 @@ struct Scenario {
   // the general defaults, so `lens: 43deg` alone does not move the camera.
   std::vector<std::string> camera_keys;
   std::filesystem::path scene_from;  // the scenario file the scene came from (`scene_from:`), else empty
+  std::optional<StrategySpec> strategy;          // `strategy:`, for the grasping experiment
   std::map<std::string, ParamValue> params;     // as written (declared-key check by the experiment)
   std::map<std::string, int> param_lines;       // for error messages
   int trials = 1;

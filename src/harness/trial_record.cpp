@@ -11,12 +11,13 @@ using nlohmann::json;
 
 namespace {
 
-constexpr std::array<std::pair<TrialStatus, std::string_view>, 5> kStatusNames{{
+constexpr std::array<std::pair<TrialStatus, std::string_view>, 6> kStatusNames{{
     {TrialStatus::ok, "ok"},
     {TrialStatus::sim_error, "sim_error"},
     {TrialStatus::failed, "failed"},
     {TrialStatus::skipped, "skipped"},
     {TrialStatus::error, "error"},
+    {TrialStatus::strategy_error, "strategy_error"},
 }};
 
 const json& required(const json& line, const char* key) {

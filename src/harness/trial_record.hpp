@@ -21,6 +21,10 @@ enum class TrialStatus {
   failed,     // the experiment says the trial could not do its work
   skipped,    // the experiment chose not to run it
   error,      // a runtime error other than divergence
+  // The grasp strategy misbehaved (crashed, hung, broke its protocol, answered
+  // what is not a grasp list; strategies::StrategyError): the message names
+  // the strategy and what it did. The run goes on.
+  strategy_error,
 };
 
 std::string_view to_string(TrialStatus status);

@@ -105,6 +105,39 @@ void check_experiment_known(const Scenario& s, const Registry& registry) {
                    "unknown experiment '" + s.experiment + "'; known: " + (known.empty() ? "(none)" : join(known)));
 }
 
+Params validate_param_values(const std::map<std::string, ParamValue>& given,
+                             const std::function<int(const std::string&)>& line_of,
+                             const std::function<std::string(const std::string&)>& field_of, const std::string& owner,
+                             const std::vector<ParamDecl>& decls,
+                             const std::function<std::vector<ParamProblem>(const Params&)>& check, const std::string& file,
+                             std::vector<InputError>& errors) {
+  Params p;
+  for (const auto& decl : decls) p.values[decl.name] = decl.default_value;
+  for (const auto& [key, value] : given) {
+    const auto decl = std::find_if(decls.begin(), decls.end(), [&](const ParamDecl& d) { return d.name == key; });
+    if (decl == decls.end()) {
+      std::vector<std::string> declared;
+      for (const auto& d : decls) declared.push_back(d.name);
+      errors.push_back(InputError(file, line_of(key), field_of(key),
+                                  owner + " has no parameter '" + key + "'" + did_you_mean(key, declared) +
+                                      "; declared: " + (declared.empty() ? "(none)" : join(declared))));
+      continue;
+    }
+    if (const std::string problem = param_problem(*decl, value); !problem.empty()) {
+      errors.push_back(InputError(file, line_of(key), field_of(key), problem));
+      continue;
+    }
+    p.values[key] = value;
+  }
+  // What the params struct checks beyond kinds and ranges, on values that
+  // passed those (a value at fault kept its default above).
+  if (check)
+    for (const auto& problem : check(p))
+      errors.push_back(InputError(file, line_of(problem.name), field_of(problem.name),
+                                  problem.message + ", got " + value_text(p.values.at(problem.name))));
+  return p;
+}
+
 Params validate_against(const Scenario& s, const Experiment& e) {
   std::vector<InputError> errors;
   Params p = validate_against(s, e, errors);
@@ -119,35 +152,17 @@ Params validate_against(const Scenario& s, const Experiment& e, std::vector<Inpu
     return it == s.param_lines.end() ? 0 : it->second;
   };
 
-  Params p;
-  for (const auto& decl : e.params) p.values[decl.name] = decl.default_value;
   // A quick variant names its overrides where they were written.
   auto field_of = [&](const std::string& key) {
     return (s.is_quick_variant && s.quick_params.count(key) ? "quick_params." : "params.") + key;
   };
+  Params p = validate_param_values(s.params, line_of, field_of, "experiment '" + e.name + "'", e.params,
+                                   e.check_params, file, errors);
 
-  for (const auto& [key, value] : s.params) {
-    const auto decl = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDecl& d) { return d.name == key; });
-    if (decl == e.params.end()) {
-      std::vector<std::string> declared;
-      for (const auto& d : e.params) declared.push_back(d.name);
-      errors.push_back(InputError(file, line_of(key), field_of(key),
-                                  "experiment '" + e.name + "' has no parameter '" + key + "'" + did_you_mean(key, declared) + "; declared: " +
-                                      (declared.empty() ? "(none)" : join(declared))));
-      continue;
-    }
-    if (const std::string problem = param_problem(*decl, value); !problem.empty()) {
-      errors.push_back(InputError(file, line_of(key), field_of(key), problem));
-      continue;
-    }
-    p.values[key] = value;
-  }
-  // What the params struct checks beyond kinds and ranges, on values that
-  // passed those (a value at fault kept its default above).
-  if (e.check_params)
-    for (const auto& problem : e.check_params(p))
-      errors.push_back(InputError(file, line_of(problem.name), field_of(problem.name),
-                                  problem.message + ", got " + value_text(p.values.at(problem.name))));
+  if (s.strategy && !e.check_strategy)
+    errors.push_back(InputError(file, s.strategy->line, "strategy",
+                                "experiment '" + e.name + "' takes no strategy; the grasping experiment `grasp` does"));
+  if (s.strategy && e.check_strategy) e.check_strategy(s, errors);
 
   // An empty robot is one the file names but load_scenario could not read (it
   // reported that).

@@ -2,7 +2,7 @@
 // What a worker thread keeps from one trial to the next on behalf of the
 // layers above the harness, which the harness neither makes nor looks into:
 // e.g. the experiments' stereo renderer with its OSMesa context
-// (experiments/trial_rendering.hpp), too costly to make for every trial.
+// (skills/trial_rendering.hpp), too costly to make for every trial.
 #include <map>
 #include <memory>
 #include <typeindex>

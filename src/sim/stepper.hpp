@@ -1,7 +1,7 @@
 #pragma once
 // Steps one mjData of a model, divergence-checked (sim::step), and lets the
 // layers above watch every step without this code knowing them: the frame
-// recorder of `run --frames` and `render` (experiments/trial_rendering.hpp)
+// recorder of `run --frames` and `render` (skills/trial_rendering.hpp)
 // adds itself as an observer, a robot session drives physics through it.
 #include <mujoco/mujoco.h>
 

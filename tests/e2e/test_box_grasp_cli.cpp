@@ -36,7 +36,7 @@ TEST(BoxGrasp, TeaBoxOnTheFloorIsGraspedFromDenseStereo) {
   // In physics: the first attempt is a box grasp that lifts the tea box.
   const auto& attempts = r["details"]["attempts"];
   ASSERT_GE(attempts.size(), 1u);
-  EXPECT_EQ(attempts[0]["strategy"], "box");
+  EXPECT_EQ(attempts[0]["label"], "box");
   EXPECT_EQ(attempts[0]["outcome"], "success") << attempts[0].dump();
   bool lifted = false;
   for (const auto& o : attempts[0]["lifted_truth"]) lifted |= o == "tea_box";

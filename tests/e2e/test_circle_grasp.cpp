@@ -45,7 +45,7 @@ TEST(CircleGrasp, BrimsFoundInThePixelsAreGraspedAndRepeatForAnyJobs) {
     ASSERT_GE(attempts.size(), 1u);
     bool mug_lifted = false;
     for (const auto& at : attempts) {
-      EXPECT_EQ(at["strategy"], "brim");
+      EXPECT_EQ(at["label"], "brim");
       if (at["outcome"] == "success")
         for (const auto& o : at["lifted_truth"]) mug_lifted |= o == "mug";
     }

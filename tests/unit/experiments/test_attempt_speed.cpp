@@ -10,7 +10,7 @@
 #include <cmath>
 #include <vector>
 
-#include "experiments/grasp_attempt.hpp"
+#include "skills/grasp_attempt.hpp"
 #include "robot/collision.hpp"
 #include "robot/controller.hpp"
 #include "robot/kinematics.hpp"
@@ -170,9 +170,9 @@ TEST(PlanGrasp, TheToolLineKeepsTheToolOrientation) {
                          .toRotationMatrix();
     g.tcp.translation() = Eigen::Vector3d(0.40 + 0.1 * std::cos(yaw), 0.2 * std::sin(yaw), -0.18);
     g.initial_opening = 0.068;
-    experiments::GraspPlan plan;
-    if (experiments::plan_grasp(g, world, robot::kHome, experiments::AttemptSettings{}, 7, plan) !=
-        experiments::GraspPlanStatus::ok)
+    skills::GraspPlan plan;
+    if (skills::plan_grasp(g, world, robot::kHome, skills::AttemptSettings{}, 7, plan) !=
+        skills::GraspPlanStatus::ok)
       continue;
     ++planned;
     const Eigen::Matrix3d first = robot::fk_tcp(plan.approach_to_grasp.front()).linear();

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "core/rng.hpp"
-#include "experiments/grasp_exploration.hpp"
+#include "skills/grasp_exploration.hpp"
 #include "experiments/experiments.hpp"
-#include "experiments/session.hpp"
+#include "skills/session.hpp"
 #include "harness/experiment.hpp"
 #include "harness/run_workcell.hpp"
 #include "harness/trial_worker.hpp"
@@ -53,8 +53,8 @@ TEST(Compare, EveryStrategySettlesTheSameObjectPoses) {
         const auto wc = oac::harness::run_workcell(v, e, params, v.seed);
         oac::harness::TrialWorker worker(v, params, wc, v.seed);
         oac::harness::TrialContext& ctx = worker.begin_trial(index);
-        oac::experiments::RobotSession robot(ctx.stepper, oac::robot::kHome);
-        oac::experiments::settle_scene(ctx, robot);
+        oac::skills::RobotSession robot(ctx.stepper, oac::robot::kHome);
+        oac::skills::settle_scene(ctx, robot);
         std::vector<double> poses;
         for (int body : wc.object_body) {
           poses.insert(poses.end(), ctx.data->xpos + 3 * body, ctx.data->xpos + 3 * body + 3);

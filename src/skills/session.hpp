@@ -18,7 +18,7 @@
 #include "robot/rx60.hpp"
 #include "sim/stepper.hpp"
 
-namespace oac::experiments {
+namespace oac::skills {
 
 // Active collision detection with the wrist F/T sensor (thesis ch. 6): the
 // measured load minus the calibrated dead load's gravity (eqs. 6.1, 6.2),
@@ -141,4 +141,4 @@ std::string save_trial_picture(const harness::TrialContext& ctx, const std::stri
 // "cycle<NN>_<kind>", the label of an exploration cycle's picture.
 std::string cycle_label(int cycle, const std::string& kind);
 
-}  // namespace oac::experiments
+}  // namespace oac::skills

@@ -1,4 +1,4 @@
-#include "experiments/session.hpp"
+#include "skills/session.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -7,13 +7,13 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "experiments/trial_rendering.hpp"
+#include "skills/trial_rendering.hpp"
 #include "render/calibration.hpp"
 #include "render/image_io.hpp"
 #include "render/stereo_renderer.hpp"
 #include "robot/kinematics.hpp"
 
-namespace oac::experiments {
+namespace oac::skills {
 
 RobotSession::RobotSession(sim::Stepper& physics, const robot::Joints& start, double jaw)
     : physics_(physics), ids_(robot::find_rx60(physics.model())) {
@@ -191,4 +191,4 @@ std::vector<std::string> save_trial_images(harness::TrialContext& ctx, const std
   return out;
 }
 
-}  // namespace oac::experiments
+}  // namespace oac::skills

@@ -1,4 +1,4 @@
-#include "experiments/circle_scoring.hpp"
+#include "scoring/circle_scoring.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include <Eigen/Geometry>
 
-namespace oac::experiments {
+namespace oac::scoring {
 
 namespace {
 
@@ -109,4 +109,4 @@ CircleScore score_circles(const std::vector<TrueCircle>& truth, const std::vecto
   return s;
 }
 
-}  // namespace oac::experiments
+}  // namespace oac::scoring

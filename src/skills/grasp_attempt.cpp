@@ -1,13 +1,14 @@
-#include "experiments/grasp_attempt.hpp"
+#include "skills/grasp_attempt.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include "robot/planner.hpp"
+#include "scoring/object_truth.hpp"
 #include "tactile/elements.hpp"
 
-namespace oac::experiments {
+namespace oac::skills {
 
 namespace {
 
@@ -111,7 +112,7 @@ const char* to_string(GraspPlanStatus s) {
 nlohmann::json AttemptResult::to_json() const {
   nlohmann::json j = {{"outcome", outcome},
           {"early_failure", early_failure},
-          {"strategy", label},
+          {"label", label},
           {"grasp_type", grasp_type},
           {"finger_after_grasp_m", finger_after_grasp},
           {"finger_home_m", finger_home},
@@ -121,6 +122,13 @@ nlohmann::json AttemptResult::to_json() const {
           {"sim_seconds", sim_seconds},
           {"tcp_m", tcp},
           {"closing_axis", closing_axis}};
+  if (!strategy.empty()) {
+    j["strategy"] = strategy;
+    j["strategy_version"] = strategy_version;
+    j["cycle"] = cycle;
+    j["rank"] = rank;
+    j["score"] = score;
+  }
   if (!nearest_object_truth.empty()) {
     j["nearest_object_truth"] = nearest_object_truth;
     j["tcp_from_nearest_object_m"] = tcp_from_nearest_object;
@@ -209,20 +217,6 @@ robot::DeadLoad calibrate_ft(RobotSession& robot, int samples, Rng& noise, const
   return robot::calibrate_dead_load(readings);
 }
 
-std::vector<double> object_heights(const sim::Workcell& wc, const mjData* d) {
-  std::vector<double> z;
-  for (int body : wc.object_body) z.push_back(d->xipos[3 * body + 2]);
-  return z;
-}
-
-std::vector<std::string> lifted_objects(const sim::Workcell& wc, const std::vector<double>& before_z, const mjData* d,
-                                        double rise) {
-  std::vector<std::string> out;
-  for (std::size_t i = 0; i < wc.objects.size(); ++i)
-    if (d->xipos[3 * wc.object_body[i] + 2] - before_z[i] > rise) out.push_back(wc.objects[i].name);
-  return out;
-}
-
 AttemptResult execute_grasp(harness::TrialContext& ctx, RobotSession& robot, const GraspPlan& plan,
                             const grasp::GraspHypothesis& g, const AttemptSettings& s, Rng& sensor_noise) {
   require_robot_of(ctx, robot);
@@ -243,18 +237,12 @@ AttemptResult execute_grasp(harness::TrialContext& ctx, RobotSession& robot, con
     r.sim_seconds = d->time - t_start;
     r.execute_wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
-  const auto before = object_heights(wc, d);
+  const auto before = scoring::object_heights(wc, d);
   const bool closing = g.type == grasp::GraspType::closing;
   for (int k = 0; k < 3; ++k) r.tcp[k] = g.tcp.translation()[k], r.closing_axis[k] = g.tcp.linear()(k, 0);
-  double nearest = 1e300;
-  for (std::size_t i = 0; i < wc.objects.size(); ++i) {
-    const mjtNum* p = d->xpos + 3 * wc.object_body[i];
-    const double dist = std::hypot(r.tcp[0] - p[0], r.tcp[1] - p[1], r.tcp[2] - p[2]);
-    if (dist < nearest) {
-      nearest = dist;
-      r.nearest_object_truth = wc.objects[i].name;
-      for (int k = 0; k < 3; ++k) r.tcp_from_nearest_object[k] = r.tcp[k] - p[k];
-    }
+  if (const auto nearest = scoring::nearest_object(wc, d, Eigen::Vector3d(r.tcp[0], r.tcp[1], r.tcp[2]))) {
+    r.nearest_object_truth = nearest->name;
+    for (int k = 0; k < 3; ++k) r.tcp_from_nearest_object[k] = nearest->offset[k];
   }
 
   // Fingers to the initial distance before leaving home.
@@ -298,7 +286,7 @@ AttemptResult execute_grasp(harness::TrialContext& ctx, RobotSession& robot, con
     r.early_failure = "R_fe";
     r.collision_phase = reached_approach ? "tool_line" : "to_approach";
     r.finger_home = robot::finger_distance(d, robot.ids());
-    r.lifted_truth = lifted_objects(wc, before, d);
+    r.lifted_truth = scoring::lifted_objects(wc, before, d);
     phase_done("back_off");
     finish();
     return r;
@@ -337,7 +325,7 @@ AttemptResult execute_grasp(harness::TrialContext& ctx, RobotSession& robot, con
   r.finger_home = robot::finger_distance(d, robot.ids());
   const bool held_home = closing ? r.finger_home > s.empty_margin
                                  : r.finger_home < robot::PG70::max_opening - s.empty_margin;
-  r.lifted_truth = lifted_objects(wc, before, d);
+  r.lifted_truth = scoring::lifted_objects(wc, before, d);
   if (empty_now) r.outcome = "unsuccessful";
   else if (!held_home) r.outcome = "unstable";
   else r.outcome = "success";
@@ -365,4 +353,4 @@ AttemptResult execute_grasp(harness::TrialContext& ctx, RobotSession& robot, con
   return r;
 }
 
-}  // namespace oac::experiments
+}  // namespace oac::skills

@@ -13,12 +13,12 @@
 #include <utility>
 #include <vector>
 
-#include "experiments/session.hpp"
+#include "skills/session.hpp"
 #include "grasp/hypothesis.hpp"
 #include "robot/collision.hpp"
 #include "robot/kinematics.hpp"
 
-namespace oac::experiments {
+namespace oac::skills {
 
 struct AttemptSettings {
   double approach_distance = 0.10;                 // m back from the grasp along -Z_TCP (estimate)
@@ -70,7 +70,12 @@ GraspPlanStatus plan_grasp(const grasp::GraspHypothesis& g, const robot::Collisi
 struct AttemptResult {
   std::string outcome;             // success | unsuccessful | unstable | collision | unreachable | no_path
   std::string early_failure;       // R_fe | R_fl | R_ft | R_fh | R_fc | none ([A] §5)
-  std::string label;               // strategy / EGA label of the hypothesis
+  std::string label;               // the strategy's label of the grasp (EGA type, "random", "brim", ...)
+  // Who proposed it (set by the exploration cycle): the strategy's name and
+  // version, the cycle, the grasp's 0-based rank in its proposal, its score.
+  std::string strategy, strategy_version;
+  int cycle = -1, rank = -1;
+  double score = 0;
   std::string grasp_type;          // closing | opening
   double finger_after_grasp = -1;  // m
   double finger_home = -1;         // m
@@ -120,9 +125,4 @@ AttemptResult execute_grasp(harness::TrialContext& ctx, RobotSession& robot, con
 // orientations, averaged samples), ending at home.
 robot::DeadLoad calibrate_ft(RobotSession& robot, int samples, Rng& noise, const robot::FtNoise& noise_model = {});
 
-// Objects whose centre of mass is more than `rise` above where it was in `before` (scoring only).
-std::vector<std::string> lifted_objects(const sim::Workcell& wc, const std::vector<double>& before_z, const mjData* d,
-                                        double rise = 0.03);
-std::vector<double> object_heights(const sim::Workcell& wc, const mjData* d);
-
-}  // namespace oac::experiments
+}  // namespace oac::skills

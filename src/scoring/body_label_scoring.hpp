@@ -8,7 +8,7 @@
 
 #include <vector>
 
-namespace oac::experiments {
+namespace oac::scoring {
 
 // What a primitive truly lies on.
 struct TrueOwner {
@@ -54,4 +54,4 @@ BodyLabelScore score_body_labels(const mjModel* m, const mjData* d, const Eigen:
                                  const std::vector<Eigen::Vector3d>& points, const std::vector<bool>& is_body,
                                  const Eigen::Isometry3d& tcp, const ScoredScene& scene);
 
-}  // namespace oac::experiments
+}  // namespace oac::scoring

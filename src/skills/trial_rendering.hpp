@@ -7,7 +7,7 @@
 #include "harness/experiment.hpp"
 #include "render/stereo_renderer.hpp"
 
-namespace oac::experiments {
+namespace oac::skills {
 
 // The worker's renderer of the trial's workcell and its stereo rig: made by
 // the worker's first trial that asks (one OSMesa context per thread), kept in
@@ -32,4 +32,4 @@ struct FrameRecording {
 // frames to ctx.stepper; meant for harness::RunOptions::prepare_trial.
 void record_frames(harness::TrialContext& ctx, const FrameRecording& recording);
 
-}  // namespace oac::experiments
+}  // namespace oac::skills

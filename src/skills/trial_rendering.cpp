@@ -1,4 +1,4 @@
-#include "experiments/trial_rendering.hpp"
+#include "skills/trial_rendering.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -10,7 +10,7 @@
 #include "render/calibration.hpp"
 #include "render/image_io.hpp"
 
-namespace oac::experiments {
+namespace oac::skills {
 
 namespace fs = std::filesystem;
 
@@ -83,4 +83,4 @@ void record_frames(harness::TrialContext& ctx, const FrameRecording& recording) 
   ctx.stepper.add_observer(FrameRecorder(ctx, recording, dir));
 }
 
-}  // namespace oac::experiments
+}  // namespace oac::skills

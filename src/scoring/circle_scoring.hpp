@@ -13,7 +13,7 @@
 #include "render/calibration.hpp"
 #include "sim/world.hpp"
 
-namespace oac::experiments {
+namespace oac::scoring {
 
 // A circular edge of an object in the scene, in the robot base frame.
 struct TrueCircle {
@@ -77,4 +77,4 @@ struct CircleScore {
 CircleScore score_circles(const std::vector<TrueCircle>& truth, const std::vector<CircleEstimate>& detections,
                           const CircleMatchParams& p = {});
 
-}  // namespace oac::experiments
+}  // namespace oac::scoring

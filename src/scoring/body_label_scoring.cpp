@@ -1,8 +1,8 @@
-#include "experiments/body_label_scoring.hpp"
+#include "scoring/body_label_scoring.hpp"
 
 #include <cmath>
 
-namespace oac::experiments {
+namespace oac::scoring {
 
 TrueOwner true_owner(const mjModel* m, const mjData* d, const Eigen::Vector3d& camera, const Eigen::Vector3d& p,
                      const std::vector<int>& object_body, int robot_root) {
@@ -54,4 +54,4 @@ BodyLabelScore score_body_labels(const mjModel* m, const mjData* d, const Eigen:
   return s;
 }
 
-}  // namespace oac::experiments
+}  // namespace oac::scoring

@@ -1,0 +1,112 @@
+#include "skills/observe.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+#include "render/stereo_renderer.hpp"
+#include "robot/ft_sensor.hpp"
+#include "robot/kinematics.hpp"
+#include "skills/trial_rendering.hpp"
+#include "vision/dense_stereo.hpp"
+
+namespace oac::skills {
+
+strategies::RobotState robot_state(const RobotSession& robot, Rng& ft_noise) {
+  strategies::RobotState s;
+  const mjData* d = robot.data();
+  robot::Joints q{};
+  for (int k = 0; k < 6; ++k) q[k] = d->qpos[robot.ids().qpos[k]];
+  for (int k = 0; k < 6; ++k) s.joints[k] = q[k];
+  s.tcp = robot::fk_tcp(q);
+  if (robot.ids().has_gripper()) s.gripper_opening = robot::finger_distance(d, robot.ids());
+  if (robot.ids().ft_site >= 0) {
+    const robot::FtReading ft = robot::read_ft(d, robot.ids(), &ft_noise);
+    for (int k = 0; k < 3; ++k) s.ft[k] = ft.force[k], s.ft[3 + k] = ft.torque[k];
+  }
+  return s;
+}
+
+namespace {
+
+// A geom's box in its body's frame: its half sizes along the geom's own axes,
+// turned into the body frame (a mesh or another shape: its bounding sphere).
+void add_geom_box(const mjModel* m, int g, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
+  const mjtNum* size = m->geom_size + 3 * g;
+  Eigen::Vector3d half;
+  switch (m->geom_type[g]) {
+    case mjGEOM_BOX: half = {size[0], size[1], size[2]}; break;
+    case mjGEOM_CYLINDER: half = {size[0], size[0], size[1]}; break;
+    case mjGEOM_CAPSULE: half = {size[0], size[0], size[1] + size[0]}; break;
+    case mjGEOM_SPHERE: half = {size[0], size[0], size[0]}; break;
+    case mjGEOM_ELLIPSOID: half = {size[0], size[1], size[2]}; break;
+    default: half = Eigen::Vector3d::Constant(m->geom_rbound[g]); break;
+  }
+  const mjtNum* q = m->geom_quat + 4 * g;
+  const Eigen::Matrix3d R = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+  const Eigen::Vector3d extent = R.cwiseAbs() * half;
+  const Eigen::Vector3d centre(m->geom_pos[3 * g], m->geom_pos[3 * g + 1], m->geom_pos[3 * g + 2]);
+  lo = lo.cwiseMin(centre - extent);
+  hi = hi.cwiseMax(centre + extent);
+}
+
+}  // namespace
+
+std::vector<strategies::TrueObject> true_objects_of(const harness::TrialContext& ctx) {
+  std::vector<strategies::TrueObject> out;
+  const mjModel* m = ctx.model();
+  const mjData* d = ctx.data;
+  for (std::size_t i = 0; i < ctx.workcell.objects.size(); ++i) {
+    const int body = ctx.workcell.object_body[i];
+    strategies::TrueObject o;
+    o.name = ctx.workcell.objects[i].name;
+    o.type = ctx.workcell.objects[i].type;
+    o.pose = body_pose(d, body);
+    o.com = Eigen::Vector3d(d->xipos[3 * body], d->xipos[3 * body + 1], d->xipos[3 * body + 2]);
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
+    for (int g = 0; g < m->ngeom; ++g)
+      if (m->geom_bodyid[g] == body) add_geom_box(m, g, lo, hi);
+    if (lo[0] <= hi[0]) {
+      o.half_extents = (hi - lo) / 2;
+      o.box_centre = (hi + lo) / 2;
+    }
+    out.push_back(o);
+  }
+  return out;
+}
+
+strategies::Observation observe(harness::TrialContext& ctx, const RobotSession& robot,
+                                const strategies::StrategyNeeds& needs, int cycle, Rng& ft_noise) {
+  strategies::Observation obs;
+  obs.trial = ctx.index;
+  obs.cycle = cycle;
+  obs.robot = robot_state(robot, ft_noise);
+  if (!needs.images && !needs.cloud && !needs.oracle) return obs;
+  auto& renderer = trial_renderer(ctx);
+  render::StereoFrame frame = renderer.render(ctx.data);
+  obs.calibration = renderer.calibration(ctx.data);
+  obs.left = frame.left;
+  obs.right = frame.right;
+  obs.image_time = frame.time;
+  if (needs.cloud) {
+    const vision::DenseCloud cloud = vision::dense_stereo_cloud(frame, obs.calibration, vision::DenseStereoParams{});
+    strategies::ColouredCloud c;
+    c.points = cloud.points;
+    c.colours.reserve(cloud.colours.size());
+    for (const auto& bgr : cloud.colours) c.colours.push_back({bgr[0], bgr[1], bgr[2]});
+    obs.cloud = std::move(c);
+  }
+  if (needs.oracle) {
+    strategies::OracleView oracle;
+    oracle.left_depth = frame.left_depth;
+    oracle.right_depth = frame.right_depth;
+    oracle.objects = true_objects_of(ctx);
+    oracle.model = ctx.model();
+    oracle.data = ctx.data;
+    oracle.object_body = ctx.workcell.object_body;
+    obs.oracle = std::move(oracle);
+  }
+  return obs;
+}
+
+}  // namespace oac::skills
