@@ -20,6 +20,7 @@ namespace oac::strategies {
 struct StrategySetup {
   harness::Params params;                 // the strategy's parameters, validated against its entry
   std::vector<std::string> command;       // external: the program and its arguments
+  std::string scenario_name;              // the scenario's name (a grasp file's entries name their scene)
   std::filesystem::path scenario_dir;     // relative paths of the scenario file are relative to this
   std::filesystem::path run_dir;          // the run's folder (the external strategy's stderr goes here)
   int worker = 0;                         // the worker's index, for file names
