@@ -276,14 +276,7 @@ std::vector<Row> run_random(Trial& t, const std::string& name, Row& setup) {
   experiments::prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
   setup = {name, "set-up", ctx.data->time, wall_now() - w0, thread_cpu_now() - c0, 0};
 
-  Rng hypotheses(ctx.seed, "random_grasps");
-  skills::Strategy strategy;
-  strategy.name = "random";
-  strategy.propose = [&](harness::TrialContext&, int, int) {
-    std::vector<grasp::GraspHypothesis> out;
-    for (int k = 0; k < p.batch_size; ++k) out.push_back(grasp::random_grasp(hypotheses, p.random_grasps));
-    return out;
-  };
+  strategies::RandomStrategy strategy(p.strategy);
   const auto cell = experiments::cell_collision_world(ctx, p.exploring.setup);
   for (auto& t : ctx.data->timer) t = {};
   step_stats = {};

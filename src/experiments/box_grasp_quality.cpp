@@ -272,7 +272,7 @@ harness::TrialResult run_box_grasp_quality(harness::TrialContext& ctx, const Box
       }
       // The boxes themselves, so a grasp's box index says which part of the model it held.
       nlohmann::json box_list = nlohmann::json::array();
-      for (const auto& b : boxes) box_list.push_back(box_json(b));
+      for (const auto& b : boxes) box_list.push_back(strategies::box_json(b));
       levels.push_back({{"level", tag}, {"boxes", boxes.size()}, {"box_list", box_list}, {"faces", faces.size()}, {"task_box", task_box},
                         {"best_epsilon", level.best_epsilon}, {"best_volume", level.best_volume},
                         {"grasps", grasps}});

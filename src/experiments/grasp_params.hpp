@@ -150,18 +150,4 @@ harness::TrialResult exploration_trial_result(harness::TrialContext& ctx, const 
                                               const skills::ExplorationResult& result, const std::vector<double>& heights_before,
                                               const std::vector<std::string>& cycle_images = {});
 
-// The robot's object knowledge from one perception pass (thesis Fig. 5.7):
-// every 3D contour primitive inside the region of interest (outside it lie
-// the robot's own arm and the background), for SceneKnowledge::perceived.
-std::vector<Eigen::Vector3d> perceived_contour_points(const vision::SceneRepresentation& scene,
-                                                      const grasp::RegionOfInterest& roi);
-
-// The pixel of a base-frame point in `cam`, NaN behind the camera.
-cv::Point2d project_or_nan(const render::CameraModel& cam, const Eigen::Vector3d& p);
-
-// Each hypothesis drawn into a cycle's picture: the two finger ends, the
-// approach direction, and "<rank> <label>" (rank from 1, in list order).
-void draw_hypotheses(cv::Mat& img, const render::CameraModel& cam, const std::vector<grasp::GraspHypothesis>& chosen,
-                     cv::Scalar colour);
-
 }  // namespace oac::experiments

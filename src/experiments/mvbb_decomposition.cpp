@@ -39,7 +39,7 @@ struct MvbbDecompositionParams {
   std::string model = "bunny00";
   grasp::DecompositionParams decomposition;  // its seed is set per trial and per cluster
   DecompositionInput input = DecompositionInput::model;
-  CameraPathSettings camera;                 // its input follows `input`: camera_path()
+  strategies::CameraPathSettings camera;                 // its input follows `input`: camera_path()
   std::size_t object_samples = 2000;
 
   template <class Visitor>
@@ -80,9 +80,9 @@ struct MvbbDecompositionParams {
   }
 
   // The camera path with the cloud `input` names (camera input only).
-  CameraPathSettings camera_path() const {
-    CameraPathSettings c = camera;
-    c.input = input == DecompositionInput::camera ? CloudInput::camera : CloudInput::camera_oracle;
+  strategies::CameraPathSettings camera_path() const {
+    strategies::CameraPathSettings c = camera;
+    c.input = input == DecompositionInput::camera ? strategies::CloudInput::camera : strategies::CloudInput::camera_oracle;
     return c;
   }
 };
@@ -129,11 +129,11 @@ harness::TrialResult run_mvbb_decomposition(harness::TrialContext& ctx, const Mv
 }
 
 harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx, const MvbbDecompositionParams& p) {
-  const CameraPathSettings settings = p.camera_path();
+  const strategies::CameraPathSettings settings = p.camera_path();
   skills::RobotSession robot(ctx.stepper, robot::kHome);
   skills::settle_scene(ctx, robot);
   mj_forward(ctx.model(), ctx.data);
-  const CameraObjects seen = perceive_objects(ctx, settings);
+  const strategies::CameraObjects seen = perceive_objects(ctx, settings);
   const auto& clusters = seen.scene.objects;
 
   std::vector<grasp::BoxTree> trees;
@@ -155,10 +155,10 @@ harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx, const 
     leaf_volume += tree.leaf_volume();
     root_volume += tree.nodes.front().box.volume();
     nlohmann::json lv = nlohmann::json::array();
-    for (int leaf : leaves) lv.push_back(box_json(tree.nodes[static_cast<std::size_t>(leaf)].box));
+    for (int leaf : leaves) lv.push_back(strategies::box_json(tree.nodes[static_cast<std::size_t>(leaf)].box));
     per_cluster.push_back({{"points", clusters[c].size()}, {"boxes", leaves.size()},
                            {"volume_ratio", tree.leaf_volume() / tree.nodes.front().box.volume()},
-                           {"root", box_json(tree.nodes.front().box)}, {"leaves", lv}});
+                           {"root", strategies::box_json(tree.nodes.front().box)}, {"leaves", lv}});
   }
   // Scoring only: the true objects, now.
   const auto truth = true_objects(ctx);
@@ -202,7 +202,7 @@ harness::TrialResult run_camera_decomposition(harness::TrialContext& ctx, const 
   r.details["input"] = choice_name(kDecompositionInputNames, p.input);
   if (!ctx.image_dir.empty()) {
     r.images.push_back(skills::save_trial_picture(
-        ctx, "clusters", cluster_picture(seen.left, skills::trial_renderer(ctx).calibration(ctx.data).left, clusters, trees)));
+        ctx, "clusters", strategies::cluster_picture(seen.left, skills::trial_renderer(ctx).calibration(ctx.data).left, clusters, trees)));
   }
   return r;
 }

@@ -159,7 +159,8 @@ strategies::Proposal ask(strategies::Strategy& strategy, const strategies::Strat
 }  // namespace
 
 ExplorationResult explore(harness::TrialContext& ctx, RobotSession& robot, strategies::Strategy& strategy,
-                          const ExplorationSettings& s, const robot::CollisionWorld& cell, Rng& sensor_noise) {
+                          const ExplorationSettings& s, const robot::CollisionWorld& cell, Rng& sensor_noise,
+                          const CycleScorer& scorer) {
   require_robot_of(ctx, robot);
   ExplorationResult out;
   out.strategy = strategy.info();
@@ -184,13 +185,17 @@ ExplorationResult explore(harness::TrialContext& ctx, RobotSession& robot, strat
   strategies::TrialStart start;
   start.trial = ctx.index;
   start.named_stream = [trial_seed](const char* stream) { return Rng(trial_seed, stream); };
+  start.stream_seed = [trial_seed](std::uint64_t stream) { return oac::stream_seed(trial_seed, stream); };
   start.work_dir = ctx.run_dir;
   std::vector<strategies::AttemptFeedback> feedback;
   try {
     strategy.begin_trial(start);
     for (int cycle = 0; cycle < s.max_cycles && static_cast<int>(out.attempts.size()) < s.max_attempts; ++cycle) {
       mj_forward(ctx.model(), ctx.data);
-      strategies::Observation obs = observe(ctx, robot, info.needs, cycle, observation_noise);
+      render::StereoFrame frame;
+      strategies::Observation obs =
+          observe(ctx, robot, info.needs, cycle, observation_noise, scorer ? &frame : nullptr);
+      if (scorer) scorer(ctx, cycle, frame, obs.calibration);
       obs.earlier = feedback;
       CycleCounts counts;
       strategies::Proposal proposal = ask(strategy, info, obs, s, counts);

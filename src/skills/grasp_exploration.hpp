@@ -6,11 +6,13 @@
 // cycle and the scene is observed again. The strategy (strategies/strategy.hpp)
 // sees only its observations and the outcomes the robot sensed.
 #include <array>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "core/choices.hpp"
+#include "render/stereo_renderer.hpp"
 #include "skills/grasp_attempt.hpp"
 #include "strategies/strategy.hpp"
 
@@ -64,10 +66,17 @@ struct ExplorationResult {
   nlohmann::json to_json() const;
 };
 
+// Scoring beside the strategy (never seen by it): called at each cycle's
+// start with the trial, the cycle and the pair as rendered, depth included,
+// before the strategy proposes (e.g. the true circles of the first look).
+using CycleScorer = std::function<void(harness::TrialContext& ctx, int cycle, const render::StereoFrame& frame,
+                                       const render::StereoCalibration& calib)>;
+
 // The exploration cycle of the trial `ctx` with its robot (which drives
 // ctx.stepper) and a strategy: begin_trial, the cycles, end_trial.
 ExplorationResult explore(harness::TrialContext& ctx, RobotSession& robot, strategies::Strategy& strategy,
-                          const ExplorationSettings& s, const robot::CollisionWorld& cell, Rng& sensor_noise);
+                          const ExplorationSettings& s, const robot::CollisionWorld& cell, Rng& sensor_noise,
+                          const CycleScorer& scorer = {});
 
 // Drops the trial's randomised objects and lets physics settle them, the arm
 // at home under the robot's control.

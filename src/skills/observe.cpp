@@ -76,12 +76,13 @@ std::vector<strategies::TrueObject> true_objects_of(const harness::TrialContext&
 }
 
 strategies::Observation observe(harness::TrialContext& ctx, const RobotSession& robot,
-                                const strategies::StrategyNeeds& needs, int cycle, Rng& ft_noise) {
+                                const strategies::StrategyNeeds& needs, int cycle, Rng& ft_noise,
+                                render::StereoFrame* rendered) {
   strategies::Observation obs;
   obs.trial = ctx.index;
   obs.cycle = cycle;
   obs.robot = robot_state(robot, ft_noise);
-  if (!needs.images && !needs.cloud && !needs.oracle) return obs;
+  if (!needs.images && !needs.cloud && !needs.oracle && !rendered) return obs;
   auto& renderer = trial_renderer(ctx);
   render::StereoFrame frame = renderer.render(ctx.data);
   obs.calibration = renderer.calibration(ctx.data);
@@ -106,6 +107,7 @@ strategies::Observation observe(harness::TrialContext& ctx, const RobotSession& 
     oracle.object_body = ctx.workcell.object_body;
     obs.oracle = std::move(oracle);
   }
+  if (rendered) *rendered = std::move(frame);
   return obs;
 }
 

@@ -7,6 +7,7 @@
 // only when it asks for an oracle mode.
 #include "core/rng.hpp"
 #include "harness/experiment.hpp"
+#include "render/stereo_renderer.hpp"
 #include "skills/session.hpp"
 #include "strategies/strategy.hpp"
 
@@ -15,8 +16,11 @@ namespace oac::skills {
 // The observation of cycle `cycle` of the trial, its robot standing where it
 // is. `ft_noise` draws the F/T reading's noise (a stream of its own, so that
 // observing leaves the collision detector's noise as it was).
+// `frame`, when given, gets the rendered pair with its depth buffers (for
+// scoring; the observation has depth only in an oracle mode).
 strategies::Observation observe(harness::TrialContext& ctx, const RobotSession& robot,
-                                const strategies::StrategyNeeds& needs, int cycle, Rng& ft_noise);
+                                const strategies::StrategyNeeds& needs, int cycle, Rng& ft_noise,
+                                render::StereoFrame* frame = nullptr);
 
 // The robot's state as its sensors read it.
 strategies::RobotState robot_state(const RobotSession& robot, Rng& ft_noise);

@@ -5,11 +5,7 @@
 namespace oac::strategies {
 
 StrategyInfo RandomStrategy::info() const {
-  StrategyInfo i;
-  i.name = "random";
-  i.version = "1";
-  i.needs.images = false;
-  return i;
+  return StrategyInfo{.name = "random", .version = "1", .needs = {.images = false}, .picture_kind = ""};
 }
 
 // The trial's stream "random_grasps", as the random_grasp experiment drew

@@ -26,7 +26,10 @@ std::vector<std::string> StrategyRegistry::names() const {
 const StrategyRegistry& builtin_strategies() {
   static const StrategyRegistry registry = [] {
     StrategyRegistry r;
+    r.add(reflex_strategy_entry());
     r.add(random_strategy_entry());
+    r.add(circle_brim_strategy_entry());
+    r.add(box_faces_strategy_entry());
     return r;
   }();
   return registry;

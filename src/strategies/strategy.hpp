@@ -45,6 +45,9 @@ struct StrategyInfo {
 struct TrialStart {
   int trial = 0;
   std::function<Rng(const char* stream)> named_stream;
+  // The seed of a numbered stream of the trial (core/rng.hpp stream_seed),
+  // for a library that takes a seed (e.g. the MVBB's sampling).
+  std::function<std::uint64_t(std::uint64_t stream)> stream_seed;
   std::filesystem::path work_dir;  // a folder of the run the strategy may write into (its files, logs)
 };
 
