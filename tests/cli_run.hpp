@@ -77,8 +77,24 @@ inline CliResult run_cli_stderr(const std::vector<std::string>& args) {
 }
 #endif  // OACBENCH_BINARY
 
-// trials.jsonl without what depends on the machine: the trial's wall time and,
-// when asked, the metrics named wall_*.
+// Removes every key named wall_* from the objects inside `j`, at any depth
+// (the strategy's time per cycle, details.cycles[k].wall_strategy_ms, ...).
+inline void drop_wall_fields(nlohmann::json& j) {
+  if (j.is_array())
+    for (auto& item : j) drop_wall_fields(item);
+  if (!j.is_object()) return;
+  for (auto it = j.begin(); it != j.end();) {
+    if (it.key().rfind("wall_", 0) == 0) {
+      it = j.erase(it);
+    } else {
+      drop_wall_fields(it.value());
+      ++it;
+    }
+  }
+}
+
+// trials.jsonl without what depends on the machine: the trial's wall time,
+// the wall_* fields of its details and, when asked, the metrics named wall_*.
 inline std::vector<nlohmann::json> records(const std::filesystem::path& file, bool drop_wall_metrics) {
   std::vector<nlohmann::json> out;
   std::ifstream in(file);
@@ -86,6 +102,7 @@ inline std::vector<nlohmann::json> records(const std::filesystem::path& file, bo
   while (std::getline(in, line)) {
     nlohmann::json j = nlohmann::json::parse(line);
     j.erase("wall_seconds");
+    if (j.contains("details")) drop_wall_fields(j["details"]);
     if (drop_wall_metrics)
       for (auto it = j["metrics"].begin(); it != j["metrics"].end();)
         it = it.key().rfind("wall_", 0) == 0 ? j["metrics"].erase(it) : std::next(it);

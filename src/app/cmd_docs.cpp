@@ -9,6 +9,7 @@
 #include "app/subcommands.hpp"
 #include "core/paths.hpp"
 #include "experiments/experiments.hpp"
+#include "strategies/registry.hpp"
 
 namespace oac::app {
 
@@ -21,7 +22,8 @@ struct DocsArgs {
 
 int execute_docs(const DocsArgs& a) {
   const std::string text = read_text_file(a.file);
-  const std::string updated = with_generated_part(text, experiments_markdown(experiments::builtin_registry()), a.file);
+  const std::string updated = with_generated_part(
+      text, generated_scenarios_part(experiments::builtin_registry(), strategies::builtin_strategies()), a.file);
   const int line = first_difference(text, updated);
   if (a.check) {
     if (line == 0) return 0;

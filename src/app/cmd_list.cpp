@@ -14,6 +14,7 @@
 #include "harness/scenario.hpp"
 #include "sim/objects.hpp"
 #include "sim/workcell.hpp"
+#include "strategies/registry.hpp"
 
 namespace oac::app {
 
@@ -31,11 +32,16 @@ int execute_list(const ListArgs& a) {
   if (!a.experiment.empty()) {
     const harness::Experiment* e = registry.find(a.experiment);
     if (!e) {
+      if (const auto* strategy = strategies::builtin_strategies().find(a.experiment)) {
+        std::fputs((a.markdown ? strategy_markdown(*strategy) : strategy_listing(*strategy)).c_str(), stdout);
+        return 0;
+      }
       std::vector<std::string> known;
       for (const auto& x : registry.all()) known.push_back(x.name);
+      for (const auto& x : strategies::builtin_strategies().all()) known.push_back(x.name);
       std::string names;
       for (const auto& k : known) names += (names.empty() ? "" : ", ") + k;
-      std::fprintf(stderr, "list: unknown experiment '%s'%s; known: %s\n", a.experiment.c_str(),
+      std::fprintf(stderr, "list: no experiment or strategy '%s'%s; known: %s\n", a.experiment.c_str(),
                    harness::did_you_mean(a.experiment, known).c_str(), names.c_str());
       return 2;
     }
@@ -49,13 +55,16 @@ int execute_list(const ListArgs& a) {
   std::printf("Experiments:\n");
   for (const auto& e : experiments::builtin_registry().all())
     std::printf("  %-18s %s\n", e.name.c_str(), e.description.c_str());
+  std::printf("\nStrategies (`strategy:` of a `grasp` scenario, docs/strategies.md):\n");
+  for (const auto& e : strategies::builtin_strategies().all())
+    std::printf("  %-18s %s\n", e.name.c_str(), e.description.c_str());
   std::printf("\nRobot bundles:\n");
   for (const auto& b : sim::robot_bundles()) std::printf("  %-18s %s\n", b.name.c_str(), b.description.c_str());
   std::printf("\nObject types:\n");
   for (const auto& t : sim::object_types()) std::printf("  %-18s %s\n", t.name.c_str(), t.description.c_str());
   std::printf("\nShipped scenarios (%s):\n", scenarios_dir().c_str());
   for (const auto& f : shipped_scenarios()) std::printf("  %s\n", fs::relative(f, scenarios_dir()).c_str());
-  std::printf("\n`oacbench list EXPERIMENT` prints an experiment's parameters and metrics.\n");
+  std::printf("\n`oacbench list EXPERIMENT` (or STRATEGY) prints its parameters and metrics.\n");
   return 0;
 }
 

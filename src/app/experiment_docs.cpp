@@ -84,16 +84,18 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 }  // namespace
 
-std::string experiment_listing(const harness::Experiment& e) {
-  std::string out = e.name + ": " + e.description + "\n";
-  out += "Source: " + e.source + "\n";
-  out += "Robots: " + join(robots_of(e)) + "\n";
+namespace {
 
-  out += "\nParameters (`params:` of a scenario file; the defaults are the source's values where it gives them):\n";
-  if (e.params.empty()) out += "  (none)\n";
+// The parameter and metric lists of a listing; `where` says where the
+// parameters are written in a scenario file.
+std::string lists_text(const std::vector<harness::ParamDecl>& params, const std::vector<harness::MetricDecl>& metrics,
+                       const std::string& where) {
+  std::string out;
+  out += "\nParameters (" + where + "; the defaults are the source's values where it gives them):\n";
+  if (params.empty()) out += "  (none)\n";
   std::size_t width = 0;
-  for (const auto& p : e.params) width = std::max(width, p.name.size());
-  for (const auto& p : e.params) {
+  for (const auto& p : params) width = std::max(width, p.name.size());
+  for (const auto& p : params) {
     std::string head = "  " + p.name + std::string(width - p.name.size(), ' ') + "  " + kind_word(p.kind) +
                        ", default " + default_text(p.default_value) + (p.unit.empty() ? "" : " " + p.unit);
     if (const std::string allowed = allowed_text(p); !allowed.empty())
@@ -103,10 +105,10 @@ std::string experiment_listing(const harness::Experiment& e) {
   }
 
   out += "\nMetrics (trials.jsonl, summary.json; the names `expect:` bounds):\n";
-  if (e.metrics.empty()) out += "  (none)\n";
+  if (metrics.empty()) out += "  (none)\n";
   width = 0;
-  for (const auto& m : e.metrics) width = std::max(width, m.name.size());
-  for (const auto& m : e.metrics) {
+  for (const auto& m : metrics) width = std::max(width, m.name.size());
+  for (const auto& m : metrics) {
     std::string line = "  " + m.name;
     if (!m.unit.empty() || !m.meaning.empty()) {
       line += std::string(width - m.name.size(), ' ') + "  " + (m.unit.empty() ? std::string("-") : m.unit);
@@ -117,30 +119,54 @@ std::string experiment_listing(const harness::Experiment& e) {
   return out;
 }
 
-std::string experiment_markdown(const harness::Experiment& e) {
-  std::string out = "### `" + e.name + "`\n\n";
-  out += e.description + "\n\n";
-  out += "Source: " + e.source + ". Robots: " + join(robots_of(e)) + ".\n\n";
+}  // namespace
 
-  if (e.params.empty()) {
+std::string experiment_listing(const harness::Experiment& e) {
+  std::string out = e.name + ": " + e.description + "\n";
+  out += "Source: " + e.source + "\n";
+  out += "Robots: " + join(robots_of(e)) + "\n";
+  return out + lists_text(e.params, e.metrics, "`params:` of a scenario file");
+}
+
+std::string strategy_listing(const strategies::StrategyEntry& e) {
+  std::string out = "strategy " + e.name + ": " + e.description + "\n";
+  out += "Source: " + e.source + "\n";
+  return out + lists_text(e.params, e.metrics, "under `strategy:` of a `grasp` scenario, docs/strategies.md");
+}
+
+namespace {
+
+// The parameter and metric tables of a section (an experiment's or a strategy's).
+std::string tables_markdown(const std::vector<harness::ParamDecl>& params, const std::vector<harness::MetricDecl>& metrics) {
+  std::string out;
+  if (params.empty()) {
     out += "No parameters.\n\n";
   } else {
     out += "| parameter | type | default | range or choices | unit | meaning | source |\n";
     out += "|---|---|---|---|---|---|---|\n";
-    for (const auto& p : e.params)
+    for (const auto& p : params)
       out += "| " + code(p.name) + " | " + kind_word(p.kind) + " | " + cell(code(default_text(p.default_value))) + " | " +
              cell(allowed_text(p)) + " | " + cell(p.unit) + " | " + cell(p.meaning) + " | " + cell(p.source) + " |\n";
     out += "\n";
   }
 
-  if (e.metrics.empty()) {
+  if (metrics.empty()) {
     out += "No metrics.\n";
   } else {
     out += "| metric | unit | meaning |\n";
     out += "|---|---|---|\n";
-    for (const auto& m : e.metrics) out += "| " + code(m.name) + " | " + cell(m.unit) + " | " + cell(m.meaning) + " |\n";
+    for (const auto& m : metrics) out += "| " + code(m.name) + " | " + cell(m.unit) + " | " + cell(m.meaning) + " |\n";
   }
   return out;
+}
+
+}  // namespace
+
+std::string experiment_markdown(const harness::Experiment& e) {
+  std::string out = "### `" + e.name + "`\n\n";
+  out += e.description + "\n\n";
+  out += "Source: " + e.source + ". Robots: " + join(robots_of(e)) + ".\n\n";
+  return out + tables_markdown(e.params, e.metrics);
 }
 
 std::string experiments_markdown(const harness::Registry& registry) {
@@ -148,6 +174,23 @@ std::string experiments_markdown(const harness::Registry& registry) {
   for (const auto& e : registry.all()) {
     if (!out.empty()) out += "\n";
     out += experiment_markdown(e);
+  }
+  return out;
+}
+
+std::string strategy_markdown(const strategies::StrategyEntry& e) {
+  std::string out = "### strategy `" + e.name + "`\n\n";
+  out += e.description + "\n\n";
+  out += "Source: " + e.source + ". Its parameters go under `strategy:` (docs/strategies.md); its metrics are the "
+         "`grasp` experiment's.\n\n";
+  return out + tables_markdown(e.params, e.metrics);
+}
+
+std::string generated_scenarios_part(const harness::Registry& experiments, const strategies::StrategyRegistry& strategies) {
+  std::string out = experiments_markdown(experiments);
+  for (const auto& e : strategies.all()) {
+    out += "\n";
+    out += strategy_markdown(e);
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "harness/experiment.hpp"
+#include "strategies/registry.hpp"
 
 namespace oac::app {
 
@@ -21,6 +22,17 @@ std::string experiment_markdown(const harness::Experiment& e);
 // The generated part of docs/scenarios.md: every experiment's section, in
 // registry order.
 std::string experiments_markdown(const harness::Registry& registry);
+
+// A strategy's parameters and metrics, for the terminal (`oacbench list NAME`).
+std::string strategy_listing(const strategies::StrategyEntry& e);
+
+// One strategy's section of docs/scenarios.md: its description, source and
+// the tables of its parameters (under `strategy:`) and metrics.
+std::string strategy_markdown(const strategies::StrategyEntry& e);
+
+// The whole generated part of docs/scenarios.md: the experiments' sections,
+// then the strategies'.
+std::string generated_scenarios_part(const harness::Registry& experiments, const strategies::StrategyRegistry& strategies);
 
 // The marker lines around the generated part.
 inline constexpr const char* kGeneratedBegin =

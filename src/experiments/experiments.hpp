@@ -9,6 +9,7 @@ harness::Experiment ft_calibration_experiment();
 harness::Experiment arm_tracking_experiment();
 harness::Experiment scripted_grasp_experiment();
 harness::Experiment random_grasp_experiment();
+harness::Experiment grasp_experiment();
 harness::Experiment grasp_reflex_experiment();
 harness::Experiment circle_grasp_experiment();
 harness::Experiment mvbb_decomposition_experiment();

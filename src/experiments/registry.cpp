@@ -10,6 +10,7 @@ const harness::Registry& builtin_registry() {
     r.add(arm_tracking_experiment());
     r.add(scripted_grasp_experiment());
     r.add(random_grasp_experiment());
+    r.add(grasp_experiment());
     r.add(grasp_reflex_experiment());
     r.add(circle_grasp_experiment());
     r.add(mvbb_decomposition_experiment());

@@ -128,6 +128,7 @@ nlohmann::json AttemptResult::to_json() const {
     j["cycle"] = cycle;
     j["rank"] = rank;
     j["score"] = score;
+    j["wall_strategy_ms"] = strategy_wall_ms;
   }
   if (!nearest_object_truth.empty()) {
     j["nearest_object_truth"] = nearest_object_truth;

@@ -76,6 +76,7 @@ struct AttemptResult {
   std::string strategy, strategy_version;
   int cycle = -1, rank = -1;
   double score = 0;
+  double strategy_wall_ms = 0;     // the strategy's own wall time in this attempt's cycle (machine-dependent)
   std::string grasp_type;          // closing | opening
   double finger_after_grasp = -1;  // m
   double finger_home = -1;         // m

@@ -13,7 +13,7 @@ namespace oac::skills {
 nlohmann::json CycleCounts::to_json() const {
   nlohmann::json j{{"generated", generated}, {"processed", processed},     {"accepted", accepted},
                    {"unreachable", unreachable}, {"in_collision", in_collision}, {"no_path", no_path},
-                   {"invalid", invalid},     {"strategy_wall_ms", strategy_wall_ms}};
+                   {"invalid", invalid},     {"wall_strategy_ms", strategy_wall_ms}};
   if (!invalid_reasons.empty()) j["invalid_reasons"] = invalid_reasons;
   return j;
 }
@@ -259,6 +259,7 @@ ExplorationResult explore(harness::TrialContext& ctx, RobotSession& robot, strat
         result.cycle = cycle;
         result.rank = a.rank;
         result.score = a.grasp.score;
+        result.strategy_wall_ms = counts.strategy_wall_ms;
         out.attempts.push_back(result);
         strategies::AttemptFeedback f;
         f.attempt = static_cast<int>(out.attempts.size()) - 1;

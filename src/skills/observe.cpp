@@ -7,6 +7,7 @@
 #include "render/stereo_renderer.hpp"
 #include "robot/ft_sensor.hpp"
 #include "robot/kinematics.hpp"
+#include "scoring/circle_scoring.hpp"
 #include "skills/trial_rendering.hpp"
 #include "vision/dense_stereo.hpp"
 
@@ -29,23 +30,43 @@ strategies::RobotState robot_state(const RobotSession& robot, Rng& ft_noise) {
 
 namespace {
 
-// A geom's box in its body's frame: its half sizes along the geom's own axes,
-// turned into the body frame (a mesh or another shape: its bounding sphere).
+// A geom's box in its body's frame: its half sizes along the geom's own axes
+// (a mesh's from its vertices, in the geom's frame once compiled), turned into
+// the body frame; another shape: its bounding sphere.
 void add_geom_box(const mjModel* m, int g, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
   const mjtNum* size = m->geom_size + 3 * g;
   Eigen::Vector3d half;
-  switch (m->geom_type[g]) {
-    case mjGEOM_BOX: half = {size[0], size[1], size[2]}; break;
-    case mjGEOM_CYLINDER: half = {size[0], size[0], size[1]}; break;
-    case mjGEOM_CAPSULE: half = {size[0], size[0], size[1] + size[0]}; break;
-    case mjGEOM_SPHERE: half = {size[0], size[0], size[0]}; break;
-    case mjGEOM_ELLIPSOID: half = {size[0], size[1], size[2]}; break;
-    default: half = Eigen::Vector3d::Constant(m->geom_rbound[g]); break;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // of the box's centre from the geom's origin, geom frame
+  if (m->geom_type[g] == mjGEOM_MESH && m->geom_dataid[g] >= 0) {
+    const int mesh = m->geom_dataid[g];
+    Eigen::Vector3d vlo = Eigen::Vector3d::Constant(1e300), vhi = Eigen::Vector3d::Constant(-1e300);
+    for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
+      const float* p = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + v);
+      const Eigen::Vector3d q(p[0], p[1], p[2]);
+      vlo = vlo.cwiseMin(q);
+      vhi = vhi.cwiseMax(q);
+    }
+    if (vlo[0] <= vhi[0]) {
+      half = (vhi - vlo) / 2;
+      offset = (vhi + vlo) / 2;
+    } else {
+      half = Eigen::Vector3d::Constant(m->geom_rbound[g]);
+    }
+  } else {
+    switch (m->geom_type[g]) {
+      case mjGEOM_BOX: half = {size[0], size[1], size[2]}; break;
+      case mjGEOM_CYLINDER: half = {size[0], size[0], size[1]}; break;
+      case mjGEOM_CAPSULE: half = {size[0], size[0], size[1] + size[0]}; break;
+      case mjGEOM_SPHERE: half = {size[0], size[0], size[0]}; break;
+      case mjGEOM_ELLIPSOID: half = {size[0], size[1], size[2]}; break;
+      default: half = Eigen::Vector3d::Constant(m->geom_rbound[g]); break;
+    }
   }
   const mjtNum* q = m->geom_quat + 4 * g;
   const Eigen::Matrix3d R = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
   const Eigen::Vector3d extent = R.cwiseAbs() * half;
-  const Eigen::Vector3d centre(m->geom_pos[3 * g], m->geom_pos[3 * g + 1], m->geom_pos[3 * g + 2]);
+  const Eigen::Vector3d centre =
+      Eigen::Vector3d(m->geom_pos[3 * g], m->geom_pos[3 * g + 1], m->geom_pos[3 * g + 2]) + R * offset;
   lo = lo.cwiseMin(centre - extent);
   hi = hi.cwiseMax(centre + extent);
 }
@@ -102,6 +123,18 @@ strategies::Observation observe(harness::TrialContext& ctx, const RobotSession& 
     oracle.left_depth = frame.left_depth;
     oracle.right_depth = frame.right_depth;
     oracle.objects = true_objects_of(ctx);
+    for (const scoring::TrueCircle& c : scoring::true_circles(ctx.workcell, ctx.data, obs.calibration, frame.left_depth)) {
+      strategies::TrueCircle t;
+      for (std::size_t i = 0; i < oracle.objects.size(); ++i)
+        if (oracle.objects[i].name == c.object) t.object = static_cast<int>(i);
+      t.name = c.name;
+      t.centre = c.centre;
+      t.normal = c.normal;
+      t.outer_radius = c.outer_radius;
+      t.inner_radius = c.inner_radius;
+      t.brim = c.brim;
+      oracle.circles.push_back(t);
+    }
     oracle.model = ctx.model();
     oracle.data = ctx.data;
     oracle.object_body = ctx.workcell.object_body;

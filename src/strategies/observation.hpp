@@ -59,10 +59,21 @@ struct TrueObject {
   Eigen::Vector3d box_centre = Eigen::Vector3d::Zero();    // that box's centre in the body frame
 };
 
+// A circular edge of a true object (a brim, a foot), base frame (oracle only).
+struct TrueCircle {
+  int object = -1;  // index into OracleView::objects
+  std::string name; // "brim", "foot", ...
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double outer_radius = 0, inner_radius = 0;  // m
+  bool brim = false;  // the rim of an opening
+};
+
 // Ground truth, in oracle modes only.
 struct OracleView {
   cv::Mat left_depth, right_depth;       // CV_32FC1, metres along each optical axis, 0 where no surface
   std::vector<TrueObject> objects;
+  std::vector<TrueCircle> circles;
   // The simulation itself, for oracle perception modes that sample the true
   // geometry (vision::oracle_edge_representation); never kept past the call.
   const mjModel* model = nullptr;

@@ -30,6 +30,7 @@ const StrategyRegistry& builtin_strategies() {
     r.add(random_strategy_entry());
     r.add(circle_brim_strategy_entry());
     r.add(box_faces_strategy_entry());
+    r.add(oracle_strategy_entry());
     return r;
   }();
   return registry;

@@ -37,6 +37,17 @@ struct StrategyEntry {
   // The effective parameters, read into the params struct and written back
   // (what the record and summary.json keep).
   std::function<harness::Params(const harness::Params&)> typed_params;
+  // Optional: checks what the setup names outside the scenario file (a grasp
+  // file's lines, an external program), before any trial runs; each problem
+  // an InputError (at the file's own line, or at `strategy_line` of
+  // `scenario_file`).
+  std::function<void(const StrategySetup& setup, const std::string& scenario_file, int strategy_line,
+                     std::vector<harness::InputError>& errors)>
+      check_setup;
+  // One object for all the trials of a worker (a process started once,
+  // docs/strategies.md); otherwise a fresh one per trial, so that nothing of
+  // one trial reaches the next.
+  bool keep_across_trials = false;
 };
 
 // An entry whose parameters are the params struct P (with its visit and,

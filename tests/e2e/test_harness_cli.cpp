@@ -37,18 +37,7 @@ fs::path fresh_dir(const std::string& name) { return oac::test::fresh_dir("harne
 using oac::test::run_cli;
 
 // trials.jsonl with the wall-clock fields removed, one record per line.
-std::vector<json> records_without_wall_time(const fs::path& file) {
-  std::vector<json> out;
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line)) {
-    json j = json::parse(line);
-    for (auto it = j.begin(); it != j.end();)
-      it = it.key().rfind("wall_", 0) == 0 ? j.erase(it) : std::next(it);
-    out.push_back(j);
-  }
-  return out;
-}
+std::vector<json> records_without_wall_time(const fs::path& file) { return oac::test::records(file, false); }
 
 // Starts a command in the background with its output discarded; returns its pid (-1 on failure).
 pid_t spawn_quietly(std::vector<std::string> args) {

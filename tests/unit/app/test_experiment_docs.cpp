@@ -10,6 +10,7 @@
 #include "core/paths.hpp"
 #include "experiments/experiments.hpp"
 #include "harness/scenario.hpp"
+#include "strategies/registry.hpp"
 
 namespace fs = std::filesystem;
 using namespace oac;
@@ -52,7 +53,9 @@ TEST(ListExperiment, EveryParameterSaysWhereItsDefaultComesFrom) {
 TEST(ScenariosPage, ExperimentTablesMatchTheDeclarations) {
   const std::string page = read_text_file(kScenariosPage);
   const std::string generated =
-      app::with_generated_part(page, app::experiments_markdown(experiments::builtin_registry()), kScenariosPage.string());
+      app::with_generated_part(
+          page, app::generated_scenarios_part(experiments::builtin_registry(), strategies::builtin_strategies()),
+          kScenariosPage.string());
   const int line = app::first_difference(page, generated);
   EXPECT_EQ(line, 0) << "docs/scenarios.md:" << line
                      << ": the experiment tables differ from the declarations in src/experiments/; regenerate them "

@@ -1,0 +1,194 @@
+// `grasp`: one grasping experiment for every strategy (docs/strategies.md).
+// The scenario names the strategy (`strategy:`, a registered name with its
+// parameters, an external process, or a grasp file); the trial settles the
+// scene, calibrates the F/T sensor and runs the exploration cycle of thesis
+// §3.3 and §5.2 with it: the same scenes, seeds and physics for every
+// strategy, as OMPL runs many planners on one problem. What a built-in
+// strategy perceived is scored beside it (strategy_scoring.hpp).
+#include <atomic>
+#include <set>
+
+#include "core/text.hpp"
+#include "experiments/experiments.hpp"
+#include "experiments/grasp_params.hpp"
+#include "experiments/strategy_scoring.hpp"
+#include "scoring/object_truth.hpp"
+#include "strategies/registry.hpp"
+
+namespace oac::experiments {
+
+namespace {
+
+// The exploration group (by default the planner knows only what the strategy
+// perceived: no ground truth) and the approach until touch of grasps that
+// ask for it (the brim grasp's, under the names circle_grasp gives them).
+struct GraspParams {
+  ExplorationParams exploring = perceiving_exploration_params();
+
+  template <class Visitor>
+  void visit(Visitor& v) {
+    exploring.visit(v);
+    v("max_proposal_size", exploring.exploration.max_proposal_size,
+      {.meaning = "more grasps than this in one answer of the strategy is a strategy error", .source = "ours",
+       .min = 1.0, .max = 10000000.0});
+    v("brim_touch_force", exploring.exploration.attempt.touch_force,
+      {.unit = "N", .meaning = "|F_d| on the straight approach that counts as a touch (grasps that approach until touch)",
+       .source = "ours: 1/5 of L_force", .min = 0.5, .max = 15.0});
+    v("brim_touch_torque", exploring.exploration.attempt.touch_torque,
+      {.unit = "N m", .meaning = "|T_d| that counts as a touch", .source = "ours: 1/5 of L_torque", .min = 0.02,
+       .max = 0.5});
+    v("brim_touch_backoff", exploring.exploration.attempt.touch_backoff,
+      {.unit = "m", .meaning = "the fingers back off this far from where the touch stopped them", .source = "ours",
+       .min = 0.0, .max = 0.01});
+  }
+};
+
+const strategies::StrategyEntry& entry_of(const harness::StrategySpec& spec) {
+  const strategies::StrategyEntry* e = strategies::builtin_strategies().find(spec.name);
+  if (!e) throw std::logic_error("strategy '" + spec.name + "' passed validation but is not registered");
+  return *e;
+}
+
+// The strategy's effective parameters (validated before the run).
+harness::Params strategy_params(const harness::Scenario& s, const strategies::StrategyEntry& entry,
+                                std::vector<harness::InputError>& errors) {
+  const harness::StrategySpec& spec = *s.strategy;
+  auto line_of = [&](const std::string& key) {
+    const auto it = spec.param_lines.find(key);
+    return it == spec.param_lines.end() ? spec.line : it->second;
+  };
+  auto field_of = [](const std::string& key) { return "strategy." + key; };
+  return harness::validate_param_values(spec.params, line_of, field_of, "strategy '" + entry.name + "'", entry.params,
+                                        entry.check_params, s.file.string(), errors);
+}
+
+strategies::StrategySetup setup_of(const harness::Scenario& s, const strategies::StrategyEntry& entry,
+                                   harness::Params params, const std::filesystem::path& run_dir) {
+  strategies::StrategySetup setup;
+  setup.params = std::move(params);
+  setup.command = s.strategy->command;
+  setup.scenario_name = s.name;
+  setup.scenario_dir = s.file.parent_path();
+  setup.run_dir = run_dir;
+  (void)entry;
+  return setup;
+}
+
+void check_strategy(const harness::Scenario& s, std::vector<harness::InputError>& errors) {
+  const std::string file = s.file.string();
+  if (!s.strategy) {
+    errors.push_back(harness::InputError(file, s.experiment_line, "strategy",
+                                         "experiment 'grasp' needs `strategy:`, one of " +
+                                             join(strategies::builtin_strategies().names())));
+    return;
+  }
+  const harness::StrategySpec& spec = *s.strategy;
+  const strategies::StrategyEntry* entry = strategies::builtin_strategies().find(spec.name);
+  if (!entry) {
+    const auto names = strategies::builtin_strategies().names();
+    errors.push_back(harness::InputError(file, spec.line, "strategy",
+                                         "no strategy '" + spec.name + "'" + harness::did_you_mean(spec.name, names) +
+                                             "; registered: " + join(names)));
+    return;
+  }
+  if (spec.name != "external" && !spec.command.empty())
+    errors.push_back(harness::InputError(file, spec.line, "strategy.external", "only an external strategy has a command"));
+  const std::size_t before = errors.size();
+  harness::Params params = strategy_params(s, *entry, errors);
+  if (errors.size() == before && entry->check_setup)
+    entry->check_setup(setup_of(s, *entry, std::move(params), {}), file, spec.line, errors);
+}
+
+// The worker's strategy, for an entry that keeps one across trials (an
+// external process started once per worker).
+struct WorkerStrategy {
+  std::unique_ptr<strategies::Strategy> strategy;
+  std::string made_for;  // the scenario file and strategy it was made for
+};
+
+std::atomic<int> next_worker_index{0};
+
+harness::TrialResult run_grasp(harness::TrialContext& ctx, const GraspParams& p) {
+  const strategies::StrategyEntry& entry = entry_of(*ctx.scenario.strategy);
+  std::vector<harness::InputError> ignored;  // validated before the run
+  strategies::StrategySetup setup = setup_of(ctx.scenario, entry, strategy_params(ctx.scenario, entry, ignored), ctx.run_dir);
+  std::unique_ptr<strategies::Strategy> fresh;
+  strategies::Strategy* strategy = nullptr;
+  if (entry.keep_across_trials) {
+    auto& kept = ctx.worker.get<WorkerStrategy>([] { return std::make_unique<WorkerStrategy>(); });
+    const std::string key = ctx.scenario.file.string() + "|" + entry.name;
+    if (!kept.strategy || kept.made_for != key) {
+      setup.worker = next_worker_index.fetch_add(1);
+      kept.strategy = entry.make(setup);
+      kept.made_for = key;
+    }
+    strategy = kept.strategy.get();
+  } else {
+    fresh = entry.make(setup);
+    strategy = fresh.get();
+  }
+
+  skills::RobotSession robot(ctx.stepper, robot::kHome);
+  Rng sensor_noise(ctx.seed, "ft_noise");
+  skills::ExplorationSettings settings = p.exploring.exploration;
+  prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
+
+  // Scoring beside the built-in strategies that perceive what can be scored.
+  auto* circles = dynamic_cast<strategies::CircleBrimStrategy*>(strategy);
+  auto* boxes = dynamic_cast<strategies::BoxFacesStrategy*>(strategy);
+  CircleFirstLookScorer circle_scorer;
+  std::optional<BoxClusterScorer> box_scorer;
+  skills::CycleScorer scorer;
+  if (circles) scorer = circle_scorer.scorer();
+  if (boxes) {
+    box_scorer.emplace(
+        harness::read_params<strategies::BoxFacesStrategyParams>(setup.params).camera.segmentation.workspace);
+    scorer = box_scorer->scorer();
+  }
+
+  const robot::CollisionWorld cell = cell_collision_world(ctx, p.exploring.setup);
+  const auto before = scoring::object_heights(ctx.workcell, ctx.data);
+  const auto result = skills::explore(ctx, robot, *strategy, settings, cell, sensor_noise, scorer);
+  harness::TrialResult r = exploration_trial_result(ctx, robot, result, before);
+  if (circles) circle_scorer.score(*circles, result, r);
+  if (boxes) box_scorer->score(*boxes, result, r);
+  // Ground truth in the robot's decisions is an oracle mode too: say so.
+  r.details["strategy"]["scene_knowledge"] = choice_name(skills::kSceneKnowledgeNames, settings.knowledge);
+  if (settings.knowledge == skills::SceneKnowledge::oracle) r.details["strategy"]["observation"] = "oracle";
+  return r;
+}
+
+// Every metric a strategy or its scoring can report, once each.
+std::vector<harness::MetricDecl> grasp_metrics() {
+  std::vector<harness::MetricDecl> out = exploration_metric_names();
+  std::set<std::string> seen;
+  for (const auto& m : out) seen.insert(m.name);
+  auto add = [&](const std::vector<harness::MetricDecl>& more) {
+    for (const auto& m : more)
+      if (seen.insert(m.name).second) out.push_back(m);
+  };
+  for (const auto& e : strategies::builtin_strategies().all()) add(e.metrics);
+  add(circle_scoring_metric_decls());
+  add(box_scoring_metric_decls());
+  return out;
+}
+
+}  // namespace
+
+harness::Experiment grasp_experiment() {
+  harness::Experiment e;
+  e.name = "grasp";
+  e.description =
+      "Any grasp strategy (`strategy:` a registered one, an external process or a grasp file) through the "
+      "exploration cycle, on the same scenes, seeds and physics.";
+  e.source = "thesis [F] §3.3, §5.2, §7; the strategies' own sources (oacbench list --strategies)";
+  harness::set_params<GraspParams>(e);
+  e.metrics = grasp_metrics();
+  e.check_strategy = check_strategy;
+  e.run_trial = harness::with_params<GraspParams>(run_grasp);
+  e.default_camera = grasping_camera_rig();
+  e.diagnose = diagnose_exploration_run;
+  return e;
+}
+
+}  // namespace oac::experiments
