@@ -43,6 +43,12 @@ struct GraspParams {
   }
 };
 
+// The file the strategy block was written in: the scenario's, or a strategies
+// file of `compare` (its lines and relative paths are that file's).
+std::filesystem::path strategy_file(const harness::Scenario& s) {
+  return s.strategy && !s.strategy->file.empty() ? s.strategy->file : s.file;
+}
+
 const strategies::StrategyEntry& entry_of(const harness::StrategySpec& spec) {
   const strategies::StrategyEntry* e = strategies::builtin_strategies().find(spec.name);
   if (!e) throw std::logic_error("strategy '" + spec.name + "' passed validation but is not registered");
@@ -59,7 +65,7 @@ harness::Params strategy_params(const harness::Scenario& s, const strategies::St
   };
   auto field_of = [](const std::string& key) { return "strategy." + key; };
   return harness::validate_param_values(spec.params, line_of, field_of, "strategy '" + entry.name + "'", entry.params,
-                                        entry.check_params, s.file.string(), errors);
+                                        entry.check_params, strategy_file(s).string(), errors);
 }
 
 strategies::StrategySetup setup_of(const harness::Scenario& s, const strategies::StrategyEntry& entry,
@@ -68,7 +74,7 @@ strategies::StrategySetup setup_of(const harness::Scenario& s, const strategies:
   setup.params = std::move(params);
   setup.command = s.strategy->command;
   setup.scenario_name = s.name;
-  setup.scenario_dir = s.file.parent_path();
+  setup.scenario_dir = strategy_file(s).parent_path();
   setup.run_dir = run_dir;
   (void)entry;
   return setup;
@@ -83,20 +89,21 @@ void check_strategy(const harness::Scenario& s, std::vector<harness::InputError>
     return;
   }
   const harness::StrategySpec& spec = *s.strategy;
+  const std::string spec_file = strategy_file(s).string();
   const strategies::StrategyEntry* entry = strategies::builtin_strategies().find(spec.name);
   if (!entry) {
     const auto names = strategies::builtin_strategies().names();
-    errors.push_back(harness::InputError(file, spec.line, "strategy",
+    errors.push_back(harness::InputError(spec_file, spec.line, "strategy",
                                          "no strategy '" + spec.name + "'" + harness::did_you_mean(spec.name, names) +
                                              "; registered: " + join(names)));
     return;
   }
   if (spec.name != "external" && !spec.command.empty())
-    errors.push_back(harness::InputError(file, spec.line, "strategy.external", "only an external strategy has a command"));
+    errors.push_back(harness::InputError(spec_file, spec.line, "strategy.external", "only an external strategy has a command"));
   const std::size_t before = errors.size();
   harness::Params params = strategy_params(s, *entry, errors);
   if (errors.size() == before && entry->check_setup)
-    entry->check_setup(setup_of(s, *entry, std::move(params), {}), file, spec.line, errors);
+    entry->check_setup(setup_of(s, *entry, std::move(params), {}), spec_file, spec.line, errors);
 }
 
 // The worker's strategy, for an entry that keeps one across trials (an

@@ -785,6 +785,38 @@ Expectation read_expectation(const Reader& r, const std::string& metric, const I
   return e;
 }
 
+// A `strategy:` value: a registered name, {name: N, params...}, {external:
+// [argv...], params...} or {grasps_file: F, params...}. `compare`'s strategies
+// file reads its blocks with this too, so both have one syntax.
+StrategySpec read_strategy(const Reader& r, const Item& st) {
+  StrategySpec spec;
+  spec.line = st.line;
+  if (st.node.IsScalar()) {
+    spec.name = r.text(st);
+    if (spec.name.empty()) r.fail(st, "must name a strategy");
+    return spec;
+  }
+  const Fields fields = r.map(st, {});
+  for (const auto& [key, value] : fields.entries())
+    r.collect([&] {
+      if (key == "name") {
+        spec.name = r.text(value);
+      } else if (key == "external") {
+        for (const auto& arg : r.list(value)) spec.command.push_back(r.text(arg));
+        if (spec.command.empty()) r.fail(value, "must give the program to start, e.g. [python3, my_strategy.py]");
+      } else {
+        spec.params[key] = read_param_value(r, value);
+        spec.param_lines[key] = value.key_line;
+      }
+    });
+  const bool external = !spec.command.empty(), from_file = spec.params.count("grasps_file") > 0;
+  if (external + from_file + !spec.name.empty() > 1) r.fail(st, "give one of `name`, `external` and `grasps_file`");
+  if (external) spec.name = "external";
+  if (from_file) spec.name = "grasps_file";
+  if (spec.name.empty()) r.fail(st, "must give `name`, `external` or `grasps_file`");
+  return spec;
+}
+
 std::string read_file_text(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw InputError(file.string(), 0, "", "no such file");
@@ -995,36 +1027,7 @@ Scenario read_scenario_at_depth(const std::filesystem::path& file, int depth, st
         });
     });
 
-  if (const auto st = top.get("strategy"))
-    r.collect([&] {
-      StrategySpec spec;
-      spec.line = st->line;
-      if (st->node.IsScalar()) {
-        spec.name = r.text(*st);
-        if (spec.name.empty()) r.fail(*st, "must name a strategy");
-      } else {
-        const Fields fields = r.map(*st, {});
-        for (const auto& [key, value] : fields.entries())
-          r.collect([&] {
-            if (key == "name") {
-              spec.name = r.text(value);
-            } else if (key == "external") {
-              for (const auto& arg : r.list(value)) spec.command.push_back(r.text(arg));
-              if (spec.command.empty()) r.fail(value, "must give the program to start, e.g. [python3, my_strategy.py]");
-            } else {
-              spec.params[key] = read_param_value(r, value);
-              spec.param_lines[key] = value.key_line;
-            }
-          });
-        const bool external = !spec.command.empty(), from_file = spec.params.count("grasps_file") > 0;
-        if (external + from_file + !spec.name.empty() > 1)
-          r.fail(*st, "give one of `name`, `external` and `grasps_file`");
-        if (external) spec.name = "external";
-        if (from_file) spec.name = "grasps_file";
-        if (spec.name.empty()) r.fail(*st, "must give `name`, `external` or `grasps_file`");
-      }
-      s.strategy = spec;
-    });
+  if (const auto st = top.get("strategy")) r.collect([&] { s.strategy = read_strategy(r, *st); });
 
   if (const auto p = top.get("quick_params"))
     r.collect([&] {
@@ -1074,6 +1077,83 @@ Scenario quick_variant(const Scenario& s) {
   q.quick_trials.reset();
   q.is_quick_variant = true;
   return q;
+}
+
+}  // namespace oac::harness
+
+namespace oac::harness {
+
+std::string default_strategy_label(const StrategySpec& spec) {
+  // A process or a file is better known by its script's or file's name than by its kind.
+  if (spec.name == "external" && !spec.command.empty()) return std::filesystem::path(spec.command.back()).stem().string();
+  if (spec.name == "grasps_file") {
+    const auto it = spec.params.find("grasps_file");
+    if (it != spec.params.end())
+      if (const auto* path = std::get_if<std::string>(&it->second)) return std::filesystem::path(*path).stem().string();
+  }
+  return spec.name;
+}
+
+bool is_strategy_label(const std::string& label) { return is_plain_name(label); }
+
+std::vector<LabelledStrategy> read_strategies_file(const std::filesystem::path& file, std::vector<InputError>& errors) {
+  const std::string file_name = file.string();
+  std::vector<LabelledStrategy> out;
+  std::string text;
+  try {
+    text = read_file_text(file);
+  } catch (const InputError& e) {
+    errors.push_back(e);
+    return out;
+  }
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
+    errors.push_back(InputError(file_name, line, line > 0 ? key_path_at(text, line) : "", "YAML syntax error: " + e.msg));
+    return out;
+  }
+  if (documents.size() != 1 || documents[0].IsNull()) {
+    errors.push_back(InputError(file_name, documents.size() > 1 ? line_of(documents[1], 0) : 0, "",
+                                "a strategies file holds one YAML document with a `strategies:` list"));
+    return out;
+  }
+  const Reader r(file_name, errors);
+  const Item root{documents[0], "", line_of(documents[0], 1)};
+  r.collect([&] {
+    const Fields top = r.map(root, {"strategies"});
+    const Item list = top.require("strategies");
+    const std::vector<Item> items = r.list(list);
+    if (items.empty()) r.fail(list, "must list at least one strategy");
+    std::map<std::string, int> label_lines;
+    for (const Item& item : items)
+      r.collect([&] {
+        const Fields block = r.map(item, {"label", "strategy"}, "a strategy block");
+        LabelledStrategy ls;
+        ls.line = item.line;
+        ls.spec = read_strategy(r, block.require("strategy"));
+        ls.spec.file = file;
+        ls.label = default_strategy_label(ls.spec);
+        int label_line = item.line;
+        std::string label_field = item.field + ".label";
+        if (const auto l = block.get("label")) {
+          ls.label = r.text(*l);
+          label_line = l->line;
+        }
+        if (!is_plain_name(ls.label))
+          r.fail(label_line, label_field,
+                 "a label may use only letters, digits, '_', '-' and '.' (it names the run folders), got " +
+                     in_quotes(ls.label));
+        const auto [first, inserted] = label_lines.emplace(ls.label, label_line);
+        if (!inserted)
+          r.fail(label_line, label_field,
+                 "duplicate label " + in_quotes(ls.label) + " (first at line " + std::to_string(first->second) +
+                     "); give each block a `label:` of its own");
+        out.push_back(std::move(ls));
+      });
+  });
+  return out;
 }
 
 }  // namespace oac::harness

@@ -80,6 +80,10 @@ struct StrategySpec {
   std::vector<std::string> command;          // external: the program and its arguments, as written
   std::map<std::string, ParamValue> params;  // every other key (grasps_file's path is its parameter `grasps_file`)
   std::map<std::string, int> param_lines;
+  // The file the block was written in when not the scenario's own (a
+  // strategies file of `oacbench compare`): its problems are reported there,
+  // and its relative paths are relative to that file's folder.
+  std::filesystem::path file;
 };
 
 struct Scenario {
@@ -139,5 +143,25 @@ std::string did_you_mean(const std::string& given, const std::vector<std::string
 // The scenario as `suite --quick` runs it: quick_params merged over params,
 // quick_expect (when given) instead of expect, quick_trials as the trial count.
 Scenario quick_variant(const Scenario& s);
+
+// A strategies file of `oacbench compare --strategies-file` (docs/compare.md):
+//   strategies:
+//     - label: reflex_aarno                      # optional, unique; default below
+//       strategy: {name: reflex, ega_definition: aarno2007}
+// Each `strategy:` has the syntax of a scenario's (the same reader); its
+// StrategySpec::file is the strategies file. Problems, duplicate labels among
+// them, are FILE:LINE: field errors.
+struct LabelledStrategy {
+  std::string label;  // the compare column and run folder suffix
+  int line = 0;       // of the block
+  StrategySpec spec;
+};
+std::vector<LabelledStrategy> read_strategies_file(const std::filesystem::path& file, std::vector<InputError>& errors);
+
+// A strategy's label when none is given: its registered name; an external
+// process's script (the last argument's stem); a grasp file's stem.
+std::string default_strategy_label(const StrategySpec& spec);
+// A label names a folder: letters, digits, '_', '-' and '.' only.
+bool is_strategy_label(const std::string& label);
 
 }  // namespace oac::harness

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <map>
+#include <set>
 
 #include "results/stats.hpp"
 
@@ -11,42 +13,97 @@ namespace oac::results {
 
 using nlohmann::json;
 
-const std::vector<StrategyName>& known_strategies() {
-  static const std::vector<StrategyName> names{
-      {"reflex", "grasp_reflex"}, {"random", "random_grasp"}, {"circle_brim", "circle_grasp"}};
-  return names;
+namespace {
+
+bool declares(const std::vector<harness::ParamDecl>& decls, const std::string& name) {
+  return std::any_of(decls.begin(), decls.end(), [&](const harness::ParamDecl& d) { return d.name == name; });
 }
 
-std::string strategy_experiment(const std::string& name) {
-  for (const auto& s : known_strategies())
-    if (s.name == name || s.experiment == name) return s.experiment;
-  return "";
+void add_once(std::vector<std::string>& names, const std::string& name) {
+  if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
 }
 
-harness::Scenario strategy_variant(const harness::Scenario& s, const harness::Experiment& e,
-                                   std::vector<std::string>& dropped) {
-  harness::Scenario v = s;
-  v.experiment = e.name;
-  auto declared = [&](const std::string& name) {
-    for (const auto& d : e.params)
-      if (d.name == name) return true;
-    return false;
-  };
-  auto filter = [&](std::map<std::string, harness::ParamValue>& params) {
-    for (auto it = params.begin(); it != params.end();) {
-      if (declared(it->first)) {
-        ++it;
-      } else {
-        if (std::find(dropped.begin(), dropped.end(), it->first) == dropped.end()) dropped.push_back(it->first);
-        it = params.erase(it);
-      }
-    }
-  };
-  filter(v.params);
-  filter(v.quick_params);
+}  // namespace
+
+StrategyVariant strategy_variant(const harness::Scenario& s, const harness::Experiment& grasp,
+                                 const harness::StrategySpec& strategy,
+                                 const std::vector<harness::ParamDecl>& strategy_params,
+                                 std::vector<harness::InputError>& errors) {
+  StrategyVariant out;
+  harness::Scenario& v = out.scenario;
+  v = s;
+  v.experiment = grasp.name;
+  v.strategy = strategy;
   v.expect.clear();
   v.quick_expect.reset();
-  return v;
+
+  // The file's values the strategy declares and its block does not set, with
+  // where they were written, checked below before they are passed on.
+  std::map<std::string, harness::ParamValue> to_strategy;
+  std::map<std::string, int> to_strategy_lines;
+  std::map<std::string, std::string> to_strategy_fields;
+  auto sort_out = [&](std::map<std::string, harness::ParamValue>& params, const std::map<std::string, int>& lines,
+                      const std::string& section, bool into_strategy) {
+    for (auto it = params.begin(); it != params.end();) {
+      const std::string& name = it->first;
+      if (section != "strategy." && declares(grasp.params, name)) {
+        ++it;
+        continue;
+      }
+      if (declares(strategy_params, name)) {
+        if (strategy.params.count(name)) {
+          if (into_strategy) add_once(out.overridden, name);
+        } else if (into_strategy) {
+          to_strategy[name] = it->second;
+          const auto line = lines.find(name);
+          to_strategy_lines[name] = line == lines.end() ? 0 : line->second;
+          to_strategy_fields[name] = section + name;
+          add_once(out.to_strategy, name);
+        }
+      } else {
+        add_once(out.dropped, section == "strategy." ? section + name : name);
+      }
+      it = params.erase(it);
+    }
+  };
+  // The scenario's own `strategy:` first, so that its params: and, under
+  // --quick, the quick_params merged into them win (they are the file's
+  // values for the run; quick_params stay apart only for their error names).
+  if (s.strategy) {
+    std::map<std::string, harness::ParamValue> own = s.strategy->params;
+    sort_out(own, s.strategy->param_lines, "strategy.", true);
+  }
+  auto field_section = [&](const std::string& name) {
+    return s.is_quick_variant && s.quick_params.count(name) ? std::string("quick_params.") : std::string("params.");
+  };
+  for (auto it = v.params.begin(); it != v.params.end();) {
+    // One at a time, so that the section of each error names where the value came from.
+    std::map<std::string, harness::ParamValue> one{*it};
+    const std::map<std::string, int>& lines =
+        s.is_quick_variant && s.quick_params.count(it->first) ? s.quick_param_lines : s.param_lines;
+    sort_out(one, lines, field_section(it->first), true);
+    it = one.empty() ? v.params.erase(it) : std::next(it);
+  }
+  // quick_params are already in params when this is the quick variant; else they do not run.
+  sort_out(v.quick_params, s.quick_param_lines, "quick_params.", false);
+
+  // The values given to the strategy, checked as the strategy's (ranges, kinds)
+  // where the scenario wrote them.
+  std::vector<harness::InputError> problems;
+  harness::validate_param_values(
+      to_strategy, [&](const std::string& n) { return to_strategy_lines[n]; },
+      [&](const std::string& n) { return to_strategy_fields[n]; }, "strategy '" + strategy.name + "'", strategy_params,
+      nullptr, s.file.string(), problems);
+  for (const auto& [name, value] : to_strategy) {
+    const std::string field = to_strategy_fields[name];
+    const bool at_fault = std::any_of(problems.begin(), problems.end(),
+                                      [&](const harness::InputError& e) { return e.field == field; });
+    if (at_fault) continue;
+    v.strategy->params[name] = value;
+    v.strategy->param_lines[name] = to_strategy_lines[name];
+  }
+  errors.insert(errors.end(), problems.begin(), problems.end());
+  return out;
 }
 
 TrialSuccess trial_success_from(const std::string& name) {
@@ -80,6 +137,65 @@ int first_success(const json& record) {
 }
 
 json interval_json(Interval i) { return json::array({i.low, i.high}); }
+
+const json& strategy_of(const json& record) {
+  static const json none = json::object();
+  if (record.contains("details") && record["details"].is_object() && record["details"].contains("strategy") &&
+      record["details"]["strategy"].is_object())
+    return record["details"]["strategy"];
+  return none;
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// Who proposed the grasps of these records: the strategy's name and version
+// as it reported them (several, joined, if the records disagree), whether it
+// ran in an oracle mode (it saw ground truth, or the planner knew the true
+// objects), its own time per cycle and the grasps it proposed that could not
+// be tried at all.
+void add_strategy_facts(json& j, const std::vector<const json*>& records) {
+  std::vector<std::string> names, versions, oracle_modes;
+  auto add = [](std::vector<std::string>& list, const std::string& value) {
+    if (!value.empty() && std::find(list.begin(), list.end(), value) == list.end()) list.push_back(value);
+  };
+  std::vector<double> strategy_ms;
+  double invalid = 0;
+  bool any_invalid_metric = false;
+  for (const json* r : records) {
+    const json& s = strategy_of(*r);
+    add(names, s.value("name", ""));
+    add(versions, s.value("version", ""));
+    if (s.value("observation", "") == "oracle") add(oracle_modes, "observation");
+    if (s.value("scene_knowledge", "") == "oracle") add(oracle_modes, "scene_knowledge");
+    if (r->contains("details") && (*r)["details"].is_object() && (*r)["details"].contains("cycles") &&
+        (*r)["details"]["cycles"].is_array())
+      for (const auto& c : (*r)["details"]["cycles"])
+        if (c.contains("wall_strategy_ms") && c["wall_strategy_ms"].is_number())
+          strategy_ms.push_back(c["wall_strategy_ms"].get<double>());
+    const double n = metric_or(*r, "invalid_grasps", std::nan(""));
+    if (std::isfinite(n)) {
+      invalid += n;
+      any_invalid_metric = true;
+    }
+  }
+  auto joined = [](const std::vector<std::string>& list) -> json {
+    if (list.empty()) return nullptr;
+    std::string out;
+    for (const auto& s : list) out += (out.empty() ? "" : ",") + s;
+    return out;
+  };
+  j["strategy"] = joined(names);
+  j["strategy_version"] = joined(versions);
+  j["oracle"] = !oracle_modes.empty();
+  j["oracle_modes"] = oracle_modes;
+  j["strategy_cycles"] = strategy_ms.size();
+  j["strategy_ms_per_cycle_median"] = strategy_ms.empty() ? json(nullptr) : json(median(strategy_ms));
+  j["invalid_grasps"] = any_invalid_metric ? json(invalid) : json(nullptr);
+}
 
 // Statistics of one strategy over a list of trial records (one scene or all).
 json strategy_stats(const std::vector<const json*>& records, TrialSuccess rule) {
@@ -120,6 +236,7 @@ json strategy_stats(const std::vector<const json*>& records, TrialSuccess rule) 
          {"hypotheses_generated_std", h.n ? json(h.std) : json(nullptr)},
          {"sim_seconds_per_attempt", attempts ? json(sim_seconds / static_cast<double>(attempts)) : json(nullptr)},
          {"wall_seconds_per_attempt", attempts ? json(wall_seconds / static_cast<double>(attempts)) : json(nullptr)}};
+  add_strategy_facts(j, records);
   return j;
 }
 
@@ -255,17 +372,36 @@ std::vector<std::string> strategy_order(const json& compare) {
   return out;
 }
 
+// "reflex 1.0": the strategy as its records name it, "-" when they do not.
+std::string name_and_version(const json& s) {
+  const json name = s.value("strategy", json()), version = s.value("strategy_version", json());
+  if (!name.is_string()) return "-";
+  return name.get<std::string>() + (version.is_string() ? " " + version.get<std::string>() : "");
+}
+
+// "no", or "ORACLE: observation" (the strategy saw ground truth) and / or
+// "scene_knowledge" (the planner knew the true objects): such a row is no
+// vision result, and says so in capitals.
+std::string oracle_cell(const json& s) {
+  if (!s.value("oracle", false)) return "no";
+  std::string modes;
+  for (const auto& m : s["oracle_modes"]) modes += (modes.empty() ? "" : "+") + m.get<std::string>();
+  return "ORACLE: " + modes;
+}
+
 void strategy_rows(TextTable& table, const std::string& scene, const std::vector<std::string>& order, const json& strategies) {
   for (const auto& name : order) {
     if (!strategies.contains(name)) continue;
     const json& s = strategies[name];
     const json& o = s["outcomes"];
     auto count = [&](const char* k) { return std::to_string(o.contains(k) ? o[k].get<long long>() : 0LL); };
-    table.rows.push_back({scene, name,
+    table.rows.push_back({scene, name, name_and_version(s), oracle_cell(s),
                           rate_cell(s["trial_successes"], s["trials"], s["trial_success_rate"], s["trial_success_ci95"]),
                           rate_cell(s["successful"], s["attempts"], s["attempt_success_rate"], s["attempt_success_ci95"]),
                           fmt(s["attempts_to_first_success"], "%.1f"), count("success"), count("unsuccessful"),
                           count("unstable"), count("collision"), fmt(s["hypotheses_generated_mean"], "%.0f"),
+                          fmt(s.value("invalid_grasps", json()), "%.0f"),
+                          fmt(s.value("strategy_ms_per_cycle_median", json()), "%.2f"),
                           fmt(s["sim_seconds_per_attempt"], "%.1f"), fmt(s["wall_seconds_per_attempt"], "%.2f")});
   }
 }
@@ -293,6 +429,8 @@ std::string format_compare_table(const json& compare) {
   TextTable stats;
   stats.columns = {{"scene", ""},
                    {"strategy", ""},
+                   {"name", "version"},
+                   {"oracle", "mode"},
                    {"successful trials", "successes/trials rate [95% CI]"},
                    {"attempt successes", "successes/attempts rate [95% CI]"},
                    {"attempts to", "first success", true},
@@ -301,6 +439,8 @@ std::string format_compare_table(const json& compare) {
                    {"outcome", "unstable", true},
                    {"outcome", "collision", true},
                    {"hypotheses", "generated", true},
+                   {"invalid", "grasps", true},
+                   {"strategy ms per", "cycle (median)", true},
                    {"sim s per", "attempt", true},
                    {"wall s per", "attempt", true}};
   for (const auto& scene : compare["scenes"]) strategy_rows(stats, scene["scene"].get<std::string>(), order, scene["strategies"]);

@@ -11,24 +11,26 @@
 
 namespace oac::results {
 
-// A strategy is an experiment that grasps on a scene.
-struct StrategyName {
-  std::string name;         // as the user types it
-  std::string experiment;   // the registered experiment
+// The scenario as the grasping experiment `grasp` runs it with `strategy`
+// (docs/compare.md, "The variant of a scene"): the same scene, cameras, seed
+// and trial count; the experiment becomes `grasp` and the strategy `strategy`.
+// Of the file's parameters (and quick parameters, and the parameters of its
+// own `strategy:`), those `grasp` declares are kept; those the strategy
+// declares (`strategy_params`) go to the strategy unless its block sets them;
+// the others are dropped. Expectations are dropped (they belong to the file's
+// experiment, and compare judges by its own statistics). A parameter given to
+// the strategy is checked against its declaration here, at the scenario's
+// line: one at fault is reported in `errors` and not passed on.
+struct StrategyVariant {
+  harness::Scenario scenario;
+  std::vector<std::string> dropped;      // declared by neither (noted on stdout)
+  std::vector<std::string> to_strategy;  // the file's, given to the strategy
+  std::vector<std::string> overridden;   // declared by the strategy, but its block sets them
 };
-// reflex -> grasp_reflex, random -> random_grasp, circle_brim -> circle_grasp.
-const std::vector<StrategyName>& known_strategies();
-// The experiment of a strategy name (or of an experiment name given as is);
-// empty when unknown.
-std::string strategy_experiment(const std::string& name);
-
-// The scenario as strategy experiment `e` runs it: the same scene, cameras,
-// seed and trial count; the experiment becomes e; parameters (and quick
-// parameters) e does not declare are dropped and their names returned in
-// `dropped`; expectations are dropped (they belong to the file's experiment,
-// and compare judges by its own statistics).
-harness::Scenario strategy_variant(const harness::Scenario& s, const harness::Experiment& e,
-                                   std::vector<std::string>& dropped);
+StrategyVariant strategy_variant(const harness::Scenario& s, const harness::Experiment& grasp,
+                                 const harness::StrategySpec& strategy,
+                                 const std::vector<harness::ParamDecl>& strategy_params,
+                                 std::vector<harness::InputError>& errors);
 
 // Which per-trial outcome the paired test compares.
 enum class TrialSuccess {
