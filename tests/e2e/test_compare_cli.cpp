@@ -1,8 +1,11 @@
-// compare end to end: two strategies, two quick trials, through the CLI; its
-// compare.json agrees with the statistics computed here.
+// compare end to end through the CLI: two strategies on quick trials (its
+// compare.json agrees with the statistics computed here), two parameter
+// blocks of one strategy from a strategies file, the oracle against random
+// on one object, and the bad input that stops it before any trial.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -54,6 +57,16 @@ TEST(Compare, EndToEndTwoQuickTrials) {
     EXPECT_DOUBLE_EQ(s["attempt_success_ci95"][0].get<double>(), ci.low);
     EXPECT_DOUBLE_EQ(s["attempt_success_ci95"][1].get<double>(), ci.high);
     EXPECT_TRUE(s["hypotheses_generated_mean"].is_number());
+    // Who proposed the grasps, as the records say.
+    EXPECT_EQ(s["strategy"], strategy);
+    EXPECT_EQ(s["strategy_version"], recs[0]["details"]["strategy"]["version"]);
+    EXPECT_EQ(s["oracle"], false);
+    EXPECT_TRUE(s["strategy_ms_per_cycle_median"].is_number());
+    EXPECT_TRUE(s["invalid_grasps"].is_number());
+    // Each run is the grasping experiment with that strategy.
+    const json summary = json::parse(oac::read_text_file(dir / ("grasp_reflex-complex-complex_scene_1-" + std::string(strategy)) / "summary.json"));
+    EXPECT_EQ(summary["experiment"], "grasp");
+    EXPECT_EQ(recs[0]["details"]["strategy"]["name"], strategy);
   }
   const json& pair = scene["pairs"][0];
   EXPECT_EQ(pair["pairs"], 2);
@@ -64,6 +77,156 @@ TEST(Compare, EndToEndTwoQuickTrials) {
   if (fs::exists(dir / "report.html")) {
     const std::string html = oac::read_text_file(dir / "report.html");
     EXPECT_NE(html.find("id=\"compare\""), std::string::npos);
+  }
+  fs::remove_all(dir);
+}
+
+namespace {
+
+std::filesystem::path write_text(const fs::path& file, const std::string& text) {
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << text;
+  return file;
+}
+
+// The strategy names of the results database's runs, in the order run.
+std::vector<std::string> db_strategies(const fs::path& db) {
+  const auto r = oac::test::run_shell_captured("python3 -c \"import sqlite3; "
+                                               "print(' '.join(s for (s,) in sqlite3.connect('" + db.string() +
+                                               "').execute('select strategy from runs order by rowid')))\"");
+  std::vector<std::string> out;
+  std::string word;
+  for (char c : r.output) {
+    if (c == ' ' || c == '\n') {
+      if (!word.empty()) out.push_back(word);
+      word.clear();
+    } else {
+      word += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+// Two parameter blocks of one strategy, labelled: each reaches the reflex
+// (aarno2007's grouping leaves fewer hypotheses than without it; popovic2008
+// counts similar contour pairs), and the labels name the columns, the run
+// folders and the database's runs.
+TEST(Compare, StrategiesFileComparesTwoParameterBlocksOfOneStrategy) {
+  const fs::path dir = oac::test::fresh_dir("compare", "blocks");
+  const fs::path file = write_text(dir / "input" / "two_reflexes.yaml",
+                                   "strategies:\n"
+                                   "  - label: reflex_popovic\n"
+                                   "    strategy: {name: reflex, ega_definition: popovic2008}\n"
+                                   "  - label: reflex_aarno\n"
+                                   "    strategy: {name: reflex, ega_definition: aarno2007}\n");
+  const fs::path out = dir / "out";
+  // The file itself says aarno2007: the popovic block must win over it.
+  const auto r = oac::test::run_cli_captured({"compare", kScenarios + "grasp_reflex/aarno/cup_gr.yaml", "--strategies-file",
+                                              file.string(), "--quick", "--trials", "1", "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json c = json::parse(oac::read_text_file(out / "compare.json"));
+  EXPECT_EQ(c["strategies"], json::array({"reflex_popovic", "reflex_aarno"}));
+  const json& scene = c["scenes"][0];
+  EXPECT_EQ(scene["strategies"]["reflex_popovic"]["strategy"], "reflex");
+  EXPECT_EQ(scene["strategies"]["reflex_aarno"]["strategy"], "reflex");
+  EXPECT_EQ(scene["pairs"][0]["a"], "reflex_popovic");
+  EXPECT_EQ(scene["pairs"][0]["b"], "reflex_aarno");
+  const auto popovic = oac::test::records(out / "grasp_reflex-aarno-cup_gr-reflex_popovic" / "trials.jsonl", true);
+  const auto aarno = oac::test::records(out / "grasp_reflex-aarno-cup_gr-reflex_aarno" / "trials.jsonl", true);
+  ASSERT_EQ(popovic.size(), 1u);
+  ASSERT_EQ(aarno.size(), 1u);
+  EXPECT_EQ(popovic[0]["seed"], aarno[0]["seed"]);
+  const json& mp = popovic[0]["metrics"];
+  const json& ma = aarno[0]["metrics"];
+  EXPECT_GT(mp["similar_contour_pairs"].get<double>(), 0) << "popovic2008 pairs similar contours";
+  EXPECT_EQ(ma["similar_contour_pairs"].get<double>(), 0) << "aarno2007 does not";
+  EXPECT_EQ(mp["hypotheses_no_grouping"], mp["hypotheses_first_cycle"]);
+  EXPECT_GT(ma["hypotheses_no_grouping"].get<double>(), ma["hypotheses_first_cycle"].get<double>());
+  EXPECT_EQ(db_strategies(out / "results.sqlite"), (std::vector<std::string>{"reflex_popovic", "reflex_aarno"}));
+  const std::string table = r.output.substr(r.output.find("scene "));
+  EXPECT_NE(table.find("reflex_popovic  reflex 1"), std::string::npos) << table;
+  fs::remove_all(dir);
+}
+
+// The oracle against the random baseline on one object: both runs get the
+// same trial seeds and the same workcell, and the paired test counts every
+// trial; the oracle's rows say it saw ground truth.
+TEST(Compare, RandomAgainstTheOracleOnOneObjectPairsTheSameTrialSeeds) {
+  const fs::path dir = oac::test::fresh_dir("compare", "oracle");
+  const auto r = oac::test::run_cli_captured({"compare", kScenarios + "box_grasp/can.yaml", "--strategies", "random,oracle",
+                                              "--quick", "--trials", "2", "-j", "2", "--out", dir.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json c = json::parse(oac::read_text_file(dir / "compare.json"));
+  const json& scene = c["scenes"][0];
+  const auto random = oac::test::records(dir / "box_grasp-can-random" / "trials.jsonl", true);
+  const auto oracle = oac::test::records(dir / "box_grasp-can-oracle" / "trials.jsonl", true);
+  ASSERT_EQ(random.size(), 2u);
+  ASSERT_EQ(oracle.size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(random[i]["trial"], oracle[i]["trial"]);
+    EXPECT_EQ(random[i]["seed"], oracle[i]["seed"]) << "trial " << i;
+  }
+  EXPECT_NE(random[0]["seed"], random[1]["seed"]);
+  EXPECT_EQ(oac::read_text_file(dir / "box_grasp-can-random" / "workcell.xml"),
+            oac::read_text_file(dir / "box_grasp-can-oracle" / "workcell.xml"));
+  const json& pair = scene["pairs"][0];
+  EXPECT_EQ(pair["a"], "random");
+  EXPECT_EQ(pair["b"], "oracle");
+  EXPECT_EQ(pair["pairs"], 2);
+  EXPECT_EQ(pair["both"].get<int>() + pair["a_only"].get<int>() + pair["b_only"].get<int>() + pair["neither"].get<int>(), 2);
+  EXPECT_DOUBLE_EQ(pair["p_value"].get<double>(), mcnemar_exact_p(pair["a_only"].get<long long>(), pair["b_only"].get<long long>()));
+  EXPECT_EQ(scene["strategies"]["oracle"]["oracle"], true);
+  EXPECT_EQ(scene["strategies"]["oracle"]["oracle_modes"], json::array({"observation"}));
+  EXPECT_EQ(scene["strategies"]["random"]["oracle"], false);
+  EXPECT_NE(r.output.find("ORACLE: observation"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+// Bad input stops compare with exit 2 and a message naming what is wrong,
+// before any trial runs.
+TEST(Compare, BadStrategiesExitTwoBeforeAnyTrial) {
+  const fs::path dir = oac::test::fresh_dir("compare", "bad");
+  const std::string scene = kScenarios + "box_grasp/can.yaml";
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const fs::path typo = write_text(dir / "typo.yaml",
+                                   "strategies:\n"
+                                   "  - label: one\n"
+                                   "    strategy: {name: reflex, ega_defnition: aarno2007}\n"
+                                   "  - strategy: random\n");
+  const fs::path twice = write_text(dir / "twice.yaml",
+                                    "strategies:\n"
+                                    "  - strategy: {name: reflex, ega_definition: aarno2007}\n"
+                                    "  - strategy: reflex\n");
+  const fs::path unknown_key = write_text(dir / "unknown_key.yaml",
+                                          "strategies:\n"
+                                          "  - strategy: random\n"
+                                          "    lable: r\n"
+                                          "  - strategy: oracle\n");
+  const std::vector<Case> cases = {
+      {{"--strategies", "random,orcale"}, "--strategies: no strategy 'orcale' (did you mean 'oracle'?); registered: "},
+      {{"--strategies", "random,random"}, "two strategies have the label 'random'"},
+      {{"--strategies", "random"}, "give at least two strategies"},
+      {{"--strategies", "random,external:no_such_strategy.py"}, "no file 'no_such_strategy.py'"},
+      {{"--strategies-file", typo.string()},
+       typo.string() + ":3: strategy.ega_defnition: strategy 'reflex' has no parameter 'ega_defnition' (did you mean 'ega_definition'?)"},
+      {{"--strategies-file", twice.string()},
+       twice.string() + ":3: strategies[1].label: duplicate label 'reflex' (first at line 2)"},
+      {{"--strategies-file", unknown_key.string()}, unknown_key.string() + ":3: strategies[0].lable: unknown key 'lable'"},
+  };
+  for (const auto& c : cases) {
+    std::vector<std::string> args = {"compare", scene};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const fs::path out = dir / "out";
+    args.insert(args.end(), {"--out", out.string()});
+    const auto r = oac::test::run_cli_captured(args);
+    EXPECT_EQ(r.exit_code, 2) << c.args.back() << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << "expected: " << c.message << "\ngot: " << r.output;
+    EXPECT_FALSE(fs::exists(out / "box_grasp-can-random")) << "a trial ran: " << r.output;
   }
   fs::remove_all(dir);
 }

@@ -108,6 +108,20 @@ std::vector<std::vector<std::string>> rows_starting(const std::string& text, con
   return out;
 }
 
+// The record of a trial of strategy `name` (version 2): its cycles took the
+// strategy `strategy_ms`, it proposed `invalid` grasps that could not be
+// tried, and it saw ground truth (`observation` "oracle") or the planner
+// knew the true objects (`scene_knowledge` "oracle"), or neither.
+json proposed_by(json record, const std::string& name, const std::vector<double>& strategy_ms, int invalid,
+                 const std::string& observation, const std::string& scene_knowledge) {
+  record["details"]["strategy"] = {{"name", name}, {"version", "2"}, {"observation", observation},
+                                   {"scene_knowledge", scene_knowledge}};
+  record["details"]["cycles"] = json::array();
+  for (double ms : strategy_ms) record["details"]["cycles"].push_back({{"wall_strategy_ms", ms}, {"generated", 10}});
+  record["metrics"]["invalid_grasps"] = invalid;
+  return record;
+}
+
 // Two scenes, the strategies given as zeta, alpha (not alphabetical):
 // zeta succeeds on every trial with 1 of 3 attempts, alpha on none.
 json two_strategy_compare(int trials) {
@@ -136,25 +150,25 @@ TEST(CompareTable, SuccessColumnsHaveOneFormAndStrategiesTheGivenOrder) {
   const std::string stats = table.substr(0, table.find("\n\n"));
   const auto one = rows_starting(stats, "scene_one ");
   ASSERT_EQ(one.size(), 2u) << table;
-  ASSERT_EQ(one[0].size(), 12u) << table;
+  ASSERT_EQ(one[0].size(), 16u) << table;
   // zeta: 4 of 4 trials with a success, 4 of 12 attempts, with their Wilson intervals.
   const auto trial_ci = wilson_interval(4, 4), attempt_ci = wilson_interval(4, 12);
   char expected[160];
   EXPECT_EQ(one[0][1], "zeta") << "the first strategy given comes first:\n" << table;
   std::snprintf(expected, sizeof expected, "4/4 1.00 [%.2f, %.2f]", trial_ci.low, trial_ci.high);
-  EXPECT_EQ(one[0][2], expected) << table;
+  EXPECT_EQ(one[0][4], expected) << table;
   std::snprintf(expected, sizeof expected, "4/12 0.33 [%.2f, %.2f]", attempt_ci.low, attempt_ci.high);
-  EXPECT_EQ(one[0][3], expected) << table;
-  EXPECT_EQ(one[0][5], "4") << "outcome success";
-  EXPECT_EQ(one[0][6], "8") << "outcome unsuccessful";
+  EXPECT_EQ(one[0][5], expected) << table;
+  EXPECT_EQ(one[0][7], "4") << "outcome success";
+  EXPECT_EQ(one[0][8], "8") << "outcome unsuccessful";
   EXPECT_EQ(one[1][1], "alpha") << table;
-  EXPECT_EQ(one[1][2], "0/4 0.00 [0.00, 0.49]") << table;
-  EXPECT_EQ(one[1][3], "0/8 0.00 [0.00, 0.32]") << table;
+  EXPECT_EQ(one[1][4], "0/4 0.00 [0.00, 0.49]") << table;
+  EXPECT_EQ(one[1][5], "0/8 0.00 [0.00, 0.32]") << table;
   const auto pooled = rows_starting(stats, "(all scenes) ");
   ASSERT_EQ(pooled.size(), 2u) << table;
   EXPECT_EQ(pooled[0][1], "zeta") << table;
-  EXPECT_EQ(pooled[0][2].substr(0, 9), "8/8 1.00 ") << table;
-  EXPECT_EQ(pooled[0][3].substr(0, 10), "8/24 0.33 ") << table;
+  EXPECT_EQ(pooled[0][4].substr(0, 9), "8/8 1.00 ") << table;
+  EXPECT_EQ(pooled[0][5].substr(0, 10), "8/24 0.33 ") << table;
   EXPECT_EQ(pooled[1][1], "alpha") << table;
   for (const char* header : {"successful trials", "successes/trials rate [95% CI]", "attempt successes",
                              "successes/attempts rate [95% CI]", "attempts to", "first success", "hypotheses",
@@ -204,4 +218,53 @@ TEST(CompareTable, NamesThePairedStrategiesAndSaysWhenNoVerdictIsPossible) {
   EXPECT_EQ(oac::results::format_compare_table(enough).find("note:"), std::string::npos);
   // Five give at best p = 2 / 32 = 0.0625: still no verdict possible.
   EXPECT_FALSE(two_strategy_compare(5)["scenes"][0]["pairs"][0]["verdict_possible"].get<bool>());
+}
+
+// Per strategy, who proposed the grasps (name and version from the records),
+// whether it ran in an oracle mode, its own median time per cycle and the
+// invalid grasps it proposed, in compare.json and in the table.
+TEST(CompareTable, ShowsWhoProposedTheGraspsAndTheirOracleMode) {
+  oac::results::SceneRecords scene{"scene_one", "scene_one.yaml", {}};
+  std::vector<json> zeta, alpha;
+  for (int i = 0; i < 2; ++i) {
+    // zeta's cycles: 1, 3 and 10 ms on trial 0, 2 and 30 ms on trial 1: median 3 ms over all five.
+    zeta.push_back(proposed_by(trial_record(i, 3, 1), "z_planner", i == 0 ? std::vector<double>{1, 3, 10} : std::vector<double>{2, 30},
+                               2, "oracle", "perceived"));
+    alpha.push_back(proposed_by(trial_record(i, 2, 0), "a_planner", {5, 7}, 0, "sensors", i == 1 ? "oracle" : "perceived"));
+  }
+  scene.by_strategy = {zeta, alpha};
+  const json c = oac::results::compare_statistics({"zeta", "alpha"}, {scene}, oac::results::TrialSuccess::any);
+  const json& z = c["scenes"][0]["strategies"]["zeta"];
+  const json& a = c["scenes"][0]["strategies"]["alpha"];
+  EXPECT_EQ(z["strategy"], "z_planner");
+  EXPECT_EQ(z["strategy_version"], "2");
+  EXPECT_EQ(z["oracle"], true);
+  EXPECT_EQ(z["oracle_modes"], json::array({"observation"}));
+  EXPECT_DOUBLE_EQ(z["strategy_ms_per_cycle_median"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(z["invalid_grasps"].get<double>(), 4.0);
+  // One trial with the planner's oracle knowledge marks the strategy.
+  EXPECT_EQ(a["oracle"], true);
+  EXPECT_EQ(a["oracle_modes"], json::array({"scene_knowledge"}));
+  EXPECT_DOUBLE_EQ(a["strategy_ms_per_cycle_median"].get<double>(), 6.0);
+  EXPECT_DOUBLE_EQ(a["invalid_grasps"].get<double>(), 0.0);
+
+  const std::string table = oac::results::format_compare_table(c);
+  const auto rows = rows_starting(table.substr(0, table.find("\n\n")), "scene_one ");
+  ASSERT_EQ(rows.size(), 2u) << table;
+  EXPECT_EQ(rows[0][2], "z_planner 2") << table;
+  EXPECT_EQ(rows[0][3], "ORACLE: observation") << table;
+  EXPECT_EQ(rows[0][12], "4") << "invalid grasps\n" << table;
+  EXPECT_EQ(rows[0][13], "3.00") << "strategy ms per cycle\n" << table;
+  EXPECT_EQ(rows[1][3], "ORACLE: scene_knowledge") << table;
+  for (const char* header : {"invalid", "strategy ms per", "cycle (median)", "oracle", "mode"})
+    EXPECT_NE(table.find(header), std::string::npos) << header << "\n" << table;
+
+  // Records without a strategy (older runs) show "-" and no oracle mode.
+  oac::results::SceneRecords plain{"scene_two", "scene_two.yaml", {{trial_record(0, 1, 1)}, {trial_record(0, 1, 0)}}};
+  const json p = oac::results::compare_statistics({"x", "y"}, {plain}, oac::results::TrialSuccess::any);
+  EXPECT_EQ(p["scenes"][0]["strategies"]["x"]["oracle"], false);
+  const auto plain_rows = rows_starting(oac::results::format_compare_table(p), "scene_two ");
+  ASSERT_FALSE(plain_rows.empty());
+  EXPECT_EQ(plain_rows[0][2], "-");
+  EXPECT_EQ(plain_rows[0][3], "no");
 }
