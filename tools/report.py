@@ -1119,8 +1119,12 @@ def compare_html(root: Path, compare: dict, pyplot, embed: bool, plot_note: str 
         for strategy, st in in_given_order(compare, stats):
             outcomes = st.get("outcomes") or {}
             outcome_text = ", ".join(f"{k} {v}" for k, v in sorted(outcomes.items())) or "–"
+            name = " ".join(str(x) for x in (st.get("strategy"), st.get("strategy_version")) if x) or "–"
+            # An oracle mode is an upper bound, not a vision result: say so where the numbers are.
+            oracle = ("ORACLE: " + "+".join(str(m) for m in st.get("oracle_modes") or [])) if st.get("oracle") else "no"
             rows.append("<tr>" + "".join([
-                f"<td>{esc(label)}</td>", f"<td>{esc(strategy)}</td>",
+                f"<td>{esc(label)}</td>", f"<td>{esc(strategy)}</td>", f"<td>{esc(name)}</td>",
+                f'<td class="{"fail" if st.get("oracle") else "none"}">{esc(oracle)}</td>',
                 f'<td class="num">{esc(st.get("trials"))}</td>',
                 f'<td class="num">{esc(st.get("trial_successes"))}/{esc(st.get("trials"))} '
                 f'({fmt_number(st.get("trial_success_rate"), 3)})</td>',
@@ -1131,13 +1135,16 @@ def compare_html(root: Path, compare: dict, pyplot, embed: bool, plot_note: str 
                 f'<td class="num">{fmt_number(st.get("attempts_to_first_success"), 3)}</td>',
                 f"<td>{esc(outcome_text)}</td>",
                 f'<td class="num">{fmt_number(st.get("hypotheses_generated_mean"), 4)}</td>',
+                f'<td class="num">{fmt_number(st.get("invalid_grasps"), 4)}</td>',
+                f'<td class="num">{fmt_number(st.get("strategy_ms_per_cycle_median"), 3)}</td>',
                 f'<td class="num">{fmt_number(st.get("sim_seconds_per_attempt"), 3)}</td>',
                 f'<td class="num">{fmt_number(st.get("wall_seconds_per_attempt"), 3)}</td>',
             ]) + "</tr>")
-    stats_table = table(["scene", "strategy", "trials", "successful trials: successes/trials (rate)", "95 % Wilson",
+    stats_table = table(["scene", "strategy", "name version", "oracle mode", "trials", "successful trials: successes/trials (rate)", "95 % Wilson",
                          "attempt successes: successes/attempts (rate)", "95 % Wilson",
                          "attempts to first success", "attempt outcomes",
-                         "hypotheses generated", "sim s / attempt", "wall s / attempt"], rows)
+                         "hypotheses generated", "invalid grasps", "strategy ms / cycle (median)",
+                         "sim s / attempt", "wall s / attempt"], rows)
     pair_rows = []
     scenes = [(str(s.get("scene", "?")), s.get("pairs", [])) for s in compare["scenes"]]
     if len(scenes) > 1 and isinstance(compare.get("overall"), dict):

@@ -239,7 +239,8 @@ TEST(Report, ShowsTheStrategyOfEachCompareRunInTheGivenOrder) {
   const std::string stats_random =
       R"({"trials": 1, "trial_successes": 0, "trial_success_rate": 0.0, "trial_success_ci95": [0.0, 0.79],
           "attempts": 4, "successful": 0, "attempt_success_rate": 0.0, "attempt_success_ci95": [0.0, 0.49],
-          "outcomes": {"unsuccessful": 4}})";
+          "outcomes": {"unsuccessful": 4}, "strategy": "random", "strategy_version": "1", "oracle": true,
+          "oracle_modes": ["scene_knowledge"], "invalid_grasps": 3, "strategy_ms_per_cycle_median": 0.25})";
   const std::string stats_reflex =
       R"({"trials": 1, "trial_successes": 1, "trial_success_rate": 1.0, "trial_success_ci95": [0.21, 1.0],
           "attempts": 3, "successful": 1, "attempt_success_rate": 0.333, "attempt_success_ci95": [0.06, 0.79],
@@ -276,6 +277,15 @@ TEST(Report, ShowsTheStrategyOfEachCompareRunInTheGivenOrder) {
   EXPECT_NE(reflex.find(">1/1 (1)</td>"), std::string::npos) << reflex;
   EXPECT_NE(reflex.find(">1/3 (0.333)</td>"), std::string::npos) << reflex;
   EXPECT_NE(compare.find("<th>successful trials: successes/trials (rate)</th>"), std::string::npos) << compare;
+  // Who proposed the grasps and whether in an oracle mode (marked), its own time and invalid grasps.
+  const std::string random = compare.substr(random_row, compare.find("</tr>", random_row) - random_row);
+  EXPECT_NE(random.find("<td>random 1</td>"), std::string::npos) << random;
+  EXPECT_NE(random.find("<td class=\"fail\">ORACLE: scene_knowledge</td>"), std::string::npos) << random;
+  EXPECT_NE(random.find(">3</td>"), std::string::npos) << "invalid grasps: " << random;
+  EXPECT_NE(random.find(">0.25</td>"), std::string::npos) << "strategy ms per cycle: " << random;
+  EXPECT_NE(reflex.find("<td class=\"none\">no</td>"), std::string::npos) << reflex;
+  for (const char* header : {"name version", "oracle mode", "invalid grasps", "strategy ms / cycle (median)"})
+    EXPECT_NE(compare.find(std::string("<th>") + header + "</th>"), std::string::npos) << header;
 
   // The paired test names A and B, and says why no verdict is possible.
   EXPECT_NE(compare.find("<th>strategy A</th><th>strategy B</th>"), std::string::npos) << compare;
