@@ -99,6 +99,15 @@ void check_strategy(const harness::Scenario& s, std::vector<harness::InputError>
     entry->check_setup(setup_of(s, *entry, std::move(params), {}), file, spec.line, errors);
 }
 
+nlohmann::json describe_strategy(const harness::Scenario& s) {
+  const strategies::StrategyEntry& entry = entry_of(*s.strategy);
+  std::vector<harness::InputError> ignored;  // validated before the run
+  const harness::Params params = strategy_params(s, entry, ignored);
+  nlohmann::json j{{"name", entry.name}, {"params", (entry.typed_params ? entry.typed_params(params) : params).to_json()}};
+  if (!s.strategy->command.empty()) j["command"] = s.strategy->command;
+  return j;
+}
+
 // The worker's strategy, for an entry that keeps one across trials (an
 // external process started once per worker).
 struct WorkerStrategy {
@@ -185,6 +194,7 @@ harness::Experiment grasp_experiment() {
   harness::set_params<GraspParams>(e);
   e.metrics = grasp_metrics();
   e.check_strategy = check_strategy;
+  e.describe_strategy = describe_strategy;
   e.run_trial = harness::with_params<GraspParams>(run_grasp);
   e.default_camera = grasping_camera_rig();
   e.diagnose = diagnose_exploration_run;

@@ -184,6 +184,9 @@ struct Experiment {
   // adding what is wrong as InputErrors at the spec's lines. Without it a
   // scenario's `strategy:` is bad input.
   std::function<void(const Scenario&, std::vector<InputError>&)> check_strategy;
+  // With check_strategy: the scenario's strategy as summary.json records it
+  // (its name, its effective parameters, an external one's command).
+  std::function<nlohmann::json(const Scenario&)> describe_strategy;
   // Optional: totals and warnings from a run's trial records (summarise()).
   std::function<RunDiagnosis(const std::vector<nlohmann::json>& trials)> diagnose;
 };

@@ -119,7 +119,7 @@ json summarise(const Scenario& s, const Experiment& e, const Params& params, std
   }
   char mujoco_version[16];
   std::snprintf(mujoco_version, sizeof mujoco_version, "%s", mj_versionString());
-  return json{{"scenario", s.name},
+  json summary{{"scenario", s.name},
               {"scenario_file", s.file.string()},
               {"experiment", e.name},
               {"description", s.description},
@@ -142,6 +142,8 @@ json summarise(const Scenario& s, const Experiment& e, const Params& params, std
                 {"sim_seconds", sim_seconds},
                 {"realtime_factor", wall_seconds > 0 ? sim_seconds / wall_seconds : 0.0}}},
               {"versions", {{"oacbench", OACBENCH_VERSION}, {"mujoco", mujoco_version}}}};
+  if (s.strategy) summary["strategy"] = e.describe_strategy ? e.describe_strategy(s) : json{{"name", s.strategy->name}};
+  return summary;
 }
 
 }  // namespace oac::harness

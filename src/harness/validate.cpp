@@ -162,7 +162,7 @@ Params validate_against(const Scenario& s, const Experiment& e, std::vector<Inpu
   if (s.strategy && !e.check_strategy)
     errors.push_back(InputError(file, s.strategy->line, "strategy",
                                 "experiment '" + e.name + "' takes no strategy; the grasping experiment `grasp` does"));
-  if (s.strategy && e.check_strategy) e.check_strategy(s, errors);
+  if (e.check_strategy) e.check_strategy(s, errors);
 
   // An empty robot is one the file names but load_scenario could not read (it
   // reported that).
