@@ -144,6 +144,14 @@ TEST(Compare, StrategiesFileComparesTwoParameterBlocksOfOneStrategy) {
   EXPECT_EQ(ma["similar_contour_pairs"].get<double>(), 0) << "aarno2007 does not";
   EXPECT_EQ(mp["hypotheses_no_grouping"], mp["hypotheses_first_cycle"]);
   EXPECT_GT(ma["hypotheses_no_grouping"].get<double>(), ma["hypotheses_first_cycle"].get<double>());
+  // The effective parameters each run records: its block's, and the file's own reflex parameters beside them.
+  for (const char* label : {"reflex_popovic", "reflex_aarno"}) {
+    const json summary =
+        json::parse(oac::read_text_file(out / ("grasp_reflex-aarno-cup_gr-" + std::string(label)) / "summary.json"));
+    EXPECT_EQ(summary["strategy"]["name"], "reflex");
+    EXPECT_EQ(summary["strategy"]["params"]["ega_definition"], std::string(label) == "reflex_aarno" ? "aarno2007" : "popovic2008");
+    EXPECT_EQ(summary["strategy"]["params"]["aarno_relations"], "none") << "the file's value reaches the strategy";
+  }
   EXPECT_EQ(db_strategies(out / "results.sqlite"), (std::vector<std::string>{"reflex_popovic", "reflex_aarno"}));
   const std::string table = r.output.substr(r.output.find("scene "));
   EXPECT_NE(table.find("reflex_popovic  reflex 1"), std::string::npos) << table;
