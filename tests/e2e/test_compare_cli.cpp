@@ -216,7 +216,7 @@ TEST(Compare, BadStrategiesExitTwoBeforeAnyTrial) {
                                           "    lable: r\n"
                                           "  - strategy: oracle\n");
   const std::vector<Case> cases = {
-      {{"--strategies", "random,orcale"}, "--strategies: no strategy 'orcale' (did you mean 'oracle'?); registered: "},
+      {{"--strategies", "random, orcale"}, "--strategies: no strategy 'orcale' (did you mean 'oracle'?); registered: "},
       {{"--strategies", "random,random"}, "two strategies have the label 'random'"},
       {{"--strategies", "random"}, "give at least two strategies"},
       {{"--strategies", "random,external:no_such_strategy.py"}, "no file 'no_such_strategy.py'"},
