@@ -10,6 +10,7 @@
 #include "scoring/circle_scoring.hpp"
 #include "skills/trial_rendering.hpp"
 #include "vision/dense_stereo.hpp"
+#include "vision/perceive.hpp"
 
 namespace oac::skills {
 
@@ -103,7 +104,7 @@ strategies::Observation observe(harness::TrialContext& ctx, const RobotSession& 
   obs.trial = ctx.index;
   obs.cycle = cycle;
   obs.robot = robot_state(robot, ft_noise);
-  if (!needs.images && !needs.cloud && !needs.oracle && !rendered) return obs;
+  if (!needs.images && !needs.cloud && !needs.early_vision && !needs.oracle && !rendered) return obs;
   auto& renderer = trial_renderer(ctx);
   render::StereoFrame frame = renderer.render(ctx.data);
   obs.calibration = renderer.calibration(ctx.data);
@@ -117,6 +118,13 @@ strategies::Observation observe(harness::TrialContext& ctx, const RobotSession& 
     c.colours.reserve(cloud.colours.size());
     for (const auto& bgr : cloud.colours) c.colours.push_back({bgr[0], bgr[1], bgr[2]});
     obs.cloud = std::move(c);
+  }
+  if (needs.early_vision) {
+    render::StereoFrame pixels_only;  // the harness's perception sees the pixels alone
+    pixels_only.left = frame.left;
+    pixels_only.right = frame.right;
+    pixels_only.time = frame.time;
+    obs.early_vision = vision::perceive(pixels_only, obs.calibration, vision::PerceptionParams{});
   }
   if (needs.oracle) {
     strategies::OracleView oracle;

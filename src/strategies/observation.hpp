@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "render/calibration.hpp"
+#include "vision/primitives.hpp"
 
 namespace oac::strategies {
 
@@ -100,6 +101,9 @@ struct Observation {
   // (StrategyNeeds::cloud): the dense-stereo cloud of the pair (rectification
   // and StereoSGBM, vision/dense_stereo.hpp), in the robot base frame.
   std::optional<ColouredCloud> cloud;
+  // Also from the pixels, when asked (StrategyNeeds::early_vision): the early
+  // cognitive vision representation (docs/vision.md).
+  std::optional<vision::SceneRepresentation> early_vision;
   std::optional<OracleView> oracle;      // only in an oracle mode (StrategyNeeds::oracle)
 
   // The left camera's pose in the robot base frame.

@@ -27,6 +27,10 @@ namespace oac::strategies {
 struct StrategyNeeds {
   bool images = true;   // the stereo pair (false: a strategy blind to the scene, as the random baseline)
   bool cloud = false;   // the dense-stereo cloud from the pixels
+  // The early cognitive vision representation of the pair (2D and 3D
+  // primitives, 3D contours; vision/perceive.hpp with its defaults), computed
+  // from the pixels.
+  bool early_vision = false;
   // Ground truth (Observation::oracle). A strategy that asks for it runs in
   // an oracle mode: its trials' records say `observation: oracle`.
   bool oracle = false;

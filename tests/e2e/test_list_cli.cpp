@@ -12,6 +12,7 @@
 #include "cli_run.hpp"
 #include "core/paths.hpp"
 #include "experiments/experiments.hpp"
+#include "strategies/registry.hpp"
 #include "harness/scenario.hpp"
 
 namespace fs = std::filesystem;
@@ -62,11 +63,23 @@ TEST(ListExperiment, PrintsEachParameterWithTypeDefaultRangeUnitSourceAndMeaning
 TEST(ListExperiment, UnknownExperimentExitsTwoWithTheKnownNamesAndANearMiss) {
   const auto r = test::run_cli_captured({"list", "grasp_reflx"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("unknown experiment 'grasp_reflx' (did you mean 'grasp_reflex'?); known: "),
+  EXPECT_NE(r.output.find("no experiment or strategy 'grasp_reflx' (did you mean 'grasp_reflex'?); known: "),
             std::string::npos)
       << r.output;
   for (const auto& e : experiments::builtin_registry().all())
     EXPECT_NE(r.output.find(e.name), std::string::npos) << e.name;
+  for (const auto& e : strategies::builtin_strategies().all())
+    EXPECT_NE(r.output.find(e.name), std::string::npos) << e.name;
+}
+
+// A strategy's name lists its parameters (under `strategy:`) and metrics.
+TEST(ListExperiment, AStrategysNameListsItsParameters) {
+  const auto r = test::run_cli_captured({"list", "reflex"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("strategy reflex: ", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("under `strategy:` of a `grasp` scenario"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  ega_definition "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  primitives_2d "), std::string::npos) << r.output;
 }
 
 TEST(ListExperiment, PlainListStillListsEverythingAndPointsToTheDetails) {
@@ -74,7 +87,10 @@ TEST(ListExperiment, PlainListStillListsEverythingAndPointsToTheDetails) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.rfind("Experiments:\n", 0), 0u) << r.output;
   EXPECT_NE(r.output.find("Object types:"), std::string::npos);
-  EXPECT_NE(r.output.find("`oacbench list EXPERIMENT` prints an experiment's parameters and metrics."),
+  EXPECT_NE(r.output.find("\nStrategies ("), std::string::npos);
+  for (const auto& e : strategies::builtin_strategies().all())
+    EXPECT_NE(r.output.find("\n  " + e.name + " "), std::string::npos) << e.name;
+  EXPECT_NE(r.output.find("`oacbench list EXPERIMENT` (or STRATEGY) prints its parameters and metrics."),
             std::string::npos);
 }
 

@@ -5,6 +5,7 @@
 // of a strategy that misbehaves, and of the outcomes it is told.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -128,6 +129,26 @@ TEST(ExplorationCycle, AStrategySeesPixelsAndTheRobotAndTruthOnlyInAnOracleMode)
   EXPECT_NEAR(box.half_extents.z(), 0.03, 1e-9);
   EXPECT_FALSE(o.seen[0].oracle->left_depth.empty());
   EXPECT_EQ(told.to_json()["strategy"]["observation"], "oracle");
+
+  // The products the harness computes from the pixels, when asked: the
+  // dense-stereo cloud (points on the box's 100 x 50 mm top, 6 cm above the floor)
+  // and the early cognitive vision representation; still no truth.
+  ScriptedStrategy p;
+  p.needs.cloud = true;
+  p.needs.early_vision = true;
+  p.answer = s.answer;
+  t.explore(p);
+  ASSERT_EQ(p.seen.size(), 1u);
+  EXPECT_FALSE(p.seen[0].oracle);
+  ASSERT_TRUE(p.seen[0].cloud);
+  ASSERT_TRUE(p.seen[0].early_vision);
+  EXPECT_GT(p.seen[0].early_vision->primitives.size(), 20u);
+  ASSERT_EQ(p.seen[0].cloud->points.size(), p.seen[0].cloud->colours.size());
+  int on_box_top = 0;
+  for (const auto& q : p.seen[0].cloud->points)
+    if (std::abs(q.x() - 0.42) < 0.05 && std::abs(q.y() - 0.02) < 0.025 && std::abs(q.z() - (-0.25 + 0.06)) < 0.01)
+      ++on_box_top;
+  EXPECT_GT(on_box_top, 50) << "of " << p.seen[0].cloud->points.size() << " cloud points";
 }
 
 // Grasps that cannot be grasps are counted as invalid, each with its reason,
