@@ -62,15 +62,14 @@ harness::Params strategy_params(const harness::Scenario& s, const strategies::St
                                         entry.check_params, s.file.string(), errors);
 }
 
-strategies::StrategySetup setup_of(const harness::Scenario& s, const strategies::StrategyEntry& entry,
-                                   harness::Params params, const std::filesystem::path& run_dir) {
+strategies::StrategySetup setup_of(const harness::Scenario& s, harness::Params params,
+                                   const std::filesystem::path& run_dir) {
   strategies::StrategySetup setup;
   setup.params = std::move(params);
   setup.command = s.strategy->command;
   setup.scenario_name = s.name;
   setup.scenario_dir = s.file.parent_path();
   setup.run_dir = run_dir;
-  (void)entry;
   return setup;
 }
 
@@ -96,7 +95,7 @@ void check_strategy(const harness::Scenario& s, std::vector<harness::InputError>
   const std::size_t before = errors.size();
   harness::Params params = strategy_params(s, *entry, errors);
   if (errors.size() == before && entry->check_setup)
-    entry->check_setup(setup_of(s, *entry, std::move(params), {}), file, spec.line, errors);
+    entry->check_setup(setup_of(s, std::move(params), {}), file, spec.line, errors);
 }
 
 nlohmann::json describe_strategy(const harness::Scenario& s) {
@@ -120,7 +119,7 @@ std::atomic<int> next_worker_index{0};
 harness::TrialResult run_grasp(harness::TrialContext& ctx, const GraspParams& p) {
   const strategies::StrategyEntry& entry = entry_of(*ctx.scenario.strategy);
   std::vector<harness::InputError> ignored;  // validated before the run
-  strategies::StrategySetup setup = setup_of(ctx.scenario, entry, strategy_params(ctx.scenario, entry, ignored), ctx.run_dir);
+  strategies::StrategySetup setup = setup_of(ctx.scenario, strategy_params(ctx.scenario, entry, ignored), ctx.run_dir);
   std::unique_ptr<strategies::Strategy> fresh;
   strategies::Strategy* strategy = nullptr;
   if (entry.keep_across_trials) {
