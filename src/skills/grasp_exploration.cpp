@@ -188,6 +188,9 @@ ExplorationResult explore(harness::TrialContext& ctx, RobotSession& robot, strat
   std::vector<strategies::AttemptFeedback> feedback;
   try {
     strategy.begin_trial(start);
+    // Again after begin_trial: an external strategy knows its name and
+    // version only once its process has said hello (external.hpp).
+    out.strategy = strategy.info();
     for (int cycle = 0; cycle < s.max_cycles && static_cast<int>(out.attempts.size()) < s.max_attempts; ++cycle) {
       mj_forward(ctx.model(), ctx.data);
       strategies::Observation obs = observe(ctx, robot, info.needs, cycle, observation_noise);

@@ -1,0 +1,485 @@
+#include "strategies/external.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+#include "core/text.hpp"
+#include "render/image_io.hpp"
+#include "strategies/builtin.hpp"
+
+namespace oac::strategies {
+
+using nlohmann::json;
+
+namespace {
+
+// How long the process may take to exit after its stdin closes at the end,
+// and to show its exit status after it closed its stdout.
+constexpr auto kExitGrace = std::chrono::seconds(1);
+
+ChildProcess::Clock::time_point after(double seconds) {
+  return ChildProcess::Clock::now() +
+         std::chrono::duration_cast<ChildProcess::Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+json vec3(const Eigen::Vector3d& v) { return json::array({v[0], v[1], v[2]}); }
+
+json rows(const Eigen::Matrix3d& R) {
+  json out = json::array();
+  for (int r = 0; r < 3; ++r) out.push_back(json::array({R(r, 0), R(r, 1), R(r, 2)}));
+  return out;
+}
+
+json pose(const Eigen::Isometry3d& T) { return {{"position", vec3(T.translation())}, {"rotation", rows(T.linear())}}; }
+
+json attempt_json(const AttemptFeedback& f) {
+  return {{"attempt", f.attempt},
+          {"cycle", f.cycle},
+          {"rank", f.rank},
+          {"label", f.label},
+          {"outcome", f.outcome},
+          {"tcp", pose(f.tcp)},
+          {"finger_distance", f.finger_distance},
+          {"finger_distance_home", f.finger_distance_home},
+          {"ft_peak_force", f.ft_peak_force},
+          {"ft_peak_torque", f.ft_peak_torque}};
+}
+
+// The cloud as a binary little-endian PLY: x y z float (m, base frame),
+// red green blue uchar, which numpy reads with one np.fromfile past the header.
+void save_cloud_ply(const ColouredCloud& cloud, const std::filesystem::path& file) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+  out << "ply\nformat binary_little_endian 1.0\nelement vertex " << cloud.points.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\n"
+         "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+  static_assert(std::endian::native == std::endian::little, "the PLY is written as the machine's floats");
+  std::vector<char> body(cloud.points.size() * 15);
+  char* p = body.data();
+  for (std::size_t k = 0; k < cloud.points.size(); ++k) {
+    for (int c = 0; c < 3; ++c) {
+      const float v = static_cast<float>(cloud.points[k][c]);
+      std::memcpy(p, &v, 4);
+      p += 4;
+    }
+    const auto& bgr = k < cloud.colours.size() ? cloud.colours[k] : std::array<unsigned char, 3>{0, 0, 0};
+    *p++ = static_cast<char>(bgr[2]);
+    *p++ = static_cast<char>(bgr[1]);
+    *p++ = static_cast<char>(bgr[0]);
+  }
+  out.write(body.data(), static_cast<std::streamsize>(body.size()));
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+// The first NaN or Infinity outside a string of `line`, which Python's json
+// writes by default and JSON has not: it deserves its own message.
+std::string non_json_number(const std::string& line) {
+  bool in_string = false;
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    const char c = line[k];
+    if (in_string) {
+      if (c == '\\') ++k;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    else if (line.compare(k, 3, "NaN") == 0) return "NaN";
+    else if (line.compare(k, 8, "Infinity") == 0) return k > 0 && line[k - 1] == '-' ? "-Infinity" : "Infinity";
+  }
+  return "";
+}
+
+std::string first_chars(const std::string& line, std::size_t n = 80) {
+  return line.size() <= n ? line : line.substr(0, n) + "...";
+}
+
+// Reading one grasp of a propose message: every problem names the grasp and
+// the field.
+class GraspReader {
+ public:
+  GraspReader(const json& g, std::size_t index) : g_(g), name_("grasp " + std::to_string(index)) {}
+
+  ProposedGrasp read() {
+    if (!g_.is_object()) throw std::invalid_argument(name_ + " is not a JSON object");
+    static const char* const known[] = {"position", "rotation",       "grasp_type", "opening",
+                                        "approach_distance", "target_point", "target_radius", "target_object",
+                                        "score",   "label",          "pinch",      "side_contact_expected",
+                                        "approach_until_touch"};
+    for (const auto& [key, value] : g_.items()) {
+      (void)value;
+      if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return key == k; }) == std::end(known))
+        throw std::invalid_argument(name_ + " has an unknown field '" + key + "'");
+    }
+    ProposedGrasp out;
+    out.tcp.translation() = point(required("position"), "position");
+    out.tcp.linear() = rotation(required("rotation"));
+    const json& type = required("grasp_type");
+    if (type == "closing") out.type = grasp::GraspType::closing;
+    else if (type == "opening") out.type = grasp::GraspType::opening;
+    else throw std::invalid_argument(name_ + "'s 'grasp_type' is " + first_chars(type.dump()) +
+                                     "; expected \"closing\" or \"opening\"");
+    out.opening = number(required("opening"), "opening");
+    if (const json* v = optional("approach_distance")) out.approach_distance = number(*v, "approach_distance");
+    if (const json* v = optional("target_point")) out.target_point = point(*v, "target_point");
+    if (const json* v = optional("target_radius")) out.target_radius = number(*v, "target_radius");
+    if (const json* v = optional("target_object")) {
+      if (!v->is_number_integer()) throw std::invalid_argument(name_ + "'s 'target_object' is not an integer");
+      out.target_object = v->get<int>();
+    }
+    if (const json* v = optional("score")) out.score = number(*v, "score");
+    if (const json* v = optional("label")) {
+      if (!v->is_string()) throw std::invalid_argument(name_ + "'s 'label' is not a string");
+      out.label = v->get<std::string>();
+    }
+    out.pinch = flag("pinch");
+    out.side_contact_expected = flag("side_contact_expected");
+    out.approach_until_touch = flag("approach_until_touch");
+    return out;
+  }
+
+ private:
+  const json& required(const char* key) const {
+    const auto it = g_.find(key);
+    if (it == g_.end()) throw std::invalid_argument(name_ + " has no '" + key + "'");
+    return *it;
+  }
+  const json* optional(const char* key) const {
+    const auto it = g_.find(key);
+    return it == g_.end() || it->is_null() ? nullptr : &*it;
+  }
+  double number(const json& v, const char* field) const {
+    if (!v.is_number()) throw std::invalid_argument(name_ + "'s '" + field + "' is not a number");
+    return v.get<double>();
+  }
+  Eigen::Vector3d point(const json& v, const char* field) const {
+    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+      throw std::invalid_argument(name_ + "'s '" + field + "' is not three numbers [x, y, z]");
+    return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+  }
+  Eigen::Matrix3d rotation(const json& v) const {
+    Eigen::Matrix3d R;
+    if (!v.is_array() || v.size() != 3)
+      throw std::invalid_argument(name_ + "'s 'rotation' is not three rows of three numbers");
+    for (int r = 0; r < 3; ++r) {
+      const json& row = v[static_cast<std::size_t>(r)];
+      if (!row.is_array() || row.size() != 3)
+        throw std::invalid_argument(name_ + "'s 'rotation' is not three rows of three numbers");
+      for (int c = 0; c < 3; ++c) {
+        if (!row[static_cast<std::size_t>(c)].is_number())
+          throw std::invalid_argument(name_ + "'s 'rotation' is not three rows of three numbers");
+        R(r, c) = row[static_cast<std::size_t>(c)].get<double>();
+      }
+    }
+    return R;
+  }
+  bool flag(const char* key) const {
+    const json* v = optional(key);
+    if (!v) return false;
+    if (!v->is_boolean()) throw std::invalid_argument(name_ + "'s '" + key + "' is not true or false");
+    return v->get<bool>();
+  }
+
+  const json& g_;
+  std::string name_;
+};
+
+std::vector<Eigen::Vector3d> points_of(const json& v, const std::string& what) {
+  if (!v.is_array()) throw std::invalid_argument("'" + what + "' is not a list of [x, y, z]");
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(v.size());
+  for (const auto& p : v) {
+    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
+      throw std::invalid_argument("'" + what + "' has an entry that is not three numbers [x, y, z]");
+    out.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+  }
+  return out;
+}
+
+}  // namespace
+
+ExternalStrategy::ExternalStrategy(ExternalStrategyParams p, std::vector<std::string> command,
+                                   std::filesystem::path working_dir, std::filesystem::path run_dir, int worker)
+    : p_(std::move(p)), command_(std::move(command)), working_dir_(std::move(working_dir)),
+      io_dir_(run_dir / "strategy_io" / ("worker" + std::to_string(worker))),
+      stderr_log_(run_dir / "strategy_stderr" / ("worker" + std::to_string(worker) + ".log")) {
+  if (command_.empty()) throw std::invalid_argument("an external strategy needs a command");
+}
+
+ExternalStrategy::~ExternalStrategy() { stop_process(); }
+
+StrategyInfo ExternalStrategy::info() const {
+  StrategyInfo i;
+  i.name = hello_name_.empty() ? "external" : "external:" + hello_name_;
+  i.version = hello_version_;
+  i.needs.images = true;
+  i.needs.cloud = p_.cloud;
+  i.needs.oracle = p_.observation == ExternalObservation::oracle;
+  i.picture_kind = "external";
+  return i;
+}
+
+pid_t ExternalStrategy::process_id() const { return process_ && process_->running() ? process_->pid() : -1; }
+
+std::string ExternalStrategy::who() const {
+  if (!hello_name_.empty()) return "external strategy '" + hello_name_ + "'";
+  return "external strategy `" + join(command_, " ") + "`";
+}
+
+void ExternalStrategy::fail(const std::string& what) {
+  const std::string message = who() + " " + what;
+  if (process_) process_->kill_and_reap();
+  process_.reset();
+  trial_open_ = false;
+  throw StrategyError(message);
+}
+
+std::string ExternalStrategy::gone(const std::string& context) {
+  const std::string exit = process_->wait_exit(ChildProcess::Clock::now() + kExitGrace);
+  // Not the log's own name: it has the worker's index, which depends on --jobs.
+  return (exit.empty() ? "closed its stdout" : exit) + " " + context + " (its stderr is in the run's strategy_stderr/)";
+}
+
+void ExternalStrategy::send(const json& message, const std::string& context) {
+  const std::string line = message.dump() + "\n";
+  switch (process_->write_all(line, after(p_.call_timeout_s))) {
+    case ChildProcess::Io::ok: return;
+    case ChildProcess::Io::timeout:
+      fail("took no input for " + num_text(p_.call_timeout_s) + " s (call_timeout_s) " + context);
+    case ChildProcess::Io::closed:
+    case ChildProcess::Io::too_long: break;
+  }
+  fail(gone(context));
+}
+
+std::string ExternalStrategy::receive_line(double timeout_s, const char* timeout_param, const std::string& no_answer,
+                                          const std::string& during) {
+  std::string line;
+  switch (process_->read_line(line, after(timeout_s))) {
+    case ChildProcess::Io::ok: return line;
+    case ChildProcess::Io::timeout:
+      fail(no_answer + " within " + num_text(timeout_s) + " s (" + timeout_param + ")");
+    case ChildProcess::Io::too_long:
+      fail("answered a line longer than " + std::to_string(p_.max_line_bytes) + " bytes (max_line_bytes) " + during);
+    case ChildProcess::Io::closed: break;
+  }
+  fail(gone(during));
+}
+
+json ExternalStrategy::parse_line(const std::string& line, const std::string& answered) {
+  try {
+    json message = json::parse(line);
+    if (!message.is_object() || !message.contains("type") || !message["type"].is_string())
+      fail(answered + " a line that is not a message (a JSON object with a \"type\"): " + first_chars(line));
+    return message;
+  } catch (const json::parse_error&) {
+    if (const std::string bad = non_json_number(line); !bad.empty())
+      fail(answered + " " + bad + ", but " + bad +
+           " is not a JSON number (in Python, json.dumps(..., allow_nan=False) finds it)");
+    fail(answered + " a line that is not JSON: " + first_chars(line));
+  }
+}
+
+void ExternalStrategy::start_process() {
+  std::error_code ec;
+  std::filesystem::create_directories(io_dir_, ec);
+  std::filesystem::create_directories(stderr_log_.parent_path(), ec);
+  hello_name_.clear();
+  hello_version_.clear();
+  try {
+    process_ = std::make_unique<ChildProcess>(command_, working_dir_, stderr_log_, p_.max_line_bytes);
+  } catch (const std::runtime_error& e) {
+    fail(std::string("cannot start: ") + e.what() + " (in " + working_dir_.string() + ")");
+  }
+  const json hello = parse_line(
+      receive_line(p_.start_timeout_s, "start_timeout_s", "said no hello", "before saying hello"), "began with");
+  if (hello["type"] != "hello")
+    fail("began with a '" + hello["type"].get<std::string>() + "' message, not 'hello'");
+  // The name first, so that the messages below can use it.
+  if (hello.contains("name") && hello["name"].is_string()) hello_name_ = hello["name"].get<std::string>();
+  if (!hello.contains("protocol") || !hello["protocol"].is_number_integer())
+    fail("said hello without an integer 'protocol'");
+  if (hello["protocol"].get<long long>() != kExternalProtocolVersion)
+    fail("speaks protocol " + hello["protocol"].dump() + "; oacbench speaks " +
+         std::to_string(kExternalProtocolVersion));
+  if (hello_name_.empty()) fail("said hello without a 'name'");
+  if (!hello.contains("version") || !hello["version"].is_string()) fail("said hello without a 'version' string");
+  hello_version_ = hello["version"].get<std::string>();
+}
+
+void ExternalStrategy::stop_process() {
+  if (!process_) return;
+  process_->close_stdin();
+  process_->wait_exit(ChildProcess::Clock::now() + kExitGrace);
+  process_->kill_and_reap();
+  process_.reset();
+}
+
+void ExternalStrategy::begin_trial(const TrialStart& start) {
+  // A trial that did not reach end_trial (the harness gave up on it) leaves
+  // the process mid-trial: a fresh one starts this trial in a known state.
+  if (trial_open_) stop_process();
+  trial_ = start.trial;
+  files_trial_ = files_cycle_ = -1;
+  if (!process_) start_process();
+  Rng stream = start.named_stream("strategy");
+  send({{"type", "begin_trial"}, {"trial", start.trial}, {"seed", stream.next_u64()}},
+       "when told begin_trial (trial " + std::to_string(start.trial) + ")");
+  trial_open_ = true;
+}
+
+json ExternalStrategy::observe_message(const Observation& obs) {
+  // The files change only with the cycle: a batch k > 0 is the same scene.
+  const bool write = files_trial_ != obs.trial || files_cycle_ != obs.cycle;
+  json files = json::object();
+  auto file = [&](const char* key, const char* name) {
+    const std::filesystem::path path = io_dir_ / name;
+    files[key] = path.string();
+    return path;
+  };
+  try {
+    if (!obs.left.empty()) {
+      const auto left = file("left", "left.png"), right = file("right", "right.png");
+      if (write) {
+        render::save_color_png(obs.left, left);
+        render::save_color_png(obs.right, right);
+      }
+    }
+    const auto calibration = file("calibration", "calibration.yaml");
+    if (write) render::save_calibration(obs.calibration, calibration);
+    if (obs.cloud) {
+      const auto cloud = file("cloud", "cloud.ply");
+      if (write) save_cloud_ply(*obs.cloud, cloud);
+    }
+    if (obs.oracle && !obs.oracle->left_depth.empty()) {
+      const auto left = file("left_depth", "left_depth.png"), right = file("right_depth", "right_depth.png");
+      if (write) {
+        render::save_depth_png(obs.oracle->left_depth, left);
+        render::save_depth_png(obs.oracle->right_depth, right);
+      }
+    }
+  } catch (const std::exception& e) {
+    // The harness's own failure (a full disk), not the strategy's.
+    throw std::runtime_error(std::string("the external strategy's observation files: ") + e.what());
+  }
+  files_trial_ = obs.trial;
+  files_cycle_ = obs.cycle;
+  json earlier = json::array();
+  for (const auto& f : obs.earlier) earlier.push_back(attempt_json(f));
+  json message{{"type", "observe"},
+               {"trial", obs.trial},
+               {"cycle", obs.cycle},
+               {"batch", obs.batch},
+               {"files", files},
+               {"image_time", obs.image_time},
+               {"camera_pose", pose(obs.left_camera_pose())},
+               {"robot",
+                {{"joints", obs.robot.joints},
+                 {"tcp", pose(obs.robot.tcp)},
+                 {"gripper_opening", obs.robot.gripper_opening},
+                 {"ft", obs.robot.ft}}},
+               {"earlier", earlier}};
+  if (obs.oracle) {
+    json objects = json::array();
+    for (const auto& o : obs.oracle->objects)
+      objects.push_back({{"name", o.name},
+                         {"type", o.type},
+                         {"position", vec3(o.pose.translation())},
+                         {"rotation", rows(o.pose.linear())},
+                         {"com", vec3(o.com)},
+                         {"half_extents", vec3(o.half_extents)},
+                         {"box_centre", vec3(o.box_centre)}});
+    message["oracle"] = {{"objects", objects}};
+  }
+  return message;
+}
+
+Proposal ExternalStrategy::read_proposal(const json& message, const std::string& what) {
+  if (message["type"] != "propose")
+    fail("answered " + what + " with a '" + message["type"].get<std::string>() + "' message, not 'propose'");
+  Proposal out;
+  try {
+    for (const auto& [key, value] : message.items()) {
+      (void)value;
+      if (key != "type" && key != "grasps" && key != "perceived_points" && key != "perceived_objects")
+        throw std::invalid_argument("the answer has an unknown field '" + key + "'");
+    }
+    const auto grasps = message.find("grasps");
+    if (grasps == message.end()) throw std::invalid_argument("the answer has no 'grasps'");
+    if (!grasps->is_array()) throw std::invalid_argument("the answer's 'grasps' is not a list");
+    out.grasps.reserve(grasps->size());
+    for (std::size_t k = 0; k < grasps->size(); ++k) out.grasps.push_back(GraspReader((*grasps)[k], k).read());
+    if (const auto it = message.find("perceived_points"); it != message.end())
+      out.perceived_points = points_of(*it, "perceived_points");
+    if (const auto it = message.find("perceived_objects"); it != message.end()) {
+      if (!it->is_array()) throw std::invalid_argument("'perceived_objects' is not a list of point lists");
+      for (const auto& object : *it) out.perceived_objects.push_back(points_of(object, "perceived_objects"));
+      // Proposal's rule: the union of the objects is perceived_points.
+      if (out.perceived_points.empty())
+        for (const auto& object : out.perceived_objects)
+          out.perceived_points.insert(out.perceived_points.end(), object.begin(), object.end());
+    }
+  } catch (const std::invalid_argument& e) {
+    fail("answered " + what + ": " + e.what());
+  }
+  return out;
+}
+
+Proposal ExternalStrategy::propose(const Observation& obs) {
+  if (!process_) fail("was not running when asked to observe (no begin_trial, or an earlier error)");
+  const std::string what = "observe (trial " + std::to_string(obs.trial) + ", cycle " + std::to_string(obs.cycle) +
+                           ", batch " + std::to_string(obs.batch) + ")";
+  send(observe_message(obs), "while asked to " + what);
+  const json answer = parse_line(
+      receive_line(p_.call_timeout_s, "call_timeout_s", "gave no answer to " + what, "while asked to " + what),
+      "answered " + what + " with");
+  return read_proposal(answer, what);
+}
+
+void ExternalStrategy::outcome(const AttemptFeedback& f) {
+  if (!process_) return;
+  json message = attempt_json(f);
+  message["type"] = "outcome";
+  message["trial"] = trial_;
+  send(message, "when told the outcome of attempt " + std::to_string(f.attempt) + " (trial " +
+                    std::to_string(trial_) + ")");
+}
+
+StrategyReport ExternalStrategy::end_trial() {
+  StrategyReport report;
+  if (process_) {
+    send({{"type", "end_trial"}, {"trial", trial_}}, "when told end_trial (trial " + std::to_string(trial_) + ")");
+  }
+  trial_open_ = false;
+  // What the process said of itself (not its process id nor how many were
+  // started: those depend on the machine and on which trials a worker got).
+  report.details["protocol"] = kExternalProtocolVersion;
+  report.details["hello"] = {{"name", hello_name_}, {"version", hello_version_}};
+  return report;
+}
+
+StrategyEntry external_strategy_entry() {
+  return entry_with_params<ExternalStrategyParams>(
+      "external",
+      "A strategy in another program: a process that speaks docs/strategies.md's JSON-lines protocol "
+      "(observation files in, ranked grasps out).",
+      "ours", [](const ExternalStrategyParams& p, const StrategySetup& setup) {
+        std::vector<std::string> command = setup.command;
+        // A relative program path is the scenario file's, as every path in it;
+        // a bare name is looked up in PATH (python3), as a shell does. The
+        // arguments stay as written: the process runs in the scenario's folder.
+        if (!command.empty()) {
+          const std::filesystem::path program(command[0]);
+          if (command[0].find('/') != std::string::npos && program.is_relative())
+            command[0] = (setup.scenario_dir / program).lexically_normal().string();
+        }
+        return std::make_unique<ExternalStrategy>(p, std::move(command), setup.scenario_dir, setup.run_dir,
+                                                  setup.worker);
+      });
+}
+
+}  // namespace oac::strategies
