@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <exception>
 #include <stdexcept>
+#include <thread>
 
 #include "core/text.hpp"
 #include "render/image_io.hpp"
@@ -345,8 +347,25 @@ json ExternalStrategy::observe_message(const Observation& obs) {
     if (!obs.left.empty()) {
       const auto left = file("left", "left.png"), right = file("right", "right.png");
       if (write) {
-        render::save_color_png(obs.left, left);
-        render::save_color_png(obs.right, right);
+        // The PNG encoder is most of a cycle's cost (docs/performance.md,
+        // "The external strategy protocol"): the right image on a second
+        // thread halves it when a core is free.
+        std::exception_ptr right_failed;
+        std::thread right_writer([&] {
+          try {
+            render::save_color_png(obs.right, right);
+          } catch (...) {
+            right_failed = std::current_exception();
+          }
+        });
+        try {
+          render::save_color_png(obs.left, left);
+        } catch (...) {
+          right_writer.join();
+          throw;
+        }
+        right_writer.join();
+        if (right_failed) std::rethrow_exception(right_failed);
       }
     }
     const auto calibration = file("calibration", "calibration.yaml");
