@@ -206,9 +206,11 @@ std::vector<Eigen::Vector3d> points_of(const json& v, const std::string& what) {
 
 ExternalStrategy::ExternalStrategy(ExternalStrategyParams p, std::vector<std::string> command,
                                    std::filesystem::path working_dir, std::filesystem::path run_dir, int worker)
-    : p_(std::move(p)), command_(std::move(command)), working_dir_(std::move(working_dir)),
-      io_dir_(run_dir / "strategy_io" / ("worker" + std::to_string(worker))),
-      stderr_log_(run_dir / "strategy_stderr" / ("worker" + std::to_string(worker) + ".log")) {
+    // Absolute: the process runs elsewhere (its working directory), and the
+    // protocol gives it absolute paths.
+    : p_(std::move(p)), command_(std::move(command)), working_dir_(std::filesystem::absolute(working_dir)),
+      io_dir_(std::filesystem::absolute(run_dir / "strategy_io" / ("worker" + std::to_string(worker)))),
+      stderr_log_(std::filesystem::absolute(run_dir / "strategy_stderr" / ("worker" + std::to_string(worker) + ".log"))) {
   if (command_.empty()) throw std::invalid_argument("an external strategy needs a command");
 }
 
@@ -494,7 +496,7 @@ StrategyEntry external_strategy_entry() {
         if (!command.empty()) {
           const std::filesystem::path program(command[0]);
           if (command[0].find('/') != std::string::npos && program.is_relative())
-            command[0] = (setup.scenario_dir / program).lexically_normal().string();
+            command[0] = std::filesystem::absolute(setup.scenario_dir / program).lexically_normal().string();
         }
         return std::make_unique<ExternalStrategy>(p, std::move(command), setup.scenario_dir, setup.run_dir,
                                                   setup.worker);

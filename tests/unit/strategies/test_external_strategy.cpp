@@ -236,6 +236,21 @@ TEST(ExternalStrategy, RelativeProgramIsTheScenarioFoldersAndRunsThere) {
   EXPECT_EQ(s->propose(observation(0, 0)).grasps.size(), 2u);
 }
 
+// A run folder given relative to the harness's working directory (`--out
+// runs/x`) must reach the strategy as absolute paths: it runs elsewhere.
+TEST(ExternalStrategy, RelativeRunFolderGivesAbsolutePaths) {
+  const fs::path relative = "oac_external_relative_run_" + std::to_string(::getpid());
+  fs::remove_all(relative);
+  {
+    auto s = make_external({"python3", "good.py"}, {}, relative);
+    s->begin_trial(trial_start(0));
+    EXPECT_EQ(echo_of(s->propose(observation(0, 0)))["files"],
+              nlohmann::json::parse(R"(["calibration", "left", "right"])"));
+    EXPECT_TRUE(fs::exists(relative / "strategy_stderr" / "worker0.log"));
+  }
+  fs::remove_all(relative);
+}
+
 TEST(ExternalStrategy, CloudAndOracleFiles) {
   ExternalStrategyParams params;
   params.cloud = true;
