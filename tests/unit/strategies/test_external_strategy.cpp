@@ -413,6 +413,86 @@ INSTANTIATE_TEST_SUITE_P(
       return name.substr(0, name.find('.'));
     });
 
+// A process that stops reading: the outcome messages fill the pipe (64 KiB),
+// and the write that cannot finish within call_timeout_s is the error.
+TEST(ExternalStrategy, ProcessThatDoesNotReadTimesOut) {
+  ExternalStrategyParams params;
+  params.call_timeout_s = 0.5;
+  auto s = make_script("deaf.py", params);
+  s->begin_trial(trial_start(0));
+  AttemptFeedback f;
+  f.label = std::string(1000, 'x');  // about 1.4 kB per message
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string message = strategy_error_of([&] {
+    for (int k = 0; k < 1000; ++k) {
+      f.attempt = k;
+      s->outcome(f);
+    }
+  });
+  EXPECT_LT(seconds_since(t0), 2.0);
+  EXPECT_NE(message.find("external strategy 'deaf' took no input for 0.5 s (call_timeout_s) when told the outcome "
+                         "of attempt "),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(s->process_id(), -1);
+}
+
+struct BadAnswer {
+  const char* name;
+  const char* line;     // the strategy's answer to observe
+  const char* message;  // a part of the StrategyError's
+};
+
+class ExternalBadAnswer : public ::testing::TestWithParam<BadAnswer> {};
+
+TEST_P(ExternalBadAnswer, NamesTheGraspAndTheField) {
+  const BadAnswer b = GetParam();
+  auto s = make_external({"python3", "answers.py", b.line});
+  s->begin_trial(trial_start(0));
+  const std::string message = strategy_error_of([&] { s->propose(observation(0, 0)); });
+  EXPECT_EQ(message.rfind("external strategy 'answers' answered observe (trial 0, cycle 0, batch 0)", 0), 0u) << message;
+  EXPECT_NE(message.find(b.message), std::string::npos) << message;
+}
+
+constexpr const char* kDown = R"("rotation": [[1, 0, 0], [0, -1, 0], [0, 0, -1]])";
+std::string grasp_line(const std::string& fields) {
+  return std::string(R"({"type": "propose", "grasps": [{"position": [0.5, 0, 0.2], )") + kDown + fields + "}]}";
+}
+const std::string kOpeningText = grasp_line(R"(, "grasp_type": "closing", "opening": "wide")");
+const std::string kBadType = grasp_line(R"(, "grasp_type": "pinch", "opening": 0.05)");
+const std::string kUnknownField = grasp_line(R"(, "grasp_type": "closing", "opening": 0.05, "aproach_distance": 0.1)");
+const std::string kNoOpening = grasp_line(R"(, "grasp_type": "closing")");
+const std::string kShortPosition =
+    std::string(R"({"type": "propose", "grasps": [{"position": [0.5, 0], )") + kDown +
+    R"(, "grasp_type": "closing", "opening": 0.05}]})";
+const std::string kTwoRowRotation =
+    R"({"type": "propose", "grasps": [{"position": [0.5, 0, 0.2], "rotation": [[1, 0, 0], [0, 1, 0]], )"
+    R"("grasp_type": "closing", "opening": 0.05}]})";
+
+INSTANTIATE_TEST_SUITE_P(
+    Protocol, ExternalBadAnswer,
+    ::testing::Values(
+        BadAnswer{"wrong_type", R"({"type": "hello"})",
+                  "answered observe (trial 0, cycle 0, batch 0) with a 'hello' message, not 'propose'"},
+        BadAnswer{"no_type", R"([1, 2, 3])", "with a line that is not a message (a JSON object with a \"type\")"},
+        BadAnswer{"no_grasps", R"({"type": "propose"})", "the answer has no 'grasps'"},
+        BadAnswer{"grasps_not_a_list", R"({"type": "propose", "grasps": {}})", "the answer's 'grasps' is not a list"},
+        BadAnswer{"unknown_top_field", R"({"type": "propose", "grasps": [], "graps": []})",
+                  "the answer has an unknown field 'graps'"},
+        BadAnswer{"grasp_not_object", R"({"type": "propose", "grasps": [7]})", "grasp 0 is not a JSON object"},
+        BadAnswer{"opening_text", kOpeningText.c_str(), "grasp 0's 'opening' is not a number"},
+        BadAnswer{"grasp_type", kBadType.c_str(),
+                  "grasp 0's 'grasp_type' is \"pinch\"; expected \"closing\" or \"opening\""},
+        BadAnswer{"unknown_field", kUnknownField.c_str(), "grasp 0 has an unknown field 'aproach_distance'"},
+        BadAnswer{"no_opening", kNoOpening.c_str(), "grasp 0 has no 'opening'"},
+        BadAnswer{"short_position", kShortPosition.c_str(), "grasp 0's 'position' is not three numbers [x, y, z]"},
+        BadAnswer{"two_row_rotation", kTwoRowRotation.c_str(), "grasp 0's 'rotation' is not three rows of three numbers"},
+        BadAnswer{"infinity", R"({"type": "propose", "grasps": [], "perceived_points": [[-Infinity, 0, 0]]})",
+                  "with -Infinity, but -Infinity is not a JSON number"},
+        BadAnswer{"nan_in_string_is_fine_but_not_json", R"({"type": "propose", "label": "NaN", "grasps": [)",
+                  "with a line that is not JSON: "}),
+    [](const ::testing::TestParamInfo<BadAnswer>& info) { return std::string(info.param.name); });
+
 // Impossible but well-formed values are the cycle's business: the answer is
 // used, and invalid_grasp_reason names what is wrong with that grasp alone.
 TEST(ExternalStrategy, NonOrthonormalRotationIsOneInvalidGrasp) {
