@@ -244,8 +244,28 @@ void ExternalStrategy::fail(const std::string& what) {
 
 std::string ExternalStrategy::gone(const std::string& context) {
   const std::string exit = process_->wait_exit(ChildProcess::Clock::now() + kExitGrace);
+  std::string out = (exit.empty() ? "closed its stdout" : exit) + " " + context;
+  // The last line this process wrote to its stderr: a traceback's last line
+  // says what went wrong (ModuleNotFoundError: No module named 'cv2').
+  if (const std::string last = last_stderr_line(); !last.empty()) out += "; its stderr ends: " + last;
   // Not the log's own name: it has the worker's index, which depends on --jobs.
-  return (exit.empty() ? "closed its stdout" : exit) + " " + context + " (its stderr is in the run's strategy_stderr/)";
+  return out + " (the run's strategy_stderr/ has it all)";
+}
+
+std::string ExternalStrategy::last_stderr_line() const {
+  std::ifstream in(stderr_log_, std::ios::binary);
+  if (!in) return "";
+  in.seekg(0, std::ios::end);
+  const std::streamoff end = in.tellg();
+  // At most the last 4 kB of what this process wrote.
+  const std::streamoff from = std::max<std::streamoff>(stderr_start_, end - 4096);
+  if (end <= from) return "";
+  std::string tail(static_cast<std::size_t>(end - from), '\0');
+  in.seekg(from);
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r' || tail.back() == ' ')) tail.pop_back();
+  const std::size_t newline = tail.rfind('\n');
+  return first_chars(newline == std::string::npos ? tail : tail.substr(newline + 1), 200);
 }
 
 void ExternalStrategy::send(const json& message, const std::string& context) {
@@ -294,6 +314,9 @@ void ExternalStrategy::start_process() {
   std::filesystem::create_directories(stderr_log_.parent_path(), ec);
   hello_name_.clear();
   hello_version_.clear();
+  // Where this process's stderr begins in the worker's log.
+  const auto log_size = std::filesystem::file_size(stderr_log_, ec);
+  stderr_start_ = ec ? 0 : static_cast<std::streamoff>(log_size);
   try {
     process_ = std::make_unique<ChildProcess>(command_, working_dir_, stderr_log_, p_.max_line_bytes);
   } catch (const std::runtime_error& e) {

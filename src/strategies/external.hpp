@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <filesystem>
+#include <ios>
 #include <memory>
 #include <string>
 #include <vector>
@@ -98,6 +99,7 @@ class ExternalStrategy : public Strategy {
   nlohmann::json parse_line(const std::string& line, const std::string& answered);
   // Why the process stopped talking: its exit, or that it closed the stream.
   std::string gone(const std::string& context);
+  std::string last_stderr_line() const;
   nlohmann::json observe_message(const Observation& obs);
   Proposal read_proposal(const nlohmann::json& message, const std::string& what);
 
@@ -109,6 +111,7 @@ class ExternalStrategy : public Strategy {
   int trial_ = 0;
   bool trial_open_ = false;              // begin_trial sent, end_trial not yet
   int files_trial_ = -1, files_cycle_ = -1;  // the observation whose files io_dir_ holds
+  std::streamoff stderr_start_ = 0;          // the log's size when the process started
 };
 
 }  // namespace oac::strategies

@@ -299,7 +299,22 @@ TEST(ExternalStrategy, CrashAtStartNamesItsCommandAndStatus) {
   EXPECT_NE(message.find("external strategy `python3 crash_at_start.py` exited with status 3 before saying hello"),
             std::string::npos)
       << message;
+  // The last line it wrote to stderr, which a traceback ends with.
+  EXPECT_NE(message.find("; its stderr ends: crash_at_start: giving up"), std::string::npos) << message;
   EXPECT_EQ(s->process_id(), -1);
+}
+
+// Only what this process wrote: the worker's log has earlier processes' lines.
+TEST(ExternalStrategy, CrashQuotesOnlyItsOwnStderr) {
+  const fs::path run_dir = fresh_run_dir();
+  fs::create_directories(run_dir / "strategy_stderr");
+  std::ofstream(run_dir / "strategy_stderr" / "worker0.log") << "an earlier process's last words\n";
+  auto s = make_external({"python3", "crash_mid.py"}, {}, run_dir);
+  s->begin_trial(trial_start(0));
+  s->propose(observation(0, 0));
+  const std::string message = strategy_error_of([&] { s->propose(observation(0, 1)); });
+  EXPECT_NE(message.find("exited with status 5"), std::string::npos) << message;
+  EXPECT_EQ(message.find("its stderr ends"), std::string::npos) << message;
 }
 
 TEST(ExternalStrategy, NoHelloWithinTheStartTimeout) {
