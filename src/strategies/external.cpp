@@ -1,8 +1,11 @@
 #include "strategies/external.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -506,24 +509,94 @@ StrategyReport ExternalStrategy::end_trial() {
   return report;
 }
 
+namespace {
+
+// A relative program path is the scenario file's, as every path in it; a
+// bare name is looked up in PATH (python3), as a shell does. The arguments
+// stay as written: the process runs in the scenario's folder.
+std::vector<std::string> resolved_command(std::vector<std::string> command, const std::filesystem::path& scenario_dir) {
+  if (!command.empty() && command[0].find('/') != std::string::npos && std::filesystem::path(command[0]).is_relative())
+    command[0] = std::filesystem::absolute(scenario_dir / command[0]).lexically_normal().string();
+  return command;
+}
+
+bool executable_file(const std::filesystem::path& p) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
+}
+
+bool in_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t colon = dirs.find(':', start);
+    const std::string dir = dirs.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
+    if (executable_file(std::filesystem::path(dir.empty() ? "." : dir) / name)) return true;
+    if (colon == std::string::npos) return false;
+    start = colon + 1;
+  }
+}
+
+// An argument that names a script (python3 my_strategy.py): a typo there
+// would make every trial a strategy error, so it is found before the run.
+bool names_a_script(const std::string& arg) {
+  if (arg.empty() || arg[0] == '-') return false;
+  const std::string ext = std::filesystem::path(arg).extension().string();
+  for (const char* e : {".py", ".sh", ".R", ".jl", ".js", ".rb", ".pl", ".lua"})
+    if (ext == e) return true;
+  return false;
+}
+
+// The command's problems before any trial: a program that is not there or
+// not executable, a script argument that is not there.
+void check_command(const StrategySetup& setup, const std::string& scenario_file, int line,
+                   std::vector<harness::InputError>& errors) {
+  const std::string field = "strategy.external";
+  if (setup.command.empty()) {
+    errors.emplace_back(scenario_file, line, field,
+                        "an external strategy needs a program: external: [python3, my_strategy.py]");
+    return;
+  }
+  const std::string& program = setup.command[0];
+  if (program.find('/') == std::string::npos) {
+    if (!in_path(program)) errors.emplace_back(scenario_file, line, field, "no program '" + program + "' in PATH");
+  } else {
+    const std::filesystem::path resolved = resolved_command(setup.command, setup.scenario_dir)[0];
+    std::error_code ec;
+    if (!std::filesystem::exists(resolved, ec))
+      errors.emplace_back(scenario_file, line, field,
+                          "no program '" + program + "' (" + resolved.string() + ", relative to the scenario's folder)");
+    else if (!executable_file(resolved))
+      errors.emplace_back(scenario_file, line, field,
+                          "'" + program + "' is not an executable file (chmod +x it, or name its interpreter: "
+                          "external: [python3, " + program + "])");
+  }
+  for (std::size_t k = 1; k < setup.command.size(); ++k) {
+    const std::string& arg = setup.command[k];
+    std::error_code ec;
+    if (names_a_script(arg) && !std::filesystem::exists(std::filesystem::path(setup.scenario_dir) / arg, ec))
+      errors.emplace_back(scenario_file, line, field,
+                          "no script '" + arg + "' (the process runs in the scenario's folder, " +
+                              std::filesystem::absolute(setup.scenario_dir).lexically_normal().string() + ")");
+  }
+}
+
+}  // namespace
+
 StrategyEntry external_strategy_entry() {
-  return entry_with_params<ExternalStrategyParams>(
+  StrategyEntry e = entry_with_params<ExternalStrategyParams>(
       "external",
       "A strategy in another program: a process that speaks docs/strategies.md's JSON-lines protocol "
       "(observation files in, ranked grasps out).",
       "ours", [](const ExternalStrategyParams& p, const StrategySetup& setup) {
-        std::vector<std::string> command = setup.command;
-        // A relative program path is the scenario file's, as every path in it;
-        // a bare name is looked up in PATH (python3), as a shell does. The
-        // arguments stay as written: the process runs in the scenario's folder.
-        if (!command.empty()) {
-          const std::filesystem::path program(command[0]);
-          if (command[0].find('/') != std::string::npos && program.is_relative())
-            command[0] = std::filesystem::absolute(setup.scenario_dir / program).lexically_normal().string();
-        }
-        return std::make_unique<ExternalStrategy>(p, std::move(command), setup.scenario_dir, setup.run_dir,
-                                                  setup.worker);
+        return std::make_unique<ExternalStrategy>(p, resolved_command(setup.command, setup.scenario_dir),
+                                                  setup.scenario_dir, setup.run_dir, setup.worker);
       });
+  e.check_setup = check_command;
+  // One process per worker, kept across its trials (a strategy may learn).
+  e.keep_across_trials = true;
+  return e;
 }
 
 }  // namespace oac::strategies

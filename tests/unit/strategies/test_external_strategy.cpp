@@ -528,6 +528,49 @@ TEST(ExternalStrategy, PoseOutsideTheWorkspaceIsOneInvalidGrasp) {
   EXPECT_EQ(invalid_grasp_reason(p.grasps[1]), "");
 }
 
+// The command's problems before the run, at the scenario's `strategy:` line.
+std::vector<std::string> setup_problems(std::vector<std::string> command) {
+  const StrategyEntry* entry = builtin_strategies().find("external");
+  StrategySetup setup;
+  setup.params = oac::harness::params_of(ExternalStrategyParams{});
+  setup.command = std::move(command);
+  setup.scenario_dir = kScripts;
+  std::vector<oac::harness::InputError> errors;
+  entry->check_setup(setup, "scenario.yaml", 7, errors);
+  std::vector<std::string> out;
+  for (const auto& e : errors) {
+    EXPECT_EQ(e.file, "scenario.yaml");
+    EXPECT_EQ(e.line, 7);
+    EXPECT_EQ(e.field, "strategy.external");
+    out.push_back(e.reason);
+  }
+  return out;
+}
+
+TEST(ExternalStrategy, SetupCheckFindsTheCommandsProblemsBeforeTheRun) {
+  EXPECT_TRUE(setup_problems({"python3", "good.py"}).empty());
+  EXPECT_TRUE(setup_problems({"./good.py"}).empty());
+  const auto none = setup_problems({});
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_NE(none[0].find("needs a program"), std::string::npos);
+  const auto missing = setup_problems({"./no_such_strategy.py"});
+  ASSERT_EQ(missing.size(), 1u);
+  EXPECT_NE(missing[0].find("no program './no_such_strategy.py'"), std::string::npos) << missing[0];
+  const auto not_executable = setup_problems({"./crash_mid.py"});
+  ASSERT_EQ(not_executable.size(), 1u);
+  EXPECT_NE(not_executable[0].find("is not an executable file"), std::string::npos) << not_executable[0];
+  const auto not_in_path = setup_problems({"no_such_program_for_oacbench"});
+  ASSERT_EQ(not_in_path.size(), 1u);
+  EXPECT_NE(not_in_path[0].find("no program 'no_such_program_for_oacbench' in PATH"), std::string::npos);
+  const auto no_script = setup_problems({"python3", "godo.py", "--fast"});
+  ASSERT_EQ(no_script.size(), 1u);
+  EXPECT_NE(no_script[0].find("no script 'godo.py'"), std::string::npos) << no_script[0];
+}
+
+TEST(ExternalStrategy, RegistryEntryKeepsOneProcessPerWorker) {
+  EXPECT_TRUE(builtin_strategies().find("external")->keep_across_trials);
+}
+
 TEST(ExternalStrategy, RegistryEntryDeclaresItsParameters) {
   const StrategyEntry* entry = builtin_strategies().find("external");
   ASSERT_NE(entry, nullptr);
