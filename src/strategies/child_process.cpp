@@ -101,10 +101,22 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::file
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  // Our environment, and PYTHONUNBUFFERED=1 unless it is set: Python buffers
+  // a pipe's stdout in blocks, so a print() without flush would otherwise
+  // never reach us and look like a hang.
+  static char unbuffered[] = "PYTHONUNBUFFERED=1";
+  std::vector<char*> env;
+  bool python_set = false;
+  for (char** e = environ; e && *e; ++e) {
+    env.push_back(*e);
+    if (std::strncmp(*e, "PYTHONUNBUFFERED=", 17) == 0) python_set = true;
+  }
+  if (!python_set) env.push_back(unbuffered);
+  env.push_back(nullptr);
   // glibc's posix_spawnp reports a failed exec (and a failed chdir or open)
   // as its result, so a missing program is an error here, not a child that
   // exits with 127.
-  const int spawned = ::posix_spawnp(&pid_, argv[0].c_str(), &actions, &attr, args.data(), environ);
+  const int spawned = ::posix_spawnp(&pid_, argv[0].c_str(), &actions, &attr, args.data(), env.data());
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   ::close(to_child[0]);

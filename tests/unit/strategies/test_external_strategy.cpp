@@ -7,6 +7,7 @@
 #include <signal.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -249,6 +250,26 @@ TEST(ExternalStrategy, RelativeRunFolderGivesAbsolutePaths) {
     EXPECT_TRUE(fs::exists(relative / "strategy_stderr" / "worker0.log"));
   }
   fs::remove_all(relative);
+}
+
+TEST(ExternalStrategy, PythonThatNeverFlushesStillSpeaks) {
+  // Whatever the environment the tests run in says (a CI may set it itself).
+  const char* outer = std::getenv("PYTHONUNBUFFERED");
+  const std::string saved = outer ? outer : "";
+  ::unsetenv("PYTHONUNBUFFERED");
+  struct Restore {
+    bool had;
+    std::string value;
+    ~Restore() {
+      if (had) ::setenv("PYTHONUNBUFFERED", value.c_str(), 1);
+    }
+  } restore{outer != nullptr, saved};
+  ExternalStrategyParams params;
+  params.start_timeout_s = 2;
+  params.call_timeout_s = 2;
+  auto s = make_script("unflushed.py", params);
+  s->begin_trial(trial_start(0));
+  EXPECT_TRUE(s->propose(observation(0, 0)).grasps.empty());
 }
 
 TEST(ExternalStrategy, CloudAndOracleFiles) {
