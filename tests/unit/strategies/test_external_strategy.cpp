@@ -4,8 +4,11 @@
 // what it did, kill the process, and leave the next trial to a fresh one.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <signal.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -270,6 +273,24 @@ TEST(ExternalStrategy, PythonThatNeverFlushesStillSpeaks) {
   auto s = make_script("unflushed.py", params);
   s->begin_trial(trial_start(0));
   EXPECT_TRUE(s->propose(observation(0, 0)).grasps.empty());
+}
+
+// A descriptor this process holds without O_CLOEXEC (a library's file) does
+// not reach the strategy.
+TEST(ExternalStrategy, TheProcessInheritsNoneOfOurDescriptors) {
+  const int opened = ::open("/dev/null", O_RDONLY);  // no O_CLOEXEC on purpose
+  ASSERT_GE(opened, 0);
+  const int leaked = ::fcntl(opened, F_DUPFD, 200);  // far above what the child opens itself
+  ::close(opened);
+  ASSERT_GE(leaked, 200);
+  auto s = make_script("open_fds.py");
+  s->begin_trial(trial_start(0));
+  const Proposal p = s->propose(observation(0, 0));
+  ::close(leaked);
+  ASSERT_EQ(p.grasps.size(), 1u);
+  const auto fds = nlohmann::json::parse(p.grasps[0].label).get<std::vector<int>>();
+  EXPECT_EQ(std::count(fds.begin(), fds.end(), leaked), 0) << p.grasps[0].label;
+  EXPECT_EQ(std::vector<int>(fds.begin(), fds.begin() + 3), (std::vector<int>{0, 1, 2}));
 }
 
 TEST(ExternalStrategy, CloudAndOracleFiles) {
