@@ -31,6 +31,7 @@ const StrategyRegistry& builtin_strategies() {
     r.add(circle_brim_strategy_entry());
     r.add(box_faces_strategy_entry());
     r.add(oracle_strategy_entry());
+    r.add(external_strategy_entry());
     return r;
   }();
   return registry;
