@@ -238,3 +238,45 @@ TEST(Compare, BadStrategiesExitTwoBeforeAnyTrial) {
   }
   fs::remove_all(dir);
 }
+
+// External strategies in both forms: external:PATH relative to the current
+// directory, and a strategies file's block whose script path is relative to
+// that file (not to the current directory); the one that proposes grasps
+// outside the workspace has them counted as invalid grasps.
+TEST(Compare, ComparesExternalStrategiesFromTheCommandLineAndAStrategiesFile) {
+  const fs::path dir = oac::test::fresh_dir("compare", "external");
+  const fs::path data = fs::path(OACBENCH_TEST_DATA) / "strategies";
+  fs::create_directories(dir / "input" / "sub");
+  fs::copy_file(data / "outside_workspace.py", dir / "input" / "sub" / "outside_workspace.py");
+  const fs::path file = write_text(dir / "input" / "strategies.yaml",
+                                   "strategies:\n"
+                                   "  - label: outside\n"
+                                   "    strategy: {external: [python3, sub/outside_workspace.py]}\n"
+                                   "  - strategy: random\n");
+  const std::string scene = kScenarios + "box_grasp/can.yaml";
+  const auto from_file = oac::test::run_cli_captured(
+      {"compare", scene, "--strategies-file", file.string(), "--quick", "--trials", "1", "--out", (dir / "a").string()});
+  ASSERT_EQ(from_file.exit_code, 0) << from_file.output;
+  const json a = json::parse(oac::read_text_file(dir / "a" / "compare.json"));
+  const json& outside = a["scenes"][0]["strategies"]["outside"];
+  EXPECT_EQ(outside["strategy"], "external:outside_workspace");
+  EXPECT_GT(outside["invalid_grasps"].get<double>(), 0) << outside.dump();
+  EXPECT_EQ(a["scenes"][0]["strategies"]["random"]["invalid_grasps"].get<double>(), 0);
+
+  // external:PATH from the source folder: the label is the script's stem.
+  const auto from_flag = oac::test::run_shell_captured(
+      oac::test::cli_command({"compare", scene, "--strategies", "random,external:tests/data/strategies/good.py", "--quick",
+                              "--trials", "1", "--out", (dir / "b").string()}),
+      OACBENCH_SOURCE_DIR);
+  ASSERT_EQ(from_flag.exit_code, 0) << from_flag.output;
+  const json b = json::parse(oac::read_text_file(dir / "b" / "compare.json"));
+  EXPECT_EQ(b["strategies"], json::array({"random", "good"}));
+  EXPECT_EQ(b["scenes"][0]["strategies"]["good"]["strategy"], "external:good");
+  EXPECT_EQ(b["scenes"][0]["strategies"]["good"]["strategy_version"], "1.2");
+  const auto random = oac::test::records(dir / "b" / "box_grasp-can-random" / "trials.jsonl", true);
+  const auto good = oac::test::records(dir / "b" / "box_grasp-can-good" / "trials.jsonl", true);
+  ASSERT_EQ(good.size(), 1u);
+  EXPECT_EQ(good[0]["status"], "ok") << good[0].dump();
+  EXPECT_EQ(good[0]["seed"], random[0]["seed"]);
+  fs::remove_all(dir);
+}
