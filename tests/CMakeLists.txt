@@ -39,7 +39,7 @@ set(OAC_TEST_EXTRA_LIBRARIES_test_stereo oac_sim)
 set(OAC_TEST_EXTRA_LIBRARIES_test_embodiment oac_core)
 set(OAC_TEST_EXTRA_LIBRARIES_test_compare_strategies oac_results)
 
-set(OAC_LIBRARIES core sim render robot vision grasp tactile learning embodiment harness results experiments app)
+set(OAC_LIBRARIES core sim render robot vision grasp tactile learning embodiment harness strategies results experiments app)
 
 # A test file anywhere else would never be built: say so at configure time.
 file(GLOB OAC_UNPLACED_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)

@@ -27,6 +27,7 @@ const StrategyRegistry& builtin_strategies() {
   static const StrategyRegistry registry = [] {
     StrategyRegistry r;
     r.add(random_strategy_entry());
+    r.add(grasps_file_strategy_entry());
     return r;
   }();
   return registry;

@@ -34,6 +34,12 @@ struct StrategyEntry {
   std::function<std::vector<harness::ParamProblem>(const harness::Params&)> check_params;
   std::vector<harness::MetricDecl> metrics;  // the strategy's own metrics (StrategyReport::metrics)
   std::function<std::unique_ptr<Strategy>(const StrategySetup&)> make;
+  // Optional: what the parameters alone cannot show, checked once before any
+  // trial runs, with the setup a worker would get (run_dir and worker not
+  // yet set): e.g. every line of a grasp file. Each problem an InputError
+  // naming its file, line and field; the experiment's check_strategy adds
+  // them to the scenario's, so that bad input exits 2 before a trial starts.
+  std::function<void(const StrategySetup&, std::vector<harness::InputError>&)> check_setup;
   // The effective parameters, read into the params struct and written back
   // (what the record and summary.json keep).
   std::function<harness::Params(const harness::Params&)> typed_params;
