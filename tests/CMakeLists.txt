@@ -124,3 +124,14 @@ add_test(NAME results_pandas_example
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/results_pandas.py ${CMAKE_BINARY_DIR}/suite-quick/results.sqlite
                  --scenario tactile-calibration --metric slope --out ${CMAKE_BINARY_DIR}/results_pandas_example.png)
 set_tests_properties(results_pandas_example PROPERTIES FIXTURES_REQUIRED quick_suite_results)
+
+# The Python example strategies (examples/strategies/) against a fake harness
+# that plays the protocol's harness side (tests/python/fake_harness.py): what
+# they answer on a ray-cast stereo pair with a known box, that each line
+# keeps to the protocol, and that their randomness comes from the trial's
+# seed. Debian's python3, with python3-numpy and python3-opencv.
+foreach(example_case RandomGrasps TopDownStereo SharedModule)
+  add_test(NAME example_strategies_python.${example_case}
+           COMMAND /usr/bin/python3 -m unittest -v test_example_strategies.${example_case}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+endforeach()
