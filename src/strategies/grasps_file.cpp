@@ -225,10 +225,23 @@ StrategyEntry grasps_file_strategy_entry() {
         if (!errors.empty()) throw harness::InputErrors(std::move(errors));
         return std::make_unique<GraspsFileStrategy>(std::move(file), setup.scenario_name);
       });
-  e.check_setup = [](const StrategySetup& setup, std::vector<harness::InputError>& errors) {
+  // The file is read and checked before any trial (bad input exits 2 then);
+  // a missing file is the scenario's fault, at its `strategy:` line.
+  e.check_setup = [](const StrategySetup& setup, const std::string& scenario_file, int strategy_line,
+                     std::vector<harness::InputError>& errors) {
     const auto p = harness::read_params<GraspsFileParams>(setup.params);
-    if (!p.grasps_file.empty()) read_checked(p.grasps_file, setup, errors);
+    if (p.grasps_file.empty()) return;
+    const std::filesystem::path path = grasp_file_path(p.grasps_file, setup);
+    if (!std::filesystem::is_regular_file(path)) {
+      errors.push_back(harness::InputError(scenario_file, strategy_line, "strategy.grasps_file",
+                                           "no grasp file " + path.string()));
+      return;
+    }
+    read_checked(p.grasps_file, setup, errors);
   };
+  // Read once per worker, not per trial (a dataset's file may be large);
+  // begin_trial starts each trial afresh.
+  e.keep_across_trials = true;
   return e;
 }
 

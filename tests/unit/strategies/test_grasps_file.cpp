@@ -197,17 +197,21 @@ TEST_F(GraspsFile, CheckedBeforeAnyTrialMakingIsRefusedToo) {
   ASSERT_NE(entry, nullptr);
   ASSERT_TRUE(entry->check_setup);
   std::vector<harness::InputError> errors;
-  entry->check_setup(setup_for("g.jsonl"), errors);
+  entry->check_setup(setup_for("g.jsonl"), "s.yaml", 7, errors);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].line, 1);
   EXPECT_EQ(errors[0].field, "grasps");
   EXPECT_EQ(errors[0].file, (dir_ / "g.jsonl").string());
   EXPECT_THROW(entry->make(setup_for("g.jsonl")), harness::InputError);
 
+  // A missing file is the scenario's error, at its `strategy:` line.
   errors.clear();
-  entry->check_setup(setup_for("missing.jsonl"), errors);
+  entry->check_setup(setup_for("missing.jsonl"), "s.yaml", 7, errors);
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_NE(errors[0].reason.find("cannot read"), std::string::npos);
+  EXPECT_EQ(errors[0].file, "s.yaml");
+  EXPECT_EQ(errors[0].line, 7);
+  EXPECT_EQ(errors[0].field, "strategy.grasps_file");
+  EXPECT_NE(errors[0].reason.find("missing.jsonl"), std::string::npos);
 }
 
 TEST_F(GraspsFile, AFileOnlyForOtherScenesIsBadInput) {
@@ -215,12 +219,12 @@ TEST_F(GraspsFile, AFileOnlyForOtherScenesIsBadInput) {
                    "{\"scene\": \"box_pile\", \"trial\": 0, \"grasps\": []}\n");
   const StrategyEntry* entry = builtin_strategies().find("grasps_file");
   std::vector<harness::InputError> errors;
-  entry->check_setup(setup_for("g.jsonl", "cup_alone"), errors);
+  entry->check_setup(setup_for("g.jsonl", "cup_alone"), "s.yaml", 7, errors);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].field, "scene");
   EXPECT_NE(errors[0].reason.find("mug_alone, box_pile"), std::string::npos);
   errors.clear();
-  entry->check_setup(setup_for("g.jsonl", "box_pile"), errors);
+  entry->check_setup(setup_for("g.jsonl", "box_pile"), "s.yaml", 7, errors);
   EXPECT_TRUE(errors.empty());
 }
 
