@@ -103,3 +103,58 @@ TEST(GraspsFile, AMissingFileIsTheScenariosErrorAtItsStrategyLine) {
       << result.output;
   fs::remove_all(dir);
 }
+
+TEST(ExampleStrategies, TopDownStereoGraspsTheTeaBoxFromThePairAlone) {
+  const auto dir = fresh_dir("top_down");
+  ASSERT_EQ(oac::test::run_cli({"run", (kGraspScenarios / "external_top_down.yaml").string(), "--out", dir.string(),
+                                "--trials", "1"}),
+            0);
+  const auto r = records(dir);
+  ASSERT_EQ(r.size(), 1u);
+  const json& record = r[0];
+  EXPECT_EQ(record["status"], "ok") << record.dump();
+  // The record names the strategy (as its hello names itself) and its version,
+  // and says it saw what the robot senses, nothing more.
+  EXPECT_EQ(record["details"]["strategy"]["name"], "external:top_down_stereo");
+  EXPECT_EQ(record["details"]["strategy"]["version"], "1");
+  EXPECT_EQ(record["details"]["strategy"]["observation"], "sensors");
+  ASSERT_GE(record["metrics"]["attempts"].get<double>(), 1.0);
+  EXPECT_EQ(record["metrics"]["successful"], 1.0);
+  const json& first = record["details"]["attempts"][0];
+  EXPECT_EQ(first["strategy"], "external:top_down_stereo");
+  EXPECT_EQ(first["strategy_version"], "1");
+  EXPECT_EQ(first["label"], "top");
+  // Its stderr is kept in the run folder.
+  bool logged = false;
+  for (const auto& e : fs::directory_iterator(dir / "strategy_stderr"))
+    logged = logged || oac::read_text_file(e.path()).find("trial 0 cycle 0:") != std::string::npos;
+  EXPECT_TRUE(logged);
+  fs::remove_all(dir);
+}
+
+TEST(ExampleStrategies, RandomGraspsGiveTheSameTrialsWithAnyJobsAndShards) {
+  const auto dir = fresh_dir("random_jobs");
+  const std::string file = (fs::path(OACBENCH_TEST_DATA) / "examples" / "random_grasps_small.yaml").string();
+  ASSERT_EQ(oac::test::run_cli({"run", file, "--out", (dir / "jobs1").string(), "--jobs", "1"}), 0);
+  ASSERT_EQ(oac::test::run_cli({"run", file, "--out", (dir / "jobs2").string(), "--jobs", "2"}), 0);
+  for (int k = 0; k < 2; ++k)
+    ASSERT_EQ(oac::test::run_cli({"run", file, "--out", (dir / ("shard" + std::to_string(k))).string(), "--shard",
+                                  std::to_string(k) + "/2", "--jobs", "1"}),
+              0);
+  ASSERT_EQ(oac::test::run_cli({"merge", (dir / "shard1").string(), (dir / "shard0").string(), "--out",
+                                (dir / "merged").string()}),
+            0);
+  const auto one = records(dir / "jobs1"), two = records(dir / "jobs2"), merged = records(dir / "merged");
+  ASSERT_EQ(one.size(), 4u);
+  EXPECT_EQ(two, one);
+  EXPECT_EQ(merged, one);
+  for (const auto& record : one) {
+    EXPECT_EQ(record["status"], "ok") << record.dump();
+    EXPECT_EQ(record["details"]["strategy"]["name"], "external:random_grasps");
+    EXPECT_EQ(record["metrics"]["attempts"], 2.0);
+    for (const auto& a : record["details"]["attempts"]) EXPECT_EQ(a["label"], "random");
+  }
+  // Different trials draw different grasps (the seed is the trial's own).
+  EXPECT_NE(one[0]["details"]["attempts"][0]["tcp_m"], one[1]["details"]["attempts"][0]["tcp_m"]);
+  fs::remove_all(dir);
+}
