@@ -32,6 +32,15 @@ PROTOCOL = 1
 # closing axis) along the base frame's x: the columns of the TCP rotation.
 TOP_DOWN = np.array([[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]])
 
+
+
+def top_down(angle):
+    """The TCP rotation of a grasp from above: Z_TCP down, X_TCP (the
+    closing axis) at `angle` (rad) from the base frame's x in its xy plane."""
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[c, s, 0.0], [s, -c, 0.0], [0.0, 0.0, -1.0]])
+
+
 # The PG70's largest finger distance (m): twice its 34 mm jaw stroke.
 MAX_OPENING = 0.068
 

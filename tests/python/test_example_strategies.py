@@ -153,6 +153,16 @@ class SharedModule(TempFolder):
         fh.check_grasp(g, "g")
         self.assertEqual(g["rotation"], oac.TOP_DOWN.tolist())
 
+    def test_top_down_closes_along_its_angle_with_the_fingers_down(self):
+        sys.path.insert(0, EXAMPLES)
+        import oacstrategy as oac
+        for angle in (0.0, 0.7, np.pi / 2, -2.0):
+            R = oac.top_down(angle)
+            self.assertTrue(fh.is_rotation(R))
+            np.testing.assert_allclose(R[:, 0], [np.cos(angle), np.sin(angle), 0], atol=1e-12)
+            np.testing.assert_allclose(R[:, 2], [0, 0, -1], atol=1e-12)
+        np.testing.assert_allclose(oac.top_down(0.0), oac.TOP_DOWN)
+
     def test_calibration_reads_the_harness_file(self):
         sys.path.insert(0, EXAMPLES)
         import oacstrategy as oac
