@@ -32,6 +32,7 @@ const StrategyRegistry& builtin_strategies() {
     r.add(box_faces_strategy_entry());
     r.add(oracle_strategy_entry());
     r.add(external_strategy_entry());
+    r.add(grasps_file_strategy_entry());
     return r;
   }();
   return registry;
