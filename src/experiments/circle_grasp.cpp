@@ -28,15 +28,7 @@ struct CircleGraspParams {
   void visit(Visitor& v) {
     exploring.visit(v);
     circle.visit(v);
-    v("brim_touch_force", exploring.exploration.attempt.touch_force,
-      {.unit = "N", .meaning = "|F_d| on the straight approach that counts as a touch",
-       .source = "ours: 1/5 of L_force", .min = 0.5, .max = 15.0});
-    v("brim_touch_torque", exploring.exploration.attempt.touch_torque,
-      {.unit = "N m", .meaning = "|T_d| that counts as a touch", .source = "ours: 1/5 of L_torque", .min = 0.02,
-       .max = 0.5});
-    v("brim_touch_backoff", exploring.exploration.attempt.touch_backoff,
-      {.unit = "m", .meaning = "the fingers back off this far from where the touch stopped them", .source = "ours",
-       .min = 0.0, .max = 0.01});
+    visit_touch_params(v, exploring.exploration.attempt);
   }
 };
 

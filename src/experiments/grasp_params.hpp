@@ -89,6 +89,22 @@ struct AttemptParams {
 
 // The exploration group: the attempt group, then the counts of the
 // exploration cycle (thesis §3.3, §7), for the exploring experiments.
+// The approach until touch of a grasp that asks for it (the brim grasp of
+// [B], grasp::GraspHypothesis::approach_until_touch), under the names
+// circle_grasp gave them.
+template <class Visitor>
+void visit_touch_params(Visitor& v, skills::AttemptSettings& attempt) {
+  v("brim_touch_force", attempt.touch_force,
+    {.unit = "N", .meaning = "|F_d| on the straight approach that counts as a touch", .source = "ours: 1/5 of L_force",
+     .min = 0.5, .max = 15.0});
+  v("brim_touch_torque", attempt.touch_torque,
+    {.unit = "N m", .meaning = "|T_d| that counts as a touch", .source = "ours: 1/5 of L_torque", .min = 0.02,
+     .max = 0.5});
+  v("brim_touch_backoff", attempt.touch_backoff,
+    {.unit = "m", .meaning = "the fingers back off this far from where the touch stopped them", .source = "ours",
+     .min = 0.0, .max = 0.01});
+}
+
 struct ExplorationParams {
   skills::ExplorationSettings exploration;
   GraspingSetup setup;

@@ -905,6 +905,26 @@ std::string key_path_at(const std::string& text, int line) {
   return path;
 }
 
+// A YAML file's documents; what leaves nothing to read (no file, a syntax
+// error) is added to `errors` and gives nullopt.
+std::optional<std::vector<YAML::Node>> read_yaml_documents(const std::filesystem::path& file,
+                                                            std::vector<InputError>& errors) {
+  std::string text;
+  try {
+    text = read_file_text(file);
+  } catch (const InputError& e) {
+    errors.push_back(e);
+    return std::nullopt;
+  }
+  try {
+    return YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
+    errors.push_back(InputError(file.string(), line, line > 0 ? key_path_at(text, line) : "", "YAML syntax error: " + e.msg));
+    return std::nullopt;
+  }
+}
+
 Scenario read_scenario_at_depth(const std::filesystem::path& file, int depth, std::vector<InputError>& errors);
 
 }  // namespace
@@ -929,21 +949,9 @@ Scenario read_scenario_at_depth(const std::filesystem::path& file, int depth, st
   s.name = file.stem().string();
 
   // Problems that leave nothing to read end the reading here.
-  std::string text;
-  try {
-    text = read_file_text(file);
-  } catch (const InputError& e) {
-    errors.push_back(e);
-    return s;
-  }
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(text);
-  } catch (const YAML::ParserException& e) {
-    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
-    errors.push_back(InputError(file_name, line, line > 0 ? key_path_at(text, line) : "", "YAML syntax error: " + e.msg));
-    return s;
-  }
+  const auto read = read_yaml_documents(file, errors);
+  if (!read) return s;
+  const std::vector<YAML::Node>& documents = *read;
   if (documents.empty() || documents[0].IsNull()) {
     errors.push_back(InputError(file_name, 0, "", "empty file: a scenario needs at least an `experiment:` key"));
     return s;
@@ -1099,21 +1107,9 @@ bool is_strategy_label(const std::string& label) { return is_plain_name(label); 
 std::vector<LabelledStrategy> read_strategies_file(const std::filesystem::path& file, std::vector<InputError>& errors) {
   const std::string file_name = file.string();
   std::vector<LabelledStrategy> out;
-  std::string text;
-  try {
-    text = read_file_text(file);
-  } catch (const InputError& e) {
-    errors.push_back(e);
-    return out;
-  }
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(text);
-  } catch (const YAML::ParserException& e) {
-    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
-    errors.push_back(InputError(file_name, line, line > 0 ? key_path_at(text, line) : "", "YAML syntax error: " + e.msg));
-    return out;
-  }
+  const auto read = read_yaml_documents(file, errors);
+  if (!read) return out;
+  const std::vector<YAML::Node>& documents = *read;
   if (documents.size() != 1 || documents[0].IsNull()) {
     errors.push_back(InputError(file_name, documents.size() > 1 ? line_of(documents[1], 0) : 0, "",
                                 "a strategies file holds one YAML document with a `strategies:` list"));

@@ -25,14 +25,7 @@ void BoxFacesStrategy::begin_trial(const TrialStart& start) {
 
 Proposal BoxFacesStrategy::propose(const Observation& obs) {
   if (obs.batch > 0) return {};
-  render::StereoFrame frame;
-  frame.left = obs.left;
-  frame.right = obs.right;
-  frame.time = obs.image_time;
-  if (obs.oracle) {
-    frame.left_depth = obs.oracle->left_depth;
-    frame.right_depth = obs.oracle->right_depth;
-  }
+  const render::StereoFrame frame = obs.stereo_frame();
   last_seen_ = perceive_objects(frame, obs.calibration, p_.camera, start_.stream_seed(label_hash("support_plane")));
   const auto& clusters = last_seen_.scene.objects;
   const auto t0 = std::chrono::steady_clock::now();
@@ -80,8 +73,7 @@ Proposal BoxFacesStrategy::propose(const Observation& obs) {
 
 cv::Mat BoxFacesStrategy::accepted(const Observation& obs, const std::vector<ProposedGrasp>& chosen) {
   if (last_seen_.left.empty()) return {};
-  std::vector<grasp::GraspHypothesis> hypotheses;
-  for (const auto& g : chosen) hypotheses.push_back(to_hypothesis(g));
+  const std::vector<grasp::GraspHypothesis> hypotheses = to_hypotheses(chosen);
   cv::Mat img = cluster_picture(last_seen_.left, obs.calibration.left, last_seen_.scene.objects, last_trees_);
   draw_hypotheses(img, obs.calibration.left, hypotheses, {255, 255, 255});
   return img;

@@ -31,14 +31,7 @@ void CircleBrimStrategy::begin_trial(const TrialStart&) {
 Proposal CircleBrimStrategy::propose(const Observation& obs) {
   if (obs.batch > 0) return {};
   const grasp::RegionOfInterest roi;
-  render::StereoFrame frame;
-  frame.left = obs.left;
-  frame.right = obs.right;
-  frame.time = obs.image_time;
-  if (obs.oracle) {
-    frame.left_depth = obs.oracle->left_depth;
-    frame.right_depth = obs.oracle->right_depth;
-  }
+  const render::StereoFrame frame = obs.stereo_frame();
   const auto t0 = std::chrono::steady_clock::now();
   const auto scene = vision::perceive(frame, obs.calibration, p_.perception);
   const auto t1 = std::chrono::steady_clock::now();
@@ -86,8 +79,7 @@ Proposal CircleBrimStrategy::propose(const Observation& obs) {
 
 cv::Mat CircleBrimStrategy::accepted(const Observation& obs, const std::vector<ProposedGrasp>& chosen) {
   if (obs.left.empty()) return {};
-  std::vector<grasp::GraspHypothesis> hypotheses;
-  for (const auto& g : chosen) hypotheses.push_back(to_hypothesis(g));
+  const std::vector<grasp::GraspHypothesis> hypotheses = to_hypotheses(chosen);
   cv::Mat img = obs.left.clone();
   vision::draw_circles(img, last_circles_, obs.calibration);
   draw_hypotheses(img, obs.calibration.left, hypotheses, {80, 255, 80});

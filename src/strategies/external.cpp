@@ -16,6 +16,7 @@
 #include "core/text.hpp"
 #include "render/image_io.hpp"
 #include "strategies/builtin.hpp"
+#include "strategies/grasp_json.hpp"
 
 namespace oac::strategies {
 
@@ -103,95 +104,23 @@ std::string first_chars(const std::string& line, std::size_t n = 80) {
   return line.size() <= n ? line : line.substr(0, n) + "...";
 }
 
-// Reading one grasp of a propose message: every problem names the grasp and
-// the field.
-class GraspReader {
- public:
-  GraspReader(const json& g, std::size_t index) : g_(g), name_("grasp " + std::to_string(index)) {}
-
-  ProposedGrasp read() {
-    if (!g_.is_object()) throw std::invalid_argument(name_ + " is not a JSON object");
-    static const char* const known[] = {"position", "rotation",       "grasp_type", "opening",
-                                        "approach_distance", "target_point", "target_radius", "target_object",
-                                        "score",   "label",          "pinch",      "side_contact_expected",
-                                        "approach_until_touch"};
-    for (const auto& [key, value] : g_.items()) {
-      (void)value;
-      if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return key == k; }) == std::end(known))
-        throw std::invalid_argument(name_ + " has an unknown field '" + key + "'");
+// One grasp of a propose message, every problem naming the grasp and the
+// field ("grasp 3 has no 'position'", "grasp 0's 'rotation' is not three rows
+// of three numbers").
+ProposedGrasp read_answer_grasp(const json& g, std::size_t index) {
+  const std::string name = "grasp " + std::to_string(index);
+  try {
+    return read_grasp_json(g);
+  } catch (const GraspJsonError& e) {
+    switch (e.kind) {
+      case GraspJsonError::Kind::not_object: throw std::invalid_argument(name + " is not a JSON object");
+      case GraspJsonError::Kind::unknown_key: throw std::invalid_argument(name + " has an unknown field '" + e.field + "'");
+      case GraspJsonError::Kind::missing: throw std::invalid_argument(name + " has no '" + e.field + "'");
+      case GraspJsonError::Kind::malformed: break;
     }
-    ProposedGrasp out;
-    out.tcp.translation() = point(required("position"), "position");
-    out.tcp.linear() = rotation(required("rotation"));
-    const json& type = required("grasp_type");
-    if (type == "closing") out.type = grasp::GraspType::closing;
-    else if (type == "opening") out.type = grasp::GraspType::opening;
-    else throw std::invalid_argument(name_ + "'s 'grasp_type' is " + first_chars(type.dump()) +
-                                     "; expected \"closing\" or \"opening\"");
-    out.opening = number(required("opening"), "opening");
-    if (const json* v = optional("approach_distance")) out.approach_distance = number(*v, "approach_distance");
-    if (const json* v = optional("target_point")) out.target_point = point(*v, "target_point");
-    if (const json* v = optional("target_radius")) out.target_radius = number(*v, "target_radius");
-    if (const json* v = optional("target_object")) {
-      if (!v->is_number_integer()) throw std::invalid_argument(name_ + "'s 'target_object' is not an integer");
-      out.target_object = v->get<int>();
-    }
-    if (const json* v = optional("score")) out.score = number(*v, "score");
-    if (const json* v = optional("label")) {
-      if (!v->is_string()) throw std::invalid_argument(name_ + "'s 'label' is not a string");
-      out.label = v->get<std::string>();
-    }
-    out.pinch = flag("pinch");
-    out.side_contact_expected = flag("side_contact_expected");
-    out.approach_until_touch = flag("approach_until_touch");
-    return out;
+    throw std::invalid_argument(name + "'s '" + e.field + "' " + e.reason);
   }
-
- private:
-  const json& required(const char* key) const {
-    const auto it = g_.find(key);
-    if (it == g_.end()) throw std::invalid_argument(name_ + " has no '" + key + "'");
-    return *it;
-  }
-  const json* optional(const char* key) const {
-    const auto it = g_.find(key);
-    return it == g_.end() || it->is_null() ? nullptr : &*it;
-  }
-  double number(const json& v, const char* field) const {
-    if (!v.is_number()) throw std::invalid_argument(name_ + "'s '" + field + "' is not a number");
-    return v.get<double>();
-  }
-  Eigen::Vector3d point(const json& v, const char* field) const {
-    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
-      throw std::invalid_argument(name_ + "'s '" + field + "' is not three numbers [x, y, z]");
-    return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
-  }
-  Eigen::Matrix3d rotation(const json& v) const {
-    Eigen::Matrix3d R;
-    if (!v.is_array() || v.size() != 3)
-      throw std::invalid_argument(name_ + "'s 'rotation' is not three rows of three numbers");
-    for (int r = 0; r < 3; ++r) {
-      const json& row = v[static_cast<std::size_t>(r)];
-      if (!row.is_array() || row.size() != 3)
-        throw std::invalid_argument(name_ + "'s 'rotation' is not three rows of three numbers");
-      for (int c = 0; c < 3; ++c) {
-        if (!row[static_cast<std::size_t>(c)].is_number())
-          throw std::invalid_argument(name_ + "'s 'rotation' is not three rows of three numbers");
-        R(r, c) = row[static_cast<std::size_t>(c)].get<double>();
-      }
-    }
-    return R;
-  }
-  bool flag(const char* key) const {
-    const json* v = optional(key);
-    if (!v) return false;
-    if (!v->is_boolean()) throw std::invalid_argument(name_ + "'s '" + key + "' is not true or false");
-    return v->get<bool>();
-  }
-
-  const json& g_;
-  std::string name_;
-};
+}
 
 std::vector<Eigen::Vector3d> points_of(const json& v, const std::string& what) {
   if (!v.is_array()) throw std::invalid_argument("'" + what + "' is not a list of [x, y, z]");
@@ -459,7 +388,7 @@ Proposal ExternalStrategy::read_proposal(const json& message, const std::string&
     if (grasps == message.end()) throw std::invalid_argument("the answer has no 'grasps'");
     if (!grasps->is_array()) throw std::invalid_argument("the answer's 'grasps' is not a list");
     out.grasps.reserve(grasps->size());
-    for (std::size_t k = 0; k < grasps->size(); ++k) out.grasps.push_back(GraspReader((*grasps)[k], k).read());
+    for (std::size_t k = 0; k < grasps->size(); ++k) out.grasps.push_back(read_answer_grasp((*grasps)[k], k));
     if (const auto it = message.find("perceived_points"); it != message.end())
       out.perceived_points = points_of(*it, "perceived_points");
     if (const auto it = message.find("perceived_objects"); it != message.end()) {

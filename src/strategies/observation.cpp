@@ -11,4 +11,16 @@ Eigen::Isometry3d Observation::left_camera_pose() const {
   return T;
 }
 
+render::StereoFrame Observation::stereo_frame() const {
+  render::StereoFrame frame;
+  frame.left = left;
+  frame.right = right;
+  frame.time = image_time;
+  if (oracle) {
+    frame.left_depth = oracle->left_depth;
+    frame.right_depth = oracle->right_depth;
+  }
+  return frame;
+}
+
 }  // namespace oac::strategies

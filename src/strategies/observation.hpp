@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "render/calibration.hpp"
+#include "render/stereo_renderer.hpp"
 #include "vision/primitives.hpp"
 
 namespace oac::strategies {
@@ -108,6 +109,9 @@ struct Observation {
 
   // The left camera's pose in the robot base frame.
   Eigen::Isometry3d left_camera_pose() const;
+  // The pair as the vision library takes it, with the depth buffers only in
+  // an oracle mode.
+  render::StereoFrame stereo_frame() const;
 };
 
 }  // namespace oac::strategies

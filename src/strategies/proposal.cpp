@@ -21,6 +21,13 @@ grasp::GraspHypothesis to_hypothesis(const ProposedGrasp& g) {
   return h;
 }
 
+std::vector<grasp::GraspHypothesis> to_hypotheses(const std::vector<ProposedGrasp>& grasps) {
+  std::vector<grasp::GraspHypothesis> out;
+  out.reserve(grasps.size());
+  for (const auto& g : grasps) out.push_back(to_hypothesis(g));
+  return out;
+}
+
 ProposedGrasp from_hypothesis(const grasp::GraspHypothesis& h) {
   ProposedGrasp g;
   g.tcp = h.tcp;

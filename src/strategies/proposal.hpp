@@ -47,6 +47,7 @@ struct Proposal {
 // (the grasp libraries make hypotheses).
 grasp::GraspHypothesis to_hypothesis(const ProposedGrasp& g);
 ProposedGrasp from_hypothesis(const grasp::GraspHypothesis& h);
+std::vector<grasp::GraspHypothesis> to_hypotheses(const std::vector<ProposedGrasp>& grasps);
 
 // Why a proposed grasp cannot be tried at all (empty: it can): a NaN or
 // infinite number, a rotation that is not orthonormal with determinant 1,

@@ -78,14 +78,7 @@ Proposal ReflexStrategy::propose(const Observation& obs) {
   // One ranked list per cycle: the representation gives what it gives.
   if (obs.batch > 0) return {};
   const auto t0 = std::chrono::steady_clock::now();
-  render::StereoFrame frame;
-  frame.left = obs.left;
-  frame.right = obs.right;
-  frame.time = obs.image_time;
-  if (obs.oracle) {
-    frame.left_depth = obs.oracle->left_depth;
-    frame.right_depth = obs.oracle->right_depth;
-  }
+  const render::StereoFrame frame = obs.stereo_frame();
   vision::PerceptionTimings timings;
   last_scene_ = p_.perception.mode == vision::PerceptionMode::oracle_edges
                     ? vision::oracle_edge_representation(obs.oracle->model, obs.oracle->data, obs.oracle->object_body,
@@ -133,13 +126,9 @@ Proposal ReflexStrategy::propose(const Observation& obs) {
 }
 
 cv::Mat ReflexStrategy::accepted(const Observation& obs, const std::vector<ProposedGrasp>& chosen) {
-  std::vector<grasp::GraspHypothesis> hypotheses;
-  for (const auto& g : chosen) {
-    tried_.push_back(g.tcp);
-    hypotheses.push_back(to_hypothesis(g));
-  }
+  for (const auto& g : chosen) tried_.push_back(g.tcp);
   if (obs.left.empty()) return {};
-  return cycle_picture(obs.left, last_scene_, obs.calibration, hypotheses);
+  return cycle_picture(obs.left, last_scene_, obs.calibration, to_hypotheses(chosen));
 }
 
 void ReflexStrategy::outcome(const AttemptFeedback& f) {

@@ -84,7 +84,7 @@ TEST(GraspsFile, ABadLineIsBadInputNamingItsLineAndFieldBeforeAnyTrial) {
   });
   const auto result = oac::test::run_cli_stderr({"run", scenario.string(), "--out", (dir / "out").string()});
   EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_NE(result.output.find("tea_box_grasps.jsonl:6: grasps[2].rotation: must be three rows of three numbers"),
+  EXPECT_NE(result.output.find("tea_box_grasps.jsonl:6: grasps[2].rotation: is not three rows of three numbers"),
             std::string::npos)
       << result.output;
   EXPECT_FALSE(fs::exists(dir / "out" / "trials.jsonl"));  // no trial ran
