@@ -119,6 +119,17 @@ Proposal OracleStrategy::propose(const Observation& obs) {
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
     return obs.oracle->objects[a].com.head<2>().norm() < obs.oracle->objects[b].com.head<2>().norm();
   });
+  // A grasp tried before in this trial that did not succeed is not tried
+  // again (the outcomes the robot sensed, Observation::earlier): the oracle
+  // knows where the objects are, not what holds.
+  auto tried_and_failed = [&](const ProposedGrasp& g) {
+    for (const auto& f : obs.earlier) {
+      if (f.outcome == "success") continue;
+      const double angle = Eigen::AngleAxisd(f.tcp.linear().transpose() * g.tcp.linear()).angle();
+      if ((f.tcp.translation() - g.tcp.translation()).norm() < 0.005 && angle < 0.05) return true;
+    }
+    return false;
+  };
   for (int i : order) {
     // An object outside the workspace (one put into the storage box) is done.
     const Eigen::Vector3d& c = obs.oracle->objects[i].com;
@@ -126,8 +137,8 @@ Proposal OracleStrategy::propose(const Observation& obs) {
     for (int k = 0; k < 2; ++k)
       in_workspace = in_workspace && c[k] >= sim::CellLayout::workspace_min[k] && c[k] <= sim::CellLayout::workspace_max[k];
     if (!in_workspace) continue;
-    const auto grasps = oracle_grasps(obs.oracle->objects[i], i, obs.oracle->circles, p_);
-    out.grasps.insert(out.grasps.end(), grasps.begin(), grasps.end());
+    for (const auto& g : oracle_grasps(obs.oracle->objects[i], i, obs.oracle->circles, p_))
+      if (!tried_and_failed(g)) out.grasps.push_back(g);
   }
   for (const auto& o : obs.oracle->objects) {
     out.perceived_objects.push_back(

@@ -8,7 +8,9 @@
 // axis of the object's box that fits the opening (the narrower first), at two
 // depths; then [B]'s brim grasps on the object's true brims. An object with
 // neither (too wide, no brim) gets no grasp: the PG70 cannot hold it from
-// above. The planner's knowledge is
+// above. A grasp that was tried in the trial and did not succeed is not
+// proposed again (from the outcomes it is told), so that an object too heavy
+// to hold does not take every attempt. The planner's knowledge is
 // the true boxes' surfaces, per object.
 #include <vector>
 
