@@ -280,3 +280,31 @@ TEST(Compare, ComparesExternalStrategiesFromTheCommandLineAndAStrategiesFile) {
   EXPECT_EQ(good[0]["seed"], random[0]["seed"]);
   fs::remove_all(dir);
 }
+
+// Saved grasps compared with a strategy: grasps:FILE replays the file's
+// grasps per scene, trial and cycle on the same trials as the oracle's.
+TEST(Compare, ComparesAGraspFileWithAStrategyOnTheSameTrials) {
+  const fs::path dir = oac::test::fresh_dir("compare", "grasps_file");
+  const auto r = oac::test::run_shell_captured(
+      oac::test::cli_command({"compare", "scenarios/grasp/grasps_file_tea_box.yaml", "--strategies",
+                              "oracle,grasps:scenarios/grasp/tea_box_grasps.jsonl", "-j", "2", "--out", dir.string()}),
+      OACBENCH_SOURCE_DIR);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json c = json::parse(oac::read_text_file(dir / "compare.json"));
+  EXPECT_EQ(c["strategies"], json::array({"oracle", "tea_box_grasps"}));
+  const json& saved = c["scenes"][0]["strategies"]["tea_box_grasps"];
+  EXPECT_EQ(saved["strategy"], "grasps_file");
+  EXPECT_EQ(saved["oracle"], false);
+  // The file's trials: 0 the good grasp, 1 an invalid one, one too low and
+  // the good one, 2 no entry (scenarios/grasp/grasps_file_tea_box.yaml).
+  EXPECT_EQ(saved["trials"], 3);
+  EXPECT_EQ(saved["trial_successes"], 2);
+  EXPECT_EQ(saved["invalid_grasps"], 1);
+  const auto oracle = oac::test::records(dir / "grasp-grasps_file_tea_box-oracle" / "trials.jsonl", true);
+  const auto replayed = oac::test::records(dir / "grasp-grasps_file_tea_box-tea_box_grasps" / "trials.jsonl", true);
+  ASSERT_EQ(replayed.size(), 3u);
+  ASSERT_EQ(oracle.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(oracle[i]["seed"], replayed[i]["seed"]) << "trial " << i;
+  EXPECT_EQ(replayed[2]["metrics"]["attempts"], 0.0);
+  fs::remove_all(dir);
+}
