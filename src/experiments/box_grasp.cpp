@@ -3,11 +3,11 @@
 // grasp attempt and outcome classes of the reflex and random grasping, its
 // parameters written flat in the scenario as the shipped scenarios always have
 // (the same as `experiment: grasp` with `strategy: box_faces`). The first
-// look's clusters are scored here against the true objects (scoring only).
+// look's clusters are scored against the true objects beside the strategy
+// (strategy_scoring.hpp).
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_params.hpp"
 #include "experiments/strategy_scoring.hpp"
-#include "scoring/object_truth.hpp"
 #include "strategies/box_faces.hpp"
 
 namespace oac::experiments {
@@ -30,19 +30,8 @@ struct BoxGraspExperimentParams {
 };
 
 harness::TrialResult run_box_grasp(harness::TrialContext& ctx, const BoxGraspExperimentParams& p) {
-  skills::RobotSession robot(ctx.stepper, robot::kHome);
-  Rng sensor_noise(ctx.seed, "ft_noise");
-  skills::ExplorationSettings settings = p.exploring.exploration;
-  prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
-
   strategies::BoxFacesStrategy strategy(p.box);
-  BoxClusterScorer scorer(p.box.camera.segmentation.workspace);
-  const robot::CollisionWorld cell = cell_collision_world(ctx, p.exploring.setup);
-  const auto before = scoring::object_heights(ctx.workcell, ctx.data);
-  const auto result = skills::explore(ctx, robot, strategy, settings, cell, sensor_noise, scorer.scorer());
-  harness::TrialResult r = exploration_trial_result(ctx, robot, result, before);
-  scorer.score(strategy, result, r);
-  return r;
+  return explore_trial(ctx, p.exploring, strategy);
 }
 
 }  // namespace

@@ -2,16 +2,12 @@
 // strategy (strategies/circle_brim.hpp) through the exploration cycle, its
 // parameters written flat in the scenario as the shipped scenarios always
 // have (the same as `experiment: grasp` with `strategy: circle_brim`). The
-// first look's circles are scored here against the scene's true circles
-// (scoring only: the strategy never sees them).
-#include <algorithm>
+// first look's circles are scored against the scene's true circles beside
+// the strategy (strategy_scoring.hpp; it never sees them).
 
-#include "core/numeric.hpp"
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_params.hpp"
 #include "experiments/strategy_scoring.hpp"
-#include "scoring/circle_scoring.hpp"
-#include "scoring/object_truth.hpp"
 #include "strategies/circle_brim.hpp"
 
 namespace oac::experiments {
@@ -33,19 +29,8 @@ struct CircleGraspParams {
 };
 
 harness::TrialResult run_circle_grasp(harness::TrialContext& ctx, const CircleGraspParams& p) {
-  skills::RobotSession robot(ctx.stepper, robot::kHome);
-  Rng sensor_noise(ctx.seed, "ft_noise");
-  skills::ExplorationSettings settings = p.exploring.exploration;
-  prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
-
   strategies::CircleBrimStrategy strategy(p.circle);
-  CircleFirstLookScorer scorer;
-  const robot::CollisionWorld cell = cell_collision_world(ctx, p.exploring.setup);
-  const auto before = scoring::object_heights(ctx.workcell, ctx.data);
-  const auto result = skills::explore(ctx, robot, strategy, settings, cell, sensor_noise, scorer.scorer());
-  harness::TrialResult r = exploration_trial_result(ctx, robot, result, before);
-  scorer.score(strategy, result, r);
-  return r;
+  return explore_trial(ctx, p.exploring, strategy);
 }
 
 }  // namespace

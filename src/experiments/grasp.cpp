@@ -12,7 +12,6 @@
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_params.hpp"
 #include "experiments/strategy_scoring.hpp"
-#include "scoring/object_truth.hpp"
 #include "strategies/registry.hpp"
 
 namespace oac::experiments {
@@ -107,10 +106,10 @@ nlohmann::json describe_strategy(const harness::Scenario& s) {
 }
 
 // The worker's strategy, for an entry that keeps one across trials (an
-// external process started once per worker).
+// external process started once per worker). The worker cache lasts one
+// run of one scenario (harness::TrialWorker), so the strategy is that run's.
 struct WorkerStrategy {
   std::unique_ptr<strategies::Strategy> strategy;
-  std::string made_for;  // the scenario file and strategy it was made for
 };
 
 std::atomic<int> next_worker_index{0};
@@ -122,46 +121,21 @@ harness::TrialResult run_grasp(harness::TrialContext& ctx, const GraspParams& p)
   std::unique_ptr<strategies::Strategy> fresh;
   strategies::Strategy* strategy = nullptr;
   if (entry.keep_across_trials) {
-    auto& kept = ctx.worker.get<WorkerStrategy>([] { return std::make_unique<WorkerStrategy>(); });
-    const std::string key = ctx.scenario.file.string() + "|" + entry.name;
-    if (!kept.strategy || kept.made_for != key) {
-      setup.worker = next_worker_index.fetch_add(1);
-      kept.strategy = entry.make(setup);
-      kept.made_for = key;
-    }
-    strategy = kept.strategy.get();
+    strategy = ctx.worker
+                   .get<WorkerStrategy>([&] {
+                     setup.worker = next_worker_index.fetch_add(1);
+                     return std::make_unique<WorkerStrategy>(WorkerStrategy{entry.make(setup)});
+                   })
+                   .strategy.get();
   } else {
     fresh = entry.make(setup);
     strategy = fresh.get();
   }
 
-  skills::RobotSession robot(ctx.stepper, robot::kHome);
-  Rng sensor_noise(ctx.seed, "ft_noise");
-  skills::ExplorationSettings settings = p.exploring.exploration;
-  prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
-
-  // Scoring beside the built-in strategies that perceive what can be scored.
-  auto* circles = dynamic_cast<strategies::CircleBrimStrategy*>(strategy);
-  auto* boxes = dynamic_cast<strategies::BoxFacesStrategy*>(strategy);
-  CircleFirstLookScorer circle_scorer;
-  std::optional<BoxClusterScorer> box_scorer;
-  skills::CycleScorer scorer;
-  if (circles) scorer = circle_scorer.scorer();
-  if (boxes) {
-    box_scorer.emplace(
-        harness::read_params<strategies::BoxFacesStrategyParams>(setup.params).camera.segmentation.workspace);
-    scorer = box_scorer->scorer();
-  }
-
-  const robot::CollisionWorld cell = cell_collision_world(ctx, p.exploring.setup);
-  const auto before = scoring::object_heights(ctx.workcell, ctx.data);
-  const auto result = skills::explore(ctx, robot, *strategy, settings, cell, sensor_noise, scorer);
-  harness::TrialResult r = exploration_trial_result(ctx, robot, result, before);
-  if (circles) circle_scorer.score(*circles, result, r);
-  if (boxes) box_scorer->score(*boxes, result, r);
+  harness::TrialResult r = explore_trial(ctx, p.exploring, *strategy);
   // Ground truth in the robot's decisions is an oracle mode too: say so.
-  r.details["strategy"]["scene_knowledge"] = choice_name(skills::kSceneKnowledgeNames, settings.knowledge);
-  if (settings.knowledge == skills::SceneKnowledge::oracle) r.details["strategy"]["observation"] = "oracle";
+  r.details["strategy"]["scene_knowledge"] = choice_name(skills::kSceneKnowledgeNames, p.exploring.exploration.knowledge);
+  if (p.exploring.exploration.knowledge == skills::SceneKnowledge::oracle) r.details["strategy"]["observation"] = "oracle";
   return r;
 }
 

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "render/calibration.hpp"
+#include "experiments/strategy_scoring.hpp"
 #include "scoring/object_truth.hpp"
 #include "vision/draw.hpp"
 
@@ -159,6 +160,21 @@ void prepare_grasping(harness::TrialContext& ctx, skills::RobotSession& robot, c
                       skills::FtCollisionDetector& detector, Rng& sensor_noise) {
   skills::settle_scene(ctx, robot);
   detector.dead_load = skills::calibrate_ft(robot, setup.ft_calibration_samples, sensor_noise);
+}
+
+harness::TrialResult explore_trial(harness::TrialContext& ctx, const ExplorationParams& exploring,
+                                   strategies::Strategy& strategy) {
+  skills::RobotSession robot(ctx.stepper, robot::kHome);
+  Rng sensor_noise(ctx.seed, "ft_noise");
+  skills::ExplorationSettings settings = exploring.exploration;
+  prepare_grasping(ctx, robot, exploring.setup, settings.attempt.detector, sensor_noise);
+  ScoringBeside scoring(strategy);
+  const robot::CollisionWorld cell = cell_collision_world(ctx, exploring.setup);
+  const auto before = scoring::object_heights(ctx.workcell, ctx.data);
+  const auto result = skills::explore(ctx, robot, strategy, settings, cell, sensor_noise, scoring.scorer());
+  harness::TrialResult r = exploration_trial_result(ctx, robot, result, before);
+  scoring.score(result, r);
+  return r;
 }
 
 harness::TrialResult exploration_trial_result(harness::TrialContext& ctx, const skills::RobotSession& robot,

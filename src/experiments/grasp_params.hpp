@@ -162,6 +162,12 @@ void prepare_grasping(harness::TrialContext& ctx, skills::RobotSession& robot, c
 // metrics and details, the objects in storage and lifted (scoring only), the
 // F/T events, and the trial's images (`cycle_images` first, then the after
 // pictures).
+// A grasping trial with `strategy`: the scene settled and the F/T sensor
+// calibrated (prepare_grasping), the exploration cycle, its trial result,
+// and the scoring beside the strategy (strategy_scoring.hpp).
+harness::TrialResult explore_trial(harness::TrialContext& ctx, const ExplorationParams& exploring,
+                                   strategies::Strategy& strategy);
+
 harness::TrialResult exploration_trial_result(harness::TrialContext& ctx, const skills::RobotSession& robot,
                                               const skills::ExplorationResult& result, const std::vector<double>& heights_before,
                                               const std::vector<std::string>& cycle_images = {});

@@ -4,7 +4,6 @@
 // as `experiment: grasp` with `strategy: reflex`.
 #include "experiments/experiments.hpp"
 #include "experiments/grasp_params.hpp"
-#include "scoring/object_truth.hpp"
 #include "strategies/reflex.hpp"
 
 namespace oac::experiments {
@@ -25,16 +24,8 @@ struct GraspReflexParams {
 };
 
 harness::TrialResult run_grasp_reflex(harness::TrialContext& ctx, const GraspReflexParams& p) {
-  skills::RobotSession robot(ctx.stepper, robot::kHome);
-  Rng sensor_noise(ctx.seed, "ft_noise");
-  skills::ExplorationSettings settings = p.exploring.exploration;
-  prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
-
   strategies::ReflexStrategy strategy(p.reflex);
-  const robot::CollisionWorld cell = cell_collision_world(ctx, p.exploring.setup);
-  const auto before = scoring::object_heights(ctx.workcell, ctx.data);
-  const auto result = skills::explore(ctx, robot, strategy, settings, cell, sensor_noise);
-  return exploration_trial_result(ctx, robot, result, before);
+  return explore_trial(ctx, p.exploring, strategy);
 }
 
 }  // namespace

@@ -5,24 +5,14 @@
 #include "experiments/random_grasp.hpp"
 
 #include "experiments/experiments.hpp"
-#include "scoring/object_truth.hpp"
 
 namespace oac::experiments {
 
 namespace {
 
 harness::TrialResult run_random_grasp(harness::TrialContext& ctx, const RandomGraspExperimentParams& p) {
-  skills::RobotSession robot(ctx.stepper, robot::kHome);
-  Rng sensor_noise(ctx.seed, "ft_noise");
-  skills::ExplorationSettings settings = p.exploring.exploration;
-  prepare_grasping(ctx, robot, p.exploring.setup, settings.attempt.detector, sensor_noise);
-
   strategies::RandomStrategy strategy(p.strategy);
-  const robot::CollisionWorld cell = cell_collision_world(ctx, p.exploring.setup);
-  const auto before = scoring::object_heights(ctx.workcell, ctx.data);
-  const auto result = skills::explore(ctx, robot, strategy, settings, cell, sensor_noise);
-
-  return exploration_trial_result(ctx, robot, result, before);
+  return explore_trial(ctx, p.exploring, strategy);
 }
 
 }  // namespace

@@ -136,6 +136,23 @@ void BoxClusterScorer::score(const strategies::BoxFacesStrategy& strategy, const
   r.details["first_look"] = score.to_json();
 }
 
+ScoringBeside::ScoringBeside(const strategies::Strategy& strategy)
+    : circles_(dynamic_cast<const strategies::CircleBrimStrategy*>(&strategy)),
+      boxes_(dynamic_cast<const strategies::BoxFacesStrategy*>(&strategy)) {
+  if (boxes_) box_scorer_.emplace(boxes_->params().camera.segmentation.workspace);
+}
+
+skills::CycleScorer ScoringBeside::scorer() {
+  if (circles_) return circle_scorer_.scorer();
+  if (box_scorer_) return box_scorer_->scorer();
+  return {};
+}
+
+void ScoringBeside::score(const skills::ExplorationResult& result, harness::TrialResult& r) const {
+  if (circles_) circle_scorer_.score(*circles_, result, r);
+  if (boxes_) box_scorer_->score(*boxes_, result, r);
+}
+
 std::vector<harness::MetricDecl> box_scoring_metric_decls() {
   return {{"objects_truth", "", "true objects with their centre in the workspace (truth, scoring only)"},
           {"objects_found", "", "true objects that got at least one cluster (scoring only)"},

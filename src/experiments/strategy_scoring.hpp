@@ -2,6 +2,7 @@
 // Scoring beside the strategies (DESIGN.md: scoring sits beside, never
 // above, the strategy): what a built-in strategy perceived, scored against
 // the truth by the experiment that runs it. The strategy never sees these.
+#include <optional>
 #include <vector>
 
 #include "harness/experiment.hpp"
@@ -47,5 +48,21 @@ class BoxClusterScorer {
 };
 
 std::vector<harness::MetricDecl> box_scoring_metric_decls();
+
+// The scoring beside whichever strategy a trial runs: the scorer of the
+// built-in strategy it is (circle_brim, box_faces), none for the others.
+class ScoringBeside {
+ public:
+  explicit ScoringBeside(const strategies::Strategy& strategy);
+  // For skills::explore (empty when the strategy has no scorer).
+  skills::CycleScorer scorer();
+  void score(const skills::ExplorationResult& result, harness::TrialResult& r) const;
+
+ private:
+  const strategies::CircleBrimStrategy* circles_;
+  const strategies::BoxFacesStrategy* boxes_;
+  CircleFirstLookScorer circle_scorer_;
+  std::optional<BoxClusterScorer> box_scorer_;
+};
 
 }  // namespace oac::experiments

@@ -187,6 +187,14 @@ ExplorationResult explore(harness::TrialContext& ctx, RobotSession& robot, strat
   start.named_stream = [trial_seed](const char* stream) { return Rng(trial_seed, stream); };
   start.stream_seed = [trial_seed](std::uint64_t stream) { return oac::stream_seed(trial_seed, stream); };
   start.work_dir = ctx.run_dir;
+  // The attempt's settings for a grasp: the cycle's, or a copy in `own` with
+  // the grasp's own approach distance.
+  auto attempt_for = [&s](const strategies::ProposedGrasp& g, AttemptSettings& own) -> const AttemptSettings& {
+    if (!g.approach_distance) return s.attempt;
+    own = s.attempt;
+    own.approach_distance = *g.approach_distance;
+    return own;
+  };
   std::vector<strategies::AttemptFeedback> feedback;
   try {
     strategy.begin_trial(start);
@@ -228,11 +236,10 @@ ExplorationResult explore(harness::TrialContext& ctx, RobotSession& robot, strat
               counts.invalid_reasons.push_back("rank " + std::to_string(this_rank) + ": " + why);
             continue;
           }
-          AttemptSettings attempt = s.attempt;
-          if (g.approach_distance) attempt.approach_distance = *g.approach_distance;
+          AttemptSettings own;
           GraspPlan plan;
-          const auto status = plan_grasp(strategies::to_hypothesis(g), world.for_grasp(g), robot::kHome, attempt,
-                                         stream_seed(ctx.seed, ++plan_counter), plan);
+          const auto status = plan_grasp(strategies::to_hypothesis(g), world.for_grasp(g), robot::kHome,
+                                         attempt_for(g, own), stream_seed(ctx.seed, ++plan_counter), plan);
           if (status == GraspPlanStatus::unreachable) ++counts.unreachable;
           else if (status == GraspPlanStatus::in_collision) ++counts.in_collision;
           else if (status == GraspPlanStatus::no_path) ++counts.no_path;
@@ -254,9 +261,9 @@ ExplorationResult explore(harness::TrialContext& ctx, RobotSession& robot, strat
       if (accepted.empty()) break;  // nothing executable: the strategy has run dry
       for (const auto& a : accepted) {
         if (static_cast<int>(out.attempts.size()) >= s.max_attempts) break;
-        AttemptSettings attempt = s.attempt;
-        if (a.grasp.approach_distance) attempt.approach_distance = *a.grasp.approach_distance;
-        auto result = execute_grasp(ctx, robot, a.plan, strategies::to_hypothesis(a.grasp), attempt, sensor_noise);
+        AttemptSettings own;
+        auto result =
+            execute_grasp(ctx, robot, a.plan, strategies::to_hypothesis(a.grasp), attempt_for(a.grasp, own), sensor_noise);
         result.strategy = info.name;
         result.strategy_version = info.version;
         result.cycle = cycle;

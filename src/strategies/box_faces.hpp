@@ -78,6 +78,7 @@ class BoxFacesStrategy : public Strategy {
   // objects, beside the strategy): the clusters and their root boxes.
   const std::vector<std::vector<Eigen::Vector3d>>& first_clusters() const { return first_.clusters; }
   const std::vector<grasp::OrientedBox>& first_root_boxes() const { return first_.roots; }
+  const BoxFacesStrategyParams& params() const { return p_; }
 
  private:
   BoxFacesStrategyParams p_;
