@@ -27,7 +27,7 @@ endif()
 # Put the executable at build/oacbench, as the README and scripts expect.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-find_package(mujoco REQUIRED)
+include(${CMAKE_SOURCE_DIR}/cmake/MuJoCoWheel.cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(yaml-cpp REQUIRED)

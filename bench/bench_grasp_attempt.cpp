@@ -128,7 +128,7 @@ void count_step(const mjModel*, mjData* d) {
   step_stats.steps += 1;
   step_stats.ncon += d->ncon;
   step_stats.nefc += d->nefc;
-  step_stats.iter += d->solver_iter;
+  step_stats.iter += sim::solver_iterations(d);
 }
 
 // --pairs: which geom pairs reach MuJoCo's narrow phase. mjcb_contactfilter
@@ -206,9 +206,9 @@ void print_stage_shares(const std::string& name, const mjData* d) {
   const double total = d->timer[mjTIMER_STEP].duration;
   if (total <= 0) return;
   const std::pair<const char*, int> stages[] = {
-      {"kinematics", mjTIMER_POS_KINEMATICS}, {"inertia", mjTIMER_POS_INERTIA}, {"collision", mjTIMER_POS_COLLISION},
+      {"kinematics", mjTIMER_POS_KINEMATICS}, {"inertia", mjTIMER_POS_INERTIA}, {"collision", mjTIMER_POS_COLLISION}, {"broad_phase", mjTIMER_COL_BROAD}, {"narrow_phase", mjTIMER_COL_NARROW},
       {"make_constraints", mjTIMER_POS_MAKE}, {"project", mjTIMER_POS_PROJECT}, {"velocity", mjTIMER_VELOCITY},
-      {"actuation", mjTIMER_ACTUATION},       {"acceleration", mjTIMER_ACCELERATION}, {"solver", mjTIMER_CONSTRAINT}};
+      {"actuation", mjTIMER_ACTUATION},       {"advance", mjTIMER_ADVANCE}, {"solver", mjTIMER_CONSTRAINT}};
   std::printf("%-28s stage shares of %d steps, %.1f us/step:", name.c_str(), d->timer[mjTIMER_STEP].number,
               total / std::max(1, d->timer[mjTIMER_STEP].number));
   for (const auto& [label, timer] : stages) std::printf(" %s %.1f%%", label, 100.0 * d->timer[timer].duration / total);
@@ -412,7 +412,7 @@ int main(int argc, char** argv) {
       const mjOption& o = t.workcell.model->opt;
       std::printf("%-28s model: %d geoms, %d dofs; timestep %g, jacobian %d, solver %d, iterations %d, tolerance %g, "
                   "cone %d, impratio %g, noslip %d\n",
-                  name.c_str(), t.workcell.model->ngeom, t.workcell.model->nv, o.timestep, o.jacobian, o.solver,
+                  name.c_str(), static_cast<int>(t.workcell.model->ngeom), static_cast<int>(t.workcell.model->nv), o.timestep, o.jacobian, o.solver,
                   o.iterations, o.tolerance, o.cone, o.impratio, o.noslip_iterations);
     }
     Row setup;

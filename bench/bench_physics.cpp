@@ -59,7 +59,7 @@ void run_blocks(benchmark::State& state, StepFn step_once) {
     for (int k = 0; k < kBlockSteps; ++k) {
       step_once(m, d, *s.session);
       // The work per step depends on these, so variants must agree on them.
-      solver_iterations += d->solver_iter;
+      solver_iterations += oac::sim::solver_iterations(d);
       contacts += d->ncon;
     }
     benchmark::DoNotOptimize(d->qpos[0]);
@@ -123,9 +123,9 @@ void BM_Step_RawMujocoStageShares(benchmark::State& state) {
   const double total = d->timer[mjTIMER_STEP].duration;
   const std::pair<const char*, int> stages[] = {
       {"pct_kinematics", mjTIMER_POS_KINEMATICS}, {"pct_inertia", mjTIMER_POS_INERTIA},
-      {"pct_collision", mjTIMER_POS_COLLISION},   {"pct_make_constraints", mjTIMER_POS_MAKE},
+      {"pct_collision", mjTIMER_POS_COLLISION}, {"pct_broad_phase", mjTIMER_COL_BROAD}, {"pct_narrow_phase", mjTIMER_COL_NARROW},   {"pct_make_constraints", mjTIMER_POS_MAKE},
       {"pct_project", mjTIMER_POS_PROJECT},       {"pct_velocity", mjTIMER_VELOCITY},
-      {"pct_actuation", mjTIMER_ACTUATION},       {"pct_acceleration", mjTIMER_ACCELERATION},
+      {"pct_actuation", mjTIMER_ACTUATION},       {"pct_advance", mjTIMER_ADVANCE},
       {"pct_solver", mjTIMER_CONSTRAINT}};
   for (const auto& [name, timer] : stages) state.counters[name] = total > 0 ? 100.0 * d->timer[timer].duration / total : 0.0;
 }

@@ -70,7 +70,7 @@ std::string build_arm_poking_mjcf(const learning::PokingWorldSpec& spec, const l
 bool finger_contact(const mjData* d, int finger, int first, int count) {
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
-    const int other = con.geom1 == finger ? con.geom2 : con.geom2 == finger ? con.geom1 : -1;
+    const int other = con.geom[0] == finger ? con.geom[1] : con.geom[1] == finger ? con.geom[0] : -1;
     if (other >= first && other < first + count) return true;
   }
   return false;

@@ -70,7 +70,7 @@ double max_object_penetration(const sim::Workcell& wc, const mjData* d) {
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
     if (con.exclude) continue;
-    if (!is_object_geom(wc, con.geom1) && !is_object_geom(wc, con.geom2)) continue;
+    if (!is_object_geom(wc, con.geom[0]) && !is_object_geom(wc, con.geom[1])) continue;
     deepest = std::max(deepest, -con.dist);
   }
   return deepest;

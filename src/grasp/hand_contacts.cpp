@@ -117,6 +117,28 @@ std::vector<int> HandContactFinder::touching_hand_geoms() const {
   return geoms;
 }
 
+namespace {
+
+// The contact frame from the narrow phase's normal and tangent: normal,
+// tangent made orthogonal to it (or any perpendicular when there is none),
+// and their cross product.
+void contact_frame(const mjtNum normal[3], const mjtNum tangent[3], mjtNum frame[9]) {
+  mju_copy3(frame, normal);
+  mju_normalize3(frame);
+  mjtNum t[3];
+  mju_copy3(t, tangent);
+  mju_addToScl3(t, frame, -mju_dot3(t, frame));
+  if (mju_normalize3(t) < mjMINVAL) {
+    const mjtNum axis[3] = {std::abs(frame[0]) < 0.5 ? 1.0 : 0.0, std::abs(frame[0]) < 0.5 ? 0.0 : 1.0, 0.0};
+    mju_cross(t, frame, axis);
+    mju_normalize3(t);
+  }
+  mju_copy3(frame + 3, t);
+  mju_cross(frame + 6, frame, t);
+}
+
+}  // namespace
+
 int HandContactFinder::collide_pair(int hand_geom, int object_geom, mjContact* con) const {
   // mj_collideGeoms of MuJoCo 2.2.2 for a dynamic (non-<pair>) geom pair:
   // order by type, margin the larger of the two, the bounding-sphere test,
@@ -131,7 +153,17 @@ int HandContactFinder::collide_pair(int hand_geom, int object_geom, mjContact* c
   if (m->geom_rbound[g1] > 0 && m->geom_rbound[g2] > 0 &&
       mju_dist3(data_->geom_xpos + 3 * g1, data_->geom_xpos + 3 * g2) > m->geom_rbound[g1] + m->geom_rbound[g2] + margin)
     return 0;
-  const int n = collide(m, data_, con, g1, g2, margin);
+  // MuJoCo 4 collision functions fill the narrow phase's part (distance,
+  // point, normal, tangent); the contact's frame is normal, tangent and their
+  // cross product, the first tangent made up when the function gives none.
+  mjPreContact pre[mjMAXCONPAIR];
+  const int n = collide(m, data_, pre, g1, g2, margin);
+  for (int i = 0; i < n; ++i) {
+    con[i] = mjContact{};
+    con[i].dist = pre[i].dist;
+    mju_copy3(con[i].pos, pre[i].pos);
+    contact_frame(pre[i].normal, pre[i].tangent, con[i].frame);
+  }
   mjtNum friction = 0;
   if (m->geom_priority[g1] != m->geom_priority[g2])
     friction = m->geom_friction[3 * (m->geom_priority[g1] > m->geom_priority[g2] ? g1 : g2)];
@@ -139,10 +171,9 @@ int HandContactFinder::collide_pair(int hand_geom, int object_geom, mjContact* c
     friction = std::max(m->geom_friction[3 * g1], m->geom_friction[3 * g2]);
   friction = std::max(static_cast<mjtNum>(mjMINMU), friction);
   for (int i = 0; i < n; ++i) {
-    con[i].geom1 = g1;
-    con[i].geom2 = g2;
+    con[i].geom[0] = g1;
+    con[i].geom[1] = g2;
     con[i].friction[0] = friction;
-    mju_normalize3(con[i].frame);
   }
   return n;
 }
@@ -196,9 +227,9 @@ std::array<double, kHandLinks> HandContactFinder::link_distances_by_mj_collision
   mj_collision(m, data_);
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
-    const bool o1 = is_object_geom(c.geom1), o2 = is_object_geom(c.geom2);
+    const bool o1 = is_object_geom(c.geom[0]), o2 = is_object_geom(c.geom[1]);
     if (o1 == o2) continue;
-    const int hand_geom = o1 ? c.geom2 : c.geom1;
+    const int hand_geom = o1 ? c.geom[1] : c.geom[0];
     const int link = link_of_body(m->geom_bodyid[hand_geom]);
     if (link < 0) continue;
     dist[static_cast<std::size_t>(link)] = std::min(dist[static_cast<std::size_t>(link)], static_cast<double>(c.dist));

@@ -370,9 +370,9 @@ void HandGraspEvaluator::merge_link_contacts(const std::vector<mjContact>& conta
   };
   std::array<Sum, kHandLinks> sums;
   for (const mjContact& c : contacts) {
-    const bool o1 = contacts_->is_object_geom(c.geom1), o2 = contacts_->is_object_geom(c.geom2);
+    const bool o1 = contacts_->is_object_geom(c.geom[0]), o2 = contacts_->is_object_geom(c.geom[1]);
     if (o1 == o2 || c.dist >= params_.contact_margin) continue;
-    const int hand_geom = o1 ? c.geom2 : c.geom1;
+    const int hand_geom = o1 ? c.geom[1] : c.geom[0];
     const int link = contacts_->link_of_body(model_->geom_bodyid[hand_geom]);
     if (link < 0) continue;
     ++r.raw_contacts;

@@ -375,7 +375,7 @@ void PokingWorld::step_finger(const Vec2& from, const Vec2& velocity, double dur
     if (rec && !rec->touched)
       for (int c = 0; c < data_->ncon; ++c) {
         const mjContact& con = data_->contact[c];
-        if (con.geom1 == finger_geom_ || con.geom2 == finger_geom_) rec->touched = true;
+        if (con.geom[0] == finger_geom_ || con.geom[1] == finger_geom_) rec->touched = true;
       }
     if (rec && record_every > 0 && i % record_every == 0) {
       rec->finger_path.emplace_back(data_->qpos[finger_qpos_], data_->qpos[finger_qpos_ + 1]);
@@ -433,7 +433,7 @@ std::vector<SupportLoad> PokingWorld::support_loads() {
   for (int c = 0; c < data_->ncon; ++c) {
     const mjContact& con = data_->contact[c];
     for (std::size_t k = 0; k < support_geoms_.size(); ++k)
-      if (con.geom1 == support_geoms_[k] || con.geom2 == support_geoms_[k]) {
+      if (con.geom[0] == support_geoms_[k] || con.geom[1] == support_geoms_[k]) {
         mjtNum force[6];
         mj_contactForce(m, data_.get(), c, force);
         loads[k].normal_force += std::abs(force[0]);

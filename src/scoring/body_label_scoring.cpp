@@ -18,7 +18,7 @@ TrueOwner true_owner(const mjModel* m, const mjData* d, const Eigen::Vector3d& c
                                         (0.003 * v).eval(), (-0.003 * v).eval()}) {
     const Eigen::Vector3d dir = (p + offset - camera).normalized();
     int geom = -1;
-    const double hit = mj_ray(m, d, camera.data(), dir.data(), nullptr, 1, -1, &geom);
+    const double hit = mj_ray(m, d, camera.data(), dir.data(), nullptr, 1, -1, &geom, nullptr);
     if (geom < 0 || hit < 0) continue;
     if (std::abs(hit - depth) < best) best = std::abs(hit - depth), best_geom = geom;
   }

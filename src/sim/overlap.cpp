@@ -48,8 +48,8 @@ std::vector<ObjectOverlap> overlapping_objects(const std::vector<ObjectInstance>
   std::map<std::pair<std::size_t, std::size_t>, double> deepest;
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
-    const int root1 = m->body_rootid[m->geom_bodyid[con.geom1]];
-    const int root2 = m->body_rootid[m->geom_bodyid[con.geom2]];
+    const int root1 = m->body_rootid[m->geom_bodyid[con.geom[0]]];
+    const int root2 = m->body_rootid[m->geom_bodyid[con.geom[1]]];
     const std::size_t a = object_of_root.at(root1), b = object_of_root.at(root2);
     if (a == b || -con.dist <= tolerance) continue;
     double& depth = deepest[{std::min(a, b), std::max(a, b)}];

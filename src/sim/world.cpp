@@ -1,5 +1,6 @@
 #include "sim/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -53,10 +54,10 @@ ModelPtr compile_mjcf(const std::string& xml) {
   mjVFS vfs;
   mj_defaultVFS(&vfs);
   const char* name = "oacbench_workcell.xml";
-  if (mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(xml.size())) != 0)
-    throw ModelError("cannot allocate the model text in MuJoCo's VFS");
-  const int idx = mj_findFileVFS(&vfs, name);
-  std::memcpy(vfs.filedata[idx], xml.data(), xml.size());
+  if (mj_addBufferVFS(&vfs, name, xml.data(), static_cast<int>(xml.size())) != 0) {
+    mj_deleteVFS(&vfs);
+    throw ModelError("cannot put the model text in MuJoCo's VFS");
+  }
   char error[2048] = "";
   mjModel* m = mj_loadXML(name, &vfs, error, sizeof error);
   mj_deleteVFS(&vfs);
@@ -74,6 +75,13 @@ DataPtr make_data(const mjModel* m) {
   mjData* d = mj_makeData(m);
   if (!d) throw ModelError("mj_makeData failed");
   return DataPtr(d);
+}
+
+int solver_iterations(const mjData* d) {
+  const int islands = std::clamp(d->nisland, 1, static_cast<int>(mjNISLAND));
+  int sum = 0;
+  for (int i = 0; i < islands; ++i) sum += d->solver_niter[i];
+  return sum;
 }
 
 void step(const mjModel* m, mjData* d, int n) {

@@ -43,6 +43,10 @@ DataPtr make_data(const mjModel* m);
 // warning or a non-finite state.
 void step(const mjModel* m, mjData* d, int n = 1);
 
+// The constraint solver's iterations of the last step, summed over the
+// constraint islands (MuJoCo keeps one count per island).
+int solver_iterations(const mjData* d);
+
 // Puts the randomised objects at random drop poses above the floor, spaced so
 // that their bounding spheres do not overlap (then physics settles them).
 // `upright_probability` < 0: the randomiser's own (RandomiserSpec).

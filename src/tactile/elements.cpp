@@ -25,7 +25,7 @@ Eigen::Vector3d force_on(const mjModel* m, const mjData* d, int contact, int geo
   Eigen::Vector3d w = Eigen::Vector3d::Zero();
   for (int k = 0; k < 3; ++k)
     for (int i = 0; i < 3; ++i) w[i] += f[k] * c.frame[3 * k + i];
-  return c.geom2 == geom ? w : Eigen::Vector3d(-w);
+  return c.geom[1] == geom ? w : Eigen::Vector3d(-w);
 }
 
 // A contact in an element's frame, given as origin and row-major rotation.
@@ -102,7 +102,7 @@ void element_frame(const mjData* d, const Element& e, mjtNum origin[3], mjtNum r
     return;
   }
   // What mj_kinematics does for a site (mj_local2Global, not the body's frame).
-  mju_rotVecMat(origin, e.pos.data(), d->xmat + 9 * e.body);
+  mju_mulMatVec3(origin, e.pos.data(), d->xmat + 9 * e.body);
   mju_addTo3(origin, d->xpos + 3 * e.body);
   mjtNum q[4];
   mju_mulQuat(q, d->xquat + 4 * e.body, e.quat.data());
@@ -115,7 +115,7 @@ std::vector<TipContact> tip_contacts(const mjModel* m, const mjData* d, const El
   std::vector<TipContact> out;
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
-    if (c.geom1 != e.tip_geom && c.geom2 != e.tip_geom) continue;
+    if (c.geom[0] != e.tip_geom && c.geom[1] != e.tip_geom) continue;
     if (c.exclude) continue;  // in the margin but not active: no force
     out.push_back(in_element_frame(d, e, Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]), force_on(m, d, i, e.tip_geom)));
   }
@@ -208,7 +208,7 @@ int TactileSensors::pad_of_contact(const mjData* d, int contact, int geom) const
   // edge's normal may lean 45 degrees or more toward a flank from anywhere
   // on the inner face, and the flank's module ends at that face's edge.
   const mjContact& c = d->contact[contact];
-  const double sign = c.geom1 == geom ? 1.0 : -1.0;
+  const double sign = c.geom[0] == geom ? 1.0 : -1.0;
   const bool box = model_->geom_type[geom] == mjGEOM_BOX;
   constexpr double kOffFace = 1e-3;  // m
   int best = -1;
@@ -249,7 +249,7 @@ std::vector<std::vector<TipContact>> TactileSensors::contacts(const mjData* d) c
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
     if (c.exclude) continue;
-    for (int geom : {c.geom1, c.geom2}) {
+    for (int geom : {c.geom[0], c.geom[1]}) {
       const Eigen::Vector3d pos(c.pos[0], c.pos[1], c.pos[2]);
       if (const int k = element_of_geom_[geom]; k >= 0)
         out[k].push_back(in_element_frame(d, elements_[k], pos, force_on(model_, d, i, geom)));

@@ -153,8 +153,7 @@ Model compile(const std::string& xml) {
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* name = "render_test.xml";
-  EXPECT_EQ(mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())), 0);
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name)], xml.data(), xml.size());
+  EXPECT_EQ(mj_addBufferVFS(vfs.get(), name, xml.data(), static_cast<int>(xml.size())), 0);
   char error[1000] = "";
   Model m(mj_loadXML(name, vfs.get(), error, sizeof error));
   mj_deleteVFS(vfs.get());

@@ -146,9 +146,9 @@ TEST(Collision, HomeIsFreeAtEveryOpening) {
   robot::set_configuration(cell.m(), cell.d.get(), cell.ids, robot::kHome);
   for (int c = 0; c < cell.d->ncon; ++c) {
     const auto& con = cell.d->contact[c];
-    EXPECT_FALSE(is_moving_robot_body(cell.m(), cell.m()->geom_bodyid[con.geom1]) ||
-                 is_moving_robot_body(cell.m(), cell.m()->geom_bodyid[con.geom2]))
-        << name_of(cell.m(), con.geom1) << " / " << name_of(cell.m(), con.geom2);
+    EXPECT_FALSE(is_moving_robot_body(cell.m(), cell.m()->geom_bodyid[con.geom[0]]) ||
+                 is_moving_robot_body(cell.m(), cell.m()->geom_bodyid[con.geom[1]]))
+        << name_of(cell.m(), con.geom[0]) << " / " << name_of(cell.m(), con.geom[1]);
   }
 }
 
@@ -202,8 +202,8 @@ TEST(Collision, TheStorageBoxIsPartOfTheCell) {
   robot::set_configuration(cell.m(), cell.d.get(), cell.ids, q);
   bool mujoco_agrees = false;
   for (int c = 0; c < cell.d->ncon; ++c)
-    mujoco_agrees |= name_of(cell.m(), cell.d->contact[c].geom1) == "storage_box_wall_yp" ||
-                     name_of(cell.m(), cell.d->contact[c].geom2) == "storage_box_wall_yp";
+    mujoco_agrees |= name_of(cell.m(), cell.d->contact[c].geom[0]) == "storage_box_wall_yp" ||
+                     name_of(cell.m(), cell.d->contact[c].geom[1]) == "storage_box_wall_yp";
   EXPECT_TRUE(mujoco_agrees);
   // 5 mm above the wall: free, and the wall is the nearest thing.
   const Joints above = ik_near_home(tcp_down(sim::CellLayout::storage_box_center[0], wall_y, kFloorZ + 0.12 + kFingerBelowTcp + 0.005));
@@ -279,7 +279,7 @@ TEST(Collision, FindsTheGripperHittingTheArm) {
       robot::set_configuration(cell.m(), cell.d.get(), cell.ids, q);
       bool mujoco_agrees = false;
       for (int c = 0; c < cell.d->ncon; ++c) {
-        const auto a = name_of(cell.m(), cell.d->contact[c].geom1), b = name_of(cell.m(), cell.d->contact[c].geom2);
+        const auto a = name_of(cell.m(), cell.d->contact[c].geom[0]), b = name_of(cell.m(), cell.d->contact[c].geom[1]);
         if ((a == pair.robot_geom && b == pair.other) || (b == pair.robot_geom && a == pair.other)) mujoco_agrees = true;
       }
       EXPECT_TRUE(mujoco_agrees) << pair.robot_geom << " / " << pair.other;
@@ -308,7 +308,7 @@ TEST(Collision, AgreesWithMujocoOnRandomConfigurations) {
     robot::set_configuration(m, cell.d.get(), cell.ids, q, opening / 2);
     bool mj_self = false, mj_env = false;
     for (int c = 0; c < cell.d->ncon; ++c) {
-      const int b1 = m->geom_bodyid[cell.d->contact[c].geom1], b2 = m->geom_bodyid[cell.d->contact[c].geom2];
+      const int b1 = m->geom_bodyid[cell.d->contact[c].geom[0]], b2 = m->geom_bodyid[cell.d->contact[c].geom[1]];
       const bool r1 = is_robot_body(m, b1), r2 = is_robot_body(m, b2);
       if (r1 && r2) mj_self = true;
       else if (is_moving_robot_body(m, b1) || is_moving_robot_body(m, b2)) mj_env = true;
@@ -325,8 +325,8 @@ TEST(Collision, AgreesWithMujocoOnRandomConfigurations) {
       for (const auto& p : world.all_collisions(q, opening))
         std::printf("  FCL %s: %s / %s\n", robot::to_string(p.kind), p.robot_geom.c_str(), p.other.c_str());
       for (int c = 0; c < cell.d->ncon; ++c)
-        std::printf("  MuJoCo: %s / %s dist %.2e\n", name_of(m, cell.d->contact[c].geom1).c_str(),
-                    name_of(m, cell.d->contact[c].geom2).c_str(), cell.d->contact[c].dist);
+        std::printf("  MuJoCo: %s / %s dist %.2e\n", name_of(m, cell.d->contact[c].geom[0]).c_str(),
+                    name_of(m, cell.d->contact[c].geom[1]).c_str(), cell.d->contact[c].dist);
     }
   }
   std::printf("self-collision: %d of %d configurations, agreement %.1f %%; floor/cell: %d, agreement %.1f %%\n",
@@ -348,7 +348,7 @@ TEST(Collision, BoundaryAgreesWithMujoco) {
   auto mujoco_hit = [&](const Joints& q) {
     robot::set_configuration(m, cell.d.get(), cell.ids, q);
     for (int c = 0; c < cell.d->ncon; ++c) {
-      const int b1 = m->geom_bodyid[cell.d->contact[c].geom1], b2 = m->geom_bodyid[cell.d->contact[c].geom2];
+      const int b1 = m->geom_bodyid[cell.d->contact[c].geom[0]], b2 = m->geom_bodyid[cell.d->contact[c].geom[1]];
       if (is_moving_robot_body(m, b1) || is_moving_robot_body(m, b2)) return true;
     }
     return false;

@@ -239,7 +239,7 @@ TEST(Gripper, ClosingOnAnObjectSqueezesWithTheForceLimit) {
     const int finger = sim::require_id(m, mjOBJ_GEOM, "pg70_finger_pos");
     double normal = 0;
     for (int c = 0; c < d->ncon; ++c) {
-      if (d->contact[c].geom1 != finger && d->contact[c].geom2 != finger) continue;
+      if (d->contact[c].geom[0] != finger && d->contact[c].geom[1] != finger) continue;
       mjtNum f[6];
       mj_contactForce(m, d.get(), c, f);
       normal += f[0];

@@ -37,15 +37,14 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 // Compiles MJCF text from memory; the includes are absolute paths on disk.
 ModelPtr compile(const std::string& xml, std::string* error) {
-  auto vfs = std::make_unique<mjVFS>();  // ~2 MB: not on the stack
+  auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* file = "object_test.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), file, static_cast<int>(xml.size())) != 0) {
-    *error = "VFS full";
+  if (mj_addBufferVFS(vfs.get(), file, xml.data(), static_cast<int>(xml.size())) != 0) {
+    *error = "cannot put the model in the VFS";
+    mj_deleteVFS(vfs.get());
     return nullptr;
   }
-  const int idx = mj_findFileVFS(vfs.get(), file);
-  std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
   char err[1000] = "";
   ModelPtr m(mj_loadXML(file, vfs.get(), err, sizeof err));
   mj_deleteVFS(vfs.get());
@@ -295,7 +294,7 @@ TEST(Objects, VesselsAreOpenWithABrimAtTheirHeight) {
     const mjtByte object_group[mjNGROUP] = {0, 0, 1, 0, 0, 0};  // class "object" is group 2
     int geom = -1;
     const mjtNum top[3] = {0, 0, 1}, down[3] = {0, 0, -1};
-    const double hit = mj_ray(m.get(), d.get(), top, down, object_group, 1, -1, &geom);
+    const double hit = mj_ray(m.get(), d.get(), top, down, object_group, 1, -1, &geom, nullptr);
     ASSERT_GE(geom, 0);
     EXPECT_NEAR(1 - hit, inst.size.at(v.floor_param), 1e-6);
 
@@ -303,7 +302,7 @@ TEST(Objects, VesselsAreOpenWithABrimAtTheirHeight) {
     const double wall = inst.size.count("wall") ? inst.size.at("wall") : inst.size.at("thickness");
     const double brim_r = inst.size.at("radius") - wall / 2;
     const mjtNum at_wall[3] = {brim_r, 0.001, 1};
-    const double wall_hit = mj_ray(m.get(), d.get(), at_wall, down, object_group, 1, -1, &geom);
+    const double wall_hit = mj_ray(m.get(), d.get(), at_wall, down, object_group, 1, -1, &geom, nullptr);
     ASSERT_GE(geom, 0);
     EXPECT_NEAR(1 - wall_hit, inst.size.at("height"), 0.002);
   }
@@ -318,7 +317,7 @@ TEST(Objects, VesselsAreOpenWithABrimAtTheirHeight) {
   const mjtByte object_group[mjNGROUP] = {0, 0, 1, 0, 0, 0};
   int geom = -1;
   const mjtNum top[3] = {0, 0, 1}, down[3] = {0, 0, -1};
-  const double hit = mj_ray(m.get(), d.get(), top, down, object_group, 1, -1, &geom);
+  const double hit = mj_ray(m.get(), d.get(), top, down, object_group, 1, -1, &geom, nullptr);
   EXPECT_NEAR(1 - hit, inst.size.at("height") - inst.size.at("rim_depth"), 1e-6);
 }
 
@@ -440,9 +439,9 @@ TEST(Objects, RoundWallsAreDrawnSmoothAndCollideAsBoxes) {
   const mjtByte drawn[mjNGROUP] = {0, 0, 1, 0, 0, 0}, colliding[mjNGROUP] = {0, 0, 0, 1, 0, 0};
   int geom = -1;
   // flg_static 0: the floor is static (and mj_ray tests static geoms whatever their group).
-  const double drawn_hit = mj_ray(m.get(), d.get(), from, down, drawn, 0, -1, &geom);
+  const double drawn_hit = mj_ray(m.get(), d.get(), from, down, drawn, 0, -1, &geom, nullptr);
   EXPECT_LT(drawn_hit, 0) << (geom >= 0 ? mj_id2name(m.get(), mjOBJ_GEOM, geom) : "");
-  EXPECT_GT(mj_ray(m.get(), d.get(), from, down, colliding, 0, -1, &geom), 0);
+  EXPECT_GT(mj_ray(m.get(), d.get(), from, down, colliding, 0, -1, &geom, nullptr), 0);
   EXPECT_EQ(m->geom_type[geom], mjGEOM_BOX);
 }
 
@@ -468,7 +467,7 @@ TEST(Objects, BrimCirclesLieOnTheWallsTop) {
     const double mid = (brim->outer_radius + brim->inner_radius) / 2;
     const mjtNum from[3] = {mid, 0, 1}, down[3] = {0, 0, -1};
     int geom = -1;
-    const double hit = mj_ray(m.get(), d.get(), from, down, drawn, 1, -1, &geom);
+    const double hit = mj_ray(m.get(), d.get(), from, down, drawn, 1, -1, &geom, nullptr);
     ASSERT_GE(hit, 0);
     EXPECT_NEAR(1 - hit, brim->centre[2], 0.002);
   }

@@ -684,10 +684,10 @@ TEST(TactileElements, AContactOnTheShellLoadsTheModuleOfItsFace) {
     const int tip = mj_name2id(m, mjOBJ_GEOM, ("tac_" + finger + "_inner_0_tip").c_str());
     int contact = -1;
     for (int c = 0; c < d->ncon && contact < 0; ++c)
-      if (d->contact[c].geom1 == tip || d->contact[c].geom2 == tip) contact = c;
+      if (d->contact[c].geom[0] == tip || d->contact[c].geom[1] == tip) contact = c;
     ASSERT_GE(contact, 0) << finger;
     const mjContact original = d->contact[contact];
-    const int object = original.geom1 == tip ? original.geom2 : original.geom1;
+    const int object = original.geom[0] == tip ? original.geom[1] : original.geom[0];
     mjtNum f[6];
     mj_contactForce(m, d, contact, f);
     const double load = f[0];
@@ -699,7 +699,7 @@ TEST(TactileElements, AContactOnTheShellLoadsTheModuleOfItsFace) {
     auto arrays_loaded = [&](const Eigen::Vector3d& local, const Eigen::Vector3d& normal, bool shell_first) {
       mjContact& k = d->contact[contact];
       k = original;
-      k.geom1 = shell_first ? shell : object, k.geom2 = shell_first ? object : shell;
+      k.geom[0] = shell_first ? shell : object, k.geom[1] = shell_first ? object : shell;
       const mjtNum* r = d->geom_xmat + 9 * shell;
       Eigen::Vector3d n, pos;
       for (int i = 0; i < 3; ++i) {
@@ -827,7 +827,7 @@ void expect_filter_changes_nothing(const std::string& object, double override_ma
   auto pad_touches = [&](const mjData* d) {
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& k = d->contact[c];
-      if ((is_tactile(k.geom1) && m->geom_bodyid[k.geom2] == body) || (is_tactile(k.geom2) && m->geom_bodyid[k.geom1] == body))
+      if ((is_tactile(k.geom[0]) && m->geom_bodyid[k.geom[1]] == body) || (is_tactile(k.geom[1]) && m->geom_bodyid[k.geom[0]] == body))
         return true;
     }
     return false;
@@ -841,7 +841,7 @@ void expect_filter_changes_nothing(const std::string& object, double override_ma
     ASSERT_EQ(own->ncon, ours->ncon) << object << " step " << step;
     for (int c = 0; c < own->ncon; ++c) {
       const mjContact &a = own->contact[c], &b = ours->contact[c];
-      ASSERT_TRUE(a.geom1 == b.geom1 && a.geom2 == b.geom2 && a.dist == b.dist &&
+      ASSERT_TRUE(a.geom[0] == b.geom[0] && a.geom[1] == b.geom[1] && a.dist == b.dist &&
                   std::memcmp(a.pos, b.pos, sizeof a.pos) == 0 && std::memcmp(a.frame, b.frame, sizeof a.frame) == 0)
           << object << " step " << step << " contact " << c;
     }

@@ -422,8 +422,7 @@ TEST(Primitives2DRendered, BoxPrimitivesLieOnTheProjectedEdges) {
   const std::string xml = BoxScene::xml();
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
-  ASSERT_EQ(mj_makeEmptyFileVFS(vfs.get(), "box.xml", static_cast<int>(xml.size())), 0);
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "box.xml")], xml.data(), xml.size());
+  ASSERT_EQ(mj_addBufferVFS(vfs.get(), "box.xml", xml.data(), static_cast<int>(xml.size())), 0);
   char error[1000] = "";
   mjModel* model = mj_loadXML("box.xml", vfs.get(), error, sizeof error);
   mj_deleteVFS(vfs.get());
