@@ -24,6 +24,8 @@ execute_process(
   OUTPUT_VARIABLE _oac_mujoco_out ERROR_VARIABLE _oac_mujoco_err RESULT_VARIABLE _oac_mujoco_rc
   OUTPUT_STRIP_TRAILING_WHITESPACE)
 if(NOT _oac_mujoco_rc EQUAL 0)
+  string(STRIP "${_oac_mujoco_err}" _oac_mujoco_err)
+  string(REGEX REPLACE ".*\n" "" _oac_mujoco_err "${_oac_mujoco_err}")  # the exception's line
   message(FATAL_ERROR "the environment's Python cannot import mujoco (${_oac_mujoco_err}). " ${_oac_mujoco_howto})
 endif()
 string(REPLACE "\n" ";" _oac_mujoco_out "${_oac_mujoco_out}")

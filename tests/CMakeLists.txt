@@ -23,7 +23,9 @@ function(oac_add_test source)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # cli_run.hpp
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ${OACBENCH_SOURCE_DIR_DEFINITION}
-                                             OACBENCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+                                             OACBENCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             OACBENCH_MUJOCO_VERSION="${OACBENCH_MUJOCO_VERSION}"
+                                             OACBENCH_PYTHON="${OACBENCH_PYTHON}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 ENVIRONMENT "${OAC_TEST_ENVIRONMENT}")
 endfunction()
 
@@ -104,9 +106,9 @@ set_tests_properties(docs_scenarios_in_sync PROPERTIES ENVIRONMENT "${OAC_TEST_E
 # The layers: every include of src/ and every oac_* link against the "may
 # include" column of docs/architecture.md; and that check itself, on copies of
 # the checkout with an upward include, a stale row or a wrong link planted.
-add_test(NAME layers_declared COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layers.py ${CMAKE_SOURCE_DIR})
+add_test(NAME layers_declared COMMAND ${OACBENCH_PYTHON} ${CMAKE_SOURCE_DIR}/tools/check_layers.py ${CMAKE_SOURCE_DIR})
 add_test(NAME layers_check_catches_faults
-         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layers_test.py ${CMAKE_SOURCE_DIR})
+         COMMAND ${OACBENCH_PYTHON} ${CMAKE_SOURCE_DIR}/tools/check_layers_test.py ${CMAKE_SOURCE_DIR})
 
 # The quick suite's metrics against their committed baseline (docs/results-db.md,
 # "Baselines"; regenerate with tools/update_baseline.sh). Runs after
@@ -121,7 +123,7 @@ set_tests_properties(baseline_check_quick PROPERTIES FIXTURES_REQUIRED quick_sui
 # trials loaded, a metric plotted over git revisions (Debian's python3, which
 # has python3-pandas and python3-matplotlib).
 add_test(NAME results_pandas_example
-         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/results_pandas.py ${CMAKE_BINARY_DIR}/suite-quick/results.sqlite
+         COMMAND ${OACBENCH_PYTHON} ${CMAKE_SOURCE_DIR}/tools/results_pandas.py ${CMAKE_BINARY_DIR}/suite-quick/results.sqlite
                  --scenario tactile-calibration --metric slope --out ${CMAKE_BINARY_DIR}/results_pandas_example.png)
 set_tests_properties(results_pandas_example PROPERTIES FIXTURES_REQUIRED quick_suite_results)
 
@@ -132,6 +134,12 @@ set_tests_properties(results_pandas_example PROPERTIES FIXTURES_REQUIRED quick_s
 # seed. Debian's python3, with python3-numpy and python3-opencv.
 foreach(example_case RandomGrasps TopDownStereo SharedModule)
   add_test(NAME example_strategies_python.${example_case}
-           COMMAND /usr/bin/python3 -m unittest -v test_example_strategies.${example_case}
+           COMMAND ${OACBENCH_PYTHON} -m unittest -v test_example_strategies.${example_case}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
 endforeach()
+
+# A missing or wrong MuJoCo in the environment stops the configure step (and
+# so tools/setup.sh) with the version needed and how to get it.
+add_test(NAME setup_refuses_a_wrong_mujoco
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup/mujoco_refused.sh ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/setup-refusal ${OACBENCH_MUJOCO_VERSION})

@@ -19,7 +19,11 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string python_interpreter() {
-  // Debian's python3 has matplotlib; a pyenv python3 first on PATH may not.
+  // The checkout's environment (tools/setup.sh): Debian's interpreter with
+  // its matplotlib, pandas and OpenCV, and the pinned MuJoCo. A pyenv python3
+  // first on PATH may have none of them.
+  const fs::path environment = data_dir() / ".venv/bin/python";
+  if (fs::exists(environment)) return environment.string();
   return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
 }
 

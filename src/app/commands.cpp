@@ -30,6 +30,15 @@ std::string joined_command(int argc, char** argv) {
 }  // namespace
 
 int main_entry(int argc, char** argv) {
+  // Built against one MuJoCo (the pinned wheel's headers); a different
+  // library found at run time would simulate other physics without a word.
+  if (mj_version() != mjVERSION_HEADER) {
+    std::fprintf(stderr,
+                 "oacbench: built for MuJoCo %d.%d.%d but loaded the MuJoCo library %s; run tools/setup.sh, which "
+                 "installs the pinned version (tools/requirements.txt) into .venv\n",
+                 mjVERSION_HEADER / 1000000, mjVERSION_HEADER / 1000 % 1000, mjVERSION_HEADER % 1000, mj_versionString());
+    return 1;
+  }
   sim::install_mujoco_handlers();
   CLI::App app{"oacbench: the PACO-PLUS D4.1.2 experiments as scored, repeatable MuJoCo scenarios"};
   app.require_subcommand(1);

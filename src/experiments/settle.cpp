@@ -127,6 +127,20 @@ harness::TrialResult run_settle(harness::TrialContext& ctx, const SettleParams& 
     }
   }
 
+  // Which objects kept the scene from settling, and how fast they went when
+  // the time ran out: the first thing to look at when `settled` is 0.
+  nlohmann::json still_moving = nlohmann::json::array();
+  if (!settled)
+    for (std::size_t i = 0; i < wc.objects.size(); ++i) {
+      const int dof = wc.object_dof[i];
+      if (dof < 0) continue;
+      const double* v = ctx.data->qvel + dof;
+      const double lin = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      const double ang = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5]);
+      if (lin >= v_rest || ang >= w_rest)
+        still_moving.push_back({{"object", wc.objects[i].name}, {"linear_speed", lin}, {"angular_speed", ang}});
+    }
+
   // A resting scene must stay put: energy drift and penetration over a window.
   const double e_rest = object_energy(wc, ctx.data);
   double penetration = max_object_penetration(wc, ctx.data);
@@ -145,6 +159,7 @@ harness::TrialResult run_settle(harness::TrialContext& ctx, const SettleParams& 
   r.metrics["time_to_rest_s"] = time_to_rest;
   r.metrics["max_penetration_mm"] = penetration * 1000.0;
   r.metrics["energy_drift"] = (e_end - e_rest) / released;
+  if (!settled) r.details["still_moving"] = still_moving;
   r.events = robot.events();
   r.images = skills::save_trial_images(ctx, "settled");
   return r;

@@ -208,7 +208,7 @@ TEST(Harness, SummaryHasTheContractFields) {
   EXPECT_EQ(s["params"]["rest_linear_speed"].get<double>(), 0.005);
   for (const char* stat : {"mean", "std", "min", "max", "n"}) EXPECT_TRUE(s["metrics"]["at_rest_fraction"].contains(stat));
   EXPECT_GT(s["timing"]["sim_seconds"].get<double>(), 0.0);
-  EXPECT_EQ(s["versions"]["mujoco"], "2.2.2");
+  EXPECT_EQ(s["versions"]["mujoco"], OACBENCH_MUJOCO_VERSION);  // the pinned wheel (tools/requirements.txt)
   fs::remove_all(dir);
 }
 
