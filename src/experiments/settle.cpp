@@ -2,6 +2,7 @@
 // Checks that the cell's contact model gives physically valid scenes before
 // any grasping is scored on them.
 #include <cmath>
+#include <utility>
 
 #include "experiments/experiments.hpp"
 #include "skills/session.hpp"
@@ -76,17 +77,32 @@ double max_object_penetration(const sim::Workcell& wc, const mjData* d) {
   return deepest;
 }
 
+// An object's linear and angular speed (m/s, rad/s) from its free joint.
+std::pair<double, double> object_speeds(const mjData* d, int dof) {
+  const double* v = d->qvel + dof;
+  return {std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5])};
+}
+
 int objects_at_rest(const sim::Workcell& wc, const mjData* d, double v_rest, double w_rest) {
   int n = 0;
   for (std::size_t i = 0; i < wc.objects.size(); ++i) {
-    const int dof = wc.object_dof[i];
-    if (dof < 0) continue;
-    const double* v = d->qvel + dof;
-    const double lin = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    const double ang = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5]);
+    if (wc.object_dof[i] < 0) continue;
+    const auto [lin, ang] = object_speeds(d, wc.object_dof[i]);
     if (lin < v_rest && ang < w_rest) ++n;
   }
   return n;
+}
+
+// The free objects above either rest speed, with their speeds.
+nlohmann::json moving_objects(const sim::Workcell& wc, const mjData* d, double v_rest, double w_rest) {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t i = 0; i < wc.objects.size(); ++i) {
+    if (wc.object_dof[i] < 0) continue;
+    const auto [lin, ang] = object_speeds(d, wc.object_dof[i]);
+    if (lin >= v_rest || ang >= w_rest)
+      out.push_back({{"object", wc.objects[i].name}, {"linear_speed", lin}, {"angular_speed", ang}});
+  }
+  return out;
 }
 
 harness::TrialResult run_settle(harness::TrialContext& ctx, const SettleParams& p) {
@@ -127,19 +143,14 @@ harness::TrialResult run_settle(harness::TrialContext& ctx, const SettleParams& 
     }
   }
 
+  harness::TrialResult r;
   // Which objects kept the scene from settling, and how fast they went when
   // the time ran out: the first thing to look at when `settled` is 0.
-  nlohmann::json still_moving = nlohmann::json::array();
-  if (!settled)
-    for (std::size_t i = 0; i < wc.objects.size(); ++i) {
-      const int dof = wc.object_dof[i];
-      if (dof < 0) continue;
-      const double* v = ctx.data->qvel + dof;
-      const double lin = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-      const double ang = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5]);
-      if (lin >= v_rest || ang >= w_rest)
-        still_moving.push_back({{"object", wc.objects[i].name}, {"linear_speed", lin}, {"angular_speed", ang}});
-    }
+  if (!settled) {
+    r.details["still_moving"] = moving_objects(wc, ctx.data, v_rest, w_rest);
+    // All at rest at the end but not yet for rest_hold_s: since when.
+    if (rest_since >= 0) r.details["at_rest_since_s"] = rest_since;
+  }
 
   // A resting scene must stay put: energy drift and penetration over a window.
   const double e_rest = object_energy(wc, ctx.data);
@@ -152,14 +163,13 @@ harness::TrialResult run_settle(harness::TrialContext& ctx, const SettleParams& 
   const double e_end = object_energy(wc, ctx.data);
   const double released = std::max(e_start - e_rest, 1e-9);
 
-  harness::TrialResult r;
   r.metrics["objects"] = n_free;
   r.metrics["settled"] = settled ? 1.0 : 0.0;
   r.metrics["at_rest_fraction"] = n_free ? static_cast<double>(objects_at_rest(wc, ctx.data, v_rest, w_rest)) / n_free : 1.0;
   r.metrics["time_to_rest_s"] = time_to_rest;
   r.metrics["max_penetration_mm"] = penetration * 1000.0;
   r.metrics["energy_drift"] = (e_end - e_rest) / released;
-  if (!settled) r.details["still_moving"] = still_moving;
+  if (r.metrics["at_rest_fraction"] < 1.0) r.details["moving_after_window"] = moving_objects(wc, ctx.data, v_rest, w_rest);
   r.events = robot.events();
   r.images = skills::save_trial_images(ctx, "settled");
   return r;
