@@ -1,0 +1,199 @@
+// The hands and the tactile hardware built with mjSpec (model_hand.hpp,
+// model_tactile.hpp) compile to the same model as the MJCF fragments under
+// mjcf/ that the workcell still includes: every size and every array of the
+// compiled mjModel bit for bit (mjxmacro.h's MJMODEL_SIZES and
+// MJMODEL_POINTERS), each part on a minimal world (the shared defaults and
+// assets) once from the builders and once from the fragment.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+#include <mujoco/mjxmacro.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sim/model_builder.hpp"
+#include "sim/model_hand.hpp"
+#include "sim/model_tactile.hpp"
+
+namespace {
+
+using namespace oac::sim;
+
+const std::filesystem::path kMjcf = std::filesystem::path(OACBENCH_SOURCE_DIR) / "mjcf";
+constexpr const char* kToolMount = "<!--@tool-->";
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// What lies between a fragment's <mujocoinclude> tags.
+std::string fragment_body(const std::string& part) {
+  const std::string text = read_text(kMjcf / (part + ".xml"));
+  const auto open = text.find("<mujocoinclude>"), close = text.rfind("</mujocoinclude>");
+  if (open == std::string::npos || close == std::string::npos) throw std::runtime_error(part + ": not a fragment");
+  return text.substr(open + 15, close - open - 15);
+}
+
+// The fragments of a chain nested at each one's tool mount, as the workcell does.
+std::string chain_body(const std::vector<std::string>& parts) {
+  std::string body = kToolMount;
+  for (const auto& part : parts) body.replace(body.find(kToolMount), std::strlen(kToolMount), fragment_body(part));
+  return body;
+}
+
+// The minimal world: the workcell's compiler settings, the shared default
+// classes and materials, and the given bodies and top-level files.
+std::string world_mjcf(const std::string& bodies, const std::vector<std::string>& top_parts) {
+  std::string xml = "<mujoco model=\"parts\">\n  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
+                    "  <include file=\"" + (kMjcf / "scenes/defaults.xml").string() + "\"/>\n"
+                    "  <include file=\"" + (kMjcf / "scenes/assets.xml").string() + "\"/>\n"
+                    "  <worldbody>\n" + bodies + "  </worldbody>\n";
+  for (const auto& part : top_parts) xml += "  <include file=\"" + (kMjcf / (part + ".top.xml")).string() + "\"/>\n";
+  return xml + "</mujoco>\n";
+}
+
+// The plain PG70 (the hand-written pg70.xml) without its two finger bodies:
+// the housing the tactile fingers go on.
+std::string pg70_housing() {
+  const std::string plain = fragment_body("grippers/pg70");
+  const auto fingers = plain.find("<body name=\"pg70_finger_pos\"");
+  if (fingers == std::string::npos) throw std::runtime_error("pg70.xml: no finger body");
+  return plain.substr(0, fingers) + "</body>\n";
+}
+
+// Every size of `a` and `b` that differs, then (when the sizes agree) every
+// array, with its first differing entry.
+std::vector<std::string> model_differences(const mjModel* a, const mjModel* b) {
+  std::vector<std::string> out;
+#define X(name)                                                                                         \
+  if (a->name != b->name)                                                                               \
+    out.push_back(std::string(#name) + ": " + std::to_string(a->name) + " vs " + std::to_string(b->name));
+  MJMODEL_SIZES
+#undef X
+  if (!out.empty()) return out;
+  MJMODEL_POINTERS_PREAMBLE(a)
+#define X(type, name, rows, cols)                                                                                 \
+  {                                                                                                               \
+    const std::size_t count = static_cast<std::size_t>(a->rows) * static_cast<std::size_t>(cols);                 \
+    for (std::size_t i = 0; i < count; ++i)                                                                       \
+      if (std::memcmp(a->name + i, b->name + i, sizeof(type)) != 0) {                                             \
+        std::ostringstream o;                                                                                     \
+        o.precision(17);                                                                                          \
+        o << #name << "[" << i / static_cast<std::size_t>(cols) << "][" << i % static_cast<std::size_t>(cols) << "]: " \
+          << +a->name[i] << " vs " << +b->name[i];                                                                \
+        out.push_back(o.str());                                                                                   \
+        break;                                                                                                    \
+      }                                                                                                           \
+  }
+#define XNV X
+  MJMODEL_POINTERS
+#undef XNV
+#undef X
+  if (std::memcmp(&a->stat, &b->stat, sizeof a->stat) != 0) out.push_back("stat (the model's mean inertia, extent, centre)");
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const auto& line : lines) text += "  " + line + "\n";
+  return text;
+}
+
+// The compiled model of the fragments on the minimal world.
+ModelPtr from_fragments(const std::vector<std::string>& chain, const std::vector<std::string>& top_parts) {
+  return compile_spec(parse_mjcf_text(world_mjcf(chain_body(chain), top_parts), "fragments").get(), "fragments");
+}
+
+mjsBody* world_body(mjSpec* spec) { return mjs_findBody(spec, "world"); }
+
+TEST(ModelParts, CartesianMountIsItsFragment) {
+  auto built = parse_mjcf_text(world_mjcf("", {}), "world");
+  mjsBody* mount = add_cartesian_mount(built.get(), world_body(built.get()));
+  ASSERT_NE(mount, nullptr);
+  EXPECT_STREQ(mjs_getString(mjs_getName(mount->element)), "mount");
+  const auto expected = from_fragments({"robots/cartesian_mount"}, {"robots/cartesian_mount"});
+  const auto actual = compile_spec(built.get(), "built");
+  const auto differences = model_differences(expected.get(), actual.get());
+  EXPECT_TRUE(differences.empty()) << joined(differences);
+}
+
+TEST(ModelParts, TactileProbeOnTheCartesianMountIsItsFragments) {
+  auto built = parse_mjcf_text(world_mjcf("", {}), "world");
+  mjsBody* mount = add_cartesian_mount(built.get(), world_body(built.get()));
+  add_tactile_probe(built.get(), mount);
+  const auto expected = from_fragments({"robots/cartesian_mount", "grippers/tactile_probe"},
+                                       {"robots/cartesian_mount", "grippers/tactile_probe"});
+  const auto actual = compile_spec(built.get(), "built");
+  const auto differences = model_differences(expected.get(), actual.get());
+  EXPECT_TRUE(differences.empty()) << joined(differences);
+}
+
+TEST(ModelParts, Pg70TactileFingersAreTheirFragment) {
+  // The housing, the drive, the coupling, the jaw sensors and the excludes
+  // are the plain PG70's hand-written MJCF on both sides.
+  auto built = parse_mjcf_text(world_mjcf(pg70_housing(), {"grippers/pg70"}), "world");
+  add_pg70_tactile_fingers(built.get(), mjs_findBody(built.get(), "pg70"));
+  const auto expected = from_fragments({"grippers/pg70_tactile"}, {"grippers/pg70_tactile"});
+  const auto actual = compile_spec(built.get(), "built");
+  const auto differences = model_differences(expected.get(), actual.get());
+  EXPECT_TRUE(differences.empty()) << joined(differences);
+  EXPECT_EQ(actual->nnumeric, 40);
+  EXPECT_EQ(actual->ntext, 8);
+}
+
+TEST(ModelParts, KarlsruheHandIsItsFragment) {
+  auto built = parse_mjcf_text(world_mjcf("", {}), "world");
+  add_karlsruhe_hand(built.get(), world_body(built.get()));
+  const auto expected = from_fragments({"hands/karlsruhe_hand"}, {"hands/karlsruhe_hand"});
+  const auto actual = compile_spec(built.get(), "built");
+  const auto differences = model_differences(expected.get(), actual.get());
+  EXPECT_TRUE(differences.empty()) << joined(differences);
+}
+
+TEST(ModelParts, KarlsruheHandOnTheCartesianMountIsItsFragments) {
+  auto built = parse_mjcf_text(world_mjcf("", {}), "world");
+  add_karlsruhe_hand(built.get(), add_cartesian_mount(built.get(), world_body(built.get())));
+  const auto expected = from_fragments({"robots/cartesian_mount", "hands/karlsruhe_hand"},
+                                       {"robots/cartesian_mount", "hands/karlsruhe_hand"});
+  const auto actual = compile_spec(built.get(), "built");
+  const auto differences = model_differences(expected.get(), actual.get());
+  EXPECT_TRUE(differences.empty()) << joined(differences);
+}
+
+// The comparison sees a dimension off by a micrometre: the fingertip pad's
+// radius on one element, and the size it reports is the geom's.
+TEST(ModelParts, TheComparisonSeesAChangedDimension) {
+  auto built = parse_mjcf_text(world_mjcf("", {}), "world");
+  add_karlsruhe_hand(built.get(), world_body(built.get()));
+  mjsElement* tip = mjs_findElement(built.get(), mjOBJ_GEOM, "tac_index_tip_2_tip");
+  ASSERT_NE(tip, nullptr);
+  mjs_asGeom(tip)->size[0] += 1e-6;
+  const auto expected = from_fragments({"hands/karlsruhe_hand"}, {"hands/karlsruhe_hand"});
+  const auto actual = compile_spec(built.get(), "built");
+  const auto differences = model_differences(expected.get(), actual.get());
+  ASSERT_FALSE(differences.empty());
+  EXPECT_NE(joined(differences).find("geom_size["), std::string::npos) << joined(differences);
+}
+
+TEST(ModelParts, TheHandRefusesASpecInDegrees) {
+  auto built = new_spec("degrees");
+  built->compiler.degree = 1;
+  EXPECT_THROW(add_karlsruhe_hand(built.get(), world_body(built.get())), std::exception);
+}
+
+TEST(ModelParts, TheTactileFingersNeedTheSharedDefaults) {
+  auto built = new_spec("no defaults");
+  mjsBody* pg70 = mjs_addBody(world_body(built.get()), nullptr);
+  EXPECT_THROW(add_pg70_tactile_fingers(built.get(), pg70), std::exception);
+}
+
+}  // namespace
