@@ -607,7 +607,7 @@ TEST(TactileElements, FiveSidedFingersCarryFiveArraysOfFourAndReadTheGrip) {
     EXPECT_EQ(sensors.array(array).size(), 4u) << array;
   // The packages are not drawn, but their mass stays in the finger, as it
   // was compiled with a tip of its own (0.5 g) and a package (0.3 g) per
-  // element on the core (50 g): FINGER_INERTIA in tools/gen_tactile_mjcf.py.
+  // element on the core (50 g): micronav::kFingerInertia in sim/model_tactile.hpp.
   for (const char* finger : {"pg70_finger_pos", "pg70_finger_neg"})
     EXPECT_NEAR(m->body_mass[mj_name2id(m, mjOBJ_BODY, finger)], 0.050 + 20 * 0.0005 + 20 * 0.0003, 1e-12) << finger;
   const auto r = sensors.read(g.data.get(), nullptr);
@@ -641,7 +641,7 @@ TEST(TactileElements, ShellModulesOverTheOuterFlankAndTipFacesKnowWhereTheirElem
     EXPECT_FALSE(pad.geom_is_pad);
     EXPECT_NEAR(pad.half_size, 0.010, 2e-7);
     // The shell's face stands where the pads' tops did: the rubber's 2.0 mm
-    // (slab and dome, tools/gen_tactile_mjcf.py TIP_TOP) above the sensing plane.
+    // (slab and dome, micronav::kTipTop in sim/model_tactile.hpp) above the sensing plane.
     EXPECT_NEAR(pad.face_height, 0.0020136, 2e-6) << pad.frame.name;
     EXPECT_STREQ(mj_id2name(m, mjOBJ_GEOM, pad.geom), pad.frame.name.rfind("tac_fpos", 0) == 0 ? "pg70_finger_pos" : "pg70_finger_neg");
   }
