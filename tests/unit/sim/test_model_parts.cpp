@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/model_builder.hpp"
@@ -70,6 +71,20 @@ std::string pg70_housing() {
   return plain.substr(0, fingers) + "</body>\n";
 }
 
+// Which element row `row` of an array with `rows` rows is, by name, where
+// the rows are named objects.
+std::string row_label(const mjModel* m, const char* rows, std::size_t row) {
+  static const std::vector<std::pair<std::string, mjtObj>> kNamed = {
+      {"nbody", mjOBJ_BODY},   {"njnt", mjOBJ_JOINT},     {"ngeom", mjOBJ_GEOM},      {"nsite", mjOBJ_SITE},
+      {"nmesh", mjOBJ_MESH},   {"nmat", mjOBJ_MATERIAL},  {"neq", mjOBJ_EQUALITY},    {"nu", mjOBJ_ACTUATOR},
+      {"nsensor", mjOBJ_SENSOR}, {"nnumeric", mjOBJ_NUMERIC}, {"ntext", mjOBJ_TEXT}, {"nexclude", mjOBJ_EXCLUDE}};
+  std::string label = std::to_string(row);
+  for (const auto& [count, type] : kNamed)
+    if (count == rows)
+      if (const char* name = mj_id2name(m, type, static_cast<int>(row))) label.append(" ").append(name);
+  return label;
+}
+
 // Every size of `a` and `b` that differs, then (when the sizes agree) every
 // array, with its first differing entry.
 std::vector<std::string> model_differences(const mjModel* a, const mjModel* b) {
@@ -88,7 +103,8 @@ std::vector<std::string> model_differences(const mjModel* a, const mjModel* b) {
       if (std::memcmp(a->name + i, b->name + i, sizeof(type)) != 0) {                                             \
         std::ostringstream o;                                                                                     \
         o.precision(17);                                                                                          \
-        o << #name << "[" << i / static_cast<std::size_t>(cols) << "][" << i % static_cast<std::size_t>(cols) << "]: " \
+        o << #name << "[" << row_label(a, #rows, i / static_cast<std::size_t>(cols)) << "]["                    \
+          << i % static_cast<std::size_t>(cols) << "]: "                                                          \
           << +a->name[i] << " vs " << +b->name[i];                                                                \
         out.push_back(o.str());                                                                                   \
         break;                                                                                                    \
@@ -182,6 +198,28 @@ TEST(ModelParts, TheComparisonSeesAChangedDimension) {
   const auto differences = model_differences(expected.get(), actual.get());
   ASSERT_FALSE(differences.empty());
   EXPECT_NE(joined(differences).find("geom_size["), std::string::npos) << joined(differences);
+}
+
+// What a run writes is the spec saved as MJCF (spec_xml): the parts built
+// here read back as the same model when the spec is saved as written
+// (compiler savecompiled="false", every number exact). Saved as compiled
+// (MuJoCo's default) the numbers lose digits: the finger's 17-digit inertia
+// reads back as 0.066000000000000003 kg instead of 0.066000000000000017.
+TEST(ModelParts, TheBuiltPartsSavedAsWrittenReadBackTheSame) {
+  // The PG70 with the tactile fingers and the probe on the mount in one
+  // model; the hand (its own tcp site) on the mount in another.
+  auto grippers = parse_mjcf_text(world_mjcf(pg70_housing(), {"grippers/pg70"}), "world");
+  add_pg70_tactile_fingers(grippers.get(), mjs_findBody(grippers.get(), "pg70"));
+  add_tactile_probe(grippers.get(), add_cartesian_mount(grippers.get(), world_body(grippers.get())));
+  auto hand = parse_mjcf_text(world_mjcf("", {}), "world");
+  add_karlsruhe_hand(hand.get(), add_cartesian_mount(hand.get(), world_body(hand.get())));
+  for (mjSpec* built : {grippers.get(), hand.get()}) {
+    built->compiler.savecompiled = 0;
+    const auto compiled = compile_spec(built, "built");
+    const auto reread = compile_spec(parse_mjcf_text(spec_xml(built), "saved").get(), "saved");
+    const auto differences = model_differences(compiled.get(), reread.get());
+    EXPECT_TRUE(differences.empty()) << joined(differences);
+  }
 }
 
 TEST(ModelParts, TheHandRefusesASpecInDegrees) {
