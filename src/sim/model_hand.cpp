@@ -81,7 +81,7 @@ mjsBody* add_body(mjsBody* parent, const std::string& name, const Vec3& pos) {
   return body;
 }
 
-void add_finger(mjSpec* spec, mjsBody* palm2, const std::string& name, double y) {
+void add_finger(mjSpec* spec, mjsBody* palm2, const std::string& name, double y, ContactBits pads) {
   const std::string prefix = "karlsruhe_" + name;
   const double z0 = name == "index" ? kIndexBaseZ : kFingerBaseZ;
   mjsBody* proximal = add_body(palm2, prefix + "_proximal", {0, y, z0});
@@ -101,10 +101,10 @@ void add_finger(mjSpec* spec, mjsBody* palm2, const std::string& name, double y)
   std::vector<Vec3> centres;
   for (double z : {zc - 0.005, zc + 0.005})
     for (double yy : {-0.005, 0.005}) centres.push_back({-kFingerRadius, yy, z});
-  add_sphere_module(spec, distal, name + "_tip", centres, {-1.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, kHandContact);
+  add_sphere_module(spec, distal, name + "_tip", centres, {-1.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, pads);
 }
 
-void add_thumb(mjSpec* spec, mjsBody* palm1) {
+void add_thumb(mjSpec* spec, mjsBody* palm1, ContactBits pads) {
   mjsBody* proximal = add_body(palm1, "karlsruhe_thumb_proximal", kThumbBase);
   add_hinge(proximal, "karlsruhe_thumb_j0", {0, 1, 0});
   mjsGeom* bone = add_link_geom(proximal, "karlsruhe_thumb_proximal", mjGEOM_CAPSULE, "finger_dark", kLinkMass);
@@ -122,7 +122,7 @@ void add_thumb(mjSpec* spec, mjsBody* palm1) {
   std::vector<Vec3> centres;
   for (double x : {xc + 0.005, xc - 0.005})
     for (double yy : {-0.005, 0.005}) centres.push_back({x, yy, kFingerRadius});
-  add_sphere_module(spec, distal, "thumb_tip", centres, {0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, kHandContact);
+  add_sphere_module(spec, distal, "thumb_tip", centres, {0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, pads);
 }
 
 void add_site(mjsBody* body, const char* name, const Vec3& pos) {
@@ -181,7 +181,7 @@ void add_drive(mjSpec* spec) {
 
 }  // namespace
 
-mjsBody* add_karlsruhe_hand(mjSpec* spec, mjsBody* mount) {
+mjsBody* add_karlsruhe_hand(mjSpec* spec, mjsBody* mount, bool pads_collide) {
   if (spec->compiler.degree)
     throw ModelError("add_karlsruhe_hand: the spec reads angles in degrees; the hand's are radians");
   add_tactile_materials(spec);
@@ -210,8 +210,9 @@ mjsBody* add_karlsruhe_hand(mjSpec* spec, mjsBody* mount) {
   add_box(palm1, "karlsruhe_thenar", {-45 * kMm, -12 * kMm, 14 * kMm}, {palm_x[0], 12 * kMm, 33 * kMm}, 0.03);
   mjsBody* palm2 = add_body(palm1, "karlsruhe_palm2", kPalm2Pos);
   add_box(palm2, "karlsruhe_palm2", {-kFingerRadius, -10 * kMm, 0.0}, {21 * kMm, 83 * kMm, 40.4 * kMm}, 0.15);
-  for (const auto& [name, y] : kFingerBases) add_finger(spec, palm2, name, y);
-  add_thumb(spec, palm1);
+  const ContactBits pads = pads_collide ? kHandContact : ContactBits{0, 0};
+  for (const auto& [name, y] : kFingerBases) add_finger(spec, palm2, name, y, pads);
+  add_thumb(spec, palm1, pads);
 
   add_drive(spec);
   return hand;

@@ -30,6 +30,11 @@ namespace oac::sim {
 // radians (the workcell's <compiler angle="radian">; ModelError otherwise)
 // and hold the shared defaults and materials (mjcf/scenes/defaults.xml,
 // assets.xml). Returns the hand's base body, karlsruhe_hand.
-mjsBody* add_karlsruhe_hand(mjSpec* spec, mjsBody* mount);
+//
+// Unless `pads_collide`, the fingertip elements' rubber tips collide with
+// nothing (contype and conaffinity 0) and the distal links' boxes, 3 mm
+// further in, touch instead: the grasp evaluator's choice
+// (HandGraspParams::pads_collide), 20 geoms fewer per collision call.
+mjsBody* add_karlsruhe_hand(mjSpec* spec, mjsBody* mount, bool pads_collide = true);
 
 }  // namespace oac::sim

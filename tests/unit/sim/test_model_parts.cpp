@@ -175,6 +175,24 @@ TEST(ModelParts, KarlsruheHandIsItsFragment) {
   EXPECT_TRUE(differences.empty()) << joined(differences);
 }
 
+// The grasp evaluator's hand without colliding pads is the fragment with the
+// tips' contact bits zeroed, as hand_evaluator.cpp edits its text.
+TEST(ModelParts, KarlsruheHandWithoutCollidingPadsIsItsEditedFragment) {
+  auto built = parse_mjcf_text(world_mjcf("", {}), "world");
+  add_karlsruhe_hand(built.get(), world_body(built.get()), false);
+  std::string hand = fragment_body("hands/karlsruhe_hand");
+  const std::string from = "class=\"tactile_tip\" contype=\"2\" conaffinity=\"1\"";
+  const std::string to = "class=\"tactile_tip\" contype=\"0\" conaffinity=\"0\"";
+  int edited = 0;
+  for (auto at = hand.find(from); at != std::string::npos; at = hand.find(from, at), ++edited) hand.replace(at, from.size(), to);
+  ASSERT_EQ(edited, 20);
+  const auto expected =
+      compile_spec(parse_mjcf_text(world_mjcf(hand, {"hands/karlsruhe_hand"}), "fragment").get(), "fragment");
+  const auto actual = compile_spec(built.get(), "built");
+  const auto differences = model_differences(expected.get(), actual.get());
+  EXPECT_TRUE(differences.empty()) << joined(differences);
+}
+
 TEST(ModelParts, KarlsruheHandOnTheCartesianMountIsItsFragments) {
   auto built = parse_mjcf_text(world_mjcf("", {}), "world");
   add_karlsruhe_hand(built.get(), add_cartesian_mount(built.get(), world_body(built.get())));
