@@ -102,7 +102,9 @@ void element_frame(const mjData* d, const Element& e, mjtNum origin[3], mjtNum r
     return;
   }
   // What mj_kinematics does for a site (mj_local2Global, not the body's frame).
-  mju_mulMatVec3(origin, e.pos.data(), d->xmat + 9 * e.body);
+  // mju_mulMatVec3 takes the matrix before the vector, the reverse of the
+  // mju_rotVecMat it replaces.
+  mju_mulMatVec3(origin, d->xmat + 9 * e.body, e.pos.data());
   mju_addTo3(origin, d->xpos + 3 * e.body);
   mjtNum q[4];
   mju_mulQuat(q, d->xquat + 4 * e.body, e.quat.data());
