@@ -22,7 +22,11 @@
       <joint type="slide" axis="1 0 0" limited="true" range="0 0.034" damping="20" armature="0.1"/>
     </default>
     <!-- The MicroNav's rubber actuation tip (docs/tactile.md): rubber's friction,
-         and its contact parameters dominate the mix with whatever it touches.
+         and its contact parameters are the contact's with whatever it touches:
+         priority 1 (MuJoCo 4.1 dropped the per-geom solmix that did this, and
+         averages the solref and solimp of equal-priority geoms). With priority
+         the tip's friction and condim are the contact's too, not the larger
+         of the two geoms'.
          Its compliance is not modelled: a soft MuJoCo contact is soft in the
          friction directions too (a lifted cup crept down at 1 mm/s with
          solimp 0.9-0.95); this is the fingers' and objects' stiff contact.
@@ -30,7 +34,7 @@
          and a default of type "mesh" without a mesh is a geom MuJoCo's XML
          writer cannot save, so mujoco-testxml aborted on every model. -->
     <default class="tactile_tip">
-      <geom material="tactile_rubber" contype="1" conaffinity="1" condim="3" friction="1.0 0.005 0.0001" solref="0.004 1" solimp="0.99 0.995 0.001" solmix="1000" mass="0.0005" group="1"/>
+      <geom material="tactile_rubber" contype="1" conaffinity="1" condim="3" friction="1.0 0.005 0.0001" solref="0.004 1" solimp="0.99 0.995 0.001" priority="1" mass="0.0005" group="1"/>
     </default>
     <default class="object">
       <geom condim="4" friction="0.8 0.01 0.0005" solref="0.004 1" solimp="0.95 0.99 0.001" group="2"/>

@@ -300,6 +300,28 @@ TEST(TactileElements, ProbeReadsTheFloorsPushAndNothingInTheAir) {
 }
 
 
+// The tip's contact with the floor is the tip's stiff contact, not a mix with
+// the floor's softer one (docs/tactile.md, "The contact"): MuJoCo 4 averages
+// the solref and solimp of two geoms of equal priority.
+TEST(TactileElements, TheTipsContactTakesTheTipsSolverParameters) {
+  ProbeWorld w;
+  const mjModel* m = w.cell.model.get();
+  TactileSensors sensors(m, MicronavParams{}, 7);
+  const int tip = sensors.elements()[0].tip_geom;
+  const double apex_above_floor = tip_lowest_z(m, w.d, sensors.elements()[0]) - sim::CellLayout::floor_z;
+  w.d->mocap_pos[3 * w.mocap + 2] -= apex_above_floor + 0.0002;
+  for (int i = 0; i < 300; ++i) mj_step(m, w.d);
+  int touching = 0;
+  for (int c = 0; c < w.d->ncon; ++c) {
+    const mjContact& k = w.d->contact[c];
+    if (k.geom[0] != tip && k.geom[1] != tip) continue;
+    ++touching;
+    for (int i = 0; i < mjNREF; ++i) EXPECT_EQ(k.solref[i], m->geom_solref[mjNREF * tip + i]) << i;
+    for (int i = 0; i < mjNIMP; ++i) EXPECT_EQ(k.solimp[i], m->geom_solimp[mjNIMP * tip + i]) << i;
+  }
+  EXPECT_GT(touching, 0);
+}
+
 // An element frame kept as a numeric is placed as MuJoCo places a site: the
 // probe's site, given to an element as body, pos and quat instead, lands on
 // the same bits.
@@ -752,9 +774,21 @@ TEST(TactileElements, AContactOnTheShellLoadsTheModuleOfItsFace) {
     for (const auto& c : cases)
       for (bool shell_first : {true, false}) {
         const auto now = arrays_loaded(c.local, c.normal, shell_first);
+        // The module takes the contact's whole push along its axis: the
+        // normal part and, where the moved frame's tangents lean toward the
+        // axis, the friction's (the contact's frame points from geom1 to
+        // geom2, and the force on geom2 is along it).
+        const mjContact& moved = d->contact[contact];
+        const mjtNum* r = d->geom_xmat + 9 * shell;
+        double push = 0;
+        for (int i = 0; i < 3; ++i) {
+          const double axis = r[3 * i] * c.axis[0] + r[3 * i + 1] * c.axis[1] + r[3 * i + 2] * c.axis[2];
+          push += (f[0] * moved.frame[i] + f[1] * moved.frame[3 + i] + f[2] * moved.frame[6 + i]) * axis;
+        }
+        if (!shell_first) push = -push;
         for (const std::string side : {"_outer", "_flank_yp", "_flank_yn", "_tip"}) {
           const std::string array = finger + side;
-          const double expected = c.array == array ? load * c.normal.normalized().dot(c.axis) : 0.0;
+          const double expected = c.array == array ? push : 0.0;
           // (1e-7: the module frames are printed to 6 digits, the shell's axes are exact)
           EXPECT_NEAR(now.count(array) ? now.at(array) : 0.0, expected, 1e-7)
               << (c.array.empty() ? "no module" : c.array) << " " << array << (shell_first ? " geom1" : " geom2");
