@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/paths.hpp"
 #include "robot/ft_sensor.hpp"
 #include "robot/kinematics.hpp"
-#include "sim/mjcf_text.hpp"
+#include "sim/model_builder.hpp"
+#include "sim/model_parts.hpp"
 
 namespace oac::experiments {
 
@@ -24,47 +24,73 @@ constexpr const char* kBundle = "rx60_poking_finger";
 // the robot base frame; it fills the rest of the camera's view.
 constexpr double kTableNearX = 0.13, kTableFarReach = 0.42, kTableHalfY = 0.45;
 
+// The bundle's robot as a spec of its own: the workcell's chain of mjcf/
+// fragments (sim::robot_chain_mjcf; the workcell's own robot parts replace
+// this text) with the scene's default classes and materials it uses.
+sim::SpecPtr robot_spec(const sim::RobotBundle& bundle) {
+  const auto root = mjcf_dir();
+  const std::string xml = "<mujoco model=\"" + bundle.name + "\">\n  <compiler angle=\"radian\" autolimits=\"true\"/>\n" +
+                          "  <include file=\"" + (root / "scenes/defaults.xml").string() + "\"/>\n" +
+                          "  <include file=\"" + (root / "scenes/assets.xml").string() + "\"/>\n" +
+                          "  <worldbody>\n" + sim::robot_chain_mjcf(bundle) + "\n  </worldbody>\n" +
+                          sim::robot_top_includes(bundle) + "</mujoco>\n";
+  return sim::parse_mjcf_text(xml, "the robot " + bundle.name);
+}
+
 // The arm's cell around the poking world's object and camera: the RX60 on its
 // pedestal with the finger tool, a hard floor, a table block under the
 // object. Lighting, colours and the depth range are the free-finger world's,
 // so the top view sees the same image of the object; the contact options
-// too (pyramidal cones), at the arm controller's 1 ms step.
-std::string build_arm_poking_mjcf(const learning::PokingWorldSpec& spec, const learning::Shape& shape, const ArmPokingSpec& arm) {
-  const sim::RobotBundle* bundle = sim::find_robot_bundle(kBundle);
-  if (!bundle) throw std::logic_error("robot bundle rx60_poking_finger missing");
-  const auto root = mjcf_dir();
+// too (pyramidal cones), at the arm controller's 1 ms step. `robot` (from
+// robot_spec) is attached: the returned spec owns its parts.
+sim::SpecPtr build_arm_poking_spec(const learning::PokingWorldSpec& spec, const learning::Shape& shape, const ArmPokingSpec& arm,
+                                   mjSpec* robot) {
   const Eigen::Vector3d origin(arm.table_origin.x(), arm.table_origin.y(), arm.table_z);
   const double floor_z = sim::CellLayout::floor_z;
   const double x_near = kTableNearX, x_far = arm.table_origin.x() + kTableFarReach, half_y = kTableHalfY;
   const double half_h = 0.5 * (arm.table_z - floor_z);
-  std::ostringstream o;
-  o << "<mujoco model=\"poking_arm\">\n"
-    << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
-    << "  <option timestep=\"0.001\" gravity=\"0 0 -9.81\" cone=\"pyramidal\"/>\n"
-    << "  <size nconmax=\"300\" njmax=\"1200\"/>\n"
-    << "  <statistic extent=\"2\" center=\"0 0 0\"/>\n"
-    << "  <visual><global offwidth=\"" << spec.image_size << "\" offheight=\"" << spec.image_size << "\"/>"
-    << "<map znear=\"0.01\" zfar=\"5\"/><headlight ambient=\"0.4 0.4 0.4\" diffuse=\"0.5 0.5 0.5\"/></visual>\n"
-    << "  <include file=\"" << (root / "scenes/defaults.xml").string() << "\"/>\n"
-    << "  <include file=\"" << (root / "scenes/assets.xml").string() << "\"/>\n"
-    << "  <asset>\n" << learning::poking_object_assets(spec, shape) << "  </asset>\n"
-    << "  <worldbody>\n"
-    << "    <light directional=\"true\" pos=\"0 0 3\" dir=\"0 0 -1\" castshadow=\"false\" diffuse=\"0.4 0.4 0.4\"/>\n"
-    << "    <geom name=\"floor\" type=\"plane\" pos=\"0 0 " << sim::mjcf_number(floor_z) << "\" size=\"3 3 0.1\" material=\"hard_floor\""
-    << " contype=\"1\" conaffinity=\"1\"/>\n"
-    << "    <body name=\"pedestal\">\n"
-    << "      <geom name=\"pedestal\" type=\"cylinder\" size=\"0.12 " << sim::mjcf_number(-floor_z / 2) << "\" pos=\"0 0 " << sim::mjcf_number(floor_z / 2)
-    << "\" material=\"pedestal\" group=\"1\"/>\n"
-    << "    </body>\n"
-    << "    <body name=\"poking_table\" pos=\"" << sim::mjcf_number(0.5 * (x_near + x_far)) << " 0 " << sim::mjcf_number(floor_z + half_h) << "\">\n"
-    << "      <geom name=\"table\" type=\"box\" size=\"" << sim::mjcf_number(0.5 * (x_far - x_near)) << " " << sim::mjcf_number(half_y) << " " << sim::mjcf_number(half_h)
-    << "\" rgba=\"0.55 0.55 0.55 1\" contype=\"1\" conaffinity=\"1\" friction=\"" << sim::mjcf_number(spec.friction) << " 0.005 0.0001\"/>\n"
-    << "    </body>\n"
-    << sim::robot_chain_mjcf(*bundle) << "\n"
-    << learning::poking_camera_body(spec, origin, arm.table_yaw) << learning::poking_object_body(spec, shape, origin)
-    << "  </worldbody>\n"
-    << sim::robot_top_includes(*bundle) << "</mujoco>\n";
-  return o.str();
+  // The numbers as the MJCF text gave them (nine significant digits), so the
+  // model and the pokes stay those measured (learning::add_poking_object).
+  const auto text = sim::rounded_as_mjcf_text;
+  sim::SpecPtr model = sim::new_spec("poking_arm");
+  model->compiler.degree = 0;
+  model->compiler.autolimits = 1;
+  model->option.timestep = 0.001;
+  sim::set3(model->option.gravity, {0, 0, -9.81});
+  model->option.cone = mjCONE_PYRAMIDAL;
+  model->nconmax = 300;
+  model->njmax = 1200;
+  learning::set_poking_view(model.get(), spec);
+  learning::add_poking_object_meshes(model.get(), spec, shape);
+
+  mjsBody* world = sim::world_body(model.get());
+  sim::add_top_light(world, 0.4f);
+  mjsGeom* floor = sim::add_geom(world, "floor", mjGEOM_PLANE, {3, 3, 0.1});
+  sim::set3(floor->pos, {0, 0, text(floor_z)});
+  sim::set_string(floor->material, "hard_floor");
+  floor->contype = 1, floor->conaffinity = 1;
+  mjsBody* pedestal = sim::add_body(world, "pedestal");
+  mjsGeom* column = sim::add_geom(pedestal, "pedestal", mjGEOM_CYLINDER, {0.12, text(-floor_z / 2), 0});
+  sim::set3(column->pos, {0, 0, text(floor_z / 2)});
+  sim::set_string(column->material, "pedestal");
+  column->group = 1;
+  mjsBody* table_body = sim::add_body(world, "poking_table", {text(0.5 * (x_near + x_far)), 0, text(floor_z + half_h)});
+  mjsGeom* table = sim::add_geom(table_body, "table", mjGEOM_BOX, {text(0.5 * (x_far - x_near)), text(half_y), text(half_h)});
+  sim::set_rgba(table->rgba, {0.55f, 0.55f, 0.55f, 1});
+  table->contype = 1, table->conaffinity = 1;
+  sim::set_friction(table, text(spec.friction));
+
+  // The robot's base body, with its actuators, sensors, classes and
+  // materials, at the world's origin.
+  mjsBody* robot_base = mjs_asBody(mjs_firstChild(sim::world_body(robot), mjOBJ_BODY, 0));
+  if (!robot_base) throw std::logic_error("robot spec has no body");
+  mjsFrame* mount = mjs_addFrame(world, nullptr);
+  if (!mjs_attach(mount->element, robot_base->element, "", ""))
+    throw sim::ModelError(std::string("MuJoCo could not attach the robot: ") + mjs_getError(model.get()));
+
+  learning::add_poking_camera(world, spec, origin, arm.table_yaw);
+  learning::add_poking_object(world, spec, shape, origin);
+  return model;
 }
 
 bool finger_contact(const mjData* d, int finger, int first, int count) {
@@ -88,8 +114,12 @@ ArmPokingWorld::ArmPokingWorld(learning::PokingWorldSpec spec, learning::Measure
   spec_.table_min = lo.cwiseMin(hi);
   spec_.table_max = lo.cwiseMax(hi);
   workcell_.spec.robot = kBundle;
-  workcell_.xml = build_arm_poking_mjcf(spec_, shape_, arm_);
-  workcell_.model = sim::compile_mjcf(workcell_.xml);
+  const sim::RobotBundle* bundle = sim::find_robot_bundle(kBundle);
+  if (!bundle) throw std::logic_error("robot bundle rx60_poking_finger missing");
+  const sim::SpecPtr robot = robot_spec(*bundle);
+  const sim::SpecPtr model = build_arm_poking_spec(spec_, shape_, arm_, robot.get());
+  workcell_.model = sim::compile_spec(model.get(), "the arm's poking cell");
+  workcell_.xml = sim::spec_xml(model.get());
   data_ = sim::make_data(workcell_.model.get());
   const mjModel* m = workcell_.model.get();
   record_every_ = std::max(1, static_cast<int>(std::lround(0.02 / m->opt.timestep)));

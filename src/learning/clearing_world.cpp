@@ -3,20 +3,20 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 
 #include "learning/top_view.hpp"
-#include "sim/mjcf_text.hpp"
+#include "sim/model_builder.hpp"
+#include "sim/model_parts.hpp"
 
 namespace oac::learning {
 
 namespace {
 
 constexpr const char* kCamera = "corridor_camera";
-constexpr double kFloorGrey = 0.62;
+constexpr float kFloorGrey = 0.62f;
 constexpr double kPusherLift = 0.004;  // m: the disc floats above the floor (no floor friction on the robot)
 constexpr double kSettle = 0.25;       // s of rest after each motion
 constexpr double kHeldLag = 0.01;      // m: a walking drive this far behind its reference is held by something
@@ -28,36 +28,57 @@ constexpr double kPusherMass = 0.2;  // kg
 constexpr double kServoKp = 1000.0;
 const double kServoKv = 2.0 * std::sqrt(kServoKp * kPusherMass);
 
-std::string build_clearing_mjcf(const ClearingWorldSpec& s, int box_count, double cam_x, double cam_y) {
-  std::ostringstream o;
-  o << "<mujoco model=\"clearing\">\n"
-    << "  <compiler angle=\"radian\"/>\n"
-    << "  <option timestep=\"" << sim::mjcf_number(s.timestep) << "\" gravity=\"0 0 -9.81\" cone=\"elliptic\" noslip_iterations=\"10\"/>\n"
-    << "  <visual><global offwidth=\"" << s.image_size << "\" offheight=\"" << s.image_size << "\"/>"
-    << "<map znear=\"0.01\" zfar=\"5\"/><headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.3 0.3 0.3\" specular=\"0 0 0\"/></visual>\n"
-    << "  <worldbody>\n"
-    << "    <light directional=\"true\" pos=\"0 0 3\" dir=\"0 0 -1\" castshadow=\"false\" diffuse=\"0.3 0.3 0.3\" specular=\"0 0 0\"/>\n"
-    << "    <geom name=\"floor\" type=\"plane\" size=\"3 3 0.1\" rgba=\"" << kFloorGrey << " " << kFloorGrey << " "
-    << kFloorGrey << " 1\" friction=\"" << sim::mjcf_number(s.box_friction) << " 0.005 0.0001\"/>\n"
-    << "    <body name=\"rig\" pos=\"" << sim::mjcf_number(cam_x) << " " << sim::mjcf_number(cam_y) << " " << sim::mjcf_number(s.camera_height) << "\">\n"
-    << "      <camera name=\"" << kCamera << "\" pos=\"0 0 0\" fovy=\"" << sim::mjcf_number(s.camera_fovy_deg) << "\"/>\n"
-    << "    </body>\n"
-    << "    <body name=\"pusher\" pos=\"0 0 " << sim::mjcf_number(kPusherLift) << "\">\n"
-    << "      <joint name=\"pusher_x\" type=\"slide\" axis=\"1 0 0\"/>\n"
-    << "      <joint name=\"pusher_y\" type=\"slide\" axis=\"0 1 0\"/>\n"
-    << "      <geom name=\"pusher\" type=\"cylinder\" size=\"" << sim::mjcf_number(s.pusher_radius) << " 0.025\" pos=\"0 0 0.025\""
-    << " rgba=\"0.1 0.3 0.85 1\" friction=\"0.2 0.005 0.0001\" mass=\"" << sim::mjcf_number(kPusherMass) << "\"/>\n"
-    << "    </body>\n";
+// The corridor: the floor, the camera rig over the corridor's middle, the
+// pusher disc on two slide joints and `box_count` free boxes parked off the
+// corridor (reset puts them on their cells).
+sim::SpecPtr build_clearing_spec(const ClearingWorldSpec& s, int box_count, double cam_x, double cam_y) {
+  // The numbers as the MJCF text gave them (nine significant digits), so the
+  // model stays the one measured (poking_world.cpp says why that matters).
+  const auto text = sim::rounded_as_mjcf_text;
+  sim::SpecPtr spec = sim::new_spec("clearing");
+  spec->compiler.degree = 0;
+  spec->option.timestep = text(s.timestep);
+  sim::set3(spec->option.gravity, {0, 0, -9.81});
+  spec->option.cone = mjCONE_ELLIPTIC;
+  spec->option.noslip_iterations = 10;
+  sim::set_top_view_visual(spec.get(), s.image_size);
+  sim::set_rgb(spec->visual.headlight.ambient, {0.35f, 0.35f, 0.35f});
+  sim::set_rgb(spec->visual.headlight.diffuse, {0.3f, 0.3f, 0.3f});
+  sim::set_rgb(spec->visual.headlight.specular, {0, 0, 0});
+
+  mjsBody* world = sim::world_body(spec.get());
+  const float no_specular[3] = {0, 0, 0};
+  sim::add_top_light(world, 0.3f, no_specular);
+  mjsGeom* floor = sim::add_geom(world, "floor", mjGEOM_PLANE, {3, 3, 0.1});
+  sim::set_rgba(floor->rgba, {kFloorGrey, kFloorGrey, kFloorGrey, 1});
+  sim::set_friction(floor, text(s.box_friction));
+
+  mjsBody* rig = sim::add_body(world, "rig", {text(cam_x), text(cam_y), text(s.camera_height)});
+  mjsCamera* camera = mjs_addCamera(rig, nullptr);
+  sim::set_name(camera->element, kCamera);
+  camera->fovy = text(s.camera_fovy_deg);
+
+  mjsBody* pusher = sim::add_body(world, "pusher", {0, 0, text(kPusherLift)});
+  sim::add_slide_joint(pusher, "pusher_x", {1, 0, 0});
+  sim::add_slide_joint(pusher, "pusher_y", {0, 1, 0});
+  mjsGeom* disc = sim::add_geom(pusher, "pusher", mjGEOM_CYLINDER, {text(s.pusher_radius), 0.025, 0});
+  sim::set3(disc->pos, {0, 0, 0.025});
+  sim::set_rgba(disc->rgba, {0.1f, 0.3f, 0.85f, 1});
+  sim::set_friction(disc, 0.2);
+  disc->mass = text(kPusherMass);
+
   for (int k = 0; k < box_count; ++k) {
-    o << "    <body name=\"box" << k << "\" pos=\"" << sim::mjcf_number(-1.0 - 0.2 * k) << " 1.5 " << sim::mjcf_number(s.box_height / 2) << "\">\n"
-      << "      <freejoint name=\"box" << k << "\"/>\n"
-      << "      <geom name=\"box" << k << "\" type=\"box\" size=\"" << sim::mjcf_number(s.box_size / 2) << " " << sim::mjcf_number(s.box_size / 2) << " "
-      << sim::mjcf_number(s.box_height / 2) << "\" rgba=\"0.45 0.22 0.08 1\" mass=\"" << sim::mjcf_number(s.box_mass) << "\" friction=\""
-      << sim::mjcf_number(s.box_friction) << " 0.005 0.0001\" solref=\"0.004 1\" solimp=\"0.99 0.995 0.001\"/>\n"
-      << "    </body>\n";
+    const std::string name = "box" + std::to_string(k);
+    mjsBody* box = sim::add_body(world, name, {text(-1.0 - 0.2 * k), 1.5, text(s.box_height / 2)});
+    sim::add_free_joint(box, name);
+    mjsGeom* geom = sim::add_geom(box, name, mjGEOM_BOX, {text(s.box_size / 2), text(s.box_size / 2), text(s.box_height / 2)});
+    sim::set_rgba(geom->rgba, {0.45f, 0.22f, 0.08f, 1});
+    geom->mass = text(s.box_mass);
+    sim::set_friction(geom, text(s.box_friction));
+    geom->solref[0] = 0.004, geom->solref[1] = 1;
+    sim::set3(geom->solimp, {0.99, 0.995, 0.001});
   }
-  o << "  </worldbody>\n</mujoco>\n";
-  return o.str();
+  return spec;
 }
 
 }  // namespace
@@ -75,7 +96,7 @@ ClearingWorld::ClearingWorld(ClearingWorldSpec spec) : spec_(std::move(spec)) {
   if (spec_.rows < 3) throw std::invalid_argument("clearing world: at least 3 rows");
   camera_x_ = 0.5 * (spec_.rows - 1) * spec_.cell_length;
   camera_y_ = 0.0;
-  model_ = sim::compile_mjcf(build_clearing_mjcf(spec_, 2 * spec_.rows, camera_x_, camera_y_));
+  model_ = sim::compile_spec(build_clearing_spec(spec_, 2 * spec_.rows, camera_x_, camera_y_).get(), "the clearing world");
   data_ = sim::make_data(model_.get());
   const mjModel* m = model_.get();
   pusher_qpos_x_ = m->jnt_qposadr[sim::require_id(m, mjOBJ_JOINT, "pusher_x")];

@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 
 #include "learning/top_view.hpp"
-#include "sim/mjcf_text.hpp"
+#include "sim/model_parts.hpp"
 
 namespace oac::learning {
 
@@ -73,81 +72,119 @@ std::vector<Vec2> support_points(const PokingWorldSpec& spec, const Shape& shape
 
 const char* poking_camera_name() { return "topview_camera"; }
 
-std::string poking_object_assets(const PokingWorldSpec& spec, const Shape& shape) {
-  std::ostringstream o;
+namespace {
+
+// Every number of these models goes in as the MJCF text of the model gave it
+// before (nine significant digits): the poking dynamics are chaotic enough
+// that a 1e-9 change of the prism's inertia changes a path's final error by
+// millimetres, and the results were measured on those models.
+double text(double v) { return sim::rounded_as_mjcf_text(v); }
+
+}  // namespace
+
+void add_poking_object_meshes(mjSpec* model, const PokingWorldSpec& spec, const Shape& shape) {
+  // Each convex piece a prism: its outline at the bottom, then at the top.
   for (std::size_t k = 0; k < shape.pieces.size(); ++k) {
-    o << "    <mesh name=\"piece" << k << "\" vertex=\"";
-    for (const auto& p : shape.pieces[k]) o << sim::mjcf_number(p.x()) << " " << sim::mjcf_number(p.y()) << " " << sim::mjcf_number(kPrismBottom) << " ";
-    for (const auto& p : shape.pieces[k]) o << sim::mjcf_number(p.x()) << " " << sim::mjcf_number(p.y()) << " " << sim::mjcf_number(spec.height) << " ";
-    o << "\"/>\n";
+    std::vector<double> xyz;
+    for (const double z : {kPrismBottom, spec.height})
+      for (const auto& p : shape.pieces[k]) xyz.insert(xyz.end(), {text(p.x()), text(p.y()), text(z)});
+    sim::add_vertex_mesh(model, "piece" + std::to_string(k), xyz);
   }
-  return o.str();
 }
 
-std::string poking_camera_body(const PokingWorldSpec& spec, const Eigen::Vector3d& origin, double yaw) {
-  std::ostringstream o;
-  o << "    <body name=\"" << kRig << "\" pos=\"" << sim::mjcf_number(origin.x()) << " " << sim::mjcf_number(origin.y()) << " "
-    << sim::mjcf_number(origin.z() + spec.camera_height) << "\" quat=\"" << sim::mjcf_number(std::cos(yaw / 2)) << " 0 0 " << sim::mjcf_number(std::sin(yaw / 2)) << "\">\n"
-    << "      <camera name=\"" << poking_camera_name() << "\" pos=\"0 0 0\" fovy=\"" << sim::mjcf_number(spec.camera_fovy_deg) << "\"/>\n"
-    << "    </body>\n";
-  return o.str();
+mjsBody* add_poking_camera(mjsBody* world, const PokingWorldSpec& spec, const Eigen::Vector3d& origin, double yaw) {
+  mjsBody* rig = sim::add_body(world, kRig, {text(origin.x()), text(origin.y()), text(origin.z() + spec.camera_height)});
+  sim::set4(rig->quat, {text(std::cos(yaw / 2)), 0, 0, text(std::sin(yaw / 2))});
+  mjsCamera* camera = mjs_addCamera(rig, nullptr);
+  sim::set_name(camera->element, poking_camera_name());
+  camera->fovy = text(spec.camera_fovy_deg);
+  return rig;
 }
 
-std::string poking_object_body(const PokingWorldSpec& spec, const Shape& shape, const Eigen::Vector3d& origin) {
+mjsBody* add_poking_object(mjsBody* world, const PokingWorldSpec& spec, const Shape& shape, const Eigen::Vector3d& origin) {
   const double a = area(shape.outline);
   const double izz = spec.mass * polar_moment(shape.outline) / a;
   const double ixy = 0.5 * izz + spec.mass * spec.height * spec.height / 12.0;
   const auto supports = support_points(spec, shape);
-  std::ostringstream o;
-  o << "    <body name=\"object\" pos=\"" << sim::mjcf_number(origin.x()) << " " << sim::mjcf_number(origin.y()) << " " << sim::mjcf_number(origin.z()) << "\">\n"
-    << "      <freejoint name=\"object\"/>\n"
-    << "      <inertial pos=\"" << sim::mjcf_number(spec.com_offset.x()) << " " << sim::mjcf_number(spec.com_offset.y()) << " " << sim::mjcf_number(0.5 * spec.height)
-    << "\" mass=\"" << sim::mjcf_number(spec.mass) << "\" diaginertia=\"" << sim::mjcf_number(ixy) << " " << sim::mjcf_number(ixy) << " " << sim::mjcf_number(izz) << "\"/>\n";
-  for (std::size_t k = 0; k < shape.pieces.size(); ++k)
-    o << "      <geom name=\"piece" << k << "\" type=\"mesh\" mesh=\"piece" << k << "\" rgba=\"0.8 0.12 0.1 1\" contype=\"2\""
-      << " conaffinity=\"2\" friction=\"" << sim::mjcf_number(spec.finger_friction) << " 0.005 0.0001\" mass=\"0\"/>\n";
-  o << "      <geom name=\"marker\" type=\"cylinder\" size=\"" << sim::mjcf_number(kMarkerRadius) << " " << sim::mjcf_number(kMarkerThickness / 2)
-    << "\" pos=\"" << sim::mjcf_number(shape.marker.x()) << " " << sim::mjcf_number(shape.marker.y()) << " " << sim::mjcf_number(spec.height + kMarkerThickness / 2)
-    << "\" rgba=\"0.1 0.15 0.85 1\" contype=\"0\" conaffinity=\"0\" mass=\"0\"/>\n";
-  for (std::size_t k = 0; k < supports.size(); ++k)
-    o << "      <geom name=\"support" << k << "\" type=\"sphere\" size=\"" << sim::mjcf_number(kSupportRadius) << "\" pos=\""
-      << sim::mjcf_number(supports[k].x()) << " " << sim::mjcf_number(supports[k].y()) << " " << sim::mjcf_number(kSupportRadius) << "\" contype=\"1\" conaffinity=\"1\""
-      << " friction=\"" << sim::mjcf_number(spec.friction) << " 0.005 0.0001\" rgba=\"0.3 0.3 0.3 1\" mass=\"0\"/>\n";
-  o << "    </body>\n";
-  return o.str();
+  mjsBody* object = sim::add_body(world, "object", {text(origin.x()), text(origin.y()), text(origin.z())});
+  sim::add_free_joint(object, "object");
+  // The inertia is the prism's (with the centre of mass where the spec puts
+  // it), not the geoms': they are all massless.
+  object->explicitinertial = 1;
+  object->mass = text(spec.mass);
+  sim::set3(object->ipos, {text(spec.com_offset.x()), text(spec.com_offset.y()), text(0.5 * spec.height)});
+  sim::set3(object->inertia, {text(ixy), text(ixy), text(izz)});
+  for (std::size_t k = 0; k < shape.pieces.size(); ++k) {
+    const std::string piece = "piece" + std::to_string(k);
+    mjsGeom* geom = sim::add_geom(object, piece, mjGEOM_MESH, {0, 0, 0});
+    sim::set_string(geom->meshname, piece);
+    sim::set_rgba(geom->rgba, {0.8f, 0.12f, 0.1f, 1});
+    geom->contype = 2, geom->conaffinity = 2;
+    sim::set_friction(geom, text(spec.finger_friction));
+    geom->mass = 0;
+  }
+  mjsGeom* marker = sim::add_geom(object, "marker", mjGEOM_CYLINDER, {text(kMarkerRadius), text(kMarkerThickness / 2), 0});
+  sim::set3(marker->pos, {text(shape.marker.x()), text(shape.marker.y()), text(spec.height + kMarkerThickness / 2)});
+  sim::set_rgba(marker->rgba, {0.1f, 0.15f, 0.85f, 1});
+  marker->contype = 0, marker->conaffinity = 0;
+  marker->mass = 0;
+  for (std::size_t k = 0; k < supports.size(); ++k) {
+    mjsGeom* support = sim::add_geom(object, "support" + std::to_string(k), mjGEOM_SPHERE, {text(kSupportRadius), 0, 0});
+    sim::set3(support->pos, {text(supports[k].x()), text(supports[k].y()), text(kSupportRadius)});
+    support->contype = 1, support->conaffinity = 1;
+    sim::set_friction(support, text(spec.friction));
+    sim::set_rgba(support->rgba, {0.3f, 0.3f, 0.3f, 1});
+    support->mass = 0;
+  }
+  return object;
 }
 
-std::string build_poking_mjcf(const PokingWorldSpec& spec, const Shape& shape) {
+void set_poking_view(mjSpec* model, const PokingWorldSpec& spec) {
+  model->stat.extent = 2;
+  sim::set3(model->stat.center, {0, 0, 0});
+  sim::set_top_view_visual(model, spec.image_size);
+  sim::set_rgb(model->visual.headlight.ambient, {0.4f, 0.4f, 0.4f});
+  sim::set_rgb(model->visual.headlight.diffuse, {0.5f, 0.5f, 0.5f});
+}
+
+sim::SpecPtr build_poking_spec(const PokingWorldSpec& spec, const Shape& shape) {
   const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-  std::ostringstream o;
-  o << "<mujoco model=\"poking\">\n"
-    << "  <compiler angle=\"radian\"/>\n"
-    << "  <option timestep=\"" << sim::mjcf_number(spec.timestep) << "\" gravity=\"0 0 -9.81\" cone=\"pyramidal\"/>\n"
-    << "  <statistic extent=\"2\" center=\"0 0 0\"/>\n"
-    << "  <visual><global offwidth=\"" << spec.image_size << "\" offheight=\"" << spec.image_size << "\"/>"
-    << "<map znear=\"0.01\" zfar=\"5\"/><headlight ambient=\"0.4 0.4 0.4\" diffuse=\"0.5 0.5 0.5\"/></visual>\n"
-    << "  <asset>\n" << poking_object_assets(spec, shape) << "  </asset>\n  <worldbody>\n"
-    << "    <light directional=\"true\" pos=\"0 0 3\" dir=\"0 0 -1\" castshadow=\"false\" diffuse=\"0.4 0.4 0.4\"/>\n"
-    // contype/conaffinity: table 1, supports 1, prism and finger 2: the prism
-    // touches only the finger, the supports only the table.
-    << "    <geom name=\"table\" type=\"plane\" size=\"2 2 0.1\" rgba=\"0.55 0.55 0.55 1\" contype=\"1\" conaffinity=\"1\""
-    << " friction=\"" << sim::mjcf_number(spec.friction) << " 0.005 0.0001\"/>\n"
-    << poking_camera_body(spec, origin) << poking_object_body(spec, shape, origin)
-    << "    <body name=\"finger\" pos=\"0 0 0\">\n"
-    << "      <joint name=\"finger_x\" type=\"slide\" axis=\"1 0 0\"/>\n"
-    << "      <joint name=\"finger_y\" type=\"slide\" axis=\"0 1 0\"/>\n"
-    // The finger's top stays below the object's top face, so it never hides the outline from the camera.
-    << "      <geom name=\"finger\" type=\"cylinder\" size=\"" << sim::mjcf_number(spec.finger_radius) << " " << sim::mjcf_number(0.35 * spec.height) << "\" pos=\"0 0 "
-    << sim::mjcf_number(0.4 * spec.height + 0.002) << "\" rgba=\"0.1 0.7 0.2 1\" contype=\"2\" conaffinity=\"2\" friction=\""
-    << sim::mjcf_number(spec.finger_friction) << " 0.005 0.0001\" mass=\"1\"/>\n"
-    << "    </body>\n  </worldbody>\n</mujoco>\n";
-  return o.str();
+  sim::SpecPtr model = sim::new_spec("poking");
+  model->compiler.degree = 0;
+  model->option.timestep = text(spec.timestep);
+  sim::set3(model->option.gravity, {0, 0, -9.81});
+  model->option.cone = mjCONE_PYRAMIDAL;
+  set_poking_view(model.get(), spec);
+  add_poking_object_meshes(model.get(), spec, shape);
+
+  mjsBody* world = sim::world_body(model.get());
+  sim::add_top_light(world, 0.4f);
+  // contype/conaffinity: table 1, supports 1, prism and finger 2: the prism
+  // touches only the finger, the supports only the table.
+  mjsGeom* table = sim::add_geom(world, "table", mjGEOM_PLANE, {2, 2, 0.1});
+  sim::set_rgba(table->rgba, {0.55f, 0.55f, 0.55f, 1});
+  table->contype = 1, table->conaffinity = 1;
+  sim::set_friction(table, text(spec.friction));
+  add_poking_camera(world, spec, origin);
+  add_poking_object(world, spec, shape, origin);
+
+  mjsBody* finger = sim::add_body(world, "finger");
+  sim::add_slide_joint(finger, "finger_x", {1, 0, 0});
+  sim::add_slide_joint(finger, "finger_y", {0, 1, 0});
+  // The finger's top stays below the object's top face, so it never hides the outline from the camera.
+  mjsGeom* tip = sim::add_geom(finger, "finger", mjGEOM_CYLINDER, {text(spec.finger_radius), text(0.35 * spec.height), 0});
+  sim::set3(tip->pos, {0, 0, text(0.4 * spec.height + 0.002)});
+  sim::set_rgba(tip->rgba, {0.1f, 0.7f, 0.2f, 1});
+  tip->contype = 2, tip->conaffinity = 2;
+  sim::set_friction(tip, text(spec.finger_friction));
+  tip->mass = 1;
+  return model;
 }
 
 PokingWorld::PokingWorld(PokingWorldSpec spec, Measurement measurement)
     : spec_(std::move(spec)), shape_(make_shape(spec_.shape)), measurement_(measurement) {
   perimeter_ = learning::perimeter(shape_.outline);
-  model_ = sim::compile_mjcf(build_poking_mjcf(spec_, shape_));
+  model_ = sim::compile_spec(build_poking_spec(spec_, shape_).get(), "the poking world");
   data_ = sim::make_data(model_.get());
   const mjModel* m = model_.get();
   const int obj_joint = sim::require_id(m, mjOBJ_JOINT, "object");

@@ -18,6 +18,7 @@
 
 #include "core/choices.hpp"
 #include "learning/shapes.hpp"
+#include "sim/model_builder.hpp"
 #include "sim/world.hpp"
 
 namespace oac::learning {
@@ -96,20 +97,25 @@ struct SupportLoad {
   double normal_force = 0;
 };
 
-std::string build_poking_mjcf(const PokingWorldSpec& spec, const Shape& shape);
+// The free-finger world's model: a table plane, the object, the finger on two
+// slide joints, the top-view camera over the origin.
+sim::SpecPtr build_poking_spec(const PokingWorldSpec& spec, const Shape& shape);
 // The support sphere centres (object frame) the spec gives a shape.
 std::vector<Vec2> support_points(const PokingWorldSpec& spec, const Shape& shape);
 
-// Pieces of the poking scene's MJCF, shared by the free-finger world and the
-// arm's poking table (experiments/poking_arm): the prism's meshes (<asset>
-// entries), the object body (free joint, pieces, marker, supports; a top-level
-// body at `origin`, the table point under the camera), and the top-view camera
+// Parts of the poking scene, shared by the free-finger world and the arm's
+// poking table (experiments/poking_arm): the prism's meshes (assets), the
+// object body (free joint, pieces, marker, supports; a top-level body at
+// `origin`, the table point under the camera), and the top-view camera
 // `camera_height` above that point. contype/conaffinity: table and supports 1,
 // prism and pusher 2.
-std::string poking_object_assets(const PokingWorldSpec& spec, const Shape& shape);
-std::string poking_object_body(const PokingWorldSpec& spec, const Shape& shape, const Eigen::Vector3d& origin);
+void add_poking_object_meshes(mjSpec* model, const PokingWorldSpec& spec, const Shape& shape);
+mjsBody* add_poking_object(mjsBody* world, const PokingWorldSpec& spec, const Shape& shape, const Eigen::Vector3d& origin);
 // `yaw`: the table frame's x axis in the world (the image's x axis).
-std::string poking_camera_body(const PokingWorldSpec& spec, const Eigen::Vector3d& origin, double yaw = 0.0);
+mjsBody* add_poking_camera(mjsBody* world, const PokingWorldSpec& spec, const Eigen::Vector3d& origin, double yaw = 0.0);
+// The top view's statistic (extent 2 m about the origin), offscreen size,
+// depth range and headlight.
+void set_poking_view(mjSpec* model, const PokingWorldSpec& spec);
 // The camera's name in those models.
 const char* poking_camera_name();
 
