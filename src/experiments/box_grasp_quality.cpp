@@ -183,7 +183,7 @@ std::pair<std::shared_ptr<const grasp::GraspTarget>, std::shared_ptr<const mjMod
   grasp::TriangleMesh mesh = grasp::reference_mesh(name);
   if (size > 0) mesh = grasp::scaled_to_size(mesh, size);
   auto target = std::make_shared<const grasp::GraspTarget>(grasp::make_grasp_target(std::move(mesh)));
-  auto model = sim::compile_mjcf(grasp::HandGraspEvaluator::mjcf(*target, hp));
+  auto model = grasp::HandGraspEvaluator::compile_model(*target, hp);
   return cache[key] = {target, model};
 }
 

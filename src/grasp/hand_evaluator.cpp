@@ -7,14 +7,14 @@
 #include <cmath>
 #include <map>
 #include <mutex>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include <Eigen/Eigenvalues>
 
 #include "core/paths.hpp"
-#include "sim/mjcf_text.hpp"
+#include "sim/model_builder.hpp"
+#include "sim/model_parts.hpp"
 #include "sim/world.hpp"
 
 namespace oac::grasp {
@@ -30,39 +30,70 @@ std::string finger_joint_name(std::size_t j) {
 
 // --- The evaluation model ---------------------------------------------------
 
-// The evaluation model: the object's patch meshes (assets, geoms; empty for
-// the hand-only kinematics model) in a static body, then the hand on a free
-// joint. The hand's part of the text is the same with or without the object,
-// so both models compute the same hand poses.
-std::string evaluation_mjcf(const std::string& assets, const std::string& geoms, const HandGraspParams& params) {
-  const auto root = mjcf_dir();
-  // The hand fragment inline; unless `pads_collide`, the pads' rubber tips
-  // are left out of the collisions (the distal links' boxes touch instead,
-  // 3 mm further in): 20 geoms fewer per collision call.
-  std::string hand = oac::read_text_file(root / "hands/karlsruhe_hand.xml");
-  for (const char* tag : {"<mujocoinclude>", "</mujocoinclude>"}) hand.erase(hand.find(tag), std::string(tag).size());
+// The hand of mjcf/hands/karlsruhe_hand_model.xml. Unless `pads_collide`,
+// the pads' rubber tips are left out of the collisions (the distal links'
+// boxes touch instead, 3 mm further in): 20 geoms fewer per collision call.
+sim::SpecPtr hand_spec(const HandGraspParams& params) {
+  sim::SpecPtr hand = sim::parse_mjcf_file(mjcf_dir() / "hands/karlsruhe_hand_model.xml");
   if (!params.pads_collide) {
-    const std::string from = "class=\"tactile_tip\" contype=\"2\" conaffinity=\"1\"", to = "class=\"tactile_tip\" contype=\"0\" conaffinity=\"0\"";
-    for (auto at = hand.find(from); at != std::string::npos; at = hand.find(from, at)) hand.replace(at, from.size(), to);
+    for (mjsElement* e = mjs_firstElement(hand.get(), mjOBJ_GEOM); e; e = mjs_nextElement(hand.get(), e)) {
+      mjsGeom* geom = mjs_asGeom(e);
+      mjsDefault* cls = mjs_getDefault(e);
+      const bool tip = cls && std::string(mjs_getString(mjs_getName(cls->element))) == "tactile_tip";
+      if (tip && geom->contype == 2 && geom->conaffinity == 1)
+        geom->contype = 0, geom->conaffinity = 0;
+    }
   }
-  std::ostringstream o;
-  o << "<mujoco model=\"hand_grasp\">\n"
-    << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
-    << "  <option timestep=\"0.001\" gravity=\"0 0 0\" cone=\"elliptic\"/>\n"
-    << "  <size nconmax=\"2000\" njmax=\"4000\"/>\n"
-    << "  <include file=\"" << (root / "scenes/defaults.xml").string() << "\"/>\n"
-    << "  <include file=\"" << (root / "scenes/assets.xml").string() << "\"/>\n";
-  if (!assets.empty()) o << "  <asset>\n" << assets << "  </asset>\n";
-  o << "  <worldbody>\n";
-  if (!geoms.empty()) o << "    <body name=\"grasp_object\">\n" << geoms << "    </body>\n";
-  o << "    <body name=\"hand_root\">\n"
-    << "      <freejoint name=\"hand_root\"/>\n"
-    << hand << "\n"
-    << "    </body>\n"
-    << "  </worldbody>\n"
-    << "  <include file=\"" << (root / "hands/karlsruhe_hand.top.xml").string() << "\"/>\n"
-    << "</mujoco>\n";
-  return o.str();
+  return hand;
+}
+
+// The evaluation model: the object's patch meshes (none for the hand-only
+// kinematics model) in a static body, then the hand on a free joint. The
+// hand's part is the same with or without the object, so both models compute
+// the same hand poses.
+sim::SpecPtr evaluation_spec(const std::vector<std::vector<Eigen::Vector3d>>& patches, const HandGraspParams& params) {
+  sim::SpecPtr model = sim::new_spec("hand_grasp");
+  model->compiler.degree = 0;
+  model->compiler.autolimits = 1;
+  model->option.timestep = 0.001;
+  sim::set3(model->option.gravity, {0, 0, 0});
+  model->option.cone = mjCONE_ELLIPTIC;
+  model->nconmax = 2000;
+  model->njmax = 4000;
+  mjsBody* world = sim::world_body(model.get());
+  if (!patches.empty()) {
+    mjsBody* object = sim::add_body(world, "grasp_object");
+    for (std::size_t n = 0; n < patches.size(); ++n) {
+      const std::string name = "patch_" + std::to_string(n);
+      std::vector<double> xyz;
+      // Thin patches' hulls change their faces with one float step of a
+      // vertex: the vertices as the MJCF text gave them keep the hulls, and
+      // so the grasp results, as they were.
+      for (const auto& p : patches[n])
+        for (const double c : {p.x(), p.y(), p.z()}) xyz.push_back(sim::rounded_as_mjcf_text(c));
+      sim::add_vertex_mesh(model.get(), name, xyz);
+      mjsGeom* geom = sim::add_geom(object, name, mjGEOM_MESH, {0, 0, 0});
+      sim::set_string(geom->meshname, name);
+      geom->contype = 1, geom->conaffinity = 1, geom->condim = 3;
+      geom->margin = sim::rounded_as_mjcf_text(params.contact_margin);
+      sim::set_friction(geom, sim::rounded_as_mjcf_text(params.object_friction));
+      sim::set_rgba(geom->rgba, {0.7f, 0.6f, 0.4f, 1});
+      geom->group = 2;
+    }
+  }
+  mjsBody* hand_root = sim::add_body(world, "hand_root");
+  sim::add_free_joint(hand_root, "hand_root");
+  // The hand's body with its actuators, sensors, couplings, classes and
+  // materials, at the free body's origin.
+  const sim::SpecPtr hand = hand_spec(params);
+  mjsBody* hand_body = mjs_findBody(hand.get(), "karlsruhe_hand");
+  if (!hand_body) throw std::logic_error("hand model has no body karlsruhe_hand");
+  mjsFrame* mount = mjs_addFrame(hand_root, nullptr);
+  // A copy: `hand` ends here.
+  mjs_setDeepCopy(model.get(), 1);
+  if (!mjs_attach(mount->element, hand_body->element, "", ""))
+    throw sim::ModelError(std::string("MuJoCo could not attach the hand: ") + mjs_getError(model.get()));
+  return model;
 }
 
 // The hand alone, for the kinematics of direct_collision (mj_kinematics of
@@ -73,7 +104,7 @@ std::shared_ptr<const mjModel> hand_kinematics_model(const HandGraspParams& para
   static std::map<bool, std::shared_ptr<const mjModel>> models;
   const std::lock_guard<std::mutex> lock(mutex);
   auto& model = models[params.pads_collide];
-  if (!model) model = sim::compile_mjcf(evaluation_mjcf("", "", params));
+  if (!model) model = sim::compile_spec(evaluation_spec({}, params).get(), "the hand kinematics model");
   return model;
 }
 
@@ -137,34 +168,28 @@ double closest(const std::array<double, kHandLinks>& distances) { return *std::m
 
 }  // namespace
 
-std::string HandGraspEvaluator::mjcf(const GraspTarget& target, const HandGraspParams& params) {
+sim::SpecPtr HandGraspEvaluator::model_spec(const GraspTarget& target, const HandGraspParams& params) {
   // Each patch is thickened inward (against its triangles' normals) by a
   // fraction of the cell, so that flat patches still have a volume MuJoCo
   // can compile and collide; the outer surface stays where it is.
   const double thickness = 0.25 * params.patch_cell;
-  std::ostringstream assets, geoms;
-  int n = 0;
-  for (const auto& pts : surface_patches(target.mesh, params.patch_cell, thickness)) {
-    if (!spans_three_dimensions(pts)) continue;
-    assets << "    <mesh name=\"patch_" << n << "\" vertex=\"";
-    for (const auto& p : pts)
-      assets << sim::mjcf_number(p.x()) << ' ' << sim::mjcf_number(p.y()) << ' ' << sim::mjcf_number(p.z()) << ' ';
-    assets << "\"/>\n";
-    // All patches in one static body. (One body per patch was slower,
-    // 2.2.2's broadphase sorts the bodies on every call, and its body boxes
-    // ignore the margin, so contacts within the margin went missing.)
-    geoms << "      <geom name=\"patch_" << n << "\" type=\"mesh\" mesh=\"patch_" << n
-          << "\" contype=\"1\" conaffinity=\"1\" condim=\"3\" margin=\"" << sim::mjcf_number(params.contact_margin) << "\" friction=\""
-          << sim::mjcf_number(params.object_friction) << " 0.005 0.0001\" rgba=\"0.7 0.6 0.4 1\" group=\"2\"/>\n";
-    ++n;
-  }
-  return evaluation_mjcf(assets.str(), geoms.str(), params);
+  std::vector<std::vector<Eigen::Vector3d>> patches;
+  for (auto& pts : surface_patches(target.mesh, params.patch_cell, thickness))
+    if (spans_three_dimensions(pts)) patches.push_back(std::move(pts));
+  // All patches in one static body. (One body per patch was slower,
+  // 2.2.2's broadphase sorts the bodies on every call, and its body boxes
+  // ignore the margin, so contacts within the margin went missing.)
+  return evaluation_spec(patches, params);
+}
+
+std::shared_ptr<const mjModel> HandGraspEvaluator::compile_model(const GraspTarget& target, const HandGraspParams& params) {
+  return sim::compile_spec(model_spec(target, params).get(), "the hand grasp model");
 }
 
 // --- Construction -------------------------------------------------------------
 
 HandGraspEvaluator::HandGraspEvaluator(const GraspTarget& target, const HandGraspParams& params)
-    : HandGraspEvaluator(target, params, sim::compile_mjcf(mjcf(target, params))) {}
+    : HandGraspEvaluator(target, params, compile_model(target, params)) {}
 
 HandGraspEvaluator::HandGraspEvaluator(const GraspTarget& target, const HandGraspParams& params,
                                        std::shared_ptr<const mjModel> model)

@@ -46,6 +46,7 @@
 #include "grasp/grasp_target.hpp"
 #include "grasp/hand_contacts.hpp"
 #include "grasp/hand_hypotheses.hpp"
+#include "sim/model_builder.hpp"
 
 namespace oac::grasp {
 
@@ -104,7 +105,7 @@ struct HandGraspResult {
 class HandGraspEvaluator {
  public:
   HandGraspEvaluator(const GraspTarget& target, const HandGraspParams& params = {});
-  // With a model compiled from mjcf(target, params) before (shared between
+  // With a model from compile_model(target, params) before (shared between
   // threads: the model is read-only, the data is this evaluator's).
   HandGraspEvaluator(const GraspTarget& target, const HandGraspParams& params, std::shared_ptr<const mjModel> model);
   ~HandGraspEvaluator();
@@ -116,8 +117,10 @@ class HandGraspEvaluator {
   const mjModel* model() const { return model_.get(); }
   mjData* data() const { return data_; }
   const GraspTarget& target() const { return target_; }
-  // The model's MJCF (hand on a free joint, object patches in the world).
-  static std::string mjcf(const GraspTarget& target, const HandGraspParams& params);
+  // The model (hand on a free joint, object patches in the world) as a spec,
+  // and compiled.
+  static sim::SpecPtr model_spec(const GraspTarget& target, const HandGraspParams& params);
+  static std::shared_ptr<const mjModel> compile_model(const GraspTarget& target, const HandGraspParams& params);
   // Puts the hand (joints as given) with its GCP at `gcp` in the GCP frame
   // `gcp_rotation` (columns x, y, z; z the approach) and runs mj_kinematics
   // (with direct_collision on the hand-only model: then only the poses of
