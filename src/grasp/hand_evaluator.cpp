@@ -66,9 +66,9 @@ sim::SpecPtr evaluation_spec(const std::vector<std::vector<Eigen::Vector3d>>& pa
     for (std::size_t n = 0; n < patches.size(); ++n) {
       const std::string name = "patch_" + std::to_string(n);
       std::vector<double> xyz;
-      // Thin patches' hulls change their faces with one float step of a
-      // vertex: the vertices as the MJCF text gave them keep the hulls, and
-      // so the grasp results, as they were.
+      // The vertices as the MJCF text gave them: the exact ones (up to
+      // 2.3e-8 m off in single precision) gave thin patches hulls of other
+      // faces, and the grasp results were measured on these.
       for (const auto& p : patches[n])
         for (const double c : {p.x(), p.y(), p.z()}) xyz.push_back(sim::rounded_as_mjcf_text(c));
       sim::add_vertex_mesh(model.get(), name, xyz);

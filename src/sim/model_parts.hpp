@@ -38,10 +38,11 @@ void set_rgb(float target[3], const std::array<float, 3>& rgb);
 mjsMesh* add_vertex_mesh(mjSpec* spec, const std::string& name, const std::vector<double>& xyz);
 
 // `v` to the nine significant digits the MJCF text of a model gave it
-// (mjcf_number). For the vertices of meshes whose convex hulls are
-// degenerate enough that one float step of a vertex changes the hull's
-// faces (the hand evaluation's thin patches): rounded so, the model and the
-// grasp results stay those of the text.
+// (mjcf_number), so that a model built as a spec stays bit-equal to the one
+// its text compiled to, and so do the results measured on it. Measured where
+// it matters: the poking prism's inertia 2.7e-9 (relative) off moved a
+// tripod path's final error from 6.4 to 4.3 mm; the hand evaluation's
+// patch vertices up to 2.3e-8 m off gave thin patches hulls of other faces.
 double rounded_as_mjcf_text(double v);
 
 // The offscreen buffer of `image_size` square pixels and the depth range of
