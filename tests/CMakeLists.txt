@@ -30,7 +30,8 @@ endfunction()
 # A unit test that also uses a library its own does not depend on names it
 # here: the tactile elements on the hand's fingers, the tactile model and the
 # vision pipeline on sim models, the body image's test motions drawn with
-# core's Rng, and the strategies compare (results) runs as experiments.
+# core's Rng, the strategies compare (results) runs as experiments, and the GL
+# loader's test loads libEGL itself.
 set(OAC_TEST_EXTRA_LIBRARIES_test_hand_grasp oac_tactile)
 set(OAC_TEST_EXTRA_LIBRARIES_test_tactile oac_sim)
 set(OAC_TEST_EXTRA_LIBRARIES_test_camera_cloud oac_sim)
@@ -38,6 +39,8 @@ set(OAC_TEST_EXTRA_LIBRARIES_test_circles oac_sim)
 set(OAC_TEST_EXTRA_LIBRARIES_test_stereo oac_sim)
 set(OAC_TEST_EXTRA_LIBRARIES_test_embodiment oac_core)
 set(OAC_TEST_EXTRA_LIBRARIES_test_compare_strategies oac_results)
+# dlopen of libEGL, loaded the way another library of the process would.
+set(OAC_TEST_EXTRA_LIBRARIES_test_gl_loader ${CMAKE_DL_LIBS})
 
 set(OAC_LIBRARIES core sim render robot vision grasp tactile learning embodiment harness strategies scoring skills results experiments app)
 

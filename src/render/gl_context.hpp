@@ -17,6 +17,9 @@ class OffscreenContext {
   // Creates an RGBA context with a 24-bit depth and 8-bit stencil buffer (what
   // MuJoCo's shadows and reflections need). Rendering goes to MuJoCo's own
   // off-screen framebuffer object, so the OSMesa buffer bound here is tiny.
+  // The first context sets MUJOCO_GL=osmesa for the process, so that MuJoCo
+  // takes its OpenGL functions from OSMesa even when libEGL or libGLX is
+  // loaded too (MuJoCo reads it once, in the first mjr_makeContext).
   OffscreenContext();
   ~OffscreenContext();
   OffscreenContext(const OffscreenContext&) = delete;
