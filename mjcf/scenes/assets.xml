@@ -1,6 +1,15 @@
 <mujocoinclude>
   <asset>
-    <texture name="foam_tex" type="2d" builtin="flat" rgb1="0.20 0.22 0.26" rgb2="0.16 0.17 0.20" mark="random" random="0.08" markrgb="0.28 0.30 0.34" width="512" height="512"/>
+    <!-- The foam's speckle texture as an image, not as MuJoCo's builtin
+         (flat, rgb1 0.20 0.22 0.26, mark "random" 0.08 in markrgb 0.28 0.30 0.34,
+         512 x 512): the speckles MuJoCo 2.2.2 drew, which the stereo and box
+         results were measured on. Since 3.x the builtin draws other speckles
+         (another random generator) and a finite plane's texture starts at the
+         plane's corner instead of its centre, half a tile away on this floor
+         (12 m, 6 repeats); the image is 2.2.2's bitmap turned by half its width
+         and height, so the camera sees 2.2.2's floor. The path is relative to
+         this file. -->
+    <texture name="foam_tex" type="2d" file="foam.png" colorspace="linear"/>
     <material name="foam" texture="foam_tex" texrepeat="6 6" specular="0.05" shininess="0.05" reflectance="0"/>
     <texture name="hard_tex" type="2d" builtin="checker" rgb1="0.55 0.55 0.52" rgb2="0.50 0.50 0.47" width="512" height="512"/>
     <material name="hard_floor" texture="hard_tex" texrepeat="8 8" specular="0.2" shininess="0.2" reflectance="0"/>
