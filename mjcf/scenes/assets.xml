@@ -7,9 +7,11 @@
          (another random generator) and a finite plane's texture starts at the
          plane's corner instead of its centre, half a tile away on this floor
          (12 m, 6 repeats); the image is 2.2.2's bitmap turned by half its width
-         and height, so the camera sees 2.2.2's floor. The path is relative to
-         this file. -->
-    <texture name="foam_tex" type="2d" file="foam.png" colorspace="linear"/>
+         and height, so the camera sees 2.2.2's floor. MuJoCo 4 finds the file
+         next to this one; the PNG has no colour-space chunk, so it is read as
+         linear, like the builtin (no colorspace attribute, which 2.2.2's
+         mujoco-testxml rejects). -->
+    <texture name="foam_tex" type="2d" file="foam.png"/>
     <material name="foam" texture="foam_tex" texrepeat="6 6" specular="0.05" shininess="0.05" reflectance="0"/>
     <texture name="hard_tex" type="2d" builtin="checker" rgb1="0.55 0.55 0.52" rgb2="0.50 0.50 0.47" width="512" height="512"/>
     <material name="hard_floor" texture="hard_tex" texrepeat="8 8" specular="0.2" shininess="0.2" reflectance="0"/>
