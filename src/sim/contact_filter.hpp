@@ -1,23 +1,22 @@
 #pragma once
-// MuJoCo 2.2.2's contact filter with an exact early-out for sphere and box
-// pairs (docs/tactile.md, "Where the time goes", "The module pad"). MuJoCo
-// tests every geom pair of two overlapping bodies: after its filter it works
-// out the pair's margin, gap and condim, then a bounding-sphere test, then
-// the narrow phase. A finger's five pads near an object each go that whole
-// way with every geom of it, and most of them end with no contact: the
-// bounding sphere of a box is its half-diagonal, so every pad near a box
-// reaches the box-box test.
+// MuJoCo's contact filter with an exact early-out for a sphere near a box
+// (docs/tactile.md, "Performance", "MuJoCo 4.2.0").
 //
-// This filter does what MuJoCo's built-in one does (contype/conaffinity,
-// same weld body, weld parent) and rejects the pair when the two are apart by
-// more than the pair's margin plus 1 µm: any two whose bounding spheres are
-// (MuJoCo's own test, made here before the rest); a sphere against a plane, a
-// sphere, a capsule or a box; a box against a plane, or against a box, a
-// capsule or a cylinder that a bounding sphere or one of the boxes' face axes
-// separates.
-// Such a pair gives no contact in MuJoCo's own test either, so the contacts,
-// and with them every trajectory, are the same to the bit; only the work to
-// find that out is less.
+// MuJoCo 4 calls it for each geom pair that its broad phase (body pairs,
+// with same-body, weld, parent and excluded pairs dropped) and, for two
+// bodies of several geoms, its mid-phase (bounding spheres and oriented
+// boxes of the geoms) leave; right after it MuJoCo tests the two bounding
+// spheres, then the narrow phase. This filter does what MuJoCo's built-in one
+// does (contype/conaffinity) and rejects a sphere and a box that are apart
+// by more than the pair's margin plus 1 µm: an inner cap near a mug's wall
+// piece, whose oriented boxes overlap where the cap does not reach it. Such
+// a pair gives no contact in MuJoCo's own test either, so the contacts, and
+// with them every trajectory, are the same to the bit.
+//
+// Written for MuJoCo 2.2.2 (no mid-phase, bounding spheres only after the
+// filter), it tested much more (bounding spheres, a box against a plane, a
+// box, a capsule or a cylinder, the weld rules); on MuJoCo 4 those tests cost
+// more than they saved and are gone.
 #include <mujoco/mujoco.h>
 
 namespace oac::sim {
@@ -25,7 +24,9 @@ namespace oac::sim {
 // 1: the pair is rejected (no contact possible), 0: MuJoCo goes on.
 int contact_filter(const mjModel* m, mjData* d, int geom1, int geom2);
 
-// MuJoCo 2.2.2's built-in filter alone, which a callback replaces.
+// MuJoCo 2.2.2's built-in filter (contype/conaffinity, same weld body, weld
+// parent): the pairs MuJoCo 4 drops too, per body pair in its broad phase or
+// per geom pair with the bitmask. The filter test picks its pairs with it.
 bool builtin_filter_rejects(const mjModel* m, int geom1, int geom2);
 
 // Sets mjcb_contactfilter to contact_filter (once; the callback is global

@@ -852,19 +852,24 @@ void expect_filter_changes_nothing(const std::string& object, double override_ma
   }
   mjcb_contactfilter = installed;
   EXPECT_GT(gripped_steps, 100) << object;  // the pads did close on it
-  // And it does reject: tactile geoms near the object pass MuJoCo's filter,
-  // and this one drops those that are apart before MuJoCo's bounding-sphere
-  // and narrow tests (on the box both shells, while the inner tips touch; on
-  // the mug and the ball most).
-  int passed = 0, dropped = 0;
-  for (int g1 : tactile_geoms)
-    for (int g = m->body_geomadr[body]; g < m->body_geomadr[body] + m->body_geomnum[body]; ++g) {
-      if (sim::builtin_filter_rejects(m, g1, g)) continue;
-      ++passed;
-      dropped += sim::contact_filter(m, ours.get(), g1, g);
+  // And it does reject what it tests: on MuJoCo 4 a sphere near a box alone
+  // (MuJoCo's broad phase, mid-phase and bounding spheres drop the rest
+  // before or right after the filter). On the mug the inner caps against the
+  // wall pieces whose oriented boxes overlap theirs: most of them are apart.
+  // On the box all eight caps touch it, and the ball is a sphere.
+  if (object == "mug") {
+    int passed = 0, dropped = 0;
+    for (int g1 : tactile_geoms) {
+      if (m->geom_type[g1] != mjGEOM_SPHERE) continue;
+      for (int g = m->body_geomadr[body]; g < m->body_geomadr[body] + m->body_geomnum[body]; ++g) {
+        if (m->geom_type[g] != mjGEOM_BOX || sim::builtin_filter_rejects(m, g1, g)) continue;
+        ++passed;
+        dropped += sim::contact_filter(m, ours.get(), g1, g);
+      }
     }
-  EXPECT_GT(passed, 0) << object;
-  EXPECT_GE(dropped, override_margin > 0 ? 1 : object == "box" ? 2 : passed / 2) << object;
+    EXPECT_GT(passed, 0) << object;
+    EXPECT_GE(dropped, override_margin > 0 ? 1 : passed / 2) << object;
+  }
 }
 
 TEST(TactileElements, ContactFilterLeavesEveryContactAsMuJoCoMakesIt) {
