@@ -685,7 +685,7 @@ void smooth_along_links(std::vector<Primitive3D>& primitives, const Links& links
     return l >= 0 && l < static_cast<int>(left.size()) ? &left[l] : nullptr;
   };
 
-  std::vector<int> hop(static_cast<std::size_t>(n), -1), visited, frontier, next;
+  std::vector<int> hop(static_cast<std::size_t>(n), -1), visited, frontier, next, rights;
   std::vector<Eigen::Vector3d> points;
   for (int i = 0; i < n; ++i) {
     const Primitive2D* start = left_of(i);
@@ -717,8 +717,6 @@ void smooth_along_links(std::vector<Primitive3D>& primitives, const Links& links
     for (int j : visited) hop[j] = -1;
     if (static_cast<int>(visited.size()) < params.min_points) continue;
 
-    points.clear();
-    for (int j : visited) points.push_back(original[j]);
     Eigen::Vector3d centroid, axis;
     auto fit = [&]() {
       centroid = Eigen::Vector3d::Zero();
@@ -732,9 +730,13 @@ void smooth_along_links(std::vector<Primitive3D>& primitives, const Links& links
       const Eigen::Vector3d d = x - centroid;
       return (d - d.dot(axis) * axis).norm();
     };
+    points.clear();
+    for (int j : visited) points.push_back(original[j]);
     fit();
-    std::erase_if(points, [&](const Eigen::Vector3d& x) { return off_line(x) > params.outlier_distance; });
-    if (static_cast<int>(points.size()) < params.min_points) continue;
+    std::erase_if(visited, [&](int j) { return off_line(original[j]) > params.outlier_distance; });
+    if (static_cast<int>(visited.size()) < params.min_points) continue;
+    points.clear();
+    for (int j : visited) points.push_back(original[j]);
     fit();
 
     const Eigen::Vector3d ray = cam.ray(eigen(start->position)).normalized();
@@ -742,15 +744,36 @@ void smooth_along_links(std::vector<Primitive3D>& primitives, const Links& links
     if (1 - b * b < 1e-6) continue;  // the fitted line points at the camera
     const Eigen::Vector3d w = centroid - cam.centre;
     const double s = (b * ray.dot(w) - axis.dot(w)) / (1 - b * b);
-    double residual2 = 0, spread2 = 0;
-    for (const auto& x : points) {
+    // The slope error two ways, the larger kept: from the scatter about the
+    // line, and from the covariance the positions carry (the error of a
+    // least-squares slope, sum s^2 var_across / (sum s^2)^2), inflated by
+    // the neighbours per distinct right primitive. The scatter alone is not
+    // enough near the epipolar line: there neighbours share right samples
+    // and their depth errors move together, so a short, smooth but wrong
+    // stretch looks certain (measured on the rendered yaw70_tall box, edges
+    // under 1 deg from the rows: 0.2 deg stated against 0.7-89 deg errors).
+    double residual2 = 0, spread2 = 0, carried2 = 0;
+    const Eigen::Matrix3d across_axis = Eigen::Matrix3d::Identity() - axis * axis.transpose();
+    rights.clear();
+    for (int j : visited) {
+      const Eigen::Vector3d& x = original[j];
+      const double along = (x - centroid).dot(axis);
       residual2 += std::pow(off_line(x), 2);
-      spread2 += std::pow((x - centroid).dot(axis), 2);
+      spread2 += along * along;
+      carried2 += along * along * (across_axis * original_covariance[j] * across_axis).trace();
+      if (primitives[j].right_index >= 0) rights.push_back(primitives[j].right_index);
     }
-    const double dof = std::max<double>(1, static_cast<double>(points.size()) - 2);
+    std::sort(rights.begin(), rights.end());
+    const double distinct_rights =
+        std::max<double>(1, static_cast<double>(std::unique(rights.begin(), rights.end()) - rights.begin()));
+    const double shared = std::max(1.0, static_cast<double>(rights.size()) / distinct_rights);
+    const double dof = std::max<double>(1, static_cast<double>(visited.size()) - 2);
+    spread2 = std::max(spread2, 1e-12);
+    const double from_scatter = std::atan(std::sqrt(residual2 / dof) / std::sqrt(spread2));
+    const double from_carried = std::atan(std::sqrt(shared * carried2) / spread2);
     primitives[i].orientation = axis;
     primitives[i].position = centroid + s * axis;
-    primitives[i].orientation_uncertainty = std::atan(std::sqrt(residual2 / dof) / std::sqrt(std::max(spread2, 1e-12)));
+    primitives[i].orientation_uncertainty = std::max(from_scatter, from_carried);
   }
 }
 

@@ -214,8 +214,11 @@ struct SmoothingParams {
 // fitted (principal axis) to the neighbourhood's positions; Λ := that line's
 // point nearest the left camera ray through its left 2D primitive (the image
 // position is the precise part); orientation_uncertainty := the fit's slope
-// error. Near-epipolar primitives with a right match (see SmoothingParams)
-// take the longer in-plane fit instead, when it has enough points; their
+// error, the larger of that from the scatter about the line and that from
+// the covariance the positions carry (times the neighbours per distinct
+// right primitive, whose errors are shared). Near-epipolar primitives with
+// a right match (see SmoothingParams) take the longer in-plane fit instead,
+// when it has enough points; their
 // position_covariance and orientation_uncertainty are then the fit's,
 // inflated by the reduced chi-square when the residuals exceed the carried
 // uncertainty and by the number of left primitives per distinct right
