@@ -57,8 +57,7 @@ double object_energy(const sim::Workcell& wc, const mjData* d) {
   return potential + sim::object_motion(wc, d).kinetic_energy;
 }
 
-bool is_object_geom(const sim::Workcell& wc, int geom) {
-  const int body = wc.model->geom_bodyid[geom];
+bool is_object_body(const sim::Workcell& wc, int body) {
   for (int b : wc.object_body)
     if (b == body) return true;
   return false;
@@ -70,7 +69,8 @@ double max_object_penetration(const sim::Workcell& wc, const mjData* d) {
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
     if (con.exclude) continue;
-    if (!is_object_geom(wc, con.geom[0]) && !is_object_geom(wc, con.geom[1])) continue;
+    const mjModel* m = wc.model.get();
+    if (!is_object_body(wc, sim::contact_body(m, con, 0)) && !is_object_body(wc, sim::contact_body(m, con, 1))) continue;
     deepest = std::max(deepest, -con.dist);
   }
   return deepest;

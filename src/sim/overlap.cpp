@@ -40,7 +40,7 @@ std::vector<ObjectOverlap> overlapping_objects(const std::vector<ObjectInstance>
   mj_collision(m, d.get());
 
   // Each object is one tree under the world (the elastic cup's wall pieces
-  // are bodies of their own under its base): its root body names it.
+  // or shell vertices are bodies of their own under its base): its root body names it.
   std::map<int, std::size_t> object_of_root;
   for (std::size_t i = 0; i < objects.size(); ++i)
     object_of_root[require_id(m, mjOBJ_BODY, "obj_" + objects[i].name)] = i;
@@ -48,8 +48,8 @@ std::vector<ObjectOverlap> overlapping_objects(const std::vector<ObjectInstance>
   std::map<std::pair<std::size_t, std::size_t>, double> deepest;
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
-    const int root1 = m->body_rootid[m->geom_bodyid[con.geom[0]]];
-    const int root2 = m->body_rootid[m->geom_bodyid[con.geom[1]]];
+    const int root1 = m->body_rootid[contact_body(m, con, 0)];
+    const int root2 = m->body_rootid[contact_body(m, con, 1)];
     const std::size_t a = object_of_root.at(root1), b = object_of_root.at(root2);
     if (a == b || -con.dist <= tolerance) continue;
     double& depth = deepest[{std::min(a, b), std::max(a, b)}];

@@ -71,6 +71,16 @@ int require_id(const mjModel* m, mjtObj type, const std::string& name) {
   return id;
 }
 
+int contact_body(const mjModel* m, const mjContact& c, int side) {
+  if (c.geom[side] >= 0) return m->geom_bodyid[c.geom[side]];
+  const int f = c.flex[side];
+  if (f < 0) return -1;
+  int vertex = c.vert[side];
+  if (vertex < 0 && c.elem[side] >= 0)
+    vertex = m->flex_elem[m->flex_elemdataadr[f] + c.elem[side] * (m->flex_dim[f] + 1)];
+  return vertex < 0 ? -1 : m->flex_vertbodyid[m->flex_vertadr[f] + vertex];
+}
+
 DataPtr make_data(const mjModel* m) {
   mjData* d = mj_makeData(m);
   if (!d) throw ModelError("mj_makeData failed");

@@ -63,4 +63,9 @@ ObjectMotion object_motion(const Workcell& wc, const mjData* d);
 // Names in a model, with a clear error when one is missing.
 int require_id(const mjModel* m, mjtObj type, const std::string& name);
 
+// The body on side `side` (0 or 1) of a contact: its geom's, or for a flex
+// (geom -1 since MuJoCo 3) the body of the touching vertex, or of the
+// touching element's first vertex.
+int contact_body(const mjModel* m, const mjContact& c, int side);
+
 }  // namespace oac::sim

@@ -16,8 +16,9 @@ constexpr const char* kPrefix = "tac_";
 
 
 // The force the contact exerts on `geom` (world frame): MuJoCo's contact
-// frame has its normal (first row) pointing from geom1 to geom2, and
-// mj_contactForce gives the force on geom2 in that frame.
+// frame has its normal (first row) pointing from side 1 to side 2, and
+// mj_contactForce gives the force on side 2 in that frame. A side may be a
+// flex (geom -1), so the test is on the sensor's own geom.
 Eigen::Vector3d force_on(const mjModel* m, const mjData* d, int contact, int geom) {
   mjtNum f[6];
   mj_contactForce(m, d, contact, f);
@@ -250,6 +251,9 @@ std::vector<std::vector<TipContact>> TactileSensors::contacts(const mjData* d) c
     const mjContact& c = d->contact[i];
     if (c.exclude) continue;
     for (int geom : {c.geom[0], c.geom[1]}) {
+      // The side of a contact with a flex (MuJoCo 3+: the elastic cup's
+      // shell) has no geom: geom -1, flex set. A flex is never a sensor.
+      if (geom < 0) continue;
       const Eigen::Vector3d pos(c.pos[0], c.pos[1], c.pos[2]);
       if (const int k = element_of_geom_[geom]; k >= 0)
         out[k].push_back(in_element_frame(d, elements_[k], pos, force_on(model_, d, i, geom)));
