@@ -11,12 +11,30 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/model_flex_cup.hpp"
 #include "sim/objects_parts.hpp"
 
 namespace oac::sim {
 namespace {
 
 using namespace object_parts;
+
+// The elastic cup's shell from the instance's sizes (wall_model 1).
+FlexCupWall flex_cup_wall(const ObjectInstance& inst, const Sizes& s) {
+  FlexCupWall w;
+  w.radius_top = s("radius");
+  w.radius_bottom = s("base_radius");
+  w.height = s("height");
+  w.rings = static_cast<int>(std::lround(s("rings")));
+  w.segments = static_cast<int>(std::lround(s("segments")));
+  w.young = s("shell_young");
+  w.poisson = s("shell_poisson");
+  w.thickness = s("shell_thickness");
+  w.density = s("shell_density");
+  w.friction = inst.friction;
+  for (int k = 0; k < 4; ++k) w.rgba[k] = static_cast<float>(inst.rgba[k]);
+  return w;
+}
 
 const std::vector<TypeSpec>& registry() {
   static const std::vector<TypeSpec> specs = [] {
@@ -26,6 +44,19 @@ const std::vector<TypeSpec>& registry() {
     for (size_t i = 0; i < s.size(); ++i) {
       s[i].type.mjcf = [i](const ObjectInstance& inst) {
         const TypeSpec& spec = registry()[i];
+        if (spec.type.name == "elastic_cup" && Sizes(spec.type, inst)("wall_model") >= 0.5) {
+          // The flex shell (model_flex_cup.hpp): the base carries the mass
+          // the shell's material leaves. The flex and the integrator it needs
+          // are top-level sections: the object's text stands inside
+          // <worldbody>, so it closes and reopens it around them.
+          const FlexCupWall wall = flex_cup_wall(inst, Sizes(spec.type, inst));
+          ObjectInstance base = inst;
+          base.mass = std::max(0.1 * inst.mass, inst.mass - flex_cup_wall_mass(wall));
+          std::string xml = body_mjcf(base, spec.build(Sizes(spec.type, inst)));
+          const FlexCupWallMjcf text = flex_cup_wall_mjcf("obj_" + inst.name, wall);
+          xml.insert(xml.rfind("</body>"), text.bodies);
+          return xml + "</worldbody>\n" + text.sections + "<worldbody>\n";
+        }
         if (spec.type.name == "elastic_cup") {
           // The base takes 40 % of the mass, the wall pieces the rest.
           ObjectInstance base = inst;
