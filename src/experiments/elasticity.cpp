@@ -11,6 +11,7 @@
 #include "experiments/tactile_rig.hpp"
 #include "harness/typed_params.hpp"
 #include "sim/workcell.hpp"
+#include "sim/world.hpp"  // contact_body
 
 namespace oac::experiments {
 
@@ -29,6 +30,25 @@ double mean_of(const std::vector<double>& v) {
   double s = 0;
   for (double x : v) s += x;
   return v.empty() ? std::nan("") : s / v.size();
+}
+
+// Half the normal force of every contact between the cup's tree and a body
+// other than the world: with the two jaws alone pressing it, their mean.
+double grip_from_contacts(const mjModel* m, const mjData* d, int cup_body) {
+  const int cup_root = m->body_rootid[cup_body];
+  double total = 0;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if (c.exclude) continue;
+    const int b0 = sim::contact_body(m, c, 0), b1 = sim::contact_body(m, c, 1);
+    if (b0 < 0 || b1 < 0) continue;
+    const bool cup0 = m->body_rootid[b0] == cup_root, cup1 = m->body_rootid[b1] == cup_root;
+    if (cup0 == cup1 || (cup0 ? b1 : b0) == 0) continue;
+    mjtNum f[6];
+    mj_contactForce(m, d, i, f);
+    total += std::abs(f[0]);
+  }
+  return total / 2;
 }
 
 double std_of(const std::vector<double>& v) {
@@ -53,6 +73,7 @@ struct ElasticityParams {
   double grasp_jitter_mm = 0.05;
   double fit_from_fraction = 0.2;
   double sample_every_s = 0.01;
+  int grip_force_from_contacts = 0;
 
   template <class Visitor>
   void visit(Visitor& v) {
@@ -84,6 +105,10 @@ struct ElasticityParams {
     v("sample_every_s", sample_every_s,
       {.unit = "s", .meaning = "time between samples of force and finger distance", .source = "ours", .min = 0.001,
        .max = 1.0});
+    v("grip_force_from_contacts", grip_force_from_contacts,
+      {.meaning = "1: the grip force is half the normal contact force on the cup from the fingers, read from the "
+                  "simulation instead of the tactile arrays (a check of the cup model apart from the sensor model)",
+       .source = "ours", .min = 0.0, .max = 1.0});
   }
 };
 
@@ -121,9 +146,14 @@ harness::TrialResult run_elasticity(harness::TrialContext& ctx, const Elasticity
     for (int step = 1; step * m->opt.timestep < 20.0; ++step) {
       rig.step();
       if (step % every) continue;
-      const auto r = sensors.read(ctx.data, &noise);
-      // The grip force: the mean of the two fingers' inner arrays.
-      const double f = 0.5 * (tactile::array_force(r, inner_pos) + tactile::array_force(r, inner_neg));
+      double f = 0;
+      if (p.grip_force_from_contacts) {
+        f = grip_from_contacts(m, ctx.data, cup_body);
+      } else {
+        const auto r = sensors.read(ctx.data, &noise);
+        // The grip force: the mean of the two fingers' inner arrays.
+        f = 0.5 * (tactile::array_force(r, inner_pos) + tactile::array_force(r, inner_neg));
+      }
       if (f <= 0) continue;
       if (contact_distance < 0) contact_distance = rig.finger_distance();
       const double dec = (contact_distance - rig.finger_distance()) * 1000;
