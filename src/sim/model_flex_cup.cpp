@@ -29,23 +29,32 @@ void check(const FlexCupWall& w) {
   if (!(w.height > w.base_height)) throw std::invalid_argument("flex cup: the wall must stand above its base");
 }
 
+// A free vertex's mass, to the 6 significant digits MuJoCo's MJCF writer
+// keeps (measured: more digits left the saved cup 1.5e-9 kg off its mass).
+double vertex_mass(const FlexCupWall& w) {
+  double total = w.mass;
+  if (!(total > 0)) {
+    // The lateral area of the cone's frustum above the base.
+    const double r0 = wall_radius(w, w.base_height), r1 = wall_radius(w, w.height);
+    const double slant = std::hypot(w.height - w.base_height, r1 - r0);
+    total = kPi * (r0 + r1) * slant * w.thickness * w.density;
+  }
+  const double each = total / (w.rings * w.segments);
+  const double scale = std::pow(10.0, 5 - std::floor(std::log10(each)));
+  return std::round(each * scale) / scale;
+}
+
 }  // namespace
 
-double flex_cup_wall_mass(const FlexCupWall& w) {
-  // The lateral area of the cone's frustum above the base.
-  const double r0 = wall_radius(w, w.base_height), r1 = wall_radius(w, w.height);
-  const double slant = std::hypot(w.height - w.base_height, r1 - r0);
-  return kPi * (r0 + r1) * slant * w.thickness * w.density;
-}
+double flex_cup_wall_mass(const FlexCupWall& w) { return vertex_mass(w) * (w.rings * w.segments); }
 
 mjsFlex* add_flex_cup_wall(mjSpec* spec, mjsBody* cup, const std::string& prefix, const FlexCupWall& w) {
   check(w);
   const std::string cup_name = mjs_getString(mjs_getName(cup->element));
-  const int free_vertices = w.rings * w.segments;
-  const double vertex_mass = flex_cup_wall_mass(w) / free_vertices;
+  const double each_mass = vertex_mass(w);
   // A point mass: the inertia of a 1 mm cube of its mass (slide joints only,
   // so it never turns; MuJoCo needs some).
-  const double vertex_inertia = vertex_mass * 1e-6 / 6;
+  const double vertex_inertia = each_mass * 1e-6 / 6;
 
   std::vector<double> vertices;
   std::string bodies;
@@ -67,7 +76,7 @@ mjsFlex* add_flex_cup_wall(mjSpec* spec, mjsBody* cup, const std::string& prefix
       const std::string name = vertex_body_name(ring, j);
       set_name(b->element, name);
       set3(b->pos, {p[0], p[1], p[2]});
-      b->mass = vertex_mass;
+      b->mass = each_mass;
       set3(b->inertia, {vertex_inertia, vertex_inertia, vertex_inertia});
       b->explicitinertial = 1;
       // MuJoCo 4.2's MJCF writer leaves out an <inertial> at the body's

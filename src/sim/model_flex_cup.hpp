@@ -25,15 +25,16 @@ struct FlexCupWall {
   int segments = 16;              // vertices around a ring
   double young = 1.5e9;           // Pa
   double poisson = 0.42;
-  double thickness = 0.5e-3;      // m
+  double thickness = 0.35e-3;     // m
   double density = 905;           // kg/m^3
+  double mass = 0;                // kg; > 0: the wall's mass instead of area x thickness x density
   double damping = 2e-3;          // s, Rayleigh damping (a plastic wall does not ring)
   double contact_radius = 0.001;  // m, the triangles' collision radius
   double friction = 0.8;
   float rgba[4] = {0.92f, 0.92f, 0.95f, 0.85f};
 };
 
-// The wall's mass: its area times thickness times density.
+// The wall's mass: `mass` if given, else its area times thickness times density.
 double flex_cup_wall_mass(const FlexCupWall& w);
 
 // Adds the wall to `cup`, a body of `spec`: one body with three slide joints

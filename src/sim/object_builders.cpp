@@ -550,10 +550,10 @@ std::vector<TypeSpec> type_specs() {
         param("segments", 12, 6, 24, "wall pieces per row (a count)"),
         param("stiffness_top", 600, 50, 20000, "N/m: a piece's radial spring in the top row (estimate)"),
         param("stiffness_bottom", 3000, 50, 50000, "N/m: a piece's radial spring in the bottom row (estimate)"),
-        param("wall_model", 0, 0, 1, "0: rigid pieces on radial springs; 1: a flex shell (model_flex_cup.hpp)"),
+        param("wall_model", 1, 1, 2, "1: rigid pieces on radial springs; 2: a flex shell (model_flex_cup.hpp)"),
         param("shell_young", 1.5e9, 1e7, 1e11, "Pa: the shell's Young's modulus (polypropylene, docs/tactile.md)"),
-        param("shell_poisson", 0.42, 0, 0.49, "the shell's Poisson's ratio (polypropylene)"),
-        param("shell_thickness", 0.0005, 0.0001, 0.003, "m: the shell's thickness (estimate, docs/tactile.md)"),
+        param("shell_poisson", 0.42, 0.01, 0.49, "the shell's Poisson's ratio (polypropylene)"),
+        param("shell_thickness", 0.00035, 0.0001, 0.003, "m: the shell's thickness (estimate, docs/tactile.md)"),
         param("shell_density", 905, 100, 3000, "kg/m^3: the shell's density (polypropylene)")},
       0.02, 0.8, {0.92, 0.92, 0.95, 0.85}, build_elastic_cup_base));
   specs.push_back(type(

@@ -19,7 +19,7 @@ namespace {
 
 using namespace object_parts;
 
-// The elastic cup's shell from the instance's sizes (wall_model 1).
+// The elastic cup's shell from the instance's sizes (wall_model 2).
 FlexCupWall flex_cup_wall(const ObjectInstance& inst, const Sizes& s) {
   FlexCupWall w;
   w.radius_top = s("radius");
@@ -44,14 +44,16 @@ const std::vector<TypeSpec>& registry() {
     for (size_t i = 0; i < s.size(); ++i) {
       s[i].type.mjcf = [i](const ObjectInstance& inst) {
         const TypeSpec& spec = registry()[i];
-        if (spec.type.name == "elastic_cup" && Sizes(spec.type, inst)("wall_model") >= 0.5) {
-          // The flex shell (model_flex_cup.hpp): the base carries the mass
-          // the shell's material leaves. The flex and the integrator it needs
+        if (spec.type.name == "elastic_cup" && Sizes(spec.type, inst)("wall_model") >= 1.5) {
+          // The flex shell (model_flex_cup.hpp). The flex and the integrator it needs
           // are top-level sections: the object's text stands inside
           // <worldbody>, so it closes and reopens it around them.
-          const FlexCupWall wall = flex_cup_wall(inst, Sizes(spec.type, inst));
+          // The instance's mass is the whole cup's: the shell weighs what its
+          // material does, up to 90 % of it, and the base the rest.
+          FlexCupWall wall = flex_cup_wall(inst, Sizes(spec.type, inst));
+          wall.mass = std::min(flex_cup_wall_mass(wall), 0.9 * inst.mass);
           ObjectInstance base = inst;
-          base.mass = std::max(0.1 * inst.mass, inst.mass - flex_cup_wall_mass(wall));
+          base.mass = inst.mass - flex_cup_wall_mass(wall);
           std::string xml = body_mjcf(base, spec.build(Sizes(spec.type, inst)));
           const FlexCupWallMjcf text = flex_cup_wall_mjcf("obj_" + inst.name, wall);
           xml.insert(xml.rfind("</body>"), text.bodies);

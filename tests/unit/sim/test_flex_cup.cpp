@@ -94,21 +94,21 @@ TEST(FlexCup, StifferMaterialGivesLess) {
   EXPECT_LT(h.loaded, 0.5 * s.loaded);
 }
 
-// The elastic cup's wall_model 1 puts the shell in the workcell's text: it
+// The elastic cup's wall_model 2 puts the shell in the workcell's text: it
 // compiles, with the flex, its vertex bodies and the discrete integrator.
 TEST(FlexCup, ElasticCupTypeBuildsTheShellOnRequest) {
   const ObjectType* type = find_object_type("elastic_cup");
   ASSERT_NE(type, nullptr);
   ObjectInstance inst = make_instance(*type, "cup");
   inst.fixed = true;
-  inst.size["wall_model"] = 1;
+  inst.size["wall_model"] = 2;
   const std::string head = "<mujoco><include file=\"" + std::string(OACBENCH_SOURCE_DIR) +
                            "/mjcf/scenes/defaults.xml\"/><worldbody>\n";
   const ModelPtr m = compile_mjcf(head + type->mjcf(inst) + "</worldbody></mujoco>\n");
   EXPECT_EQ(m->nflex, 1);
   EXPECT_EQ(m->opt.integrator, mjINT_DISCRETE);
   EXPECT_GE(mj_name2id(m.get(), mjOBJ_BODY, "obj_cup_wall_v1_0"), 0);
-  inst.size["wall_model"] = 0;
+  inst.size["wall_model"] = 1;
   const ModelPtr pieces = compile_mjcf(head + type->mjcf(inst) + "</worldbody></mujoco>\n");
   EXPECT_EQ(pieces->nflex, 0);
 }
