@@ -308,6 +308,9 @@ void add_pg70_tactile_fingers(mjSpec* spec, mjsBody* pg70) {
   }
 }
 
+// The weld's torquescale (eq_data[10] of a weld), see add_cartesian_mount.
+constexpr double kMountWeldTorqueScale = 52;
+
 mjsBody* add_cartesian_mount(mjSpec* spec, mjsBody* parent) {
   // A tool carried without the arm: a free body welded to a mocap target that
   // the experiment moves (a Cartesian velocity command to an ideal arm;
@@ -357,6 +360,15 @@ mjsBody* add_cartesian_mount(mjSpec* spec, mjsBody* parent) {
   weld->data[0] = 0, weld->data[1] = 0, weld->data[2] = 0;
   weld->solref[0] = 0.002, weld->solref[1] = 1;
   weld->solimp[0] = 0.95, weld->solimp[1] = 0.99, weld->solimp[2] = 0.001;
+  // The tool is carried as stiffly in rotation as in translation, as by the
+  // RX60. MuJoCo 4 gives the weld's rotational rows the mount's rotational
+  // inverse weight (6202 for the probe against 2.27 translational), so with
+  // torquescale 1 they are about 2700 times softer and the mount tilts under
+  // the tip's push. The rows' stiffness grows with torquescale squared (the
+  // residual and the Jacobian are scaled, the regularisation is not), and
+  // sqrt(6202 / 2.27) = 52 gives them the translational rows' stiffness
+  // again, as MuJoCo 2.2.2's diagonal approximation did (docs/tactile.md).
+  weld->data[10] = kMountWeldTorqueScale;
   return mount;
 }
 
