@@ -209,7 +209,11 @@ struct SurfaceExplorationParams {
   std::string surface_object;  // empty: the first object of the scene
   double f_d_n = 1.5;
   double a1_mm_s_per_n = 0.1;
-  double a2_mm_s2_per_n = 0.02;
+  // 0.01 since MuJoCo 4.2 (0.02 before): with 0.02 the first alignment on
+  // the 15 deg plate took 6.40 s (2.2.2: 5.37 s) while the reading sat under
+  // f_d; with 0.01 it takes 0.59 s (2.2.2: 0.62 s), and the shipped
+  // exploration stores as many points (docs/tactile.md).
+  double a2_mm_s2_per_n = 0.01;
   double b1_deg_s_per_mm = 20.0;
   double b2_deg_s2_per_mm = 5.0;
   double contact_threshold_n = 0.3;
