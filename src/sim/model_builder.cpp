@@ -1,10 +1,69 @@
 #include "sim/model_builder.hpp"
 
+#include <charconv>
+#include <cstdlib>
 #include <vector>
 
+#include "core/paths.hpp"
 #include "sim/world.hpp"  // ModelError, install_mujoco_handlers
 
 namespace oac::sim {
+
+namespace {
+
+// Where an MJCF part's "<!--@tool-->" mark stands once parsed.
+constexpr const char* kToolFrame = "oacbench_tool_mount";
+
+std::string element_name(mjsElement* element) { return mjs_getString(mjs_getName(element)); }
+
+// Every attached spec brings its own copy of the scene's default classes
+// (a part needs them to be parsed at all), and MJCF allows a class name once:
+// the elements of an attached part are moved onto the class of that name the
+// spec had first, and the copies deleted. The values an element took from
+// its class were applied when it was parsed, so the model does not change;
+// the saved MJCF names each class once.
+void merge_duplicate_defaults(mjSpec* spec) {
+  static constexpr mjtObj kTypesWithClass[] = {mjOBJ_JOINT,    mjOBJ_GEOM,   mjOBJ_SITE,     mjOBJ_CAMERA,
+                                               mjOBJ_LIGHT,    mjOBJ_FLEX,   mjOBJ_MESH,     mjOBJ_TEXTURE,
+                                               mjOBJ_MATERIAL, mjOBJ_PAIR,   mjOBJ_EQUALITY, mjOBJ_TENDON,
+                                               mjOBJ_ACTUATOR};
+  for (const mjtObj type : kTypesWithClass) {
+    for (mjsElement* e = mjs_firstElement(spec, type); e; e = mjs_nextElement(spec, e)) {
+      const mjsDefault* own = mjs_getDefault(e);
+      if (!own) continue;
+      const mjsDefault* first = mjs_findDefault(spec, element_name(own->element).c_str());
+      if (first && first != own) mjs_setDefault(e, first);
+    }
+  }
+  std::vector<mjsElement*> copies;
+  for (mjsElement* e = mjs_firstElement(spec, mjOBJ_DEFAULT); e; e = mjs_nextElement(spec, e)) {
+    const mjsDefault* first = mjs_findDefault(spec, element_name(e).c_str());
+    if (first && first->element != e) copies.push_back(e);
+  }
+  // The deepest copies go first: a class is deleted after the classes below it.
+  for (auto it = copies.rbegin(); it != copies.rend(); ++it)
+    if (mjs_delete(spec, *it) != 0)
+      throw ModelError("MuJoCo could not delete a copy of the default class '" + element_name(*it) +
+                       "': " + mjs_getError(spec));
+}
+
+void replace_all(std::string& text, const std::string& mark, const std::string& with) {
+  for (auto at = text.find(mark); at != std::string::npos; at = text.find(mark, at + with.size()))
+    text.replace(at, mark.size(), with);
+}
+
+// The body text of a <mujocoinclude> fragment (what lies between its tags).
+std::string fragment_body(const std::filesystem::path& file) {
+  const std::string text = read_text_file(file);
+  const std::string open_tag = "<mujocoinclude>", close_tag = "</mujocoinclude>";
+  const auto open = text.find(open_tag);
+  const auto close = text.rfind(close_tag);
+  if (open == std::string::npos || close == std::string::npos || close < open)
+    throw ModelError(file.string() + ": not a <mujocoinclude> fragment");
+  return text.substr(open + open_tag.size(), close - open - open_tag.size());
+}
+
+}  // namespace
 
 SpecPtr new_spec(const std::string& model_name) {
   SpecPtr spec(mj_makeSpec());
@@ -52,5 +111,67 @@ void set_name(mjsElement* element, const std::string& name) {
 }
 
 void set_string(mjString* target, const std::string& text) { mjs_setString(target, text.c_str()); }
+
+double as_written(double v, int digits) {
+  char buf[40];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf - 1, v, std::chars_format::general, digits);
+  if (ec != std::errc()) throw ModelError("a number MJCF cannot carry");
+  *end = '\0';
+  return std::strtod(buf, nullptr);
+}
+
+mjsDefault* require_default(const mjSpec* spec, const std::string& name) {
+  mjsDefault* d = mjs_findDefault(spec, name.c_str());
+  if (!d) throw ModelError("the model has no default class '" + name + "'");
+  return d;
+}
+
+ChainPartBuilder end_part(std::function<void(mjSpec*, mjsBody*)> add) {
+  return [add = std::move(add)](mjSpec* spec, mjsBody* mount) -> mjsBody* {
+    add(spec, mount);
+    return nullptr;
+  };
+}
+
+mjsBody* body_at_frame(mjSpec* spec, const std::string& name, bool remove) {
+  mjsFrame* frame = mjs_findFrame(spec, name.c_str());
+  if (!frame) return nullptr;
+  mjsBody* body = mjs_getParent(frame->element);
+  if (remove && mjs_delete(spec, frame->element) != 0)
+    throw ModelError("MuJoCo could not delete the frame '" + name + "': " + mjs_getError(spec));
+  return body;
+}
+
+ChainPartBuilder mjcf_part(const std::string& part) {
+  return [part](mjSpec* spec, mjsBody* mount) -> mjsBody* {
+    const auto root = mjcf_dir();
+    // The fragment's elements go in a frame at its mount (the frame adds no
+    // pose: it only holds them together for mjs_attach), its marks become
+    // named frames, and the top-level file and the scene defaults, which its
+    // elements' classes come from, are included as they are.
+    std::string frame_name = part;
+    replace_all(frame_name, "/", "_");
+    std::string body = fragment_body(root / (part + ".xml"));
+    replace_all(body, "<!--@tool-->", "<frame name=\"" + std::string(kToolFrame) + "\"/>");
+    replace_all(body, "<!--@payload-->", "<frame name=\"" + std::string(kPayloadFrame) + "\"/>");
+    std::string xml = "<mujoco model=\"" + frame_name + "\">\n<compiler angle=\"radian\" autolimits=\"true\"/>\n" +
+                      "<include file=\"" + (root / "scenes/defaults.xml").string() + "\"/>\n<worldbody>\n<frame name=\"" +
+                      frame_name + "\">\n" + body + "\n</frame>\n</worldbody>\n";
+    if (const auto top = root / (part + ".top.xml"); std::filesystem::exists(top))
+      xml += "<include file=\"" + top.string() + "\"/>\n";
+    xml += "</mujoco>\n";
+    SpecPtr child = parse_mjcf_text(xml, "mjcf/" + part + ".xml");
+    mjsFrame* frame = mjs_findFrame(child.get(), frame_name.c_str());
+    if (!frame) throw ModelError("mjcf/" + part + ".xml: its frame went missing in parsing");
+    // A copy, so that the part's own spec can go when this returns.
+    mjs_setDeepCopy(spec, 1);
+    mjsElement* attached = mjs_attach(mount->element, frame->element, "", "");
+    mjs_setDeepCopy(spec, 0);
+    if (!attached)
+      throw ModelError("mjcf/" + part + ".xml: MuJoCo could not attach the part: " + mjs_getError(spec));
+    merge_duplicate_defaults(spec);
+    return body_at_frame(spec, kToolFrame, true);
+  };
+}
 
 }  // namespace oac::sim

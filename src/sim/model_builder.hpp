@@ -11,12 +11,14 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
-#include "sim/workcell.hpp"  // ModelPtr
 
 namespace oac::sim {
+
+using ModelPtr = std::shared_ptr<const mjModel>;
 
 struct SpecDeleter {
   void operator()(mjSpec* s) const { mj_deleteSpec(s); }
@@ -37,7 +39,8 @@ SpecPtr parse_mjcf_text(const std::string& xml, const std::string& what);
 // which names the element it rejects.
 ModelPtr compile_spec(mjSpec* spec, const std::string& what);
 
-// The spec as MJCF text (mj_saveXMLString), the model as compiled.
+// The spec as MJCF text (mj_saveXMLString), the model as compiled. It has no
+// includes: the defaults, assets and attached parts are all written out.
 std::string spec_xml(const mjSpec* spec);
 
 // Small setters for the spec's value types.
@@ -49,5 +52,42 @@ inline void set3(double target[3], const std::array<double, 3>& v) {
 inline void set4(double target[4], const std::array<double, 4>& v) {
   target[0] = v[0], target[1] = v[1], target[2] = v[2], target[3] = v[3];
 }
+
+// `v` as MJCF text with `digits` significant digits gives it back to MuJoCo's
+// parser. The models were written as such text until they became specs; the
+// builders keep those values to the bit, so that a model, and every trial run
+// on it, stays what it was (10 digits are sub-nanometre at the cell's scale).
+double as_written(double v, int digits);
+inline std::array<double, 3> as_written(const std::array<double, 3>& v, int digits) {
+  return {as_written(v[0], digits), as_written(v[1], digits), as_written(v[2], digits)};
+}
+
+// The default class `name` of the spec; throws ModelError when it has none.
+mjsDefault* require_default(const mjSpec* spec, const std::string& name);
+
+// One part of a robot chain (arm, sensor, gripper, hand): it adds itself
+// under `mount`, the body the previous part left for it (the world body for
+// the first), with whatever it needs at the top level (actuators, sensors,
+// couplings, assets), and returns the body where the next part goes, or
+// nullptr when nothing can follow it.
+using ChainPartBuilder = std::function<mjsBody*(mjSpec* spec, mjsBody* mount)>;
+
+// An end part written as a C++ function of the spec and its mount.
+ChainPartBuilder end_part(std::function<void(mjSpec*, mjsBody*)> add);
+
+// The chain part of an MJCF file pair under mjcf/: PART.xml, the part's
+// elements as they go inside its mount body (a <mujocoinclude> fragment
+// whose "<!--@tool-->" marks the body the next part goes in), and the
+// optional PART.top.xml, its top-level elements. The two are parsed into a
+// spec of their own with the scene defaults and attached to the mount.
+ChainPartBuilder mjcf_part(const std::string& part);
+
+// The frame name a chain part leaves where an optional tool payload goes
+// ("<!--@payload-->" in an MJCF part); body_at_frame finds its body.
+inline constexpr const char* kPayloadFrame = "oacbench_payload_mount";
+
+// The body that holds the frame `name`, or nullptr when the spec has no such
+// frame; with `remove`, the frame is deleted (it only marked the place).
+mjsBody* body_at_frame(mjSpec* spec, const std::string& name, bool remove);
 
 }  // namespace oac::sim

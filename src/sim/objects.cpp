@@ -40,6 +40,22 @@ const std::vector<TypeSpec>& registry() {
         const TypeSpec& spec = registry()[i];
         return assets_mjcf(inst, spec.build(Sizes(spec.type, inst)));
       };
+      s[i].type.add_body = [i](mjSpec* model, mjsBody* parent, const ObjectInstance& inst) {
+        const TypeSpec& spec = registry()[i];
+        if (spec.type.name == "elastic_cup") {
+          // The base takes 40 % of the mass, the wall pieces the rest.
+          ObjectInstance base = inst;
+          base.mass = 0.4 * inst.mass;
+          mjsBody* body = object_parts::add_body(model, parent, base, spec.build(Sizes(spec.type, inst)));
+          add_elastic_cup_wall(model, body, inst, Sizes(spec.type, inst), 0.6 * inst.mass);
+          return body;
+        }
+        return object_parts::add_body(model, parent, inst, spec.build(Sizes(spec.type, inst)));
+      };
+      s[i].type.add_assets = [i](mjSpec* model, const ObjectInstance& inst) {
+        const TypeSpec& spec = registry()[i];
+        object_parts::add_assets(model, inst, spec.build(Sizes(spec.type, inst)));
+      };
       s[i].type.circles = [i](const ObjectInstance& inst) {
         const TypeSpec& spec = registry()[i];
         return circles_of(spec.type.name, Sizes(spec.type, inst));

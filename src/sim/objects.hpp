@@ -2,6 +2,8 @@
 // The parametric object set (office and toy-kitchen objects modelled on the
 // thesis's evaluation set, Fig. 7.1). Each type writes the MJCF of one instance;
 // a mug of another radius is a parameter, not a new file.
+#include <mujoco/mujoco.h>
+
 #include <array>
 #include <functional>
 #include <map>
@@ -65,6 +67,12 @@ struct ObjectType {
   std::function<std::string(const ObjectInstance&)> mjcf;
   // The <asset> entries (meshes) the body MJCF refers to; empty when none.
   std::function<std::string(const ObjectInstance&)> assets;
+  // The same body built in a model spec under `parent` (the world body for a
+  // scene object), and the assets it refers to, added to the spec before
+  // it. A model compiled from these equals one compiled from mjcf() and
+  // assets(), which remain for the models still written as text.
+  std::function<mjsBody*(mjSpec*, mjsBody* parent, const ObjectInstance&)> add_body;
+  std::function<void(mjSpec*, const ObjectInstance&)> add_assets;
   // Radius of a bounding sphere about the body origin (m), for spacing drops.
   std::function<double(const ObjectInstance&)> bounding_radius;
   // Its circular edges (empty for a type without any).

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include <mujoco/mujoco.h>
+
 #include "sim/objects.hpp"
 
 namespace oac::sim::object_parts {
@@ -116,7 +118,18 @@ std::vector<TypeSpec> type_specs();
 std::vector<ObjectCircle> circles_of(const std::string& type, const Sizes& s);
 
 // ---------------------------------------------------------------------------
-// MJCF text (objects_mjcf.cpp)
+// The instance in a model spec (objects_mjcf.cpp), and as MJCF text for the
+// models not yet built as specs
+
+// The body of an instance made of `parts` under `parent`, its mass shared by
+// volume; the geoms take the spec's default class "object".
+mjsBody* add_body(mjSpec* spec, mjsBody* parent, const ObjectInstance& inst, const std::vector<Part>& parts);
+// The assets an instance's geoms refer to (its smooth rings' meshes).
+void add_assets(mjSpec* spec, const ObjectInstance& inst, const std::vector<Part>& parts);
+// The elastic cup's sprung wall pieces, which parts cannot express (bodies
+// on slide joints), added to its base's body.
+void add_elastic_cup_wall(mjSpec* spec, mjsBody* base, const ObjectInstance& inst, const Sizes& s, double wall_mass);
+
 
 // The <body> of an instance made of `parts`, its mass shared by volume.
 std::string body_mjcf(const ObjectInstance& inst, const std::vector<Part>& parts);

@@ -1,9 +1,9 @@
 #include "sim/workcell.hpp"
-#include "sim/world.hpp"  // compile_mjcf, require_id
+#include "sim/world.hpp"  // ModelError, require_id
 
 #include <cmath>
 #include <cstdio>
-#include <sstream>
+#include <map>
 #include <stdexcept>
 
 #include "core/paths.hpp"
@@ -14,14 +14,6 @@ namespace oac::sim {
 namespace {
 
 constexpr const char* kToolPlaceholder = "<!--@tool-->";
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
-std::string vec3(const std::array<double, 3>& v) { return num(v[0]) + " " + num(v[1]) + " " + num(v[2]); }
 
 // The body text of a <mujocoinclude> fragment (what lies between its tags).
 std::string fragment_body(const std::filesystem::path& file) {
@@ -54,64 +46,143 @@ std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<dou
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-std::string camera_rig(const StereoCameraSpec& cam) {
+// A geom of the spec's main default class.
+mjsGeom* add_geom(mjSpec* spec, mjsBody* body, const std::string& name, mjtGeom type) {
+  mjsGeom* geom = mjs_addGeom(body, mjs_getSpecDefault(spec));
+  set_name(geom->element, name);
+  geom->type = type;
+  return geom;
+}
+
+mjsBody* add_body(mjsBody* parent, const std::string& name) {
+  mjsBody* body = mjs_addBody(parent, nullptr);
+  set_name(body->element, name);
+  return body;
+}
+
+void set_rgba(float target[4], const std::array<float, 4>& rgba) {
+  for (int i = 0; i < 4; ++i) target[i] = rgba[i];
+}
+
+void add_camera_rig(mjSpec* spec, mjsBody* world, const StereoCameraSpec& cam) {
   const auto& p = cam.position;
   const auto f = normalized({cam.look_at[0] - p[0], cam.look_at[1] - p[1], cam.look_at[2] - p[2]});
   // MuJoCo cameras look along -Z with Y up; keep the image X axis horizontal.
   const auto x = normalized(cross(f, {0, 0, 1}));
   const auto y = cross(x, f);  // image up = (-forward) x right
-  const double fovy = fovy_deg(bumblebee2_hfov_deg(cam.lens), cam.width, cam.height);
-  std::ostringstream o;
-  o << "    <body name=\"" << cam.name << "\" pos=\"" << vec3(p) << "\" xyaxes=\"" << vec3(x) << " " << vec3(y)
-    << "\">\n"
-    << "      <geom name=\"" << cam.name << "_housing\" type=\"box\" size=\"0.079 0.024 0.020\" pos=\"0 0 0.03\""
-    << " rgba=\"0.15 0.15 0.15 1\" contype=\"0\" conaffinity=\"0\" group=\"3\"/>\n"
-    << "      <camera name=\"" << cam.name << "_left\" pos=\"" << num(-cam.baseline / 2) << " 0 0\" fovy=\"" << num(fovy)
-    << "\"/>\n"
-    << "      <camera name=\"" << cam.name << "_right\" pos=\"" << num(cam.baseline / 2) << " 0 0\" fovy=\"" << num(fovy)
-    << "\"/>\n"
-    << "    </body>\n";
-  return o.str();
+  const double fovy = as_written(fovy_deg(bumblebee2_hfov_deg(cam.lens), cam.width, cam.height), 10);
+  mjsBody* rig = add_body(world, cam.name);
+  set3(rig->pos, as_written(p, 10));
+  rig->alt.type = mjORIENTATION_XYAXES;
+  const auto xw = as_written(x, 10), yw = as_written(y, 10);
+  for (int i = 0; i < 3; ++i) rig->alt.xyaxes[i] = xw[i], rig->alt.xyaxes[3 + i] = yw[i];
+  mjsGeom* housing = add_geom(spec, rig, cam.name + "_housing", mjGEOM_BOX);
+  set3(housing->size, {0.079, 0.024, 0.020});
+  set3(housing->pos, {0, 0, 0.03});
+  set_rgba(housing->rgba, {0.15f, 0.15f, 0.15f, 1});
+  housing->contype = 0;
+  housing->conaffinity = 0;
+  housing->group = 3;
+  for (const auto& [side, sign] : {std::pair<const char*, double>{"_left", -1}, {"_right", 1}}) {
+    mjsCamera* camera = mjs_addCamera(rig, mjs_getSpecDefault(spec));
+    set_name(camera->element, cam.name + side);
+    set3(camera->pos, {as_written(sign * cam.baseline / 2, 10), 0, 0});
+    camera->fovy = fovy;
+  }
 }
 
-std::string floor_and_cell(const SceneSpec& scene) {
-  std::ostringstream o;
+void add_lights(mjSpec* spec, mjsBody* world) {
+  mjsLight* ceiling = mjs_addLight(world, mjs_getSpecDefault(spec));
+  set_name(ceiling->element, "ceiling");
+  set3(ceiling->pos, {0.5, 0.2, 2.2});
+  set3(ceiling->dir, {-0.1, -0.05, -1});
+  ceiling->type = mjLIGHT_SPOT;
+  ceiling->castshadow = 1;
+  ceiling->diffuse[0] = 0.65f, ceiling->diffuse[1] = 0.65f, ceiling->diffuse[2] = 0.62f;
+  ceiling->specular[0] = ceiling->specular[1] = ceiling->specular[2] = 0.2f;
+  ceiling->attenuation[0] = 1, ceiling->attenuation[1] = 0, ceiling->attenuation[2] = 0;
+  ceiling->cutoff = 70;
+  ceiling->exponent = 2;
+  mjsLight* fill = mjs_addLight(world, mjs_getSpecDefault(spec));
+  set_name(fill->element, "fill");
+  set3(fill->pos, {1.6, -0.8, 1.2});
+  set3(fill->dir, {-0.6, 0.4, -0.6});
+  fill->type = mjLIGHT_DIRECTIONAL;
+  fill->castshadow = 0;
+  fill->diffuse[0] = fill->diffuse[1] = fill->diffuse[2] = 0.25f;
+  fill->specular[0] = fill->specular[1] = fill->specular[2] = 0;
+}
+
+void add_floor_and_cell(mjSpec* spec, mjsBody* world, const SceneSpec& scene) {
   const double z = CellLayout::floor_z;
   // The foam layer is soft: a slow, compliant contact that lets objects sink a
   // few millimetres and pushes them back (thesis 7.1). The hard floor is stiff.
   const bool foam = scene.floor == "foam";
-  o << "    <geom name=\"floor\" type=\"plane\" pos=\"0 0 " << num(z) << "\" size=\"6 6 0.1\" material=\""
-    << (foam ? "foam" : "hard_floor") << "\" condim=\"3\" friction=\"" << (foam ? "1.0" : "0.6") << " 0.005 0.0001\""
-    << (foam ? " solref=\"0.02 0.9\" solimp=\"0.7 0.95 0.01\"" : " solref=\"0.003 1\" solimp=\"0.95 0.99 0.001\"")
-    << " group=\"0\"/>\n";
+  mjsGeom* floor = add_geom(spec, world, "floor", mjGEOM_PLANE);
+  set3(floor->pos, {0, 0, z});
+  set3(floor->size, {6, 6, 0.1});
+  set_string(floor->material, foam ? "foam" : "hard_floor");
+  floor->condim = 3;
+  set3(floor->friction, {foam ? 1.0 : 0.6, 0.005, 0.0001});
+  floor->solref[0] = foam ? 0.02 : 0.003;
+  floor->solref[1] = foam ? 0.9 : 1;
+  set3(floor->solimp, foam ? std::array<double, 3>{0.7, 0.95, 0.01} : std::array<double, 3>{0.95, 0.99, 0.001});
+  floor->group = 0;
   // The robot stands on a pedestal: its base frame is 0.25 m above the floor
   // (an estimate that maps the thesis's robot-frame boxes onto the floor).
-  // A body of its own, fixed like the world: MuJoCo 2.2.2 pairs the world
-  // body with every body and then tests each of their geom pairs, so a
+  // A body of its own, fixed like the world: MuJoCo 2.2.2 paired the world
+  // body with every body and then tested each of their geom pairs, so a
   // pedestal geom in the world body would be tested against every object
   // part in every step; in a body it goes through the sweep-and-prune broad
   // phase with the rest and meets only what comes near it.
-  o << "    <body name=\"pedestal\">\n"
-    << "      <geom name=\"pedestal\" type=\"cylinder\" size=\"0.12 " << num(-z / 2) << "\" pos=\"0 0 " << num(z / 2)
-    << "\" material=\"pedestal\" group=\"1\"/>\n"
-    << "    </body>\n";
+  mjsBody* pedestal = add_body(world, "pedestal");
+  mjsGeom* column = add_geom(spec, pedestal, "pedestal", mjGEOM_CYLINDER);
+  column->size[0] = 0.12;
+  column->size[1] = -z / 2;
+  set3(column->pos, {0, 0, z / 2});
+  set_string(column->material, "pedestal");
+  column->group = 1;
   if (scene.storage_box) {
     const double cx = CellLayout::storage_box_center[0], cy = CellLayout::storage_box_center[1];
     const double hx = 0.16, hy = 0.12, hz = 0.06, t = 0.006;
-    o << "    <body name=\"storage_box\" pos=\"" << num(cx) << " " << num(cy) << " " << num(z) << "\">\n"
-      << "      <geom name=\"storage_box_bottom\" type=\"box\" size=\"" << num(hx) << " " << num(hy) << " " << num(t / 2)
-      << "\" pos=\"0 0 " << num(t / 2) << "\" material=\"storage_box\"/>\n"
-      << "      <geom name=\"storage_box_wall_xp\" type=\"box\" size=\"" << num(t / 2) << " " << num(hy) << " " << num(hz)
-      << "\" pos=\"" << num(hx) << " 0 " << num(hz) << "\" material=\"storage_box\"/>\n"
-      << "      <geom name=\"storage_box_wall_xn\" type=\"box\" size=\"" << num(t / 2) << " " << num(hy) << " " << num(hz)
-      << "\" pos=\"" << num(-hx) << " 0 " << num(hz) << "\" material=\"storage_box\"/>\n"
-      << "      <geom name=\"storage_box_wall_yp\" type=\"box\" size=\"" << num(hx) << " " << num(t / 2) << " " << num(hz)
-      << "\" pos=\"0 " << num(hy) << " " << num(hz) << "\" material=\"storage_box\"/>\n"
-      << "      <geom name=\"storage_box_wall_yn\" type=\"box\" size=\"" << num(hx) << " " << num(t / 2) << " " << num(hz)
-      << "\" pos=\"0 " << num(-hy) << " " << num(hz) << "\" material=\"storage_box\"/>\n"
-      << "    </body>\n";
+    mjsBody* box = add_body(world, "storage_box");
+    set3(box->pos, {cx, cy, z});
+    struct Slab {
+      const char* name;
+      std::array<double, 3> size, pos;
+    };
+    const Slab slabs[] = {{"storage_box_bottom", {hx, hy, t / 2}, {0, 0, t / 2}},
+                          {"storage_box_wall_xp", {t / 2, hy, hz}, {hx, 0, hz}},
+                          {"storage_box_wall_xn", {t / 2, hy, hz}, {-hx, 0, hz}},
+                          {"storage_box_wall_yp", {hx, t / 2, hz}, {0, hy, hz}},
+                          {"storage_box_wall_yn", {hx, t / 2, hz}, {0, -hy, hz}}};
+    for (const Slab& slab : slabs) {
+      mjsGeom* geom = add_geom(spec, box, slab.name, mjGEOM_BOX);
+      set3(geom->size, as_written(slab.size, 10));
+      set3(geom->pos, as_written(slab.pos, 10));
+      set_string(geom->material, "storage_box");
+    }
   }
-  return o.str();
+}
+
+// A rigid payload at the TCP for tracking tests; it does not collide.
+void add_tool_payload(mjSpec* spec, mjsBody* gripper, double kg) {
+  mjsBody* payload = add_body(gripper, "tool_payload");
+  set3(payload->pos, {0, 0, 0.135});
+  mjsGeom* geom = add_geom(spec, payload, "tool_payload", mjGEOM_BOX);
+  set3(geom->size, {0.02, 0.02, 0.02});
+  geom->mass = as_written(kg, 10);
+  geom->contype = 0;
+  geom->conaffinity = 0;
+  set_rgba(geom->rgba, {0.9f, 0.6f, 0.1f, 1});
+  geom->group = 2;
+}
+
+// The parts written in C++, by chain name (none yet: every part is an MJCF
+// file pair).
+const std::map<std::string, ChainPartBuilder>& cpp_parts() {
+  static const std::map<std::string, ChainPartBuilder> parts;
+  return parts;
 }
 
 }  // namespace
@@ -183,69 +254,70 @@ std::vector<ObjectInstance> randomiser_objects(const RandomiserSpec& r, std::uin
   return out;
 }
 
-std::string build_mjcf(const WorkcellSpec& spec) {
+ChainPartBuilder chain_part(const std::string& name) {
+  if (const auto it = cpp_parts().find(name); it != cpp_parts().end()) return it->second;
+  return mjcf_part(name);
+}
+
+mjsBody* add_robot_chain(mjSpec* spec, mjsBody* mount, const RobotBundle& bundle) {
+  for (std::size_t i = 0; i < bundle.chain.size(); ++i) {
+    if (!mount) throw ModelError("robot bundle '" + bundle.name + "': " + bundle.chain[i - 1] + " has no tool mount for " +
+                                 bundle.chain[i]);
+    mount = chain_part(bundle.chain[i])(spec, mount);
+  }
+  return mount;
+}
+
+SpecPtr build_spec(const WorkcellSpec& spec) {
   const RobotBundle* bundle = find_robot_bundle(spec.robot);
   if (!bundle) throw std::invalid_argument("unknown robot bundle '" + spec.robot + "'");
-  const auto root = mjcf_dir();
-  std::ostringstream o;
-  o << "<mujoco model=\"oacbench_" << spec.robot << "\">\n"
-    << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
-    // Sparse constraint Jacobians: "auto" picks dense below 60 dofs, and the
-    // cell with 6-10 objects has 50-70; a contact touches at most two bodies'
-    // dofs, and sparse halves the solver's time here (docs/performance.md).
-    << "  <option timestep=\"" << num(spec.timestep) << "\" cone=\"elliptic\" impratio=\"2\" jacobian=\"sparse\"";
-  if (spec.noslip_iterations > 0) o << " noslip_iterations=\"" << spec.noslip_iterations << "\"";
-  o << ">\n"
-    << "    <flag energy=\"enable\"/>\n"
-    << "  </option>\n"
-    << "  <size nconmax=\"300\" njmax=\"1200\"/>\n"
-    // A fixed extent keeps the depth buffer's near/far planes independent of the scene content.
-    << "  <statistic extent=\"2\" center=\"0.4 0 0\"/>\n"
-    << "  <visual>\n"
-    << "    <global offwidth=\"" << spec.camera.width << "\" offheight=\"" << spec.camera.height << "\"/>\n"
-    << "    <map znear=\"" << num(spec.camera.znear / 2) << "\" zfar=\"" << num(spec.camera.zfar / 2) << "\"/>\n"
-    << "    <quality shadowsize=\"2048\" offsamples=\"0\"/>\n"
-    << "    <headlight ambient=\"0.25 0.25 0.25\" diffuse=\"0.35 0.35 0.35\" specular=\"0.1 0.1 0.1\"/>\n"
-    << "  </visual>\n"
-    << "  <include file=\"" << (root / "scenes/defaults.xml").string() << "\"/>\n"
-    << "  <include file=\"" << (root / "scenes/assets.xml").string() << "\"/>\n"
-    << "  <worldbody>\n"
-    << "    <light name=\"ceiling\" pos=\"0.5 0.2 2.2\" dir=\"-0.1 -0.05 -1\" directional=\"false\" castshadow=\"true\""
-       " diffuse=\"0.65 0.65 0.62\" specular=\"0.2 0.2 0.2\" attenuation=\"1 0 0\" cutoff=\"70\" exponent=\"2\"/>\n"
-    << "    <light name=\"fill\" pos=\"1.6 -0.8 1.2\" dir=\"-0.6 0.4 -0.6\" directional=\"true\" castshadow=\"false\""
-       " diffuse=\"0.25 0.25 0.25\" specular=\"0 0 0\"/>\n"
-    << floor_and_cell(spec.scene) << nested_chain(bundle->chain) << "\n"
-    << camera_rig(spec.camera);
-  for (const auto& obj : spec.scene.objects) {
-    const ObjectType* type = find_object_type(obj.type);
-    if (!type) throw std::invalid_argument("unknown object type '" + obj.type + "'");
-    o << type->mjcf(obj);
-  }
-  o << "  </worldbody>\n";
-  std::string assets;
-  for (const auto& obj : spec.scene.objects) assets += find_object_type(obj.type)->assets(obj);
-  if (!assets.empty()) o << "  <asset>\n" << assets << "  </asset>\n";
-  for (const auto& part : bundle->chain) {
-    const auto top = root / (part + ".top.xml");
-    if (std::filesystem::exists(top)) o << "  <include file=\"" << top.string() << "\"/>\n";
-  }
-  o << "</mujoco>\n";
-  std::string xml = o.str();
-  const std::string payload_mark = "<!--@payload-->";
-  if (const auto at = xml.find(payload_mark); at != std::string::npos) {
-    std::string payload;
-    if (spec.tool_payload_kg > 0)
-      payload = "<body name=\"tool_payload\" pos=\"0 0 0.135\"><geom name=\"tool_payload\" type=\"box\" "
-                "size=\"0.02 0.02 0.02\" mass=\"" + num(spec.tool_payload_kg) +
-                "\" contype=\"0\" conaffinity=\"0\" rgba=\"0.9 0.6 0.1 1\" group=\"2\"/></body>";
-    xml.replace(at, payload_mark.size(), payload);
-  }
-  if (xml.find(kToolPlaceholder) != std::string::npos) {
-    // The last fragment of a chain may leave its tool mount empty; that is fine.
-    for (auto at = xml.find(kToolPlaceholder); at != std::string::npos; at = xml.find(kToolPlaceholder))
-      xml.erase(at, std::string(kToolPlaceholder).size());
-  }
-  return xml;
+  for (const auto& obj : spec.scene.objects)
+    if (!find_object_type(obj.type)) throw std::invalid_argument("unknown object type '" + obj.type + "'");
+  // The compiler settings, default classes and shared assets.
+  SpecPtr model = parse_mjcf_file(mjcf_dir() / "scenes/workcell.xml");
+  mjSpec* s = model.get();
+  set_string(s->modelname, "oacbench_" + spec.robot);
+  s->option.timestep = as_written(spec.timestep, 10);
+  s->option.cone = mjCONE_ELLIPTIC;
+  s->option.impratio = 2;
+  // Sparse constraint Jacobians: "auto" picks dense below 60 dofs, and the
+  // cell with 6-10 objects has 50-70; a contact touches at most two bodies'
+  // dofs, and sparse halves the solver's time here (docs/performance.md).
+  s->option.jacobian = mjJAC_SPARSE;
+  if (spec.noslip_iterations > 0) s->option.noslip_iterations = spec.noslip_iterations;
+  s->option.enableflags |= mjENBL_ENERGY;
+  s->nconmax = 300;
+  s->njmax = 1200;
+  // A fixed extent keeps the depth buffer's near/far planes independent of the scene content.
+  s->stat.extent = 2;
+  set3(s->stat.center, {0.4, 0, 0});
+  s->visual.global.offwidth = spec.camera.width;
+  s->visual.global.offheight = spec.camera.height;
+  s->visual.map.znear = static_cast<float>(as_written(spec.camera.znear / 2, 10));
+  s->visual.map.zfar = static_cast<float>(as_written(spec.camera.zfar / 2, 10));
+  s->visual.quality.shadowsize = 2048;
+  s->visual.quality.offsamples = 0;
+  auto& head = s->visual.headlight;
+  for (int i = 0; i < 3; ++i) head.ambient[i] = 0.25f, head.diffuse[i] = 0.35f, head.specular[i] = 0.1f;
+
+  mjsBody* world = mjs_findBody(s, "world");
+  add_lights(s, world);
+  add_floor_and_cell(s, world, spec.scene);
+  // The objects' meshes come before the chain's assets, as they always have
+  // (the order of a model's meshes is the order they were added).
+  for (const auto& obj : spec.scene.objects) find_object_type(obj.type)->add_assets(s, obj);
+  add_robot_chain(s, world, *bundle);
+  if (mjsBody* gripper = body_at_frame(s, kPayloadFrame, true); gripper && spec.tool_payload_kg > 0)
+    add_tool_payload(s, gripper, spec.tool_payload_kg);
+  add_camera_rig(s, world, spec.camera);
+  for (const auto& obj : spec.scene.objects) find_object_type(obj.type)->add_body(s, world, obj);
+  return model;
+}
+
+std::string build_mjcf(const WorkcellSpec& spec) {
+  const SpecPtr model = build_spec(spec);
+  compile_spec(model.get(), "workcell " + spec.robot);
+  return spec_xml(model.get());
 }
 
 Workcell make_workcell(const WorkcellSpec& spec, std::uint64_t model_seed) {
@@ -263,8 +335,9 @@ Workcell make_workcell(const WorkcellSpec& spec, std::uint64_t model_seed) {
   WorkcellSpec full = spec;
   full.scene.objects = wc.objects;
   full.scene.randomiser.reset();
-  wc.xml = build_mjcf(full);
-  wc.model = compile_mjcf(wc.xml);
+  const SpecPtr model = build_spec(full);
+  wc.model = compile_spec(model.get(), "workcell " + spec.robot);
+  wc.xml = spec_xml(model.get());
   const mjModel* m = wc.model.get();
   for (const auto& obj : wc.objects) {
     const int body = require_id(m, mjOBJ_BODY, "obj_" + obj.name);

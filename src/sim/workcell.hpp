@@ -1,6 +1,6 @@
 #pragma once
 // A workcell description (what a scenario's robot, cameras and scene say) and
-// its assembly into one MJCF model. No geometry is invented here that the
+// its assembly into one model spec (sim/model_builder.hpp). No geometry is invented here that the
 // mjcf/ fragments or the object generators do not define.
 #include <mujoco/mujoco.h>
 
@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/model_builder.hpp"
 #include "sim/objects.hpp"
 
 namespace oac::sim {
@@ -76,21 +77,36 @@ struct CellLayout {
 struct RobotBundle {
   std::string name;
   std::string description;
-  std::vector<std::string> chain;           // mjcf/ fragments, arm first, nested at <!--@tool-->
+  // Its chain parts, arm first, each mounted where the previous one left
+  // its tool mount: names of chain_part().
+  std::vector<std::string> chain;
 };
 const std::vector<RobotBundle>& robot_bundles();
 const RobotBundle* find_robot_bundle(const std::string& name);
 
-// For models assembled outside build_mjcf (the arm's poking table,
-// docs/poking.md): the bundle's nested body fragments (arm first, placeholders
-// removed; to go in <worldbody>), and the <include> lines of its parts'
-// top-level fragments (actuators, sensors; to go in <mujoco>). The model also
-// needs mjcf/scenes/defaults.xml and assets.xml.
+// The builder of a chain part by name: a part written in C++ when one is
+// registered under the name, otherwise the MJCF part mjcf/NAME.xml (with
+// NAME.top.xml; model_builder.hpp's mjcf_part).
+ChainPartBuilder chain_part(const std::string& name);
+
+// Adds the bundle's chain under `mount` (arm first); returns the last part's
+// tool mount, or nullptr when its last part ends the chain.
+mjsBody* add_robot_chain(mjSpec* spec, mjsBody* mount, const RobotBundle& bundle);
+
+// For models still assembled as MJCF text outside the workcell (the arm's
+// poking table, docs/poking.md, until it is built as a spec): the bundle's
+// nested body fragments (arm first, placeholders removed; to go in
+// <worldbody>), and the <include> lines of its parts' top-level fragments
+// (actuators, sensors; to go in <mujoco>). The model also needs
+// mjcf/scenes/defaults.xml and assets.xml.
 std::string robot_chain_mjcf(const RobotBundle& bundle);
 std::string robot_top_includes(const RobotBundle& bundle);
 
-// The full MJCF text of a workcell. Objects of a randomised scene are placed at
-// their pre-drop poses by place_random_objects, not here.
+// The workcell as a model spec, not yet compiled. Objects of a randomised
+// scene are placed at their pre-drop poses by place_random_objects, not here.
+SpecPtr build_spec(const WorkcellSpec& spec);
+
+// The workcell's MJCF: its spec compiled and saved (spec_xml), self-contained.
 std::string build_mjcf(const WorkcellSpec& spec);
 
 // Object instances a randomiser adds to the model: types, sizes and colours
@@ -98,12 +114,10 @@ std::string build_mjcf(const WorkcellSpec& spec);
 // per trial by the settle code.
 std::vector<ObjectInstance> randomiser_objects(const RandomiserSpec& r, std::uint64_t model_seed);
 
-using ModelPtr = std::shared_ptr<const mjModel>;
-
 // The model of a workcell with its MJCF text, and where its objects live.
 struct Workcell {
   WorkcellSpec spec;
-  std::string xml;
+  std::string xml;                          // the compiled spec saved as MJCF (spec_xml): opens anywhere
   ModelPtr model;
   std::vector<ObjectInstance> objects;      // every object in the model, scene then randomised
   std::vector<int> object_body;             // body id per object
