@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cstdlib>
+#include <set>
+#include <sstream>
 #include <vector>
 
 #include "core/paths.hpp"
@@ -14,37 +16,39 @@ namespace {
 // Where an MJCF part's "<!--@tool-->" mark stands once parsed.
 constexpr const char* kToolFrame = "oacbench_tool_mount";
 
-std::string element_name(mjsElement* element) { return mjs_getString(mjs_getName(element)); }
-
-// Every attached spec brings its own copy of the scene's default classes
-// (a part needs them to be parsed at all), and MJCF allows a class name once:
-// the elements of an attached part are moved onto the class of that name the
-// spec had first, and the copies deleted. The values an element took from
-// its class were applied when it was parsed, so the model does not change;
-// the saved MJCF names each class once.
-void merge_duplicate_defaults(mjSpec* spec) {
-  static constexpr mjtObj kTypesWithClass[] = {mjOBJ_JOINT,    mjOBJ_GEOM,   mjOBJ_SITE,     mjOBJ_CAMERA,
-                                               mjOBJ_LIGHT,    mjOBJ_FLEX,   mjOBJ_MESH,     mjOBJ_TEXTURE,
-                                               mjOBJ_MATERIAL, mjOBJ_PAIR,   mjOBJ_EQUALITY, mjOBJ_TENDON,
-                                               mjOBJ_ACTUATOR};
-  for (const mjtObj type : kTypesWithClass) {
-    for (mjsElement* e = mjs_firstElement(spec, type); e; e = mjs_nextElement(spec, e)) {
-      const mjsDefault* own = mjs_getDefault(e);
-      if (!own) continue;
-      const mjsDefault* first = mjs_findDefault(spec, element_name(own->element).c_str());
-      if (first && first != own) mjs_setDefault(e, first);
+// Every attached MJCF part brings its own copy of the scene's default classes
+// (a part needs them to be parsed at all), and the saved MJCF would name a
+// class more than once, which MuJoCo's parser refuses. The copies are the
+// same classes (all come from mjcf/scenes/defaults.xml), and an element's
+// values are saved relative to its class, so the saved model keeps the first
+// class of a name and drops the later ones. (In MuJoCo 4.2.0 the spec itself
+// cannot be cleaned: its classes cannot be listed, a class deleted with
+// mjs_delete, or renamed after its elements were moved onto the first with
+// mjs_setDefault, makes mj_saveXMLString crash.)
+std::string without_repeated_classes(const std::string& xml) {
+  std::istringstream in(xml);
+  std::string out, line, skipping_until;
+  std::set<std::string> seen;
+  const std::string open_tag = "<default class=\"";
+  while (std::getline(in, line)) {
+    if (!skipping_until.empty()) {
+      if (line == skipping_until) skipping_until.clear();
+      continue;
     }
+    const auto at = line.find(open_tag);
+    if (at != std::string::npos && line.find_first_not_of(' ') == at) {
+      const auto start = at + open_tag.size();
+      const std::string name = line.substr(start, line.find('"', start) - start);
+      if (!seen.insert(name).second) {
+        // A class without elements is one line; else it ends at its </default>, as indented.
+        if (line.find("/>") == std::string::npos) skipping_until = line.substr(0, at) + "</default>";
+        continue;
+      }
+    }
+    out += line;
+    out += '\n';
   }
-  std::vector<mjsElement*> copies;
-  for (mjsElement* e = mjs_firstElement(spec, mjOBJ_DEFAULT); e; e = mjs_nextElement(spec, e)) {
-    const mjsDefault* first = mjs_findDefault(spec, element_name(e).c_str());
-    if (first && first->element != e) copies.push_back(e);
-  }
-  // The deepest copies go first: a class is deleted after the classes below it.
-  for (auto it = copies.rbegin(); it != copies.rend(); ++it)
-    if (mjs_delete(spec, *it) != 0)
-      throw ModelError("MuJoCo could not delete a copy of the default class '" + element_name(*it) +
-                       "': " + mjs_getError(spec));
+  return out;
 }
 
 void replace_all(std::string& text, const std::string& mark, const std::string& with) {
@@ -101,7 +105,7 @@ std::string spec_xml(const mjSpec* spec) {
   for (;;) {
     const int needed = mj_saveXMLString(spec, buffer.data(), static_cast<int>(buffer.size()), error, sizeof error);
     if (needed < 0) throw ModelError(std::string("MuJoCo could not write the model as MJCF: ") + error);
-    if (needed == 0) return std::string(buffer.data());
+    if (needed == 0) return without_repeated_classes(buffer.data());
     buffer.resize(static_cast<std::size_t>(needed) + 1);
   }
 }
@@ -169,7 +173,6 @@ ChainPartBuilder mjcf_part(const std::string& part) {
     mjs_setDeepCopy(spec, 0);
     if (!attached)
       throw ModelError("mjcf/" + part + ".xml: MuJoCo could not attach the part: " + mjs_getError(spec));
-    merge_duplicate_defaults(spec);
     return body_at_frame(spec, kToolFrame, true);
   };
 }
