@@ -77,6 +77,11 @@ foreach(src ${OAC_E2E_SOURCES})
   add_dependencies(${name} oacbench)
 endforeach()
 
+# A run's model is loaded by the environment's Python too (python -m mujoco.viewer opens it so).
+if(TARGET test_mujoco_tools)
+  target_compile_definitions(test_mujoco_tools PRIVATE OACBENCH_PYTHON="${OACBENCH_PYTHON}")
+endif()
+
 # CGAL's optimal oriented bounding box is the reference of test_mvbb only
 # (CGAL 5.5 is header-only; its CGAL::CGAL target brings GMP/MPFR, and the
 # OBB needs Eigen).

@@ -1,35 +1,41 @@
-// MuJoCo's own tools load a run's model (DIR/workcell.xml): mujoco-testxml,
-// and the steps it takes (mj_loadXML, mj_saveLastXML, load the saved file
-// again) in this process. A default class whose geom had type "mesh" but no
-// mesh (tactile_tip in mjcf/scenes/defaults.xml) made MuJoCo 2.2.2's XML
-// writer throw an mjCError nobody catches, so every run's model aborted there.
+// A run's model (DIR/workcell.xml) opens in MuJoCo anywhere: the run folder
+// copied to another place, the file loaded from a third folder by MuJoCo's C
+// API (mj_loadXML) and by the environment's Python (the mujoco module, as
+// `python -m mujoco.viewer --mjcf=...` loads it) gives the model the run
+// simulated: the same sizes, bodies and geoms. workcell.xml is the run's
+// compiled spec saved as MJCF, without includes and with its meshes written
+// in it (docs/architecture.md, "Open a run's model in MuJoCo's viewer").
 //
-// Both load the file by its bare name from its own folder: MuJoCo 2.2.2 puts
-// the model file's folder in front of every <include> name, absolute ones
-// too, and a run's workcell.xml includes mjcf/ by absolute paths.
+// It once included mjcf/ by absolute paths, which MuJoCo put under the
+// model's own folder, so no run's model loaded at all; and a default class
+// whose geom had type "mesh" but no mesh (tactile_tip in
+// mjcf/scenes/defaults.xml) made MuJoCo 2.2.2's XML writer abort.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <mujoco/mujoco.h>
 
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "app/command_support.hpp"
 #include "cli_run.hpp"
+#include "harness/run_workcell.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-// A run of the tactile probe: its tip is the mesh geom of class tactile_tip.
-fs::path probe_run(const std::string& name) {
-  const fs::path dir = oac::test::fresh_dir("mujoco_tools", name);
-  const fs::path scenario = fs::path(OACBENCH_SOURCE_DIR) / "scenarios/tactile/calibration.yaml";
-  EXPECT_EQ(oac::test::run_cli({"run", scenario.string(), "--out", dir.string(), "--trials", "1", "--jobs", "1"}), 0);
-  EXPECT_TRUE(fs::exists(dir / "workcell.xml"));
-  return dir;
+using ModelPtr = std::unique_ptr<mjModel, void (*)(mjModel*)>;
+
+ModelPtr load(const fs::path& file) {
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(file.string().c_str(), nullptr, error, sizeof error);
+  EXPECT_NE(m, nullptr) << file << ": " << error;
+  return ModelPtr(m, mj_deleteModel);
 }
 
 // Changes the working folder for a scope.
@@ -43,33 +49,85 @@ class InFolder {
   fs::path previous_;
 };
 
-using ModelPtr = std::unique_ptr<mjModel, void (*)(mjModel*)>;
+// What the comparison looks at, one line each: the sizes, then every body's
+// and every geom's name in id order.
+std::string summary(int nq, int nv, int nbody, int ngeom, int nmesh, const std::vector<std::string>& bodies,
+                    const std::vector<std::string>& geoms) {
+  std::ostringstream o;
+  o << "nq " << nq << "\nnv " << nv << "\nnbody " << nbody << "\nngeom " << ngeom << "\nnmesh " << nmesh << "\n";
+  for (const auto& b : bodies) o << "body " << b << "\n";
+  for (const auto& g : geoms) o << "geom " << g << "\n";
+  return o.str();
+}
 
-ModelPtr load(const char* file) {
-  char error[1024] = "";
-  mjModel* m = mj_loadXML(file, nullptr, error, sizeof error);
-  EXPECT_NE(m, nullptr) << file << ": " << error;
-  return ModelPtr(m, mj_deleteModel);
+std::string summary(const mjModel* m) {
+  std::vector<std::string> bodies, geoms;
+  for (int b = 0; b < m->nbody; ++b) bodies.push_back(mj_id2name(m, mjOBJ_BODY, b) ? mj_id2name(m, mjOBJ_BODY, b) : "");
+  for (int g = 0; g < m->ngeom; ++g) geoms.push_back(mj_id2name(m, mjOBJ_GEOM, g) ? mj_id2name(m, mjOBJ_GEOM, g) : "");
+  return summary(m->nq, m->nv, m->nbody, m->ngeom, m->nmesh, bodies, geoms);
+}
+
+// The same summary, written by the environment's Python from its own MuJoCo.
+constexpr const char* kPythonSummary =
+    "import sys, mujoco\n"
+    "m = mujoco.MjModel.from_xml_path(sys.argv[1])\n"
+    "print('nq', m.nq); print('nv', m.nv); print('nbody', m.nbody); print('ngeom', m.ngeom); print('nmesh', m.nmesh)\n"
+    "for b in range(m.nbody): print('body', m.body(b).name)\n"
+    "for g in range(m.ngeom): print('geom', m.geom(g).name)\n";
+
+void expect_run_model_opens_elsewhere(const std::string& scenario_name) {
+  const fs::path scenario = fs::path(OACBENCH_SOURCE_DIR) / "scenarios" / scenario_name;
+  const std::string tag = fs::path(scenario_name).stem().string();
+  const fs::path run = oac::test::fresh_dir("mujoco_tools", tag + "_run");
+  ASSERT_EQ(oac::test::run_cli({"run", scenario.string(), "--out", run.string(), "--trials", "1", "--jobs", "1"}), 0);
+  ASSERT_TRUE(fs::exists(run / "workcell.xml"));
+
+  // The model the run simulated, built again from the scenario as the run builds it.
+  const oac::app::Loaded loaded = oac::app::load_checked(scenario);
+  const oac::sim::Workcell workcell =
+      oac::harness::run_workcell(loaded.scenario, *loaded.experiment, loaded.params, loaded.scenario.seed);
+  const std::string expected = summary(workcell.model.get());
+
+  // The run folder elsewhere, the original gone, and the file loaded from a third folder.
+  const fs::path copy = oac::test::fresh_dir("mujoco_tools", tag + "_copied") / "run";
+  fs::copy(run, copy, fs::copy_options::recursive);
+  fs::remove_all(run);
+  const fs::path elsewhere = oac::test::fresh_dir("mujoco_tools", tag + "_elsewhere");
+  {
+    InFolder here(elsewhere);
+    const ModelPtr model = load(copy / "workcell.xml");
+    ASSERT_TRUE(model);
+    EXPECT_EQ(summary(model.get()), expected);
+  }
+  const fs::path script = elsewhere / "summary.py";
+  {
+    std::ofstream(script) << kPythonSummary;
+  }
+  const auto python = oac::test::run_shell_captured(
+      std::string("'") + OACBENCH_PYTHON + "' '" + script.string() + "' '" + (copy / "workcell.xml").string() + "'",
+      elsewhere);
+  ASSERT_EQ(python.exit_code, 0) << python.output;
+  EXPECT_EQ(python.output, expected);
+  fs::remove_all(copy.parent_path());
+  fs::remove_all(elsewhere);
 }
 
 }  // namespace
 
-TEST(MujocoTools, TestxmlLoadsARunsModel) {
-  if (oac::test::run_shell_captured("command -v mujoco-testxml").exit_code != 0)
-    GTEST_SKIP() << "mujoco-testxml is not installed (Debian's libmujoco-samples; tools/setup.sh installs it)";
-  const fs::path dir = probe_run("testxml");
-  const auto testxml = oac::test::run_shell_captured("mujoco-testxml workcell.xml", dir);
-  const std::string& log = testxml.output;
-  ASSERT_NE(testxml.exit_code, -1) << "mujoco-testxml did not exit normally:\n" << log;
-  EXPECT_EQ(testxml.exit_code, 0) << log;
-  EXPECT_EQ(log.find("terminate"), std::string::npos) << log;
-  // It got as far as comparing the loaded model with the one it saved.
-  EXPECT_NE(log.find("Comparison of original and saved model"), std::string::npos) << log;
-  fs::remove_all(dir);
+// Objects settling on the hard floor beside the RX60 with the PG70.
+TEST(MujocoTools, ARunsModelOpensFromAnotherFolderInCAndInPython) {
+  expect_run_model_opens_elsewhere("settle/hard_floor_placed.yaml");
+}
+
+// A scene of objects whose round walls are drawn as meshes, on the RX60 with the PG70.
+TEST(MujocoTools, ARunsModelWithObjectMeshesOpensElsewhere) {
+  expect_run_model_opens_elsewhere("circle_grasp/single/bowl.yaml");
 }
 
 TEST(MujocoTools, ARunsModelSavesAndLoadsAgainAsXml) {
-  const fs::path dir = probe_run("save_load");
+  const fs::path dir = oac::test::fresh_dir("mujoco_tools", "save_load");
+  const fs::path scenario = fs::path(OACBENCH_SOURCE_DIR) / "scenarios/tactile/calibration.yaml";
+  ASSERT_EQ(oac::test::run_cli({"run", scenario.string(), "--out", dir.string(), "--trials", "1", "--jobs", "1"}), 0);
   {
     InFolder here(dir);
     const ModelPtr original = load("workcell.xml");
