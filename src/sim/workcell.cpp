@@ -277,6 +277,8 @@ SpecPtr build_spec(const WorkcellSpec& spec) {
   SpecPtr model = parse_mjcf_file(mjcf_dir() / "scenes/workcell.xml");
   mjSpec* s = model.get();
   set_string(s->modelname, "oacbench_" + spec.robot);
+  set_string(s->comment, " The oacbench workcell of robot bundle " + spec.robot +
+                             " as compiled (src/sim/workcell.cpp, docs/models.md). ");
   s->option.timestep = as_written(spec.timestep, 10);
   s->option.cone = mjCONE_ELLIPTIC;
   s->option.impratio = 2;
