@@ -90,9 +90,11 @@ void expect_run_model_opens_elsewhere(const std::string& scenario_name) {
 
   // The run folder elsewhere, the original gone, and the file loaded from a third folder.
   const fs::path copy = oac::test::fresh_dir("mujoco_tools", tag + "_copied") / "run";
+  fs::create_directories(copy.parent_path());
   fs::copy(run, copy, fs::copy_options::recursive);
   fs::remove_all(run);
   const fs::path elsewhere = oac::test::fresh_dir("mujoco_tools", tag + "_elsewhere");
+  fs::create_directories(elsewhere);
   {
     InFolder here(elsewhere);
     const ModelPtr model = load(copy / "workcell.xml");
