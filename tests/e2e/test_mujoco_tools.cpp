@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "app/command_support.hpp"
+#include "core/paths.hpp"
 #include "cli_run.hpp"
 #include "harness/run_workcell.hpp"
 
@@ -87,6 +88,19 @@ void expect_run_model_opens_elsewhere(const std::string& scenario_name) {
   const oac::sim::Workcell workcell =
       oac::harness::run_workcell(loaded.scenario, *loaded.experiment, loaded.params, loaded.scenario.seed);
   const std::string expected = summary(workcell.model.get());
+
+  // Nothing outside the run folder: no include, and any file the model names
+  // (a mesh, a texture) lies beside it by a relative path. The checkout is
+  // still where it was, so only this says the model would open on another
+  // machine too.
+  const std::string text = oac::read_text_file(run / "workcell.xml");
+  EXPECT_EQ(text.find("<include"), std::string::npos);
+  for (auto at = text.find(" file=\""); at != std::string::npos; at = text.find(" file=\"", at + 1)) {
+    const auto start = at + 7;
+    const fs::path named = text.substr(start, text.find('"', start) - start);
+    EXPECT_TRUE(named.is_relative()) << named;
+    EXPECT_TRUE(fs::exists(run / named)) << named;
+  }
 
   // The run folder elsewhere, the original gone, and the file loaded from a third folder.
   const fs::path copy = oac::test::fresh_dir("mujoco_tools", tag + "_copied") / "run";
