@@ -72,6 +72,11 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
 
   const sim::Workcell workcell = run_workcell(s, e, params, seed);
   write_file_atomic(o.out / "workcell.xml", workcell.xml);
+  // The files its assets read go beside it, where it names them.
+  for (const sim::AssetFile& asset : workcell.asset_files) {
+    fs::create_directories((o.out / asset.saved_as).parent_path());
+    fs::copy_file(asset.source, o.out / asset.saved_as, fs::copy_options::overwrite_existing);
+  }
 
   std::vector<int> pending;
   for (int i = o.shard_index; i < n; i += o.shard_count)

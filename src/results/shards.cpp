@@ -118,6 +118,8 @@ MergeOutcome merge_shards(const std::vector<fs::path>& shard_dirs, const fs::pat
   for (const auto& d : shard_dirs) copy_tree(d / "images", out / "images");
   if (fs::exists(shard_dirs[0] / "workcell.xml"))
     fs::copy_file(shard_dirs[0] / "workcell.xml", out / "workcell.xml", fs::copy_options::overwrite_existing);
+  // The files the model's assets read, beside it (sim::kAssetFolder).
+  copy_tree(shard_dirs[0] / sim::kAssetFolder, out / sim::kAssetFolder);
 
   MergeOutcome outcome;
   outcome.summary = harness::summarise(scenario, *e, params, first["seed"].get<std::uint64_t>(), all, wall);

@@ -116,6 +116,39 @@ void set_name(mjsElement* element, const std::string& name) {
 
 void set_string(mjString* target, const std::string& text) { mjs_setString(target, text.c_str()); }
 
+std::vector<AssetFile> relocate_asset_files(mjSpec* spec, const std::string& folder) {
+  namespace fs = std::filesystem;
+  const fs::path model_dir = mjs_getString(spec->modelfiledir);
+  std::vector<AssetFile> files;
+  auto relocate = [&](mjString* file, const std::string& asset_dir) {
+    const std::string written = mjs_getString(file);
+    if (written.empty()) return;
+    fs::path source = written;
+    if (source.is_relative()) source = model_dir / asset_dir / source;
+    const std::string saved_as = folder.empty() ? source.string() : folder + "/" + source.filename().string();
+    for (const AssetFile& other : files)
+      if (other.saved_as == saved_as && other.source != source)
+        throw ModelError("two asset files of the model have the name " + source.filename().string() + ": " +
+                         other.source.string() + " and " + source.string());
+    files.push_back({source, saved_as});
+    set_string(file, saved_as);
+  };
+  const std::string texture_dir = mjs_getString(spec->compiler.texturedir);
+  const std::string mesh_dir = mjs_getString(spec->compiler.meshdir);
+  for (mjsElement* e = mjs_firstElement(spec, mjOBJ_TEXTURE); e; e = mjs_nextElement(spec, e))
+    relocate(mjs_asTexture(e)->file, texture_dir);
+  for (mjsElement* e = mjs_firstElement(spec, mjOBJ_MESH); e; e = mjs_nextElement(spec, e))
+    relocate(mjs_asMesh(e)->file, mesh_dir);
+  for (mjsElement* e = mjs_firstElement(spec, mjOBJ_HFIELD); e; e = mjs_nextElement(spec, e))
+    relocate(mjs_asHField(e)->file, mesh_dir);
+  for (mjsElement* e = mjs_firstElement(spec, mjOBJ_SKIN); e; e = mjs_nextElement(spec, e))
+    relocate(mjs_asSkin(e)->file, mesh_dir);
+  // The saved model finds them from its own folder, whatever the folders were.
+  set_string(spec->compiler.texturedir, "");
+  set_string(spec->compiler.meshdir, "");
+  return files;
+}
+
 double as_written(double v, int digits) {
   char buf[40];
   const auto [end, ec] = std::to_chars(buf, buf + sizeof buf - 1, v, std::chars_format::general, digits);

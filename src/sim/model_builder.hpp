@@ -14,6 +14,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 
 namespace oac::sim {
@@ -42,6 +43,23 @@ ModelPtr compile_spec(mjSpec* spec, const std::string& what);
 // The spec as MJCF text (mj_saveXMLString), the model as compiled. It has no
 // includes: the defaults, assets and attached parts are all written out.
 std::string spec_xml(const mjSpec* spec);
+
+// A file an asset of a saved model is read from: where it is now, and its
+// path relative to the saved model's folder.
+struct AssetFile {
+  std::filesystem::path source;
+  std::string saved_as;
+};
+
+// Makes a spec's saved MJCF find the files of its assets (textures, meshes,
+// height fields, skins) beside itself: each such asset's file becomes
+// FOLDER/NAME (its file name), and the files to copy there are returned.
+// Relative files are resolved as MuJoCo resolves them, against the folder of
+// the spec's model file and the compiler's texture or mesh folder. Call it
+// after compiling: the compiled model has read the files already. With an
+// empty `folder`, each file is named by its absolute path instead (a model
+// compiled from the saved text in this process).
+std::vector<AssetFile> relocate_asset_files(mjSpec* spec, const std::string& folder);
 
 // Small setters for the spec's value types.
 void set_name(mjsElement* element, const std::string& name);

@@ -319,6 +319,7 @@ SpecPtr build_spec(const WorkcellSpec& spec) {
 std::string build_mjcf(const WorkcellSpec& spec) {
   const SpecPtr model = build_spec(spec);
   compile_spec(model.get(), "workcell " + spec.robot);
+  relocate_asset_files(model.get(), "");
   return spec_xml(model.get());
 }
 
@@ -339,6 +340,7 @@ Workcell make_workcell(const WorkcellSpec& spec, std::uint64_t model_seed) {
   full.scene.randomiser.reset();
   const SpecPtr model = build_spec(full);
   wc.model = compile_spec(model.get(), "workcell " + spec.robot);
+  wc.asset_files = relocate_asset_files(model.get(), kAssetFolder);
   wc.xml = spec_xml(model.get());
   const mjModel* m = wc.model.get();
   for (const auto& obj : wc.objects) {

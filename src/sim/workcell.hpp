@@ -106,7 +106,8 @@ std::string robot_top_includes(const RobotBundle& bundle);
 // scene are placed at their pre-drop poses by place_random_objects, not here.
 SpecPtr build_spec(const WorkcellSpec& spec);
 
-// The workcell's MJCF: its spec compiled and saved (spec_xml), self-contained.
+// The workcell's MJCF: its spec compiled and saved (spec_xml), without
+// includes, its asset files named by their absolute paths.
 std::string build_mjcf(const WorkcellSpec& spec);
 
 // Object instances a randomiser adds to the model: types, sizes and colours
@@ -118,6 +119,9 @@ std::vector<ObjectInstance> randomiser_objects(const RandomiserSpec& r, std::uin
 struct Workcell {
   WorkcellSpec spec;
   std::string xml;                          // the compiled spec saved as MJCF (spec_xml): opens anywhere
+  // The files its assets read (a texture image), which go beside it: xml
+  // names each as its saved_as (kAssetFolder/NAME).
+  std::vector<AssetFile> asset_files;
   ModelPtr model;
   std::vector<ObjectInstance> objects;      // every object in the model, scene then randomised
   std::vector<int> object_body;             // body id per object
@@ -125,6 +129,9 @@ struct Workcell {
   std::vector<int> object_dof;              // dof address of its free joint, -1 if fixed
   int n_random_objects = 0;                 // the last n objects come from the randomiser
 };
+
+// Where a run's model finds its asset files, beside DIR/workcell.xml.
+inline constexpr const char* kAssetFolder = "workcell_assets";
 
 // Builds and compiles the workcell. `model_seed` draws the randomiser's object
 // types and sizes.

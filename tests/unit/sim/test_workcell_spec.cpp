@@ -18,6 +18,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <unistd.h>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -224,7 +226,11 @@ std::vector<ObjectInstance> one_of_every_type() {
   std::vector<ObjectInstance> out;
   int i = 0;
   for (const ObjectType& type : object_types()) {
-    ObjectInstance inst = make_instance(type, "t" + std::to_string(i) + "_" + type.name);
+    // Appended piecewise: "t" + a temporary string trips GCC 12's -Wrestrict (a false positive).
+    std::string name = std::to_string(i);
+    name.insert(0, 1, 't');
+    name += "_" + type.name;
+    ObjectInstance inst = make_instance(type, name);
     inst.pose.pos = {0.2 + 0.15 * (i % 5), -0.4 + 0.2 * (i / 5), -0.2};
     const double yaw = 0.3 * i;
     inst.pose.quat = {std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)};
@@ -337,6 +343,31 @@ TEST(WorkcellSpec, SavedModelHasNoIncludesAndCompilesToTheSameSizes) {
   EXPECT_EQ(again->ngeom, built->ngeom);
   EXPECT_EQ(again->nmesh, built->nmesh);
   EXPECT_EQ(again->nq, built->nq);
+}
+
+}  // namespace
+
+namespace {
+
+// A saved model finds its asset files beside itself: a texture read through
+// the compiler's texture folder is named FOLDER/NAME, and its file is listed
+// to be copied there (the runner does, beside DIR/workcell.xml).
+TEST(WorkcellSpec, AssetFilesAreNamedBesideTheSavedModel) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("oacbench_assets_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "images");
+  std::ofstream(dir / "images" / "speckle.png") << "not read before compiling";
+  std::ofstream(dir / "model.xml") << "<mujoco><compiler texturedir=\"images\"/><asset>"
+                                      "<texture name=\"speckle\" type=\"2d\" file=\"speckle.png\"/></asset></mujoco>";
+  const SpecPtr spec = parse_mjcf_file(dir / "model.xml");
+  const std::vector<AssetFile> files = relocate_asset_files(spec.get(), "workcell_assets");
+  ASSERT_EQ(files.size(), 1u);
+  EXPECT_TRUE(std::filesystem::equivalent(files[0].source, dir / "images" / "speckle.png")) << files[0].source;
+  EXPECT_EQ(files[0].saved_as, "workcell_assets/speckle.png");
+  mjsTexture* texture = mjs_asTexture(mjs_findElement(spec.get(), mjOBJ_TEXTURE, "speckle"));
+  EXPECT_STREQ(mjs_getString(texture->file), "workcell_assets/speckle.png");
+  EXPECT_STREQ(mjs_getString(spec->compiler.texturedir), "");
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
