@@ -146,6 +146,11 @@ std::vector<AssetFile> relocate_asset_files(mjSpec* spec, const std::string& fol
   // The saved model finds them from its own folder, whatever the folders were.
   set_string(spec->compiler.texturedir, "");
   set_string(spec->compiler.meshdir, "");
+  // Saved as written in the spec, not as compiled: the compiled model keeps
+  // the files' old names (and MuJoCo's writer rounds compiled numbers to 6
+  // digits, losing e.g. the fingers' 17-digit inertia), while every value of
+  // the spec is exact and reads back as the same model.
+  spec->compiler.savecompiled = 0;
   return files;
 }
 

@@ -75,6 +75,19 @@ const std::vector<TypeSpec>& registry() {
       };
       s[i].type.add_body = [i](mjSpec* model, mjsBody* parent, const ObjectInstance& inst) {
         const TypeSpec& spec = registry()[i];
+        if (spec.type.name == "elastic_cup" && Sizes(spec.type, inst)("wall_model") >= 1.5) {
+          // The flex shell (model_flex_cup.hpp), with the integrator it needs.
+          // The instance's mass is the whole cup's: the shell weighs what its
+          // material does, up to 90 % of it, and the base the rest.
+          FlexCupWall wall = flex_cup_wall(inst, Sizes(spec.type, inst));
+          wall.mass = std::min(flex_cup_wall_mass(wall), 0.9 * inst.mass);
+          ObjectInstance base = inst;
+          base.mass = inst.mass - flex_cup_wall_mass(wall);
+          mjsBody* body = object_parts::add_body(model, parent, base, spec.build(Sizes(spec.type, inst)));
+          add_flex_cup_wall(model, body, "obj_" + inst.name, wall);
+          set_flex_cup_options(model->option);
+          return body;
+        }
         if (spec.type.name == "elastic_cup") {
           // The base takes 40 % of the mass, the wall pieces the rest.
           ObjectInstance base = inst;

@@ -264,7 +264,7 @@ std::string elastic_cup_wall(const ObjectInstance& inst, const Sizes& s, double 
       const WallPiece& w = wall.piece(i, j);
       const std::string name = "obj_" + inst.name + "_wall_" + std::to_string(i) + "_" + std::to_string(j);
       std::snprintf(buf, sizeof buf,
-                    "  <body name=\"%s\" pos=\"%.9g %.9g %.9g\" quat=\"%.9g 0 0 %.9g\">\n"
+                    "  <body name=\"%s\" pos=\"%.9g %.9g %.9g\" quat=\"%.9g 0 0 %.9g\" simple=\"false\">\n"
                     "    <joint name=\"%s\" type=\"slide\" axis=\"1 0 0\" stiffness=\"%.9g\" damping=\"%.9g\""
                     " limited=\"true\" range=\"-0.02 0.003\" armature=\"%.9g\"/>\n"
                     "    <geom name=\"%s\" class=\"object\" type=\"box\" size=\"%.9g %.9g %.9g\" mass=\"%.9g\""
@@ -354,6 +354,12 @@ void add_elastic_cup_wall(mjSpec* spec, mjsBody* base, const ObjectInstance& ins
       const std::string name = "obj_" + inst.name + "_wall_" + std::to_string(i) + "_" + std::to_string(j);
       mjsBody* body = mjs_addBody(base, nullptr);
       set_name(body->element, name);
+      // Not a "simple body": MuJoCo 4 gives a simple body the inverse weight
+      // 1/mass (12000 here), without its joint's 20 g armature, and the
+      // contact's regularisation grows with it: a 2.5 N push sank 2.4 mm into
+      // a piece instead of 0.013 mm, and the squeeze's stiffness fell from
+      // 8.2 to 2.7 N/mm at the bottom (docs/tactile.md, "The plastic cup").
+      body->simple = 0;
       for (int k = 0; k < 3; ++k) body->pos[k] = as_written(w.pos[k], 9);
       body->quat[0] = as_written(w.quat_w, 9);
       body->quat[1] = 0;

@@ -1,4 +1,6 @@
 #include "sim/workcell.hpp"
+#include "sim/model_hand.hpp"
+#include "sim/model_tactile.hpp"
 #include "sim/world.hpp"  // ModelError, require_id
 
 #include <cmath>
@@ -180,8 +182,14 @@ void add_tool_payload(mjSpec* spec, mjsBody* gripper, double kg) {
 
 // The parts written in C++, by chain name (none yet: every part is an MJCF
 // file pair).
+// The chain parts built in C++ (model_tactile.hpp, model_hand.hpp) instead of
+// MJCF files; every other part is its file pair under mjcf/.
 const std::map<std::string, ChainPartBuilder>& cpp_parts() {
-  static const std::map<std::string, ChainPartBuilder> parts;
+  static const std::map<std::string, ChainPartBuilder> parts = {
+      {"robots/cartesian_mount", [](mjSpec* spec, mjsBody* mount) { return add_cartesian_mount(spec, mount); }},
+      {"grippers/tactile_probe", [](mjSpec* spec, mjsBody* mount) { return add_tactile_probe(spec, mount); }},
+      {"hands/karlsruhe_hand", [](mjSpec* spec, mjsBody* mount) { return add_karlsruhe_hand(spec, mount); }},
+  };
   return parts;
 }
 
