@@ -36,8 +36,10 @@ def main(argv):
             if a == b or (isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b)):
                 r["equal"] += 1
             elif a is None or b is None:
+                # A metric with no value on one side (no attempt of that kind):
+                # counted, but not ranked among the moves.
                 r["beyond"] += 1
-                r["moves"].append((math.inf, name, metric, a, b))
+                r["moves"].append((-1.0, name, metric, a, b))
             elif sd > 0 and abs(b - a) <= 2 * sd:
                 r["noise"] += 1
             else:
