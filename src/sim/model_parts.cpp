@@ -1,9 +1,7 @@
 #include "sim/model_parts.hpp"
 
-#include <cstdlib>
 #include <stdexcept>
 
-#include "sim/mjcf_text.hpp"
 #include "sim/model_builder.hpp"
 
 namespace oac::sim {
@@ -62,7 +60,8 @@ mjsMesh* add_vertex_mesh(mjSpec* spec, const std::string& name, const std::vecto
   return mesh;
 }
 
-double rounded_as_mjcf_text(double v) { return std::strtod(mjcf_number(v).c_str(), nullptr); }
+// The 9 significant digits sim::mjcf_number wrote the MJCF text with.
+double rounded_as_mjcf_text(double v) { return as_written(v, 9); }
 
 void set_top_view_visual(mjSpec* spec, int image_size) {
   spec->visual.global.offwidth = image_size;

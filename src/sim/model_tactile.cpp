@@ -1,8 +1,5 @@
 #include "sim/model_tactile.hpp"
 
-#include <cstdio>
-#include <cstdlib>
-
 #include "sim/model_builder.hpp"
 #include "sim/world.hpp"  // ModelError
 
@@ -204,11 +201,7 @@ void add_tactile_finger(mjSpec* spec, mjsBody* finger, bool positive) {
 
 }  // namespace
 
-double six_digits(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return std::strtod(text, nullptr);
-}
+double six_digits(double v) { return as_written(v, 6); }
 
 Vec3 six_digits(const Vec3& v) { return {six_digits(v[0]), six_digits(v[1]), six_digits(v[2])}; }
 
