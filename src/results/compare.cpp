@@ -114,13 +114,17 @@ TrialSuccess trial_success_from(const std::string& name) {
 
 namespace {
 
-const json& attempts_of(const json& record) {
-  static const json none = json::array();
-  if (record.contains("details") && record["details"].is_object() && record["details"].contains("attempts") &&
-      record["details"]["attempts"].is_array())
-    return record["details"]["attempts"];
-  return none;
+// A record's details[key] when it is of the given kind, else an empty one of
+// that kind (records of experiments that do not write it).
+const json& detail_of(const json& record, const char* key, json::value_t kind) {
+  static const json no_array = json::array(), no_object = json::object();
+  if (record.contains("details") && record["details"].is_object() && record["details"].contains(key) &&
+      record["details"][key].type() == kind)
+    return record["details"][key];
+  return kind == json::value_t::array ? no_array : no_object;
 }
+
+const json& attempts_of(const json& record) { return detail_of(record, "attempts", json::value_t::array); }
 
 double metric_or(const json& record, const char* name, double fallback) {
   if (record.contains("metrics") && record["metrics"].contains(name) && record["metrics"][name].is_number())
@@ -138,13 +142,7 @@ int first_success(const json& record) {
 
 json interval_json(Interval i) { return json::array({i.low, i.high}); }
 
-const json& strategy_of(const json& record) {
-  static const json none = json::object();
-  if (record.contains("details") && record["details"].is_object() && record["details"].contains("strategy") &&
-      record["details"]["strategy"].is_object())
-    return record["details"]["strategy"];
-  return none;
-}
+const json& strategy_of(const json& record) { return detail_of(record, "strategy", json::value_t::object); }
 
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
