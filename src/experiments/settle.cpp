@@ -1,7 +1,10 @@
 // `settle`: objects dropped into the workspace come to rest under physics.
 // Checks that the cell's contact model gives physically valid scenes before
 // any grasping is scored on them.
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 #include <utility>
 
 #include "experiments/experiments.hpp"
@@ -93,14 +96,38 @@ int objects_at_rest(const sim::Workcell& wc, const mjData* d, double v_rest, dou
   return n;
 }
 
-// The free objects above either rest speed, with their speeds.
-nlohmann::json moving_objects(const sim::Workcell& wc, const mjData* d, double v_rest, double w_rest) {
+// The bodies an object touches now (by name, each once, the floor as its
+// geom's name): what a still-moving object rocks or rolls on.
+nlohmann::json touching(const mjModel* m, const mjData* d, int body) {
+  std::vector<std::string> names;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.exclude) continue;  // within the margin, not touching
+    for (int side = 0; side < 2; ++side) {
+      if (sim::contact_body(m, con, side) != body) continue;
+      const int other_geom = con.geom[1 - side];
+      const int other = sim::contact_body(m, con, 1 - side);
+      const char* name = other == 0 && other_geom >= 0 ? mj_id2name(m, mjOBJ_GEOM, other_geom)
+                                                       : mj_id2name(m, mjOBJ_BODY, other);
+      const std::string text = name ? name : "body " + std::to_string(other);
+      if (std::find(names.begin(), names.end(), text) == names.end()) names.push_back(text);
+    }
+  }
+  return names;
+}
+
+// The free objects above either rest speed, with their speeds and what they touch.
+nlohmann::json moving_objects(const sim::Workcell& wc, const mjModel* m, const mjData* d, double v_rest,
+                              double w_rest) {
   nlohmann::json out = nlohmann::json::array();
   for (std::size_t i = 0; i < wc.objects.size(); ++i) {
     if (wc.object_dof[i] < 0) continue;
     const auto [lin, ang] = object_speeds(d, wc.object_dof[i]);
     if (lin >= v_rest || ang >= w_rest)
-      out.push_back({{"object", wc.objects[i].name}, {"linear_speed", lin}, {"angular_speed", ang}});
+      out.push_back({{"object", wc.objects[i].name},
+                     {"linear_speed", lin},
+                     {"angular_speed", ang},
+                     {"touching", touching(m, d, wc.object_body[i])}});
   }
   return out;
 }
@@ -147,7 +174,7 @@ harness::TrialResult run_settle(harness::TrialContext& ctx, const SettleParams& 
   // Which objects kept the scene from settling, and how fast they went when
   // the time ran out: the first thing to look at when `settled` is 0.
   if (!settled) {
-    r.details["still_moving"] = moving_objects(wc, ctx.data, v_rest, w_rest);
+    r.details["still_moving"] = moving_objects(wc, ctx.model(), ctx.data, v_rest, w_rest);
     // All at rest at the end but not yet for rest_hold_s: since when.
     if (rest_since >= 0) r.details["at_rest_since_s"] = rest_since;
   }
@@ -169,7 +196,7 @@ harness::TrialResult run_settle(harness::TrialContext& ctx, const SettleParams& 
   r.metrics["time_to_rest_s"] = time_to_rest;
   r.metrics["max_penetration_mm"] = penetration * 1000.0;
   r.metrics["energy_drift"] = (e_end - e_rest) / released;
-  if (r.metrics["at_rest_fraction"] < 1.0) r.details["moving_after_window"] = moving_objects(wc, ctx.data, v_rest, w_rest);
+  if (r.metrics["at_rest_fraction"] < 1.0) r.details["moving_after_window"] = moving_objects(wc, ctx.model(), ctx.data, v_rest, w_rest);
   r.events = robot.events();
   r.images = skills::save_trial_images(ctx, "settled");
   return r;
