@@ -36,17 +36,8 @@
     <default class="tactile_tip">
       <geom material="tactile_rubber" contype="1" conaffinity="1" condim="3" friction="1.0 0.005 0.0001" solref="0.004 1" solimp="0.99 0.995 0.001" priority="1" mass="0.0005" group="1"/>
     </default>
-    <!-- margin = gap: MuJoCo finds an object's contacts 0.2 mm before the
-         surfaces touch, and they push only once they do (a contact in the gap
-         is excluded: mjContact.exclude 1, no force). Why: MuJoCo 3+'s box-box
-         collider drops one point of a resting face contact on some steps and
-         finds it again on the next, and each return is a kick. A knife lying
-         with its blade on a thin plate (two boxes on a box) jitters at
-         0.005-0.035 rad/s for as long as it is simulated on 4.2.0, and rests
-         exactly on 2.2.2 and with this margin (docs/engine.md). Code that asks
-         what touches what skips excluded contacts. -->
     <default class="object">
-      <geom condim="4" friction="0.8 0.01 0.0005" solref="0.004 1" solimp="0.95 0.99 0.001" margin="0.0002" gap="0.0002" group="2"/>
+      <geom condim="4" friction="0.8 0.01 0.0005" solref="0.004 1" solimp="0.95 0.99 0.001" group="2"/>
     </default>
   </default>
 </mujocoinclude>

@@ -47,7 +47,7 @@ bool robot_in_contact(const mjModel* m, mjData* scratch, const robot::Rx60Ids& i
   const int base = m->body_rootid[ids.ft_body];
   for (int c = 0; c < scratch->ncon; ++c) {
     const mjContact& con = scratch->contact[c];
-    if (con.exclude) continue;  // within the margin, not touching
+    if (con.exclude) continue;  // in a gap: found, but pushes nothing
     if (m->body_rootid[m->geom_bodyid[con.geom[0]]] == base || m->body_rootid[m->geom_bodyid[con.geom[1]]] == base)
       return true;
   }

@@ -21,7 +21,7 @@ Eigen::Vector3d push_direction(const Eigen::Vector3d& centre) {
 void note_contacts(const mjModel* m, const mjData* d, int body, int tool_body, int robot_root, bool& tool_touched,
                    bool& robot_touched) {
   for (int c = 0; c < d->ncon; ++c) {
-    if (d->contact[c].exclude) continue;  // within the margin, not touching
+    if (d->contact[c].exclude) continue;  // in a gap: found, but pushes nothing
     const int b1 = m->geom_bodyid[d->contact[c].geom[0]], b2 = m->geom_bodyid[d->contact[c].geom[1]];
     if (b1 != body && b2 != body) continue;
     const int other = b1 == body ? b2 : b1;

@@ -96,7 +96,7 @@ sim::SpecPtr build_arm_poking_spec(const learning::PokingWorldSpec& spec, const 
 bool finger_contact(const mjData* d, int finger, int first, int count) {
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
-    if (con.exclude) continue;  // within the margin, not touching
+    if (con.exclude) continue;  // in a gap: found, but pushes nothing
     const int other = con.geom[0] == finger ? con.geom[1] : con.geom[1] == finger ? con.geom[0] : -1;
     if (other >= first && other < first + count) return true;
   }

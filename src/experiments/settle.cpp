@@ -102,7 +102,7 @@ nlohmann::json touching(const mjModel* m, const mjData* d, int body) {
   std::vector<std::string> names;
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
-    if (con.exclude) continue;  // within the margin, not touching
+    if (con.exclude) continue;  // in a gap: found, but pushes nothing
     for (int side = 0; side < 2; ++side) {
       if (sim::contact_body(m, con, side) != body) continue;
       const int other_geom = con.geom[1 - side];

@@ -412,7 +412,7 @@ void PokingWorld::step_finger(const Vec2& from, const Vec2& velocity, double dur
     if (rec && !rec->touched)
       for (int c = 0; c < data_->ncon; ++c) {
         const mjContact& con = data_->contact[c];
-        if (con.exclude) continue;  // within the margin, not touching
+        if (con.exclude) continue;  // in a gap: found, but pushes nothing
         if (con.geom[0] == finger_geom_ || con.geom[1] == finger_geom_) rec->touched = true;
       }
     if (rec && record_every > 0 && i % record_every == 0) {
@@ -470,7 +470,7 @@ std::vector<SupportLoad> PokingWorld::support_loads() {
   mj_forward(m, data_.get());
   for (int c = 0; c < data_->ncon; ++c) {
     const mjContact& con = data_->contact[c];
-    if (con.exclude) continue;  // within the margin: no force
+    if (con.exclude) continue;  // in a gap: no force
     for (std::size_t k = 0; k < support_geoms_.size(); ++k)
       if (con.geom[0] == support_geoms_[k] || con.geom[1] == support_geoms_[k]) {
         mjtNum force[6];

@@ -11,19 +11,30 @@ namespace {
 // rounding in the test below can drop a contact MuJoCo would make.
 constexpr mjtNum kSlack = 1e-6;  // m
 
-// At least the margin MuJoCo gives the pair from its geoms' (the larger of
-// the two in 2.2.2, the sum in later versions, whichever is more if one is
-// negative).
-inline mjtNum geoms_margin(const mjModel* m, int g1, int g2) {
-  const mjtNum m1 = m->geom_margin[g1], m2 = m->geom_margin[g2];
-  const mjtNum larger = m1 > m2 ? m1 : m2;
-  return m1 + m2 > larger ? m1 + m2 : larger;
+// At least the distance within which MuJoCo makes a contact of the pair:
+// since 4.0 its margin (the geoms' inflation) plus its gap (inactive
+// contacts beyond it), each the sum of the two geoms' (the larger of the two
+// margins in 2.2.2, where the gap was inside the margin; whichever is more if
+// one is negative).
+inline mjtNum summed_or_larger(mjtNum a, mjtNum b) {
+  const mjtNum larger = a > b ? a : b;
+  return a + b > larger ? a + b : larger;
 }
 
-// The same, or the override's when that is on.
+inline mjtNum geoms_gap(const mjModel* m, int g1, int g2) {
+  return std::fmax(0.0, summed_or_larger(m->geom_gap[g1], m->geom_gap[g2]));
+}
+
+inline mjtNum geoms_detection_distance(const mjModel* m, int g1, int g2) {
+  return summed_or_larger(m->geom_margin[g1], m->geom_margin[g2]) + geoms_gap(m, g1, g2);
+}
+
+// The same, or with the override's margin when that is on (it replaces the
+// geoms' margins, their gaps stay; the larger distance is kept, to stay on
+// the safe side).
 inline mjtNum pair_margin(const mjModel* m, int g1, int g2) {
-  const mjtNum own = geoms_margin(m, g1, g2);
-  if (m->opt.enableflags & mjENBL_OVERRIDE) return std::fmax(own, m->opt.o_margin);
+  const mjtNum own = geoms_detection_distance(m, g1, g2);
+  if (m->opt.enableflags & mjENBL_OVERRIDE) return std::fmax(own, m->opt.o_margin + geoms_gap(m, g1, g2));
   return own;
 }
 
@@ -46,7 +57,7 @@ inline mjtNum pair_margin(const mjModel* m, int g1, int g2) {
 }
 
 // 1 when a sphere geom is apart from a box geom by more than the pair's
-// margin plus the slack.
+// detection distance plus the slack.
 int sphere_beyond_box(const mjModel* m, const mjData* d, int sphere, int box) {
   const mjtNum limit = pair_margin(m, sphere, box) + kSlack;
   return point_beyond_box(d, m, box, d->geom_xpos + 3 * sphere, m->geom_size[3 * sphere] + limit);

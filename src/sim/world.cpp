@@ -47,6 +47,15 @@ void install_mujoco_handlers() {
     mju_user_error = on_error;
   });
   install_contact_filter();
+  use_convex_collider_for_boxes();
+}
+
+void use_convex_collider_for_boxes() {
+  static std::once_flag once;
+  // The box-mesh entry is the general convex collider (mjc_Convex): the
+  // support functions of both geoms, with multi-contact when multiccd is on
+  // (the default), which it is in every model here.
+  std::call_once(once, [] { mjCOLLISIONFUNC[mjGEOM_BOX][mjGEOM_BOX] = mjCOLLISIONFUNC[mjGEOM_BOX][mjGEOM_MESH]; });
 }
 
 ModelPtr compile_mjcf(const std::string& xml) {

@@ -31,8 +31,20 @@ struct DataDeleter {
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 // Installs thread-safe MuJoCo warning/error handlers (warnings are kept per
-// thread instead of being written to MUJOCO_LOG.TXT). Idempotent.
+// thread instead of being written to MUJOCO_LOG.TXT), our contact filter
+// (contact_filter.hpp) and the box-box collider below. Idempotent.
 void install_mujoco_handlers();
+
+// Box against box through MuJoCo's general convex collider (native CCD with
+// multi-contact), not its box-box primitive. Why: MuJoCo 3 rewrote the
+// primitive, and on 4.2.0 it drops one point of a resting face contact on
+// some steps and finds it again on the next; each return is a kick, and a
+// thin object lying across another never comes to rest (a knife's blade
+// across a thin plate jitters at 0.005-0.035 rad/s for as long as it runs;
+// with the convex collider it rests exactly, as on 2.2.2; docs/engine.md).
+// MuJoCo's collision table is global: this holds for every model of the
+// process. Idempotent.
+void use_convex_collider_for_boxes();
 
 // Compiles MJCF text (includes resolved from absolute paths) into a model.
 ModelPtr compile_mjcf(const std::string& xml);

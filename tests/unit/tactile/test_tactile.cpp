@@ -807,8 +807,9 @@ TEST(TactileElements, AContactOnTheShellLoadsTheModuleOfItsFace) {
 // The pads are boxes: against a box, the mug's wall pieces (boxes) and
 // handle (capsules), a ball (a sphere), and the floor (a plane).
 // `override_margin` > 0 turns on MuJoCo's contact override with that margin
-// (the filter's other path).
-void expect_filter_changes_nothing(const std::string& object, double override_margin = 0) {
+// (the filter's other path); `object_gap` > 0 gives the object's geoms that
+// gap (MuJoCo 4: contacts found up to margin + gap, inactive beyond margin).
+void expect_filter_changes_nothing(const std::string& object, double override_margin = 0, double object_gap = 0) {
   sim::WorkcellSpec spec;
   spec.robot = "cartesian_pg70_tactile";
   spec.scene.floor = "hard";
@@ -822,8 +823,14 @@ void expect_filter_changes_nothing(const std::string& object, double override_ma
   const sim::Workcell cell = sim::make_workcell(spec, 1);
   std::unique_ptr<mjModel, decltype(&mj_deleteModel)> overridden(nullptr, mj_deleteModel);
   const mjModel* m = cell.model.get();
+  if (override_margin > 0 || object_gap > 0) overridden.reset(mj_copyModel(nullptr, m));
+  if (object_gap > 0) {
+    const int target = mj_name2id(m, mjOBJ_BODY, "obj_target");
+    for (int g = m->body_geomadr[target]; g < m->body_geomadr[target] + m->body_geomnum[target]; ++g)
+      overridden->geom_gap[g] = object_gap;
+    m = overridden.get();
+  }
   if (override_margin > 0) {
-    overridden.reset(mj_copyModel(nullptr, m));
     overridden->opt.enableflags |= mjENBL_OVERRIDE;
     overridden->opt.o_margin = override_margin;
     overridden->opt.o_solref[0] = 0.004;  // the tips' stiff contact, so that the grip holds
@@ -902,7 +909,7 @@ void expect_filter_changes_nothing(const std::string& object, double override_ma
       }
     }
     EXPECT_GT(passed, 0) << object;
-    EXPECT_GE(dropped, override_margin > 0 ? 1 : passed / 2) << object;
+    EXPECT_GE(dropped, override_margin > 0 || object_gap > 0 ? 1 : passed / 2) << object;
   }
 }
 
@@ -914,6 +921,12 @@ TEST(TactileElements, ContactFilterWithMuJoCosMarginOverrideLeavesEveryContactTo
   // A 3 mm margin: pairs within it are contacts (in the margin, not yet
   // active) that the filter must not drop.
   for (const char* object : {"mug", "ball"}) expect_filter_changes_nothing(object, 0.003);
+}
+
+TEST(TactileElements, ContactFilterLeavesTheContactsInAGapToo) {
+  // A 3 mm gap on the object: MuJoCo 4 finds its contacts up to margin + gap
+  // (inactive beyond the margin), and the filter must not drop those.
+  for (const char* object : {"mug", "ball"}) expect_filter_changes_nothing(object, 0, 0.003);
 }
 
 }  // namespace
