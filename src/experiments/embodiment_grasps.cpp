@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "render/stereo_renderer.hpp"
 #include "robot/rx60.hpp"
@@ -12,15 +13,35 @@ namespace oac::experiments {
 
 namespace {
 
-// The fingers end this far along Z_TCP past the TCP (mjcf/grippers/pg70.xml;
-// grasp/ega.hpp's file comment).
+// The PG70's fingers (mjcf/grippers/pg70.xml; grasp/ega.hpp's file comment):
+// they end this far along Z_TCP past the TCP, each reaches this far out
+// along X_TCP from its face, and is this wide along Y_TCP.
 constexpr double kTcpToFingerEnd = 0.018;
+constexpr double kFingerThickness = 0.020;
+constexpr double kFingerWidth = 0.030;
 
 }  // namespace
 
+double lowest_finger_end(const grasp::GraspHypothesis& g) {
+  // The widest the fingers stand at the grasp pose: a closing grasp arrives
+  // at its initial opening and closes from there, an opening one opens fully.
+  const double opening = g.type == grasp::GraspType::opening
+                             ? robot::PG70::max_opening
+                             : std::clamp(g.initial_opening, 0.0, robot::PG70::max_opening);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int side : {-1, 1})
+    for (double x : {opening / 2, opening / 2 + kFingerThickness})
+      for (double y : {-kFingerWidth / 2, kFingerWidth / 2})
+        lowest = std::min(lowest, (g.tcp * Eigen::Vector3d(side * x, y, kTcpToFingerEnd)).z());
+  return lowest;
+}
+
 double stop_short_of_table(grasp::GraspHypothesis& g, double clearance) {
   const Eigen::Vector3d z = g.tcp.linear().col(2);
-  const double end = g.tcp.translation().z() + kTcpToFingerEnd * z.z();
+  // The finger ends' lowest corner, not the point on the TCP axis: with the
+  // closing axis tilted a few degrees the outer corners of the open fingers
+  // lie millimetres below it (3.6 mm at 3.8 deg and the full opening).
+  const double end = lowest_finger_end(g);
   const double lowest = sim::CellLayout::floor_z + clearance;
   if (end >= lowest || z.z() > -0.5) return 0.0;
   const double back = (lowest - end) / -z.z();

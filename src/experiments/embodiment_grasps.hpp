@@ -37,10 +37,16 @@ struct ReflexSettings {
   double finger_floor_clearance = 0.003;
 };
 
+// The height (base frame z) of the lowest corner of the PG70's finger ends
+// at the grasp pose, the fingers as wide as they stand there: a closing
+// grasp's initial opening, an opening grasp's full opening.
+double lowest_finger_end(const grasp::GraspHypothesis& g);
+
 // A grasp goes no deeper than the table plane the robot knows: when its
-// finger ends would lie less than `clearance` above the floor, the TCP backs
-// off along its approach until they do. Returns how far (0: untouched, or an
-// approach too flat to back off from the floor).
+// finger ends (every corner, lowest_finger_end) would lie less than
+// `clearance` above the floor, the TCP backs off along its approach until
+// they do. Returns how far (0: untouched, or an approach too flat to back
+// off from the floor).
 double stop_short_of_table(grasp::GraspHypothesis& g, double clearance);
 
 // What the reflex makes of a new object: the hypotheses whose TCP lies
