@@ -43,9 +43,36 @@ Colour bilinear_rgb(const cv::Mat& bgr, double x, double y) {
   return rgb;
 }
 
+// A pixel brighter than all eight of its neighbours, or darker than all of
+// them, by more than `threshold` grey levels takes the median of its 3 x 3
+// neighbourhood. No edge makes such a pixel: on a straight or curved edge,
+// anti-aliased or not, each pixel's value lies between those of its
+// neighbours across the edge. What does make one is a renderer's shadow-map
+// speckle beside an edge (docs/vision.md, MuJoCo 4.2), or a sensor's impulse
+// noise; at σ = 1.5 px one pixel 45 grey levels off beside a low-contrast edge
+// moves the edge by a few tenths of a pixel, and on an edge a few degrees from
+// the rows each tenth is a pixel of disparity. Every other pixel is left as it
+// is, so images without such pixels are filtered exactly as before.
+void replace_isolated_pixels(cv::Mat& grey8, double threshold) {
+  const cv::Mat ring = (cv::Mat_<std::uint8_t>(3, 3) << 1, 1, 1, 1, 0, 1, 1, 1, 1);
+  cv::Mat highest, lowest, median;
+  cv::dilate(grey8, highest, ring, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  cv::erode(grey8, lowest, ring, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  cv::medianBlur(grey8, median, 3);
+  for (int y = 0; y < grey8.rows; ++y) {
+    std::uint8_t* g = grey8.ptr<std::uint8_t>(y);
+    const std::uint8_t* hi = highest.ptr<std::uint8_t>(y);
+    const std::uint8_t* lo = lowest.ptr<std::uint8_t>(y);
+    const std::uint8_t* med = median.ptr<std::uint8_t>(y);
+    for (int x = 0; x < grey8.cols; ++x)
+      if (g[x] > hi[x] + threshold || g[x] + threshold < lo[x]) g[x] = med[x];
+  }
+}
+
 Filtered filter(const cv::Mat& bgr, const PrimitiveParams& p) {
   cv::Mat grey8, grey, smooth;
   cv::cvtColor(bgr, grey8, cv::COLOR_BGR2GRAY);
+  if (p.isolated_pixel_threshold > 0) replace_isolated_pixels(grey8, p.isolated_pixel_threshold);
   grey8.convertTo(grey, CV_32F);
   cv::GaussianBlur(grey, smooth, cv::Size(0, 0), p.sigma_px, p.sigma_px, cv::BORDER_REPLICATE);
 

@@ -37,6 +37,11 @@ struct PrimitiveParams {
   // Minimum local energy (grey levels, 0-255 scale; a step of height A has
   // energy A). Not given by the source.
   double energy_threshold = 15.0;
+  // Before filtering, a pixel further than this (grey levels) outside the
+  // range of its eight neighbours takes its 3 x 3 median: no edge makes one
+  // (a shadow-map speckle or impulse noise does). The energy threshold's 15
+  // grey levels (ours); 0 leaves every pixel as it is.
+  double isolated_pixel_threshold = 15.0;
   // Intrinsic dimensionality test: minimum coherence of the energy tensor in
   // [0, 1] (1 for a straight edge, 0 for an isotropic corner or blob).
   double min_coherence = 0.6;

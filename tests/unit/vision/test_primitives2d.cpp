@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <numeric>
 #include <random>
@@ -163,6 +164,61 @@ TEST(Primitives2D, SpacingAlongAnEdgeIsAboutFivePixels) {
     const double extent = along.back() - along.front();
     EXPECT_NEAR(static_cast<double>(prims.size()), extent / 5.0 + 1, 0.25 * extent / 5.0);
   }
+}
+
+// A renderer's shadow-map speckle: one pixel 45 grey levels darker than all
+// eight of its neighbours, on the face beside a step edge 7 deg from the rows
+// (what MuJoCo 4.2 draws along the rendered boxes' edges, docs/vision.md).
+// Left in, it moves the primitives next to it across the edge by about 0.3 px
+// (on an edge that close to the epipolar lines, 2-3 px of disparity);
+// replaced by its 3 x 3 median it leaves them where the clean edge has them.
+// And no clean edge, at any angle, has a pixel the replacement touches.
+TEST(Primitives2D, IsolatedPixelBesideAnEdgeDoesNotMoveIt) {
+  PrimitiveParams kept;
+  kept.isolated_pixel_threshold = 0;
+  for (double deg : kAnglesDeg) {
+    const StraightEdge edge{kCentre, deg * kPi / 180};
+    const cv::Mat img = render(kSize, kSize, [&](double x, double y) {
+      return edge.signed_distance(x, y) > 0 ? grey(0.5) : grey(0.1);
+    });
+    const auto replaced = extract_primitives(img), plain = extract_primitives(img, kept);
+    ASSERT_EQ(replaced.size(), plain.size()) << deg << " deg";
+    for (std::size_t i = 0; i < replaced.size(); ++i) {
+      EXPECT_EQ(replaced[i].position, plain[i].position) << deg << " deg";
+      EXPECT_EQ(replaced[i].orientation, plain[i].orientation) << deg << " deg";
+    }
+  }
+  const StraightEdge edge{kCentre, 7 * kPi / 180};
+  const cv::Mat clean = render(kSize, kSize, [&](double x, double y) {
+    return edge.signed_distance(x, y) > 0 ? grey(0.51) : grey(0.4);
+  });
+  // A 28-level step (the rendered box's 130 against 102), the speckle on its
+  // bright side 1.2 px off the edge line and 2 px along it from the centre.
+  const cv::Point2d n = left_normal(edge.theta);
+  const cv::Point speckle(static_cast<int>(std::lround(kCentre.x + 2 * std::cos(edge.theta) + 1.2 * n.x)),
+                          static_cast<int>(std::lround(kCentre.y + 2 * std::sin(edge.theta) + 1.2 * n.y)));
+  cv::Mat speckled = clean.clone();
+  cv::Mat neighbours = speckled(cv::Rect(speckle.x - 1, speckle.y - 1, 3, 3)).clone();
+  neighbours.at<cv::Vec3b>(1, 1) = neighbours.at<cv::Vec3b>(0, 0);
+  double lowest = 255;
+  cv::minMaxLoc(neighbours.reshape(1), &lowest);
+  ASSERT_GT(lowest, 45);
+  speckled.at<cv::Vec3b>(speckle) = cv::Vec3b::all(static_cast<uchar>(lowest - 45));
+  // The largest distance from the true edge line of the primitives near the speckle.
+  auto largest_offset = [&](const std::vector<Primitive2D>& prims) {
+    double worst = 0;
+    for (const auto& p : prims)
+      if (cv::norm(p.position - cv::Point2d(speckle)) <= 8)
+        worst = std::max(worst, std::abs(edge.signed_distance(p.position.x, p.position.y)));
+    return worst;
+  };
+  const double offset_clean = largest_offset(extract_primitives(clean));
+  const double moved_replaced = largest_offset(extract_primitives(speckled));
+  const double moved_plain = largest_offset(extract_primitives(speckled, kept));
+  std::printf("across the edge near a 45-level speckle: clean %.3f px, left %.3f px, replaced %.3f px\n",
+              offset_clean, moved_plain, moved_replaced);
+  EXPECT_GT(moved_plain, offset_clean + 0.1);
+  EXPECT_LT(moved_replaced, offset_clean + 0.01);
 }
 
 // Thin lines (1.5 px wide) are line-like: |cos(phase)| dominant, cos > 0 for
