@@ -729,8 +729,9 @@ TEST_P(StereoAcceptance, RenderedBoxAtOneMetre) {
   // draw of where the box's edges fall on the pixel grid, so the share is
   // taken at each of the fixed sub-pixel moves and their median asserted.
   // MuJoCo 4.2, medians over the moves: yaw70_tall 0.67 (0.55-0.74),
-  // yaw-40_flat 0.64 (0.62-0.97; under 2.2.2 0.82-0.92: a biased
-  // near-epipolar fit, docs/vision.md), the other four 0.97-1.0.
+  // yaw-40_flat 0.95 (0.93-0.95; 0.64 before single-pixel shadow speckles
+  // were replaced, PrimitiveParams::isolated_pixel_threshold, docs/vision.md;
+  // on MuJoCo 2.2.2's images 0.95, 0.92-0.95), the other four 0.97-1.0.
   if (near.count >= 20) {
     std::vector<double> shares;
     for (const SubPixelShift& shift : kSubPixelShifts) {
@@ -908,7 +909,10 @@ double long_edges_from_rows_deg(const RenderedBox& box) {
 // 5.7-13.2 deg (median 13.21), 84-89 % within (median 86 %), so the distance
 // ceiling is now 11.5 mm, the same margin over the median as 10 mm was over
 // 8.82. block_yaw75 (4.0 deg) meets 5 mm / 5 deg (2.2.2: 2.89 / 4.18;
-// 4.2: 3.58 / 4.04).
+// 4.2: 3.58 / 4.04). bar_yaw-38 does not on MuJoCo 4.2 (5.70 deg): its short
+// edges lie 6-7 deg from the rows, and with the shadow pass's single-pixel
+// speckles replaced it misses the 5 deg on the images of both engines
+// (docs/vision.md); the 5 deg is the acceptance and stays.
 TEST(StereoAcceptanceSweep, BoxTurnedThroughAHalfTurn) {
   int along_rows = 0;
   for (const SweepPose& sweep : yaw_sweep_poses()) {
