@@ -944,7 +944,7 @@ std::string spread(const std::vector<double>& v) {
 // Fewest points (on every sub-pixel move) for a class to be judged on its
 // own, from the sweep's geometry. Normal: 31-88 on the poses judged per
 // class; the bars whose long edges lie within 20 deg of the rows keep 17-22
-// on their 25 mm ends and block_yaw75 29, and those poses are judged on all
+// on their 50 mm ends and block_yaw75 29, and those poses are judged on all
 // their points instead, so that none passes on a handful of normal points.
 // Near-epipolar: a pose has either 0-2 or 12-69; a share of 2 says nothing.
 constexpr std::size_t kSweepNormalFloor = 30;
