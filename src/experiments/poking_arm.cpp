@@ -10,6 +10,7 @@
 #include "robot/kinematics.hpp"
 #include "sim/model_builder.hpp"
 #include "sim/model_parts.hpp"
+#include "sim/workcell.hpp"
 
 namespace oac::experiments {
 
@@ -24,17 +25,18 @@ constexpr const char* kBundle = "rx60_poking_finger";
 // the robot base frame; it fills the rest of the camera's view.
 constexpr double kTableNearX = 0.13, kTableFarReach = 0.42, kTableHalfY = 0.45;
 
-// The bundle's robot as a spec of its own: the workcell's chain of mjcf/
-// fragments (sim::robot_chain_mjcf; the workcell's own robot parts replace
-// this text) with the scene's default classes and materials it uses.
+// The bundle's robot as a spec of its own, put together as the workcell puts
+// its robot (sim::add_robot_chain: each part parsed from its mjcf/ files, or
+// built in C++, and attached at the previous part's tool mount) on the
+// workcell's start (mjcf/scenes/workcell.xml: the compiler settings, the
+// scene's default classes and materials the parts use).
 sim::SpecPtr robot_spec(const sim::RobotBundle& bundle) {
-  const auto root = mjcf_dir();
-  const std::string xml = "<mujoco model=\"" + bundle.name + "\">\n  <compiler angle=\"radian\" autolimits=\"true\"/>\n" +
-                          "  <include file=\"" + (root / "scenes/defaults.xml").string() + "\"/>\n" +
-                          "  <include file=\"" + (root / "scenes/assets.xml").string() + "\"/>\n" +
-                          "  <worldbody>\n" + sim::robot_chain_mjcf(bundle) + "\n  </worldbody>\n" +
-                          sim::robot_top_includes(bundle) + "</mujoco>\n";
-  return sim::parse_mjcf_text(xml, "the robot " + bundle.name);
+  sim::SpecPtr robot = sim::parse_mjcf_file(mjcf_dir() / "scenes/workcell.xml");
+  sim::set_string(robot->modelname, bundle.name);
+  sim::add_robot_chain(robot.get(), sim::world_body(robot.get()), bundle);
+  // The poking finger carries no payload; the mark, if a part left one, only marked a place.
+  sim::body_at_frame(robot.get(), sim::kPayloadFrame, true);
+  return robot;
 }
 
 // The arm's cell around the poking world's object and camera: the RX60 on its

@@ -4,7 +4,6 @@
 #include "sim/world.hpp"  // ModelError, require_id
 
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <stdexcept>
 
@@ -14,29 +13,6 @@
 namespace oac::sim {
 
 namespace {
-
-constexpr const char* kToolPlaceholder = "<!--@tool-->";
-
-// The body text of a <mujocoinclude> fragment (what lies between its tags).
-std::string fragment_body(const std::filesystem::path& file) {
-  const std::string text = read_text_file(file);
-  const auto open = text.find("<mujocoinclude>");
-  const auto close = text.rfind("</mujocoinclude>");
-  if (open == std::string::npos || close == std::string::npos || close < open)
-    throw std::runtime_error(file.string() + ": not a <mujocoinclude> fragment");
-  return text.substr(open + 15, close - open - 15);
-}
-
-// Nests the chain's fragments: each one replaces the tool placeholder of the previous.
-std::string nested_chain(const std::vector<std::string>& chain) {
-  std::string body = kToolPlaceholder;
-  for (const auto& part : chain) {
-    const auto at = body.find(kToolPlaceholder);
-    if (at == std::string::npos) throw std::runtime_error("fragment before " + part + " has no tool mount");
-    body.replace(at, std::string(kToolPlaceholder).size(), fragment_body(mjcf_dir() / (part + ".xml")));
-  }
-  return body;
-}
 
 std::array<double, 3> normalized(std::array<double, 3> v) {
   const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
@@ -180,8 +156,6 @@ void add_tool_payload(mjSpec* spec, mjsBody* gripper, double kg) {
   geom->group = 2;
 }
 
-// The parts written in C++, by chain name (none yet: every part is an MJCF
-// file pair).
 // The chain parts built in C++ (model_tactile.hpp, model_hand.hpp) instead of
 // MJCF files; every other part is its file pair under mjcf/.
 const std::map<std::string, ChainPartBuilder>& cpp_parts() {
@@ -232,22 +206,6 @@ const RobotBundle* find_robot_bundle(const std::string& name) {
   for (const auto& b : robot_bundles())
     if (b.name == name) return &b;
   return nullptr;
-}
-
-std::string robot_chain_mjcf(const RobotBundle& bundle) {
-  std::string body = nested_chain(bundle.chain);
-  for (const std::string& mark : {std::string("<!--@payload-->"), std::string(kToolPlaceholder)})
-    for (auto at = body.find(mark); at != std::string::npos; at = body.find(mark)) body.erase(at, mark.size());
-  return body;
-}
-
-std::string robot_top_includes(const RobotBundle& bundle) {
-  std::string out;
-  for (const auto& part : bundle.chain) {
-    const auto top = mjcf_dir() / (part + ".top.xml");
-    if (std::filesystem::exists(top)) out += "  <include file=\"" + top.string() + "\"/>\n";
-  }
-  return out;
 }
 
 std::vector<ObjectInstance> randomiser_objects(const RandomiserSpec& r, std::uint64_t model_seed) {

@@ -93,15 +93,6 @@ ChainPartBuilder chain_part(const std::string& name);
 // tool mount, or nullptr when its last part ends the chain.
 mjsBody* add_robot_chain(mjSpec* spec, mjsBody* mount, const RobotBundle& bundle);
 
-// For models still assembled as MJCF text outside the workcell (the arm's
-// poking table, docs/poking.md, until it is built as a spec): the bundle's
-// nested body fragments (arm first, placeholders removed; to go in
-// <worldbody>), and the <include> lines of its parts' top-level fragments
-// (actuators, sensors; to go in <mujoco>). The model also needs
-// mjcf/scenes/defaults.xml and assets.xml.
-std::string robot_chain_mjcf(const RobotBundle& bundle);
-std::string robot_top_includes(const RobotBundle& bundle);
-
 // The workcell as a model spec, not yet compiled. Objects of a randomised
 // scene are placed at their pre-drop poses by place_random_objects, not here.
 SpecPtr build_spec(const WorkcellSpec& spec);
