@@ -14,6 +14,7 @@
 
 #include "core/paths.hpp"
 #include "sim/model_builder.hpp"
+#include "sim/model_hand.hpp"
 #include "sim/model_parts.hpp"
 #include "sim/world.hpp"
 
@@ -30,20 +31,16 @@ std::string finger_joint_name(std::size_t j) {
 
 // --- The evaluation model ---------------------------------------------------
 
-// The hand of mjcf/hands/karlsruhe_hand_model.xml. Unless `pads_collide`,
-// the pads' rubber tips are left out of the collisions (the distal links'
-// boxes touch instead, 3 mm further in): 20 geoms fewer per collision call.
+// The Karlsruhe hand as a spec of its own, from its C++ builder
+// (sim/model_hand.hpp), on the workcell's start (mjcf/scenes/workcell.xml:
+// the compiler settings, the scene's default classes and materials the hand
+// uses). Unless `pads_collide`, the pads' rubber tips are left out of the
+// collisions (the distal links' boxes touch instead, 3 mm further in): 20
+// geoms fewer per collision call.
 sim::SpecPtr hand_spec(const HandGraspParams& params) {
-  sim::SpecPtr hand = sim::parse_mjcf_file(mjcf_dir() / "hands/karlsruhe_hand_model.xml");
-  if (!params.pads_collide) {
-    for (mjsElement* e = mjs_firstElement(hand.get(), mjOBJ_GEOM); e; e = mjs_nextElement(hand.get(), e)) {
-      mjsGeom* geom = mjs_asGeom(e);
-      mjsDefault* cls = mjs_getDefault(e);
-      const bool tip = cls && std::string(mjs_getString(mjs_getName(cls->element))) == "tactile_tip";
-      if (tip && geom->contype == 2 && geom->conaffinity == 1)
-        geom->contype = 0, geom->conaffinity = 0;
-    }
-  }
+  sim::SpecPtr hand = sim::parse_mjcf_file(mjcf_dir() / "scenes/workcell.xml");
+  sim::set_string(hand->modelname, "karlsruhe_hand");
+  sim::add_karlsruhe_hand(hand.get(), sim::world_body(hand.get()), params.pads_collide);
   return hand;
 }
 

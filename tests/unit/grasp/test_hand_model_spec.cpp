@@ -1,7 +1,8 @@
 // The hand grasp evaluation model, now built as a spec (model_builder.hpp)
-// with the hand of mjcf/hands/karlsruhe_hand_model.xml attached, against the
+// with the hand of its C++ builder (sim/model_hand.hpp) attached, against the
 // MJCF text it was written as before (kept here only, verbatim but for
-// names): the same compiled model, with and without the pads colliding.
+// names, the hand inlined from its fragment files mjcf/hands/karlsruhe_hand*.xml):
+// the same compiled model, with and without the pads colliding.
 #include <gtest/gtest.h>
 
 #include <iostream>
