@@ -1,5 +1,6 @@
-<!-- Built by src/sim/model_hand.cpp (mjSpec); this copy of the same part stays until the
-     workcell builds it there, and test_model_parts checks that both compile alike. -->
+<!-- Built by src/sim/model_hand.cpp (mjSpec), which the workcell and the grasp evaluator use;
+     this copy of the same part is the reference test_model_parts checks the builder against
+     (both compile alike) and the MJCF the hand's own tests load. -->
 <mujocoinclude>
   <asset>
     <material name="fsr_package" rgba="0.75 0.65 0.25 1" specular="0.3"/>
