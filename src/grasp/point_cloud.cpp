@@ -19,6 +19,7 @@
 #include <zlib.h>
 
 #include "core/paths.hpp"
+#include "sim/model_builder.hpp"
 #include "sim/world.hpp"
 
 namespace oac::grasp {
@@ -346,21 +347,24 @@ PointCloud object_surface_points(const sim::ObjectInstance& instance, std::size_
   return sample_surface(object_surface_mesh(instance), count, seed);
 }
 
-TriangleMesh object_surface_mesh(const sim::ObjectInstance& instance) {
+sim::ModelPtr object_points_model(const sim::ObjectInstance& instance) {
   const sim::ObjectType* type = sim::find_object_type(instance.type);
   if (type == nullptr) throw std::invalid_argument("object_surface_mesh: no object type '" + instance.type + "'");
   sim::ObjectInstance placed = instance;
   placed.pose = sim::Pose{};
   placed.fixed = true;  // the body frame is then the world frame
-  const std::string assets = type->assets ? type->assets(placed) : std::string();
-  const std::string xml = "<mujoco model=\"object_points\">\n  <include file=\"" + (mjcf_dir() / "scenes/defaults.xml").string() +
-                          "\"/>\n" + (assets.empty() ? "" : "  <asset>\n" + assets + "  </asset>\n") + "  <worldbody>\n" +
-                          type->mjcf(placed) + "  </worldbody>\n</mujoco>\n";
-  const sim::ModelPtr model = sim::compile_mjcf(xml);
+  const sim::SpecPtr spec = sim::parse_mjcf_file(mjcf_dir() / "scenes/classes.xml");
+  sim::set_string(spec->modelname, "object_points");
+  sim::add_objects(spec.get(), {placed});
+  return sim::compile_spec(spec.get(), "the surface model of object '" + placed.name + "'");
+}
+
+TriangleMesh object_surface_mesh(const sim::ObjectInstance& instance) {
+  const sim::ModelPtr model = object_points_model(instance);
   std::unique_ptr<mjData, void (*)(mjData*)> data(mj_makeData(model.get()), mj_deleteData);
   mj_forward(model.get(), data.get());
-  const int body = mj_name2id(model.get(), mjOBJ_BODY, ("obj_" + placed.name).c_str());
-  if (body < 0) throw std::runtime_error("object_surface_mesh: the MJCF of '" + placed.name + "' has no body obj_" + placed.name);
+  const int body = mj_name2id(model.get(), mjOBJ_BODY, ("obj_" + instance.name).c_str());
+  if (body < 0) throw std::runtime_error("object_surface_mesh: the model of '" + instance.name + "' has no body obj_" + instance.name);
   return body_surface(model.get(), data.get(), body);
 }
 

@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
+#include "sim/model_builder.hpp"  // ModelPtr
 #include "sim/objects.hpp"
 
 namespace oac::grasp {
@@ -78,6 +79,9 @@ PointCloud object_surface_points(const sim::ObjectInstance& instance, std::size_
 // The surface those points are sampled from (body_surface of the object
 // compiled alone), in its body frame.
 TriangleMesh object_surface_mesh(const sim::ObjectInstance& instance);
+// The model that mesh is read from: the instance alone, fixed at the world
+// origin, with the scene's default classes.
+sim::ModelPtr object_points_model(const sim::ObjectInstance& instance);
 
 // The models of the box-decomposition measurements ([C] Table I and the CGAL
 // comparison, docs/boxes.md): the vertices of CGAL's sample meshes bunny00,

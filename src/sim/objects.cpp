@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "sim/model_flex_cup.hpp"
 #include "sim/objects_parts.hpp"
@@ -146,6 +147,18 @@ ObjectInstance make_instance(const ObjectType& type, std::string name) {
   inst.friction = type.default_friction;
   inst.rgba = type.default_rgba;
   return inst;
+}
+
+void add_objects(mjSpec* spec, const std::vector<ObjectInstance>& objects) {
+  std::vector<const ObjectType*> types;
+  for (const auto& inst : objects) {
+    const ObjectType* type = find_object_type(inst.type);
+    if (!type) throw std::invalid_argument("unknown object type '" + inst.type + "'");
+    types.push_back(type);
+  }
+  for (std::size_t i = 0; i < objects.size(); ++i) types[i]->add_assets(spec, objects[i]);
+  mjsBody* world = mjs_findBody(spec, "world");
+  for (std::size_t i = 0; i < objects.size(); ++i) types[i]->add_body(spec, world, objects[i]);
 }
 
 }  // namespace oac::sim

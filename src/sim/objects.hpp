@@ -85,4 +85,10 @@ const ObjectType* find_object_type(std::string_view name);
 // Fills defaults for missing size parameters, mass, friction and colour.
 ObjectInstance make_instance(const ObjectType& type, std::string name);
 
+// Adds `objects` to `spec`: the assets of all of them, then their bodies
+// under the world body. The spec must have the default class "object"
+// (mjcf/scenes/defaults.xml has it). Throws std::invalid_argument for an
+// unknown type.
+void add_objects(mjSpec* spec, const std::vector<ObjectInstance>& objects);
+
 }  // namespace oac::sim

@@ -6,34 +6,36 @@
 #include <string>
 #include <utility>
 
+#include "sim/model_builder.hpp"
 #include "sim/world.hpp"
 
 namespace oac::sim {
 
+ModelPtr object_overlap_model(const std::vector<ObjectInstance>& objects) {
+  SpecPtr spec = new_spec("object_overlap");
+  spec->compiler.degree = 0;
+  spec->compiler.autolimits = 1;
+  // Room for every contact of deeply interpenetrating walls (box pairs give
+  // up to 8 each); no constraints are formed here.
+  spec->nconmax = 10000;
+  // Only the "object" class's drawing group: the class of
+  // mjcf/scenes/defaults.xml sets contact parameters besides, and collision
+  // (contype, conaffinity, margin 0) is MuJoCo's default, so a contact is
+  // reported only where two geoms interpenetrate.
+  mjsDefault* object_class = mjs_addDefault(spec.get(), "object", mjs_getSpecDefault(spec.get()));
+  if (!object_class) throw ModelError("MuJoCo could not add the default class 'object'");
+  object_class->geom->group = 2;
+  std::vector<ObjectInstance> free = objects;
+  // Geoms of two bodies welded to the world are never tested against each
+  // other, so a fixed object is made free here: only its pose matters.
+  for (ObjectInstance& inst : free) inst.fixed = false;
+  add_objects(spec.get(), free);
+  return compile_spec(spec.get(), "the objects' overlap model");
+}
+
 std::vector<ObjectOverlap> overlapping_objects(const std::vector<ObjectInstance>& objects, double tolerance) {
   if (objects.size() < 2) return {};
-  std::string bodies, assets;
-  for (ObjectInstance inst : objects) {
-    const ObjectType* type = find_object_type(inst.type);
-    if (!type) throw std::invalid_argument("unknown object type '" + inst.type + "'");
-    // Geoms of two bodies welded to the world are never tested against each
-    // other, so a fixed object is made free here: only its pose matters.
-    inst.fixed = false;
-    bodies += type->mjcf(inst);
-    assets += type->assets(inst);
-  }
-  // The "object" class of mjcf/scenes/defaults.xml sets contact parameters
-  // only; collision (contype, conaffinity, margin 0) is MuJoCo's default, so
-  // a contact is reported only where two geoms interpenetrate.
-  std::string xml = "<mujoco model=\"object_overlap\">\n"
-                    "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
-                    // Room for every contact of deeply interpenetrating walls (box
-                    // pairs give up to 8 each); no constraints are formed here.
-                    "  <size nconmax=\"10000\"/>\n"
-                    "  <default><default class=\"object\"><geom group=\"2\"/></default></default>\n";
-  if (!assets.empty()) xml += "  <asset>\n" + assets + "  </asset>\n";
-  xml += "  <worldbody>\n" + bodies + "  </worldbody>\n</mujoco>\n";
-  const ModelPtr model = compile_mjcf(xml);
+  const ModelPtr model = object_overlap_model(objects);
   const mjModel* m = model.get();
   DataPtr d = make_data(m);
   mj_kinematics(m, d.get());

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "sim/model_builder.hpp"  // ModelPtr
 #include "sim/objects.hpp"
 
 namespace oac::sim {
@@ -17,9 +18,12 @@ struct ObjectOverlap {
 
 // Every pair of `objects` whose collision geoms interpenetrate by more than
 // `tolerance` (m) at their poses, ordered by (first, second). The geoms are the
-// objects' own MJCF, tested by MuJoCo's collision detection in a model of the
+// objects' own, tested by MuJoCo's collision detection in a model of the
 // objects alone (no floor, robot or randomised objects), so an object standing
 // inside a hollow one (a cup in a bowl) is apart, and so are two that touch.
 std::vector<ObjectOverlap> overlapping_objects(const std::vector<ObjectInstance>& objects, double tolerance);
+
+// That model of the objects alone, every one of them free (a fixed one too).
+ModelPtr object_overlap_model(const std::vector<ObjectInstance>& objects);
 
 }  // namespace oac::sim
