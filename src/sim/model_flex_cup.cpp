@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "sim/model_builder.hpp"
-#include "sim/world.hpp"  // ModelError
 
 namespace oac::sim {
 namespace {
@@ -136,33 +135,6 @@ mjsFlex* add_flex_cup_wall(mjSpec* spec, mjsBody* cup, const std::string& prefix
 void set_flex_cup_options(mjOption& opt) {
   opt.integrator = mjINT_DISCRETE;
   opt.solver = mjSOL_NEWTON;
-}
-
-FlexCupWallMjcf flex_cup_wall_mjcf(const std::string& prefix, const FlexCupWall& w) {
-  SpecPtr spec = new_spec("flex_cup");
-  mjsBody* cup = mjs_addBody(mjs_findBody(spec.get(), "world"), nullptr);
-  set_name(cup->element, prefix);
-  add_flex_cup_wall(spec.get(), cup, prefix, w);
-  // MuJoCo 4 writes only a spec that has been compiled.
-  compile_spec(spec.get(), "the elastic cup's flex shell");
-  const std::string xml = spec_xml(spec.get());
-  // The cup's children: from the end of its opening tag to its closing tag
-  // (the last </body> before </worldbody>, the cup being the only body).
-  const std::string open = "<body name=\"" + prefix + "\"";
-  const auto at = xml.find(open);
-  const auto from = at == std::string::npos ? at : xml.find('>', at);
-  const auto world_end = xml.find("</worldbody>");
-  const auto to = world_end == std::string::npos ? world_end : xml.rfind("</body>", world_end);
-  const auto deformable = xml.find("<deformable>");
-  const auto deformable_end = xml.find("</deformable>");
-  if (from == std::string::npos || to == std::string::npos || to < from || deformable == std::string::npos ||
-      deformable_end == std::string::npos)
-    throw ModelError("the flex cup's MJCF has no cup body or no <deformable> section:\n" + xml);
-  FlexCupWallMjcf out;
-  out.bodies = xml.substr(from + 1, to - from - 1);
-  out.sections = xml.substr(deformable, deformable_end + std::string("</deformable>").size() - deformable) +
-                 "\n<option integrator=\"discrete\" solver=\"Newton\"/>\n";
-  return out;
 }
 
 }  // namespace oac::sim

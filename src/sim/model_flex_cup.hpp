@@ -1,13 +1,12 @@
 #pragma once
 // The elastic cup's wall as a MuJoCo flex: a 2D shell of triangles whose
 // elasticity (Young's modulus, Poisson's ratio, thickness) is a thin plastic
-// cup's, instead of rigid pieces on radial springs (objects_mjcf.cpp,
-// elastic_cup_wall). [D] §III-D squeezes a plastic cup; the shell is stiffer
+// cup's, instead of rigid pieces on radial springs (objects_spec.cpp,
+// add_elastic_cup_wall). [D] §III-D squeezes a plastic cup; the shell is stiffer
 // near the bottom because the rigid base holds its lowest ring, not because
 // a stiffness was written per row.
 //
-// Built with mjSpec (model_builder.hpp). The workcell is still put together
-// as MJCF text, so flex_cup_wall_mjcf gives the same wall as text for it.
+// Built with mjSpec (model_builder.hpp).
 #include <mujoco/mujoco.h>
 
 #include <string>
@@ -47,14 +46,5 @@ mjsFlex* add_flex_cup_wall(mjSpec* spec, mjsBody* cup, const std::string& prefix
 // integrates flex elasticity implicitly only under the discrete integrator
 // (with the Newton or CG solver).
 void set_flex_cup_options(mjOption& opt);
-
-// The wall as MJCF text for a model written as text: `bodies` goes inside
-// the cup's body (named `prefix`), `sections` at the top level of <mujoco>
-// (the <deformable> flex and the <option> of set_flex_cup_options).
-struct FlexCupWallMjcf {
-  std::string bodies;
-  std::string sections;
-};
-FlexCupWallMjcf flex_cup_wall_mjcf(const std::string& prefix, const FlexCupWall& w);
 
 }  // namespace oac::sim

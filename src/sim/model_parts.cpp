@@ -60,7 +60,7 @@ mjsMesh* add_vertex_mesh(mjSpec* spec, const std::string& name, const std::vecto
   return mesh;
 }
 
-// The 9 significant digits sim::mjcf_number wrote the MJCF text with.
+// The 9 significant digits the MJCF text was written with.
 double rounded_as_mjcf_text(double v) { return as_written(v, 9); }
 
 void set_top_view_visual(mjSpec* spec, int image_size) {

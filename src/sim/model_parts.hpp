@@ -38,7 +38,7 @@ void set_rgb(float target[3], const std::array<float, 3>& rgb);
 mjsMesh* add_vertex_mesh(mjSpec* spec, const std::string& name, const std::vector<double>& xyz);
 
 // `v` to the nine significant digits the MJCF text of a model gave it
-// (mjcf_number), so that a model built as a spec stays bit-equal to the one
+// (%.9g), so that a model built as a spec stays bit-equal to the one
 // its text compiled to, and so do the results measured on it. Measured where
 // it matters: the poking prism's inertia 2.7e-9 (relative) off moved a
 // tripod path's final error from 6.4 to 4.3 mm; the hand evaluation's

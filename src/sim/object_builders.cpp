@@ -271,7 +271,7 @@ std::vector<Part> build_weight_disc(const Sizes& s) {
 }
 
 // The plastic cup of [D] §III-D, which the fingers squeeze: the rigid base
-// here (the parts), its wall in elastic_cup_wall (objects_mjcf.cpp).
+// here (the parts), its wall in add_elastic_cup_wall (objects_spec.cpp).
 std::vector<Part> build_elastic_cup_base(const Sizes& s) {
   return {make_part("base", Shape::cylinder, {s("base_radius"), 0.002, 0}, {0, 0, 0.002})};
 }

@@ -1,9 +1,10 @@
 // The parametric object set. Every type is a list of MuJoCo primitive geoms
-// ("parts") computed from the instance's sizes; the MJCF text and the bounding
-// radius are both derived from that one list, so they cannot disagree.
+// ("parts") computed from the instance's sizes; the body in a model spec and
+// the bounding radius are both derived from that one list, so they cannot
+// disagree.
 //
 // This file is the registry: it binds each type's builder
-// (object_builders.cpp) to its MJCF text (objects_mjcf.cpp) and bounding
+// (object_builders.cpp) to its body in a spec (objects_spec.cpp) and bounding
 // radius (objects_geometry.cpp) behind ObjectType's function objects.
 // objects_parts.hpp says how the files divide the set.
 #include "sim/objects.hpp"
@@ -43,37 +44,6 @@ const std::vector<TypeSpec>& registry() {
     // The function objects look their builder up by index in the finished
     // vector, so they stay valid whatever the vector does while it is built.
     for (size_t i = 0; i < s.size(); ++i) {
-      s[i].type.mjcf = [i](const ObjectInstance& inst) {
-        const TypeSpec& spec = registry()[i];
-        if (spec.type.name == "elastic_cup" && Sizes(spec.type, inst)("wall_model") >= 1.5) {
-          // The flex shell (model_flex_cup.hpp). The flex and the integrator it needs
-          // are top-level sections: the object's text stands inside
-          // <worldbody>, so it closes and reopens it around them.
-          // The instance's mass is the whole cup's: the shell weighs what its
-          // material does, up to 90 % of it, and the base the rest.
-          FlexCupWall wall = flex_cup_wall(inst, Sizes(spec.type, inst));
-          wall.mass = std::min(flex_cup_wall_mass(wall), 0.9 * inst.mass);
-          ObjectInstance base = inst;
-          base.mass = inst.mass - flex_cup_wall_mass(wall);
-          std::string xml = body_mjcf(base, spec.build(Sizes(spec.type, inst)));
-          const FlexCupWallMjcf text = flex_cup_wall_mjcf("obj_" + inst.name, wall);
-          xml.insert(xml.rfind("</body>"), text.bodies);
-          return xml + "</worldbody>\n" + text.sections + "<worldbody>\n";
-        }
-        if (spec.type.name == "elastic_cup") {
-          // The base takes 40 % of the mass, the wall pieces the rest.
-          ObjectInstance base = inst;
-          base.mass = 0.4 * inst.mass;
-          std::string xml = body_mjcf(base, spec.build(Sizes(spec.type, inst)));
-          xml.insert(xml.rfind("</body>"), elastic_cup_wall(inst, Sizes(spec.type, inst), 0.6 * inst.mass));
-          return xml;
-        }
-        return body_mjcf(inst, spec.build(Sizes(spec.type, inst)));
-      };
-      s[i].type.assets = [i](const ObjectInstance& inst) {
-        const TypeSpec& spec = registry()[i];
-        return assets_mjcf(inst, spec.build(Sizes(spec.type, inst)));
-      };
       s[i].type.add_body = [i](mjSpec* model, mjsBody* parent, const ObjectInstance& inst) {
         const TypeSpec& spec = registry()[i];
         if (spec.type.name == "elastic_cup" && Sizes(spec.type, inst)("wall_model") >= 1.5) {

@@ -1,7 +1,8 @@
 #pragma once
 // The parametric object set (office and toy-kitchen objects modelled on the
-// thesis's evaluation set, Fig. 7.1). Each type writes the MJCF of one instance;
-// a mug of another radius is a parameter, not a new file.
+// thesis's evaluation set, Fig. 7.1). Each type builds one instance into a
+// model spec (mjSpec, sim/model_builder.hpp); a mug of another radius is a
+// parameter, not a new file.
 #include <mujoco/mujoco.h>
 
 #include <array>
@@ -61,16 +62,12 @@ struct ObjectType {
   double default_mass;                      // kg
   double default_friction;
   std::array<double, 4> default_rgba;
-  // Body MJCF of one instance (geoms in class "object", a free joint unless
-  // fixed). The body's total mass equals inst.mass. The body frame origin is at
-  // the bottom centre of the object's resting footprint, Z up when upright.
-  std::function<std::string(const ObjectInstance&)> mjcf;
-  // The <asset> entries (meshes) the body MJCF refers to; empty when none.
-  std::function<std::string(const ObjectInstance&)> assets;
-  // The same body built in a model spec under `parent` (the world body for a
-  // scene object), and the assets it refers to, added to the spec before
-  // it. A model compiled from these equals one compiled from mjcf() and
-  // assets(), which remain for the models still written as text.
+  // The body of one instance, built in a model spec under `parent` (the world
+  // body for a scene object): geoms in the spec's class "object", a free
+  // joint unless fixed. The body's total mass equals inst.mass. The body
+  // frame origin is at the bottom centre of the object's resting footprint,
+  // Z up when upright. add_assets adds the assets it refers to (meshes),
+  // which must be in the spec before the body is compiled.
   std::function<mjsBody*(mjSpec*, mjsBody* parent, const ObjectInstance&)> add_body;
   std::function<void(mjSpec*, const ObjectInstance&)> add_assets;
   // Radius of a bounding sphere about the body origin (m), for spacing drops.

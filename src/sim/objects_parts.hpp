@@ -7,11 +7,12 @@
 //   handles);
 // - object_builders.cpp: each type's parts, its circular edges and its entry
 //   in the type table (parameters, defaults, bounds, source);
-// - objects_mjcf.cpp: the MJCF text of an instance from its parts;
+// - objects_spec.cpp: an instance's body and meshes in a model spec, from
+//   its parts;
 // - objects.cpp: the registry that binds the three together behind
 //   ObjectType's function objects.
-// The MJCF text and the bounding radius are both derived from the one parts
-// list, so they cannot disagree.
+// The body and the bounding radius are both derived from the one parts list,
+// so they cannot disagree.
 #include <array>
 #include <optional>
 #include <stdexcept>
@@ -118,8 +119,7 @@ std::vector<TypeSpec> type_specs();
 std::vector<ObjectCircle> circles_of(const std::string& type, const Sizes& s);
 
 // ---------------------------------------------------------------------------
-// The instance in a model spec (objects_mjcf.cpp), and as MJCF text for the
-// models not yet built as specs
+// The instance in a model spec (objects_spec.cpp)
 
 // The body of an instance made of `parts` under `parent`, its mass shared by
 // volume; the geoms take the spec's default class "object".
@@ -129,14 +129,5 @@ void add_assets(mjSpec* spec, const ObjectInstance& inst, const std::vector<Part
 // The elastic cup's sprung wall pieces, which parts cannot express (bodies
 // on slide joints), added to its base's body.
 void add_elastic_cup_wall(mjSpec* spec, mjsBody* base, const ObjectInstance& inst, const Sizes& s, double wall_mass);
-
-
-// The <body> of an instance made of `parts`, its mass shared by volume.
-std::string body_mjcf(const ObjectInstance& inst, const std::vector<Part>& parts);
-// The <asset> entries an instance's geoms refer to (its smooth rings' meshes).
-std::string assets_mjcf(const ObjectInstance& inst, const std::vector<Part>& parts);
-// The elastic cup's sprung wall pieces, which parts cannot express (bodies
-// on slide joints), as <body> elements to put inside its base's body.
-std::string elastic_cup_wall(const ObjectInstance& inst, const Sizes& s, double wall_mass);
 
 }  // namespace oac::sim::object_parts

@@ -82,7 +82,7 @@ struct Scene {
     calib = renderer.calibration(data.get());
     box_body = wc.object_body[0];
     cup_body = wc.object_body[1];
-    // The drawn wall is a mesh ring of n facets (sim/objects_mjcf.cpp; its
+    // The drawn wall is a mesh ring of n facets (sim/objects_spec.cpp; its
     // collision boxes are not drawn): its corners stand out of the circle by
     // 1/cos(pi/n). n: the distinct directions of its vertices.
     const int ring = mj_name2id(wc.model.get(), mjOBJ_GEOM, "obj_cup_wall_visual");

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/paths.hpp"
 #include "sim/model_builder.hpp"
 #include "sim/model_flex_cup.hpp"
 #include "sim/objects.hpp"
@@ -94,23 +95,39 @@ TEST(FlexCup, StifferMaterialGivesLess) {
   EXPECT_LT(h.loaded, 0.5 * s.loaded);
 }
 
-// The elastic cup's wall_model 2 puts the shell in the workcell's text: it
-// compiles, with the flex, its vertex bodies and the discrete integrator.
-TEST(FlexCup, ElasticCupTypeBuildsTheShellOnRequest) {
+// The elastic cup's wall_model 2 builds the shell into the object: it
+// compiles, with the flex, its vertex bodies, the discrete integrator and
+// the whole cup's mass; wall_model 1 has the sprung pieces instead.
+ModelPtr elastic_cup(double wall_model, ObjectInstance* out = nullptr) {
   const ObjectType* type = find_object_type("elastic_cup");
-  ASSERT_NE(type, nullptr);
+  EXPECT_NE(type, nullptr);
   ObjectInstance inst = make_instance(*type, "cup");
   inst.fixed = true;
-  inst.size["wall_model"] = 2;
-  const std::string head = "<mujoco><include file=\"" + std::string(OACBENCH_SOURCE_DIR) +
-                           "/mjcf/scenes/defaults.xml\"/><worldbody>\n";
-  const ModelPtr m = compile_mjcf(head + type->mjcf(inst) + "</worldbody></mujoco>\n");
+  inst.size["wall_model"] = wall_model;
+  SpecPtr spec = parse_mjcf_file(oac::mjcf_dir() / "scenes/classes.xml");
+  add_objects(spec.get(), {inst});
+  if (out) *out = inst;
+  return compile_spec(spec.get(), "elastic cup");
+}
+
+TEST(FlexCup, ElasticCupTypeBuildsTheShellOnRequest) {
+  ObjectInstance inst;
+  const ModelPtr m = elastic_cup(2, &inst);
   EXPECT_EQ(m->nflex, 1);
   EXPECT_EQ(m->opt.integrator, mjINT_DISCRETE);
+  EXPECT_EQ(m->opt.solver, mjSOL_NEWTON);
   EXPECT_GE(mj_name2id(m.get(), mjOBJ_BODY, "obj_cup_wall_v1_0"), 0);
-  inst.size["wall_model"] = 1;
-  const ModelPtr pieces = compile_mjcf(head + type->mjcf(inst) + "</worldbody></mujoco>\n");
+  EXPECT_GE(mj_name2id(m.get(), mjOBJ_FLEX, "obj_cup_wall"), 0);
+  const int cup = mj_name2id(m.get(), mjOBJ_BODY, "obj_cup");
+  ASSERT_GE(cup, 0);
+  EXPECT_NEAR(m->body_subtreemass[cup], inst.mass, 1e-12);
+  // Every free vertex (the rings above the base) slides on three joints.
+  const int rings = static_cast<int>(inst.size.at("rings")), segments = static_cast<int>(inst.size.at("segments"));
+  EXPECT_EQ(m->flex_vertnum[0], (rings + 1) * segments);
+  EXPECT_EQ(m->njnt, 3 * rings * segments);
+  const ModelPtr pieces = elastic_cup(1);
   EXPECT_EQ(pieces->nflex, 0);
+  EXPECT_NE(pieces->opt.integrator, mjINT_DISCRETE);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -13,6 +14,9 @@
 #include <set>
 #include <string>
 
+#include "core/paths.hpp"
+#include "object_golden.hpp"
+#include "sim/model_builder.hpp"
 #include "sim/objects.hpp"
 
 namespace {
@@ -22,52 +26,48 @@ using oac::sim::make_instance;
 using oac::sim::ObjectInstance;
 using oac::sim::object_types;
 using oac::sim::ObjectType;
+using oac::sim::ModelPtr;
+using oac::sim::SpecPtr;
 
-const std::string kDefaults = std::string(OACBENCH_SOURCE_DIR) + "/mjcf/scenes/defaults.xml";
-const std::string kAssets = std::string(OACBENCH_SOURCE_DIR) + "/mjcf/scenes/assets.xml";
-
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
 struct DataDeleter {
   void operator()(mjData* d) const { mj_deleteData(d); }
 };
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
-// Compiles MJCF text from memory; the includes are absolute paths on disk.
-ModelPtr compile(const std::string& xml, std::string* error) {
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* file = "object_test.xml";
-  if (mj_addBufferVFS(vfs.get(), file, xml.data(), static_cast<int>(xml.size())) != 0) {
-    *error = "cannot put the model in the VFS";
-    mj_deleteVFS(vfs.get());
-    return nullptr;
-  }
-  char err[1000] = "";
-  ModelPtr m(mj_loadXML(file, vfs.get(), err, sizeof err));
-  mj_deleteVFS(vfs.get());
-  *error = err;
-  return m;
+// The scene's default classes (and, with `assets`, its materials), for the
+// objects' class "object" and the fingers' class "pg70_finger".
+SpecPtr scene_start(bool assets) {
+  return oac::sim::parse_mjcf_file(oac::mjcf_dir() / (assets ? "scenes/workcell.xml" : "scenes/classes.xml"));
+}
+
+void add_floor(mjSpec* spec) {
+  mjsGeom* floor = mjs_addGeom(mjs_findBody(spec, "world"), nullptr);
+  oac::sim::set_name(floor->element, "floor");
+  floor->type = mjGEOM_PLANE;
+  oac::sim::set3(floor->size, {2, 2, 0.1});
+  floor->condim = 3;
+  oac::sim::set3(floor->friction, {1.0, 0.005, 0.0001});
 }
 
 // One object on a foam-like floor plane at z = 0.
-std::string floor_scene(const std::string& body) {
-  return "<mujoco model=\"object_test\">\n"
-         "  <include file=\"" + kDefaults + "\"/>\n"
-         "  <option timestep=\"0.001\"/>\n"
-         "  <size njmax=\"1000\" nconmax=\"250\"/>\n"
-         "  <worldbody>\n"
-         "    <geom name=\"floor\" type=\"plane\" size=\"2 2 0.1\" condim=\"3\" friction=\"1.0 0.005 0.0001\"/>\n" +
-         body + "  </worldbody>\n</mujoco>\n";
+ModelPtr floor_scene(const ObjectInstance& inst) {
+  SpecPtr spec = scene_start(false);
+  oac::sim::set_string(spec->modelname, "object_test");
+  spec->option.timestep = 0.001;
+  spec->njmax = 1000;
+  spec->nconmax = 250;
+  add_floor(spec.get());
+  oac::sim::add_objects(spec.get(), {inst});
+  return oac::sim::compile_spec(spec.get(), "object " + inst.name);
 }
 
-std::string floor_scene(const ObjectType& type, const ObjectInstance& inst) {
-  const std::string assets = type.assets(inst);
-  std::string xml = floor_scene(type.mjcf(inst));
-  if (!assets.empty()) xml.insert(xml.rfind("</mujoco>"), "  <asset>\n" + assets + "  </asset>\n");
-  return xml;
+// The objects alone, compiled and saved as MJCF: the text says what the
+// model holds, element by element, and is the same for the same model.
+std::string saved_objects(const ObjectInstance& inst) {
+  SpecPtr spec = scene_start(false);
+  oac::sim::add_objects(spec.get(), {inst});
+  oac::sim::compile_spec(spec.get(), "object " + inst.name);
+  return oac::sim::spec_xml(spec.get());
 }
 
 // Size variants: the defaults, every parameter at its minimum, at its maximum,
@@ -112,7 +112,8 @@ TEST(Objects, RegistryCoversTheThesisObjects) {
       EXPECT_GT(p.min_value, 0) << p.name;
       EXPECT_FALSE(p.doc.empty()) << p.name;
     }
-    EXPECT_TRUE(t.mjcf);
+    EXPECT_TRUE(t.add_body);
+    EXPECT_TRUE(t.add_assets);
     EXPECT_TRUE(t.bounding_radius);
   }
   // Each of the fourteen objects of thesis Fig. 7.1 is modelled by exactly one type.
@@ -154,36 +155,62 @@ TEST(Objects, OutputIsDeterministicAndDistinct) {
   for (const auto& t : object_types()) {
     SCOPED_TRACE(t.name);
     ObjectInstance inst = make_instance(t, "same");
-    const std::string text = t.mjcf(inst);
-    EXPECT_EQ(text, t.mjcf(inst));
-    EXPECT_EQ(text, t.mjcf(make_instance(t, "same")));
+    const std::string text = saved_objects(inst);
+    EXPECT_EQ(text, saved_objects(inst));
+    EXPECT_EQ(text, saved_objects(make_instance(t, "same")));
     EXPECT_TRUE(bodies.insert(text).second) << "two types give the same body";
-    EXPECT_NE(text.find("<body name=\"obj_same\""), std::string::npos);
-    EXPECT_NE(text.find("<freejoint name=\"obj_same_joint\"/>"), std::string::npos);
-    // Collision geometry is MuJoCo primitives only; a mesh is a drawn-only ring.
-    for (std::size_t at = text.find("type=\"mesh\""); at != std::string::npos; at = text.find("type=\"mesh\"", at + 1)) {
-      const std::string line = text.substr(text.rfind('\n', at) + 1, text.find('\n', at) - text.rfind('\n', at) - 1);
-      EXPECT_NE(line.find("contype=\"0\" conaffinity=\"0\" mass=\"0\""), std::string::npos) << line;
+    const ModelPtr m = floor_scene(inst);
+    const int b = mj_name2id(m.get(), mjOBJ_BODY, "obj_same");
+    ASSERT_GE(b, 0);
+    const int joint = mj_name2id(m.get(), mjOBJ_JOINT, "obj_same_joint");
+    ASSERT_GE(joint, 0);
+    EXPECT_EQ(m->jnt_type[joint], mjJNT_FREE);
+    EXPECT_EQ(m->jnt_bodyid[joint], b);
+    // Collision geometry is MuJoCo primitives only; a mesh is a drawn-only
+    // ring, and the body weighs what the instance does without it.
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_type[g] != mjGEOM_MESH) continue;
+      EXPECT_EQ(m->geom_contype[g], 0) << mj_id2name(m.get(), mjOBJ_GEOM, g);
+      EXPECT_EQ(m->geom_conaffinity[g], 0) << mj_id2name(m.get(), mjOBJ_GEOM, g);
     }
-    // A changed size changes the text.
+    EXPECT_NEAR(m->body_subtreemass[b], inst.mass, 1e-9);
+    // A changed size changes the model.
     ObjectInstance bigger = inst;
     const auto& p = t.params.front();
     bigger.size[p.name] = p.max_value;
     if (p.max_value != p.default_value) {
-      EXPECT_NE(t.mjcf(bigger), text);
+      EXPECT_NE(saved_objects(bigger), text);
     }
     // Fixed objects have no joint.
     inst.fixed = true;
-    EXPECT_EQ(t.mjcf(inst).find("freejoint"), std::string::npos);
+    const ModelPtr fixed = floor_scene(inst);
+    EXPECT_EQ(mj_name2id(fixed.get(), mjOBJ_JOINT, "obj_same_joint"), -1);
+    EXPECT_EQ(fixed->body_jntnum[mj_name2id(fixed.get(), mjOBJ_BODY, "obj_same")], 0);
   }
 }
 
 TEST(Objects, MissingSizesFallBackToDefaults) {
   for (const auto& t : object_types()) {
     ObjectInstance inst = make_instance(t, "x");
-    const std::string full = t.mjcf(inst);
+    const std::string full = saved_objects(inst);
     inst.size.clear();
-    EXPECT_EQ(t.mjcf(inst), full) << t.name;
+    EXPECT_EQ(saved_objects(inst), full) << t.name;
+  }
+}
+
+// Every type's model, alone, is the one its MJCF text compiled to before the
+// objects became specs, to the bit (tests/data/objects/README.md): one
+// object of each type and eight randomised ones.
+TEST(Objects, ModelsAreTheGoldenOnes) {
+  const auto golden = oac::test::golden_blocks();
+  const auto objects = oac::test::golden_objects();
+  ASSERT_EQ(golden.size(), objects.size()) << oac::test::kObjectGoldenFile;
+  SpecPtr spec = scene_start(false);
+  oac::sim::add_objects(spec.get(), objects);
+  const ModelPtr m = oac::sim::compile_spec(spec.get(), "the golden objects");
+  for (const auto& inst : objects) {
+    ASSERT_TRUE(golden.count(inst.name)) << inst.name;
+    EXPECT_EQ(oac::test::object_block(m.get(), inst.name), golden.at(inst.name));
   }
 }
 
@@ -195,9 +222,7 @@ TEST(Objects, PoseFrictionAndColourReachTheGeoms) {
   inst.pose.quat = {0.7071067811865476, 0, 0, 0.7071067811865476};
   inst.friction = 0.37;
   inst.rgba = {0.1, 0.2, 0.3, 1};
-  std::string error;
-  ModelPtr m = compile(floor_scene(*mug, inst), &error);
-  ASSERT_TRUE(m) << error;
+  const ModelPtr m = floor_scene(inst);
   const int b = object_body(m.get(), inst);
   ASSERT_GE(b, 0);
   EXPECT_NEAR(m->body_pos[3 * b + 0], 0.4, 1e-9);
@@ -230,9 +255,7 @@ TEST(Objects, EveryTypeCompilesWeighsRightAndRestsUpright) {
     for (auto [label, inst] : variants(t)) {
       SCOPED_TRACE(t.name + " / " + label);
       inst.pose.pos = {0, 0, 0.01};  // dropped from 1 cm
-      std::string error;
-      ModelPtr m = compile(floor_scene(t, inst), &error);
-      ASSERT_TRUE(m) << error;
+      const ModelPtr m = floor_scene(inst);
       const int b = object_body(m.get(), inst);
       ASSERT_GE(b, 0);
       // The whole object (the elastic cup's wall pieces are child bodies).
@@ -286,9 +309,7 @@ TEST(Objects, VesselsAreOpenWithABrimAtTheirHeight) {
     const ObjectType* t = find_object_type(v.type);
     ASSERT_NE(t, nullptr);
     const ObjectInstance inst = make_instance(*t, "v");
-    std::string error;
-    ModelPtr m = compile(floor_scene(*t, inst), &error);
-    ASSERT_TRUE(m) << error;
+    const ModelPtr m = floor_scene(inst);
     DataPtr d(mj_makeData(m.get()));
     mj_forward(m.get(), d.get());
     const mjtByte object_group[mjNGROUP] = {0, 0, 1, 0, 0, 0};  // class "object" is group 2
@@ -309,9 +330,7 @@ TEST(Objects, VesselsAreOpenWithABrimAtTheirHeight) {
   // The can is closed, its lid below the rim.
   const ObjectType* can = find_object_type("can");
   const ObjectInstance inst = make_instance(*can, "c");
-  std::string error;
-  ModelPtr m = compile(floor_scene(*can, inst), &error);
-  ASSERT_TRUE(m) << error;
+  const ModelPtr m = floor_scene(inst);
   DataPtr d(mj_makeData(m.get()));
   mj_forward(m.get(), d.get());
   const mjtByte object_group[mjNGROUP] = {0, 0, 1, 0, 0, 0};
@@ -325,49 +344,63 @@ TEST(Objects, VesselsAreOpenWithABrimAtTheirHeight) {
 // pressed with 200 N, then lifted 5 cm. Returns how far the object rose.
 // Under these options the Coulomb limit is reproduced: 38 kg is lifted, 45 kg
 // is not (2 x 1.0 x 200 N = 400 N = 40.8 kg).
-double pinch_and_lift(const ObjectType& type, const ObjectInstance& inst) {
+double pinch_and_lift(const ObjectInstance& inst) {
+  using oac::sim::set3;
+  using oac::sim::set_name;
+  using oac::sim::set_string;
   const double half_width = inst.size.at("width") / 2;
   const double finger_z = 0.032;  // finger centre: 2 mm clear of the floor
-  auto finger = [&](const char* name, double y, double axis) {
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "      <body name=\"%s\" pos=\"0 %.6f %.6f\">\n"
-                  "        <joint name=\"%s\" type=\"slide\" axis=\"0 %.0f 0\" damping=\"20\"/>\n"
-                  "        <geom class=\"pg70_finger\" size=\"0.015 0.010 0.030\" mass=\"0.05\"/>\n"
-                  "      </body>\n",
-                  name, y, finger_z, name, axis);
-    return std::string(buf);
+  SpecPtr spec = scene_start(true);
+  // Elliptic cones with impratio 10 make friction nearly Coulomb (MuJoCo's
+  // default soft friction lets even 20 kg creep out of this grip), so this is
+  // the grip-friendliest setting the workcell could use.
+  spec->option.timestep = 0.001;
+  spec->option.cone = mjCONE_ELLIPTIC;
+  spec->option.impratio = 10;
+  spec->njmax = 1000;
+  spec->nconmax = 250;
+  add_floor(spec.get());
+  oac::sim::add_objects(spec.get(), {inst});
+  mjsBody* lifter = mjs_addBody(mjs_findBody(spec.get(), "world"), nullptr);
+  set_name(lifter->element, "lifter");
+  auto slide = [](mjsBody* body, const std::string& name, const std::array<double, 3>& axis, double damping) {
+    mjsJoint* joint = mjs_addJoint(body, nullptr);
+    set_name(joint->element, name);
+    joint->type = mjJNT_SLIDE;
+    set3(joint->axis, axis);
+    joint->damping[0] = damping;
   };
+  slide(lifter, "lift", {0, 0, 1}, 700);
+  mjsGeom* frame = mjs_addGeom(lifter, nullptr);
+  frame->type = mjGEOM_BOX;
+  set3(frame->size, {0.02, 0.05, 0.01});
+  set3(frame->pos, {0, 0, 0.2});
+  frame->mass = 1;
+  frame->contype = frame->conaffinity = 0;
+  const mjsDefault* finger_class = oac::sim::require_default(spec.get(), "pg70_finger");
   const double gap = 0.003;
-  const std::string lifter =
-      "    <body name=\"lifter\" pos=\"0 0 0\">\n"
-      "      <joint name=\"lift\" type=\"slide\" axis=\"0 0 1\" damping=\"700\"/>\n"
-      "      <geom type=\"box\" size=\"0.02 0.05 0.01\" pos=\"0 0 0.2\" mass=\"1\" contype=\"0\" conaffinity=\"0\"/>\n" +
-      finger("finger_neg", -(half_width + 0.010 + gap), 1) + finger("finger_pos", half_width + 0.010 + gap, -1) +
-      "    </body>\n";
-  const std::string xml =
-      "<mujoco model=\"pinch\">\n"
-      "  <include file=\"" + kAssets + "\"/>\n"
-      "  <include file=\"" + kDefaults + "\"/>\n"
-      // Elliptic cones with impratio 10 make friction nearly Coulomb (MuJoCo's
-      // default soft friction lets even 20 kg creep out of this grip), so this is
-      // the grip-friendliest setting the workcell could use.
-      "  <option timestep=\"0.001\" cone=\"elliptic\" impratio=\"10\"/>\n"
-      "  <size njmax=\"1000\" nconmax=\"250\"/>\n"
-      "  <worldbody>\n"
-      "    <geom name=\"floor\" type=\"plane\" size=\"2 2 0.1\" condim=\"3\" friction=\"1.0 0.005 0.0001\"/>\n" +
-      type.mjcf(inst) + lifter +
-      "  </worldbody>\n"
-      "  <actuator>\n"
-      "    <position name=\"lift\" joint=\"lift\" kp=\"100000\"/>\n"
-      "    <motor name=\"grip_neg\" joint=\"finger_neg\"/>\n"
-      "    <motor name=\"grip_pos\" joint=\"finger_pos\"/>\n"
-      "  </actuator>\n"
-      "</mujoco>\n";
-  std::string error;
-  ModelPtr m = compile(xml, &error);
-  EXPECT_TRUE(m) << error;
-  if (!m) return NAN;
+  auto finger = [&](const std::string& name, double y, double axis) {
+    mjsBody* body = mjs_addBody(lifter, nullptr);
+    set_name(body->element, name);
+    set3(body->pos, {0, y, finger_z});
+    slide(body, name, {0, axis, 0}, 20);
+    mjsGeom* pad = mjs_addGeom(body, finger_class);
+    set3(pad->size, {0.015, 0.010, 0.030});
+    pad->mass = 0.05;
+  };
+  finger("finger_neg", -(half_width + 0.010 + gap), 1);
+  finger("finger_pos", half_width + 0.010 + gap, -1);
+  auto actuator = [&](const std::string& name, const std::string& joint) {
+    mjsActuator* a = mjs_addActuator(spec.get(), nullptr);
+    set_name(a->element, name);
+    a->trntype = mjTRN_JOINT;
+    set_string(a->target, joint);
+    return a;
+  };
+  mjs_setToPosition(actuator("lift", "lift"), 100000, nullptr, nullptr, nullptr, 0);
+  mjs_setToMotor(actuator("grip_neg", "finger_neg"));
+  mjs_setToMotor(actuator("grip_pos", "finger_pos"));
+  const ModelPtr m = oac::sim::compile_spec(spec.get(), "pinch");
   DataPtr d(mj_makeData(m.get()));
   const int b = object_body(m.get(), inst);
   mj_forward(m.get(), d.get());
@@ -388,8 +421,8 @@ TEST(Objects, HeavyBlockSlipsOutOfA200NGripWhileABoxIsLifted) {
   // The design margin: two 200 N contacts at the fingers' friction 1.0 (MuJoCo
   // takes the larger of the two geoms' coefficients) hold 400 N.
   EXPECT_GT(heavy->default_mass * 9.81, 1.4 * 2 * 1.0 * 200);
-  EXPECT_LT(pinch_and_lift(*heavy, make_instance(*heavy, "heavy")), 0.01);
-  EXPECT_GT(pinch_and_lift(*box, make_instance(*box, "box")), 0.04);
+  EXPECT_LT(pinch_and_lift(make_instance(*heavy, "heavy")), 0.01);
+  EXPECT_GT(pinch_and_lift(make_instance(*box, "box")), 0.04);
 }
 
 }  // namespace
@@ -401,9 +434,7 @@ TEST(Objects, RoundWallsAreDrawnSmoothAndCollideAsBoxes) {
     SCOPED_TRACE(name);
     const ObjectType* t = find_object_type(name);
     const ObjectInstance inst = make_instance(*t, "v");
-    std::string error;
-    ModelPtr m = compile(floor_scene(*t, inst), &error);
-    ASSERT_TRUE(m) << error;
+    const ModelPtr m = floor_scene(inst);
     int meshes = 0, drawn_boxes = 0, hidden_boxes = 0;
     double mesh_mass = 0;
     for (int g = 0; g < m->ngeom; ++g) {
@@ -427,9 +458,7 @@ TEST(Objects, RoundWallsAreDrawnSmoothAndCollideAsBoxes) {
   // drawn ring is round (no hit), the colliding polygon's corner is there.
   const ObjectType* mug = find_object_type("mug");
   const ObjectInstance inst = make_instance(*mug, "m");
-  std::string error;
-  ModelPtr m = compile(floor_scene(*mug, inst), &error);
-  ASSERT_TRUE(m) << error;
+  const ModelPtr m = floor_scene(inst);
   DataPtr d(mj_makeData(m.get()));
   mj_forward(m.get(), d.get());
   const double r = inst.size.at("radius");
@@ -458,9 +487,7 @@ TEST(Objects, BrimCirclesLieOnTheWallsTop) {
     EXPECT_DOUBLE_EQ(brim->outer_radius, inst.size.at("radius"));
     EXPECT_GT(brim->inner_radius, 0.5 * brim->outer_radius);
     EXPECT_LT(brim->inner_radius, brim->outer_radius);
-    std::string error;
-    ModelPtr m = compile(floor_scene(*t, inst), &error);
-    ASSERT_TRUE(m) << error;
+    const ModelPtr m = floor_scene(inst);
     DataPtr d(mj_makeData(m.get()));
     mj_forward(m.get(), d.get());
     const mjtByte drawn[mjNGROUP] = {0, 0, 1, 0, 0, 0};
@@ -487,9 +514,7 @@ TEST(Objects, LaptopLidStandsOpenAtItsAngleBehindTheBase) {
     ObjectInstance inst = make_instance(*type, "laptop");
     inst.size["lid_angle_deg"] = angle_deg;
     inst.fixed = true;
-    std::string error;
-    ModelPtr m = compile(floor_scene(*type, inst), &error);
-    ASSERT_TRUE(m) << error;
+    const ModelPtr m = floor_scene(inst);
     DataPtr d(mj_makeData(m.get()));
     mj_forward(m.get(), d.get());
     const auto geom_extent = [&](const std::string& name, int axis, double sign) {

@@ -1,10 +1,12 @@
 // The workcell built as an mjSpec compiles to the model its MJCF text used to
 // compile to: every size and every array of mjModel (mjxmacro.h's
 // MJMODEL_SIZES and MJMODEL_POINTERS), bit for bit, for the robot bundles and
-// for scenes with objects of every type, a randomiser, the storage box or
-// none, both floors and noslip. The text path is kept here only, as the
-// reference: build_mjcf_text below is the workcell's MJCF writer as it was
-// before the workcell became a spec.
+// for cells with the storage box or none, both floors and noslip. The text
+// path is kept here only, as the reference: build_mjcf_text below is the
+// workcell's MJCF writer as it was before the workcell became a spec, but
+// for the objects, whose text writer is gone: the objects of every type and
+// of a randomiser are compared with their golden model instead
+// (tests/data/objects/README.md), in the cell the text gives without them.
 //
 // One difference is by construction: a tool payload. The text put its body
 // where the PG70 fragment marks it, before the jaws; a spec adds a body
@@ -25,6 +27,7 @@
 #include <vector>
 
 #include "core/paths.hpp"
+#include "object_golden.hpp"
 #include "sim/model_builder.hpp"
 #include "sim/workcell.hpp"
 #include "sim/world.hpp"
@@ -149,11 +152,7 @@ std::string build_mjcf_text(const WorkcellSpec& spec) {
        " diffuse=\"0.25 0.25 0.25\" specular=\"0 0 0\"/>\n"
     << floor_and_cell(spec.scene) << nested_chain(bundle->chain) << "\n"
     << camera_rig(spec.camera);
-  for (const auto& obj : spec.scene.objects) o << find_object_type(obj.type)->mjcf(obj);
   o << "  </worldbody>\n";
-  std::string assets;
-  for (const auto& obj : spec.scene.objects) assets += find_object_type(obj.type)->assets(obj);
-  if (!assets.empty()) o << "  <asset>\n" << assets << "  </asset>\n";
   for (const auto& part : bundle->chain) {
     const auto top = root / (part + ".top.xml");
     if (std::filesystem::exists(top)) o << "  <include file=\"" << top.string() << "\"/>\n";
@@ -220,27 +219,6 @@ ModelPtr spec_model(const WorkcellSpec& spec) {
   return compile_spec(s.get(), spec.robot);
 }
 
-// One instance of every object type, in a grid over the cell, turned a
-// little so that no rotation is the identity.
-std::vector<ObjectInstance> one_of_every_type() {
-  std::vector<ObjectInstance> out;
-  int i = 0;
-  for (const ObjectType& type : object_types()) {
-    // Appended piecewise: "t" + a temporary string trips GCC 12's -Wrestrict (a false positive).
-    std::string name = std::to_string(i);
-    name.insert(0, 1, 't');
-    name += "_" + type.name;
-    ObjectInstance inst = make_instance(type, name);
-    inst.pose.pos = {0.2 + 0.15 * (i % 5), -0.4 + 0.2 * (i / 5), -0.2};
-    const double yaw = 0.3 * i;
-    inst.pose.quat = {std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)};
-    inst.fixed = i % 7 == 3;
-    out.push_back(inst);
-    ++i;
-  }
-  return out;
-}
-
 void expect_same(const WorkcellSpec& spec, const std::string& what) {
   const ModelPtr text = text_model(spec);
   const ModelPtr built = spec_model(spec);
@@ -256,41 +234,66 @@ TEST(WorkcellSpec, EveryRobotBundleCompilesAsItsTextDid) {
   }
 }
 
+// A scene's objects in the workcell built as a spec: each object is its
+// golden model (tests/data/objects/README.md: the model its MJCF text
+// compiled to), and the cell around them is the model the cell's text
+// compiles to without them, its bodies and geoms first and in their order,
+// the objects' after them. `staged`: the objects were drawn at the origin
+// and the workcell put them where they are.
+void expect_cell_and_golden_objects(const WorkcellSpec& spec, const mjModel* built,
+                                    const std::vector<ObjectInstance>& objects, const std::string& what,
+                                    bool staged = false) {
+  SCOPED_TRACE(what);
+  ASSERT_FALSE(objects.empty());
+  WorkcellSpec empty = spec;
+  empty.scene.objects.clear();
+  empty.scene.randomiser.reset();
+  expect_same(empty, what + ", without its objects");
+  const ModelPtr cell = spec_model(empty);
+  ASSERT_GT(built->nbody, cell->nbody);
+  for (int b = 0; b < cell->nbody; ++b)
+    EXPECT_STREQ(mj_id2name(cell.get(), mjOBJ_BODY, b), mj_id2name(built, mjOBJ_BODY, b)) << "body " << b;
+  for (int g = 0; g < cell->ngeom; ++g)
+    EXPECT_STREQ(mj_id2name(cell.get(), mjOBJ_GEOM, g), mj_id2name(built, mjOBJ_GEOM, g)) << "geom " << g;
+  const auto golden = oac::test::golden_blocks();
+  int object_bodies = 0;
+  for (const ObjectInstance& obj : objects) {
+    ASSERT_TRUE(golden.count(obj.name)) << obj.name << " is not in " << oac::test::kObjectGoldenFile;
+    const std::string block = oac::test::object_block(built, obj.name);
+    EXPECT_EQ(block, staged ? oac::test::golden_at(golden.at(obj.name), obj.pose.pos) : golden.at(obj.name));
+    for (auto at = block.find("\nbody "); at != std::string::npos; at = block.find("\nbody ", at + 1)) ++object_bodies;
+  }
+  EXPECT_EQ(built->nbody, cell->nbody + object_bodies);
+}
+
 TEST(WorkcellSpec, ObjectsOfEveryTypeOnFoamWithTheStorageBox) {
   WorkcellSpec spec;
-  spec.scene.objects = one_of_every_type();
+  spec.scene.objects = oac::test::one_of_every_type();
   spec.scene.floor = "foam";
   spec.scene.storage_box = true;
-  expect_same(spec, "every object type, foam");
+  expect_cell_and_golden_objects(spec, spec_model(spec).get(), spec.scene.objects, "every object type, foam");
 }
 
 TEST(WorkcellSpec, ObjectsOnTheHardFloorWithoutTheBoxWithTactileFingersAndNoslip) {
   WorkcellSpec spec;
   spec.robot = "rx60_pg70_tactile";
-  spec.scene.objects = one_of_every_type();
+  spec.scene.objects = oac::test::one_of_every_type();
   spec.scene.floor = "hard";
   spec.scene.storage_box = false;
   spec.noslip_iterations = 5;
   spec.timestep = 0.002;
   spec.camera.lens = "43deg";
   spec.camera.position = {1.1, 0.3, 0.9};
-  expect_same(spec, "hard floor, no box, tactile fingers, noslip");
+  expect_cell_and_golden_objects(spec, spec_model(spec).get(), spec.scene.objects,
+                                 "hard floor, no box, tactile fingers, noslip");
 }
 
-TEST(WorkcellSpec, ARandomisedSceneCompilesAsItsTextDid) {
+TEST(WorkcellSpec, ARandomisedSceneHasTheGoldenObjects) {
   WorkcellSpec spec;
-  RandomiserSpec r;
-  r.count = 8;
-  for (const ObjectType& type : object_types()) r.pool.push_back(type.name);
-  spec.scene.randomiser = r;
+  spec.scene.randomiser = oac::test::randomiser_of_every_type();
   const Workcell wc = make_workcell(spec, 42);
   ASSERT_EQ(wc.n_random_objects, 8);
-  WorkcellSpec full = spec;
-  full.scene.objects = wc.objects;
-  full.scene.randomiser.reset();
-  const ModelPtr text = text_model(full);
-  const auto diff = model_differences(text.get(), wc.model.get());
-  EXPECT_TRUE(diff.empty()) << "randomised scene:\n" << joined(diff);
+  expect_cell_and_golden_objects(spec, wc.model.get(), wc.objects, "randomised scene", true);
 }
 
 TEST(WorkcellSpec, PayloadIsTheOneReorderedBody) {
@@ -334,7 +337,7 @@ TEST(WorkcellSpec, PayloadIsTheOneReorderedBody) {
 TEST(WorkcellSpec, SavedModelHasNoIncludesAndCompilesToTheSameSizes) {
   WorkcellSpec spec;
   spec.robot = "rx60_pg70_tactile";
-  spec.scene.objects = one_of_every_type();
+  spec.scene.objects = oac::test::one_of_every_type();
   const std::string xml = build_mjcf(spec);
   EXPECT_EQ(xml.find("<include"), std::string::npos);
   const ModelPtr again = compile_mjcf(xml);

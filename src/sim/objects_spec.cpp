@@ -1,9 +1,7 @@
 // An object instance from its parts, in a model spec: the body with its
 // geoms and masses, the meshes of its smooth rings, and the elastic cup's
-// sprung wall; and the same as MJCF text for the models still written so.
-#include <charconv>
+// sprung wall.
 #include <cmath>
-#include <cstdio>
 
 #include "core/numeric.hpp"
 #include "sim/model_builder.hpp"
@@ -11,33 +9,6 @@
 
 namespace oac::sim::object_parts {
 namespace {
-
-void append_number(std::string& out, double v, int precision) {
-  if (std::abs(v) < 1e-13) v = 0;  // no "-0" or "1e-17" from rotated zeros
-  char buf[40];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, precision);
-  (void)ec;
-  out.append(buf, end);
-}
-
-template <size_t N>
-void append_numbers(std::string& out, const std::array<double, N>& v, size_t count, int precision = 10) {
-  for (size_t i = 0; i < count; ++i) {
-    if (i) out += ' ';
-    append_number(out, v[i], precision);
-  }
-}
-
-const char* shape_name(Shape s) {
-  switch (s) {
-    case Shape::box: return "box";
-    case Shape::cylinder: return "cylinder";
-    case Shape::capsule: return "capsule";
-    case Shape::sphere: return "sphere";
-    case Shape::ellipsoid: return "ellipsoid";
-  }
-  return "box";
-}
 
 size_t size_count(Shape s) {
   switch (s) {
@@ -100,23 +71,6 @@ RingMesh ring_mesh(const Part::Ring& r) {
     f.push_back({idx(3, i, 0), idx(3, i, 1), idx(3, j, 1)});
   }
   return mesh;
-}
-
-std::string ring_mesh_mjcf(const std::string& name, const Part::Ring& r) {
-  const RingMesh mesh = ring_mesh(r);
-  std::string out = "  <mesh name=\"" + name + "\" vertex=\"";
-  for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
-    if (k) out += ' ';
-    append_numbers(out, mesh.vertices[k], 3, 7);
-  }
-  out += "\" face=\"";
-  for (std::size_t k = 0; k < mesh.faces.size(); ++k) {
-    if (k) out += ' ';
-    const auto& f = mesh.faces[k];
-    out += std::to_string(f[0]) + ' ' + std::to_string(f[1]) + ' ' + std::to_string(f[2]);
-  }
-  out += "\"/>\n";
-  return out;
 }
 
 // A value as the MJCF text gave it to MuJoCo (see as_written), with the
@@ -191,94 +145,6 @@ WallPieces elastic_cup_wall_pieces(const Sizes& s, double wall_mass) {
 }
 
 }  // namespace
-
-std::string body_mjcf(const ObjectInstance& inst, const std::vector<Part>& parts) {
-  if (!(inst.mass > 0)) throw std::invalid_argument("object '" + inst.name + "': mass must be > 0");
-  double total_weight = 0;
-  for (const auto& p : parts) total_weight += p.mass_weight;
-
-  const std::string prefix = "obj_" + inst.name;
-  std::string out;
-  out.reserve(256 * parts.size());
-  out += "<body name=\"" + prefix + "\" pos=\"";
-  append_numbers(out, inst.pose.pos, 3);
-  out += "\" quat=\"";
-  append_numbers(out, inst.pose.quat, 4);
-  out += "\">\n";
-  if (!inst.fixed) out += "  <freejoint name=\"" + prefix + "_joint\"/>\n";
-
-  size_t last_solid = 0;
-  for (size_t i = 0; i < parts.size(); ++i)
-    if (!parts[i].visual_ring) last_solid = i;
-  double assigned = 0;
-  for (size_t i = 0; i < parts.size(); ++i) {
-    const Part& p = parts[i];
-    if (p.visual_ring) {
-      out += "  <geom name=\"" + prefix + "_" + p.name + "\" class=\"object\" type=\"mesh\" mesh=\"" + prefix + "_" +
-             p.name + "\" contype=\"0\" conaffinity=\"0\" mass=\"0\" rgba=\"";
-      append_numbers(out, p.rgba.value_or(inst.rgba), 4, 6);
-      out += "\"/>\n";
-      continue;
-    }
-    // The last solid part takes the remainder so the parsed masses sum to inst.mass.
-    const double mass = i != last_solid ? inst.mass * p.mass_weight / total_weight : inst.mass - assigned;
-    assigned += mass;
-    out += "  <geom name=\"" + prefix + "_" + p.name + "\" class=\"object\" type=\"";
-    out += shape_name(p.shape);
-    out += "\" size=\"";
-    append_numbers(out, p.size, size_count(p.shape));
-    out += "\" pos=\"";
-    append_numbers(out, p.pos, 3);
-    if (p.quat != kIdentity) {
-      out += "\" quat=\"";
-      append_numbers(out, p.quat, 4);
-    }
-    if (p.group >= 0) out += "\" group=\"" + std::to_string(p.group);
-    out += "\" mass=\"";
-    append_number(out, mass, 17);
-    out += "\" friction=\"";
-    append_number(out, inst.friction, 10);
-    out += " 0.01 0.0005\" rgba=\"";
-    append_numbers(out, p.rgba.value_or(inst.rgba), 4, 6);
-    out += "\"/>\n";
-  }
-  out += "</body>\n";
-  return out;
-}
-
-// The <asset> entries an instance's geoms refer to (its smooth rings' meshes).
-std::string assets_mjcf(const ObjectInstance& inst, const std::vector<Part>& parts) {
-  std::string out;
-  for (const auto& p : parts)
-    if (p.visual_ring) out += ring_mesh_mjcf("obj_" + inst.name + "_" + p.name, *p.visual_ring);
-  return out;
-}
-
-// The elastic cup's wall as MJCF text, the pieces as elastic_cup_wall_pieces places them.
-std::string elastic_cup_wall(const ObjectInstance& inst, const Sizes& s, double wall_mass) {
-  const WallPieces wall = elastic_cup_wall_pieces(s, wall_mass);
-  std::string out;
-  char buf[1024];
-  for (int i = 0; i < wall.rings; ++i) {
-    for (int j = 0; j < wall.segments; ++j) {
-      const WallPiece& w = wall.piece(i, j);
-      const std::string name = "obj_" + inst.name + "_wall_" + std::to_string(i) + "_" + std::to_string(j);
-      std::snprintf(buf, sizeof buf,
-                    "  <body name=\"%s\" pos=\"%.9g %.9g %.9g\" quat=\"%.9g 0 0 %.9g\" simple=\"false\">\n"
-                    "    <joint name=\"%s\" type=\"slide\" axis=\"1 0 0\" stiffness=\"%.9g\" damping=\"%.9g\""
-                    " limited=\"true\" range=\"-0.02 0.003\" armature=\"%.9g\"/>\n"
-                    "    <geom name=\"%s\" class=\"object\" type=\"box\" size=\"%.9g %.9g %.9g\" mass=\"%.9g\""
-                    " friction=\"%.9g 0.01 0.0005\" contype=\"2\" conaffinity=\"1\" rgba=\"%.3g %.3g %.3g %.3g\"/>\n"
-                    "  </body>\n",
-                    name.c_str(), w.pos[0], w.pos[1], w.pos[2], w.quat_w, w.quat_z, name.c_str(), wall.stiffness[i],
-                    wall.damping[i], wall.armature, name.c_str(), wall.thickness / 2, wall.half_arc[i],
-                    wall.half_height, wall.piece_mass, inst.friction, inst.rgba[0], inst.rgba[1], inst.rgba[2],
-                    inst.rgba[3]);
-      out += buf;
-    }
-  }
-  return out;
-}
 
 mjsBody* add_body(mjSpec* spec, mjsBody* parent, const ObjectInstance& inst, const std::vector<Part>& parts) {
   if (!(inst.mass > 0)) throw std::invalid_argument("object '" + inst.name + "': mass must be > 0");
