@@ -41,7 +41,10 @@ inline std::vector<std::pair<std::string, std::string>> model_fingerprint(const 
     v << count << " " << std::hex << fnv1a(data, count * element);
     out.emplace_back(name, v.str());
   };
-#define X(name) out.emplace_back("size." #name, std::to_string(m->name));
+  // Left out: the asset files' paths (mjModel.paths, npaths), which name
+  // where the checkout lies, not what the model is.
+#define X(name) \
+  if (std::strcmp(#name, "npaths") != 0) out.emplace_back("size." #name, std::to_string(m->name));
   MJMODEL_SIZES
 #undef X
 #define X(type, name, n) add("opt." #name, &m->opt.name, 1, sizeof(type));
@@ -67,7 +70,8 @@ inline std::vector<std::pair<std::string, std::string>> model_fingerprint(const 
 #undef XVEC
   MJMODEL_POINTERS_PREAMBLE(m)
 #define X(type, name, nr, nc) \
-  add(#name, m->name, static_cast<std::size_t>(m->nr) * static_cast<std::size_t>(nc), sizeof(type));
+  if (std::strcmp(#name, "paths") != 0)  \
+    add(#name, m->name, static_cast<std::size_t>(m->nr) * static_cast<std::size_t>(nc), sizeof(type));
   MJMODEL_POINTERS
 #undef X
   return out;
