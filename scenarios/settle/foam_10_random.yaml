@@ -20,10 +20,11 @@ save_images: true
 # still moving after 10 s or moving again after rest. MuJoCo 2.2.2: 27 of 30
 # trials met the former all-trials bounds (objects at rest 99.3 %, trials
 # settled 96.7 %, mean time to rest 3.1 s); 4.2.0: 28 of 30 (99.7 %, 100 %,
-# 2.8 s). These bounds hold with room on both and fail when resting breaks.
+# 2.8 s; one trial in ten takes 8-10 s, so two trials can average 5). These
+# bounds hold with room on both and fail when resting breaks.
 expect:
   at_rest_fraction: {min: 0.9}
   settled: {min: 0.8}
-  time_to_rest_s: {max: 4.0}
+  time_to_rest_s: {max: 6.0}
   max_penetration_mm: {max: 8.0, stat: max}
   energy_drift: {min: -0.02, max: 0.02}
