@@ -33,8 +33,13 @@ struct ReflexSettings {
   // m: EGAs whose TCP lies this close (in the table plane) to the new group's centre.
   double radius = 0.08;
   // m: the grasps stop with the finger ends this far above the floor (the
-  // table plane the robot knows; negative: into it).
-  double finger_floor_clearance = 0.003;
+  // table plane the robot knows; negative: into it). The lowest corner of
+  // either finger's end decides (lowest_finger_end); 1 mm keeps it off the
+  // floor and a grip on a spoon's 8 mm handle with the closing axis tilted
+  // 3.8 deg (3 mm left 1.2 mm of it, and the spoon slipped out in the push).
+  // The thesis went deeper: it lowered its collision floor by 10 mm so that
+  // the fingers pressed into the foam (docs/embodiment.md).
+  double finger_floor_clearance = 0.001;
 };
 
 // The height (base frame z) of the lowest corner of the PG70's finger ends
