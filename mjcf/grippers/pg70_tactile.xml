@@ -1,5 +1,7 @@
-<!-- Built by src/sim/model_tactile.cpp (mjSpec); this copy of the same part stays until the
-     workcell builds it there, and test_model_parts checks that both compile alike. -->
+<!-- The reference copy of the PG70 with the five-sided fingers: the workcell builds the part
+     in C++ (sim/workcell.cpp, the plain PG70 of grippers/pg70.xml with the fingers of
+     sim/model_tactile.cpp), and test_model_parts and test_workcell_spec check, to the bit, that
+     it compiles as this text does. Not read by oacbench itself. -->
 <mujocoinclude>
   <!-- Schunk PowerCube PG70 parallel gripper with the five-sided tactile fingers. Body 80 x 100 x 93 mm, 1.4 kg;
        two prismatic fingers, 0-34 mm each (0-68 mm opening), 20 mm thick along

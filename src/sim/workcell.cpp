@@ -156,10 +156,39 @@ void add_tool_payload(mjSpec* spec, mjsBody* gripper, double kg) {
   geom->group = 2;
 }
 
+// The PG70 of mjcf/grippers/pg70.xml with the five-sided tactile fingers
+// (model_tactile.hpp) in place of its plain ones: the housing, the TCP, the
+// drive, the coupling and the contact exclusions stay the file's, and the
+// fingers' bodies and joints come back under the names those refer to.
+mjsBody* add_pg70_with_tactile_fingers(mjSpec* spec, mjsBody* mount) {
+  mjsBody* tool = mjcf_part("grippers/pg70")(spec, mount);
+  mjsBody* pg70 = mjs_findBody(spec, "pg70");
+  if (!pg70) throw ModelError("grippers/pg70_tactile: mjcf/grippers/pg70.xml has no body 'pg70'");
+  // MuJoCo deletes with a body whatever refers to it or to its joints (the
+  // drive, the coupling, the jaw sensors, the exclusions): the plain fingers
+  // and their joints are renamed first, so that those keep the names the
+  // tactile fingers take.
+  for (const char* name : {"pg70_finger_pos", "pg70_finger_neg"}) {
+    mjsBody* finger = mjs_findBody(spec, name);
+    if (!finger) throw ModelError(std::string("grippers/pg70_tactile: the PG70 has no finger '") + name + "'");
+    const std::string gone = std::string(name) + "_plain";
+    mjs_setName(finger->element, gone.c_str());
+    for (mjsElement* j = mjs_firstChild(finger, mjOBJ_JOINT, 0); j; j = mjs_nextChild(finger, j, 0))
+      mjs_setName(j, (gone + "_joint").c_str());
+    for (mjsElement* g = mjs_firstChild(finger, mjOBJ_GEOM, 0); g; g = mjs_nextChild(finger, g, 0))
+      mjs_setName(g, (gone + "_geom").c_str());
+    if (mjs_delete(spec, finger->element) != 0)
+      throw ModelError(std::string("grippers/pg70_tactile: cannot take the plain finger '") + name + "' off the PG70");
+  }
+  add_pg70_tactile_fingers(spec, pg70);
+  return tool;
+}
+
 // The chain parts built in C++ (model_tactile.hpp, model_hand.hpp) instead of
 // MJCF files; every other part is its file pair under mjcf/.
 const std::map<std::string, ChainPartBuilder>& cpp_parts() {
   static const std::map<std::string, ChainPartBuilder> parts = {
+      {"grippers/pg70_tactile", add_pg70_with_tactile_fingers},
       {"robots/cartesian_mount", [](mjSpec* spec, mjsBody* mount) { return add_cartesian_mount(spec, mount); }},
       {"grippers/tactile_probe", [](mjSpec* spec, mjsBody* mount) { return add_tactile_probe(spec, mount); }},
       {"hands/karlsruhe_hand", [](mjSpec* spec, mjsBody* mount) { return add_karlsruhe_hand(spec, mount); }},
