@@ -179,9 +179,15 @@ std::vector<StereoMatch> match_stereo(const std::vector<Primitive2D>& left, cons
       const Eigen::Vector2d t = direction(right[j].orientation);
       double sin_angle = 0;
       const Eigen::Vector2d x = correspondence_point(l, q, t, min_sin, sin_angle);
+      // Where the right line crosses the epipolar line at a usable angle the
+      // crossing is the correspondence point, and it must lie within
+      // along_edge_px of the sample: farther on, the sample's line is an
+      // extrapolation of the edge, not a measurement of it (on a curved edge
+      // a few degrees from the rows it misplaces the point by pixels of
+      // disparity). Else the foot of the sample is, within the band.
       const bool within_band = distance <= params.epipolar_band_px;
       const bool crosses_nearby = sin_angle > 0 && distance / sin_angle <= params.along_edge_px;
-      if (!within_band && !crosses_nearby) continue;
+      if (sin_angle >= min_sin ? !crosses_nearby : !within_band) continue;
       Eigen::Vector3d X;
       if (!triangulate_rays(rig.left.centre, ray_left, rig.right.centre, rig.right.ray(x), X)) continue;
       const double z_left = rig.left.depth(X);

@@ -14,11 +14,12 @@
 namespace oac::vision {
 
 struct StereoParams {
-  // Candidates: the right primitive must lie within `epipolar_band_px` of the
-  // left primitive's epipolar line, or its line must cross the epipolar line
-  // within `along_edge_px` of its position (primitives sit about 5 px apart
-  // along an edge, so the true correspondence point is usually between two
-  // right primitives; 3 px is a bit over half that spacing).
+  // Candidates: a right primitive whose line crosses the left primitive's
+  // epipolar line at min_intersection_angle or more must cross it within
+  // `along_edge_px` of its position (primitives sit about 5 px apart along an
+  // edge, so the true correspondence point is usually between two right
+  // primitives; 3 px is a bit over half that spacing); one whose line runs
+  // closer to the epipolar line must lie within `epipolar_band_px` of it.
   double epipolar_band_px = 1.5;
   double along_edge_px = 3.0;
   // Depth range of the left camera (z, m) in which matches are searched.

@@ -257,6 +257,34 @@ TEST(StereoMatching, RejectsWrongCandidatesAndKeepsTheRightOne) {
   EXPECT_LT(cv::norm(matches[0].right_point - truth.position), 1e-6);
 }
 
+// A right sample is a local model of its edge: its line is used only within
+// along_edge_px of it. On an edge 7 deg from the rows a sample 11 px along it
+// still lies within the 1.5 px epipolar band; where the edge curves, its
+// tangent crosses the epipolar line away from the true point (the reflex's
+// single_can, docs/vision.md: 4.7 px of disparity, a point 10 mm inside the
+// can's brim). Such a sample is no candidate; the sample at the crossing is.
+TEST(StereoMatching, ASampleFarAlongAShallowEdgeIsNoCandidate) {
+  const StereoCalibration c = make_calibration(kRigPosition, kLookAt);
+  const Edge3D edge = test_edges()[0];
+  const cv::Vec3d X = 0.5 * (edge.a + edge.b);
+  const double shallow = 7 * kPi / 180;
+  Primitive2D left = primitive_at(c.left, edge, X);
+  left.orientation = shallow;
+  Primitive2D truth = primitive_at(c.right, edge, X);
+  truth.orientation = shallow;
+  // 11 px along the edge, its tangent turned 2 deg as on a curved brim.
+  Primitive2D far = truth;
+  far.position += 11.0 * cv::Point2d(std::cos(shallow), std::sin(shallow));
+  far.orientation = shallow + 2 * kPi / 180;
+  ASSERT_LT(std::abs(far.position.y - truth.position.y), StereoParams{}.epipolar_band_px);  // in the band
+
+  EXPECT_TRUE(match_stereo({left}, {far}, c).empty()) << "a sample 11 px away gave the correspondence point";
+  const std::vector<StereoMatch> matches = match_stereo({left}, {far, truth}, c);
+  ASSERT_EQ(matches.size(), 1u);
+  EXPECT_EQ(matches[0].right, 1);
+  EXPECT_LT(cv::norm(matches[0].right_point - truth.position), 1e-6);
+}
+
 TEST(StereoMatching, UniqueByLeftRightConsistency) {
   const StereoCalibration c = make_calibration(kRigPosition, kLookAt);
   const Edge3D edge = test_edges()[0];
