@@ -1,7 +1,11 @@
 // `settle`: objects dropped into the workspace come to rest under physics.
 // Checks that the cell's contact model gives physically valid scenes before
 // any grasping is scored on them.
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
+#include <utility>
 
 #include "experiments/experiments.hpp"
 #include "skills/session.hpp"
@@ -57,8 +61,7 @@ double object_energy(const sim::Workcell& wc, const mjData* d) {
   return potential + sim::object_motion(wc, d).kinetic_energy;
 }
 
-bool is_object_geom(const sim::Workcell& wc, int geom) {
-  const int body = wc.model->geom_bodyid[geom];
+bool is_object_body(const sim::Workcell& wc, int body) {
   for (int b : wc.object_body)
     if (b == body) return true;
   return false;
@@ -70,23 +73,63 @@ double max_object_penetration(const sim::Workcell& wc, const mjData* d) {
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
     if (con.exclude) continue;
-    if (!is_object_geom(wc, con.geom1) && !is_object_geom(wc, con.geom2)) continue;
+    const mjModel* m = wc.model.get();
+    if (!is_object_body(wc, sim::contact_body(m, con, 0)) && !is_object_body(wc, sim::contact_body(m, con, 1))) continue;
     deepest = std::max(deepest, -con.dist);
   }
   return deepest;
 }
 
+// An object's linear and angular speed (m/s, rad/s) from its free joint.
+std::pair<double, double> object_speeds(const mjData* d, int dof) {
+  const double* v = d->qvel + dof;
+  return {std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5])};
+}
+
 int objects_at_rest(const sim::Workcell& wc, const mjData* d, double v_rest, double w_rest) {
   int n = 0;
   for (std::size_t i = 0; i < wc.objects.size(); ++i) {
-    const int dof = wc.object_dof[i];
-    if (dof < 0) continue;
-    const double* v = d->qvel + dof;
-    const double lin = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    const double ang = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5]);
+    if (wc.object_dof[i] < 0) continue;
+    const auto [lin, ang] = object_speeds(d, wc.object_dof[i]);
     if (lin < v_rest && ang < w_rest) ++n;
   }
   return n;
+}
+
+// The bodies an object touches now (by name, each once, the floor as its
+// geom's name): what a still-moving object rocks or rolls on.
+nlohmann::json touching(const mjModel* m, const mjData* d, int body) {
+  std::vector<std::string> names;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.exclude) continue;  // in a gap: found, but pushes nothing
+    for (int side = 0; side < 2; ++side) {
+      if (sim::contact_body(m, con, side) != body) continue;
+      const int other_geom = con.geom[1 - side];
+      const int other = sim::contact_body(m, con, 1 - side);
+      const char* name = other == 0 && other_geom >= 0 ? mj_id2name(m, mjOBJ_GEOM, other_geom)
+                                                       : mj_id2name(m, mjOBJ_BODY, other);
+      const std::string text = name ? name : "body " + std::to_string(other);
+      if (std::find(names.begin(), names.end(), text) == names.end()) names.push_back(text);
+    }
+  }
+  return names;
+}
+
+// The free objects above either rest speed, with their speeds and what they touch.
+nlohmann::json moving_objects(const sim::Workcell& wc, const mjModel* m, const mjData* d, double v_rest,
+                              double w_rest) {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t i = 0; i < wc.objects.size(); ++i) {
+    if (wc.object_dof[i] < 0) continue;
+    const auto [lin, ang] = object_speeds(d, wc.object_dof[i]);
+    if (lin >= v_rest || ang >= w_rest)
+      out.push_back({{"object", wc.objects[i].name},
+                     {"linear_speed", lin},
+                     {"angular_speed", ang},
+                     {"touching", touching(m, d, wc.object_body[i])}});
+  }
+  return out;
 }
 
 harness::TrialResult run_settle(harness::TrialContext& ctx, const SettleParams& p) {
@@ -127,6 +170,15 @@ harness::TrialResult run_settle(harness::TrialContext& ctx, const SettleParams& 
     }
   }
 
+  harness::TrialResult r;
+  // Which objects kept the scene from settling, and how fast they went when
+  // the time ran out: the first thing to look at when `settled` is 0.
+  if (!settled) {
+    r.details["still_moving"] = moving_objects(wc, ctx.model(), ctx.data, v_rest, w_rest);
+    // All at rest at the end but not yet for rest_hold_s: since when.
+    if (rest_since >= 0) r.details["at_rest_since_s"] = rest_since;
+  }
+
   // A resting scene must stay put: energy drift and penetration over a window.
   const double e_rest = object_energy(wc, ctx.data);
   double penetration = max_object_penetration(wc, ctx.data);
@@ -138,13 +190,13 @@ harness::TrialResult run_settle(harness::TrialContext& ctx, const SettleParams& 
   const double e_end = object_energy(wc, ctx.data);
   const double released = std::max(e_start - e_rest, 1e-9);
 
-  harness::TrialResult r;
   r.metrics["objects"] = n_free;
   r.metrics["settled"] = settled ? 1.0 : 0.0;
   r.metrics["at_rest_fraction"] = n_free ? static_cast<double>(objects_at_rest(wc, ctx.data, v_rest, w_rest)) / n_free : 1.0;
   r.metrics["time_to_rest_s"] = time_to_rest;
   r.metrics["max_penetration_mm"] = penetration * 1000.0;
   r.metrics["energy_drift"] = (e_end - e_rest) / released;
+  if (r.metrics["at_rest_fraction"] < 1.0) r.details["moving_after_window"] = moving_objects(wc, ctx.model(), ctx.data, v_rest, w_rest);
   r.events = robot.events();
   r.images = skills::save_trial_images(ctx, "settled");
   return r;

@@ -7,16 +7,19 @@
 //   handles);
 // - object_builders.cpp: each type's parts, its circular edges and its entry
 //   in the type table (parameters, defaults, bounds, source);
-// - objects_mjcf.cpp: the MJCF text of an instance from its parts;
+// - objects_spec.cpp: an instance's body and meshes in a model spec, from
+//   its parts;
 // - objects.cpp: the registry that binds the three together behind
 //   ObjectType's function objects.
-// The MJCF text and the bounding radius are both derived from the one parts
-// list, so they cannot disagree.
+// The body and the bounding radius are both derived from the one parts list,
+// so they cannot disagree.
 #include <array>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <mujoco/mujoco.h>
 
 #include "sim/objects.hpp"
 
@@ -116,14 +119,15 @@ std::vector<TypeSpec> type_specs();
 std::vector<ObjectCircle> circles_of(const std::string& type, const Sizes& s);
 
 // ---------------------------------------------------------------------------
-// MJCF text (objects_mjcf.cpp)
+// The instance in a model spec (objects_spec.cpp)
 
-// The <body> of an instance made of `parts`, its mass shared by volume.
-std::string body_mjcf(const ObjectInstance& inst, const std::vector<Part>& parts);
-// The <asset> entries an instance's geoms refer to (its smooth rings' meshes).
-std::string assets_mjcf(const ObjectInstance& inst, const std::vector<Part>& parts);
+// The body of an instance made of `parts` under `parent`, its mass shared by
+// volume; the geoms take the spec's default class "object".
+mjsBody* add_body(mjSpec* spec, mjsBody* parent, const ObjectInstance& inst, const std::vector<Part>& parts);
+// The assets an instance's geoms refer to (its smooth rings' meshes).
+void add_assets(mjSpec* spec, const ObjectInstance& inst, const std::vector<Part>& parts);
 // The elastic cup's sprung wall pieces, which parts cannot express (bodies
-// on slide joints), as <body> elements to put inside its base's body.
-std::string elastic_cup_wall(const ObjectInstance& inst, const Sizes& s, double wall_mass);
+// on slide joints), added to its base's body.
+void add_elastic_cup_wall(mjSpec* spec, mjsBody* base, const ObjectInstance& inst, const Sizes& s, double wall_mass);
 
 }  // namespace oac::sim::object_parts

@@ -1,5 +1,6 @@
 #include "sim/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -46,6 +47,15 @@ void install_mujoco_handlers() {
     mju_user_error = on_error;
   });
   install_contact_filter();
+  use_convex_collider_for_boxes();
+}
+
+void use_convex_collider_for_boxes() {
+  static std::once_flag once;
+  // The box-mesh entry is the general convex collider (mjc_Convex): the
+  // support functions of both geoms, with multi-contact when multiccd is on
+  // (the default), which it is in every model here.
+  std::call_once(once, [] { mjCOLLISIONFUNC[mjGEOM_BOX][mjGEOM_BOX] = mjCOLLISIONFUNC[mjGEOM_BOX][mjGEOM_MESH]; });
 }
 
 ModelPtr compile_mjcf(const std::string& xml) {
@@ -53,10 +63,10 @@ ModelPtr compile_mjcf(const std::string& xml) {
   mjVFS vfs;
   mj_defaultVFS(&vfs);
   const char* name = "oacbench_workcell.xml";
-  if (mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(xml.size())) != 0)
-    throw ModelError("cannot allocate the model text in MuJoCo's VFS");
-  const int idx = mj_findFileVFS(&vfs, name);
-  std::memcpy(vfs.filedata[idx], xml.data(), xml.size());
+  if (mj_addBufferVFS(&vfs, name, xml.data(), static_cast<int>(xml.size())) != 0) {
+    mj_deleteVFS(&vfs);
+    throw ModelError("cannot put the model text in MuJoCo's VFS");
+  }
   char error[2048] = "";
   mjModel* m = mj_loadXML(name, &vfs, error, sizeof error);
   mj_deleteVFS(&vfs);
@@ -70,10 +80,27 @@ int require_id(const mjModel* m, mjtObj type, const std::string& name) {
   return id;
 }
 
+int contact_body(const mjModel* m, const mjContact& c, int side) {
+  if (c.geom[side] >= 0) return m->geom_bodyid[c.geom[side]];
+  const int f = c.flex[side];
+  if (f < 0) return -1;
+  int vertex = c.vert[side];
+  if (vertex < 0 && c.elem[side] >= 0)
+    vertex = m->flex_elem[m->flex_elemdataadr[f] + c.elem[side] * (m->flex_dim[f] + 1)];
+  return vertex < 0 ? -1 : m->flex_vertbodyid[m->flex_vertadr[f] + vertex];
+}
+
 DataPtr make_data(const mjModel* m) {
   mjData* d = mj_makeData(m);
   if (!d) throw ModelError("mj_makeData failed");
   return DataPtr(d);
+}
+
+int solver_iterations(const mjData* d) {
+  const int islands = std::clamp(d->nisland, 1, static_cast<int>(mjNISLAND));
+  int sum = 0;
+  for (int i = 0; i < islands; ++i) sum += d->solver_niter[i];
+  return sum;
 }
 
 void step(const mjModel* m, mjData* d, int n) {

@@ -300,6 +300,28 @@ TEST(TactileElements, ProbeReadsTheFloorsPushAndNothingInTheAir) {
 }
 
 
+// The tip's contact with the floor is the tip's stiff contact, not a mix with
+// the floor's softer one (docs/tactile.md, "The contact"): MuJoCo 4 averages
+// the solref and solimp of two geoms of equal priority.
+TEST(TactileElements, TheTipsContactTakesTheTipsSolverParameters) {
+  ProbeWorld w;
+  const mjModel* m = w.cell.model.get();
+  TactileSensors sensors(m, MicronavParams{}, 7);
+  const int tip = sensors.elements()[0].tip_geom;
+  const double apex_above_floor = tip_lowest_z(m, w.d, sensors.elements()[0]) - sim::CellLayout::floor_z;
+  w.d->mocap_pos[3 * w.mocap + 2] -= apex_above_floor + 0.0002;
+  for (int i = 0; i < 300; ++i) mj_step(m, w.d);
+  int touching = 0;
+  for (int c = 0; c < w.d->ncon; ++c) {
+    const mjContact& k = w.d->contact[c];
+    if (k.geom[0] != tip && k.geom[1] != tip) continue;
+    ++touching;
+    for (int i = 0; i < mjNREF; ++i) EXPECT_EQ(k.solref[i], m->geom_solref[mjNREF * tip + i]) << i;
+    for (int i = 0; i < mjNIMP; ++i) EXPECT_EQ(k.solimp[i], m->geom_solimp[mjNIMP * tip + i]) << i;
+  }
+  EXPECT_GT(touching, 0);
+}
+
 // An element frame kept as a numeric is placed as MuJoCo places a site: the
 // probe's site, given to an element as body, pos and quat instead, lands on
 // the same bits.
@@ -607,7 +629,7 @@ TEST(TactileElements, FiveSidedFingersCarryFiveArraysOfFourAndReadTheGrip) {
     EXPECT_EQ(sensors.array(array).size(), 4u) << array;
   // The packages are not drawn, but their mass stays in the finger, as it
   // was compiled with a tip of its own (0.5 g) and a package (0.3 g) per
-  // element on the core (50 g): FINGER_INERTIA in tools/gen_tactile_mjcf.py.
+  // element on the core (50 g): micronav::kFingerInertia in sim/model_tactile.hpp.
   for (const char* finger : {"pg70_finger_pos", "pg70_finger_neg"})
     EXPECT_NEAR(m->body_mass[mj_name2id(m, mjOBJ_BODY, finger)], 0.050 + 20 * 0.0005 + 20 * 0.0003, 1e-12) << finger;
   const auto r = sensors.read(g.data.get(), nullptr);
@@ -641,7 +663,7 @@ TEST(TactileElements, ShellModulesOverTheOuterFlankAndTipFacesKnowWhereTheirElem
     EXPECT_FALSE(pad.geom_is_pad);
     EXPECT_NEAR(pad.half_size, 0.010, 2e-7);
     // The shell's face stands where the pads' tops did: the rubber's 2.0 mm
-    // (slab and dome, tools/gen_tactile_mjcf.py TIP_TOP) above the sensing plane.
+    // (slab and dome, micronav::kTipTop in sim/model_tactile.hpp) above the sensing plane.
     EXPECT_NEAR(pad.face_height, 0.0020136, 2e-6) << pad.frame.name;
     EXPECT_STREQ(mj_id2name(m, mjOBJ_GEOM, pad.geom), pad.frame.name.rfind("tac_fpos", 0) == 0 ? "pg70_finger_pos" : "pg70_finger_neg");
   }
@@ -684,10 +706,10 @@ TEST(TactileElements, AContactOnTheShellLoadsTheModuleOfItsFace) {
     const int tip = mj_name2id(m, mjOBJ_GEOM, ("tac_" + finger + "_inner_0_tip").c_str());
     int contact = -1;
     for (int c = 0; c < d->ncon && contact < 0; ++c)
-      if (d->contact[c].geom1 == tip || d->contact[c].geom2 == tip) contact = c;
+      if (d->contact[c].geom[0] == tip || d->contact[c].geom[1] == tip) contact = c;
     ASSERT_GE(contact, 0) << finger;
     const mjContact original = d->contact[contact];
-    const int object = original.geom1 == tip ? original.geom2 : original.geom1;
+    const int object = original.geom[0] == tip ? original.geom[1] : original.geom[0];
     mjtNum f[6];
     mj_contactForce(m, d, contact, f);
     const double load = f[0];
@@ -699,7 +721,7 @@ TEST(TactileElements, AContactOnTheShellLoadsTheModuleOfItsFace) {
     auto arrays_loaded = [&](const Eigen::Vector3d& local, const Eigen::Vector3d& normal, bool shell_first) {
       mjContact& k = d->contact[contact];
       k = original;
-      k.geom1 = shell_first ? shell : object, k.geom2 = shell_first ? object : shell;
+      k.geom[0] = shell_first ? shell : object, k.geom[1] = shell_first ? object : shell;
       const mjtNum* r = d->geom_xmat + 9 * shell;
       Eigen::Vector3d n, pos;
       for (int i = 0; i < 3; ++i) {
@@ -752,9 +774,21 @@ TEST(TactileElements, AContactOnTheShellLoadsTheModuleOfItsFace) {
     for (const auto& c : cases)
       for (bool shell_first : {true, false}) {
         const auto now = arrays_loaded(c.local, c.normal, shell_first);
+        // The module takes the contact's whole push along its axis: the
+        // normal part and, where the moved frame's tangents lean toward the
+        // axis, the friction's (the contact's frame points from geom1 to
+        // geom2, and the force on geom2 is along it).
+        const mjContact& moved = d->contact[contact];
+        const mjtNum* r = d->geom_xmat + 9 * shell;
+        double push = 0;
+        for (int i = 0; i < 3; ++i) {
+          const double axis = r[3 * i] * c.axis[0] + r[3 * i + 1] * c.axis[1] + r[3 * i + 2] * c.axis[2];
+          push += (f[0] * moved.frame[i] + f[1] * moved.frame[3 + i] + f[2] * moved.frame[6 + i]) * axis;
+        }
+        if (!shell_first) push = -push;
         for (const std::string side : {"_outer", "_flank_yp", "_flank_yn", "_tip"}) {
           const std::string array = finger + side;
-          const double expected = c.array == array ? load * c.normal.normalized().dot(c.axis) : 0.0;
+          const double expected = c.array == array ? push : 0.0;
           // (1e-7: the module frames are printed to 6 digits, the shell's axes are exact)
           EXPECT_NEAR(now.count(array) ? now.at(array) : 0.0, expected, 1e-7)
               << (c.array.empty() ? "no module" : c.array) << " " << array << (shell_first ? " geom1" : " geom2");
@@ -773,8 +807,9 @@ TEST(TactileElements, AContactOnTheShellLoadsTheModuleOfItsFace) {
 // The pads are boxes: against a box, the mug's wall pieces (boxes) and
 // handle (capsules), a ball (a sphere), and the floor (a plane).
 // `override_margin` > 0 turns on MuJoCo's contact override with that margin
-// (the filter's other path).
-void expect_filter_changes_nothing(const std::string& object, double override_margin = 0) {
+// (the filter's other path); `object_gap` > 0 gives the object's geoms that
+// gap (MuJoCo 4: contacts found up to margin + gap, inactive beyond margin).
+void expect_filter_changes_nothing(const std::string& object, double override_margin = 0, double object_gap = 0) {
   sim::WorkcellSpec spec;
   spec.robot = "cartesian_pg70_tactile";
   spec.scene.floor = "hard";
@@ -788,8 +823,14 @@ void expect_filter_changes_nothing(const std::string& object, double override_ma
   const sim::Workcell cell = sim::make_workcell(spec, 1);
   std::unique_ptr<mjModel, decltype(&mj_deleteModel)> overridden(nullptr, mj_deleteModel);
   const mjModel* m = cell.model.get();
+  if (override_margin > 0 || object_gap > 0) overridden.reset(mj_copyModel(nullptr, m));
+  if (object_gap > 0) {
+    const int target = mj_name2id(m, mjOBJ_BODY, "obj_target");
+    for (int g = m->body_geomadr[target]; g < m->body_geomadr[target] + m->body_geomnum[target]; ++g)
+      overridden->geom_gap[g] = object_gap;
+    m = overridden.get();
+  }
   if (override_margin > 0) {
-    overridden.reset(mj_copyModel(nullptr, m));
     overridden->opt.enableflags |= mjENBL_OVERRIDE;
     overridden->opt.o_margin = override_margin;
     overridden->opt.o_solref[0] = 0.004;  // the tips' stiff contact, so that the grip holds
@@ -827,7 +868,7 @@ void expect_filter_changes_nothing(const std::string& object, double override_ma
   auto pad_touches = [&](const mjData* d) {
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& k = d->contact[c];
-      if ((is_tactile(k.geom1) && m->geom_bodyid[k.geom2] == body) || (is_tactile(k.geom2) && m->geom_bodyid[k.geom1] == body))
+      if ((is_tactile(k.geom[0]) && m->geom_bodyid[k.geom[1]] == body) || (is_tactile(k.geom[1]) && m->geom_bodyid[k.geom[0]] == body))
         return true;
     }
     return false;
@@ -841,7 +882,7 @@ void expect_filter_changes_nothing(const std::string& object, double override_ma
     ASSERT_EQ(own->ncon, ours->ncon) << object << " step " << step;
     for (int c = 0; c < own->ncon; ++c) {
       const mjContact &a = own->contact[c], &b = ours->contact[c];
-      ASSERT_TRUE(a.geom1 == b.geom1 && a.geom2 == b.geom2 && a.dist == b.dist &&
+      ASSERT_TRUE(a.geom[0] == b.geom[0] && a.geom[1] == b.geom[1] && a.dist == b.dist &&
                   std::memcmp(a.pos, b.pos, sizeof a.pos) == 0 && std::memcmp(a.frame, b.frame, sizeof a.frame) == 0)
           << object << " step " << step << " contact " << c;
     }
@@ -852,19 +893,24 @@ void expect_filter_changes_nothing(const std::string& object, double override_ma
   }
   mjcb_contactfilter = installed;
   EXPECT_GT(gripped_steps, 100) << object;  // the pads did close on it
-  // And it does reject: tactile geoms near the object pass MuJoCo's filter,
-  // and this one drops those that are apart before MuJoCo's bounding-sphere
-  // and narrow tests (on the box both shells, while the inner tips touch; on
-  // the mug and the ball most).
-  int passed = 0, dropped = 0;
-  for (int g1 : tactile_geoms)
-    for (int g = m->body_geomadr[body]; g < m->body_geomadr[body] + m->body_geomnum[body]; ++g) {
-      if (sim::builtin_filter_rejects(m, g1, g)) continue;
-      ++passed;
-      dropped += sim::contact_filter(m, ours.get(), g1, g);
+  // And it does reject what it tests: on MuJoCo 4 a sphere near a box alone
+  // (MuJoCo's broad phase, mid-phase and bounding spheres drop the rest
+  // before or right after the filter). On the mug the inner caps against the
+  // wall pieces whose oriented boxes overlap theirs: most of them are apart.
+  // On the box all eight caps touch it, and the ball is a sphere.
+  if (object == "mug") {
+    int passed = 0, dropped = 0;
+    for (int g1 : tactile_geoms) {
+      if (m->geom_type[g1] != mjGEOM_SPHERE) continue;
+      for (int g = m->body_geomadr[body]; g < m->body_geomadr[body] + m->body_geomnum[body]; ++g) {
+        if (m->geom_type[g] != mjGEOM_BOX || sim::builtin_filter_rejects(m, g1, g)) continue;
+        ++passed;
+        dropped += sim::contact_filter(m, ours.get(), g1, g);
+      }
     }
-  EXPECT_GT(passed, 0) << object;
-  EXPECT_GE(dropped, override_margin > 0 ? 1 : object == "box" ? 2 : passed / 2) << object;
+    EXPECT_GT(passed, 0) << object;
+    EXPECT_GE(dropped, override_margin > 0 || object_gap > 0 ? 1 : passed / 2) << object;
+  }
 }
 
 TEST(TactileElements, ContactFilterLeavesEveryContactAsMuJoCoMakesIt) {
@@ -875,6 +921,12 @@ TEST(TactileElements, ContactFilterWithMuJoCosMarginOverrideLeavesEveryContactTo
   // A 3 mm margin: pairs within it are contacts (in the margin, not yet
   // active) that the filter must not drop.
   for (const char* object : {"mug", "ball"}) expect_filter_changes_nothing(object, 0.003);
+}
+
+TEST(TactileElements, ContactFilterLeavesTheContactsInAGapToo) {
+  // A 3 mm gap on the object: MuJoCo 4 finds its contacts up to margin + gap
+  // (inactive beyond the margin), and the filter must not drop those.
+  for (const char* object : {"mug", "ball"}) expect_filter_changes_nothing(object, 0, 0.003);
 }
 
 }  // namespace
