@@ -1,7 +1,8 @@
-// `random_grasp` (thesis §7.2): the baseline without vision. Random TCP poses
-// in the thesis's box, random orientation, mostly closing grasps, filtered by
-// the same reachability and collision rules as the reflex, executed through
-// the same exploration cycle until `attempts` grasps were tried.
+// `random_grasp` (thesis §7.2): the baseline whose grasps do not look. Random
+// TCP poses in the thesis's box, random orientation, mostly closing grasps,
+// filtered by the same reachability and collision rules as the reflex (the
+// planner against the pair's perceived 3D contours), executed through the
+// same exploration cycle until `attempts` grasps were tried.
 #include "experiments/random_grasp.hpp"
 
 #include "experiments/experiments.hpp"

@@ -9,8 +9,11 @@ namespace oac::experiments {
 
 // The exploration group and the random strategy's parameters, flat, as the
 // shipped random_grasp scenarios write them.
+// The planner knows the objects as the reflex's does, from the pair
+// (scene_knowledge: perceived; thesis §7.2: "the same reachability and
+// collisionfree requirements as in the case of grasping reflex").
 struct RandomGraspExperimentParams {
-  ExplorationParams exploring;
+  ExplorationParams exploring = perceiving_exploration_params();
   strategies::RandomStrategyParams strategy;
 
   template <class Visitor>

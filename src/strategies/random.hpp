@@ -1,7 +1,11 @@
 #pragma once
 // The random baseline of thesis §7.2 as a strategy: random TCP poses in the
-// thesis's box, orientation uniform on SO(3), mostly closing grasps; blind to
-// the scene (it asks for no images).
+// thesis's box, orientation uniform on SO(3), mostly closing grasps. The
+// grasps are blind to the scene; the planner's knowledge is not: the thesis
+// chose its 30 random grasps so "that they fulfil the same reachability and
+// collisionfree requirements as in the case of grasping reflex" (§7.2), so
+// the strategy hands the cycle the 3D contour points of the early vision
+// representation of the pair, as the reflex does (thesis Fig. 5.7).
 #include "grasp/random_grasps.hpp"
 #include "strategies/strategy.hpp"
 

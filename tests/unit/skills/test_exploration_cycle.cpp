@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "grasp/ega.hpp"
 #include "harness/run_workcell.hpp"
 #include "harness/scenario.hpp"
 #include "harness/trial_worker.hpp"
@@ -19,6 +20,7 @@
 #include "robot/rx60.hpp"
 #include "skills/grasp_exploration.hpp"
 #include "skills/session.hpp"
+#include "strategies/random.hpp"
 
 namespace fs = std::filesystem;
 using namespace oac;
@@ -78,13 +80,14 @@ struct Trial {
     worker = std::make_unique<harness::TrialWorker>(scenario, params, workcell, scenario.seed);
   }
 
-  skills::ExplorationResult explore(strategies::Strategy& strategy, skills::ExplorationSettings s = {}) {
+  skills::ExplorationResult explore(strategies::Strategy& strategy, skills::ExplorationSettings s = {},
+                                    skills::SceneKnowledge knowledge = skills::SceneKnowledge::none) {
     harness::TrialContext& ctx = worker->begin_trial(0);
     skills::RobotSession robot(ctx.stepper, robot::kHome);
     skills::settle_scene(ctx, robot, 1.0);
     Rng noise(ctx.seed, "ft_noise");
     const robot::CollisionWorld cell(ctx.model(), robot::CollisionOptions{});
-    s.knowledge = skills::SceneKnowledge::none;
+    s.knowledge = knowledge;
     return skills::explore(ctx, robot, strategy, s, cell, noise);
   }
 };
@@ -229,4 +232,43 @@ TEST(ExplorationCycle, AStrategyErrorEndsTheTrialAndKeepsTheAttemptsBefore) {
   const auto f = t.explore(flood, settings);
   EXPECT_NE(f.strategy_error.find("proposed 101 grasps in cycle 0; at most 100"), std::string::npos) << f.strategy_error;
   EXPECT_TRUE(f.attempts.empty());
+}
+
+// The random baseline's grasps are blind, but the thesis chose its random
+// grasps so "that they fulfil the same reachability and collisionfree
+// requirements as in the case of grasping reflex" (§7.2): the strategy hands
+// the planner the pair's 3D contour points in the reflex's region of
+// interest, as the reflex does (thesis Fig. 5.7), and asks for no truth.
+TEST(ExplorationCycle, TheRandomBaselineHandsThePlannerTheContourPointsOfThePair) {
+  // Records what the random strategy proposes and hands the cycle nothing,
+  // so that no grasp is planned.
+  class Recording : public strategies::Strategy {
+   public:
+    explicit Recording(strategies::Strategy& inner) : inner_(inner) {}
+    strategies::StrategyInfo info() const override { return inner_.info(); }
+    strategies::Proposal propose(const strategies::Observation& obs) override {
+      proposals.push_back(inner_.propose(obs));
+      return {};
+    }
+    std::vector<strategies::Proposal> proposals;
+
+   private:
+    strategies::Strategy& inner_;
+  };
+  Trial t;
+  strategies::RandomStrategy random(strategies::RandomStrategyParams{});
+  EXPECT_FALSE(random.info().needs.oracle);
+  Recording recording(random);
+  const auto r = t.explore(recording, {}, skills::SceneKnowledge::perceived);
+  ASSERT_EQ(recording.proposals.size(), 1u);
+  const auto& proposal = recording.proposals[0];
+  EXPECT_EQ(proposal.grasps.size(), 200u);
+  EXPECT_EQ(r.to_json()["strategy"]["observation"], "sensors");
+  // The tea box: 100 x 50 x 60 mm at (0.42, 0.02) on the foam (z -0.25).
+  int near_box = 0;
+  for (const auto& q : proposal.perceived_points) {
+    EXPECT_TRUE(grasp::RegionOfInterest{}.contains(q)) << q.transpose();
+    if (std::abs(q.x() - 0.42) < 0.065 && std::abs(q.y() - 0.02) < 0.065 && q.z() > -0.26 && q.z() < -0.175) ++near_box;
+  }
+  EXPECT_GE(near_box, 20) << "of " << proposal.perceived_points.size() << " perceived points";
 }
