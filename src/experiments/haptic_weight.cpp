@@ -4,6 +4,14 @@
 // pairs (N is up, the lifting direction). The cup is filled step by step with
 // steel discs; the least-squares line of d over the weight, and repeats at the
 // full weight for the spread.
+//
+// What the robot knows: [D] moved the gripper "to the specified location of
+// a cup on a table"; `cup_location` says where that location comes from, and
+// `oracle` (the cup's true position, re-read before every lift) is the
+// default, recorded in the trial's `observation`. Whether a lift held the cup
+// is the robot's own reading: the finger distance (thesis §5, "bigger than
+// zero") and both inner arrays still reading a contact; the cup's true height
+// only scores it (`not_lifted_truth`, `held_misread`).
 #include <algorithm>
 #include <cmath>
 
@@ -18,12 +26,21 @@ namespace {
 
 using tactile::Quadrant;
 
+// Where the gripper goes to grasp the cup ([D] §III-C: "the specified
+// location of a cup on a table").
+enum class CupLocation {
+  oracle,  // the cup's true position before each lift (it creeps as it is put back)
+  scene,   // the position the scenario gives the cup, as an experimenter who put it there
+};
+constexpr std::array<Choice<CupLocation>, 2> kCupLocationNames{
+    {{"oracle", CupLocation::oracle}, {"scene", CupLocation::scene}}};
 
 struct Lift {
   double weight_n = 0;              // the true weight lifted (scoring)
   double d_before = 0, d_after = 0; // mean s - n over the inner elements that read
   double grip_n = 0;                // the arrays' force when the close stopped
-  bool held = false;
+  bool held = false;                // sensed: finger distance and both inner arrays after the lift
+  bool lifted_truth = false;        // scoring: the cup rose with the gripper
 };
 
 // Mean s - n over the elements of both inner arrays that read anything.
@@ -49,10 +66,20 @@ struct HapticWeightParams {
   int fill_steps = 6;
   int repeats_full = 20;
   int samples = 50;
+  CupLocation cup_location = CupLocation::oracle;
+  double empty_margin = 0.001;
 
   template <class Visitor>
   void visit(Visitor& v) {
     micronav.visit(v);
+    v("cup_location", cup_location,
+      {.meaning = "where the gripper grasps: oracle (the cup's true position before each lift) or scene (the "
+                  "position the scenario gives it)",
+       .source = "[D] §III-C: \"the specified location of a cup on a table\""},
+      kCupLocationNames);
+    v("empty_margin", empty_margin,
+      {.unit = "m", .meaning = "a lift held the cup when the finger distance after it is bigger than this",
+       .source = "thesis §5: \"bigger than zero\"; tolerance as the grasp attempt's", .min = 0.0, .max = 0.02});
     v("grip_force_n", grip_force_n,
       {.unit = "N", .meaning = "force each inner array must read before lifting", .source = "[D] §III-C: 0.5 N",
        .min = 0.05, .max = 50.0});
@@ -112,10 +139,14 @@ harness::TrialResult run_haptic_weight(harness::TrialContext& ctx, const HapticW
   const double pos_jitter = p.grasp_jitter_mm / 1000.0;
   rig.gripper().speed = p.close_speed_mm_s / 1000.0;
 
+  const Eigen::Vector3d specified(cup_inst.pose.pos[0], cup_inst.pose.pos[1], cup_inst.pose.pos[2]);
   auto grasp_and_lift = [&](double weight_n) {
     Lift out;
     out.weight_n = weight_n;
-    const Eigen::Vector3d c(ctx.data->xpos[3 * cup_body], ctx.data->xpos[3 * cup_body + 1], sim::CellLayout::floor_z);
+    const Eigen::Vector3d c = p.cup_location == CupLocation::oracle
+                                  ? Eigen::Vector3d(ctx.data->xpos[3 * cup_body], ctx.data->xpos[3 * cup_body + 1],
+                                                    sim::CellLayout::floor_z)
+                                  : Eigen::Vector3d(specified.x(), specified.y(), sim::CellLayout::floor_z);
     const Eigen::Vector3d tcp = c + Eigen::Vector3d(jitter.normal(0, pos_jitter), jitter.normal(0, pos_jitter),
                                                     grasp_height + jitter.normal(0, pos_jitter));
     rig.place_open_gripper(tcp);
@@ -142,8 +173,11 @@ harness::TrialResult run_haptic_weight(harness::TrialContext& ctx, const HapticW
     const double z0 = ctx.data->xpos[3 * cup_body + 2];
     rig.move_by({0, 0, lift}, p.lift_speed_mm_s / 1000.0);
     rig.hold(p.hold_s);
-    out.d_after = mean_s_minus_n(average_readings(rig, sensors, samples, noise), inner);
-    out.held = ctx.data->xpos[3 * cup_body + 2] - z0 > 0.5 * lift;
+    const auto after = average_readings(rig, sensors, samples, noise);
+    out.d_after = mean_s_minus_n(after, inner);
+    out.held = rig.finger_distance() > p.empty_margin && tactile::array_force(after, inner_pos) > 0 &&
+               tactile::array_force(after, inner_neg) > 0;
+    out.lifted_truth = ctx.data->xpos[3 * cup_body + 2] - z0 > 0.5 * lift;
     // Put it back down and let go.
     rig.move_by({0, 0, -lift}, p.lift_speed_mm_s / 1000.0);
     rig.gripper().force_limit = limit;
@@ -182,10 +216,17 @@ harness::TrialResult run_haptic_weight(harness::TrialContext& ctx, const HapticW
   harness::TrialResult r;
   std::vector<double> w, d;
   nlohmann::json fig9 = nlohmann::json::array();
-  int dropped = 0;
+  int dropped = 0, not_lifted = 0, misread = 0;
+  for (const auto* lifts : {&sweep, &repeats})
+    for (const auto& l : *lifts) {
+      not_lifted += !l.lifted_truth;
+      misread += l.held != l.lifted_truth;
+    }
+  nlohmann::json repeats_held = nlohmann::json::array();
+  for (const auto& l : repeats) repeats_held.push_back({{"held", l.held}, {"lifted_truth", l.lifted_truth}});
   for (const auto& l : sweep) {
     fig9.push_back({{"weight_n", l.weight_n}, {"d_n", l.d_after - l.d_before}, {"d_after_n", l.d_after},
-                    {"grip_n", l.grip_n}, {"held", l.held}});
+                    {"grip_n", l.grip_n}, {"held", l.held}, {"lifted_truth", l.lifted_truth}});
     if (!l.held) {
       ++dropped;
       continue;
@@ -209,7 +250,11 @@ harness::TrialResult run_haptic_weight(harness::TrialContext& ctx, const HapticW
   r.metrics["mean_at_full_n"] = mean;
   r.metrics["full_weight_g"] = weight / g * 1000;
   r.metrics["dropped"] = dropped;
+  r.metrics["not_lifted_truth"] = not_lifted;
+  r.metrics["held_misread"] = misread;
   r.details["fig9"] = fig9;
+  r.details["repeats_held"] = repeats_held;
+  r.details["observation"] = {{"cup_location", choice_name(kCupLocationNames, p.cup_location)}};
   r.details["repeats_d_n"] = full;
   r.sim_time = ctx.data->time;
   return r;
@@ -231,7 +276,9 @@ harness::Experiment haptic_weight_experiment() {
       {"std_at_full_n", "N", "standard deviation of d over the repeats at the full weight ([D]: 20 repeats at 400 g)"},
       {"mean_at_full_n", "N", "mean d over the repeats at the full weight"},
       {"full_weight_g", "g", "true mass of the cup with every disc in it (truth)"},
-      {"dropped", "", "lifts, fill steps and repeats, in which the cup did not rise with the gripper"},
+      {"dropped", "", "lifts, fill steps and repeats, that the robot read as not holding the cup (finger distance, inner arrays); left out of the line and the spread"},
+      {"not_lifted_truth", "", "lifts in which the cup did not rise with the gripper (truth, scoring only)"},
+      {"held_misread", "", "lifts whose sensed hold disagrees with the truth (scoring only)"},
   };
   e.run_trial = harness::with_params<HapticWeightParams>(run_haptic_weight);
   return e;

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "cli_run.hpp"
+#include "core/paths.hpp"
 #include "experiments/tactile_rig.hpp"
 #include "harness/typed_params.hpp"
 
@@ -140,6 +141,52 @@ TEST(TactileExperiments, WeightShowsInSMinusNAfterTheLift) {
   // Heavier cups pull the tips down harder: d = s - n grows with the weight.
   EXPECT_LT(fig9[0]["d_n"].get<double>(), fig9[3]["d_n"].get<double>());
   EXPECT_GT(t["metrics"]["slope"].get<double>(), 0.03);
+  // The sensed hold agrees with the truth where nothing slips.
+  for (const auto& lift : fig9) EXPECT_EQ(lift["held"], lift["lifted_truth"]) << lift.dump();
+  EXPECT_EQ(t["metrics"]["held_misread"].get<double>(), 0.0);
+  EXPECT_EQ(t["details"]["observation"]["cup_location"], "oracle");
+}
+
+// [D]'s "specified location" as the scenario gives it, read once: the record
+// says so, and the cup (which creeps a little as it is put back) is still
+// grasped and weighed.
+TEST(TactileExperiments, WeightAtTheScenariosLocationOfTheCup) {
+  const auto dir = test::fresh_dir("tactile", "weight_scene");
+  ASSERT_EQ(test::run_cli({"run", variant(dir, "weight.yaml", "  fill_steps: 3\n  repeats_full: 0\n  cup_location: scene\n").string(),
+                           "--out", (dir / "out").string(), "--trials", "1"}), 0);
+  const auto t = only_trial(dir / "out");
+  EXPECT_EQ(t["details"]["observation"]["cup_location"], "scene");
+  EXPECT_EQ(t["metrics"]["dropped"].get<double>(), 0.0);
+  EXPECT_GT(t["metrics"]["slope"].get<double>(), 0.03);
+}
+
+// Whether a lift held the cup is the robot's reading (finger distance, both
+// inner arrays in contact), never the cup's true height. Under [D]'s own
+// 0.5 N the heavier cups slip down between the fingers and stay there: the
+// fingers still read a cup, so the robot counts the lift as held, while the
+// truth (scoring only) says the cup did not rise.
+TEST(TactileExperiments, WeightReadsTheHoldFromTheFingersNotFromTheTruth) {
+  const auto dir = test::fresh_dir("tactile", "weight_weak");
+  const auto file = variant(dir, "weight.yaml", "  fill_steps: 6\n  repeats_full: 3\n");
+  std::string text = read_text_file(file);
+  const std::string grip = "  grip_force_n: 10.0\n";
+  ASSERT_NE(text.find(grip), std::string::npos);
+  text.replace(text.find(grip), grip.size(), "  grip_force_n: 0.5\n");
+  std::ofstream(file) << text;
+  ASSERT_EQ(test::run_cli({"run", file.string(), "--out", (dir / "out").string(), "--trials", "1"}), 0);
+  const auto t = only_trial(dir / "out");
+  int sensed_not_held = 0, slipped_but_read_held = 0, misread = 0;
+  auto count = [&](const nlohmann::json& lift) {
+    sensed_not_held += !lift["held"].get<bool>();
+    slipped_but_read_held += lift["held"].get<bool>() && !lift["lifted_truth"].get<bool>();
+    misread += lift["held"] != lift["lifted_truth"];
+  };
+  for (const auto& lift : t["details"]["fig9"]) count(lift);
+  for (const auto& lift : t["details"]["repeats_held"]) count(lift);
+  EXPECT_GT(t["metrics"]["not_lifted_truth"].get<double>(), 0.0) << "the weak grip let nothing slip";
+  EXPECT_GT(slipped_but_read_held, 0) << "a slipped cup was read as dropped: the decision saw the truth";
+  EXPECT_EQ(t["metrics"]["dropped"].get<double>(), sensed_not_held);
+  EXPECT_EQ(t["metrics"]["held_misread"].get<double>(), misread);
 }
 
 TEST(TactileExperiments, ElasticCupIsStifferAtTheBottom) {
