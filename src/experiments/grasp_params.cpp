@@ -13,6 +13,7 @@ namespace oac::experiments {
 std::vector<harness::MetricDecl> exploration_metric_names() {
   return {
       {"attempts", "", "grasp attempts executed in physics, at most the `attempts` parameter (thesis Tables 7.4-7.21: number of grasping attempts)"},
+      {"attempted", "", "1 when the trial made at least one grasp attempt, else 0: its mean is the share of trials that attempted"},
       {"successful", "", "attempts still holding at home: fingers not closed (EGA2: not fully open) after the lift (thesis §5.2: successful)"},
       {"unstable", "", "attempts that held after closing but lost the object on the way home (thesis §5.2: unstable)"},
       {"collisions", "", "attempts stopped by the F/T collision detector on home -> approach -> grasp (thesis §5.2, ch. 6: collision detected)"},

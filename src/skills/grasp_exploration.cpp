@@ -21,6 +21,7 @@ nlohmann::json CycleCounts::to_json() const {
 std::map<std::string, double> ExplorationResult::metrics() const {
   std::map<std::string, double> m;
   m["attempts"] = static_cast<double>(attempts.size());
+  m["attempted"] = attempts.empty() ? 0.0 : 1.0;
   for (const char* k : {"successful", "unstable", "collisions", "unsuccessful"}) m[k] = 0;
   double min_force_margin = 1e9, min_torque_margin = 1e9;
   for (const auto& a : attempts) {

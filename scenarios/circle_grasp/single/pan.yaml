@@ -22,7 +22,17 @@ seed: 1
 save_images: true
 expect:
   true_brims: {min: 1}
-  attempts: {min: 1}
+  # The share of trials that made a grasp attempt. Over 30 trials of this scene
+  # (seed 1, 2026-12-24) 27 attempted on MuJoCo 2.2.2 and 25 on 4.2.0; the
+  # others found no brim. In trial 2 on 4.2.0 the best ellipse's supporting
+  # edges cover 57.9 % of it, under [B]'s alpha_3 = 60 %. The earlier "every
+  # trial attempts" held by luck on 2.2.2's first 5 trials. At least 3 of the 5.
+  attempted: {min: 0.6}
 quick_expect:
   true_brims: {min: 1}
-  attempts: {min: 1}
+  # The share of trials that made a grasp attempt. Over 30 trials of this scene
+  # (seed 1, 2026-12-24) 27 attempted on MuJoCo 2.2.2 and 25 on 4.2.0; the
+  # others found no brim. In trial 2 on 4.2.0 the best ellipse's supporting
+  # edges cover 57.9 % of it, under [B]'s alpha_3 = 60 %. The earlier "every
+  # trial attempts" held by luck on 2.2.2's first 5 trials. At least 3 of the 5.
+  attempted: {min: 0.6}
