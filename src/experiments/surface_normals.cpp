@@ -96,10 +96,13 @@ harness::TrialResult run_surface_normals(harness::TrialContext& ctx, const Surfa
         const double b = bi * roll_step + jitter.normal(0, pose_jitter);
         place_tip_above_floor(rig, element, 0.0005, tilted_tool(a, b));
         rig.hold(0.05);
-        // Approach along the table's normal until the element reads the touch force.
+        // Approach along the table's normal until the element reads anything
+        // (it reads nothing under its break force, [D] §II), then press slowly
+        // until it reads the touch force: both stops are the sensor's, not the
+        // simulation's contact list.
         const bool touched = experiments::press(
             rig, Eigen::Vector3d(0, 0, -1), 0.003, speed, p.press_speed_mm_s / 1000.0,
-            [&] { return !tactile::tip_contacts(ctx.model(), ctx.data, element).empty(); },
+            [&] { return sensors.read(ctx.data, &noise)[probe].element_force() > 0; },
             [&] { return sensors.read(ctx.data, &noise)[probe].element_force() >= press_force; });
         if (!touched) {
           ++failed;
