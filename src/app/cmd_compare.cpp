@@ -158,6 +158,7 @@ int execute_compare(const CompareArgs& a, const std::string& command_line) {
   Recorder rec = open_recorder(a.db, a.out, "compare", command_line);
   harness::install_interrupt_handlers();
   std::vector<results::SceneRecords> scenes;
+  int errored = 0;  // trials that errored in any run: they make compare exit 1 as they make run
   for (const auto& p : plan) {
     results::SceneRecords sr{p.scene, p.file.string(), {}};
     for (std::size_t k = 0; k < strategies.size(); ++k) {
@@ -170,6 +171,7 @@ int execute_compare(const CompareArgs& a, const std::string& command_line) {
       o.command_line = command_line;
       const auto outcome = run_recorded(rec, p.runs[k], o, p.scene + "-" + labels[k], labels[k]);
       if (outcome.exit_code == 130) return 130;
+      errored += outcome.summary.value("trials_errored", 0);
       // compare_statistics still takes the records as JSON (its success rules read metrics and details).
       std::vector<nlohmann::json> records;
       for (const auto& r : results::read_trial_records(o.out / "trials.jsonl")) records.push_back(harness::to_json(r));
@@ -183,7 +185,8 @@ int execute_compare(const CompareArgs& a, const std::string& command_line) {
   write_file_atomic(fs::path(a.out) / "compare.json", result.dump(2) + "\n");
   std::fputs(results::format_compare_table(result).c_str(), stdout);
   std::fflush(stdout);
-  return run_report(a.out) == 0 ? 0 : 1;
+  if (errored > 0) std::printf("ERRORED %d trials in all (their records are kept): exit 1\n", errored);
+  return run_report(a.out) == 0 && errored == 0 ? 0 : 1;
 }
 
 }  // namespace

@@ -47,7 +47,7 @@ int execute_run(const RunArgs& a, const std::string& command_line) {
     return 130;
   }
   print_summary_line(outcome.summary);
-  if (run_opts.shard_count > 1 && outcome.exit_code == 1) {
+  if (run_opts.shard_count > 1 && outcome.exit_code == 1 && outcome.summary.value("trials_errored", 0) == 0) {
     // A shard holds only some trials; its expectations are judged after merge.
     std::printf("    (shard %d/%d: expectations are judged on the merged run)\n", run_opts.shard_index, run_opts.shard_count);
     return 0;

@@ -117,6 +117,9 @@ void print_summary_line(const nlohmann::json& summary) {
               summary["scenario"].get<std::string>().c_str(), summary["experiment"].get<std::string>().c_str(),
               summary["trials"].get<int>(), summary["trials_ok"].get<int>(), summary["trials_sim_error"].get<int>(),
               error_column.c_str(), totals.c_str(), summary["expect"].size(), failed);
+  if (const int errored = summary.value("trials_errored", 0); errored > 0)
+    std::printf("    ERRORED %d of %d trials (sim_error, error or strategy_error; their records are kept): exit 1\n",
+                errored, summary["trials"].get<int>());
   std::vector<std::string> quoted;
   for (const auto& x : summary["expect"])
     if (!x["pass"].get<bool>()) {

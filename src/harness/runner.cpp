@@ -176,7 +176,7 @@ RunOutcome run_scenario(const Scenario& s, const Experiment& e, const Params& pa
   if (o.shard_count > 1)
     outcome.summary["shard"] = {{"index", o.shard_index}, {"count", o.shard_count}, {"trials_total", n}};
   write_file_atomic(o.out / "summary.json", outcome.summary.dump(2) + "\n");
-  outcome.exit_code = outcome.summary["all_expectations_pass"].get<bool>() ? 0 : 1;
+  outcome.exit_code = run_exit_code(outcome.summary);
   return outcome;
 }
 

@@ -62,7 +62,7 @@ std::optional<RunWarning> unfinished_trials_warning(const Experiment& e, const s
 json summarise(const Scenario& s, const Experiment& e, const Params& params, std::uint64_t seed,
                const std::vector<json>& trials, double wall_seconds) {
   std::map<std::string, std::vector<double>> values;
-  int ok = 0, sim_errors = 0, errors = 0;
+  int ok = 0, sim_errors = 0, errors = 0, errored = 0;
   double sim_seconds = 0;
   json images = json::array();
   for (const auto& t : trials) {
@@ -71,6 +71,7 @@ json summarise(const Scenario& s, const Experiment& e, const Params& params, std
     if (t.contains("images"))
       for (const auto& img : t["images"]) images.push_back(img);
     if (status == to_string(TrialStatus::sim_error)) ++sim_errors;
+    if (trial_errored(status)) ++errored;
     if (status != to_string(TrialStatus::ok)) {
       if (status != to_string(TrialStatus::sim_error)) ++errors;
       continue;
@@ -133,6 +134,7 @@ json summarise(const Scenario& s, const Experiment& e, const Params& params, std
               {"metrics", metrics},
               {"expect", expect},
               {"all_expectations_pass", all_pass},
+              {"trials_errored", errored},
               {"totals", diagnosis.totals},
               {"warnings", warnings},
               {"input_warnings", input_warnings},
@@ -144,6 +146,11 @@ json summarise(const Scenario& s, const Experiment& e, const Params& params, std
               {"versions", {{"oacbench", OACBENCH_VERSION}, {"mujoco", mujoco_version}}}};
   if (s.strategy) summary["strategy"] = e.describe_strategy ? e.describe_strategy(s) : json{{"name", s.strategy->name}};
   return summary;
+}
+
+int run_exit_code(const nlohmann::json& summary) {
+  const bool pass = summary.value("all_expectations_pass", false);
+  return pass && summary.value("trials_errored", 0) == 0 ? 0 : 1;
 }
 
 }  // namespace oac::harness

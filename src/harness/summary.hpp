@@ -18,4 +18,9 @@ namespace oac::harness {
 nlohmann::json summarise(const Scenario& s, const Experiment& e, const Params& params, std::uint64_t seed,
                          const std::vector<nlohmann::json>& trials, double wall_seconds);
 
+// The run's exit code from its summary: 0 when every expectation passes and
+// no trial errored (trial_errored: a divergence, an exception, a strategy
+// that misbehaved), else 1. The errored trials' records are kept all the same.
+int run_exit_code(const nlohmann::json& summary);
+
 }  // namespace oac::harness

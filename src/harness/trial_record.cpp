@@ -33,6 +33,15 @@ std::string_view to_string(TrialStatus status) {
   throw std::logic_error("TrialStatus without a name");
 }
 
+bool trial_errored(TrialStatus status) {
+  return status == TrialStatus::sim_error || status == TrialStatus::error || status == TrialStatus::strategy_error;
+}
+
+bool trial_errored(std::string_view status_text) {
+  const auto status = trial_status_from_string(status_text);
+  return status && trial_errored(*status);
+}
+
 std::optional<TrialStatus> trial_status_from_string(std::string_view text) {
   for (const auto& [s, name] : kStatusNames)
     if (name == text) return s;

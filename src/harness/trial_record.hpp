@@ -28,6 +28,11 @@ enum class TrialStatus {
 };
 
 std::string_view to_string(TrialStatus status);
+// A trial that errored: it diverged, threw, or its strategy misbehaved. Such
+// a trial keeps its record but makes the run exit 1 (its results are not
+// whole); `failed` and `skipped` are the experiment's own verdicts.
+bool trial_errored(TrialStatus status);
+bool trial_errored(std::string_view status_text);
 // nullopt for a text that names no status.
 std::optional<TrialStatus> trial_status_from_string(std::string_view text);
 

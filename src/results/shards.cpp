@@ -129,7 +129,7 @@ MergeOutcome merge_shards(const std::vector<fs::path>& shard_dirs, const fs::pat
   for (const auto& d : shard_dirs) from.push_back(d.string());
   outcome.summary["merged_from"] = from;
   write_file_atomic(out / "summary.json", outcome.summary.dump(2) + "\n");
-  outcome.exit_code = outcome.summary["all_expectations_pass"].get<bool>() ? 0 : 1;
+  outcome.exit_code = harness::run_exit_code(outcome.summary);
   return outcome;
 }
 

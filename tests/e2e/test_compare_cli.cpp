@@ -308,3 +308,23 @@ TEST(Compare, ComparesAGraspFileWithAStrategyOnTheSameTrials) {
   EXPECT_EQ(replayed[2]["metrics"]["attempts"], 0.0);
   fs::remove_all(dir);
 }
+
+// A strategy that misbehaves in trial 1 costs that trial alone, as in `run`:
+// compare runs on, writes its comparison, and exits 1 (issue 26: an errored
+// trial counts in the exit code).
+TEST(Compare, AnErroredTrialKeepsTheComparisonAndExitsOne) {
+  const fs::path dir = oac::test::fresh_dir("compare", "errored");
+  const fs::path data = fs::path(OACBENCH_TEST_DATA) / "strategies";
+  const auto r = oac::test::run_cli_captured(
+      {"compare", (data / "misbehaves_in_trial_1.yaml").string(), "--strategies",
+       "random,external:" + (data / "misbehaves_in_trial_1.py").string(), "--trials", "2", "-j", "1", "--out",
+       dir.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("ERRORED 1 trials in all"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "compare.json"));
+  const auto external = oac::test::records(dir / "misbehaves_in_trial_1-misbehaves_in_trial_1" / "trials.jsonl", true);
+  ASSERT_EQ(external.size(), 2u);
+  int errored = 0;
+  for (const auto& t : external) errored += t["status"] == "strategy_error";
+  EXPECT_EQ(errored, 1);
+}

@@ -1,7 +1,7 @@
 // An external strategy through a scenario (experiment: grasp): a process that
 // misbehaves in trial 1 of 3 costs that trial alone (status strategy_error,
 // its message in the record), trials 0 and 2 are the same with any --jobs,
-// and the run exits normally. A command that cannot work is bad input: exit 2
+// and the run ends with exit 1 (an errored trial counts, issue 26). A command that cannot work is bad input: exit 2
 // before any trial, naming the file, the line and the field.
 #include <gtest/gtest.h>
 
@@ -35,7 +35,8 @@ std::vector<json> trials_of(const fs::path& run) {
 TEST(ExternalStrategyCli, MisbehaviourInTrialOneCostsThatTrialAlone) {
   const fs::path one = oac::test::fresh_dir("external", "jobs1");
   const auto r = oac::test::run_cli_captured({"run", kScenario, "--out", one.string(), "-j", "1"});
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("ERRORED 1 of 3 trials"), std::string::npos) << r.output;
   const auto trials = trials_of(one);
   ASSERT_EQ(trials.size(), 3u);
   EXPECT_EQ(trials[0]["status"], "ok");
@@ -72,7 +73,7 @@ TEST(ExternalStrategyCli, MisbehaviourInTrialOneCostsThatTrialAlone) {
   // same: this strategy's answers depend on the trial alone.
   const fs::path two = oac::test::fresh_dir("external", "jobs2");
   const auto r2 = oac::test::run_cli_captured({"run", kScenario, "--out", two.string(), "-j", "2"});
-  ASSERT_EQ(r2.exit_code, 0) << r2.output;
+  ASSERT_EQ(r2.exit_code, 1) << r2.output;
   const auto trials2 = trials_of(two);
   ASSERT_EQ(trials2.size(), 3u);
   for (int t = 0; t < 3; ++t) EXPECT_EQ(trials2[t], trials[t]) << "trial " << t;

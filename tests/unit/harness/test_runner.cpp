@@ -268,15 +268,18 @@ TEST(Runner, AFailedExpectationExitsOneAndSaysWhichWithItsValue) {
 }
 
 // A trial whose state blows up is recorded as sim_error and the others still
-// run; so is a runtime_error, as an error trial.
-TEST(Runner, DivergingOrFailingTrialsAreRecordedAndTheRunGoesOn) {
+// run; so is a runtime_error, as an error trial. Either makes the run exit 1
+// with no expectation failing: its results are not whole.
+TEST(Runner, DivergingOrFailingTrialsAreRecordedAndTheRunGoesOnAndExitsOne) {
   Faults faults;
   faults.diverging = {1, 3};
   faults.runtime_failures = {4};
   const FakeRun r = fake_run(faults);
   const auto o = options("diverge", 2);
   const auto outcome = run(r, o);
-  EXPECT_EQ(outcome.exit_code, 0);
+  EXPECT_EQ(outcome.exit_code, 1);
+  EXPECT_TRUE(outcome.summary["all_expectations_pass"].get<bool>());
+  EXPECT_EQ(outcome.summary["trials_errored"].get<int>(), 3);
   const auto lines = records(o.out);
   ASSERT_EQ(lines.size(), 6u);
   for (const auto& line : lines) {
