@@ -1,7 +1,6 @@
 # The external strategy end to end: a process that answers trial 1's observe
 # with a line that is not JSON. Trial 1 must end with status strategy_error,
-# trials 0 and 2 as if nothing had happened, and the run must finish (exit 1:
-# an errored trial counts, issue 26).
+# trials 0 and 2 as if nothing had happened, the run must finish, exit 1.
 experiment: grasp
 description: An external strategy that misbehaves in trial 1 of 3.
 strategy: {external: [python3, misbehaves_in_trial_1.py], call_timeout_s: 20, start_timeout_s: 20}
