@@ -59,6 +59,14 @@ double std_of(const std::vector<double>& v) {
   return std::sqrt(s / (v.size() - 1));
 }
 
+// Where the grip force that ends the close comes from.
+enum class GripForceSource {
+  arrays,  // the mean of the two inner tactile arrays: the robot's reading ([D] §III-D)
+  oracle,  // half the normal contact force on the cup, from the simulation (a check of the cup model alone)
+};
+constexpr std::array<Choice<GripForceSource>, 2> kGripForceSourceNames{
+    {{"arrays", GripForceSource::arrays}, {"oracle", GripForceSource::oracle}}};
+
 // The parameters of an elasticity run ([D] §III-D gives the threshold, the
 // heights and the repeats; the rest is ours).
 struct ElasticityParams {
@@ -73,7 +81,7 @@ struct ElasticityParams {
   double grasp_jitter_mm = 0.05;
   double fit_from_fraction = 0.2;
   double sample_every_s = 0.01;
-  int grip_force_from_contacts = 0;
+  GripForceSource grip_force = GripForceSource::arrays;
 
   template <class Visitor>
   void visit(Visitor& v) {
@@ -105,10 +113,12 @@ struct ElasticityParams {
     v("sample_every_s", sample_every_s,
       {.unit = "s", .meaning = "time between samples of force and finger distance", .source = "ours", .min = 0.001,
        .max = 1.0});
-    v("grip_force_from_contacts", grip_force_from_contacts,
-      {.meaning = "1: the grip force is half the normal contact force on the cup from the fingers, read from the "
-                  "simulation instead of the tactile arrays (a check of the cup model apart from the sensor model)",
-       .source = "ours", .min = 0.0, .max = 1.0});
+    v("grip_force", grip_force,
+      {.meaning = "the grip force that ends the close: arrays (the mean of the two inner tactile arrays) or oracle "
+                  "(half the normal contact force on the cup from the fingers, read from the simulation: a check "
+                  "of the cup model apart from the sensor model)",
+       .source = "[D] §III-D (arrays); ours (oracle)"},
+      kGripForceSourceNames);
   }
 };
 
@@ -147,7 +157,7 @@ harness::TrialResult run_elasticity(harness::TrialContext& ctx, const Elasticity
       rig.step();
       if (step % every) continue;
       double f = 0;
-      if (p.grip_force_from_contacts) {
+      if (p.grip_force == GripForceSource::oracle) {
         f = grip_from_contacts(m, ctx.data, cup_body);
       } else {
         const auto r = sensors.read(ctx.data, &noise);
@@ -219,6 +229,7 @@ harness::TrialResult run_elasticity(harness::TrialContext& ctx, const Elasticity
   r.metrics["separation"] = spread > 0 ? (mean_of(top) - mean_of(bottom)) / spread : std::nan("");
   r.metrics["missed"] = missed;
   r.details["fig10"] = fig10;
+  r.details["observation"] = {{"grip_force", choice_name(kGripForceSourceNames, p.grip_force)}};
   r.details["fig11"] = {{"top_mm", top}, {"bottom_mm", bottom}, {"top_height_m", high}, {"bottom_height_m", low}};
   r.sim_time = ctx.data->time;
   return r;

@@ -10,6 +10,9 @@
 //       rim's height, an open one lets them go deeper.
 // The F/T sensor is the only measurement; the objects' masses, types and
 // heights only score (and, in `top_reference: oracle`, give the top height).
+// Where each object is, the robot is told (`object_location`: oracle, the true
+// pose, by default; or scene), and the planner knows the other objects by
+// `scene_knowledge` (oracle by default); the record's `observation` says both.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -58,12 +61,30 @@ bool truly_open(const std::string& type) {
   return open.count(type) > 0;
 }
 
-Eigen::Vector3d object_position(const harness::TrialContext& ctx, int i) {
+// Where the robot is told an object is (`object_location`). The deliverable
+// does not say how the SDU cell found its objects; oracle, the default, reads
+// the settled scene's true pose and is recorded in `details.observation`.
+enum class ObjectLocation {
+  oracle,  // the object's true position and yaw now
+  scene,   // the position and yaw the scenario gives it, as an experimenter who put it there
+};
+constexpr std::array<Choice<ObjectLocation>, 2> kObjectLocationNames{
+    {{"oracle", ObjectLocation::oracle}, {"scene", ObjectLocation::scene}}};
+
+Eigen::Vector3d object_position(const harness::TrialContext& ctx, int i, ObjectLocation from) {
+  if (from == ObjectLocation::scene) {
+    const auto& pos = ctx.workcell.objects[i].pose.pos;
+    return {pos[0], pos[1], pos[2]};
+  }
   const int b = ctx.workcell.object_body[i];
   return {ctx.data->xpos[3 * b], ctx.data->xpos[3 * b + 1], ctx.data->xpos[3 * b + 2]};
 }
 
-double object_yaw(const harness::TrialContext& ctx, int i) {
+double object_yaw(const harness::TrialContext& ctx, int i, ObjectLocation from) {
+  if (from == ObjectLocation::scene) {
+    const auto& q = ctx.workcell.objects[i].pose.quat;  // w x y z
+    return std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
+  }
   const mjtNum* R = ctx.data->xmat + 9 * ctx.workcell.object_body[i];
   return std::atan2(R[3], R[0]);
 }
@@ -105,6 +126,7 @@ struct FtHapticsParams {
   double probe_limit_torque_nm = 0.5;
   double open_depth_mm = 15.0;
   TopReference top_reference = TopReference::rim_probe;
+  ObjectLocation object_location = ObjectLocation::oracle;
 
   template <class Visitor>
   void visit(Visitor& v) {
@@ -149,6 +171,11 @@ struct FtHapticsParams {
                   "oracle (the true top height from the scene)",
        .source = "ours"},
       kTopReferenceNames);
+    v("object_location", object_location,
+      {.meaning = "where the robot is told each object is: oracle (its true position and yaw in the settled "
+                  "scene) or scene (the pose the scenario gives it)",
+       .source = "ours (the deliverable does not say)"},
+      kObjectLocationNames);
   }
 };
 
@@ -204,8 +231,8 @@ std::vector<robot::Joints> approach_to_home(const skills::GraspPlan& plan) {
 skills::GraspPlanStatus plan_top_grasp(const HapticsTrial& t, int i, skills::GraspPlan& plan) {
   const mjData* d = t.ctx.data;
   grasp::GraspHypothesis h;
-  const double yaw = object_yaw(t.ctx, i) + M_PI / 2;
-  h.tcp = fingers_down(object_position(t.ctx, i) + Eigen::Vector3d(0, 0, t.p.grasp_tcp_height_m), yaw);
+  const double yaw = object_yaw(t.ctx, i, t.p.object_location) + M_PI / 2;
+  h.tcp = fingers_down(object_position(t.ctx, i, t.p.object_location) + Eigen::Vector3d(0, 0, t.p.grasp_tcp_height_m), yaw);
   h.type = grasp::GraspType::closing;
   h.initial_opening = robot::PG70::max_opening;
   h.label = "weigh";
@@ -352,8 +379,8 @@ Probe probe_container(HapticsTrial& t, TouchDowns& td, const std::string& name) 
   pr.object = name;
   pr.type = inst.type;
   pr.truly_open = truly_open(inst.type);
-  const Eigen::Vector3d c = object_position(t.ctx, i);
-  const double yaw = object_yaw(t.ctx, i);
+  const Eigen::Vector3d c = object_position(t.ctx, i, t.p.object_location);
+  const double yaw = object_yaw(t.ctx, i, t.p.object_location);
   // The container's top as the robot is given it (its place, like a
   // scripted grasp, and its top's half width: what a brim circle of [B]
   // gives): the rim probe lands on the wall, half the fingers' footprint
@@ -436,6 +463,10 @@ harness::TrialResult run_ft_haptics(harness::TrialContext& ctx, const FtHapticsP
   robot.move({robot::kHome}, settings.free_motion);
 
   harness::TrialResult r = haptics_result(weighings, probes, settings.detector.dead_load);
+  // What the robot was told rather than sensed.
+  r.details["observation"] = {{"object_location", choice_name(kObjectLocationNames, p.object_location)},
+                              {"scene_knowledge", choice_name(skills::kSceneKnowledgeNames, p.grasping.scene_knowledge)},
+                              {"top_reference", choice_name(kTopReferenceNames, p.top_reference)}};
   r.events = robot.events();
   r.sim_time = ctx.data->time;
   return r;

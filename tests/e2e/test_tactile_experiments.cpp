@@ -199,6 +199,22 @@ TEST(TactileExperiments, ElasticCupIsStifferAtTheBottom) {
   // Fewer millimetres to 5 N at the bottom than at the top (Fig. 11).
   EXPECT_LT(m["distance_bottom_mm"].get<double>() * 1.3, m["distance_top_mm"].get<double>());
   EXPECT_LT(m["hooke_residual_fraction"].get<double>(), 0.15);
+  EXPECT_EQ(t["details"]["observation"]["grip_force"], "arrays");
+}
+
+// The contact forces of the simulation end the close only in the mode named
+// oracle, and the record says so.
+TEST(TactileExperiments, ElasticityReadsTheContactForcesOnlyAsOracle) {
+  const auto dir = test::fresh_dir("tactile", "elasticity_oracle");
+  ASSERT_EQ(test::run_cli({"run", variant(dir, "elasticity.yaml",
+                                          "  heights: 2\n  repeats_top: 1\n  repeats_bottom: 1\n  grip_force: oracle\n").string(),
+                           "--out", (dir / "out").string(), "--trials", "1"}), 0);
+  const auto t = only_trial(dir / "out");
+  EXPECT_EQ(t["details"]["observation"]["grip_force"], "oracle");
+  EXPECT_EQ(t["metrics"]["missed"].get<double>(), 0.0);
+  const auto old_key = dir / "old_key.yaml";
+  std::ofstream(old_key) << read_text_file(variant(dir, "elasticity.yaml", "  grip_force_from_contacts: 1\n"));
+  EXPECT_EQ(test::run_cli({"validate", old_key.string()}), 2);
 }
 
 TEST(TactileExperiments, ProbeExperimentsRefuseTheArmRobot) {

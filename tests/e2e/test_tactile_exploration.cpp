@@ -118,6 +118,20 @@ TEST(FtHaptics, WeighsAKnownMassAndTellsACanFromATin) {
   // The rim was found by touch where it is (tin: 80 mm high).
   EXPECT_NEAR(p[1]["rim_tip_z_m"].get<double>(), -0.25 + 0.080, 0.002);
   EXPECT_EQ(t["metrics"]["open_closed_accuracy"].get<double>(), 1.0);
+  // What the robot was told, not sensed, is on the record.
+  EXPECT_EQ(t["details"]["observation"]["object_location"], "oracle");
+  EXPECT_EQ(t["details"]["observation"]["scene_knowledge"], "oracle");
+  EXPECT_EQ(t["details"]["observation"]["top_reference"], "rim_probe");
+}
+
+// Told only the poses the scenario gives (the objects settle a little on the
+// foam), the robot still weighs the box and tells the can from the tin.
+TEST(FtHaptics, AtTheScenariosPosesTheAnswersStand) {
+  const auto t = run_one("ft_scene", haptics("  weigh_objects: box_900g\n  probe_objects: can, tin\n  object_location: scene\n"));
+  ASSERT_EQ(t["status"], "ok");
+  EXPECT_EQ(t["details"]["observation"]["object_location"], "scene");
+  EXPECT_NEAR(t["details"]["weighings"][0]["estimate_g"].get<double>(), 900.0, 5.0);
+  EXPECT_EQ(t["metrics"]["open_closed_accuracy"].get<double>(), 1.0);
 }
 
 TEST(FtHaptics, OracleTopGivesTheSameAnswers) {
