@@ -23,6 +23,7 @@
 #include "skills/grasp_exploration.hpp"
 #include "skills/grasp_attempt.hpp"
 #include "experiments/grasp_params.hpp"
+#include "experiments/told_location.hpp"
 #include "harness/typed_params.hpp"
 #include "robot/planner.hpp"
 #include "sim/workcell.hpp"
@@ -59,34 +60,6 @@ double size_or(const sim::ObjectInstance& o, const char* name, double fallback) 
 bool truly_open(const std::string& type) {
   static const std::set<std::string> open = {"tin", "cup", "mug", "glass", "bowl", "large_bowl", "vase", "pan", "elastic_cup"};
   return open.count(type) > 0;
-}
-
-// Where the robot is told an object is (`object_location`). The deliverable
-// does not say how the SDU cell found its objects; oracle, the default, reads
-// the settled scene's true pose and is recorded in `details.observation`.
-enum class ObjectLocation {
-  oracle,  // the object's true position and yaw now
-  scene,   // the position and yaw the scenario gives it, as an experimenter who put it there
-};
-constexpr std::array<Choice<ObjectLocation>, 2> kObjectLocationNames{
-    {{"oracle", ObjectLocation::oracle}, {"scene", ObjectLocation::scene}}};
-
-Eigen::Vector3d object_position(const harness::TrialContext& ctx, int i, ObjectLocation from) {
-  if (from == ObjectLocation::scene) {
-    const auto& pos = ctx.workcell.objects[i].pose.pos;
-    return {pos[0], pos[1], pos[2]};
-  }
-  const int b = ctx.workcell.object_body[i];
-  return {ctx.data->xpos[3 * b], ctx.data->xpos[3 * b + 1], ctx.data->xpos[3 * b + 2]};
-}
-
-double object_yaw(const harness::TrialContext& ctx, int i, ObjectLocation from) {
-  if (from == ObjectLocation::scene) {
-    const auto& q = ctx.workcell.objects[i].pose.quat;  // w x y z
-    return std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
-  }
-  const mjtNum* R = ctx.data->xmat + 9 * ctx.workcell.object_body[i];
-  return std::atan2(R[3], R[0]);
 }
 
 // The TCP pose with the fingers down, the closing axis along `yaw`.
@@ -231,8 +204,8 @@ std::vector<robot::Joints> approach_to_home(const skills::GraspPlan& plan) {
 skills::GraspPlanStatus plan_top_grasp(const HapticsTrial& t, int i, skills::GraspPlan& plan) {
   const mjData* d = t.ctx.data;
   grasp::GraspHypothesis h;
-  const double yaw = object_yaw(t.ctx, i, t.p.object_location) + M_PI / 2;
-  h.tcp = fingers_down(object_position(t.ctx, i, t.p.object_location) + Eigen::Vector3d(0, 0, t.p.grasp_tcp_height_m), yaw);
+  const double yaw = told_yaw(t.ctx, i, t.p.object_location) + M_PI / 2;
+  h.tcp = fingers_down(told_position(t.ctx, i, t.p.object_location) + Eigen::Vector3d(0, 0, t.p.grasp_tcp_height_m), yaw);
   h.type = grasp::GraspType::closing;
   h.initial_opening = robot::PG70::max_opening;
   h.label = "weigh";
@@ -379,8 +352,8 @@ Probe probe_container(HapticsTrial& t, TouchDowns& td, const std::string& name) 
   pr.object = name;
   pr.type = inst.type;
   pr.truly_open = truly_open(inst.type);
-  const Eigen::Vector3d c = object_position(t.ctx, i, t.p.object_location);
-  const double yaw = object_yaw(t.ctx, i, t.p.object_location);
+  const Eigen::Vector3d c = told_position(t.ctx, i, t.p.object_location);
+  const double yaw = told_yaw(t.ctx, i, t.p.object_location);
   // The container's top as the robot is given it (its place, like a
   // scripted grasp, and its top's half width: what a brim circle of [B]
   // gives): the rim probe lands on the wall, half the fingers' footprint

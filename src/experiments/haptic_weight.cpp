@@ -17,6 +17,7 @@
 
 #include "experiments/experiments.hpp"
 #include "experiments/tactile_rig.hpp"
+#include "experiments/told_location.hpp"
 #include "harness/typed_params.hpp"
 #include "sim/workcell.hpp"
 
@@ -25,15 +26,6 @@ namespace oac::experiments {
 namespace {
 
 using tactile::Quadrant;
-
-// Where the gripper goes to grasp the cup ([D] §III-C: "the specified
-// location of a cup on a table").
-enum class CupLocation {
-  oracle,  // the cup's true position before each lift (it creeps as it is put back)
-  scene,   // the position the scenario gives the cup, as an experimenter who put it there
-};
-constexpr std::array<Choice<CupLocation>, 2> kCupLocationNames{
-    {{"oracle", CupLocation::oracle}, {"scene", CupLocation::scene}}};
 
 struct Lift {
   double weight_n = 0;              // the true weight lifted (scoring)
@@ -66,7 +58,7 @@ struct HapticWeightParams {
   int fill_steps = 6;
   int repeats_full = 20;
   int samples = 50;
-  CupLocation cup_location = CupLocation::oracle;
+  ObjectLocation cup_location = ObjectLocation::oracle;
   double empty_margin = 0.001;
 
   template <class Visitor>
@@ -76,7 +68,7 @@ struct HapticWeightParams {
       {.meaning = "where the gripper grasps: oracle (the cup's true position before each lift) or scene (the "
                   "position the scenario gives it)",
        .source = "[D] §III-C: \"the specified location of a cup on a table\""},
-      kCupLocationNames);
+      kObjectLocationNames);
     v("empty_margin", empty_margin,
       {.unit = "m", .meaning = "a lift held the cup when the finger distance after it is bigger than this",
        .source = "thesis §5: \"bigger than zero\"; tolerance as the grasp attempt's", .min = 0.0, .max = 0.02});
@@ -139,14 +131,11 @@ harness::TrialResult run_haptic_weight(harness::TrialContext& ctx, const HapticW
   const double pos_jitter = p.grasp_jitter_mm / 1000.0;
   rig.gripper().speed = p.close_speed_mm_s / 1000.0;
 
-  const Eigen::Vector3d specified(cup_inst.pose.pos[0], cup_inst.pose.pos[1], cup_inst.pose.pos[2]);
   auto grasp_and_lift = [&](double weight_n) {
     Lift out;
     out.weight_n = weight_n;
-    const Eigen::Vector3d c = p.cup_location == CupLocation::oracle
-                                  ? Eigen::Vector3d(ctx.data->xpos[3 * cup_body], ctx.data->xpos[3 * cup_body + 1],
-                                                    sim::CellLayout::floor_z)
-                                  : Eigen::Vector3d(specified.x(), specified.y(), sim::CellLayout::floor_z);
+    Eigen::Vector3d c = told_position(ctx, cup, p.cup_location);
+    c.z() = sim::CellLayout::floor_z;
     const Eigen::Vector3d tcp = c + Eigen::Vector3d(jitter.normal(0, pos_jitter), jitter.normal(0, pos_jitter),
                                                     grasp_height + jitter.normal(0, pos_jitter));
     rig.place_open_gripper(tcp);
@@ -254,7 +243,7 @@ harness::TrialResult run_haptic_weight(harness::TrialContext& ctx, const HapticW
   r.metrics["held_misread"] = misread;
   r.details["fig9"] = fig9;
   r.details["repeats_held"] = repeats_held;
-  r.details["observation"] = {{"cup_location", choice_name(kCupLocationNames, p.cup_location)}};
+  r.details["observation"] = {{"cup_location", choice_name(kObjectLocationNames, p.cup_location)}};
   r.details["repeats_d_n"] = full;
   r.sim_time = ctx.data->time;
   return r;
